@@ -1,0 +1,85 @@
+# choreo: choreography files in, one POV-Ray scene per frame out.
+#
+#   make            build build/choreo
+#   make test       unit, golden and POV-Ray tests
+#   make demo       the demo vignette choreos/walk.yaml, rendered
+#   make golden     rewrite golden/ on purpose (read the diff before committing)
+#   make asan       the test suite under AddressSanitizer + UBSan
+#   make install    PREFIX=/usr/local
+
+VERSION := 0.1.0
+PREFIX ?= /usr/local
+CC ?= cc
+BUILD ?= build
+
+WARNINGS := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+	-Wdouble-promotion -Wvla
+ifeq ($(CI),true)
+WARNINGS += -Werror
+endif
+OPT ?= -O2 -g
+SHAPES_DIR := $(PREFIX)/share/choreo/shapes
+CPPFLAGS += -DCHOREO_VERSION='"$(VERSION)"' -DCHOREO_SHAPES_DIR='"$(SHAPES_DIR)"'
+CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARNINGS) -ffp-contract=off -MMD -MP
+LDLIBS += -lyaml -lm
+
+# Floating point must be IEEE: the scene text is promised byte for byte.
+ifneq (,$(findstring fast-math,$(CFLAGS) $(OPT)))
+$(error choreo refuses -ffast-math: its output must be the same bytes everywhere)
+endif
+
+LIB_SRC := generator/arena.c generator/diag.c generator/xform.c generator/model.c \
+	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
+	$(wildcard generator/emit/*.c)
+LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
+MAIN_OBJ := $(BUILD)/generator/main.o
+
+UNIT_SRC := $(wildcard tests/unit/test_*.c)
+UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+
+.PHONY: all test unit golden-test povray-test golden demo asan install clean deps
+
+all: $(BUILD)/choreo
+
+$(BUILD)/choreo: $(MAIN_OBJ) $(BUILD)/libchoreo.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/libchoreo.a: $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
+
+# Installs the packages the build and the tests need, when they are missing.
+deps:
+	@tests/deps.sh
+
+test: deps all $(UNIT_BIN)
+	@tests/run_unit.sh $(UNIT_BIN)
+	@tests/golden.sh $(BUILD)/choreo
+	@tests/povray.sh $(BUILD)/choreo
+
+golden: all
+	@tests/golden.sh --update $(BUILD)/choreo
+
+demo: deps all
+	@tests/demo.sh $(BUILD)/choreo
+
+asan:
+	$(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \
+		LDFLAGS='-fsanitize=address,undefined' test
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(SHAPES_DIR)
+	install -m 755 $(BUILD)/choreo $(DESTDIR)$(PREFIX)/bin/choreo
+	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
+
+clean:
+	rm -rf build
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,148 @@
+#include "diag.h"
+
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct diag_list {
+	char **lines;
+	size_t count, cap;
+	bool out_of_memory;
+};
+
+diag_list *diag_new(void)
+{
+	return calloc(1, sizeof(diag_list));
+}
+
+void diag_free(diag_list *d)
+{
+	if (!d)
+		return;
+	for (size_t i = 0; i < d->count; i++)
+		free(d->lines[i]);
+	free(d->lines);
+	free(d);
+}
+
+static char *vformat(const char *fmt, va_list ap)
+{
+	va_list again;
+	va_copy(again, ap);
+	int n = vsnprintf(NULL, 0, fmt, again);
+	va_end(again);
+	if (n < 0)
+		return NULL;
+	char *s = malloc((size_t)n + 1);
+	if (s)
+		vsnprintf(s, (size_t)n + 1, fmt, ap);
+	return s;
+}
+
+static char *join_position(diag_pos at, const char *message)
+{
+	size_t n = strlen(at.file) + strlen(message) + 48;
+	char *s = malloc(n);
+	if (!s)
+		return NULL;
+	if (at.line > 0)
+		snprintf(s, n, "%s:%d:%d: error: %s", at.file, at.line,
+			 at.column, message);
+	else
+		snprintf(s, n, "%s: error: %s", at.file, message);
+	return s;
+}
+
+void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	char *message = vformat(fmt, ap);
+	va_end(ap);
+	char *line = message ? join_position(at, message) : NULL;
+	free(message);
+	for (char *c = line; c && *c; c++) /* one diagnostic, one line */
+		if ((unsigned char)*c < 0x20 || *c == 0x7f)
+			*c = '?';
+	if (d->count == d->cap) {
+		size_t cap = d->cap ? d->cap * 2 : 8;
+		char **grown = realloc(d->lines, cap * sizeof(*grown));
+		if (!grown) {
+			free(line);
+			line = NULL;
+		} else {
+			d->lines = grown;
+			d->cap = cap;
+		}
+	}
+	if (!line) {
+		d->out_of_memory = true;
+		return;
+	}
+	d->lines[d->count++] = line;
+}
+
+size_t diag_count(const diag_list *d)
+{
+	return d->count + (d->out_of_memory ? 1 : 0);
+}
+
+void diag_print(const diag_list *d, FILE *to)
+{
+	for (size_t i = 0; i < d->count; i++)
+		fprintf(to, "%s\n", d->lines[i]);
+	if (d->out_of_memory)
+		fprintf(to, "choreo: error: out of memory\n");
+}
+
+/* Optimal string alignment distance, capped: returns limit + 1 when farther. */
+static size_t edit_distance(const char *a, const char *b, size_t limit)
+{
+	size_t la = strlen(a), lb = strlen(b);
+	if (la > 64 || lb > 64)
+		return limit + 1;
+	if ((la > lb ? la - lb : lb - la) > limit)
+		return limit + 1;
+	size_t d[65][65];
+	for (size_t i = 0; i <= la; i++)
+		d[i][0] = i;
+	for (size_t j = 0; j <= lb; j++)
+		d[0][j] = j;
+	for (size_t i = 1; i <= la; i++) {
+		for (size_t j = 1; j <= lb; j++) {
+			size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+			size_t best = d[i - 1][j - 1] + cost;
+			if (d[i - 1][j] + 1 < best)
+				best = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < best)
+				best = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] &&
+			    a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
+				best = d[i - 2][j - 2] + 1;
+			d[i][j] = best;
+		}
+	}
+	return d[la][lb];
+}
+
+const char *diag_suggest(const char *word, const char *const *known,
+			 size_t count)
+{
+	size_t len = strlen(word);
+	size_t limit = len <= 2 ? 0 : len <= 4 ? 1 : len <= 8 ? 2 : 3;
+	const char *best = NULL;
+	size_t best_distance = limit + 1;
+	bool tie = false;
+	for (size_t i = 0; i < count; i++) {
+		size_t dist = edit_distance(word, known[i], limit);
+		if (dist < best_distance) {
+			best = known[i];
+			best_distance = dist;
+			tie = false;
+		} else if (dist == best_distance && best && strcmp(best, known[i]) != 0) {
+			tie = true;
+		}
+	}
+	return tie || best_distance > limit ? NULL : best;
+}

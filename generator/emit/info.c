@@ -1,0 +1,128 @@
+#include "info.h"
+
+#include <string.h>
+
+#include "numfmt.h"
+
+/* A small appender that remembers a failure instead of checking each call. */
+typedef struct {
+	textbuf *b;
+	bool ok;
+} json;
+
+static void add(json *j, const char *s)
+{
+	size_t n = strlen(s);
+	if (!j->ok)
+		return;
+	if (j->b->cap - j->b->length < n + NUMFMT_MAX) {
+		size_t cap = j->b->cap ? j->b->cap : 4096;
+		while (cap - j->b->length < n + NUMFMT_MAX)
+			cap *= 2;
+		char *grown = xrealloc(j->b->data, cap);
+		if (!grown) {
+			j->ok = false;
+			return;
+		}
+		j->b->data = grown;
+		j->b->cap = cap;
+	}
+	memcpy(j->b->data + j->b->length, s, n);
+	j->b->length += n;
+}
+
+static void add_string(json *j, const char *s)
+{
+	add(j, "\"");
+	add(j, s);
+	add(j, "\"");
+}
+
+static void add_number(json *j, double v)
+{
+	add(j, "");
+	if (j->ok)
+		j->b->length += numfmt(j->b->data + j->b->length, v);
+}
+
+static void add_script(json *j, const script *s)
+{
+	add(j, "[");
+	for (size_t k = 0; k < s->count; k++) {
+		add(j, k ? ", {\"action\": " : "{\"action\": ");
+		add_string(j, s->actions[k]->name);
+		add(j, ", \"frames\": ");
+		add_number(j, s->frames[k]);
+		add(j, ", \"hold\": ");
+		add_number(j, s->span[k] - s->frames[k]);
+		add(j, ", \"repeat\": ");
+		add_number(j, s->repeat[k]);
+		add(j, ", \"start\": ");
+		add_number(j, s->start[k]);
+		add(j, "}");
+	}
+	add(j, "]");
+}
+
+static void add_character(json *j, const character *c)
+{
+	add(j, "    {\"name\": ");
+	add_string(j, c->name);
+	add(j, ", \"bones\": ");
+	add_number(j, (double)c->bone_count);
+	add(j, ", \"drawn\": ");
+	add_number(j, (double)c->drawn_count);
+	add(j, ",\n     \"figures\": [");
+	for (size_t p = 0; p < c->part_count; p++) {
+		const figure *f = c->parts[p].figure;
+		add(j, p ? ",\n       {\"figure\": " : "\n       {\"figure\": ");
+		add_string(j, f->name);
+		add(j, ", \"class\": ");
+		add_string(j, f->klass->name);
+		add(j, ", \"script\": ");
+		add_script(j, &c->parts[p].script);
+		add(j, "}");
+	}
+	add(j, "],\n     \"substitutions\": [");
+	for (size_t s = 0; s < c->substitution_count; s++) {
+		const substitution *sub = &c->substitutions[s];
+		add(j, s ? ", {\"bone\": " : "{\"bone\": ");
+		add_string(j, sub->bone);
+		add(j, ", \"of\": ");
+		add_string(j, sub->parent_figure);
+		add(j, ", \"figure\": ");
+		add_string(j, sub->figure);
+		add(j, "}");
+	}
+	add(j, "]}");
+}
+
+bool info_json(textbuf *b, const model *m)
+{
+	json j = {b, true};
+	b->length = 0;
+	add(&j, "{\n  \"choreography\": ");
+	add_string(&j, m->name);
+	add(&j, ",\n  \"frames\": ");
+	add_number(&j, (double)m->frames);
+	add(&j, ",\n  \"fps\": ");
+	add_number(&j, m->fps);
+	add(&j, ",\n  \"image\": {\"width\": ");
+	add_number(&j, m->width);
+	add(&j, ", \"height\": ");
+	add_number(&j, m->height);
+	add(&j, "},\n  \"includes\": [");
+	for (size_t i = 0; i < m->include_count; i++) {
+		add(&j, i ? ", " : "");
+		add_string(&j, m->includes[i].name);
+	}
+	add(&j, "],\n  \"lights\": ");
+	add_number(&j, (double)m->light_count);
+	add(&j, ",\n  \"characters\": [");
+	for (size_t c = 0; c < m->character_count; c++) {
+		add(&j, c ? ",\n" : "\n");
+		add_character(&j, &m->characters[c]);
+	}
+	add(&j, "\n  ]\n}\n");
+	return j.ok;
+}

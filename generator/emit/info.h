@@ -1,0 +1,14 @@
+/*
+ * info: the --info JSON summary of a loaded model, into a textbuf.
+ *
+ * Keys in a fixed order, numbers through numfmt, names unescaped (they are
+ * validated names). Returns false only when memory runs out.
+ */
+#ifndef CHOREO_INFO_H
+#define CHOREO_INFO_H
+
+#include "povtext.h"
+
+bool info_json(textbuf *b, const model *m);
+
+#endif

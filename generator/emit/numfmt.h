@@ -1,0 +1,20 @@
+/*
+ * numfmt: the one number formatter of choreo's text output.
+ *
+ * numfmt(out, v) writes v as C's printf("%.6f") would in the C locale (correct
+ * rounding of the exact binary value, ties to even), then drops trailing zeros
+ * and a trailing point, and folds "-0" into "0". It never writes an exponent and
+ * never depends on the locale. v must be finite. out must hold NUMFMT_MAX bytes;
+ * the text is not terminated; the return value is its length.
+ */
+#ifndef CHOREO_NUMFMT_H
+#define CHOREO_NUMFMT_H
+
+#include <stddef.h>
+
+/* sign, 309 integer digits, point, 6 decimals */
+enum { NUMFMT_MAX = 320 };
+
+size_t numfmt(char *out, double v);
+
+#endif

@@ -1,0 +1,182 @@
+#include "output.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int frame_digits(long last_frame)
+{
+	int digits = 1;
+	for (long n = last_frame; n >= 10; n /= 10)
+		digits++;
+	return digits < 4 ? 4 : digits;
+}
+
+void frame_file_name(char *out, size_t n, const char *base, long frame,
+		     int digits)
+{
+	snprintf(out, n, "%s_%0*ld.pov", base, digits, frame);
+}
+
+bool output_make_folder(const char *folder)
+{
+	char path[4096];
+	size_t n = strlen(folder);
+	if (n == 0 || n >= sizeof(path)) {
+		errno = ENAMETOOLONG;
+		return false;
+	}
+	memcpy(path, folder, n + 1);
+	for (size_t i = 1; i <= n; i++) {
+		if (path[i] != '/' && path[i] != '\0')
+			continue;
+		char kept = path[i];
+		path[i] = '\0';
+		if (mkdir(path, 0777) != 0 && errno != EEXIST)
+			return false;
+		path[i] = kept;
+	}
+	struct stat st;
+	if (stat(folder, &st) != 0)
+		return false;
+	if (!S_ISDIR(st.st_mode)) {
+		errno = ENOTDIR;
+		return false;
+	}
+	return true;
+}
+
+/* The temporary file being written, for the signal handler to remove. */
+static char pending[4096];
+static volatile sig_atomic_t have_pending;
+
+static void on_signal(int sig)
+{
+	if (have_pending)
+		unlink(pending);
+	signal(sig, SIG_DFL);
+	raise(sig);
+}
+
+void output_catch_signals(void)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof(sa));
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	int signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+	for (size_t i = 0; i < sizeof(signals) / sizeof(*signals); i++)
+		sigaddset(&sa.sa_mask, signals[i]);
+	for (size_t i = 0; i < sizeof(signals) / sizeof(*signals); i++)
+		sigaction(signals[i], &sa, NULL);
+}
+
+/* Blocks the handled signals while `pending` changes. */
+static void guard(bool on, sigset_t *saved)
+{
+	if (on) {
+		sigset_t all;
+		sigemptyset(&all);
+		sigaddset(&all, SIGINT);
+		sigaddset(&all, SIGTERM);
+		sigaddset(&all, SIGHUP);
+		sigaddset(&all, SIGPIPE);
+		sigprocmask(SIG_BLOCK, &all, saved);
+	} else {
+		sigprocmask(SIG_SETMASK, saved, NULL);
+	}
+}
+
+static int open_temp(const char *folder, char *path, size_t n)
+{
+	static unsigned long serial;
+	for (int attempt = 0; attempt < 100; attempt++) {
+		snprintf(path, n, "%s/.choreo-%ld-%lu.tmp", folder, (long)getpid(),
+			 serial++);
+		sigset_t saved;
+		guard(true, &saved);
+		int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+		if (fd >= 0) {
+			memcpy(pending, path, strlen(path) + 1);
+			have_pending = 1;
+		}
+		guard(false, &saved);
+		if (fd >= 0 || errno != EEXIST)
+			return fd;
+	}
+	return -1;
+}
+
+static bool write_all(int fd, const char *data, size_t length)
+{
+	while (length > 0) {
+		ssize_t n = write(fd, data, length);
+		if (n < 0) {
+			if (errno == EINTR)
+				continue;
+			return false;
+		}
+		data += n;
+		length -= (size_t)n;
+	}
+	return true;
+}
+
+/* Renames (or, on failure, removes) the temporary file, signals held off. */
+static bool finish_temp(const char *temp, const char *final_path, bool keep)
+{
+	sigset_t saved;
+	guard(true, &saved);
+	bool ok = keep && rename(temp, final_path) == 0;
+	int saved_errno = errno;
+	if (!ok)
+		unlink(temp);
+	have_pending = 0;
+	guard(false, &saved);
+	errno = saved_errno;
+	return ok;
+}
+
+bool output_write(const char *folder, const char *name, const char *data,
+		  size_t length)
+{
+	char temp[4096], final_path[4096];
+	if ((size_t)snprintf(final_path, sizeof(final_path), "%s/%s", folder,
+			     name) >= sizeof(final_path)) {
+		errno = ENAMETOOLONG;
+		return false;
+	}
+	int fd = open_temp(folder, temp, sizeof(temp));
+	if (fd < 0)
+		return false;
+	bool ok = write_all(fd, data, length);
+	int saved_errno = errno;
+	if (close(fd) != 0 && ok) {
+		ok = false;
+		saved_errno = errno;
+	}
+	errno = saved_errno;
+	if (!ok) {
+		finish_temp(temp, final_path, false);
+		errno = saved_errno;
+		return false;
+	}
+	return finish_temp(temp, final_path, true);
+}
+
+bool output_stage_includes(const char *folder, const model *m,
+			   const char **failed_name)
+{
+	for (size_t i = 0; i < m->include_count; i++) {
+		const include_file *f = &m->includes[i];
+		if (!output_write(folder, f->name, f->text, f->length)) {
+			*failed_name = f->name;
+			return false;
+		}
+	}
+	return true;
+}

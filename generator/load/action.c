@@ -1,0 +1,224 @@
+/* Action files (SPEC 2.3): per-role lists of SubActions, resolved at load. */
+#include <string.h>
+
+#include "loader.h"
+
+typedef struct {
+	action *action;
+	const char *class_name;
+	const ynode *root;
+	bool resolved, failed; /* roles resolved against the class once */
+} action_source;
+
+static bool read_scale(loader *l, const ynode *n, double to[CH_COUNT])
+{
+	if (n->kind == YNODE_SCALAR) {
+		double s;
+		if (!yread_number_in(n, "scale", 1e-6, 1e9, &s, l->d))
+			return false;
+		to[CH_SX] = to[CH_SY] = to[CH_SZ] = s;
+		return true;
+	}
+	vec3 v;
+	if (!yread_vec3(n, "scale", &v, l->d))
+		return false;
+	double c[3] = {v.x, v.y, v.z};
+	for (int i = 0; i < 3; i++) {
+		if (c[i] < 1e-6) {
+			diag_error(l->d, ynode_pos(n->items[i]),
+				   "scale must be positive, not %s", n->items[i]->text);
+			return false;
+		}
+		to[CH_SX + i] = c[i];
+	}
+	return true;
+}
+
+static bool read_targets(loader *l, const ynode *n, double to[CH_COUNT])
+{
+	static const char *const angles[] = {"roll", "tilt", "swivel"};
+	for (int c = 0; c < 3; c++) {
+		const ynode *v = ymap_get(n, angles[c]);
+		if (v && !yread_number(v, angles[c], &to[CH_ROLL + c], l->d))
+			return false;
+	}
+	const ynode *translate = ymap_get(n, "translate");
+	if (translate) {
+		vec3 t;
+		if (!yread_vec3(translate, "translate", &t, l->d))
+			return false;
+		to[CH_TX] = t.x;
+		to[CH_TY] = t.y;
+		to[CH_TZ] = t.z;
+	}
+	const ynode *scale = ymap_get(n, "scale");
+	return !scale || read_scale(l, scale, to);
+}
+
+static bool read_timing(loader *l, const ynode *n, subaction *e)
+{
+	const ynode *frames = ymap_get(n, "frames");
+	const ynode *hold = ymap_get(n, "hold");
+	const ynode *ease = ymap_get(n, "ease");
+	long f = 0, h = 0;
+	if (frames && !yread_count(frames, "frames", MAX_FRAMES, &f, l->d))
+		return false;
+	if (hold && !yread_count(hold, "hold", MAX_FRAMES, &h, l->d))
+		return false;
+	if (ease && !yread_number_in(ease, "ease", 0, 1, &e->ease, l->d))
+		return false;
+	e->frames = (double)f;
+	e->hold = (double)h;
+	return true;
+}
+
+static bool read_subactions(loader *l, const ynode *list, subaction_list *out,
+			    double *length)
+{
+	static const char *const keys[] = {"roll",   "tilt",   "swivel",
+					   "translate", "scale", "frames",
+					   "hold",   "ease",   NULL};
+	if (!yread_sequence(list, "the SubActions of a role", l->d))
+		return false;
+	subaction *entries = arena_array(l->out, list->count, sizeof(*entries));
+	if (!entries && list->count)
+		return loader_out_of_memory(l);
+	const double *from = channel_rest;
+	double start = 0;
+	for (size_t i = 0; i < list->count; i++) {
+		const ynode *n = list->items[i];
+		subaction *e = &entries[i];
+		if (!ymap_check(n, "a SubAction", keys, l->d))
+			return false;
+		memcpy(e->from, from, sizeof(e->from));
+		memcpy(e->to, from, sizeof(e->to));
+		if (!read_targets(l, n, e->to) || !read_timing(l, n, e))
+			return false;
+		e->start = start;
+		start += e->frames + e->hold;
+		from = e->to;
+	}
+	if (start > MAX_FRAMES) {
+		diag_error(l->d, ynode_pos(list),
+			   "the SubActions of a role last more than %d frames",
+			   MAX_FRAMES);
+		return false;
+	}
+	out->entries = entries;
+	out->count = list->count;
+	if (start > *length)
+		*length = start;
+	return true;
+}
+
+static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
+{
+	if (bones->kind != YNODE_MAPPING) {
+		diag_error(l->d, ynode_pos(bones),
+			   "bones of an action must be a mapping of roles, not %s",
+			   ynode_kind_name(bones));
+		return false;
+	}
+	subaction_list *lists = arena_array(l->out, k->role_count + 1,
+					    sizeof(*lists));
+	if (!lists)
+		return loader_out_of_memory(l);
+	for (size_t i = 0; i < bones->count; i++) {
+		const ynode *key = ymap_key_node(bones, i);
+		const char *role;
+		if (!yread_name(key, "bone role", &role, l->d))
+			return false;
+		int r = class_role(k, role);
+		if (r < 0) {
+			const char *close = diag_suggest(role, k->roles, k->role_count);
+			diag_error(l->d, ynode_pos(key),
+				   "unknown bone role '%s' in action '%s'%s%s%s", role,
+				   a->name, close ? "; did you mean '" : "",
+				   close ? close : "", close ? "'?" : "");
+			return false;
+		}
+		for (size_t j = 0; j < i; j++) {
+			if (strcmp(ymap_key(bones, j), role) == 0) {
+				diag_error(l->d, ynode_pos(key),
+					   "duplicate key '%s' in bones", role);
+				return false;
+			}
+		}
+		if (!read_subactions(l, ymap_value(bones, i), &lists[r], &a->length))
+			return false;
+	}
+	a->by_role = lists;
+	return true;
+}
+
+static bool read_header(loader *l, const ynode *root, action_source *src)
+{
+	static const char *const keys[] = {"action", "class",   "reference",
+					   "cyclic", "advance", "bones", NULL};
+	if (!ymap_check(root, "an action", keys, l->d))
+		return false;
+	action *a = src->action;
+	const ynode *class_node = ymap_require(root, "class", "an action", l->d);
+	const ynode *reference = ymap_get(root, "reference");
+	const ynode *cyclic = ymap_get(root, "cyclic");
+	const ynode *advance = ymap_get(root, "advance");
+	bool is_cyclic;
+	return class_node &&
+	       yread_name(class_node, "class", &src->class_name, l->d) &&
+	       ymap_require(root, "bones", "an action", l->d) &&
+	       (!reference || yread_number_in(reference, "reference", 1e-6, 1e9,
+					      &a->reference, l->d)) &&
+	       (!cyclic || yread_bool(cyclic, "cyclic", &is_cyclic, l->d)) &&
+	       (!advance || yread_vec3(advance, "advance", &a->advance, l->d));
+}
+
+static action_source *read_action(loader *l, const char *name, const ynode *ref)
+{
+	const ynode *root = loader_read(l, LIB_ACTION, name, ref);
+	if (!root)
+		return NULL;
+	action_source *src = arena_alloc(l->scratch, sizeof(*src));
+	action *a = arena_alloc(l->out, sizeof(*a));
+	if (!src || !a || !(a->name = arena_strdup(l->out, name))) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	src->action = a;
+	src->root = root;
+	return read_header(l, root, src) ? src : NULL;
+}
+
+const action *load_action(loader *l, const char *name, const klass *k,
+			  const ynode *ref)
+{
+	bool seen;
+	action_source *src = loader_cached(l, &l->actions, name, &seen);
+	if (!seen) {
+		src = read_action(l, name, ref);
+		if (!loader_cache(l, &l->actions, name, src))
+			return NULL;
+	}
+	if (!src)
+		return NULL;
+	if (strcmp(src->class_name, k->name) != 0) {
+		diag_error(l->d, ynode_pos(ref),
+			   "action '%s' is for class '%s', not '%s'", name,
+			   src->class_name, k->name);
+		return NULL;
+	}
+	action *a = src->action;
+	if (!src->resolved) {
+		src->resolved = true;
+		a->klass = k;
+		src->failed = !read_bones(l, ymap_get(src->root, "bones"), k, a);
+	}
+	if (src->failed)
+		return NULL;
+	if (a->klass != k) {
+		diag_error(l->d, ynode_pos(ref),
+			   "action '%s' is used by two different classes named '%s'",
+			   name, k->name);
+		return NULL;
+	}
+	return a;
+}

@@ -1,0 +1,398 @@
+#include "character.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "tracks.h"
+
+/* A growing character while its figures are joined. */
+typedef struct {
+	loader *l;
+	bool substitute;
+	figure_part *parts;
+	size_t part_count, part_cap;
+	character_bone *bones;
+	int *depth;
+	size_t bone_count, bone_cap;
+	substitution *subs;
+	size_t sub_count, sub_cap;
+	const char *chain[MAX_CHAIN_DEPTH + 1]; /* figures being substituted */
+	int chain_length;
+} builder;
+
+static bool grow(loader *l, void **items, size_t *cap, size_t count,
+		 size_t size)
+{
+	if (count < *cap)
+		return true;
+	size_t more = *cap ? *cap * 2 : 16;
+	void *grown = arena_array(l->scratch, more, size);
+	if (!grown)
+		return loader_out_of_memory(l);
+	if (count)
+		memcpy(grown, *items, count * size);
+	*items = grown;
+	*cap = more;
+	return true;
+}
+
+static bool add_part(builder *b, const figure *f)
+{
+	if (!grow(b->l, (void **)&b->parts, &b->part_cap, b->part_count,
+		  sizeof(*b->parts)))
+		return false;
+	figure_part *p = &b->parts[b->part_count++];
+	memset(p, 0, sizeof(*p));
+	p->figure = f;
+	return true;
+}
+
+static bool add_bone(builder *b, const bone *bn, int parent, int part,
+		     const ynode *name_node)
+{
+	loader *l = b->l;
+	if (b->bone_count == MAX_CHARACTER_BONES) {
+		diag_error(l->d, ynode_pos(name_node),
+			   "more than %d bones in a character", MAX_CHARACTER_BONES);
+		return false;
+	}
+	size_t cap = b->bone_cap;
+	if (!grow(l, (void **)&b->bones, &cap, b->bone_count, sizeof(*b->bones)) ||
+	    !grow(l, (void **)&b->depth, &b->bone_cap, b->bone_count,
+		  sizeof(*b->depth)))
+		return false;
+	int depth = parent < 0 ? 1 : b->depth[parent] + 1;
+	if (depth > MAX_CHAIN_DEPTH) {
+		diag_error(l->d, ynode_pos(name_node),
+			   "bone chain deeper than %d at bone '%s'", MAX_CHAIN_DEPTH,
+			   bn->name);
+		return false;
+	}
+	character_bone *cb = &b->bones[b->bone_count];
+	b->depth[b->bone_count++] = depth;
+	cb->bone = bn;
+	cb->parent = parent;
+	cb->part = part;
+	cb->drawn = bn->visible && vec3_length(bn->extent) > 0;
+	return true;
+}
+
+static bool join_figure(builder *b, const figure_source *src, int parent);
+
+static bool cycle_error(builder *b, const ynode *at, const char *name)
+{
+	char text[1024] = "";
+	size_t used = 0;
+	for (int i = 0; i < b->chain_length && used < sizeof(text) - 80; i++)
+		used += (size_t)snprintf(text + used, sizeof(text) - used, "%s -> ",
+					 b->chain[i]);
+	diag_error(b->l->d, ynode_pos(at), "substitution cycle: %s%s", text, name);
+	return false;
+}
+
+/* Bone `self` of the character is replaced by the library figure of its name. */
+static bool substitute(builder *b, const figure_source *owner, size_t i,
+		       int self)
+{
+	loader *l = b->l;
+	const bone *bn = &owner->figure.bones[i];
+	for (int c = 0; c < b->chain_length; c++)
+		if (strcmp(b->chain[c], bn->name) == 0)
+			return cycle_error(b, owner->bone_names[i], bn->name);
+	const figure_source *sub = load_figure(l, bn->name, owner->bone_names[i]);
+	if (!sub)
+		return false;
+	if (!grow(l, (void **)&b->subs, &b->sub_cap, b->sub_count, sizeof(*b->subs)))
+		return false;
+	substitution *s = &b->subs[b->sub_count++];
+	s->bone = bn->name;
+	s->figure = sub->figure.name;
+	s->parent_figure = owner->figure.name;
+	b->bones[self].drawn = false;
+	return join_figure(b, sub, self);
+}
+
+/* Appends the figure's bones (depth-first) under `parent`, substitutes inline. */
+static bool join_figure(builder *b, const figure_source *src, int parent)
+{
+	const figure *f = &src->figure;
+	if (b->chain_length == MAX_CHAIN_DEPTH)
+		return cycle_error(b, src->bone_names[0], f->name);
+	b->chain[b->chain_length++] = f->name;
+	int part = (int)b->part_count;
+	if (!add_part(b, f))
+		return false;
+	int *index = calloc(f->bone_count, sizeof(*index));
+	bool *left_out = calloc(f->bone_count, sizeof(*left_out));
+	bool ok = index && left_out;
+	if (!ok)
+		loader_out_of_memory(b->l);
+	for (size_t i = 0; ok && i < f->bone_count; i++) {
+		const bone *bn = &f->bones[i];
+		if (bn->parent >= 0 && left_out[bn->parent]) {
+			left_out[i] = true;
+			continue;
+		}
+		int self = (int)b->bone_count;
+		index[i] = self;
+		ok = add_bone(b, bn, bn->parent < 0 ? parent : index[bn->parent], part,
+			      src->bone_names[i]);
+		if (ok && b->substitute &&
+		    library_has(b->l->lib, LIB_FIGURE, bn->name)) {
+			left_out[i] = true;
+			ok = substitute(b, src, i, self);
+		}
+	}
+	free(index);
+	free(left_out);
+	b->chain_length--;
+	return ok;
+}
+
+/* One script entry as written: NAME, [NAME, F], [NAME, F, H] or a mapping. */
+typedef struct {
+	const ynode *name;
+	const ynode *frames, *hold, *repeat;
+} entry_nodes;
+
+static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
+{
+	static const char *const keys[] = {"action", "frames", "hold", "repeat",
+					   NULL};
+	memset(e, 0, sizeof(*e));
+	if (n->kind == YNODE_SCALAR) {
+		e->name = n;
+		return true;
+	}
+	if (n->kind == YNODE_SEQUENCE) {
+		if (n->count < 1 || n->count > 3) {
+			diag_error(l->d, ynode_pos(n),
+				   "a script entry list is [ACTION, FRAMES, HOLD] "
+				   "with 1 to 3 items, not %zu",
+				   n->count);
+			return false;
+		}
+		e->name = n->items[0];
+		e->frames = n->count > 1 ? n->items[1] : NULL;
+		e->hold = n->count > 2 ? n->items[2] : NULL;
+		return true;
+	}
+	if (!ymap_check(n, "a script entry", keys, l->d))
+		return false;
+	e->name = ymap_require(n, "action", "a script entry", l->d);
+	e->frames = ymap_get(n, "frames");
+	e->hold = ymap_get(n, "hold");
+	e->repeat = ymap_get(n, "repeat");
+	return e->name != NULL;
+}
+
+typedef struct {
+	const action **actions;
+	double *frames, *span, *repeat, *start, *k;
+} script_arrays;
+
+static bool script_entry(loader *l, const ynode *n, const figure *f,
+			 script_arrays *s, size_t i, double *total)
+{
+	entry_nodes e;
+	const char *name;
+	if (!entry_forms(l, n, &e) || !yread_name(e.name, "action", &name, l->d))
+		return false;
+	const action *a = load_action(l, name, f->klass, e.name);
+	if (!a)
+		return false;
+	long frames = (long)a->length, hold = 0, repeat = 1;
+	if ((e.frames && !yread_count(e.frames, "frames", MAX_FRAMES, &frames, l->d)) ||
+	    (e.hold && !yread_count(e.hold, "hold", MAX_FRAMES, &hold, l->d)) ||
+	    (e.repeat && !yread_count(e.repeat, "repeat", MAX_FRAMES, &repeat, l->d)))
+		return false;
+	if (frames + hold < 1) {
+		diag_error(l->d, ynode_pos(e.frames ? e.frames : e.name),
+			   "script entry '%s' spans 0 frames; a span must be at least 1",
+			   name);
+		return false;
+	}
+	if (repeat < 1) {
+		diag_error(l->d, ynode_pos(e.repeat), "repeat must be at least 1");
+		return false;
+	}
+	s->actions[i] = a;
+	s->frames[i] = (double)frames;
+	s->span[i] = (double)(frames + hold);
+	s->repeat[i] = (double)repeat;
+	s->start[i] = *total;
+	s->k[i] = a->reference > 0 ? f->patriarch_length / a->reference : 1;
+	*total += s->span[i] * s->repeat[i];
+	if (*total > MAX_FRAMES) {
+		diag_error(l->d, ynode_pos(n), "the script lasts more than %d frames",
+			   MAX_FRAMES);
+		return false;
+	}
+	return true;
+}
+
+static bool read_script(loader *l, const ynode *list, const figure *f,
+			script *out)
+{
+	if (!yread_sequence(list, "a script", l->d))
+		return false;
+	size_t n = list->count;
+	script_arrays s = {
+		arena_array(l->out, n + 1, sizeof(*s.actions)),
+		arena_array(l->out, n + 1, sizeof(double)),
+		arena_array(l->out, n + 1, sizeof(double)),
+		arena_array(l->out, n + 1, sizeof(double)),
+		arena_array(l->out, n + 1, sizeof(double)),
+		arena_array(l->out, n + 1, sizeof(double)),
+	};
+	if (!s.actions || !s.frames || !s.span || !s.repeat || !s.start || !s.k)
+		return loader_out_of_memory(l);
+	double total = 0;
+	for (size_t i = 0; i < n; i++)
+		if (!script_entry(l, list->items[i], f, &s, i, &total))
+			return false;
+	out->count = n;
+	out->actions = s.actions;
+	out->frames = s.frames;
+	out->span = s.span;
+	out->repeat = s.repeat;
+	out->start = s.start;
+	out->k = s.k;
+	out->total = total;
+	return true;
+}
+
+static bool read_scripts(builder *b, const ynode *scripts)
+{
+	loader *l = b->l;
+	if (scripts->kind != YNODE_MAPPING) {
+		diag_error(l->d, ynode_pos(scripts),
+			   "scripts must be a mapping of figure names to lists, not %s",
+			   ynode_kind_name(scripts));
+		return false;
+	}
+	const char **names = arena_array(l->scratch, b->part_count, sizeof(*names));
+	if (!names)
+		return loader_out_of_memory(l);
+	for (size_t p = 0; p < b->part_count; p++)
+		names[p] = b->parts[p].figure->name;
+	for (size_t i = 0; i < scripts->count; i++) {
+		const ynode *key = ymap_key_node(scripts, i);
+		const char *name;
+		if (!yread_name(key, "figure", &name, l->d))
+			return false;
+		for (size_t j = 0; j < i; j++) {
+			if (strcmp(ymap_key(scripts, j), name) == 0) {
+				diag_error(l->d, ynode_pos(key),
+					   "duplicate key '%s' in scripts", name);
+				return false;
+			}
+		}
+		const script *first = NULL; /* a figure met twice shares it */
+		for (size_t p = 0; p < b->part_count; p++) {
+			figure_part *part = &b->parts[p];
+			if (strcmp(part->figure->name, name) != 0)
+				continue;
+			if (first)
+				part->script = *first;
+			else if (!read_script(l, ymap_value(scripts, i),
+					      part->figure, &part->script))
+				return false;
+			first = first ? first : &part->script;
+		}
+		if (!first) {
+			const char *close = diag_suggest(name, names, b->part_count);
+			diag_error(l->d, ynode_pos(key),
+				   "the character has no figure '%s'%s%s%s", name,
+				   close ? "; did you mean '" : "", close ? close : "",
+				   close ? "'?" : "");
+			return false;
+		}
+	}
+	return true;
+}
+
+static bool read_path(loader *l, const ynode *n, character *c)
+{
+	static const field_spec fields[] = {
+		{"at", 3, false, {0, 0, 0}, -1e9, 1e9},
+		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9},
+	};
+	track tracks[2];
+	if (!read_tracks(l, n, "a path", fields, 2, NULL, tracks, NULL))
+		return false;
+	c->at = tracks[0];
+	c->heading = tracks[1];
+	return true;
+}
+
+static bool still_path(loader *l, character *c)
+{
+	track_key *keys = arena_array(l->out, 2, sizeof(*keys));
+	if (!keys)
+		return loader_out_of_memory(l);
+	c->at.keys = &keys[0];
+	c->at.count = 1;
+	c->heading.keys = &keys[1];
+	c->heading.count = 1;
+	return true;
+}
+
+static bool finish(builder *b, character *c)
+{
+	loader *l = b->l;
+	figure_part *parts = arena_array(l->out, b->part_count, sizeof(*parts));
+	character_bone *bones = arena_array(l->out, b->bone_count, sizeof(*bones));
+	substitution *subs = arena_array(l->out, b->sub_count + 1, sizeof(*subs));
+	if (!parts || !bones || !subs)
+		return loader_out_of_memory(l);
+	memcpy(parts, b->parts, b->part_count * sizeof(*parts));
+	memcpy(bones, b->bones, b->bone_count * sizeof(*bones));
+	if (b->sub_count)
+		memcpy(subs, b->subs, b->sub_count * sizeof(*subs));
+	c->parts = parts;
+	c->part_count = b->part_count;
+	c->bones = bones;
+	c->bone_count = b->bone_count;
+	c->substitutions = subs;
+	c->substitution_count = b->sub_count;
+	c->drawn_count = 0;
+	for (size_t i = 0; i < b->bone_count; i++)
+		c->drawn_count += bones[i].drawn;
+	return true;
+}
+
+bool load_character(loader *l, const ynode *n, bool substitute_all,
+		    character *out)
+{
+	static const char *const keys[] = {"name", "figure", "substitute",
+					   "path", "scripts", NULL};
+	if (!ymap_check(n, "a character", keys, l->d))
+		return false;
+	const ynode *name = ymap_require(n, "name", "a character", l->d);
+	const ynode *fig = ymap_require(n, "figure", "a character", l->d);
+	const ynode *sub = ymap_get(n, "substitute");
+	const ynode *path = ymap_get(n, "path");
+	const ynode *scripts = ymap_get(n, "scripts");
+	const char *fig_name;
+	bool substitute = true;
+	if (!name || !fig || !yread_name(name, "character name", &out->name, l->d) ||
+	    !yread_name(fig, "figure", &fig_name, l->d) ||
+	    (sub && !yread_bool(sub, "substitute", &substitute, l->d)))
+		return false;
+	if (!(out->name = arena_strdup(l->out, out->name)))
+		return loader_out_of_memory(l);
+	builder *b = arena_alloc(l->scratch, sizeof(*b));
+	if (!b)
+		return loader_out_of_memory(l);
+	b->l = l;
+	b->substitute = substitute && substitute_all;
+	const figure_source *src = load_figure(l, fig_name, fig);
+	if (!src || !join_figure(b, src, -1))
+		return false;
+	if (scripts && !ynode_is_null(scripts) && !read_scripts(b, scripts))
+		return false;
+	if (path ? !read_path(l, path, out) : !still_path(l, out))
+		return false;
+	return finish(b, out);
+}

@@ -1,0 +1,330 @@
+/* Choreography files (SPEC 2.4): scene settings, camera, lights, characters. */
+#include "choreo.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "character.h"
+#include "includes.h"
+#include "loader.h"
+#include "tracks.h"
+
+static const char *const top_keys[] = {
+	"choreography", "library", "fps",    "frames",	   "image",
+	"background",	"include", "camera", "lights", "characters", NULL};
+
+/* The folder part of a path ("." for a bare file name), in the arena. */
+static char *folder_of(arena *a, const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		return arena_strdup(a, ".");
+	return arena_strndup(a, path, slash == path ? 1 : (size_t)(slash - path));
+}
+
+/* The file's base name without a .yaml or .yml suffix. */
+static char *base_name(arena *a, const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	const char *base = slash ? slash + 1 : path;
+	size_t n = strlen(base);
+	if (n > 5 && strcmp(base + n - 5, ".yaml") == 0)
+		n -= 5;
+	else if (n > 4 && strcmp(base + n - 4, ".yml") == 0)
+		n -= 4;
+	return arena_strndup(a, base, n);
+}
+
+static bool add_library_folders(loader *l, const ynode *list, const char *beside)
+{
+	if (!yread_sequence(list, "library", l->d))
+		return false;
+	for (size_t i = 0; i < list->count; i++) {
+		const char *folder;
+		if (!yread_string(list->items[i], "a library folder", &folder, l->d))
+			return false;
+		const char *path = folder;
+		if (folder[0] != '/' && strcmp(beside, ".") != 0) {
+			size_t n = strlen(beside) + strlen(folder) + 2;
+			char *joined = arena_alloc(l->scratch, n);
+			if (!joined)
+				return loader_out_of_memory(l);
+			snprintf(joined, n, "%s/%s", beside, folder);
+			path = joined;
+		}
+		if (!library_add_folder(l->lib, path))
+			return loader_out_of_memory(l);
+	}
+	return true;
+}
+
+static bool read_settings(loader *l, const ynode *root, model *m)
+{
+	static const char *const image_keys[] = {"width", "height", NULL};
+	const ynode *fps = ymap_get(root, "fps");
+	const ynode *image = ymap_get(root, "image");
+	const ynode *background = ymap_get(root, "background");
+	m->fps = 24;
+	m->width = 640;
+	m->height = 480;
+	if (fps && !yread_number_in(fps, "fps", 0.001, 10000, &m->fps, l->d))
+		return false;
+	if (image) {
+		long w = m->width, h = m->height;
+		const ynode *wn, *hn;
+		if (!ymap_check(image, "image", image_keys, l->d))
+			return false;
+		if ((wn = ymap_get(image, "width")) &&
+		    !yread_count(wn, "width", 65536, &w, l->d))
+			return false;
+		if ((hn = ymap_get(image, "height")) &&
+		    !yread_count(hn, "height", 65536, &h, l->d))
+			return false;
+		if (w < 1 || h < 1) {
+			diag_error(l->d, ynode_pos(w < 1 ? wn : hn),
+				   "image size must be at least 1");
+			return false;
+		}
+		m->width = (int)w;
+		m->height = (int)h;
+	}
+	if (background) {
+		vec3 c;
+		if (!yread_vec3(background, "background", &c, l->d))
+			return false;
+		double v[3] = {c.x, c.y, c.z};
+		for (int i = 0; i < 3; i++) {
+			if (v[i] < 0 || v[i] > 1) {
+				diag_error(l->d, ynode_pos(background->items[i]),
+					   "background components must be between 0 and 1, not %s",
+					   background->items[i]->text);
+				return false;
+			}
+		}
+		m->background = c;
+	}
+	return true;
+}
+
+static bool read_includes(loader *l, const ynode *root, const char *beside,
+			  const char *shapes_folder, model *m)
+{
+	const ynode *list = ymap_get(root, "include");
+	size_t extra = list ? list->count : 0;
+	if (list && !yread_sequence(list, "include", l->d))
+		return false;
+	include_request *wanted = arena_array(l->scratch, extra + 1,
+					      sizeof(*wanted));
+	include_file *files = arena_array(l->out, extra + 1, sizeof(*files));
+	if (!wanted || !files)
+		return loader_out_of_memory(l);
+	wanted[0].name = "choreo_shapes.inc";
+	wanted[0].ref = list ? list : root;
+	for (size_t i = 0; i < extra; i++) {
+		wanted[i + 1].ref = list->items[i];
+		if (!yread_string(list->items[i], "an include file",
+				  &wanted[i + 1].name, l->d))
+			return false;
+	}
+	if (!load_includes(l, wanted, extra + 1, beside, shapes_folder, files))
+		return false;
+	m->includes = files;
+	m->include_count = extra + 1;
+	return true;
+}
+
+static bool read_camera(loader *l, const ynode *n, camera *c)
+{
+	static const field_spec fields[] = {
+		{"location", 3, true, {0, 0, 0}, -1e9, 1e9},
+		{"look_at", 3, true, {0, 0, 0}, -1e9, 1e9},
+		{"sky", 3, false, {0, 1, 0}, -1e9, 1e9},
+		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9},
+		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6},
+	};
+	track tracks[5];
+	bool given[5];
+	if (!read_tracks(l, n, "the camera", fields, 5, NULL, tracks, given))
+		return false;
+	if (given[3] && given[4]) {
+		diag_error(l->d, ynode_pos(n),
+			   "the camera takes angle or focal_length in all its keys, "
+			   "not both");
+		return false;
+	}
+	c->location = tracks[0];
+	c->look_at = tracks[1];
+	c->sky = tracks[2];
+	c->focal = !given[3];
+	c->fov = given[3] ? tracks[3] : tracks[4];
+	return true;
+}
+
+static bool read_lights(loader *l, const ynode *list, model *m)
+{
+	static const field_spec fields[] = {
+		{"location", 3, true, {0, 0, 0}, -1e9, 1e9},
+		{"color", 3, false, {1, 1, 1}, 0, 1000},
+	};
+	static const char *const other[] = {"name", NULL};
+	if (!yread_sequence(list, "lights", l->d))
+		return false;
+	light *lights = arena_array(l->out, list->count + 1, sizeof(*lights));
+	if (!lights)
+		return loader_out_of_memory(l);
+	for (size_t i = 0; i < list->count; i++) {
+		const ynode *n = list->items[i];
+		track tracks[2];
+		if (!read_tracks(l, n, "a light", fields, 2, other, tracks, NULL))
+			return false;
+		const ynode *name = ymap_get(n, "name");
+		if (name && !yread_name(name, "light name", &lights[i].name, l->d))
+			return false;
+		for (size_t j = 0; name && j < i; j++) {
+			if (lights[j].name && strcmp(lights[j].name, lights[i].name) == 0) {
+				diag_error(l->d, ynode_pos(name),
+					   "two lights are named '%s'", lights[i].name);
+				return false;
+			}
+		}
+		if (name && !(lights[i].name = arena_strdup(l->out, lights[i].name)))
+			return loader_out_of_memory(l);
+		lights[i].location = tracks[0];
+		lights[i].color = tracks[1];
+	}
+	m->lights = lights;
+	m->light_count = list->count;
+	return true;
+}
+
+static bool read_characters(loader *l, const ynode *list, bool substitute,
+			    model *m)
+{
+	if (!yread_sequence(list, "characters", l->d))
+		return false;
+	character *cs = arena_array(l->out, list->count + 1, sizeof(*cs));
+	if (!cs)
+		return loader_out_of_memory(l);
+	for (size_t i = 0; i < list->count; i++) {
+		if (!load_character(l, list->items[i], substitute, &cs[i]))
+			return false;
+		for (size_t j = 0; j < i; j++) {
+			if (strcmp(cs[j].name, cs[i].name) == 0) {
+				diag_error(l->d, ynode_pos(ymap_get(list->items[i], "name")),
+					   "two characters are named '%s'", cs[i].name);
+				return false;
+			}
+		}
+		m->bone_count += cs[i].bone_count;
+		m->drawn_count += cs[i].drawn_count;
+	}
+	m->characters = cs;
+	m->character_count = list->count;
+	return true;
+}
+
+static double max_d(double a, double b)
+{
+	return a > b ? a : b;
+}
+
+/* Default length: the longest script, or the last key frame + 1. */
+static long natural_frames(const model *m)
+{
+	double last = track_last_frame(&m->camera.location);
+	last = max_d(last, track_last_frame(&m->camera.look_at));
+	last = max_d(last, track_last_frame(&m->camera.sky));
+	last = max_d(last, track_last_frame(&m->camera.fov));
+	for (size_t i = 0; i < m->light_count; i++) {
+		last = max_d(last, track_last_frame(&m->lights[i].location));
+		last = max_d(last, track_last_frame(&m->lights[i].color));
+	}
+	double frames = last + 1;
+	for (size_t i = 0; i < m->character_count; i++) {
+		const character *c = &m->characters[i];
+		frames = max_d(frames, track_last_frame(&c->at) + 1);
+		frames = max_d(frames, track_last_frame(&c->heading) + 1);
+		for (size_t p = 0; p < c->part_count; p++)
+			frames = max_d(frames, c->parts[p].script.total);
+	}
+	return (long)frames;
+}
+
+static bool read_frames(loader *l, const ynode *root, model *m)
+{
+	const ynode *frames = ymap_get(root, "frames");
+	if (!frames) {
+		m->frames = natural_frames(m);
+		if (m->frames > MAX_FRAMES) {
+			diag_error(l->d, ynode_pos(root),
+				   "the choreography lasts more than %d frames",
+				   MAX_FRAMES);
+			return false;
+		}
+		return true;
+	}
+	if (!yread_count(frames, "frames", MAX_FRAMES, &m->frames, l->d))
+		return false;
+	if (m->frames < 1) {
+		diag_error(l->d, ynode_pos(frames), "frames must be at least 1");
+		return false;
+	}
+	return true;
+}
+
+static bool read_choreography(loader *l, const ynode *root, const char *beside,
+			      const load_options *o, model *m)
+{
+	if (!ymap_check(root, "a choreography", top_keys, l->d))
+		return false;
+	const ynode *name = ymap_get(root, "choreography");
+	const ynode *folders = ymap_get(root, "library");
+	const ynode *cam = ymap_require(root, "camera", "a choreography", l->d);
+	const ynode *lights = ymap_get(root, "lights");
+	const ynode *characters = ymap_get(root, "characters");
+	if (!cam)
+		return false;
+	if (name && !yread_name(name, "choreography", &m->name, l->d))
+		return false;
+	if (!(m->name = arena_strdup(l->out, name ? m->name : m->basename)))
+		return loader_out_of_memory(l);
+	return (!folders || add_library_folders(l, folders, beside)) &&
+	       read_settings(l, root, m) &&
+	       read_includes(l, root, beside, o->shapes_folder, m) &&
+	       read_camera(l, cam, &m->camera) &&
+	       (!lights || read_lights(l, lights, m)) &&
+	       (!characters ||
+		read_characters(l, characters, !o->no_substitute, m)) &&
+	       read_frames(l, root, m);
+}
+
+model *choreo_load(const char *path, const load_options *o, diag_list *d)
+{
+	arena *out = arena_new();
+	arena *scratch = arena_new();
+	model *m = out ? arena_alloc(out, sizeof(*m)) : NULL;
+	loader l = {out, scratch, NULL, d, NULL, NULL, NULL, NULL, 0};
+	bool ok = m && scratch && (l.lib = library_new(scratch, d));
+	if (!ok) {
+		diag_pos p = {"choreo", 0, 0};
+		diag_error(d, p, "out of memory");
+	}
+	for (size_t i = 0; ok && i < o->library_count; i++)
+		ok = library_add_folder(l.lib, o->library_folders[i]) ||
+		     loader_out_of_memory(&l);
+	const char *beside = ok ? folder_of(scratch, path) : NULL;
+	ok = ok && beside && (m->basename = base_name(out, path));
+	const ynode *root = ok ? ydoc_read(scratch, path, d) : NULL;
+	if (root && root->kind != YNODE_MAPPING) {
+		diag_error(d, ynode_pos(root), "a choreography file must be a mapping");
+		root = NULL;
+	}
+	ok = root && read_choreography(&l, root, beside, o, m);
+	arena_free(scratch);
+	if (!ok || diag_count(d) > 0) {
+		arena_free(out);
+		return NULL;
+	}
+	m->arena = out;
+	return m;
+}

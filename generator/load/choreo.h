@@ -1,0 +1,28 @@
+/*
+ * choreo: a choreography file and everything it names, loaded into one model.
+ *
+ * choreo_load() reads the choreography and every class, figure, action and
+ * include file it needs, checks all of it, and returns an owned model (free it
+ * with model_free). On bad input it returns NULL after recording every
+ * diagnostic in `d`; nothing half-loaded is ever returned. It prints nothing.
+ */
+#ifndef CHOREO_LOAD_CHOREO_H
+#define CHOREO_LOAD_CHOREO_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "../diag.h"
+#include "../model.h"
+
+typedef struct {
+	const char *const *library_folders; /* -L, searched first, in order */
+	size_t library_count;
+	const char *shapes_folder; /* choreo's own include files; may be NULL */
+	bool no_substitute;        /* --no-substitute */
+} load_options;
+
+model *choreo_load(const char *path, const load_options *options,
+		   diag_list *d);
+
+#endif

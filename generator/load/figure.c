@@ -1,0 +1,333 @@
+/* Figure files (SPEC 2.2): a tree of bones, mapped onto its class by role. */
+#include <string.h>
+
+#include "loader.h"
+
+typedef struct {
+	loader *l;
+	bone bones[MAX_FIGURE_BONES];
+	const ynode *names[MAX_FIGURE_BONES];
+	const ynode *roles[MAX_FIGURE_BONES]; /* the `as` node, or the name */
+	const char *role_names[MAX_FIGURE_BONES];
+	size_t count;
+} bone_walk;
+
+static const char *const bone_keys[] = {
+	"name",  "as",	    "position", "extent",   "radius",	"rotate",
+	"shape", "color",   "texture",	"diffuse",  "specular", "visible",
+	"children", NULL};
+
+static bool read_rotate(loader *l, const ynode *n, vec3 *out)
+{
+	static const char *const keys[] = {"roll", "tilt", "swivel", NULL};
+	if (!ymap_check(n, "rotate", keys, l->d))
+		return false;
+	double v[3] = {0, 0, 0};
+	for (int i = 0; i < 3; i++) {
+		const ynode *x = ymap_get(n, keys[i]);
+		if (x && !yread_number(x, keys[i], &v[i], l->d))
+			return false;
+	}
+	*out = vec3_make(v[0], v[1], v[2]);
+	return true;
+}
+
+static bool read_color(loader *l, const ynode *n, const char *what, double max,
+		       vec3 *out)
+{
+	if (!yread_vec3(n, what, out, l->d))
+		return false;
+	double c[3] = {out->x, out->y, out->z};
+	for (int i = 0; i < 3; i++) {
+		if (c[i] < 0 || c[i] > max) {
+			diag_error(l->d, ynode_pos(n->items[i]),
+				   "%s components must be between 0 and %g, not %s",
+				   what, max, n->items[i]->text);
+			return false;
+		}
+	}
+	return true;
+}
+
+static bool read_look(loader *l, const ynode *n, bone *b)
+{
+	const ynode *shape = ymap_get(n, "shape");
+	const ynode *texture = ymap_get(n, "texture");
+	const ynode *color = ymap_get(n, "color");
+	const ynode *diffuse = ymap_get(n, "diffuse");
+	const ynode *specular = ymap_get(n, "specular");
+	b->shape = "Limb";
+	b->color = vec3_make(0.8, 0.8, 0.8);
+	b->diffuse = 0.6;
+	b->specular = 0;
+	if (shape && !yread_ident(shape, "shape", &b->shape, l->d))
+		return false;
+	if (texture && color) {
+		diag_error(l->d, ynode_pos(color),
+			   "a bone takes color or texture, not both");
+		return false;
+	}
+	if (texture && !yread_ident(texture, "texture", &b->texture, l->d))
+		return false;
+	if (color && !read_color(l, color, "color", 1, &b->color))
+		return false;
+	if (diffuse && !yread_number_in(diffuse, "diffuse", 0, 1, &b->diffuse, l->d))
+		return false;
+	if (specular &&
+	    !yread_number_in(specular, "specular", 0, 1, &b->specular, l->d))
+		return false;
+	b->finish_given = diffuse || specular;
+	if (!loader_declared(l, b->shape)) {
+		diag_error(l->d, ynode_pos(shape ? shape : n),
+			   "shape '%s' is not declared by any included file",
+			   b->shape);
+		return false;
+	}
+	if (b->texture && !loader_declared(l, b->texture)) {
+		diag_error(l->d, ynode_pos(texture),
+			   "texture '%s' is not declared by any included file",
+			   b->texture);
+		return false;
+	}
+	return true;
+}
+
+static affine shape_to_bone(const bone *b)
+{
+	double length = vec3_length(b->extent);
+	if (length == 0)
+		return affine_identity();
+	return affine_then(affine_scale(vec3_make(b->radius, length, b->radius)),
+			   affine_align_y(b->extent));
+}
+
+static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent)
+{
+	const ynode *position = ymap_get(n, "position");
+	const ynode *extent = ymap_get(n, "extent");
+	const ynode *radius = ymap_get(n, "radius");
+	const ynode *rotate = ymap_get(n, "rotate");
+	const ynode *visible = ymap_get(n, "visible");
+	b->position = parent ? parent->extent : vec3_make(0, 0, 0);
+	b->radius = 0.05;
+	b->visible = true;
+	if (position && !yread_vec3(position, "position", &b->position, l->d))
+		return false;
+	if (extent && !yread_vec3(extent, "extent", &b->extent, l->d))
+		return false;
+	if (radius &&
+	    !yread_number_in(radius, "radius", 1e-6, 1e9, &b->radius, l->d))
+		return false;
+	if (rotate && !read_rotate(l, rotate, &b->rest))
+		return false;
+	if (visible && !yread_bool(visible, "visible", &b->visible, l->d))
+		return false;
+	b->to_bone = shape_to_bone(b);
+	return true;
+}
+
+static bool walk_bone(bone_walk *w, const ynode *n, int parent, int depth);
+
+static bool walk_children(bone_walk *w, const ynode *children, int self,
+			  int depth)
+{
+	if (!yread_sequence(children, "children", w->l->d))
+		return false;
+	for (size_t i = 0; i < children->count; i++)
+		if (!walk_bone(w, children->items[i], self, depth + 1))
+			return false;
+	return true;
+}
+
+static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
+{
+	loader *l = w->l;
+	const ynode *name = ymap_require(n, "name", "a bone", l->d);
+	if (!name)
+		return false;
+	bone *b = &w->bones[w->count];
+	if (!yread_name(name, "bone name", &b->name, l->d))
+		return false;
+	if (w->count == MAX_FIGURE_BONES || depth > MAX_CHAIN_DEPTH) {
+		diag_error(l->d, ynode_pos(name),
+			   w->count == MAX_FIGURE_BONES
+			       ? "more than %d bones in a figure"
+			       : "bone chain deeper than %d",
+			   w->count == MAX_FIGURE_BONES ? MAX_FIGURE_BONES
+							: MAX_CHAIN_DEPTH);
+		return false;
+	}
+	for (size_t i = 0; i < w->count; i++) {
+		if (strcmp(w->bones[i].name, b->name) == 0) {
+			diag_error(l->d, ynode_pos(name),
+				   "bone name '%s' is used twice (first at line %d)",
+				   b->name, w->names[i]->line);
+			return false;
+		}
+	}
+	const ynode *as = ymap_get(n, "as");
+	w->roles[w->count] = as ? as : name;
+	w->role_names[w->count] = b->name;
+	if (as && !yread_name(as, "as", &w->role_names[w->count], l->d))
+		return false;
+	w->names[w->count] = name;
+	b->parent = parent;
+	return read_geometry(l, n, b, parent < 0 ? NULL : &w->bones[parent]) &&
+	       read_look(l, n, b);
+}
+
+static bool walk_bone(bone_walk *w, const ynode *n, int parent, int depth)
+{
+	if (!ymap_check(n, "a bone", bone_keys, w->l->d) ||
+	    !add_bone(w, n, parent, depth))
+		return false;
+	int self = (int)w->count++;
+	const ynode *children = ymap_get(n, "children");
+	return !children || ynode_is_null(children) ||
+	       walk_children(w, children, self, depth);
+}
+
+static const char *role_of(const klass *k, int role)
+{
+	return role < 0 ? "(none)" : k->roles[role];
+}
+
+/* Every bone plays one role of k, once, under the role's parent; all covered. */
+static bool map_roles(bone_walk *w, const klass *k, const ynode *class_node)
+{
+	loader *l = w->l;
+	int played_by[MAX_FIGURE_BONES];
+	for (size_t r = 0; r < k->role_count; r++)
+		played_by[r] = -1;
+	for (size_t i = 0; i < w->count; i++) {
+		bone *b = &w->bones[i];
+		int role = class_role(k, w->role_names[i]);
+		if (role < 0) {
+			const char *close = diag_suggest(w->role_names[i],
+							 k->roles, k->role_count);
+			diag_error(l->d, ynode_pos(w->roles[i]),
+				   "bone '%s': class '%s' has no role '%s'%s%s%s",
+				   b->name, k->name, w->role_names[i],
+				   close ? "; did you mean '" : "",
+				   close ? close : "", close ? "'?" : "");
+			return false;
+		}
+		if (played_by[role] >= 0) {
+			diag_error(l->d, ynode_pos(w->roles[i]),
+				   "bone '%s' plays role '%s', already played by '%s'",
+				   b->name, k->roles[role],
+				   w->bones[played_by[role]].name);
+			return false;
+		}
+		played_by[role] = (int)i;
+		b->role = role;
+		int parent_role = b->parent < 0 ? -1 : w->bones[b->parent].role;
+		if (parent_role != k->role_parent[role]) {
+			diag_error(l->d, ynode_pos(w->names[i]),
+				   "bone '%s' (role '%s') hangs from %s%s%s (role '%s'), "
+				   "but class '%s' hangs role '%s' from '%s'",
+				   b->name, k->roles[role],
+				   b->parent < 0 ? "" : "'",
+				   b->parent < 0 ? "the figure"
+						 : w->bones[b->parent].name,
+				   b->parent < 0 ? "" : "'",
+				   role_of(k, parent_role), k->name, k->roles[role],
+				   role_of(k, k->role_parent[role]));
+			return false;
+		}
+	}
+	for (size_t r = 0; r < k->role_count; r++) {
+		if (played_by[r] < 0) {
+			diag_error(l->d, ynode_pos(class_node),
+				   "no bone plays role '%s' of class '%s'",
+				   k->roles[r], k->name);
+			return false;
+		}
+	}
+	return true;
+}
+
+static const klass *figure_class(bone_walk *w, const char *name,
+				 const ynode *class_node)
+{
+	loader *l = w->l;
+	if (class_node) {
+		const char *class_name;
+		if (!yread_name(class_node, "class", &class_name, l->d))
+			return NULL;
+		const klass *k = load_class(l, class_name, class_node);
+		return k && map_roles(w, k, class_node) ? k : NULL;
+	}
+	int parents[MAX_FIGURE_BONES];
+	for (size_t i = 0; i < w->count; i++) {
+		parents[i] = w->bones[i].parent;
+		w->bones[i].role = (int)i;
+		for (size_t j = 0; j < i; j++) {
+			if (strcmp(w->role_names[i], w->role_names[j]) == 0) {
+				diag_error(l->d, ynode_pos(w->roles[i]),
+					   "bones '%s' and '%s' both play role '%s'",
+					   w->bones[j].name, w->bones[i].name,
+					   w->role_names[i]);
+				return NULL;
+			}
+		}
+	}
+	return make_class(l, name, w->role_names, parents, w->count);
+}
+
+static const figure_source *parse_figure(loader *l, const char *name,
+					 const ynode *root)
+{
+	static const char *const keys[] = {"figure", "class", "patriarch", NULL};
+	if (!ymap_check(root, "a figure", keys, l->d))
+		return NULL;
+	const ynode *patriarch = ymap_require(root, "patriarch", "a figure", l->d);
+	bone_walk *w = arena_alloc(l->scratch, sizeof(*w));
+	if (!w) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	w->l = l;
+	if (!patriarch || !walk_bone(w, patriarch, -1, 1))
+		return NULL;
+	const klass *k = figure_class(w, name, ymap_get(root, "class"));
+	figure_source *src = arena_alloc(l->out, sizeof(*src));
+	bone *bones = arena_array(l->out, w->count, sizeof(*bones));
+	const ynode **names = arena_array(l->scratch, w->count, sizeof(*names));
+	if (!k)
+		return NULL;
+	if (!src || !bones || !names || !(src->figure.name = arena_strdup(l->out, name))) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	for (size_t i = 0; i < w->count; i++) {
+		bones[i] = w->bones[i];
+		names[i] = w->names[i];
+		bones[i].name = arena_strdup(l->out, w->bones[i].name);
+		bones[i].shape = arena_strdup(l->out, w->bones[i].shape);
+		if (w->bones[i].texture)
+			bones[i].texture = arena_strdup(l->out, w->bones[i].texture);
+		if (!bones[i].name || !bones[i].shape ||
+		    (w->bones[i].texture && !bones[i].texture)) {
+			loader_out_of_memory(l);
+			return NULL;
+		}
+	}
+	src->figure.klass = k;
+	src->figure.bones = bones;
+	src->figure.bone_count = w->count;
+	src->figure.patriarch_length = vec3_length(bones[0].extent);
+	src->bone_names = names;
+	return src;
+}
+
+const figure_source *load_figure(loader *l, const char *name, const ynode *ref)
+{
+	bool seen;
+	const figure_source *f = loader_cached(l, &l->figures, name, &seen);
+	if (seen)
+		return f;
+	const ynode *root = loader_read(l, LIB_FIGURE, name, ref);
+	f = root ? parse_figure(l, name, root) : NULL;
+	return loader_cache(l, &l->figures, name, (void *)f) ? f : NULL;
+}

@@ -1,0 +1,146 @@
+/* Include files: found, read once, and scanned for the identifiers they declare. */
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "includes.h"
+
+static bool is_file_name(const char *s)
+{
+	if (!s[0] || s[0] == '.' || strlen(s) > 128)
+		return false;
+	for (; *s; s++)
+		if (!isalnum((unsigned char)*s) && !strchr("_.-", *s))
+			return false;
+	return true;
+}
+
+/* Appends every `#declare NAME` of text (a POV-Ray identifier) to names. */
+static bool scan_declares(loader *l, const char *text, size_t length,
+			  const char ***names, size_t *count, size_t *cap)
+{
+	const char *end = text + length;
+	for (const char *p = text; p < end; p++) {
+		if (*p != '#')
+			continue;
+		const char *q = p + 1;
+		while (q < end && (*q == ' ' || *q == '\t'))
+			q++;
+		if ((size_t)(end - q) < 8 || memcmp(q, "declare", 7) != 0 ||
+		    !isspace((unsigned char)q[7]))
+			continue;
+		q += 8;
+		while (q < end && isspace((unsigned char)*q))
+			q++;
+		const char *start = q;
+		while (q < end && (isalnum((unsigned char)*q) || *q == '_'))
+			q++;
+		if (q == start)
+			continue;
+		if (*count == *cap) {
+			size_t grown = *cap ? *cap * 2 : 64;
+			const char **more = arena_array(l->scratch, grown, sizeof(*more));
+			if (!more)
+				return loader_out_of_memory(l);
+			if (*count)
+				memcpy(more, *names, *count * sizeof(*more));
+			*names = more;
+			*cap = grown;
+		}
+		const char *name = arena_strndup(l->scratch, start, (size_t)(q - start));
+		if (!name)
+			return loader_out_of_memory(l);
+		(*names)[(*count)++] = name;
+	}
+	return true;
+}
+
+static bool read_text(loader *l, const char *path, const ynode *ref,
+		      include_file *out)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f) {
+		diag_error(l->d, ynode_pos(ref), "cannot read include file '%s'",
+			   out->name);
+		return false;
+	}
+	size_t cap = 4096, length = 0;
+	char *text = xmalloc(cap);
+	size_t n;
+	while (text && (n = fread(text + length, 1, cap - length, f)) > 0) {
+		length += n;
+		if (length > (size_t)YNODE_MAX_FILE)
+			break;
+		if (length == cap) {
+			char *grown = xrealloc(text, cap * 2);
+			if (!grown) {
+				free(text);
+				text = NULL;
+			}
+			text = grown;
+			cap *= 2;
+		}
+	}
+	fclose(f);
+	if (!text)
+		return loader_out_of_memory(l);
+	if (length > (size_t)YNODE_MAX_FILE) {
+		free(text);
+		diag_error(l->d, ynode_pos(ref), "include file '%s' is larger than 64 MiB",
+			   out->name);
+		return false;
+	}
+	char *copy = arena_strndup(l->out, text, length);
+	free(text);
+	if (!copy)
+		return loader_out_of_memory(l);
+	out->path = arena_strdup(l->out, path);
+	out->text = copy;
+	out->length = length;
+	return out->path != NULL || loader_out_of_memory(l);
+}
+
+bool load_includes(loader *l, const include_request *wanted, size_t count,
+		   const char *beside, const char *shapes_dir,
+		   include_file *out)
+{
+	const char **names = NULL;
+	size_t declared = 0, cap = 0;
+	for (size_t i = 0; i < count; i++) {
+		const include_request *w = &wanted[i];
+		if (!is_file_name(w->name)) {
+			diag_error(l->d, ynode_pos(w->ref),
+				   "include file '%.64s' must be a plain file name "
+				   "(letters, digits, '_', '-', '.')",
+				   w->name);
+			return false;
+		}
+		for (size_t j = 0; j < i; j++) {
+			if (strcmp(wanted[j].name, w->name) == 0) {
+				diag_error(l->d, ynode_pos(w->ref),
+					   "include file '%s' is listed twice", w->name);
+				return false;
+			}
+		}
+		const char *path = library_find_file(l->lib, beside, w->name,
+						     shapes_dir);
+		if (!path) {
+			diag_error(l->d, ynode_pos(w->ref),
+				   "include file '%s' not found beside the "
+				   "choreography, in its library folders or in the "
+				   "shapes folder",
+				   w->name);
+			return false;
+		}
+		if (!(out[i].name = arena_strdup(l->out, w->name)))
+			return loader_out_of_memory(l);
+		if (!read_text(l, path, w->ref, &out[i]) ||
+		    !scan_declares(l, out[i].text, out[i].length, &names,
+				   &declared, &cap))
+			return false;
+	}
+	l->declared = names;
+	l->declared_count = declared;
+	return true;
+}

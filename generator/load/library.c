@@ -1,0 +1,145 @@
+#include "library.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+typedef struct folder {
+	struct folder *next;
+	const char *path;
+} folder;
+
+typedef struct cached {
+	struct cached *next;
+	lib_kind kind;
+	const char *name;
+	const char *path; /* NULL: no folder has it */
+	const ynode *root;
+	bool failed;
+} cached;
+
+struct library {
+	arena *arena;
+	diag_list *d;
+	folder *folders, **tail;
+	cached *cache;
+};
+
+static const char *const kind_folder[] = {"classes", "figures", "actions"};
+
+const char *lib_kind_name(lib_kind kind)
+{
+	static const char *const names[] = {"class", "figure", "action"};
+	return names[kind];
+}
+
+library *library_new(arena *a, diag_list *d)
+{
+	library *lib = arena_alloc(a, sizeof(*lib));
+	if (!lib)
+		return NULL;
+	lib->arena = a;
+	lib->d = d;
+	lib->tail = &lib->folders;
+	return lib;
+}
+
+bool library_add_folder(library *lib, const char *path)
+{
+	folder *f = arena_alloc(lib->arena, sizeof(*f));
+	if (!f || !(f->path = arena_strdup(lib->arena, path)))
+		return false;
+	*lib->tail = f;
+	lib->tail = &f->next;
+	return true;
+}
+
+static bool is_file(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* folder/sub/name, or folder/name when sub is NULL; arena-allocated. */
+static char *join(arena *a, const char *dir, const char *sub, const char *name)
+{
+	size_t n = strlen(dir) + (sub ? strlen(sub) : 0) + strlen(name) + 3;
+	char *p = arena_alloc(a, n);
+	if (!p)
+		return NULL;
+	const char *sep = dir[0] && dir[strlen(dir) - 1] != '/' ? "/" : "";
+	if (sub)
+		snprintf(p, n, "%s%s%s/%s", dir, sep, sub, name);
+	else
+		snprintf(p, n, "%s%s%s", dir, sep, name);
+	return p;
+}
+
+static cached *lookup(library *lib, lib_kind kind, const char *name)
+{
+	for (cached *c = lib->cache; c; c = c->next)
+		if (c->kind == kind && strcmp(c->name, name) == 0)
+			return c;
+	cached *c = arena_alloc(lib->arena, sizeof(*c));
+	char *file = arena_alloc(lib->arena, strlen(name) + 6);
+	if (!c || !file || !(c->name = arena_strdup(lib->arena, name)))
+		return NULL;
+	snprintf(file, strlen(name) + 6, "%s.yaml", name);
+	c->kind = kind;
+	for (folder *f = lib->folders; f && !c->path; f = f->next) {
+		char *p = join(lib->arena, f->path, kind_folder[kind], file);
+		if (!p)
+			return NULL;
+		if (is_file(p))
+			c->path = p;
+	}
+	c->next = lib->cache;
+	lib->cache = c;
+	return c;
+}
+
+bool library_has(library *lib, lib_kind kind, const char *name)
+{
+	cached *c = lookup(lib, kind, name);
+	return c && c->path;
+}
+
+const ynode *library_find(library *lib, lib_kind kind, const char *name,
+			  bool *failed)
+{
+	cached *c = lookup(lib, kind, name);
+	*failed = false;
+	if (!c) {
+		diag_pos p = {"choreo", 0, 0};
+		diag_error(lib->d, p, "out of memory");
+		*failed = true;
+		return NULL;
+	}
+	if (!c->path)
+		return NULL;
+	if (!c->root && !c->failed) {
+		c->root = ydoc_read(lib->arena, c->path, lib->d);
+		c->failed = !c->root;
+	}
+	*failed = c->failed;
+	return c->root;
+}
+
+const char *library_find_file(library *lib, const char *first,
+			      const char *name, const char *last)
+{
+	char *p = join(lib->arena, first, NULL, name);
+	if (p && is_file(p))
+		return p;
+	for (folder *f = lib->folders; f; f = f->next) {
+		p = join(lib->arena, f->path, NULL, name);
+		if (p && is_file(p))
+			return p;
+	}
+	if (last) {
+		p = join(lib->arena, last, NULL, name);
+		if (p && is_file(p))
+			return p;
+	}
+	return NULL;
+}

@@ -1,0 +1,66 @@
+/*
+ * loader: what the loaders of load/ share while one choreography loads.
+ *
+ * Internal to load/. The loader owns nothing itself: model objects come from
+ * `out` (the model's arena, handed to the caller), parsed files and lookup
+ * tables from `scratch` (freed when loading ends). Each load_* returns a
+ * borrowed pointer into `out`, or NULL after recording why at `ref` (the node
+ * that named the thing) or inside the thing's own file. Each name is loaded
+ * once; asking again returns the same object (or NULL again, silently).
+ */
+#ifndef CHOREO_LOADER_H
+#define CHOREO_LOADER_H
+
+#include "../model.h"
+#include "library.h"
+
+enum {
+	MAX_FIGURE_BONES = 256,
+	MAX_CHAIN_DEPTH = 64,
+	MAX_CHARACTER_BONES = 1 << 20,
+	MAX_FRAMES = 10000000,
+};
+
+typedef struct loaded loaded;
+
+typedef struct {
+	arena *out;
+	arena *scratch;
+	library *lib;
+	diag_list *d;
+	loaded *classes, *figures, *actions;
+	const char *const *declared; /* identifiers the include files declare */
+	size_t declared_count;
+} loader;
+
+/* The object cached under (list, name), or NULL; *seen tells a cached NULL. */
+void *loader_cached(loader *l, loaded *const *list, const char *name,
+		    bool *seen);
+/* Caches `object` (NULL for a failure) under name; false when out of memory. */
+bool loader_cache(loader *l, loaded **list, const char *name, void *object);
+bool loader_out_of_memory(loader *l);
+/* True when `ident` is declared by an include file. */
+bool loader_declared(const loader *l, const char *ident);
+/* Reads the root of KIND/NAME.yaml, checking its kind key names it. On a
+ * missing file reports "unknown KIND 'NAME'" at ref, with a suggestion. */
+const ynode *loader_read(loader *l, lib_kind kind, const char *name,
+			 const ynode *ref);
+
+const klass *load_class(loader *l, const char *name, const ynode *ref);
+/* A class named `name` with the given roles (a classless figure's own). */
+const klass *make_class(loader *l, const char *name, const char *const *roles,
+			const int *parents, size_t count);
+/* The class's role index of `role`, or -1. */
+int class_role(const klass *k, const char *role);
+
+/* A loaded figure with the nodes its diagnostics point at. */
+typedef struct {
+	figure figure;
+	const ynode *const *bone_names; /* per bone: its `name` node */
+} figure_source;
+
+const figure_source *load_figure(loader *l, const char *name, const ynode *ref);
+const action *load_action(loader *l, const char *name, const klass *k,
+			  const ynode *ref);
+
+#endif

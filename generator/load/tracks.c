@@ -1,0 +1,168 @@
+#include "tracks.h"
+
+#include <string.h>
+
+static bool read_value(loader *l, const ynode *n, const field_spec *f,
+		       vec3 *out)
+{
+	if (f->dims == 1) {
+		out->y = out->z = 0;
+		return yread_number_in(n, f->name, f->lo, f->hi, &out->x, l->d);
+	}
+	if (!yread_vec3(n, f->name, out, l->d))
+		return false;
+	double c[3] = {out->x, out->y, out->z};
+	for (int i = 0; i < 3; i++) {
+		if (c[i] < f->lo || c[i] > f->hi) {
+			diag_error(l->d, ynode_pos(n->items[i]),
+				   "%s components must be between %g and %g, not %s",
+				   f->name, f->lo, f->hi, n->items[i]->text);
+			return false;
+		}
+	}
+	return true;
+}
+
+/* Allowed keys: the fields, the caller's, and `extra` (keys or frame+ease). */
+static const char **key_list(loader *l, const field_spec *fields, size_t count,
+			     const char *const *other, const char *const *extra)
+{
+	size_t n = count;
+	for (size_t i = 0; other && other[i]; i++)
+		n++;
+	for (size_t i = 0; extra[i]; i++)
+		n++;
+	const char **keys = arena_array(l->scratch, n + 1, sizeof(*keys));
+	if (!keys)
+		return NULL;
+	size_t k = 0;
+	for (size_t i = 0; i < count; i++)
+		keys[k++] = fields[i].name;
+	for (size_t i = 0; other && other[i]; i++)
+		keys[k++] = other[i];
+	for (size_t i = 0; extra[i]; i++)
+		keys[k++] = extra[i];
+	keys[k] = NULL;
+	return keys;
+}
+
+/* One field over the key mappings: every key that gives it, in order. */
+static bool field_track(loader *l, const ynode *const *key_nodes,
+			const double *frames, const double *eases, size_t keys,
+			const field_spec *f, const ynode *owner, const char *what,
+			track *out, bool *given)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < keys; i++)
+		n += ymap_get(key_nodes[i], f->name) != NULL;
+	*given = n > 0;
+	track_key *tk = arena_array(l->out, n ? n : 1, sizeof(*tk));
+	if (!tk)
+		return loader_out_of_memory(l);
+	out->keys = tk;
+	out->count = n ? n : 1;
+	if (n == 0) {
+		if (f->required) {
+			diag_error(l->d, ynode_pos(owner), "missing key '%s' in %s",
+				   f->name, what);
+			return false;
+		}
+		tk[0].value = f->fallback;
+		return true;
+	}
+	for (size_t i = 0; i < keys; i++) {
+		const ynode *v = ymap_get(key_nodes[i], f->name);
+		if (!v)
+			continue;
+		tk->frame = frames[i];
+		tk->ease = eases[i];
+		if (!read_value(l, v, f, &tk->value))
+			return false;
+		tk++;
+	}
+	return true;
+}
+
+static bool read_key_times(loader *l, const ynode *key, const char *what,
+			   const char *const *allowed, double *frame,
+			   double *ease, double previous)
+{
+	if (!ymap_check(key, what, allowed, l->d))
+		return false;
+	const ynode *f = ymap_require(key, "frame", what, l->d);
+	const ynode *e = ymap_get(key, "ease");
+	long whole;
+	*ease = 0;
+	if (!f || !yread_count(f, "frame", MAX_FRAMES, &whole, l->d) ||
+	    (e && !yread_number_in(e, "ease", 0, 1, ease, l->d)))
+		return false;
+	*frame = (double)whole;
+	if (*frame <= previous) {
+		diag_error(l->d, ynode_pos(f),
+			   "key frames must increase: frame %ld after frame %g",
+			   whole, previous);
+		return false;
+	}
+	return true;
+}
+
+bool read_tracks(loader *l, const ynode *n, const char *what,
+		 const field_spec *fields, size_t count,
+		 const char *const *other_keys, track *out, bool *given)
+{
+	static const char *const keys_only[] = {"keys", NULL};
+	static const char *const timing[] = {"frame", "ease", NULL};
+	const char **direct = key_list(l, fields, count, other_keys, keys_only);
+	if (!direct)
+		return loader_out_of_memory(l);
+	if (!ymap_check(n, what, direct, l->d))
+		return false;
+	const ynode *keys = ymap_get(n, "keys");
+	const ynode *single[1] = {n};
+	const ynode *const *key_nodes = single;
+	size_t key_count = 1;
+	double zero = 0, *frames = &zero, *eases = &zero;
+	if (keys) {
+		for (size_t i = 0; i < count; i++) {
+			const ynode *v = ymap_get(n, fields[i].name);
+			if (v) {
+				diag_error(l->d, ynode_pos(v),
+					   "'%s' goes inside the keys of %s when it has keys",
+					   fields[i].name, what);
+				return false;
+			}
+		}
+		if (!yread_sequence(keys, "keys", l->d))
+			return false;
+		if (keys->count == 0) {
+			diag_error(l->d, ynode_pos(keys), "keys must not be empty");
+			return false;
+		}
+		const char **allowed = key_list(l, fields, count, NULL, timing);
+		key_count = keys->count;
+		key_nodes = (const ynode *const *)keys->items;
+		frames = arena_array(l->scratch, key_count, sizeof(*frames));
+		eases = arena_array(l->scratch, key_count, sizeof(*eases));
+		if (!allowed || !frames || !eases)
+			return loader_out_of_memory(l);
+		for (size_t i = 0; i < key_count; i++)
+			if (!read_key_times(l, key_nodes[i], "a key", allowed,
+					    &frames[i], &eases[i],
+					    i ? frames[i - 1] : -1))
+				return false;
+	}
+	for (size_t i = 0; i < count; i++) {
+		bool gave;
+		if (!field_track(l, key_nodes, frames, eases, key_count, &fields[i],
+				 n, what, &out[i], &gave))
+			return false;
+		if (given)
+			given[i] = gave;
+	}
+	return true;
+}
+
+double track_last_frame(const track *t)
+{
+	return t->keys[t->count - 1].frame;
+}

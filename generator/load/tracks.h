@@ -1,0 +1,35 @@
+/*
+ * tracks: animated fields read from YAML (camera, lights, paths; SPEC 2.4).
+ *
+ * Internal to load/. A thing is either static (its fields directly) or has
+ * `keys:`, a list of mappings each with `frame`, `ease` and any of the fields.
+ * Each field becomes its own track from the keys that give it. Tracks are
+ * allocated from l->out.
+ */
+#ifndef CHOREO_TRACKS_H
+#define CHOREO_TRACKS_H
+
+#include "loader.h"
+
+typedef struct {
+	const char *name;
+	int dims;      /* 1 (stored in .x) or 3 */
+	bool required; /* some key must give it */
+	vec3 fallback; /* when no key gives it */
+	double lo, hi; /* every component's range */
+} field_spec;
+
+/*
+ * Reads `n` (a mapping described as `what`) with `count` fields into out[i];
+ * `other_keys` (NULL-terminated, may be NULL) are allowed beside the fields
+ * or beside `keys:` and left to the caller. given[i] tells whether any key gave
+ * field i (may be NULL).
+ */
+bool read_tracks(loader *l, const ynode *n, const char *what,
+		 const field_spec *fields, size_t count,
+		 const char *const *other_keys, track *out, bool *given);
+
+/* The last key frame of a track. */
+double track_last_frame(const track *t);
+
+#endif

@@ -1,0 +1,688 @@
+#include "ynode.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <yaml.h>
+
+/* ---- reading the file ---------------------------------------------------- */
+
+static diag_pos file_pos(const char *path)
+{
+	diag_pos p = {path, 0, 0};
+	return p;
+}
+
+static unsigned char *read_file(const char *path, size_t *size, diag_list *d)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f) {
+		diag_error(d, file_pos(path), "cannot read: %s", strerror(errno));
+		return NULL;
+	}
+	struct stat st;
+	if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+		diag_error(d, file_pos(path), "cannot read: not a regular file");
+		fclose(f);
+		return NULL;
+	}
+	if (st.st_size > YNODE_MAX_FILE) {
+		diag_error(d, file_pos(path), "file is larger than 64 MiB");
+		fclose(f);
+		return NULL;
+	}
+	unsigned char *buf = xmalloc((size_t)st.st_size + 1);
+	if (!buf) {
+		diag_error(d, file_pos(path), "out of memory");
+		fclose(f);
+		return NULL;
+	}
+	size_t n = fread(buf, 1, (size_t)st.st_size, f);
+	int failed = ferror(f);
+	fclose(f);
+	if (failed) {
+		diag_error(d, file_pos(path), "cannot read: %s", strerror(errno));
+		free(buf);
+		return NULL;
+	}
+	*size = n;
+	return buf;
+}
+
+/* ---- building the tree from libyaml's events ------------------------------ */
+
+typedef struct {
+	ynode *node;
+	ynode **items;
+	size_t count, cap;
+	size_t weight; /* nodes once aliases are expanded, saturating */
+	char *anchor;
+} open_node;
+
+typedef struct anchor_entry {
+	struct anchor_entry *next;
+	const char *name;
+	ynode *node;
+	size_t weight;
+} anchor_entry;
+
+enum { anchor_buckets = 1024 };
+
+typedef struct {
+	arena *arena;
+	const char *path;
+	diag_list *d;
+	open_node stack[YNODE_MAX_DEPTH + 1];
+	int depth;
+	ynode *root;
+	size_t root_weight;
+	int documents;
+	anchor_entry *anchors[anchor_buckets];
+} builder;
+
+static unsigned hash_name(const char *s)
+{
+	unsigned h = 2166136261u;
+	while (*s)
+		h = (h ^ (unsigned char)*s++) * 16777619u;
+	return h % anchor_buckets;
+}
+
+static anchor_entry *find_anchor(builder *b, const char *name)
+{
+	for (anchor_entry *e = b->anchors[hash_name(name)]; e; e = e->next)
+		if (strcmp(e->name, name) == 0)
+			return e;
+	return NULL;
+}
+
+static diag_pos mark_pos(const builder *b, yaml_mark_t m)
+{
+	diag_pos p = {b->path, (int)m.line + 1, (int)m.column + 1};
+	return p;
+}
+
+static bool out_of_memory(builder *b)
+{
+	diag_error(b->d, file_pos(b->path), "out of memory");
+	return false;
+}
+
+static bool remember_anchor(builder *b, const char *name, ynode *n,
+			    size_t weight)
+{
+	anchor_entry *e = arena_alloc(b->arena, sizeof(*e));
+	if (!e || !(e->name = arena_strdup(b->arena, name)))
+		return out_of_memory(b);
+	unsigned h = hash_name(name);
+	e->node = n;
+	e->weight = weight;
+	e->next = b->anchors[h];
+	b->anchors[h] = e;
+	return true;
+}
+
+static size_t add_weight(size_t a, size_t b)
+{
+	return a > SIZE_MAX - b ? SIZE_MAX : a + b;
+}
+
+/* Hands a finished node to the collection that holds it, or makes it root. */
+static bool attach(builder *b, ynode *n, size_t weight, yaml_mark_t mark)
+{
+	if (b->depth == 0) {
+		b->root = n;
+		b->root_weight = weight;
+		return true;
+	}
+	open_node *parent = &b->stack[b->depth - 1];
+	if (parent->count == parent->cap) {
+		size_t cap = parent->cap ? parent->cap * 2 : 8;
+		ynode **grown = xrealloc(parent->items, cap * sizeof(*grown));
+		if (!grown)
+			return out_of_memory(b);
+		parent->items = grown;
+		parent->cap = cap;
+	}
+	if (parent->count >= 2 * (size_t)YNODE_MAX_ITEMS) {
+		diag_error(b->d, mark_pos(b, mark),
+			   "more than %d entries in one list or mapping",
+			   YNODE_MAX_ITEMS);
+		return false;
+	}
+	parent->items[parent->count++] = n;
+	parent->weight = add_weight(parent->weight, weight);
+	if (parent->weight > YNODE_MAX_EXPANDED) {
+		diag_error(b->d, mark_pos(b, mark),
+			   "the document expands to more than %d nodes through aliases",
+			   YNODE_MAX_EXPANDED);
+		return false;
+	}
+	return true;
+}
+
+static ynode *new_node(builder *b, ynode_kind kind, yaml_mark_t mark)
+{
+	ynode *n = arena_alloc(b->arena, sizeof(*n));
+	if (!n) {
+		out_of_memory(b);
+		return NULL;
+	}
+	n->kind = kind;
+	n->file = b->path;
+	n->line = (int)mark.line + 1;
+	n->column = (int)mark.column + 1;
+	return n;
+}
+
+static bool on_scalar(builder *b, const yaml_event_t *ev)
+{
+	ynode *n = new_node(b, YNODE_SCALAR, ev->start_mark);
+	if (!n)
+		return false;
+	n->length = ev->data.scalar.length;
+	n->text = arena_strndup(b->arena, (const char *)ev->data.scalar.value,
+				n->length);
+	if (!n->text)
+		return out_of_memory(b);
+	n->plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+	if (ev->data.scalar.anchor &&
+	    !remember_anchor(b, (const char *)ev->data.scalar.anchor, n, 1))
+		return false;
+	return attach(b, n, 1, ev->start_mark);
+}
+
+static bool on_start(builder *b, const yaml_event_t *ev, ynode_kind kind,
+		     yaml_char_t *anchor)
+{
+	if (b->depth == YNODE_MAX_DEPTH) {
+		diag_error(b->d, mark_pos(b, ev->start_mark),
+			   "nesting deeper than %d levels", YNODE_MAX_DEPTH);
+		return false;
+	}
+	ynode *n = new_node(b, kind, ev->start_mark);
+	if (!n)
+		return false;
+	open_node *o = &b->stack[b->depth++];
+	memset(o, 0, sizeof(*o));
+	o->node = n;
+	o->weight = 1;
+	if (anchor && !(o->anchor = arena_strdup(b->arena, (char *)anchor)))
+		return out_of_memory(b);
+	return true;
+}
+
+static bool on_end(builder *b, const yaml_event_t *ev)
+{
+	open_node *o = &b->stack[--b->depth];
+	ynode *n = o->node;
+	n->items = arena_array(b->arena, o->count + 1, sizeof(*n->items));
+	if (!n->items) {
+		free(o->items);
+		return out_of_memory(b);
+	}
+	if (o->count)
+		memcpy(n->items, o->items, o->count * sizeof(*n->items));
+	free(o->items);
+	n->count = n->kind == YNODE_MAPPING ? o->count / 2 : o->count;
+	if (o->anchor && !remember_anchor(b, o->anchor, n, o->weight))
+		return false;
+	return attach(b, n, o->weight, ev->start_mark);
+}
+
+static bool on_alias(builder *b, const yaml_event_t *ev)
+{
+	const char *name = (const char *)ev->data.alias.anchor;
+	anchor_entry *e = find_anchor(b, name);
+	if (!e) {
+		diag_error(b->d, mark_pos(b, ev->start_mark),
+			   "unknown alias '*%s'", name);
+		return false;
+	}
+	return attach(b, e->node, e->weight, ev->start_mark);
+}
+
+static bool on_event(builder *b, const yaml_event_t *ev)
+{
+	switch (ev->type) {
+	case YAML_DOCUMENT_START_EVENT:
+		if (++b->documents > 1) {
+			diag_error(b->d, mark_pos(b, ev->start_mark),
+				   "more than one document in the file");
+			return false;
+		}
+		return true;
+	case YAML_SCALAR_EVENT:
+		return on_scalar(b, ev);
+	case YAML_SEQUENCE_START_EVENT:
+		return on_start(b, ev, YNODE_SEQUENCE,
+				ev->data.sequence_start.anchor);
+	case YAML_MAPPING_START_EVENT:
+		return on_start(b, ev, YNODE_MAPPING,
+				ev->data.mapping_start.anchor);
+	case YAML_SEQUENCE_END_EVENT:
+	case YAML_MAPPING_END_EVENT:
+		return on_end(b, ev);
+	case YAML_ALIAS_EVENT:
+		return on_alias(b, ev);
+	default:
+		return true;
+	}
+}
+
+static void syntax_error(builder *b, const yaml_parser_t *p)
+{
+	if (p->error == YAML_MEMORY_ERROR) {
+		out_of_memory(b);
+		return;
+	}
+	const char *problem = p->problem ? p->problem : "malformed YAML";
+	if (p->context)
+		diag_error(b->d, mark_pos(b, p->problem_mark), "%s %s", problem,
+			   p->context);
+	else
+		diag_error(b->d, mark_pos(b, p->problem_mark), "%s", problem);
+}
+
+static bool parse_events(builder *b, yaml_parser_t *parser)
+{
+	for (;;) {
+		yaml_event_t ev;
+		if (!yaml_parser_parse(parser, &ev)) {
+			syntax_error(b, parser);
+			return false;
+		}
+		bool ok = on_event(b, &ev);
+		bool done = ev.type == YAML_STREAM_END_EVENT;
+		yaml_event_delete(&ev);
+		if (!ok)
+			return false;
+		if (done)
+			return true;
+	}
+}
+
+ynode *ydoc_read(arena *a, const char *path, diag_list *d)
+{
+	size_t size;
+	unsigned char *text = read_file(path, &size, d);
+	if (!text)
+		return NULL;
+	builder *b = xmalloc(sizeof(*b));
+	yaml_parser_t parser;
+	if (!b || !yaml_parser_initialize(&parser)) {
+		diag_error(d, file_pos(path), "out of memory");
+		free(b);
+		free(text);
+		return NULL;
+	}
+	memset(b, 0, sizeof(*b));
+	b->arena = a;
+	b->path = path;
+	b->d = d;
+	yaml_parser_set_input_string(&parser, text, size);
+	bool ok = parse_events(b, &parser);
+	yaml_parser_delete(&parser);
+	while (b->depth > 0)
+		free(b->stack[--b->depth].items);
+	ynode *root = ok ? b->root : NULL;
+	if (ok && (!root || ynode_is_null(root))) {
+		diag_error(d, file_pos(path), "the file is empty");
+		root = NULL;
+	}
+	free(b);
+	free(text);
+	return root;
+}
+
+/* ---- node queries ---------------------------------------------------------- */
+
+diag_pos ynode_pos(const ynode *n)
+{
+	diag_pos p = {n->file, n->line, n->column};
+	return p;
+}
+
+bool ynode_is_null(const ynode *n)
+{
+	return n->kind == YNODE_SCALAR && n->plain &&
+	       (n->length == 0 || strcmp(n->text, "~") == 0 ||
+		strcmp(n->text, "null") == 0 || strcmp(n->text, "Null") == 0 ||
+		strcmp(n->text, "NULL") == 0);
+}
+
+const char *ynode_kind_name(const ynode *n)
+{
+	if (n->kind == YNODE_MAPPING)
+		return "a mapping";
+	if (n->kind == YNODE_SEQUENCE)
+		return "a list";
+	return ynode_is_null(n) ? "nothing" : "a scalar";
+}
+
+const ynode *ymap_key_node(const ynode *map, size_t i)
+{
+	return map->items[2 * i];
+}
+
+const char *ymap_key(const ynode *map, size_t i)
+{
+	return map->items[2 * i]->text;
+}
+
+const ynode *ymap_value(const ynode *map, size_t i)
+{
+	return map->items[2 * i + 1];
+}
+
+const ynode *ymap_get(const ynode *map, const char *key)
+{
+	for (size_t i = 0; i < map->count; i++) {
+		const ynode *k = ymap_key_node(map, i);
+		if (k->kind == YNODE_SCALAR && strcmp(k->text, key) == 0)
+			return ymap_value(map, i);
+	}
+	return NULL;
+}
+
+static size_t count_known(const char *const *known)
+{
+	size_t n = 0;
+	while (known[n])
+		n++;
+	return n;
+}
+
+static bool check_key(const ynode *map, size_t i, const char *what,
+		      const char *const *known, diag_list *d)
+{
+	const ynode *k = ymap_key_node(map, i);
+	if (k->kind != YNODE_SCALAR) {
+		diag_error(d, ynode_pos(k), "a key in %s must be a plain name, not %s",
+			   what, ynode_kind_name(k));
+		return false;
+	}
+	size_t n = count_known(known);
+	bool listed = false;
+	for (size_t j = 0; j < n && !listed; j++)
+		listed = strcmp(k->text, known[j]) == 0;
+	if (!listed) {
+		const char *close = diag_suggest(k->text, known, n);
+		if (close)
+			diag_error(d, ynode_pos(k),
+				   "unknown key '%.64s' in %s; did you mean '%s'?",
+				   k->text, what, close);
+		else
+			diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s",
+				   k->text, what);
+		return false;
+	}
+	for (size_t j = 0; j < i; j++) {
+		if (strcmp(ymap_key(map, j), k->text) == 0) {
+			diag_error(d, ynode_pos(k), "duplicate key '%s' in %s",
+				   k->text, what);
+			return false;
+		}
+	}
+	return true;
+}
+
+bool ymap_check(const ynode *map, const char *what, const char *const *known,
+		diag_list *d)
+{
+	if (map->kind != YNODE_MAPPING) {
+		diag_error(d, ynode_pos(map), "expected a mapping for %s, found %s",
+			   what, ynode_kind_name(map));
+		return false;
+	}
+	for (size_t i = 0; i < map->count; i++)
+		if (!check_key(map, i, what, known, d))
+			return false;
+	return true;
+}
+
+const ynode *ymap_require(const ynode *map, const char *key, const char *what,
+			  diag_list *d)
+{
+	const ynode *v = ymap_get(map, key);
+	if (!v)
+		diag_error(d, ynode_pos(map), "missing key '%s' in %s", key, what);
+	return v;
+}
+
+/* ---- typed reads ----------------------------------------------------------- */
+
+static bool expect_scalar(const ynode *n, const char *what, const char *kind,
+			  diag_list *d)
+{
+	if (n->kind == YNODE_SCALAR && !ynode_is_null(n))
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be %s, not %s", what, kind,
+		   ynode_kind_name(n));
+	return false;
+}
+
+bool yread_sequence(const ynode *n, const char *what, diag_list *d)
+{
+	if (n->kind == YNODE_SEQUENCE)
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be a list, not %s", what,
+		   ynode_kind_name(n));
+	return false;
+}
+
+/* YAML 1.1 decimal: [-+]? (digits [. digits?] | . digits) ([eE] [-+]? digits)? */
+static bool decimal_syntax(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	size_t whole = strspn(s, "0123456789");
+	s += whole;
+	size_t fraction = 0;
+	if (*s == '.') {
+		s++;
+		fraction = strspn(s, "0123456789");
+		s += fraction;
+	}
+	if (whole == 0 && fraction == 0)
+		return false;
+	if (*s == 'e' || *s == 'E') {
+		s++;
+		if (*s == '-' || *s == '+')
+			s++;
+		size_t exponent = strspn(s, "0123456789");
+		if (exponent == 0)
+			return false;
+		s += exponent;
+	}
+	return *s == '\0';
+}
+
+static bool is_nonfinite_word(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	const char *words[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN",
+			       "inf", "nan", "NaN", "infinity", "Infinity"};
+	for (size_t i = 0; i < sizeof(words) / sizeof(*words); i++)
+		if (strcmp(s, words[i]) == 0)
+			return true;
+	return false;
+}
+
+bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
+{
+	if (!expect_scalar(n, what, "a number", d))
+		return false;
+	if (n->plain && is_nonfinite_word(n->text)) {
+		diag_error(d, ynode_pos(n), "%s must be a finite number, not '%s'",
+			   what, n->text);
+		return false;
+	}
+	if (!n->plain || !decimal_syntax(n->text)) {
+		diag_error(d, ynode_pos(n), "%s must be a number, not '%.64s'", what,
+			   n->text);
+		return false;
+	}
+	double v = strtod(n->text, NULL);
+	if (!isfinite(v) || fabs(v) > YNODE_MAX_MAGNITUDE) {
+		diag_error(d, ynode_pos(n),
+			   "%s is out of range: '%.64s' (at most 1e9 in size)", what,
+			   n->text);
+		return false;
+	}
+	*out = v == 0 ? 0 : v; /* no -0 from the input */
+	return true;
+}
+
+bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
+		     double *out, diag_list *d)
+{
+	double v;
+	if (!yread_number(n, what, &v, d))
+		return false;
+	if (v < lo || v > hi) {
+		char los[32], his[32];
+		snprintf(los, sizeof(los), "%g", lo);
+		snprintf(his, sizeof(his), "%g", hi);
+		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s",
+			   what, los, his, n->text);
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
+bool yread_count(const ynode *n, const char *what, long max, long *out,
+		 diag_list *d)
+{
+	double v;
+	if (!yread_number(n, what, &v, d))
+		return false;
+	if (v != floor(v)) {
+		diag_error(d, ynode_pos(n), "%s must be a whole number, not %s",
+			   what, n->text);
+		return false;
+	}
+	if (v < 0) {
+		diag_error(d, ynode_pos(n), "%s must not be negative, not %s", what,
+			   n->text);
+		return false;
+	}
+	if (v > (double)max) {
+		diag_error(d, ynode_pos(n), "%s must be at most %ld, not %s", what,
+			   max, n->text);
+		return false;
+	}
+	*out = (long)v;
+	return true;
+}
+
+bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d)
+{
+	static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes",
+					  "YES", "on", "On", "ON"};
+	static const char *const no[] = {"false", "False", "FALSE", "no", "No",
+					 "NO", "off", "Off", "OFF"};
+	if (!expect_scalar(n, what, "true or false", d))
+		return false;
+	for (size_t i = 0; n->plain && i < sizeof(yes) / sizeof(*yes); i++) {
+		if (strcmp(n->text, yes[i]) == 0 || strcmp(n->text, no[i]) == 0) {
+			*out = strcmp(n->text, yes[i]) == 0;
+			return true;
+		}
+	}
+	diag_error(d, ynode_pos(n), "%s must be true or false, not '%.64s'", what,
+		   n->text);
+	return false;
+}
+
+bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d)
+{
+	if (n->kind != YNODE_SEQUENCE || n->count != 3) {
+		if (n->kind == YNODE_SEQUENCE)
+			diag_error(d, ynode_pos(n),
+				   "%s must be a list of 3 numbers, not %zu", what,
+				   n->count);
+		else
+			diag_error(d, ynode_pos(n),
+				   "%s must be a list of 3 numbers [x, y, z], not %s",
+				   what, ynode_kind_name(n));
+		return false;
+	}
+	double v[3];
+	for (int i = 0; i < 3; i++)
+		if (!yread_number(n->items[i], what, &v[i], d))
+			return false;
+	*out = vec3_make(v[0], v[1], v[2]);
+	return true;
+}
+
+bool yread_string(const ynode *n, const char *what, const char **out,
+		  diag_list *d)
+{
+	if (!expect_scalar(n, what, "a string", d))
+		return false;
+	*out = n->text;
+	return true;
+}
+
+static bool name_char(char c)
+{
+	return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+	       (c >= '0' && c <= '9') || c == '_';
+}
+
+bool is_name(const char *s)
+{
+	if (!((s[0] >= 'a' && s[0] <= 'z') || (s[0] >= 'A' && s[0] <= 'Z') ||
+	      s[0] == '_'))
+		return false;
+	size_t i = 1;
+	for (; s[i]; i++)
+		if (i > 62 || !(name_char(s[i]) || s[i] == '-'))
+			return false;
+	return true;
+}
+
+bool is_ident(const char *s)
+{
+	if (!(s[0] >= 'A' && s[0] <= 'Z'))
+		return false;
+	for (size_t i = 1; s[i]; i++)
+		if (i > 39 || !name_char(s[i]))
+			return false;
+	return true;
+}
+
+static bool read_checked(const ynode *n, const char *what, const char **out,
+			 bool (*valid)(const char *), const char *rule,
+			 diag_list *d)
+{
+	if (!yread_string(n, what, out, d))
+		return false;
+	if (strlen(*out) != n->length || !valid(*out)) {
+		diag_error(d, ynode_pos(n), "%s '%.40s%s' is not a %s", what,
+			   *out, strlen(*out) > 40 ? "..." : "", rule);
+		return false;
+	}
+	return true;
+}
+
+bool yread_name(const ynode *n, const char *what, const char **out,
+		diag_list *d)
+{
+	return read_checked(n, what, out, is_name,
+			    "name ([A-Za-z_][A-Za-z0-9_-], at most 63)", d);
+}
+
+bool yread_ident(const ynode *n, const char *what, const char **out,
+		 diag_list *d)
+{
+	return read_checked(n, what, out, is_ident,
+			    "POV-Ray identifier ([A-Z][A-Za-z0-9_], at most 40)", d);
+}

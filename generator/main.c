@@ -1,0 +1,370 @@
+/*
+ * choreo: the command line (SPEC section 5). The only place that prints and
+ * decides the exit status: 0 done, 1 bad input, 2 bad command line, 3 output
+ * could not be written.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "emit/info.h"
+#include "emit/output.h"
+#include "emit/povtext.h"
+#include "eval/pose.h"
+#include "load/choreo.h"
+
+#ifndef CHOREO_VERSION
+#define CHOREO_VERSION "unknown"
+#endif
+#ifndef CHOREO_SHAPES_DIR
+#define CHOREO_SHAPES_DIR "/usr/local/share/choreo/shapes"
+#endif
+
+enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
+enum { MAX_LIBRARIES = 64, MAX_RANGES = 4096 };
+
+typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES } mode;
+
+/* One item of --frames: first..last by step. */
+typedef struct {
+	long first, last, step;
+} frame_range;
+
+typedef struct {
+	const char *choreography;
+	const char *output;
+	const char *libraries[MAX_LIBRARIES];
+	size_t library_count;
+	const char *frames_text;
+	frame_range ranges[MAX_RANGES];
+	size_t range_count;
+	mode mode;
+	bool no_substitute, quiet, verbose;
+} options;
+
+static const char usage_text[] =
+	"usage: choreo [options] CHOREOGRAPHY.yaml\n"
+	"  -o, --output DIR      where frames go (default: out/NAME)\n"
+	"  -L, --library DIR     library folder searched first; may repeat\n"
+	"  -f, --frames LIST     frames to write: 12 | 0-95 | 0-95/4 | 0,12,37\n"
+	"      --stdout          write the one frame asked for to standard output\n"
+	"      --check           load and validate everything, write nothing\n"
+	"      --poses           print one line per drawn bone and frame instead\n"
+	"      --info            print a JSON summary\n"
+	"      --no-substitute   turn figure substitution off\n"
+	"  -q, --quiet           print nothing but errors\n"
+	"  -v, --verbose         say what was written\n"
+	"  -h, --help            this text\n"
+	"      --version         choreo's version\n";
+
+static int usage_error(const char *fmt, const char *arg)
+{
+	fprintf(stderr, "choreo: error: ");
+	fprintf(stderr, fmt, arg);
+	fprintf(stderr, "\ntry 'choreo --help'\n");
+	return EXIT_USAGE;
+}
+
+/* A whole number in [0, LONG_MAX); end gets the first character after it. */
+static bool read_long(const char *s, const char **end, long *out)
+{
+	if (*s < '0' || *s > '9')
+		return false;
+	errno = 0;
+	char *e;
+	long v = strtol(s, &e, 10);
+	if (errno)
+		return false;
+	*end = e;
+	*out = v;
+	return true;
+}
+
+static bool parse_range(const char *s, const char **end, frame_range *r)
+{
+	if (!read_long(s, &s, &r->first))
+		return false;
+	r->last = r->first;
+	r->step = 1;
+	if (*s == '-' && !read_long(s + 1, &s, &r->last))
+		return false;
+	if (*s == '/' && (!read_long(s + 1, &s, &r->step) || r->step < 1))
+		return false;
+	*end = s;
+	return r->last >= r->first;
+}
+
+static bool parse_frames(options *o, const char *text)
+{
+	const char *s = text;
+	o->range_count = 0;
+	for (;;) {
+		if (o->range_count == MAX_RANGES)
+			return false;
+		if (!parse_range(s, &s, &o->ranges[o->range_count++]))
+			return false;
+		if (*s == '\0')
+			return true;
+		if (*s++ != ',')
+			return false;
+	}
+}
+
+static long frames_asked(const options *o)
+{
+	long n = 0;
+	for (size_t i = 0; i < o->range_count; i++)
+		n += (o->ranges[i].last - o->ranges[i].first) / o->ranges[i].step + 1;
+	return n;
+}
+
+static int parse_options(int argc, char **argv, options *o)
+{
+	enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION };
+	static const struct option longs[] = {
+		{"output", required_argument, NULL, 'o'},
+		{"library", required_argument, NULL, 'L'},
+		{"frames", required_argument, NULL, 'f'},
+		{"stdout", no_argument, NULL, OPT_STDOUT},
+		{"check", no_argument, NULL, OPT_CHECK},
+		{"poses", no_argument, NULL, OPT_POSES},
+		{"info", no_argument, NULL, OPT_INFO},
+		{"no-substitute", no_argument, NULL, OPT_NOSUB},
+		{"quiet", no_argument, NULL, 'q'},
+		{"verbose", no_argument, NULL, 'v'},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, OPT_VERSION},
+		{NULL, 0, NULL, 0},
+	};
+	opterr = 0;
+	int c;
+	while ((c = getopt_long(argc, argv, "+:o:L:f:qvh", longs, NULL)) != -1) {
+		switch (c) {
+		case 'o': o->output = optarg; break;
+		case 'L':
+			if (o->library_count == MAX_LIBRARIES)
+				return usage_error("more than 64 -L folders%s", "");
+			o->libraries[o->library_count++] = optarg;
+			break;
+		case 'f':
+			o->frames_text = optarg;
+			if (!parse_frames(o, optarg))
+				return usage_error("bad frame list '%s' (12 | 0-95 | 0-95/4 | 0,12,37)",
+						   optarg);
+			break;
+		case OPT_STDOUT: o->mode = MODE_STDOUT; break;
+		case OPT_CHECK: o->mode = MODE_CHECK; break;
+		case OPT_POSES: o->mode = MODE_POSES; break;
+		case OPT_INFO: o->mode = MODE_INFO; break;
+		case OPT_NOSUB: o->no_substitute = true; break;
+		case 'q': o->quiet = true; break;
+		case 'v': o->verbose = true; break;
+		case 'h': fputs(usage_text, stdout); return -1;
+		case OPT_VERSION: puts("choreo " CHOREO_VERSION); return -1;
+		case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
+		default: return usage_error("unknown option '%s'", argv[optind - 1]);
+		}
+	}
+	if (optind != argc - 1)
+		return usage_error(optind == argc ? "no choreography file given%s"
+						  : "one choreography file at a time, not '%s'",
+				   optind == argc ? "" : argv[optind + 1]);
+	o->choreography = argv[optind];
+	return 0;
+}
+
+static bool has_shapes(const char *folder)
+{
+	char path[2 * PATH_MAX];
+	struct stat st;
+	snprintf(path, sizeof(path), "%s/choreo_shapes.inc", folder);
+	return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* choreo's own include files: beside an installed binary (../share/choreo/
+ * shapes), beside a built one in the source tree (../shapes), or where
+ * `make install` put them. */
+static const char *shapes_folder(char *buf, size_t n)
+{
+	char exe[PATH_MAX];
+	ssize_t len = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+	if (len > 0) {
+		exe[len] = '\0';
+		char *slash = strrchr(exe, '/');
+		if (slash)
+			*slash = '\0';
+		const char *tries[] = {"../share/choreo/shapes", "../shapes"};
+		for (size_t i = 0; i < 2; i++) {
+			snprintf(buf, n, "%s/%s", exe, tries[i]);
+			if (has_shapes(buf))
+				return buf;
+		}
+	}
+	return CHOREO_SHAPES_DIR;
+}
+
+static int check_frames(const options *o, const model *m)
+{
+	for (size_t i = 0; i < o->range_count; i++) {
+		if (o->ranges[i].last >= m->frames) {
+			fprintf(stderr,
+				"choreo: error: frame %ld is past the last frame %ld of '%s'\n",
+				o->ranges[i].last, m->frames - 1, o->choreography);
+			return EXIT_USAGE;
+		}
+	}
+	if (o->mode == MODE_STDOUT && frames_asked(o) != 1) {
+		fprintf(stderr, "choreo: error: --stdout writes exactly one frame; "
+				"choose it with -f\n");
+		return EXIT_USAGE;
+	}
+	return 0;
+}
+
+static int write_error(const char *what, const char *where)
+{
+	fprintf(stderr, "choreo: error: cannot write %s '%s': %s\n", what, where,
+		strerror(errno));
+	return EXIT_OUTPUT;
+}
+
+static int emit_stdout(const textbuf *b)
+{
+	if (fwrite(b->data, 1, b->length, stdout) != b->length || fflush(stdout) != 0)
+		return write_error("to", "standard output");
+	return 0;
+}
+
+typedef struct {
+	const options *o;
+	const model *m;
+	pose *pose;
+	textbuf text;
+	const char *folder;
+	int digits;
+	long written;
+} run;
+
+static int one_frame(run *r, long frame)
+{
+	pose_frame(r->pose, (double)frame);
+	bool poses = r->o->mode == MODE_POSES;
+	if (!(poses ? povtext_poses(&r->text, r->pose, frame)
+		    : povtext_frame(&r->text, r->pose, frame))) {
+		fprintf(stderr, "choreo: error: out of memory\n");
+		return EXIT_OUTPUT;
+	}
+	if (r->o->mode != MODE_WRITE)
+		return emit_stdout(&r->text);
+	char name[512];
+	frame_file_name(name, sizeof(name), r->m->basename, frame, r->digits);
+	if (!output_write(r->folder, name, r->text.data, r->text.length))
+		return write_error("frame", name);
+	r->written++;
+	return 0;
+}
+
+static int all_frames(run *r)
+{
+	const options *o = r->o;
+	if (o->range_count == 0) {
+		for (long f = 0; f < r->m->frames; f++) {
+			int status = one_frame(r, f);
+			if (status)
+				return status;
+		}
+		return 0;
+	}
+	for (size_t i = 0; i < o->range_count; i++) {
+		for (long f = o->ranges[i].first; f <= o->ranges[i].last;
+		     f += o->ranges[i].step) {
+			int status = one_frame(r, f);
+			if (status)
+				return status;
+		}
+	}
+	return 0;
+}
+
+static char *default_output(const model *m)
+{
+	size_t n = strlen(m->basename) + 8;
+	char *s = malloc(n);
+	if (s)
+		snprintf(s, n, "out/%s", m->basename);
+	return s;
+}
+
+static int write_frames(const options *o, const model *m)
+{
+	run r = {o, m, pose_new(m), {NULL, 0, 0}, o->output, frame_digits(m->frames - 1), 0};
+	char *folder = NULL;
+	if (!r.folder)
+		r.folder = folder = default_output(m);
+	int status = 0;
+	const char *failed;
+	if (!r.pose || !r.folder) {
+		fprintf(stderr, "choreo: error: out of memory\n");
+		status = EXIT_OUTPUT;
+	} else if (o->mode == MODE_WRITE && !output_make_folder(r.folder)) {
+		status = write_error("folder", r.folder);
+	} else if (o->mode == MODE_WRITE &&
+		   !output_stage_includes(r.folder, m, &failed)) {
+		status = write_error("include file", failed);
+	} else {
+		status = all_frames(&r);
+	}
+	if (status == 0 && o->verbose && o->mode == MODE_WRITE)
+		fprintf(stderr, "choreo: wrote %ld frames to %s\n", r.written, r.folder);
+	textbuf_free(&r.text);
+	pose_free(r.pose);
+	free(folder);
+	return status;
+}
+
+static int print_info(const model *m)
+{
+	textbuf b = {NULL, 0, 0};
+	int status = info_json(&b, m) ? emit_stdout(&b) : EXIT_OUTPUT;
+	textbuf_free(&b);
+	return status;
+}
+
+int main(int argc, char **argv)
+{
+	options o;
+	memset(&o, 0, sizeof(o));
+	int status = parse_options(argc, argv, &o);
+	if (status)
+		return status < 0 ? 0 : status;
+	char shapes[PATH_MAX + 32];
+	load_options lo = {o.libraries, o.library_count,
+			   shapes_folder(shapes, sizeof(shapes)), o.no_substitute};
+	diag_list *d = diag_new();
+	if (!d) {
+		fprintf(stderr, "choreo: error: out of memory\n");
+		return EXIT_INPUT;
+	}
+	model *m = choreo_load(o.choreography, &lo, d);
+	if (!m) {
+		diag_print(d, stderr);
+		diag_free(d);
+		return EXIT_INPUT;
+	}
+	diag_free(d);
+	status = check_frames(&o, m);
+	if (status == 0) {
+		output_catch_signals();
+		if (o.mode == MODE_INFO)
+			status = print_info(m);
+		else if (o.mode != MODE_CHECK)
+			status = write_frames(&o, m);
+	}
+	model_free(m);
+	return status;
+}

@@ -1,0 +1,193 @@
+/*
+ * model: the immutable result of loading a choreography.
+ *
+ * choreo_load() (load/choreo.h) returns an owned model; model_free() releases it
+ * at once (it takes NULL). Every pointer inside is borrowed from the model's
+ * arena and lives exactly as long as the model. Nothing here changes after
+ * loading: evaluating a frame (eval/) only reads it.
+ *
+ * Indices instead of pointers where order matters: bones are flat arrays in
+ * depth-first order, parents first, so one forward loop poses a figure.
+ */
+#ifndef CHOREO_MODEL_H
+#define CHOREO_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "arena.h"
+#include "xform.h"
+
+/* The animated channels of a bone, in the order of this enum. */
+enum channel {
+	CH_ROLL,
+	CH_TILT,
+	CH_SWIVEL,
+	CH_TX,
+	CH_TY,
+	CH_TZ,
+	CH_SX,
+	CH_SY,
+	CH_SZ,
+	CH_COUNT
+};
+
+/* Rest values: rotations and translation 0, scale 1. */
+extern const double channel_rest[CH_COUNT];
+
+typedef struct {
+	const char *name;
+	size_t role_count;
+	const char *const *roles; /* depth-first, parents first */
+	const int *role_parent;   /* -1 for the root role */
+} klass;
+
+/* One SubAction, resolved: where it starts and what it moves from and to. */
+typedef struct {
+	double start;  /* s_i, action time the entry begins */
+	double frames; /* between frames; 0 is a jump */
+	double hold;
+	double ease;           /* 0 linear .. 1 fully eased */
+	double from[CH_COUNT]; /* every channel at the end of the entry before */
+	double to[CH_COUNT];   /* every channel's target (kept if not given) */
+} subaction;
+
+typedef struct {
+	const subaction *entries;
+	size_t count; /* 0: the role stays at rest */
+} subaction_list;
+
+typedef struct {
+	const char *name;
+	const klass *klass;
+	double reference; /* patriarch length it was made for; 0: no scaling */
+	double length;    /* L, in action frames */
+	vec3 advance;
+	const subaction_list *by_role; /* klass->role_count lists */
+} action;
+
+typedef struct {
+	const char *name;
+	int role;   /* index into the figure's class roles */
+	int parent; /* index into the figure's bones; -1 for the patriarch */
+	vec3 position, extent;
+	double radius;
+	vec3 rest;           /* roll, tilt, swivel in degrees */
+	affine to_bone;      /* shape space to bone space: scale, then align */
+	const char *shape;   /* POV-Ray identifier */
+	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
+	vec3 color;
+	double diffuse, specular;
+	bool finish_given; /* with texture: diffuse or specular written */
+	bool visible;
+} bone;
+
+typedef struct {
+	const char *name;
+	const klass *klass;
+	const bone *bones; /* depth-first, parents first */
+	size_t bone_count;
+	double patriarch_length; /* |extent| of bones[0] */
+} figure;
+
+/*
+ * A script as prefix sums over its entries as written: entry k plays its
+ * action repeat[k] times in a row, each play span[k] = F_k + H_k frames long,
+ * covering [start[k], start[k] + repeat[k] * span[k]). Repeats are not
+ * expanded, so a long repeat costs nothing.
+ */
+typedef struct {
+	size_t count;
+	const action *const *actions;
+	const double *frames; /* F_k */
+	const double *span;   /* F_k + H_k, at least 1 */
+	const double *repeat; /* r_k, at least 1 */
+	const double *start;  /* C_k */
+	const double *k;      /* translation factor for the entry's action */
+	double total;         /* the frames the whole script covers */
+} script;
+
+/* One figure inside a character: its own script. */
+typedef struct {
+	const figure *figure;
+	script script;
+} figure_part;
+
+typedef struct {
+	const bone *bone;
+	int parent; /* index into the character's bones; -1: the character frame */
+	int part;   /* the figure_part whose script poses it */
+	bool drawn; /* visible, nonzero extent, not replaced by a substitute */
+} character_bone;
+
+/* A keyed field: before the first key its value, after the last the last. */
+typedef struct {
+	double frame;
+	double ease; /* of the segment that ends at this key */
+	vec3 value;  /* scalars use .x */
+} track_key;
+
+typedef struct {
+	const track_key *keys;
+	size_t count; /* at least 1 */
+} track;
+
+typedef struct {
+	const char *bone;   /* the replaced bone */
+	const char *figure; /* the substitute */
+	const char *parent_figure;
+} substitution;
+
+typedef struct {
+	const char *name;
+	const figure_part *parts; /* parts[0] is the character's own figure */
+	size_t part_count;
+	const character_bone *bones; /* depth-first, substitutes where they stand */
+	size_t bone_count;
+	size_t drawn_count;
+	const substitution *substitutions;
+	size_t substitution_count;
+	track at, heading;
+} character;
+
+typedef struct {
+	const char *name; /* may be NULL */
+	track location, color;
+} light;
+
+typedef struct {
+	track location, look_at, sky;
+	track fov;        /* angle in degrees, or focal length in mm */
+	bool focal;       /* fov holds focal lengths */
+} camera;
+
+/* An include file: read from `path` at load, copied into the output folder. */
+typedef struct {
+	const char *name; /* a plain file name */
+	const char *path;
+	const char *text;
+	size_t length;
+} include_file;
+
+typedef struct {
+	arena *arena;
+	const char *name;     /* the choreography: key */
+	const char *basename; /* the file's base name, for frame names */
+	double fps;
+	long frames;
+	int width, height;
+	vec3 background;
+	const include_file *includes; /* choreo_shapes.inc first */
+	size_t include_count;
+	camera camera;
+	const light *lights;
+	size_t light_count;
+	const character *characters;
+	size_t character_count;
+	size_t drawn_count; /* over all characters */
+	size_t bone_count;  /* over all characters */
+} model;
+
+void model_free(model *m);
+
+#endif

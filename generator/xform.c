@@ -1,0 +1,178 @@
+#include "xform.h"
+
+#include <math.h>
+
+static const double pi = 3.14159265358979323846;
+
+vec3 vec3_make(double x, double y, double z)
+{
+	vec3 v = {x, y, z};
+	return v;
+}
+
+vec3 vec3_add(vec3 a, vec3 b)
+{
+	return vec3_make(a.x + b.x, a.y + b.y, a.z + b.z);
+}
+
+vec3 vec3_sub(vec3 a, vec3 b)
+{
+	return vec3_make(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+
+vec3 vec3_scale(vec3 a, double s)
+{
+	return vec3_make(a.x * s, a.y * s, a.z * s);
+}
+
+vec3 vec3_lerp(vec3 a, vec3 b, double u)
+{
+	return vec3_make(a.x + (b.x - a.x) * u, a.y + (b.y - a.y) * u,
+			 a.z + (b.z - a.z) * u);
+}
+
+double vec3_dot(vec3 a, vec3 b)
+{
+	return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+vec3 vec3_cross(vec3 a, vec3 b)
+{
+	return vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z,
+			 a.x * b.y - a.y * b.x);
+}
+
+double vec3_length(vec3 a)
+{
+	return sqrt(vec3_dot(a, a));
+}
+
+affine affine_identity(void)
+{
+	affine a = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}}};
+	return a;
+}
+
+affine affine_scale(vec3 s)
+{
+	affine a = {{{s.x, 0, 0}, {0, s.y, 0}, {0, 0, s.z}, {0, 0, 0}}};
+	return a;
+}
+
+affine affine_translate(vec3 t)
+{
+	affine a = affine_identity();
+	a.m[3][0] = t.x;
+	a.m[3][1] = t.y;
+	a.m[3][2] = t.z;
+	return a;
+}
+
+/* Exact values at multiples of 90 degrees keep text free of 6.1e-17 noise. */
+static void cos_sin(double degrees, double *c, double *s)
+{
+	double turns = fmod(degrees, 360.0);
+	if (turns < 0)
+		turns += 360.0;
+	if (turns == 0) {
+		*c = 1, *s = 0;
+	} else if (turns == 90) {
+		*c = 0, *s = 1;
+	} else if (turns == 180) {
+		*c = -1, *s = 0;
+	} else if (turns == 270) {
+		*c = 0, *s = -1;
+	} else {
+		double r = degrees * (pi / 180.0);
+		*c = cos(r);
+		*s = sin(r);
+	}
+}
+
+/* The matrices below are POV-Ray's own (Compute_Rotation_Transform). */
+affine affine_rotate_x(double degrees)
+{
+	double c, s;
+	cos_sin(degrees, &c, &s);
+	affine a = {{{1, 0, 0}, {0, c, s}, {0, -s, c}, {0, 0, 0}}};
+	return a;
+}
+
+affine affine_rotate_y(double degrees)
+{
+	double c, s;
+	cos_sin(degrees, &c, &s);
+	affine a = {{{c, 0, -s}, {0, 1, 0}, {s, 0, c}, {0, 0, 0}}};
+	return a;
+}
+
+affine affine_rotate_z(double degrees)
+{
+	double c, s;
+	cos_sin(degrees, &c, &s);
+	affine a = {{{c, s, 0}, {-s, c, 0}, {0, 0, 1}, {0, 0, 0}}};
+	return a;
+}
+
+affine affine_rotate_xyz(vec3 degrees)
+{
+	return affine_then(affine_then(affine_rotate_x(degrees.x),
+				       affine_rotate_y(degrees.y)),
+			   affine_rotate_z(degrees.z));
+}
+
+affine affine_roll_tilt_swivel(double roll, double tilt, double swivel)
+{
+	return affine_then(affine_then(affine_rotate_y(roll),
+				       affine_rotate_x(tilt)),
+			   affine_rotate_z(swivel));
+}
+
+/*
+ * Rodrigues' rotation taking the unit vector a = +y to b: with v = a x b and
+ * c = a . b, R = I + [v]x + [v]x^2 / (1 + c) in column form; the row form used
+ * here is its transpose.
+ */
+affine affine_align_y(vec3 d)
+{
+	vec3 b = vec3_scale(d, 1.0 / vec3_length(d));
+	if (b.y <= -1.0 || (b.x == 0 && b.z == 0 && b.y < 0))
+		return affine_rotate_z(180);
+	vec3 v = vec3_cross(vec3_make(0, 1, 0), b);
+	double k = 1.0 / (1.0 + b.y);
+	double col[3][3] = {
+		{1 - k * (v.y * v.y + v.z * v.z), -v.z + k * v.x * v.y,
+		 v.y + k * v.x * v.z},
+		{v.z + k * v.x * v.y, 1 - k * (v.x * v.x + v.z * v.z),
+		 -v.x + k * v.y * v.z},
+		{-v.y + k * v.x * v.z, v.x + k * v.y * v.z,
+		 1 - k * (v.x * v.x + v.y * v.y)},
+	};
+	affine a = affine_identity();
+	for (int r = 0; r < 3; r++)
+		for (int c = 0; c < 3; c++)
+			a.m[r][c] = col[c][r];
+	return a;
+}
+
+affine affine_then(affine a, affine b)
+{
+	affine out;
+	for (int r = 0; r < 4; r++) {
+		for (int c = 0; c < 3; c++) {
+			double sum = a.m[r][0] * b.m[0][c] +
+				     a.m[r][1] * b.m[1][c] +
+				     a.m[r][2] * b.m[2][c];
+			out.m[r][c] = r == 3 ? sum + b.m[3][c] : sum;
+		}
+	}
+	return out;
+}
+
+vec3 affine_apply(affine a, vec3 p)
+{
+	return vec3_make(
+		p.x * a.m[0][0] + p.y * a.m[1][0] + p.z * a.m[2][0] + a.m[3][0],
+		p.x * a.m[0][1] + p.y * a.m[1][1] + p.z * a.m[2][1] + a.m[3][1],
+		p.x * a.m[0][2] + p.y * a.m[1][2] + p.z * a.m[2][2] + a.m[3][2]);
+}
