@@ -71,7 +71,7 @@ demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
 
 asan:
-	$(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \
+	CHOREO_SHAPES=$(CURDIR)/shapes $(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \
 		LDFLAGS='-fsanitize=address,undefined' test
 
 install: all

@@ -146,3 +146,13 @@ const char *diag_suggest(const char *word, const char *const *known,
 	}
 	return tie || best_distance > limit ? NULL : best;
 }
+
+const char *diag_hint(char *out, const char *word, const char *const *known,
+		      size_t count)
+{
+	const char *close = diag_suggest(word, known, count);
+	out[0] = '\0';
+	if (close)
+		snprintf(out, DIAG_HINT_MAX, "; did you mean '%s'?", close);
+	return out;
+}

@@ -39,4 +39,10 @@ void diag_print(const diag_list *d, FILE *to);
 const char *diag_suggest(const char *word, const char *const *known,
 			 size_t count);
 
+/* A hint to end a message with: "; did you mean 'NAME'?" when diag_suggest
+ * finds one, else "". Written into `out` (DIAG_HINT_MAX bytes) and returned. */
+enum { DIAG_HINT_MAX = 96 };
+const char *diag_hint(char *out, const char *word, const char *const *known,
+		      size_t count);
+
 #endif

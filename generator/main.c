@@ -186,11 +186,14 @@ static bool has_shapes(const char *folder)
 	return stat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/* choreo's own include files: beside an installed binary (../share/choreo/
- * shapes), beside a built one in the source tree (../shapes), or where
- * `make install` put them. */
+/* choreo's own include files: $CHOREO_SHAPES when set, beside an installed
+ * binary (../share/choreo/shapes), beside a built one in the source tree
+ * (../shapes), or where `make install` put them. */
 static const char *shapes_folder(char *buf, size_t n)
 {
+	const char *env = getenv("CHOREO_SHAPES");
+	if (env && *env)
+		return env;
 	char exe[PATH_MAX];
 	ssize_t len = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
 	if (len > 0) {

@@ -130,11 +130,11 @@ static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
 			return false;
 		int r = class_role(k, role);
 		if (r < 0) {
-			const char *close = diag_suggest(role, k->roles, k->role_count);
+			char hint[DIAG_HINT_MAX];
 			diag_error(l->d, ynode_pos(key),
-				   "unknown bone role '%s' in action '%s'%s%s%s", role,
-				   a->name, close ? "; did you mean '" : "",
-				   close ? close : "", close ? "'?" : "");
+				   "unknown bone role '%s' in action '%s'%s", role,
+				   a->name,
+				   diag_hint(hint, role, k->roles, k->role_count));
 			return false;
 		}
 		for (size_t j = 0; j < i; j++) {

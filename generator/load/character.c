@@ -301,11 +301,10 @@ static bool read_scripts(builder *b, const ynode *scripts)
 			first = first ? first : &part->script;
 		}
 		if (!first) {
-			const char *close = diag_suggest(name, names, b->part_count);
+			char hint[DIAG_HINT_MAX];
 			diag_error(l->d, ynode_pos(key),
-				   "the character has no figure '%s'%s%s%s", name,
-				   close ? "; did you mean '" : "", close ? close : "",
-				   close ? "'?" : "");
+				   "the character has no figure '%s'%s", name,
+				   diag_hint(hint, name, names, b->part_count));
 			return false;
 		}
 	}

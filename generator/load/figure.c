@@ -203,13 +203,12 @@ static bool map_roles(bone_walk *w, const klass *k, const ynode *class_node)
 		bone *b = &w->bones[i];
 		int role = class_role(k, w->role_names[i]);
 		if (role < 0) {
-			const char *close = diag_suggest(w->role_names[i],
-							 k->roles, k->role_count);
+			char hint[DIAG_HINT_MAX];
 			diag_error(l->d, ynode_pos(w->roles[i]),
-				   "bone '%s': class '%s' has no role '%s'%s%s%s",
+				   "bone '%s': class '%s' has no role '%s'%s",
 				   b->name, k->name, w->role_names[i],
-				   close ? "; did you mean '" : "",
-				   close ? close : "", close ? "'?" : "");
+				   diag_hint(hint, w->role_names[i], k->roles,
+					     k->role_count));
 			return false;
 		}
 		if (played_by[role] >= 0) {

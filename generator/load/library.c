@@ -1,5 +1,6 @@
 #include "library.h"
 
+#include <dirent.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -18,11 +19,18 @@ typedef struct cached {
 	bool failed;
 } cached;
 
+typedef struct {
+	const char **names;
+	size_t count, cap;
+	bool listed;
+} name_list;
+
 struct library {
 	arena *arena;
 	diag_list *d;
 	folder *folders, **tail;
 	cached *cache;
+	name_list listed[3];
 };
 
 static const char *const kind_folder[] = {"classes", "figures", "actions"};
@@ -142,4 +150,50 @@ const char *library_find_file(library *lib, const char *first,
 			return p;
 	}
 	return NULL;
+}
+
+static bool add_name(library *lib, name_list *list, const char *file)
+{
+	size_t n = strlen(file);
+	if (n <= 5 || strcmp(file + n - 5, ".yaml") != 0)
+		return true;
+	if (list->count == list->cap) {
+		size_t cap = list->cap ? list->cap * 2 : 32;
+		const char **grown = arena_array(lib->arena, cap, sizeof(*grown));
+		if (!grown)
+			return false;
+		if (list->count)
+			memcpy(grown, list->names, list->count * sizeof(*grown));
+		list->names = grown;
+		list->cap = cap;
+	}
+	const char *name = arena_strndup(lib->arena, file, n - 5);
+	if (!name)
+		return false;
+	list->names[list->count++] = name;
+	return true;
+}
+
+bool library_names(library *lib, lib_kind kind, const char *const **names,
+		   size_t *count)
+{
+	name_list *list = &lib->listed[kind];
+	for (folder *f = lib->folders; f && !list->listed; f = f->next) {
+		char *path = join(lib->arena, f->path, NULL, kind_folder[kind]);
+		DIR *dir = path ? opendir(path) : NULL;
+		if (!path)
+			return false;
+		for (struct dirent *e; dir && (e = readdir(dir));) {
+			if (!add_name(lib, list, e->d_name)) {
+				closedir(dir);
+				return false;
+			}
+		}
+		if (dir)
+			closedir(dir);
+	}
+	list->listed = true;
+	*names = list->names;
+	*count = list->count;
+	return true;
 }

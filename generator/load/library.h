@@ -31,6 +31,11 @@ bool library_has(library *lib, lib_kind kind, const char *name);
 const ynode *library_find(library *lib, lib_kind kind, const char *name,
 			  bool *failed);
 
+/* Every NAME with a KIND/NAME.yaml in some folder (for suggestions); the
+ * array is borrowed from the library. False when out of memory. */
+bool library_names(library *lib, lib_kind kind, const char *const **names,
+		   size_t *count);
+
 /* The path of a file in the first folder (of `first`, then the library
  * folders, then `last`) that has it, or NULL. */
 const char *library_find_file(library *lib, const char *first,

@@ -58,8 +58,13 @@ const ynode *loader_read(loader *l, lib_kind kind, const char *name,
 	if (failed)
 		return NULL;
 	if (!root) {
-		diag_error(l->d, ynode_pos(ref), "unknown %s '%s'",
-			   lib_kind_name(kind), name);
+		const char *const *known = NULL;
+		size_t count = 0;
+		char hint[DIAG_HINT_MAX];
+		library_names(l->lib, kind, &known, &count);
+		diag_error(l->d, ynode_pos(ref), "unknown %s '%s'%s",
+			   lib_kind_name(kind), name,
+			   diag_hint(hint, name, known, count));
 		return NULL;
 	}
 	if (root->kind != YNODE_MAPPING) {

@@ -411,14 +411,9 @@ static bool check_key(const ynode *map, size_t i, const char *what,
 	for (size_t j = 0; j < n && !listed; j++)
 		listed = strcmp(k->text, known[j]) == 0;
 	if (!listed) {
-		const char *close = diag_suggest(k->text, known, n);
-		if (close)
-			diag_error(d, ynode_pos(k),
-				   "unknown key '%.64s' in %s; did you mean '%s'?",
-				   k->text, what, close);
-		else
-			diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s",
-				   k->text, what);
+		char hint[DIAG_HINT_MAX];
+		diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s%s", k->text,
+			   what, diag_hint(hint, k->text, known, n));
 		return false;
 	}
 	for (size_t j = 0; j < i; j++) {

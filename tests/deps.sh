@@ -1,0 +1,16 @@
+#!/bin/sh
+# Installs, through apt-get, the Debian packages choreo's build, tests and demo
+# need, when one of them is missing. Needs root (or sudo) only when it installs.
+set -e
+packages="build-essential libyaml-dev libcmocka-dev pkg-config povray parallel ffmpeg imagemagick"
+missing=""
+for p in $packages; do
+	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
+		missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+echo "choreo: installing$missing" >&2
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends $missing >/dev/null

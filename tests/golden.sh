@@ -1,0 +1,42 @@
+#!/bin/sh
+# Golden tests, the git t4013 way: each case of tests/golden.list is a command
+# line and an expected file in golden/, compared with `diff -u`.
+#   tests/golden.sh CHOREO            compare
+#   tests/golden.sh --update CHOREO   rewrite golden/ (read the diff afterwards)
+update=0
+if [ "$1" = "--update" ]; then update=1; shift; fi
+choreo=${1:?usage: golden.sh [--update] CHOREO}
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+passed=0 failed=0
+while read -r name args; do
+	case "$name" in ''|'#'*) continue ;; esac
+	# shellcheck disable=SC2086 # the arguments are words on purpose
+	if ! "$choreo" $args >"$tmp/out" 2>"$tmp/err"; then
+		echo "golden: FAIL $name: choreo $args failed:"; cat "$tmp/err"
+		failed=$((failed + 1)); continue
+	fi
+	if [ $update = 1 ]; then
+		cp "$tmp/out" "golden/$name"; continue
+	fi
+	if [ ! -f "golden/$name" ]; then
+		echo "golden: FAIL $name: golden/$name is missing; run 'make golden' and read it"
+		failed=$((failed + 1))
+	elif diff -u "golden/$name" "$tmp/out" >"$tmp/diff"; then
+		passed=$((passed + 1))
+	else
+		echo "golden: FAIL $name: output differs from golden/$name:"
+		head -n 40 "$tmp/diff"
+		failed=$((failed + 1))
+	fi
+done < tests/golden.list
+[ $update = 1 ] && { echo "golden: rewrote golden/; read 'git diff golden' before committing"; exit $failed; }
+# The same input gives the same bytes: every frame of every example, twice.
+for c in choreos/*.yaml; do
+	"$choreo" -q -o "$tmp/a" "$c" && "$choreo" -q -o "$tmp/b" "$c" || { failed=$((failed + 1)); continue; }
+	if diff -r "$tmp/a" "$tmp/b" >/dev/null; then passed=$((passed + 1)); else
+		echo "golden: FAIL two runs of $c differ"; failed=$((failed + 1)); fi
+	rm -rf "$tmp/a" "$tmp/b"
+done
+echo "golden: $passed passed, $failed failed"
+[ $failed = 0 ]
