@@ -37,7 +37,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test unit golden-test povray-test golden demo asan install clean deps
+.PHONY: all test golden demo asan fuzz install clean deps
 
 all: $(BUILD)/choreo
 
@@ -83,3 +83,17 @@ clean:
 	rm -rf build
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+
+# libFuzzer over the loader and the scene writer (clang), seeded with every
+# example and every bad input; crashers land in build/fuzz/ to become cases.
+FUZZ_SECONDS ?= 300
+FUZZ_FLAGS := -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+fuzz: deps
+	@mkdir -p build/fuzz/corpus tests/fuzz/work
+	@ln -sfn ../../../choreos/library tests/fuzz/work/library
+	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \
+		-o build/fuzz/fuzz_load tests/fuzz/fuzz_load.c $(LIB_SRC) -lyaml -lm
+	cp choreos/*.yaml build/fuzz/corpus/
+	-cp tests/bad/*.yaml build/fuzz/corpus/ 2>/dev/null
+	build/fuzz/fuzz_load -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
+		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions

@@ -61,6 +61,8 @@ void arena_free(arena *a)
 
 void *arena_alloc(arena *a, size_t size)
 {
+	if (refused())
+		return NULL;
 	size = (size + align - 1) & ~(size_t)(align - 1);
 	if (size == 0)
 		size = align;
@@ -69,7 +71,7 @@ void *arena_alloc(arena *a, size_t size)
 		size_t want = size > chunk_size ? size : chunk_size;
 		if (want > SIZE_MAX - sizeof(*c))
 			return NULL;
-		c = xmalloc(sizeof(*c) + want);
+		c = malloc(sizeof(*c) + want);
 		if (!c)
 			return NULL;
 		c->size = want;

@@ -6,8 +6,8 @@
  * arena_free takes NULL.
  *
  * The test hook: arena_fail_after(n) makes the n-th allocation from now fail
- * (every arena and every xmalloc), so tests can walk the out-of-memory paths;
- * arena_fail_after(0) turns it off.
+ * (every arena_alloc and every xmalloc/xrealloc call counts), so tests can walk
+ * every out-of-memory path; arena_fail_after(0) turns it off.
  */
 #ifndef CHOREO_ARENA_H
 #define CHOREO_ARENA_H

@@ -1,5 +1,6 @@
 #include "info.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 #include "numfmt.h"
@@ -97,6 +98,42 @@ static void add_character(json *j, const character *c)
 	add(j, "]}");
 }
 
+/* Appends a to the distinct actions seen so far, unless it is there. */
+static bool note_action(const action ***seen, size_t *count, const action *a)
+{
+	for (size_t i = 0; i < *count; i++)
+		if ((*seen)[i] == a)
+			return true;
+	const action **grown = xrealloc(*seen, (*count + 1) * sizeof(*grown));
+	if (!grown)
+		return false;
+	grown[(*count)++] = a;
+	*seen = grown;
+	return true;
+}
+
+/* Every action used, once, in order of first use. */
+static void add_actions(json *j, const model *m)
+{
+	const action **seen = NULL;
+	size_t count = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		for (size_t p = 0; p < ch->part_count; p++) {
+			const script *s = &ch->parts[p].script;
+			for (size_t k = 0; k < s->count && j->ok; k++)
+				j->ok = note_action(&seen, &count, s->actions[k]);
+		}
+	}
+	add(j, "  \"actions\": [");
+	for (size_t i = 0; i < count; i++) {
+		add(j, i ? ", " : "");
+		add_string(j, seen[i]->name);
+	}
+	add(j, "]\n");
+	free(seen);
+}
+
 bool info_json(textbuf *b, const model *m)
 {
 	json j = {b, true};
@@ -123,6 +160,8 @@ bool info_json(textbuf *b, const model *m)
 		add(&j, c ? ",\n" : "\n");
 		add_character(&j, &m->characters[c]);
 	}
-	add(&j, "\n  ]\n}\n");
+	add(&j, "\n  ],\n");
+	add_actions(&j, m);
+	add(&j, "}\n");
 	return j.ok;
 }

@@ -313,7 +313,8 @@ model *choreo_load(const char *path, const load_options *o, diag_list *d)
 		ok = library_add_folder(l.lib, o->library_folders[i]) ||
 		     loader_out_of_memory(&l);
 	const char *beside = ok ? folder_of(scratch, path) : NULL;
-	ok = ok && beside && (m->basename = base_name(out, path));
+	if (ok && (!beside || !(m->basename = base_name(out, path))))
+		ok = loader_out_of_memory(&l);
 	const ynode *root = ok ? ydoc_read(scratch, path, d) : NULL;
 	if (root && root->kind != YNODE_MAPPING) {
 		diag_error(d, ynode_pos(root), "a choreography file must be a mapping");

@@ -1,0 +1,48 @@
+/*
+ * libFuzzer entry: the bytes are a choreography file beside the examples'
+ * library (tests/fuzz/work/library -> choreos/library). A model that loads is
+ * posed and written at its first and last frame, as text and as poses.
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include "../../generator/emit/povtext.h"
+#include "../../generator/eval/pose.h"
+#include "../../generator/load/choreo.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static const char input_path[] = "tests/fuzz/work/input.yaml";
+
+static void exercise(const model *m)
+{
+	pose *p = pose_new(m);
+	textbuf text = {NULL, 0, 0};
+	long frames[2] = {0, m->frames - 1};
+	for (int i = 0; p && i < 2; i++) {
+		pose_frame(p, (double)frames[i]);
+		povtext_frame(&text, p, frames[i]);
+		povtext_poses(&text, p, frames[i]);
+	}
+	textbuf_free(&text);
+	pose_free(p);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	FILE *f = fopen(input_path, "wb");
+	if (!f)
+		abort();
+	fwrite(data, 1, size, f);
+	fclose(f);
+	load_options o = {NULL, 0, "shapes", false};
+	diag_list *d = diag_new();
+	model *m = choreo_load(input_path, &o, d);
+	if (m)
+		exercise(m);
+	model_free(m);
+	diag_free(d);
+	return 0;
+}

@@ -1,0 +1,74 @@
+/*
+ * Out of memory: the n-th allocation fails, for every n of a small load, and
+ * every time the result is a clean error (or, once n passes the load's last
+ * allocation, a model), never a crash or a leak (make asan checks the leaks).
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include "../../generator/emit/povtext.h"
+#include "../../generator/eval/pose.h"
+#include "../../generator/load/choreo.h"
+
+static const load_options options = {NULL, 0, "shapes", false};
+
+/* Loads, poses and writes one frame with allocation n failing; true once the
+ * whole run needed fewer than n allocations. */
+static bool run_failing_at(const char *path, unsigned long n)
+{
+	arena_fail_after(n);
+	diag_list *d = diag_new();
+	if (!d) {
+		arena_fail_after(0);
+		return false;
+	}
+	model *m = choreo_load(path, &options, d);
+	bool clean = m ? diag_count(d) == 0 : diag_count(d) > 0;
+	assert_true(clean);
+	bool finished = false;
+	if (m) {
+		pose *p = pose_new(m);
+		textbuf text = {NULL, 0, 0};
+		if (p) {
+			pose_frame(p, 3);
+			finished = povtext_frame(&text, p, 3);
+		}
+		textbuf_free(&text);
+		pose_free(p);
+	}
+	model_free(m);
+	diag_free(d);
+	arena_fail_after(0);
+	return finished;
+}
+
+static void every_allocation_of_arm_fails_cleanly(void **state)
+{
+	(void)state;
+	unsigned long n = 1;
+	while (!run_failing_at("choreos/arm.yaml", n))
+		assert_true(++n < 100000);
+	assert_true(n > 20); /* the hook really was reached */
+}
+
+static void every_allocation_of_walk_fails_cleanly(void **state)
+{
+	(void)state;
+	unsigned long n = 1;
+	while (!run_failing_at("choreos/walk.yaml", n))
+		assert_true(++n < 1000000);
+	assert_true(n > 100);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(every_allocation_of_arm_fails_cleanly),
+		cmocka_unit_test(every_allocation_of_walk_fails_cleanly),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
