@@ -62,6 +62,7 @@ deps:
 test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
+	@tests/bad.sh $(BUILD)/choreo
 	@tests/povray.sh $(BUILD)/choreo
 
 golden: all

@@ -40,7 +40,6 @@ typedef struct {
 	const char *output;
 	const char *libraries[MAX_LIBRARIES];
 	size_t library_count;
-	const char *frames_text;
 	frame_range ranges[MAX_RANGES];
 	size_t range_count;
 	mode mode;
@@ -85,34 +84,56 @@ static bool read_long(const char *s, const char **end, long *out)
 	return true;
 }
 
-static bool parse_range(const char *s, const char **end, frame_range *r)
+static const char frame_forms[] = "write 12, 0-95, 0-95/4 or 0,12,37";
+
+/* NULL, or what is wrong with the item at s. */
+static const char *parse_range(const char *s, const char **end, frame_range *r)
 {
 	if (!read_long(s, &s, &r->first))
-		return false;
+		return frame_forms;
 	r->last = r->first;
 	r->step = 1;
 	if (*s == '-' && !read_long(s + 1, &s, &r->last))
-		return false;
-	if (*s == '/' && (!read_long(s + 1, &s, &r->step) || r->step < 1))
-		return false;
+		return frame_forms;
+	if (*s == '/' && !read_long(s + 1, &s, &r->step))
+		return frame_forms;
 	*end = s;
-	return r->last >= r->first;
+	if (r->step < 1)
+		return "a step must be at least 1";
+	if (r->last < r->first)
+		return "a range must not run backward";
+	return NULL;
 }
 
-static bool parse_frames(options *o, const char *text)
+/* NULL, or what is wrong with the list. */
+static const char *parse_frames(options *o, const char *text)
 {
 	const char *s = text;
 	o->range_count = 0;
 	for (;;) {
 		if (o->range_count == MAX_RANGES)
-			return false;
-		if (!parse_range(s, &s, &o->ranges[o->range_count++]))
-			return false;
+			return "more than 4096 items";
+		const char *why = parse_range(s, &s, &o->ranges[o->range_count++]);
+		if (why)
+			return why;
 		if (*s == '\0')
-			return true;
+			return NULL;
 		if (*s++ != ',')
-			return false;
+			return frame_forms;
 	}
+}
+
+static int frames_error(const char *text, const char *why)
+{
+	fprintf(stderr, "choreo: error: bad frame list '%s': %s\ntry 'choreo --help'\n",
+		text, why);
+	return EXIT_USAGE;
+}
+
+static bool is_folder(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
 static long frames_asked(const options *o)
@@ -143,20 +164,22 @@ static int parse_options(int argc, char **argv, options *o)
 	};
 	opterr = 0;
 	int c;
-	while ((c = getopt_long(argc, argv, "+:o:L:f:qvh", longs, NULL)) != -1) {
+	while ((c = getopt_long(argc, argv, ":o:L:f:qvh", longs, NULL)) != -1) {
 		switch (c) {
 		case 'o': o->output = optarg; break;
 		case 'L':
 			if (o->library_count == MAX_LIBRARIES)
 				return usage_error("more than 64 -L folders%s", "");
+			if (!is_folder(optarg))
+				return usage_error("library folder '%s' does not exist", optarg);
 			o->libraries[o->library_count++] = optarg;
 			break;
-		case 'f':
-			o->frames_text = optarg;
-			if (!parse_frames(o, optarg))
-				return usage_error("bad frame list '%s' (12 | 0-95 | 0-95/4 | 0,12,37)",
-						   optarg);
+		case 'f': {
+			const char *why = parse_frames(o, optarg);
+			if (why)
+				return frames_error(optarg, why);
 			break;
+		}
 		case OPT_STDOUT: o->mode = MODE_STDOUT; break;
 		case OPT_CHECK: o->mode = MODE_CHECK; break;
 		case OPT_POSES: o->mode = MODE_POSES; break;

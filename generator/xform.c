@@ -136,10 +136,12 @@ affine affine_roll_tilt_swivel(double roll, double tilt, double swivel)
 affine affine_align_y(vec3 d)
 {
 	vec3 b = vec3_scale(d, 1.0 / vec3_length(d));
-	if (b.y <= -1.0 || (b.x == 0 && b.z == 0 && b.y < 0))
-		return affine_rotate_z(180);
+	double off_axis = b.x * b.x + b.z * b.z; /* |v|^2 = (1 - c)(1 + c) */
+	if (off_axis == 0)
+		return b.y > 0 ? affine_identity() : affine_rotate_z(180);
 	vec3 v = vec3_cross(vec3_make(0, 1, 0), b);
-	double k = 1.0 / (1.0 + b.y);
+	/* 1 / (1 + c), without its cancellation when c is near -1 */
+	double k = b.y >= 0 ? 1.0 / (1.0 + b.y) : (1.0 - b.y) / off_axis;
 	double col[3][3] = {
 		{1 - k * (v.y * v.y + v.z * v.z), -v.z + k * v.x * v.y,
 		 v.y + k * v.x * v.z},

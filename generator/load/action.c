@@ -14,7 +14,7 @@ static bool read_scale(loader *l, const ynode *n, double to[CH_COUNT])
 {
 	if (n->kind == YNODE_SCALAR) {
 		double s;
-		if (!yread_number_in(n, "scale", 1e-6, 1e9, &s, l->d))
+		if (!yread_positive(n, "scale", &s, l->d))
 			return false;
 		to[CH_SX] = to[CH_SY] = to[CH_SZ] = s;
 		return true;
@@ -166,8 +166,8 @@ static bool read_header(loader *l, const ynode *root, action_source *src)
 	return class_node &&
 	       yread_name(class_node, "class", &src->class_name, l->d) &&
 	       ymap_require(root, "bones", "an action", l->d) &&
-	       (!reference || yread_number_in(reference, "reference", 1e-6, 1e9,
-					      &a->reference, l->d)) &&
+	       (!reference ||
+		yread_positive(reference, "reference", &a->reference, l->d)) &&
 	       (!cyclic || yread_bool(cyclic, "cyclic", &is_cyclic, l->d)) &&
 	       (!advance || yread_vec3(advance, "advance", &a->advance, l->d));
 }

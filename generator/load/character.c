@@ -262,6 +262,21 @@ static bool read_script(loader *l, const ynode *list, const figure *f,
 	return true;
 }
 
+/*
+ * With substitution off, a script for a figure that would have replaced one of
+ * the character's bones is left unused, not an error: the same choreography
+ * serves a check rendering (the thesis: unavailable figures are ignored).
+ */
+static bool would_substitute(const builder *b, const char *figure_name)
+{
+	if (b->substitute)
+		return false;
+	for (size_t i = 0; i < b->bone_count; i++)
+		if (strcmp(b->bones[i].bone->name, figure_name) == 0)
+			return library_has(b->l->lib, LIB_FIGURE, figure_name);
+	return false;
+}
+
 static bool read_scripts(builder *b, const ynode *scripts)
 {
 	loader *l = b->l;
@@ -300,7 +315,7 @@ static bool read_scripts(builder *b, const ynode *scripts)
 				return false;
 			first = first ? first : &part->script;
 		}
-		if (!first) {
+		if (!first && !would_substitute(b, name)) {
 			char hint[DIAG_HINT_MAX];
 			diag_error(l->d, ynode_pos(key),
 				   "the character has no figure '%s'%s", name,

@@ -3,6 +3,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "character.h"
 #include "includes.h"
@@ -20,6 +21,19 @@ static char *folder_of(arena *a, const char *path)
 	if (!slash)
 		return arena_strdup(a, ".");
 	return arena_strndup(a, path, slash == path ? 1 : (size_t)(slash - path));
+}
+
+/* Letters, digits, '_', '-' and '.', not empty: safe in a file name and in a
+ * scene's comment line. */
+static bool is_file_part(const char *s)
+{
+	if (!*s)
+		return false;
+	for (; *s; s++)
+		if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+			    "0123456789_-.", *s))
+			return false;
+	return true;
 }
 
 /* The file's base name without a .yaml or .yml suffix. */
@@ -51,6 +65,12 @@ static bool add_library_folders(loader *l, const ynode *list, const char *beside
 				return loader_out_of_memory(l);
 			snprintf(joined, n, "%s/%s", beside, folder);
 			path = joined;
+		}
+		struct stat st;
+		if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+			diag_error(l->d, ynode_pos(list->items[i]),
+				   "library folder '%s' does not exist", folder);
+			return false;
 		}
 		if (!library_add_folder(l->lib, path))
 			return loader_out_of_memory(l);
@@ -133,6 +153,27 @@ static bool read_includes(loader *l, const ynode *root, const char *beside,
 	return true;
 }
 
+/* The first angle or focal_length written after the other one. */
+static const ynode *second_lens(const ynode *camera_node)
+{
+	const ynode *keys = ymap_get(camera_node, "keys");
+	const ynode *const *items = keys ? (const ynode *const *)keys->items
+					 : &camera_node;
+	size_t count = keys ? keys->count : 1;
+	const char *first = NULL;
+	for (size_t i = 0; i < count; i++) {
+		for (size_t j = 0; j < items[i]->count; j++) {
+			const char *key = ymap_key(items[i], j);
+			if (strcmp(key, "angle") != 0 && strcmp(key, "focal_length") != 0)
+				continue;
+			if (first && strcmp(first, key) != 0)
+				return ymap_key_node(items[i], j);
+			first = key;
+		}
+	}
+	return camera_node;
+}
+
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
@@ -147,7 +188,7 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	if (!read_tracks(l, n, "the camera", fields, 5, NULL, tracks, given))
 		return false;
 	if (given[3] && given[4]) {
-		diag_error(l->d, ynode_pos(n),
+		diag_error(l->d, ynode_pos(second_lens(n)),
 			   "the camera takes angle or focal_length in all its keys, "
 			   "not both");
 		return false;
@@ -315,6 +356,14 @@ model *choreo_load(const char *path, const load_options *o, diag_list *d)
 	const char *beside = ok ? folder_of(scratch, path) : NULL;
 	if (ok && (!beside || !(m->basename = base_name(out, path))))
 		ok = loader_out_of_memory(&l);
+	if (ok && !is_file_part(m->basename)) {
+		diag_pos p = {path, 0, 0};
+		diag_error(d, p,
+			   "the base name '%s' names the frames, so it must have "
+			   "only letters, digits, '_', '-' and '.'",
+			   m->basename);
+		ok = false;
+	}
 	const ynode *root = ok ? ydoc_read(scratch, path, d) : NULL;
 	if (root && root->kind != YNODE_MAPPING) {
 		diag_error(d, ynode_pos(root), "a choreography file must be a mapping");

@@ -77,16 +77,19 @@ static bool read_look(loader *l, const ynode *n, bone *b)
 	    !yread_number_in(specular, "specular", 0, 1, &b->specular, l->d))
 		return false;
 	b->finish_given = diffuse || specular;
+	char hint[DIAG_HINT_MAX];
 	if (!loader_declared(l, b->shape)) {
 		diag_error(l->d, ynode_pos(shape ? shape : n),
-			   "shape '%s' is not declared by any included file",
-			   b->shape);
+			   "shape '%s' is not declared by any included file%s",
+			   b->shape,
+			   diag_hint(hint, b->shape, l->declared, l->declared_count));
 		return false;
 	}
 	if (b->texture && !loader_declared(l, b->texture)) {
 		diag_error(l->d, ynode_pos(texture),
-			   "texture '%s' is not declared by any included file",
-			   b->texture);
+			   "texture '%s' is not declared by any included file%s",
+			   b->texture,
+			   diag_hint(hint, b->texture, l->declared, l->declared_count));
 		return false;
 	}
 	return true;
@@ -116,7 +119,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 	if (extent && !yread_vec3(extent, "extent", &b->extent, l->d))
 		return false;
 	if (radius &&
-	    !yread_number_in(radius, "radius", 1e-6, 1e9, &b->radius, l->d))
+	    !yread_positive(radius, "radius", &b->radius, l->d))
 		return false;
 	if (rotate && !read_rotate(l, rotate, &b->rest))
 		return false;

@@ -117,11 +117,17 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 			return false;
 		}
 		for (size_t j = 0; j < i; j++) {
-			if (strcmp(wanted[j].name, w->name) == 0) {
+			if (strcmp(wanted[j].name, w->name) != 0)
+				continue;
+			if (j == 0)
+				diag_error(l->d, ynode_pos(w->ref),
+					   "include file '%s' is always included; leave "
+					   "it out of include",
+					   w->name);
+			else
 				diag_error(l->d, ynode_pos(w->ref),
 					   "include file '%s' is listed twice", w->name);
-				return false;
-			}
+			return false;
 		}
 		const char *path = library_find_file(l->lib, beside, w->name,
 						     shapes_dir);

@@ -1,5 +1,6 @@
 #include "tracks.h"
 
+#include <stdio.h>
 #include <string.h>
 
 static bool read_value(loader *l, const ynode *n, const field_spec *f,
@@ -139,6 +140,11 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 			return false;
 		}
 		const char **allowed = key_list(l, fields, count, NULL, timing);
+		size_t n_what = strlen(what) + 16;
+		char *key_what = arena_alloc(l->scratch, n_what);
+		if (!key_what)
+			return loader_out_of_memory(l);
+		snprintf(key_what, n_what, "a key of %s", what);
 		key_count = keys->count;
 		key_nodes = (const ynode *const *)keys->items;
 		frames = arena_array(l->scratch, key_count, sizeof(*frames));
@@ -146,7 +152,7 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 		if (!allowed || !frames || !eases)
 			return loader_out_of_memory(l);
 		for (size_t i = 0; i < key_count; i++)
-			if (!read_key_times(l, key_nodes[i], "a key", allowed,
+			if (!read_key_times(l, key_nodes[i], key_what, allowed,
 					    &frames[i], &eases[i],
 					    i ? frames[i - 1] : -1))
 				return false;

@@ -148,7 +148,8 @@ static bool attach(builder *b, ynode *n, size_t weight, yaml_mark_t mark)
 		parent->items = grown;
 		parent->cap = cap;
 	}
-	if (parent->count >= 2 * (size_t)YNODE_MAX_ITEMS) {
+	size_t per_entry = parent->node->kind == YNODE_MAPPING ? 2 : 1;
+	if (parent->count >= per_entry * (size_t)YNODE_MAX_ITEMS) {
 		diag_error(b->d, mark_pos(b, mark),
 			   "more than %d entries in one list or mapping",
 			   YNODE_MAX_ITEMS);
@@ -237,6 +238,13 @@ static bool on_end(builder *b, const yaml_event_t *ev)
 static bool on_alias(builder *b, const yaml_event_t *ev)
 {
 	const char *name = (const char *)ev->data.alias.anchor;
+	for (int i = 0; i < b->depth; i++) {
+		if (b->stack[i].anchor && strcmp(b->stack[i].anchor, name) == 0) {
+			diag_error(b->d, mark_pos(b, ev->start_mark),
+				   "alias '*%s' is used inside the node it names", name);
+			return false;
+		}
+	}
 	anchor_entry *e = find_anchor(b, name);
 	if (!e) {
 		diag_error(b->d, mark_pos(b, ev->start_mark),
@@ -274,10 +282,48 @@ static bool on_event(builder *b, const yaml_event_t *ev)
 	}
 }
 
-static void syntax_error(builder *b, const yaml_parser_t *p)
+/* libyaml's reader reports a byte offset: the line and column it falls on. */
+static yaml_mark_t offset_mark(const unsigned char *text, size_t offset)
+{
+	yaml_mark_t m = {offset, 0, 0};
+	for (size_t i = 0; i < offset; i++) {
+		if (text[i] == '\n') {
+			m.line++;
+			m.column = 0;
+		} else if ((text[i] & 0xc0) != 0x80) {
+			m.column++;
+		}
+	}
+	return m;
+}
+
+static void syntax_error(builder *b, const yaml_parser_t *p,
+			 const unsigned char *text, size_t size)
 {
 	if (p->error == YAML_MEMORY_ERROR) {
 		out_of_memory(b);
+		return;
+	}
+	if (p->error == YAML_READER_ERROR) {
+		size_t at = p->problem_offset < size ? p->problem_offset : size;
+		/* a bad trailing byte is reported where its sequence starts */
+		for (int back = 0; back < 3 && at > 0 && at < size &&
+				   text[at] < 0xc0 && text[at - 1] >= 0x80;
+		     back++)
+			at--;
+		if (at < size)
+			diag_error(b->d, mark_pos(b, offset_mark(text, at)),
+				   "byte 0x%02x is not valid UTF-8; save the file as UTF-8",
+				   text[at]);
+		else
+			diag_error(b->d, mark_pos(b, offset_mark(text, at)),
+				   "the file ends inside a UTF-8 character");
+		return;
+	}
+	size_t at = p->problem_mark.index;
+	if (at < size && text[at] == '\t') {
+		diag_error(b->d, mark_pos(b, p->problem_mark),
+			   "a tab character here; YAML indents with spaces only");
 		return;
 	}
 	const char *problem = p->problem ? p->problem : "malformed YAML";
@@ -288,12 +334,13 @@ static void syntax_error(builder *b, const yaml_parser_t *p)
 		diag_error(b->d, mark_pos(b, p->problem_mark), "%s", problem);
 }
 
-static bool parse_events(builder *b, yaml_parser_t *parser)
+static bool parse_events(builder *b, yaml_parser_t *parser,
+			 const unsigned char *text, size_t size)
 {
 	for (;;) {
 		yaml_event_t ev;
 		if (!yaml_parser_parse(parser, &ev)) {
-			syntax_error(b, parser);
+			syntax_error(b, parser, text, size);
 			return false;
 		}
 		bool ok = on_event(b, &ev);
@@ -325,7 +372,7 @@ ynode *ydoc_read(arena *a, const char *path, diag_list *d)
 	b->path = path;
 	b->d = d;
 	yaml_parser_set_input_string(&parser, text, size);
-	bool ok = parse_events(b, &parser);
+	bool ok = parse_events(b, &parser, text, size);
 	yaml_parser_delete(&parser);
 	while (b->depth > 0)
 		free(b->stack[--b->depth].items);
@@ -518,7 +565,13 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 			   what, n->text);
 		return false;
 	}
-	if (!n->plain || !decimal_syntax(n->text)) {
+	if (!n->plain) {
+		diag_error(d, ynode_pos(n),
+			   "%s must be a number, not the quoted string '%.64s'", what,
+			   n->text);
+		return false;
+	}
+	if (!decimal_syntax(n->text)) {
 		diag_error(d, ynode_pos(n), "%s must be a number, not '%.64s'", what,
 			   n->text);
 		return false;
@@ -546,6 +599,21 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
 		snprintf(his, sizeof(his), "%g", hi);
 		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s",
 			   what, los, his, n->text);
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
+bool yread_positive(const ynode *n, const char *what, double *out,
+		    diag_list *d)
+{
+	double v;
+	if (!yread_number(n, what, &v, d))
+		return false;
+	if (v < 1e-6) {
+		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what,
+			   n->text);
 		return false;
 	}
 	*out = v;
@@ -661,8 +729,12 @@ static bool read_checked(const ynode *n, const char *what, const char **out,
 	if (!yread_string(n, what, out, d))
 		return false;
 	if (strlen(*out) != n->length || !valid(*out)) {
-		diag_error(d, ynode_pos(n), "%s '%.40s%s' is not a %s", what,
-			   *out, strlen(*out) > 40 ? "..." : "", rule);
+		char shown[44];
+		size_t len = n->length > 40 ? 40 : n->length;
+		for (size_t i = 0; i < len; i++) /* a NUL must not cut it short */
+			shown[i] = n->text[i] ? n->text[i] : '?';
+		strcpy(shown + len, n->length > 40 ? "..." : "");
+		diag_error(d, ynode_pos(n), "%s '%s' is not a %s", what, shown, rule);
 		return false;
 	}
 	return true;

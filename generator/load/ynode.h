@@ -74,6 +74,9 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d);
 /* A number in [lo, hi]. */
 bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
 		     double *out, diag_list *d);
+/* A number of at least 1e-6 ("positive": sizes, scales, lengths). */
+bool yread_positive(const ynode *n, const char *what, double *out,
+		    diag_list *d);
 /* A whole number in [0, max]. */
 bool yread_count(const ynode *n, const char *what, long max, long *out,
 		 diag_list *d);

@@ -1,0 +1,2 @@
+# the mistake: a file of comments only
+# (nothing else)

@@ -1,0 +1,2 @@
+// The corpus's stand-in for scenery, for the include cases.
+#declare Stage = plane { y, 0 }

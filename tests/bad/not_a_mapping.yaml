@@ -1,0 +1,3 @@
+# the mistake: the file is a list, not a mapping
+- choreography: not_a_mapping
+- library: [library]

@@ -1,0 +1,213 @@
+/*
+ * diag: `did you mean` suggestions and the one-line diagnostic format.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "../../generator/diag.h"
+
+#define COUNT(a) (sizeof(a) / sizeof((a)[0]))
+
+static const char *const top_keys[] = {"choreography", "library", "fps",
+				       "frames", "image", "background",
+				       "include", "camera", "lights",
+				       "characters"};
+
+static const char *const biped[] = {
+	"pelvis",     "spine",	  "neck",     "head",	  "l_eye",    "r_eye",
+	"l_upperarm", "l_forearm", "l_hand",   "r_upperarm", "r_forearm",
+	"r_hand",     "l_thigh",  "l_calf",   "l_foot",   "r_thigh",  "r_calf",
+	"r_foot"};
+
+static void suggest_transposition(void **state)
+{
+	(void)state;
+	const char *s = diag_suggest("framse", top_keys, COUNT(top_keys));
+	assert_non_null(s);
+	assert_string_equal(s, "frames");
+	s = diag_suggest("lihgts", top_keys, COUNT(top_keys));
+	assert_non_null(s);
+	assert_string_equal(s, "lights");
+}
+
+/* l_hand is one edit away, r_hand two: the closest one wins. */
+static void suggest_closest_of_several(void **state)
+{
+	(void)state;
+	const char *s = diag_suggest("l_hnd", biped, COUNT(biped));
+	assert_non_null(s);
+	assert_string_equal(s, "l_hand");
+	s = diag_suggest("r_forarm", biped, COUNT(biped));
+	assert_non_null(s);
+	assert_string_equal(s, "r_forearm");
+	s = diag_suggest("pelviss", biped, COUNT(biped));
+	assert_non_null(s);
+	assert_string_equal(s, "pelvis");
+}
+
+static void suggest_nothing_for_junk(void **state)
+{
+	(void)state;
+	assert_null(diag_suggest("xyzzy", top_keys, COUNT(top_keys)));
+	assert_null(diag_suggest("q", top_keys, COUNT(top_keys)));
+	assert_null(diag_suggest("xyzzy", biped, COUNT(biped)));
+	assert_null(diag_suggest("q", biped, COUNT(biped)));
+	assert_null(diag_suggest("", biped, COUNT(biped)));
+	assert_null(diag_suggest("framse", top_keys, 0));
+}
+
+/* Two names equally close: no guess. */
+static void suggest_tie_is_null(void **state)
+{
+	(void)state;
+	const char *const animals[] = {"bat", "hat", "rabbit"};
+	assert_null(diag_suggest("cat", animals, COUNT(animals)));
+	/* l_eye and r_eye are both one substitution from x_eye */
+	assert_null(diag_suggest("x_eye", biped, COUNT(biped)));
+	/* but the same name listed twice is not a tie */
+	const char *const twice[] = {"frames", "frames"};
+	const char *s = diag_suggest("framse", twice, COUNT(twice));
+	assert_non_null(s);
+	assert_string_equal(s, "frames");
+}
+
+/* None up to 2 letters, 1 up to 4, 2 up to 8, 3 beyond. */
+static void suggest_distance_grows_with_the_word(void **state)
+{
+	(void)state;
+	const char *const short_names[] = {"ab", "roll", "swivel", "choreography"};
+	assert_null(diag_suggest("ac", short_names, COUNT(short_names)));
+	const char *s = diag_suggest("rol", short_names, COUNT(short_names));
+	assert_non_null(s);
+	assert_string_equal(s, "roll");
+	assert_null(diag_suggest("rxxl", short_names, COUNT(short_names)));
+	s = diag_suggest("swvl", short_names, COUNT(short_names));
+	assert_null(s); /* two deletions from swivel, a 4-letter word allows 1 */
+	s = diag_suggest("swivle", short_names, COUNT(short_names));
+	assert_non_null(s);
+	assert_string_equal(s, "swivel");
+	s = diag_suggest("swvel", short_names, COUNT(short_names));
+	assert_non_null(s);
+	assert_string_equal(s, "swivel");
+	assert_null(diag_suggest("sxxxel", short_names, COUNT(short_names)));
+	s = diag_suggest("chorografy", short_names, COUNT(short_names));
+	assert_non_null(s); /* 10 letters: 3 edits (delete e, ph -> f) */
+	assert_string_equal(s, "choreography");
+	assert_null(diag_suggest("chrogrfy", short_names, COUNT(short_names)));
+}
+
+/* Everything diag_print writes, as one string (caller frees). */
+static char *printed(const diag_list *d)
+{
+	FILE *f = tmpfile();
+	assert_non_null(f);
+	diag_print(d, f);
+	long n = ftell(f);
+	assert_true(n >= 0);
+	rewind(f);
+	char *text = test_malloc((size_t)n + 1);
+	assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
+	text[n] = '\0';
+	fclose(f);
+	return text;
+}
+
+static void error_with_position(void **state)
+{
+	(void)state;
+	diag_list *d = diag_new();
+	assert_non_null(d);
+	assert_int_equal(diag_count(d), 0);
+	diag_pos at = {"walk.yaml", 12, 5};
+	diag_error(d, at, "unknown bone role '%s' in action '%s'; did you mean '%s'?",
+		   "l_hnd", "wave", "l_hand");
+	assert_int_equal(diag_count(d), 1);
+	char *text = printed(d);
+	assert_string_equal(text, "walk.yaml:12:5: error: unknown bone role 'l_hnd' "
+				  "in action 'wave'; did you mean 'l_hand'?\n");
+	test_free(text);
+	diag_free(d);
+}
+
+static void line_zero_is_the_whole_file(void **state)
+{
+	(void)state;
+	diag_list *d = diag_new();
+	diag_pos at = {"library/figures/bobby.yaml", 0, 0};
+	diag_error(d, at, "cannot read '%s'", "bobby.yaml");
+	char *text = printed(d);
+	assert_string_equal(text, "library/figures/bobby.yaml: error: cannot read 'bobby.yaml'\n");
+	test_free(text);
+	diag_free(d);
+}
+
+static void control_characters_print_as_question_marks(void **state)
+{
+	(void)state;
+	diag_list *d = diag_new();
+	diag_pos at = {"x.yaml", 3, 1};
+	diag_error(d, at, "bad name '%s'", "a\tb\nc\rd\x1b[31m\x7f" "e");
+	diag_error(d, at, "kept: caf\xc3\xa9 ~");
+	char *text = printed(d);
+	assert_string_equal(text, "x.yaml:3:1: error: bad name 'a?b?c?d?[31m?e'\n"
+				  "x.yaml:3:1: error: kept: caf\xc3\xa9 ~\n");
+	test_free(text);
+	diag_free(d);
+}
+
+static void errors_print_in_order_one_per_line(void **state)
+{
+	(void)state;
+	diag_list *d = diag_new();
+	char big[3001];
+	memset(big, 'z', 3000);
+	big[3000] = '\0';
+	diag_pos a = {"a.yaml", 1, 2}, b = {"b.yaml", 30, 40}, c = {"c.yaml", 0, 9};
+	diag_error(d, a, "first");
+	diag_error(d, b, "second %d", 2);
+	diag_error(d, c, "third");
+	for (int i = 0; i < 20; i++) /* past any initial capacity */
+		diag_error(d, a, "more %d", i);
+	diag_error(d, b, "%s", big);
+	assert_int_equal(diag_count(d), 24);
+	char *text = printed(d);
+	const char *head = "a.yaml:1:2: error: first\n"
+			   "b.yaml:30:40: error: second 2\n"
+			   "c.yaml: error: third\n"
+			   "a.yaml:1:2: error: more 0\n";
+	assert_memory_equal(text, head, strlen(head));
+	assert_non_null(strstr(text, "a.yaml:1:2: error: more 19\nb.yaml:30:40: error: zzz"));
+	size_t lines = 0;
+	for (const char *p = text; *p; p++)
+		lines += *p == '\n';
+	assert_int_equal(lines, 24);
+	size_t len = strlen(text);
+	const char *tail = strrchr(text, ':');
+	assert_int_equal(strlen(tail), 3000 + 3); /* ": " + the message + "\n" */
+	assert_int_equal(text[len - 1], '\n');
+	test_free(text);
+	diag_free(d);
+	diag_free(NULL);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(suggest_transposition),
+		cmocka_unit_test(suggest_closest_of_several),
+		cmocka_unit_test(suggest_nothing_for_junk),
+		cmocka_unit_test(suggest_tie_is_null),
+		cmocka_unit_test(suggest_distance_grows_with_the_word),
+		cmocka_unit_test(error_with_position),
+		cmocka_unit_test(line_zero_is_the_whole_file),
+		cmocka_unit_test(control_characters_print_as_question_marks),
+		cmocka_unit_test(errors_print_in_order_one_per_line),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,367 @@
+/*
+ * povtext (SPEC 6): the scene text of a frame of tests/unit/fixtures/scene.yaml
+ * and its --poses lines. The expected text was worked out by hand:
+ *
+ *  - frame 7 of 24 fps: time 7/24 = 0.291667;
+ *  - camera keys 0 and 28, the second with ease 1: u = 0.25 eases to 0.15625,
+ *    location x = 3 * 0.15625 = 0.46875; the focal length 18 -> 54 is
+ *    interpolated first (23.625) and converted after:
+ *    2 atan(18 / 23.625) = 74.607897 degrees;
+ *  - character h at <1,0,2>, heading 180 (x -> -x, z -> -z); host's body has
+ *    radius 0.05 and extent <0,1,0>: matrix rows <-0.05,0,0> <0,1,0>
+ *    <0,0,-0.05> <1,0,2>; its gadget bone is replaced by figure gadget, whose
+ *    g_base swivels 90 inside gadget's tilt of 90: rows <0,0,-0.05>
+ *    <0.3,0,0> <0,-0.05,0> and pivot <1,1,2>; g_top the same turned rows with
+ *    length 0.2 at pivot <1.3,1,2>; the leg points down (align: 180 about z);
+ *  - character t: a Box of radius 0.25 along +z, length 0.5 (align: 90 about
+ *    x) with texture T_Fixture; its hidden and zero-length bones draw nothing.
+ */
+#include <ctype.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "../../generator/diag.h"
+#include "../../generator/emit/povtext.h"
+#include "../../generator/eval/pose.h"
+#include "../../generator/load/choreo.h"
+
+#ifndef CHOREO_VERSION
+#error "the tests are built with the Makefile's -DCHOREO_VERSION"
+#endif
+
+#define SCENE "tests/unit/fixtures/scene.yaml"
+
+typedef struct {
+	model *m;
+	pose *p;
+	textbuf b;
+} fixture;
+
+static int setup(void **state)
+{
+	fixture *f = calloc(1, sizeof(*f));
+	diag_list *d = diag_new();
+	if (!f || !d)
+		return -1;
+	load_options o = {NULL, 0, "shapes", false};
+	f->m = choreo_load(SCENE, &o, d);
+	if (!f->m) {
+		diag_print(d, stderr);
+		diag_free(d);
+		free(f);
+		return -1;
+	}
+	diag_free(d);
+	f->p = pose_new(f->m);
+	if (!f->p)
+		return -1;
+	*state = f;
+	return 0;
+}
+
+static int teardown(void **state)
+{
+	fixture *f = *state;
+	textbuf_free(&f->b);
+	pose_free(f->p);
+	model_free(f->m);
+	free(f);
+	return 0;
+}
+
+/* The text of a frame, NUL-terminated (caller frees with test_free). */
+static char *frame_text(fixture *f, long frame, bool poses)
+{
+	pose_frame(f->p, (double)frame);
+	bool ok = poses ? povtext_poses(&f->b, f->p, frame)
+			: povtext_frame(&f->b, f->p, frame);
+	assert_true(ok);
+	char *s = test_malloc(f->b.length + 1);
+	memcpy(s, f->b.data, f->b.length);
+	s[f->b.length] = '\0';
+	assert_int_equal(strlen(s), f->b.length); /* no NUL inside */
+	return s;
+}
+
+/* Splits s in place at newlines; the text must end with one. */
+static size_t split_lines(char *s, char **lines, size_t max)
+{
+	size_t n = 0;
+	assert_true(s[0] != '\0');
+	assert_int_equal(s[strlen(s) - 1], '\n');
+	for (char *p = s; *p;) {
+		char *nl = strchr(p, '\n');
+		assert_non_null(nl);
+		*nl = '\0';
+		assert_true(n < max);
+		lines[n++] = p;
+		p = nl + 1;
+	}
+	return n;
+}
+
+static void expect_line(char **lines, size_t n, size_t i, const char *want)
+{
+	assert_true(i < n);
+	if (strcmp(lines[i], want) != 0)
+		fail_msg("line %zu:\n  got  %s\n  want %s", i + 1, lines[i], want);
+}
+
+static const char *const bone_names[] = {
+	"h/host/body", "h/gadget/g_base", "h/gadget/g_top", "h/host/leg",
+	"t/tex/block"};
+static const char *const bone_shapes[] = {"Limb", "Limb", "Limb", "Limb", "Box"};
+static const char *const bone_matrices[] = {
+	"-0.05, 0, 0, 0, 1, 0, 0, 0, -0.05, 1, 0, 2",
+	"0, 0, -0.05, 0.3, 0, 0, 0, -0.05, 0, 1, 1, 2",
+	"0, 0, -0.05, 0.2, 0, 0, 0, -0.05, 0, 1.3, 1, 2",
+	"0.05, 0, 0, 0, -1, 0, 0, 0, -0.05, 1, 0, 2",
+	"0.25, 0, 0, 0, 0, 0.5, 0, -0.25, 0, 0, 0, 0"};
+
+/* SPEC 6's order: comments, #version, global_settings, includes, background,
+ * camera, lights, then per drawn bone its comment and its object. */
+static void frame_sections_in_order(void **state)
+{
+	fixture *f = *state;
+	char *s = frame_text(f, 7, false);
+	char *lines[64];
+	size_t n = split_lines(s, lines, 64);
+	assert_int_equal(n, 12 + 2 * 5);
+	expect_line(lines, n, 0, "// choreo " CHOREO_VERSION);
+	expect_line(lines, n, 1, "// choreography scene");
+	expect_line(lines, n, 2, "// frame 7");
+	expect_line(lines, n, 3, "// time 0.291667");
+	expect_line(lines, n, 4, "#version 3.7;");
+	expect_line(lines, n, 5, "global_settings { assumed_gamma 1.0 }");
+	expect_line(lines, n, 6, "#include \"choreo_shapes.inc\"");
+	expect_line(lines, n, 7, "#include \"extra.inc\"");
+	expect_line(lines, n, 8, "background { color rgb <0.25, 0.5, 0.75> }");
+	expect_line(lines, n, 9,
+		    "camera { perspective location <0.46875, 1.5, -6> sky <0, 1, 0> "
+		    "right x*image_width/image_height angle 74.607897 "
+		    "look_at <0, 1, 0> }");
+	expect_line(lines, n, 10, "light_source { <-4, 6, -5> color rgb <1, 1, 1> }");
+	expect_line(lines, n, 11, "light_source { <5, 3, -4> color rgb <0.4, 0.4, 0.45> }");
+	for (size_t i = 0; i < 5; i++) {
+		char want[256];
+		snprintf(want, sizeof(want), "// bone %s", bone_names[i]);
+		expect_line(lines, n, 12 + 2 * i, want);
+		const char *object = lines[13 + 2 * i];
+		snprintf(want, sizeof(want), "object { %s matrix <%s> texture { ",
+			 bone_shapes[i], bone_matrices[i]);
+		if (strncmp(object, want, strlen(want)) != 0)
+			fail_msg("line %zu:\n  got  %s\n  want %s...", 14 + 2 * i,
+				 object, want);
+		size_t len = strlen(object);
+		assert_true(len > 4);
+		assert_string_equal(object + len - 3, "} }");
+	}
+	/* the replaced bone, the hidden one and the zero-length one: no object */
+	assert_null(strstr(s, "h/host/gadget"));
+	assert_null(strstr(s, "antenna"));
+	assert_null(strstr(s, "hidden"));
+	assert_null(strstr(s, "/dot"));
+	test_free(s);
+}
+
+static void frame_textures(void **state)
+{
+	fixture *f = *state;
+	char *s = frame_text(f, 7, false);
+	char *lines[64];
+	size_t n = split_lines(s, lines, 64);
+	assert_int_equal(n, 22);
+	assert_non_null(strstr(lines[13], "pigment { color rgb <0.9, 0.1, 0.2> }"));
+	assert_non_null(strstr(lines[13], "diffuse 0.6"));
+	assert_non_null(strstr(lines[15], "pigment { color rgb <0.8, 0.8, 0.8> }"));
+	assert_non_null(strstr(lines[21], "texture { T_Fixture"));
+	assert_null(strstr(lines[21], "pigment"));
+	test_free(s);
+}
+
+/* Focal lengths are interpolated, then converted: 2 atan(18 / f). */
+static void camera_angle_from_focal_length(void **state)
+{
+	fixture *f = *state;
+	char *s0 = frame_text(f, 0, false);
+	/* f = 18: 2 atan(1) = 90 */
+	assert_non_null(strstr(s0, "location <0, 1.5, -6> sky <0, 1, 0> right "
+				   "x*image_width/image_height angle 90 look_at <0, 1, 0> }"));
+	assert_non_null(strstr(s0, "// frame 0\n// time 0\n"));
+	test_free(s0);
+	char *s28 = frame_text(f, 28, false);
+	/* f = 54: 2 atan(1/3) = 36.8698976 */
+	assert_non_null(strstr(s28, "location <3, 1.5, -6> sky <0, 1, 0> right "
+				    "x*image_width/image_height angle 36.869898 look_at"));
+	assert_non_null(strstr(s28, "// frame 28\n// time 1.166667\n"));
+	test_free(s28);
+}
+
+/*
+ * Every number token: no "-0" (nor "-0.000"), no exponent, no trailing zero
+ * after a point, no trailing point. Identifiers with digits are skipped, and so
+ * are the fixed header lines ("// choreo 0.1.0", "#version 3.7;", "1.0").
+ */
+static const char *number_problem(const char *line)
+{
+	static char why[160];
+	if (strncmp(line, "// choreo ", 10) == 0 || strncmp(line, "#version", 8) == 0 ||
+	    strncmp(line, "global_settings", 15) == 0)
+		return NULL;
+	for (const char *p = line; *p; p++) {
+		bool start = (isdigit((unsigned char)*p) ||
+			      (*p == '-' && isdigit((unsigned char)p[1])));
+		if (!start || (p > line && (isalnum((unsigned char)p[-1]) ||
+					    p[-1] == '_' || p[-1] == '.')))
+			continue;
+		const char *q = p;
+		bool negative = *q == '-';
+		if (negative)
+			q++;
+		bool nonzero = false;
+		while (isdigit((unsigned char)*q))
+			nonzero |= *q++ != '0';
+		const char *point = NULL;
+		if (*q == '.') {
+			point = q++;
+			while (isdigit((unsigned char)*q))
+				nonzero |= *q++ != '0';
+		}
+		int len = (int)(q - p);
+		const char *what = NULL;
+		if (negative && !nonzero)
+			what = "negative zero";
+		else if (*q == 'e' || *q == 'E')
+			what = "exponent after";
+		else if (point && (q == point + 1 || q[-1] == '0'))
+			what = "untrimmed";
+		else if (point && q - point - 1 > 6)
+			what = "more than 6 decimals";
+		if (what) {
+			snprintf(why, sizeof(why), "%s '%.*s'", what, len, p);
+			return why;
+		}
+		p = q - 1;
+	}
+	return NULL;
+}
+
+static void numbers_are_plain(void **state)
+{
+	fixture *f = *state;
+	for (long frame = 0; frame < f->m->frames; frame++) {
+		for (int poses = 0; poses < 2; poses++) {
+			char *s = frame_text(f, frame, poses);
+			char *lines[64];
+			size_t n = split_lines(s, lines, 64);
+			for (size_t i = 0; i < n; i++) {
+				const char *why = number_problem(lines[i]);
+				if (why)
+					fail_msg("frame %ld: %s in: %s", frame, why, lines[i]);
+			}
+			test_free(s);
+		}
+	}
+	/* the checker itself catches what it is for, and only that */
+	const char *const bad[] = {"<-0, 1, 2>", "x -0.000 y", "1e-07", "<1, 2.5E3>",
+				   "0.50", "3. ", "1.0000001", "7 a/b/c -0"};
+	for (size_t i = 0; i < sizeof(bad) / sizeof(bad[0]); i++)
+		if (!number_problem(bad[i]))
+			fail_msg("the checker misses \"%s\"", bad[i]);
+	const char *const good[] = {"<-0.05, 0, 10>", "// bone a2/b_3/c-0x", "1.000001",
+				    "global_settings { assumed_gamma 1.0 }", "-1 0.5 -100"};
+	for (size_t i = 0; i < sizeof(good) / sizeof(good[0]); i++)
+		if (number_problem(good[i]))
+			fail_msg("the checker rejects \"%s\": %s", good[i],
+				 number_problem(good[i]));
+}
+
+/* --poses: `FRAME CHARACTER/FIGURE/BONE` and the 12 numbers, space-separated. */
+static void poses_lines(void **state)
+{
+	fixture *f = *state;
+	char *s = frame_text(f, 7, true);
+	char *lines[16];
+	size_t n = split_lines(s, lines, 16);
+	assert_int_equal(n, 5);
+	for (size_t i = 0; i < 5; i++) {
+		char want[256], numbers[128];
+		size_t k = 0;
+		for (const char *c = bone_matrices[i]; *c; c++)
+			if (*c != ',')
+				numbers[k++] = *c;
+		numbers[k] = '\0';
+		snprintf(want, sizeof(want), "7 %s %s", bone_names[i], numbers);
+		expect_line(lines, n, i, want);
+	}
+	test_free(s);
+}
+
+/* The poses of any frame are the scene text's bones, names and numbers. */
+static void poses_follow_the_scene_text(void **state)
+{
+	fixture *f = *state;
+	const long frames[] = {0, 3, 7, 28};
+	for (size_t j = 0; j < 4; j++) {
+		char *scene = frame_text(f, frames[j], false);
+		char *poses = frame_text(f, frames[j], true);
+		char *sl[64], *pl[16];
+		size_t sn = split_lines(scene, sl, 64);
+		size_t pn = split_lines(poses, pl, 16);
+		assert_int_equal(pn, f->m->drawn_count);
+		assert_int_equal(sn, 12 + 2 * pn);
+		for (size_t i = 0; i < pn; i++) {
+			const char *name = sl[12 + 2 * i] + strlen("// bone ");
+			const char *m = strstr(sl[13 + 2 * i], "matrix <") + strlen("matrix <");
+			const char *end = strchr(m, '>');
+			char want[512];
+			int len = snprintf(want, sizeof(want), "%ld %s ", frames[j], name);
+			for (const char *c = m; c < end; c++)
+				if (*c != ',')
+					want[len++] = *c;
+			want[len] = '\0';
+			expect_line(pl, pn, i, want);
+		}
+		test_free(scene);
+		test_free(poses);
+	}
+}
+
+/* The buffer is reused: each call replaces what was there. */
+static void buffer_is_replaced(void **state)
+{
+	fixture *f = *state;
+	char *a = frame_text(f, 7, false);
+	char *b = frame_text(f, 7, false);
+	assert_string_equal(a, b);
+	char *c = frame_text(f, 7, true);
+	assert_int_equal(c[0], '7');
+	assert_null(strstr(c, "#version"));
+	char *d = frame_text(f, 7, false);
+	assert_string_equal(a, d);
+	test_free(a);
+	test_free(b);
+	test_free(c);
+	test_free(d);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test_setup_teardown(frame_sections_in_order, setup, teardown),
+		cmocka_unit_test_setup_teardown(frame_textures, setup, teardown),
+		cmocka_unit_test_setup_teardown(camera_angle_from_focal_length, setup, teardown),
+		cmocka_unit_test_setup_teardown(numbers_are_plain, setup, teardown),
+		cmocka_unit_test_setup_teardown(poses_lines, setup, teardown),
+		cmocka_unit_test_setup_teardown(poses_follow_the_scene_text, setup, teardown),
+		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup, teardown),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
