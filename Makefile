@@ -37,7 +37,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test golden demo asan fuzz install clean deps
+.PHONY: all test golden demo check-render asan fuzz install clean deps
 
 all: $(BUILD)/choreo
 
@@ -70,6 +70,11 @@ golden: all
 
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
+
+# The six ordinal views as stick figures, CHOREOGRAPHY=... (default the demo).
+CHOREOGRAPHY ?= choreos/walk.yaml
+check-render: deps all
+	@tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
 
 asan:
 	CHOREO_SHAPES=$(CURDIR)/shapes $(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \

@@ -10,12 +10,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "emit/info.h"
 #include "emit/output.h"
 #include "emit/povtext.h"
 #include "eval/pose.h"
+#include "eval/view.h"
 #include "load/choreo.h"
 
 #ifndef CHOREO_VERSION
@@ -44,6 +46,8 @@ typedef struct {
 	size_t range_count;
 	mode mode;
 	bool no_substitute, quiet, verbose;
+	bool stick, has_view;
+	view_side view;
 } options;
 
 static const char usage_text[] =
@@ -56,6 +60,10 @@ static const char usage_text[] =
 	"      --poses           print one line per drawn bone and frame instead\n"
 	"      --info            print a JSON summary\n"
 	"      --no-substitute   turn figure substitution off\n"
+	"      --view VIEW       check rendering from front, back, left, right, top\n"
+	"                        or bottom: an orthographic camera framing every bone\n"
+	"                        over the whole choreography\n"
+	"      --stick           check rendering as stick figures\n"
 	"  -q, --quiet           print nothing but errors\n"
 	"  -v, --verbose         say what was written\n"
 	"  -h, --help            this text\n"
@@ -146,7 +154,8 @@ static long frames_asked(const options *o)
 
 static int parse_options(int argc, char **argv, options *o)
 {
-	enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION };
+	enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
+	       OPT_VIEW, OPT_STICK };
 	static const struct option longs[] = {
 		{"output", required_argument, NULL, 'o'},
 		{"library", required_argument, NULL, 'L'},
@@ -156,6 +165,8 @@ static int parse_options(int argc, char **argv, options *o)
 		{"poses", no_argument, NULL, OPT_POSES},
 		{"info", no_argument, NULL, OPT_INFO},
 		{"no-substitute", no_argument, NULL, OPT_NOSUB},
+		{"view", required_argument, NULL, OPT_VIEW},
+		{"stick", no_argument, NULL, OPT_STICK},
 		{"quiet", no_argument, NULL, 'q'},
 		{"verbose", no_argument, NULL, 'v'},
 		{"help", no_argument, NULL, 'h'},
@@ -185,6 +196,13 @@ static int parse_options(int argc, char **argv, options *o)
 		case OPT_POSES: o->mode = MODE_POSES; break;
 		case OPT_INFO: o->mode = MODE_INFO; break;
 		case OPT_NOSUB: o->no_substitute = true; break;
+		case OPT_VIEW:
+			if (!view_side_named(optarg, &o->view))
+				return usage_error("unknown view '%s' (front, back, left, right, "
+						   "top, bottom)", optarg);
+			o->has_view = true;
+			break;
+		case OPT_STICK: o->stick = true; break;
 		case 'q': o->quiet = true; break;
 		case 'v': o->verbose = true; break;
 		case 'h': fputs(usage_text, stdout); return -1;
@@ -266,6 +284,41 @@ static int emit_stdout(const textbuf *b)
 	return 0;
 }
 
+/* Frames written of total on standard error, when it is a terminal. */
+typedef struct {
+	double last; /* seconds, when the line was last drawn */
+	bool on, drawn;
+} progress;
+
+static double now(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+static void progress_start(progress *p, bool wanted)
+{
+	p->on = wanted && isatty(STDERR_FILENO);
+	p->drawn = false;
+	p->last = now();
+}
+
+static void progress_tick(progress *p, long done, long total)
+{
+	if (!p->on || (done < total && now() - p->last < 0.1))
+		return;
+	p->last = now();
+	p->drawn = true;
+	fprintf(stderr, "\rchoreo: %ld of %ld frames written", done, total);
+}
+
+static void progress_end(progress *p)
+{
+	if (p->drawn)
+		fputs("\n", stderr);
+}
+
 typedef struct {
 	const options *o;
 	const model *m;
@@ -273,15 +326,18 @@ typedef struct {
 	textbuf text;
 	const char *folder;
 	int digits;
-	long written;
+	long written, total;
+	const check_style *style; /* NULL: the scene itself */
+	progress progress;
 } run;
 
 static int one_frame(run *r, long frame)
 {
 	pose_frame(r->pose, (double)frame);
-	bool poses = r->o->mode == MODE_POSES;
-	if (!(poses ? povtext_poses(&r->text, r->pose, frame)
-		    : povtext_frame(&r->text, r->pose, frame))) {
+	bool ok = r->o->mode == MODE_POSES ? povtext_poses(&r->text, r->pose, frame)
+		  : r->style ? povtext_check_frame(&r->text, r->pose, frame, r->style)
+			     : povtext_frame(&r->text, r->pose, frame);
+	if (!ok) {
 		fprintf(stderr, "choreo: error: out of memory\n");
 		return EXIT_OUTPUT;
 	}
@@ -292,6 +348,7 @@ static int one_frame(run *r, long frame)
 	if (!output_write(r->folder, name, r->text.data, r->text.length))
 		return write_error("frame", name);
 	r->written++;
+	progress_tick(&r->progress, r->written, r->total);
 	return 0;
 }
 
@@ -326,10 +383,33 @@ static char *default_output(const model *m)
 	return s;
 }
 
+/* The check rendering's style: the box of the whole choreography frames the
+ * view and sizes the sticks. */
+static check_style check_rendering(const options *o, pose *p, ortho_camera *view)
+{
+	check_style style = {NULL, o->stick, 0.01};
+	box b = view_bounds(p);
+	if (!b.empty)
+		style.stick_radius = 0.004 * vec3_length(vec3_sub(b.hi, b.lo));
+	if (o->has_view) {
+		*view = view_camera(o->view, b, (double)p->model->width / p->model->height);
+		style.view = view;
+	}
+	return style;
+}
+
 static int write_frames(const options *o, const model *m)
 {
-	run r = {o, m, pose_new(m), {NULL, 0, 0}, o->output, frame_digits(m->frames - 1), 0};
+	run r = {o, m, pose_new(m), {NULL, 0, 0}, o->output, frame_digits(m->frames - 1),
+		 0, o->range_count ? frames_asked(o) : m->frames, NULL, {0, false, false}};
 	char *folder = NULL;
+	check_style style;
+	ortho_camera view;
+	if (r.pose && (o->stick || o->has_view)) {
+		style = check_rendering(o, r.pose, &view);
+		r.style = &style;
+	}
+	progress_start(&r.progress, o->mode == MODE_WRITE && !o->quiet);
 	if (!r.folder)
 		r.folder = folder = default_output(m);
 	int status = 0;
@@ -345,6 +425,7 @@ static int write_frames(const options *o, const model *m)
 	} else {
 		status = all_frames(&r);
 	}
+	progress_end(&r.progress);
 	if (status == 0 && o->verbose && o->mode == MODE_WRITE)
 		fprintf(stderr, "choreo: wrote %ld frames to %s\n", r.written, r.folder);
 	textbuf_free(&r.text);

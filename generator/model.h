@@ -88,6 +88,7 @@ typedef struct {
 	const bone *bones; /* depth-first, parents first */
 	size_t bone_count;
 	double patriarch_length; /* |extent| of bones[0] */
+	int ordinal;             /* 0, 1, 2 ... in the order figures were loaded */
 } figure;
 
 /*
@@ -167,6 +168,7 @@ typedef struct {
 	const char *path;
 	const char *text;
 	size_t length;
+	bool declares_shapes; /* declares a shape some bone uses */
 } include_file;
 
 typedef struct {

@@ -44,5 +44,30 @@ case "$changed" in
 *) if [ "$changed" -gt 400 ]; then passed=$((passed + 1)); else
 	fail "walk frame 40 shows the figures in only $changed of 19200 pixels"; fi ;;
 esac
+# Check renderings: each --view (and --stick) renders with every figure inside
+# the picture: the one-pixel border is background only, and the inside is not.
+border_is_background() { # PNG
+	bg=$(convert "$1" -format '%[pixel:p{0,0}]' info:)
+	# white where the picture shows the background, black where a figure is
+	convert "$1" -fuzz 3% -fill white -opaque "$bg" -fill black +opaque white "$tmp/mask.png"
+	border=$(convert "$tmp/mask.png" \( +clone -shave 1x1 -fill white -colorize 100 \
+		-bordercolor black -border 1 \) -compose lighten -composite -format '%[fx:minima]' info:)
+	inside=$(convert "$tmp/mask.png" -shave 1x1 -format '%[fx:minima]' info:)
+	[ "$border" = 1 ] && [ "$inside" = 0 ]
+}
+for view in front back left right top bottom; do
+	for stick in "" --stick; do
+		d="$tmp/view-$view$stick"
+		if ! "$choreo" -q $stick --view "$view" -f 0,40,95 -o "$d" choreos/walk.yaml; then
+			fail "choreo --view $view $stick failed"; continue
+		fi
+		ok=1
+		for f in 0000 0040 0095; do
+			(cd "$d" && povray +Iwalk_$f.pov +W96 +H72 -D +O"$d/$f.png" >"$d/log" 2>&1) || { ok=0; tail -n 5 "$d/log"; }
+			[ $ok = 1 ] && ! border_is_background "$d/$f.png" && { ok=0; echo "povray: $view$stick frame $f touches the border or is empty"; }
+		done
+		if [ $ok = 1 ]; then passed=$((passed + 1)); else fail "--view $view $stick"; fi
+	done
+done
 echo "povray: $passed passed, $failed failed"
 [ $failed = 0 ]

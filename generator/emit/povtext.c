@@ -83,10 +83,10 @@ static void put_bone_path(textbuf *b, const character *c, const character_bone *
 	put(b, cb->bone->name);
 }
 
-static void put_texture(textbuf *b, const bone *bn)
+static void put_texture(textbuf *b, const bone *bn, bool plain)
 {
 	put(b, " texture { ");
-	if (bn->texture) {
+	if (bn->texture && !plain) {
 		put(b, bn->texture);
 		put(b, " ");
 	} else {
@@ -94,7 +94,7 @@ static void put_texture(textbuf *b, const bone *bn)
 		put_vector(b, bn->color);
 		put(b, " } ");
 	}
-	if (!bn->texture || bn->finish_given) {
+	if (!bn->texture || bn->finish_given || plain) {
 		put(b, "finish { diffuse ");
 		put_number(b, bn->diffuse);
 		put(b, " specular ");
@@ -104,7 +104,14 @@ static void put_texture(textbuf *b, const bone *bn)
 	put(b, "}");
 }
 
-static bool put_header(textbuf *b, const pose *p, long frame)
+/* Check renderings include only what the bones' shapes need; sticks nothing. */
+static bool wanted(const include_file *f, const check_style *style)
+{
+	return !style || (!style->stick && f->declares_shapes);
+}
+
+static bool put_header(textbuf *b, const pose *p, long frame,
+		       const check_style *style)
 {
 	const model *m = p->model;
 	size_t room = 1024 + 4 * NUMFMT_MAX + strlen(m->name);
@@ -120,6 +127,8 @@ static bool put_header(textbuf *b, const pose *p, long frame)
 	put_number(b, (double)frame / m->fps);
 	put(b, "\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
 	for (size_t i = 0; i < m->include_count; i++) {
+		if (!wanted(&m->includes[i], style))
+			continue;
 		put(b, "#include \"");
 		put(b, m->includes[i].name);
 		put(b, "\"\n");
@@ -130,21 +139,43 @@ static bool put_header(textbuf *b, const pose *p, long frame)
 	return true;
 }
 
-static bool put_camera_and_lights(textbuf *b, const pose *p)
+static void put_view(textbuf *b, const ortho_camera *v)
+{
+	put(b, "camera { orthographic location ");
+	put_vector(b, v->location);
+	put(b, " sky ");
+	put_vector(b, v->sky);
+	put(b, " right x*");
+	put_number(b, v->width);
+	put(b, " up y*");
+	put_number(b, v->height);
+	put(b, " look_at ");
+	put_vector(b, v->look_at);
+	put(b, " }\nlight_source { ");
+	put_vector(b, v->location);
+	put(b, " color rgb <0.6, 0.6, 0.6> }\n");
+}
+
+static bool put_camera_and_lights(textbuf *b, const pose *p,
+				  const check_style *style)
 {
 	const model *m = p->model;
 	const camera_pose *c = &p->camera;
-	if (!reserve(b, 256 + 10 * NUMFMT_MAX + m->light_count * (64 + 6 * NUMFMT_MAX)))
+	if (!reserve(b, 256 + 16 * NUMFMT_MAX + m->light_count * (64 + 6 * NUMFMT_MAX)))
 		return false;
-	put(b, "camera { perspective location ");
+	if (style && style->view) {
+		put_view(b, style->view);
+	} else {
+		put(b, "camera { perspective location ");
 	put_vector(b, c->location);
 	put(b, " sky ");
 	put_vector(b, c->sky);
-	put(b, " right x*image_width/image_height angle ");
-	put_number(b, c->angle);
-	put(b, " look_at ");
-	put_vector(b, c->look_at);
-	put(b, " }\n");
+		put(b, " right x*image_width/image_height angle ");
+		put_number(b, c->angle);
+		put(b, " look_at ");
+		put_vector(b, c->look_at);
+		put(b, " }\n");
+	}
 	for (size_t i = 0; i < m->light_count; i++) {
 		put(b, "light_source { ");
 		put_vector(b, p->lights[i].location);
@@ -155,11 +186,45 @@ static bool put_camera_and_lights(textbuf *b, const pose *p)
 	return true;
 }
 
-bool povtext_frame(textbuf *b, const pose *p, long frame)
+/* Flat colours for stick figures, one per figure part of a character. */
+static const vec3 stick_colors[] = {
+	{0.9, 0.2, 0.15}, {0.15, 0.45, 0.9}, {0.1, 0.7, 0.25}, {0.95, 0.65, 0.1},
+	{0.6, 0.25, 0.8}, {0.1, 0.7, 0.75}, {0.85, 0.3, 0.6},  {0.45, 0.45, 0.45},
+};
+
+static void put_stick(textbuf *b, const affine *s, int part, double radius)
+{
+	vec3 pivot = vec3_make(s->m[3][0], s->m[3][1], s->m[3][2]);
+	vec3 end = affine_apply(*s, vec3_make(0, 1, 0));
+	const char *flat = " finish { ambient 1 diffuse 0 } }\n";
+	vec3 color = stick_colors[part % (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
+	put(b, "cylinder { ");
+	put_vector(b, pivot);
+	put(b, ", ");
+	put_vector(b, end);
+	put(b, ", ");
+	put_number(b, radius);
+	put(b, " pigment { color rgb ");
+	put_vector(b, color);
+	put(b, " }");
+	put(b, flat);
+	put(b, "sphere { ");
+	put_vector(b, pivot);
+	put(b, ", ");
+	put_number(b, radius * 2);
+	put(b, " pigment { color rgb ");
+	put_vector(b, color);
+	put(b, " }");
+	put(b, flat);
+}
+
+static bool put_scene(textbuf *b, const pose *p, long frame,
+		      const check_style *style)
 {
 	const model *m = p->model;
 	b->length = 0;
-	if (!put_header(b, p, frame) || !put_camera_and_lights(b, p))
+	if (!put_header(b, p, frame, style) ||
+	    !put_camera_and_lights(b, p, style))
 		return false;
 	const affine *shape = p->shapes;
 	for (size_t c = 0; c < m->character_count; c++) {
@@ -172,16 +237,34 @@ bool povtext_frame(textbuf *b, const pose *p, long frame)
 				return false;
 			put(b, "// bone ");
 			put_bone_path(b, ch, cb);
-			put(b, "\nobject { ");
+			put(b, "\n");
+			if (style && style->stick) {
+				put_stick(b, shape++,
+					  ch->parts[cb->part].figure->ordinal,
+					  style->stick_radius);
+				continue;
+			}
+			put(b, "object { ");
 			put(b, cb->bone->shape);
 			put(b, " matrix <");
 			put_matrix(b, shape++, ", ");
 			put(b, ">");
-			put_texture(b, cb->bone);
+			put_texture(b, cb->bone, style != NULL);
 			put(b, " }\n");
 		}
 	}
 	return true;
+}
+
+bool povtext_frame(textbuf *b, const pose *p, long frame)
+{
+	return put_scene(b, p, frame, NULL);
+}
+
+bool povtext_check_frame(textbuf *b, const pose *p, long frame,
+			 const check_style *style)
+{
+	return put_scene(b, p, frame, style);
 }
 
 bool povtext_poses(textbuf *b, const pose *p, long frame)

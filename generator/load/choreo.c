@@ -344,7 +344,7 @@ model *choreo_load(const char *path, const load_options *o, diag_list *d)
 	arena *out = arena_new();
 	arena *scratch = arena_new();
 	model *m = out ? arena_alloc(out, sizeof(*m)) : NULL;
-	loader l = {out, scratch, NULL, d, NULL, NULL, NULL, NULL, 0};
+	loader l = {out, scratch, NULL, d, NULL, NULL, NULL, NULL, NULL, 0, NULL, 0};
 	bool ok = m && scratch && (l.lib = library_new(scratch, d));
 	if (!ok) {
 		diag_pos p = {"choreo", 0, 0};

@@ -85,6 +85,7 @@ static bool read_look(loader *l, const ynode *n, bone *b)
 			   diag_hint(hint, b->shape, l->declared, l->declared_count));
 		return false;
 	}
+	loader_uses_shape(l, b->shape);
 	if (b->texture && !loader_declared(l, b->texture)) {
 		diag_error(l->d, ynode_pos(texture),
 			   "texture '%s' is not declared by any included file%s",
@@ -319,6 +320,7 @@ static const figure_source *parse_figure(loader *l, const char *name,
 	src->figure.bones = bones;
 	src->figure.bone_count = w->count;
 	src->figure.patriarch_length = vec3_length(bones[0].extent);
+	src->figure.ordinal = l->figures_loaded++;
 	src->bone_names = names;
 	return src;
 }

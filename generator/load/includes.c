@@ -16,9 +16,40 @@ static bool is_file_name(const char *s)
 	return true;
 }
 
-/* Appends every `#declare NAME` of text (a POV-Ray identifier) to names. */
+typedef struct {
+	const char **names;
+	size_t *files;
+	size_t count, cap;
+} declarations;
+
+static bool add_declaration(loader *l, declarations *ds, const char *start,
+			    size_t length, size_t file)
+{
+	if (ds->count == ds->cap) {
+		size_t grown = ds->cap ? ds->cap * 2 : 64;
+		const char **names = arena_array(l->scratch, grown, sizeof(*names));
+		size_t *files = arena_array(l->scratch, grown, sizeof(*files));
+		if (!names || !files)
+			return loader_out_of_memory(l);
+		if (ds->count) {
+			memcpy(names, ds->names, ds->count * sizeof(*names));
+			memcpy(files, ds->files, ds->count * sizeof(*files));
+		}
+		ds->names = names;
+		ds->files = files;
+		ds->cap = grown;
+	}
+	const char *name = arena_strndup(l->scratch, start, length);
+	if (!name)
+		return loader_out_of_memory(l);
+	ds->names[ds->count] = name;
+	ds->files[ds->count++] = file;
+	return true;
+}
+
+/* Records every `#declare NAME` of an include file's text. */
 static bool scan_declares(loader *l, const char *text, size_t length,
-			  const char ***names, size_t *count, size_t *cap)
+			  size_t file, declarations *ds)
 {
 	const char *end = text + length;
 	for (const char *p = text; p < end; p++) {
@@ -36,22 +67,9 @@ static bool scan_declares(loader *l, const char *text, size_t length,
 		const char *start = q;
 		while (q < end && (isalnum((unsigned char)*q) || *q == '_'))
 			q++;
-		if (q == start)
-			continue;
-		if (*count == *cap) {
-			size_t grown = *cap ? *cap * 2 : 64;
-			const char **more = arena_array(l->scratch, grown, sizeof(*more));
-			if (!more)
-				return loader_out_of_memory(l);
-			if (*count)
-				memcpy(more, *names, *count * sizeof(*more));
-			*names = more;
-			*cap = grown;
-		}
-		const char *name = arena_strndup(l->scratch, start, (size_t)(q - start));
-		if (!name)
-			return loader_out_of_memory(l);
-		(*names)[(*count)++] = name;
+		if (q != start &&
+		    !add_declaration(l, ds, start, (size_t)(q - start), file))
+			return false;
 	}
 	return true;
 }
@@ -105,8 +123,7 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 		   const char *beside, const char *shapes_dir,
 		   include_file *out)
 {
-	const char **names = NULL;
-	size_t declared = 0, cap = 0;
+	declarations ds = {NULL, NULL, 0, 0};
 	for (size_t i = 0; i < count; i++) {
 		const include_request *w = &wanted[i];
 		if (!is_file_name(w->name)) {
@@ -142,11 +159,12 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 		if (!(out[i].name = arena_strdup(l->out, w->name)))
 			return loader_out_of_memory(l);
 		if (!read_text(l, path, w->ref, &out[i]) ||
-		    !scan_declares(l, out[i].text, out[i].length, &names,
-				   &declared, &cap))
+		    !scan_declares(l, out[i].text, out[i].length, i, &ds))
 			return false;
 	}
-	l->declared = names;
-	l->declared_count = declared;
+	l->declared = ds.names;
+	l->declared_in = ds.files;
+	l->declared_count = ds.count;
+	l->includes = out;
 	return true;
 }

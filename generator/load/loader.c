@@ -48,6 +48,13 @@ bool loader_declared(const loader *l, const char *ident)
 	return false;
 }
 
+void loader_uses_shape(loader *l, const char *ident)
+{
+	for (size_t i = 0; i < l->declared_count; i++)
+		if (strcmp(l->declared[i], ident) == 0)
+			l->includes[l->declared_in[i]].declares_shapes = true;
+}
+
 static const char *const kind_key[] = {"class", "figure", "action"};
 
 const ynode *loader_read(loader *l, lib_kind kind, const char *name,

@@ -30,7 +30,10 @@ typedef struct {
 	diag_list *d;
 	loaded *classes, *figures, *actions;
 	const char *const *declared; /* identifiers the include files declare */
+	const size_t *declared_in;   /* for each, the include file declaring it */
 	size_t declared_count;
+	include_file *includes; /* the model's, while loading */
+	int figures_loaded;
 } loader;
 
 /* The object cached under (list, name), or NULL; *seen tells a cached NULL. */
@@ -41,6 +44,8 @@ bool loader_cache(loader *l, loaded **list, const char *name, void *object);
 bool loader_out_of_memory(loader *l);
 /* True when `ident` is declared by an include file. */
 bool loader_declared(const loader *l, const char *ident);
+/* Marks the include file that declares shape `ident` as one the bones need. */
+void loader_uses_shape(loader *l, const char *ident);
 /* Reads the root of KIND/NAME.yaml, checking its kind key names it. On a
  * missing file reports "unknown KIND 'NAME'" at ref, with a suggestion. */
 const ynode *loader_read(loader *l, lib_kind kind, const char *name,
