@@ -74,6 +74,7 @@ typedef struct {
 	double radius;
 	vec3 rest;           /* roll, tilt, swivel in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
+	affine rest_matrix;  /* the rest orientation as a rotation */
 	const char *shape;   /* POV-Ray identifier */
 	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
 	vec3 color;

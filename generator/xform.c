@@ -71,22 +71,18 @@ affine affine_translate(vec3 t)
 /* Exact values at multiples of 90 degrees keep text free of 6.1e-17 noise. */
 static void cos_sin(double degrees, double *c, double *s)
 {
-	double turns = fmod(degrees, 360.0);
-	if (turns < 0)
-		turns += 360.0;
-	if (turns == 0) {
-		*c = 1, *s = 0;
-	} else if (turns == 90) {
-		*c = 0, *s = 1;
-	} else if (turns == 180) {
-		*c = -1, *s = 0;
-	} else if (turns == 270) {
-		*c = 0, *s = -1;
-	} else {
-		double r = degrees * (pi / 180.0);
-		*c = cos(r);
-		*s = sin(r);
+	double quarters = degrees / 90.0;
+	if (quarters == floor(quarters) && fabs(quarters) < 0x1p52) {
+		static const double cosines[4] = {1, 0, -1, 0};
+		long q = (long)fmod(quarters, 4.0);
+		q = q < 0 ? q + 4 : q;
+		*c = cosines[q];
+		*s = cosines[(q + 3) % 4];
+		return;
 	}
+	double r = degrees * (pi / 180.0);
+	*c = cos(r);
+	*s = sin(r);
 }
 
 /* The matrices below are POV-Ray's own (Compute_Rotation_Transform). */

@@ -1,22 +1,44 @@
 #include "numfmt.h"
 
+#include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 typedef unsigned __int128 u128;
 
+/* "00" "01" ... "99": two digits at a time. */
+static const char pairs[201] =
+	"00010203040506070809101112131415161718192021222324252627282930313233"
+	"34353637383940414243444546474849505152535455565758596061626364656667"
+	"68697071727374757677787980818283848586878889909192939495969798990";
+
 static size_t write_u64(char *out, uint64_t n)
 {
+	if (n < 10) { /* most numbers of a scene */
+		out[0] = (char)('0' + n);
+		return 1;
+	}
+	if (n < 100) {
+		memcpy(out, pairs + 2 * n, 2);
+		return 2;
+	}
 	char digits[20];
-	size_t len = 0;
-	do {
-		digits[len++] = (char)('0' + n % 10);
-		n /= 10;
-	} while (n);
-	for (size_t i = 0; i < len; i++)
-		out[i] = digits[len - 1 - i];
-	return len;
+	size_t at = sizeof(digits);
+	while (n >= 100) {
+		at -= 2;
+		memcpy(digits + at, pairs + 2 * (n % 100), 2);
+		n /= 100;
+	}
+	if (n >= 10) {
+		at -= 2;
+		memcpy(digits + at, pairs + 2 * n, 2);
+	} else {
+		digits[--at] = (char)('0' + n);
+	}
+	memcpy(out, digits + at, sizeof(digits) - at);
+	return sizeof(digits) - at;
 }
 
 /* Appends ".dddddd" without its trailing zeros; nothing for 0. */
@@ -25,10 +47,9 @@ static size_t write_fraction(char *out, uint32_t micros)
 	if (micros == 0)
 		return 0;
 	char digits[6];
-	for (int i = 5; i >= 0; i--) {
-		digits[i] = (char)('0' + micros % 10);
-		micros /= 10;
-	}
+	memcpy(digits, pairs + 2 * (micros / 10000), 2);
+	memcpy(digits + 2, pairs + 2 * (micros / 100 % 100), 2);
+	memcpy(digits + 4, pairs + 2 * (micros % 100), 2);
 	size_t len = 6;
 	while (digits[len - 1] == '0')
 		len--;
@@ -51,8 +72,44 @@ static u128 round_micros(uint64_t mantissa, int shift)
 	return quotient;
 }
 
+/*
+ * |v| * 10^6 rounded, from the double product when that is sure: the product
+ * is within |p| 2^-52 of the exact value, so unless its fraction is that close
+ * to one half, both round the same way. False sends the caller to the exact
+ * path (near midpoints, and for |v| >= 2^52 / 10^6).
+ */
+static bool round_micros_fast(double magnitude, uint64_t *out)
+{
+	double p = magnitude * 1e6;
+	if (!(p < 0x1p52))
+		return false;
+	double whole = floor(p);
+	double fraction = p - whole; /* exact */
+	if (fabs(fraction - 0.5) <= p * 0x1p-50 + 0x1p-60)
+		return false;
+	*out = (uint64_t)whole + (fraction > 0.5);
+	return true;
+}
+
+static size_t write_micros(char *out, int negative, uint64_t micros)
+{
+	if (micros == 0) {
+		out[0] = '0';
+		return 1;
+	}
+	size_t len = 0;
+	if (negative)
+		out[len++] = '-';
+	len += write_u64(out + len, micros / 1000000u);
+	len += write_fraction(out + len, (uint32_t)(micros % 1000000u));
+	return len;
+}
+
 size_t numfmt(char *out, double v)
 {
+	uint64_t fast;
+	if (round_micros_fast(fabs(v), &fast))
+		return write_micros(out, v < 0, fast);
 	uint64_t bits;
 	memcpy(&bits, &v, sizeof(bits));
 	int negative = (int)(bits >> 63);
@@ -67,11 +124,9 @@ size_t numfmt(char *out, double v)
 	else
 		biased = 1;
 	u128 micros = round_micros(mantissa, 1075 - biased);
-	if (micros == 0) {
-		out[0] = '0';
-		return 1;
-	}
-	size_t len = 0;
+	if (micros >> 64 == 0)
+		return write_micros(out, negative, (uint64_t)micros);
+	size_t len = 0; /* beyond 2^64 micros: integer part past 64 bits */
 	if (negative)
 		out[len++] = '-';
 	len += write_u64(out + len, (uint64_t)(micros / 1000000u));

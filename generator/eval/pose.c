@@ -52,17 +52,24 @@ static void pose_camera(camera_pose *out, const camera *c, double frame)
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
 }
 
-/* A bone's frame: scale S, rotate ACTION, rotate REST, translate position + kT. */
+/*
+ * A bone's frame: scale S, rotate ACTION, rotate REST, translate position + kT.
+ * Written out: scaling rows and adding a translation to a rotation give the
+ * same numbers as the general products with their zeros and ones.
+ */
 static affine bone_local(const bone *b, const double ch[CH_COUNT], double k)
 {
-	affine m = affine_scale(vec3_make(ch[CH_SX], ch[CH_SY], ch[CH_SZ]));
-	m = affine_then(m, affine_roll_tilt_swivel(ch[CH_ROLL], ch[CH_TILT],
-						   ch[CH_SWIVEL]));
-	m = affine_then(m, affine_roll_tilt_swivel(b->rest.x, b->rest.y,
-						   b->rest.z));
-	vec3 t = vec3_make(ch[CH_TX], ch[CH_TY], ch[CH_TZ]);
-	return affine_then(m, affine_translate(vec3_add(b->position,
-							vec3_scale(t, k))));
+	affine m = affine_roll_tilt_swivel(ch[CH_ROLL], ch[CH_TILT], ch[CH_SWIVEL]);
+	for (int c = 0; c < 3; c++) {
+		m.m[0][c] *= ch[CH_SX];
+		m.m[1][c] *= ch[CH_SY];
+		m.m[2][c] *= ch[CH_SZ];
+	}
+	m = affine_then(m, b->rest_matrix);
+	m.m[3][0] = b->position.x + ch[CH_TX] * k;
+	m.m[3][1] = b->position.y + ch[CH_TY] * k;
+	m.m[3][2] = b->position.z + ch[CH_TZ] * k;
+	return m;
 }
 
 static void bone_channels(const character_bone *cb, const script_point *sp,

@@ -127,6 +127,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 	if (visible && !yread_bool(visible, "visible", &b->visible, l->d))
 		return false;
 	b->to_bone = shape_to_bone(b);
+	b->rest_matrix = affine_roll_tilt_swivel(b->rest.x, b->rest.y, b->rest.z);
 	return true;
 }
 
