@@ -77,7 +77,7 @@ check-render: deps all
 	@tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
 
 asan:
-	CHOREO_SHAPES=$(CURDIR)/shapes $(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \
+	CHOREO_SHAPES=$(CURDIR)/shapes CHOREO_NUMFMT_MILLIONS=1 $(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \
 		LDFLAGS='-fsanitize=address,undefined' test
 
 install: all

@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -200,16 +201,24 @@ static void compare(double v, unsigned long *mismatches)
 	}
 }
 
+/* Millions of random doubles to compare: CHOREO_NUMFMT_MILLIONS, default 10. */
+static unsigned long millions(void)
+{
+	const char *s = getenv("CHOREO_NUMFMT_MILLIONS");
+	unsigned long n = s ? strtoul(s, NULL, 10) : 10;
+	return n ? n : 1;
+}
+
 /*
- * 1,000,000 doubles: random bit patterns (finite), uniform in [-1e6, 1e6],
+ * Per million doubles: random bit patterns (finite), uniform in [-1e6, 1e6],
  * random magnitudes 2^-40 .. 2^60 (where the rounding happens), and exact
  * multiples of 2^-7 .. 2^-10 (midpoints and their neighbours).
  */
 static void random_doubles_match_printf(void **state)
 {
 	(void)state;
-	unsigned long mismatches = 0, done = 0;
-	while (done < 150000) { /* bit patterns; most are huge or tiny */
+	unsigned long mismatches = 0, done = 0, scale = millions();
+	while (done < 150000 * scale) { /* bit patterns; most are huge or tiny */
 		uint64_t bits = next64();
 		double v;
 		memcpy(&v, &bits, sizeof(v));
@@ -218,17 +227,17 @@ static void random_doubles_match_printf(void **state)
 		compare(v, &mismatches);
 		done++;
 	}
-	for (int i = 0; i < 400000; i++) {
+	for (unsigned long i = 0; i < 400000 * scale; i++) {
 		double u = (double)(next64() >> 11) / 9007199254740992.0;
 		compare(u * 2e6 - 1e6, &mismatches);
 	}
-	for (int i = 0; i < 350000; i++) {
+	for (unsigned long i = 0; i < 350000 * scale; i++) {
 		double m = 1 + (double)(next64() >> 11) / 9007199254740992.0;
 		int e = (int)(next64() % 101) - 40;
 		double v = ldexp(m, e);
 		compare(i & 1 ? -v : v, &mismatches);
 	}
-	for (int i = 0; i < 100000; i++) {
+	for (unsigned long i = 0; i < 100000 * scale; i++) {
 		int64_t n = (int64_t)(next64() % 2000000000) - 1000000000;
 		int shift = 7 + (int)(next64() % 4);
 		double v = ldexp((double)n, -shift);
@@ -236,7 +245,8 @@ static void random_doubles_match_printf(void **state)
 			&mismatches);
 	}
 	if (mismatches) {
-		print_error("%lu of 1000000 doubles differ from %%.6f\n", mismatches);
+		print_error("%lu of %lu000000 doubles differ from %%.6f\n",
+			    mismatches, scale);
 		fail();
 	}
 }
