@@ -5,6 +5,8 @@
 #   make demo       the demo vignette choreos/walk.yaml, rendered
 #   make golden     rewrite golden/ on purpose (read the diff before committing)
 #   make asan       the test suite under AddressSanitizer + UBSan
+#   make valgrind   the examples and bad inputs under valgrind
+#   make fuzz       libFuzzer over the loader and the writer (FUZZ_SECONDS=300)
 #   make install    PREFIX=/usr/local
 
 VERSION := 0.1.0
@@ -24,8 +26,9 @@ CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARNINGS) -ffp-contract=of
 LDLIBS += -lyaml -lm
 
 # Floating point must be IEEE: the scene text is promised byte for byte.
-ifneq (,$(findstring fast-math,$(CFLAGS) $(OPT)))
-$(error choreo refuses -ffast-math: its output must be the same bytes everywhere)
+UNSAFE_MATH := fast-math Ofast unsafe-math associative-math reciprocal-math finite-math
+ifneq (,$(strip $(foreach f,$(UNSAFE_MATH),$(findstring $(f),$(CC) $(CFLAGS) $(OPT)))))
+$(error choreo refuses -ffast-math and its parts: its output must be the same bytes everywhere)
 endif
 
 LIB_SRC := generator/arena.c generator/diag.c generator/xform.c generator/model.c \
@@ -37,7 +40,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test golden demo check-render asan fuzz install clean deps
+.PHONY: all test valgrind golden demo check-render asan fuzz install clean deps
 
 all: $(BUILD)/choreo
 
@@ -64,6 +67,13 @@ test: deps all $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/povray.sh $(BUILD)/choreo
+	@tests/faults.sh $(BUILD)/choreo
+	@tests/signals.sh $(BUILD)/choreo
+	@tests/determinism.sh $(BUILD)/choreo
+
+# No leak and no memory error on the examples and on bad input.
+valgrind: deps all
+	@tests/valgrind.sh $(BUILD)/choreo
 
 golden: all
 	@tests/golden.sh --update $(BUILD)/choreo

@@ -27,7 +27,7 @@ bool output_make_folder(const char *folder)
 	char path[4096];
 	size_t n = strlen(folder);
 	if (n == 0 || n >= sizeof(path)) {
-		errno = ENAMETOOLONG;
+		errno = n == 0 ? ENOENT : ENAMETOOLONG;
 		return false;
 	}
 	memcpy(path, folder, n + 1);
@@ -71,8 +71,14 @@ void output_catch_signals(void)
 	int signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
 	for (size_t i = 0; i < sizeof(signals) / sizeof(*signals); i++)
 		sigaddset(&sa.sa_mask, signals[i]);
-	for (size_t i = 0; i < sizeof(signals) / sizeof(*signals); i++)
+	for (size_t i = 0; i < sizeof(signals) / sizeof(*signals); i++) {
+		struct sigaction current;
+		/* a signal the caller ignores (nohup, a background job) stays so */
+		if (sigaction(signals[i], NULL, &current) == 0 &&
+		    current.sa_handler == SIG_IGN)
+			continue;
 		sigaction(signals[i], &sa, NULL);
+	}
 }
 
 /* Blocks the handled signals while `pending` changes. */
