@@ -327,16 +327,16 @@ typedef struct {
 	const char *folder;
 	int digits;
 	long written, total;
-	const check_style *style; /* NULL: the scene itself */
+	povtext *writer;
 	progress progress;
 } run;
 
 static int one_frame(run *r, long frame)
 {
 	pose_frame(r->pose, (double)frame);
-	bool ok = r->o->mode == MODE_POSES ? povtext_poses(&r->text, r->pose, frame)
-		  : r->style ? povtext_check_frame(&r->text, r->pose, frame, r->style)
-			     : povtext_frame(&r->text, r->pose, frame);
+	bool ok = r->o->mode == MODE_POSES
+			  ? povtext_poses(r->writer, &r->text, r->pose, frame)
+			  : povtext_frame(r->writer, &r->text, r->pose, frame);
 	if (!ok) {
 		fprintf(stderr, "choreo: error: out of memory\n");
 		return EXIT_OUTPUT;
@@ -405,16 +405,16 @@ static int write_frames(const options *o, const model *m)
 	char *folder = NULL;
 	check_style style;
 	ortho_camera view;
-	if (r.pose && (o->stick || o->has_view)) {
+	if (r.pose && (o->stick || o->has_view))
 		style = check_rendering(o, r.pose, &view);
-		r.style = &style;
-	}
+	r.writer = r.pose ? povtext_new(m, o->stick || o->has_view ? &style : NULL)
+			  : NULL;
 	progress_start(&r.progress, o->mode == MODE_WRITE && !o->quiet);
 	if (!r.folder)
 		r.folder = folder = default_output(m);
 	int status = 0;
 	const char *failed;
-	if (!r.pose || !r.folder) {
+	if (!r.pose || !r.folder || !r.writer) {
 		fprintf(stderr, "choreo: error: out of memory\n");
 		status = EXIT_OUTPUT;
 	} else if (o->mode == MODE_WRITE && !output_make_folder(r.folder)) {
@@ -429,6 +429,7 @@ static int write_frames(const options *o, const model *m)
 	if (status == 0 && o->verbose && o->mode == MODE_WRITE)
 		fprintf(stderr, "choreo: wrote %ld frames to %s\n", r.written, r.folder);
 	textbuf_free(&r.text);
+	povtext_free(r.writer);
 	pose_free(r.pose);
 	free(folder);
 	return status;

@@ -75,6 +75,7 @@ typedef struct {
 	vec3 rest;           /* roll, tilt, swivel in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
 	affine rest_matrix;  /* the rest orientation as a rotation */
+	bool rest_is_identity;
 	const char *shape;   /* POV-Ray identifier */
 	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
 	vec3 color;

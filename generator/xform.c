@@ -119,6 +119,8 @@ affine affine_rotate_xyz(vec3 degrees)
 
 affine affine_roll_tilt_swivel(double roll, double tilt, double swivel)
 {
+	if (roll == 0 && tilt == 0 && swivel == 0)
+		return affine_identity();
 	return affine_then(affine_then(affine_rotate_y(roll),
 				       affine_rotate_x(tilt)),
 			   affine_rotate_z(swivel));
@@ -151,26 +153,4 @@ affine affine_align_y(vec3 d)
 		for (int c = 0; c < 3; c++)
 			a.m[r][c] = col[c][r];
 	return a;
-}
-
-affine affine_then(affine a, affine b)
-{
-	affine out;
-	for (int r = 0; r < 4; r++) {
-		for (int c = 0; c < 3; c++) {
-			double sum = a.m[r][0] * b.m[0][c] +
-				     a.m[r][1] * b.m[1][c] +
-				     a.m[r][2] * b.m[2][c];
-			out.m[r][c] = r == 3 ? sum + b.m[3][c] : sum;
-		}
-	}
-	return out;
-}
-
-vec3 affine_apply(affine a, vec3 p)
-{
-	return vec3_make(
-		p.x * a.m[0][0] + p.y * a.m[1][0] + p.z * a.m[2][0] + a.m[3][0],
-		p.x * a.m[0][1] + p.y * a.m[1][1] + p.z * a.m[2][1] + a.m[3][1],
-		p.x * a.m[0][2] + p.y * a.m[1][2] + p.z * a.m[2][2] + a.m[3][2]);
 }

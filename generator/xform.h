@@ -41,13 +41,34 @@ affine affine_rotate_y(double degrees);
 affine affine_rotate_z(double degrees);
 /* POV-Ray's `rotate <x, y, z>`: about x, then y, then z. */
 affine affine_rotate_xyz(vec3 degrees);
-/* A bone's rotation triple: roll about y, then tilt about x, then swivel about z. */
+/* A bone's rotation triple: roll about y, then tilt about x, then swivel about z.
+ * All three 0 give the identity exactly. */
 affine affine_roll_tilt_swivel(double roll, double tilt, double swivel);
 /* The smallest rotation that carries +y onto the direction of d (d nonzero);
  * 180 degrees about z when d points along -y. */
 affine affine_align_y(vec3 d);
-/* "a, then b". */
-affine affine_then(affine a, affine b);
-vec3 affine_apply(affine a, vec3 p);
+/* "a, then b". Inline: the per-bone path calls it several times a bone. */
+static inline affine affine_then(affine a, affine b)
+{
+	affine out;
+	for (int r = 0; r < 4; r++) {
+		for (int c = 0; c < 3; c++) {
+			double sum = a.m[r][0] * b.m[0][c] + a.m[r][1] * b.m[1][c] +
+				     a.m[r][2] * b.m[2][c];
+			out.m[r][c] = r == 3 ? sum + b.m[3][c] : sum;
+		}
+	}
+	return out;
+}
+
+static inline vec3 affine_apply(affine a, vec3 p)
+{
+	vec3 v = {
+		p.x * a.m[0][0] + p.y * a.m[1][0] + p.z * a.m[2][0] + a.m[3][0],
+		p.x * a.m[0][1] + p.y * a.m[1][1] + p.z * a.m[2][1] + a.m[3][1],
+		p.x * a.m[0][2] + p.y * a.m[1][2] + p.z * a.m[2][2] + a.m[3][2],
+	};
+	return v;
+}
 
 #endif

@@ -54,7 +54,7 @@ static size_t write_fraction(char *out, uint32_t micros)
 	while (digits[len - 1] == '0')
 		len--;
 	out[0] = '.';
-	memcpy(out + 1, digits, len);
+	memcpy(out + 1, digits, 6); /* all six: the caller's room allows it */
 	return len + 1;
 }
 

@@ -218,75 +218,126 @@ static void put_stick(textbuf *b, const affine *s, int part, double radius)
 	put(b, flat);
 }
 
-static bool put_scene(textbuf *b, const pose *p, long frame,
-		      const check_style *style)
+/* Per drawn bone, where its unchanging text sits in `fixed`. */
+typedef struct {
+	size_t prefix, prefix_length; /* "// bone PATH\nobject { SHAPE matrix <" */
+	size_t suffix, suffix_length; /* "> TEXTURE }\n" */
+	size_t path, path_length;     /* "CHARACTER/FIGURE/BONE" */
+	int figure;                   /* its figure's ordinal: a stick's colour */
+} bone_text;
+
+struct povtext {
+	const model *model;
+	check_style style;
+	bool checking;
+	textbuf fixed;
+	bone_text *bones; /* model->drawn_count */
+};
+
+static bool prepare_bone(povtext *w, const character *ch,
+			 const character_bone *cb, bone_text *t)
 {
-	const model *m = p->model;
+	textbuf *f = &w->fixed;
+	if (!reserve(f, bone_room))
+		return false;
+	t->figure = ch->parts[cb->part].figure->ordinal;
+	t->prefix = f->length;
+	put(f, "// bone ");
+	t->path = f->length;
+	put_bone_path(f, ch, cb);
+	t->path_length = f->length - t->path;
+	put(f, "\n");
+	if (!w->style.stick) {
+		put(f, "object { ");
+		put(f, cb->bone->shape);
+		put(f, " matrix <");
+	}
+	t->prefix_length = f->length - t->prefix;
+	t->suffix = f->length;
+	if (!w->style.stick) {
+		put(f, ">");
+		put_texture(f, cb->bone, w->checking);
+		put(f, " }\n");
+	}
+	t->suffix_length = f->length - t->suffix;
+	return true;
+}
+
+povtext *povtext_new(const model *m, const check_style *style)
+{
+	povtext *w = xmalloc(sizeof(*w));
+	if (!w)
+		return NULL;
+	memset(w, 0, sizeof(*w));
+	w->model = m;
+	w->checking = style != NULL;
+	if (style)
+		w->style = *style;
+	w->bones = xmalloc(sizeof(*w->bones) * (m->drawn_count + 1));
+	bool ok = w->bones != NULL;
+	size_t drawn = 0;
+	for (size_t c = 0; ok && c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		for (size_t i = 0; ok && i < ch->bone_count; i++)
+			if (ch->bones[i].drawn)
+				ok = prepare_bone(w, ch, &ch->bones[i], &w->bones[drawn++]);
+	}
+	if (!ok) {
+		povtext_free(w);
+		return NULL;
+	}
+	return w;
+}
+
+void povtext_free(povtext *w)
+{
+	if (!w)
+		return;
+	textbuf_free(&w->fixed);
+	free(w->bones);
+	free(w);
+}
+
+static void put_fixed(textbuf *b, const povtext *w, size_t at, size_t length)
+{
+	memcpy(b->data + b->length, w->fixed.data + at, length);
+	b->length += length;
+}
+
+bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
+{
+	const check_style *style = w->checking ? &w->style : NULL;
 	b->length = 0;
 	if (!put_header(b, p, frame, style) ||
 	    !put_camera_and_lights(b, p, style))
 		return false;
-	const affine *shape = p->shapes;
-	for (size_t c = 0; c < m->character_count; c++) {
-		const character *ch = &m->characters[c];
-		for (size_t i = 0; i < ch->bone_count; i++) {
-			const character_bone *cb = &ch->bones[i];
-			if (!cb->drawn)
-				continue;
-			if (!reserve(b, bone_room))
-				return false;
-			put(b, "// bone ");
-			put_bone_path(b, ch, cb);
-			put(b, "\n");
-			if (style && style->stick) {
-				put_stick(b, shape++,
-					  ch->parts[cb->part].figure->ordinal,
-					  style->stick_radius);
-				continue;
-			}
-			put(b, "object { ");
-			put(b, cb->bone->shape);
-			put(b, " matrix <");
-			put_matrix(b, shape++, ", ");
-			put(b, ">");
-			put_texture(b, cb->bone, style != NULL);
-			put(b, " }\n");
-		}
+	for (size_t i = 0; i < w->model->drawn_count; i++) {
+		const bone_text *t = &w->bones[i];
+		if (!reserve(b, t->prefix_length + t->suffix_length + bone_room))
+			return false;
+		put_fixed(b, w, t->prefix, t->prefix_length);
+		if (w->style.stick)
+			put_stick(b, &p->shapes[i], t->figure, w->style.stick_radius);
+		else
+			put_matrix(b, &p->shapes[i], ", ");
+		put_fixed(b, w, t->suffix, t->suffix_length);
 	}
 	return true;
 }
 
-bool povtext_frame(textbuf *b, const pose *p, long frame)
+bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 {
-	return put_scene(b, p, frame, NULL);
-}
-
-bool povtext_check_frame(textbuf *b, const pose *p, long frame,
-			 const check_style *style)
-{
-	return put_scene(b, p, frame, style);
-}
-
-bool povtext_poses(textbuf *b, const pose *p, long frame)
-{
-	const model *m = p->model;
 	b->length = 0;
-	const affine *shape = p->shapes;
-	for (size_t c = 0; c < m->character_count; c++) {
-		const character *ch = &m->characters[c];
-		for (size_t i = 0; i < ch->bone_count; i++) {
-			const character_bone *cb = &ch->bones[i];
-			if (!cb->drawn)
-				continue;
-			if (!reserve(b, bone_room))
-				return false;
-			put_long(b, frame);
-			put(b, " ");
-			put_bone_path(b, ch, cb);
-			put(b, " ");
-			put_matrix(b, shape++, " ");
-			put(b, "\n");
-		}
+	for (size_t i = 0; i < w->model->drawn_count; i++) {
+		const bone_text *t = &w->bones[i];
+		if (!reserve(b, t->path_length + bone_room))
+			return false;
+		put_long(b, frame);
+		put(b, " ");
+		put_fixed(b, w, t->path, t->path_length);
+		put(b, " ");
+		put_matrix(b, &p->shapes[i], " ");
+		put(b, "\n");
 	}
 	return true;
 }

@@ -22,9 +22,6 @@ typedef struct {
 
 void textbuf_free(textbuf *b);
 
-/* The scene text of `frame`, posed in p. */
-bool povtext_frame(textbuf *b, const pose *p, long frame);
-
 /*
  * A check rendering (SPEC 5): the figures only, without the choreography's
  * scenery. Only the include files that declare a shape a bone uses are
@@ -39,10 +36,22 @@ typedef struct {
 	double stick_radius;
 } check_style;
 
-bool povtext_check_frame(textbuf *b, const pose *p, long frame,
-			 const check_style *style);
+/*
+ * A writer for one model: the text of each bone that never changes (its
+ * path, shape and texture) is made once here, so a frame only adds numbers.
+ * povtext_new borrows the model and copies the style (NULL: the scene
+ * itself; the style's view is borrowed); NULL when memory runs out.
+ * povtext_free takes NULL.
+ */
+typedef struct povtext povtext;
+
+povtext *povtext_new(const model *m, const check_style *style);
+void povtext_free(povtext *w);
+
+/* The scene text of `frame`, posed in p (a pose of the writer's model). */
+bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame);
 /* --poses: one line per drawn bone, `FRAME CHARACTER/FIGURE/BONE` and the 12
  * numbers of its matrix, in the scene text's order and number format. */
-bool povtext_poses(textbuf *b, const pose *p, long frame);
+bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame);
 
 #endif

@@ -65,7 +65,8 @@ static affine bone_local(const bone *b, const double ch[CH_COUNT], double k)
 		m.m[1][c] *= ch[CH_SY];
 		m.m[2][c] *= ch[CH_SZ];
 	}
-	m = affine_then(m, b->rest_matrix);
+	if (!b->rest_is_identity)
+		m = affine_then(m, b->rest_matrix);
 	m.m[3][0] = b->position.x + ch[CH_TX] * k;
 	m.m[3][1] = b->position.y + ch[CH_TY] * k;
 	m.m[3][2] = b->position.z + ch[CH_TZ] * k;

@@ -128,6 +128,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 		return false;
 	b->to_bone = shape_to_bone(b);
 	b->rest_matrix = affine_roll_tilt_swivel(b->rest.x, b->rest.y, b->rest.z);
+	b->rest_is_identity = b->rest.x == 0 && b->rest.y == 0 && b->rest.z == 0;
 	return true;
 }
 

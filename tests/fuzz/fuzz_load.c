@@ -19,14 +19,16 @@ static const char input_path[] = "tests/fuzz/work/input.yaml";
 static void exercise(const model *m)
 {
 	pose *p = pose_new(m);
+	povtext *w = povtext_new(m, NULL);
 	textbuf text = {NULL, 0, 0};
 	long frames[2] = {0, m->frames - 1};
-	for (int i = 0; p && i < 2; i++) {
+	for (int i = 0; p && w && i < 2; i++) {
 		pose_frame(p, (double)frames[i]);
-		povtext_frame(&text, p, frames[i]);
-		povtext_poses(&text, p, frames[i]);
+		povtext_frame(w, &text, p, frames[i]);
+		povtext_poses(w, &text, p, frames[i]);
 	}
 	textbuf_free(&text);
+	povtext_free(w);
 	pose_free(p);
 }
 

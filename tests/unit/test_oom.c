@@ -32,12 +32,14 @@ static bool run_failing_at(const char *path, unsigned long n)
 	bool finished = false;
 	if (m) {
 		pose *p = pose_new(m);
+		povtext *w = povtext_new(m, NULL);
 		textbuf text = {NULL, 0, 0};
-		if (p) {
+		if (p && w) {
 			pose_frame(p, 3);
-			finished = povtext_frame(&text, p, 3);
+			finished = povtext_frame(w, &text, p, 3);
 		}
 		textbuf_free(&text);
+		povtext_free(w);
 		pose_free(p);
 	}
 	model_free(m);

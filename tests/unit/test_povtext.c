@@ -41,6 +41,7 @@
 typedef struct {
 	model *m;
 	pose *p;
+	povtext *w;
 	textbuf b;
 } fixture;
 
@@ -60,7 +61,8 @@ static int setup(void **state)
 	}
 	diag_free(d);
 	f->p = pose_new(f->m);
-	if (!f->p)
+	f->w = povtext_new(f->m, NULL);
+	if (!f->p || !f->w)
 		return -1;
 	*state = f;
 	return 0;
@@ -70,6 +72,7 @@ static int teardown(void **state)
 {
 	fixture *f = *state;
 	textbuf_free(&f->b);
+	povtext_free(f->w);
 	pose_free(f->p);
 	model_free(f->m);
 	free(f);
@@ -80,8 +83,8 @@ static int teardown(void **state)
 static char *frame_text(fixture *f, long frame, bool poses)
 {
 	pose_frame(f->p, (double)frame);
-	bool ok = poses ? povtext_poses(&f->b, f->p, frame)
-			: povtext_frame(&f->b, f->p, frame);
+	bool ok = poses ? povtext_poses(f->w, &f->b, f->p, frame)
+			: povtext_frame(f->w, &f->b, f->p, frame);
 	assert_true(ok);
 	char *s = test_malloc(f->b.length + 1);
 	memcpy(s, f->b.data, f->b.length);
