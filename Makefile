@@ -1,8 +1,10 @@
 # choreo: choreography files in, one POV-Ray scene per frame out.
 #
 #   make            build build/choreo
-#   make test       unit, golden and POV-Ray tests
+#   make test       unit, golden, bad input, POV-Ray, faults, render tests
 #   make demo       the demo vignette choreos/walk.yaml, rendered
+#   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
+#   make bench      the performance ratios, written to BENCH.md
 #   make golden     rewrite golden/ on purpose (read the diff before committing)
 #   make asan       the test suite under AddressSanitizer + UBSan
 #   make valgrind   the examples and bad inputs under valgrind
@@ -40,7 +42,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test valgrind golden demo check-render asan fuzz install clean deps
+.PHONY: all test valgrind golden demo render check-render bench asan fuzz install clean deps
 
 all: $(BUILD)/choreo
 
@@ -70,6 +72,7 @@ test: deps all $(UNIT_BIN)
 	@tests/faults.sh $(BUILD)/choreo
 	@tests/signals.sh $(BUILD)/choreo
 	@tests/determinism.sh $(BUILD)/choreo
+	@tests/render.sh $(BUILD)/choreo
 
 # No leak and no memory error on the examples and on bad input.
 valgrind: deps all
@@ -81,10 +84,21 @@ golden: all
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
 
-# The six ordinal views as stick figures, CHOREOGRAPHY=... (default the demo).
+# Every frame of CHOREOGRAPHY (default the demo) to PNG; RENDER_OPTS=... adds
+# choreo-render options (-f 0-95/4, -s 320x240, --hosts farm.txt ...).
 CHOREOGRAPHY ?= choreos/walk.yaml
+render: deps all
+	@tools/choreo-render --choreo $(BUILD)/choreo $(RENDER_OPTS) $(CHOREOGRAPHY)
+
+# The six ordinal views as stick figures of CHOREOGRAPHY, on a contact sheet.
 check-render: deps all
 	@tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
+
+# Built apart with the release flags (no -g), so that the measured binary is
+# the one users install.
+bench: deps
+	@$(MAKE) --no-print-directory BUILD=build/release OPT=-O2 all
+	@tests/bench/bench.sh build/release/choreo
 
 asan:
 	CHOREO_SHAPES=$(CURDIR)/shapes CHOREO_NUMFMT_MILLIONS=1 $(MAKE) BUILD=build/asan OPT='-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all' \
@@ -93,6 +107,7 @@ asan:
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(SHAPES_DIR)
 	install -m 755 $(BUILD)/choreo $(DESTDIR)$(PREFIX)/bin/choreo
+	install -m 755 tools/choreo-render $(DESTDIR)$(PREFIX)/bin/choreo-render
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 
 clean:

@@ -1,0 +1,337 @@
+#!/bin/bash
+# End-to-end tests of tools/choreo-render on the tiny choreography of
+# tests/render/ (8 frames at 64x48): a local render, a resume after a killed
+# render, a failing frame, the demo's video, GIF and contact sheet, and the
+# farm for real: an ssh server on loopback (its own config, host key and a key
+# made for the test) and two "hosts" (127.0.0.1 and 127.0.0.2) that render the
+# frames and send them back.
+#
+#   tests/render.sh CHOREO
+#
+# Installs openssh-server and rsync when missing (as root, or through sudo);
+# the farm tests skip, saying why, only where sshd cannot be installed or
+# started. Ends with the line `render: N passed, M failed[, K skipped]`.
+set -u
+choreo=${1:?usage: render.sh CHOREO}
+case $choreo in /*) ;; *) choreo=$PWD/$choreo ;; esac
+root=$(cd "$(dirname "$0")/.." && pwd)
+render=$root/tools/choreo-render
+tiny=$root/tests/render/tiny.yaml
+broken=$root/tests/render/broken.yaml
+tmp=$(mktemp -d /tmp/choreo-render-test.XXXXXX) || exit 1
+sshd_pid=""
+cleanup() {
+	[ -n "$sshd_pid" ] && kill "$sshd_pid" 2>/dev/null
+	rm -rf "$tmp"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+export CHOREO=$choreo
+passed=0 failed=0 skipped=0
+pass() { passed=$((passed + 1)); }
+fail() { echo "render: FAIL $*"; failed=$((failed + 1)); }
+skip() { echo "render: SKIP $*"; skipped=$((skipped + 1)); }
+check() { # NAME COMMAND...: pass when the command succeeds
+	local what=$1
+	shift
+	if "$@"; then pass; else fail "$what"; fi
+}
+
+# A complete PNG of W x H: the signature, the size in IHDR, IEND at the end,
+# and ImageMagick reads it.
+png_ok() { # FILE W H
+	[ -s "$1" ] || return 1
+	[ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || return 1
+	[ "$(tail -c 12 "$1" | od -An -tx1 | tr -d ' \n')" = 0000000049454e44ae426082 ] || return 1
+	[ "$(identify -format '%m %wx%h' "$1" 2>/dev/null)" = "PNG $2x$3" ]
+}
+all_pngs() { # DIR NAME COUNT W H: frames 0..COUNT-1 all there and complete
+	local f
+	for f in $(seq 0 $(($3 - 1))); do
+		png_ok "$(printf '%s/%s_%04d.png' "$1" "$2" "$f")" "$4" "$5" || return 1
+	done
+}
+count_pngs() { ls "$1" 2>/dev/null | grep -c '^[a-z]*_[0-9]*\.png$'; }
+mtimes() { (cd "$1" && stat -c '%n %Y %s' ./*.png 2>/dev/null); }
+
+# ---- local ------------------------------------------------------------------
+
+out=$tmp/local
+if "$render" -o "$out" "$tiny" >"$tmp/local.log" 2>&1; then pass; else
+	fail "a local render exited with $?:"; tail -n 5 "$tmp/local.log"; fi
+check "a local render makes every frame a complete 64x48 PNG" all_pngs "$out/png" tiny 8 64 48
+check "a local render leaves no temporary file beside the PNGs" \
+	test -z "$(find "$out/png" -name '*.part*' -o -name '*.log' -o -name '.farm')"
+check "a local render shows progress (frames done of total)" grep -q '8/8 frames' "$tmp/local.log"
+
+before=$(mtimes "$out/png")
+"$render" -o "$out" "$tiny" >"$tmp/again.log" 2>&1
+check "a second render exits 0" test $? = 0
+check "a second render renders nothing" grep -q 'all 8 frames already rendered' "$tmp/again.log"
+check "a second render leaves the PNGs alone" test "$before" = "$(mtimes "$out/png")"
+
+"$render" -q -o "$tmp/slice" -f 1-7/3,0 -s 32x24 -Q draft "$tiny" 2>"$tmp/slice.log"
+check "--frames 1-7/3,0 --size 32x24 exits 0" test $? = 0
+check "--frames renders exactly the frames of the slice" \
+	test "$(ls "$tmp/slice/png" | grep '\.png$' | tr '\n' ' ')" = "tiny_0000.png tiny_0001.png tiny_0004.png tiny_0007.png "
+check "--size renders at that size" png_ok "$tmp/slice/png/tiny_0004.png" 32 24
+
+"$render" -q -o "$tmp/slice" -f 4 -s 48x36 "$tiny" 2>/dev/null
+check "a frame rendered at another size is rendered again" png_ok "$tmp/slice/png/tiny_0004.png" 48 36
+
+"$render" --frames 9 -o "$tmp/slice" "$tiny" 2>"$tmp/past.log"
+status=$?
+check "a frame past the last is refused (choreo's status 2, its message)" \
+	eval 'test $status = 2 && grep -q "past the last frame" "$tmp/past.log"'
+"$render" --no-such-option "$tiny" 2>/dev/null
+check "an unknown option is status 2" test $? = 2
+"$render" -j 0 "$tiny" 2>/dev/null
+check "-j 0 is status 2" test $? = 2
+"$render" "$tmp/nothing.yaml" 2>/dev/null
+check "a choreography that does not exist is status 1 (choreo's)" test $? = 1
+
+# ---- resume -----------------------------------------------------------------
+
+# A render killed (SIGKILL, the whole process group: POV-Ray too) after a few
+# frames: what is there is complete, and the rerun renders only the rest.
+out=$tmp/killed
+set -m
+"$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null &
+pid=$!
+set +m
+for _ in $(seq 1 300); do
+	[ "$(count_pngs "$out/png")" -ge 3 ] && break
+	sleep 0.1
+done
+# (bash reports the killed job on its standard error: not a failure here)
+{ kill -KILL -- -"$pid"; wait "$pid"; } 2>/dev/null
+# A POV-Ray that GNU parallel started in a group of its own may finish its
+# frame; it holds the folder's lock until then.
+flock -w 60 "$out/png/.lock" true
+done_before=$(count_pngs "$out/png")
+check "the killed render had rendered some frames but not all ($done_before)" \
+	test "$done_before" -ge 1 -a "$done_before" -lt 8
+complete=yes
+for png in "$out"/png/tiny_*.png; do png_ok "$png" 320 240 || complete=no; done
+check "every PNG left by a killed render is complete" test $complete = yes
+# A half-written PNG under a frame's name, as another program could leave it.
+victim=$(for f in 7 6 5 4; do [ -e "$out/png/tiny_000$f.png" ] || { echo $f; break; }; done)
+head -c 200 "$out/png/tiny_0000.png" >"$out/png/tiny_000$victim.png"
+left=$((8 - done_before))
+before=$(mtimes "$out/png" | grep -v "tiny_000$victim")
+"$render" -j 1 -s 320x240 -o "$out" "$tiny" >"$tmp/resume.log" 2>&1
+check "the resumed render exits 0" test $? = 0
+check "the resumed render renders only the $left missing frames" \
+	grep -q "rendering $left frames of tiny.*$done_before already rendered" "$tmp/resume.log"
+after=$(mtimes "$out/png")
+kept=yes
+while read -r line; do
+	printf '%s\n' "$after" | grep -qxF "$line" || kept=no
+done <<<"$before"
+check "the resumed render leaves the finished frames alone" test $kept = yes
+check "after the resume every frame is complete" all_pngs "$out/png" tiny 8 320 240
+check "the half-written PNG was rendered again" png_ok "$out/png/tiny_000$victim.png" 320 240
+
+# SIGTERM: choreo-render stops its jobs, says so, and exits 143.
+out=$tmp/stopped
+"$render" -j 1 -s 320x240 -o "$out" "$tiny" >"$tmp/term.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 300); do
+	[ "$(count_pngs "$out/png")" -ge 2 ] && break
+	sleep 0.1
+done
+kill -TERM "$pid"
+wait "$pid"
+status=$?
+check "SIGTERM stops the render with status 143 (got $status)" test $status = 143
+check "SIGTERM says how to go on" grep -q 'run again' "$tmp/term.log"
+sleep 0.5
+check "SIGTERM leaves no POV-Ray running in the folder" \
+	test -z "$(pgrep -f "povray .*$out" 2>/dev/null)"
+"$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null
+check "the render stopped by SIGTERM resumes to every frame" all_pngs "$out/png" tiny 8 320 240
+
+# ---- a failing frame --------------------------------------------------------
+
+out=$tmp/broken
+"$render" -o "$out" "$broken" >"$tmp/broken.log" 2>&1
+status=$?
+check "a frame POV-Ray cannot render makes the status 1 (got $status)" test $status = 1
+check "the failure names the frame and gives POV-Ray's message" \
+	grep -q '^choreo-render: frame 3 (broken_0003.pov) failed.*frame 3 is broken on purpose' "$tmp/broken.log"
+check "the last line lists the frames not rendered" \
+	eval 'tail -n 1 "$tmp/broken.log" | grep -q "1 of 8 frames not rendered: 3$"'
+check "the other frames rendered" eval '[ "$(count_pngs "$out/png")" = 7 ] && [ ! -e "$out/png/broken_0003.png" ]'
+
+# ---- the demo's video, GIF and contact sheet --------------------------------
+
+out=$tmp/demo
+if sh "$root/tests/demo.sh" "$choreo" "$tiny" "$out" >"$tmp/demo.log" 2>&1; then pass; else
+	fail "tests/demo.sh on the tiny choreography:"; tail -n 5 "$tmp/demo.log"; fi
+frames_of() { # FILE: the frame count ffprobe reads
+	ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+		-of csv=p=0 "$1" 2>/dev/null | tr -d ' \n'
+}
+check "the MP4 is H.264 with every frame ($(frames_of "$out/tiny.mp4") of 8)" eval \
+	'[ "$(frames_of "$out/tiny.mp4")" = 8 ] && [ "$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$out/tiny.mp4")" = h264 ]'
+check "the MP4 plays at the choreography's 8 fps" \
+	test "$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$out/tiny.mp4")" = 8/1
+check "the GIF has every frame" test "$(frames_of "$out/tiny.gif")" = 8
+check "the contact sheet is a PNG bigger than two tiles" \
+	eval '[ "$(identify -format %m "$out/tiny_contact.png" 2>/dev/null)" = PNG ] && [ "$(identify -format %w "$out/tiny_contact.png")" -gt 128 ]'
+check "the demo ends by saying where the files are" grep -q "contact sheet  $out/tiny_contact.png" "$tmp/demo.log"
+
+# ---- the farm, over ssh on loopback -----------------------------------------
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo -n "$@"; fi; }
+install_missing() { # PROGRAM PACKAGE
+	command -v "$1" >/dev/null 2>&1 && return 0
+	echo "render: installing $2 for the farm test" >&2
+	as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$2" >/dev/null 2>&1 ||
+		{ as_root apt-get update -qq >/dev/null 2>&1 &&
+		  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$2" >/dev/null 2>&1; }
+	command -v "$1" >/dev/null 2>&1
+}
+PATH=$PATH:/usr/sbin:/sbin
+why=""
+install_missing sshd openssh-server || why="openssh-server could not be installed"
+[ -z "$why" ] && { install_missing rsync rsync || why="rsync could not be installed"; }
+[ -z "$why" ] && { install_missing ssh openssh-client || why="openssh-client could not be installed"; }
+
+# sshd on 127.0.0.1 and 127.0.0.2 on a free high port, with its own config,
+# host key and the test's key; nothing of the system's ssh setup is touched.
+# Its logins get an empty HOME, so that the user's shell startup files (which
+# may take half a second at each of the farm's many logins) are not run; the
+# jobs still start in the user's home folder.
+ssh_dir=$tmp/ssh
+if [ -z "$why" ]; then
+	mkdir -p "$ssh_dir/home" && chmod 700 "$ssh_dir"
+	ssh-keygen -q -t ed25519 -N '' -f "$ssh_dir/host_key" &&
+		ssh-keygen -q -t ed25519 -N '' -f "$ssh_dir/id" &&
+		cp "$ssh_dir/id.pub" "$ssh_dir/authorized_keys" || why="ssh-keygen failed"
+	[ -d /run/sshd ] || as_root mkdir -p /run/sshd 2>/dev/null
+fi
+port=""
+if [ -z "$why" ]; then
+	for p in $(seq 22230 22299); do
+		(exec 3<>/dev/tcp/127.0.0.1/$p) 2>/dev/null && continue
+		(exec 3<>/dev/tcp/127.0.0.2/$p) 2>/dev/null && continue
+		cat >"$ssh_dir/sshd_config" <<EOF
+Port $p
+ListenAddress 127.0.0.1
+ListenAddress 127.0.0.2
+HostKey $ssh_dir/host_key
+PidFile $ssh_dir/sshd.pid
+AuthorizedKeysFile $ssh_dir/authorized_keys
+AllowUsers $(id -un)
+PubkeyAuthentication yes
+PasswordAuthentication no
+KbdInteractiveAuthentication no
+PermitRootLogin prohibit-password
+StrictModes no
+UsePAM no
+AllowTcpForwarding no
+X11Forwarding no
+PrintMotd no
+LogLevel VERBOSE
+SetEnv HOME=$ssh_dir/home
+EOF
+		rm -f "$ssh_dir/sshd.pid"
+		"$(command -v sshd)" -f "$ssh_dir/sshd_config" -E "$ssh_dir/sshd.log" 2>>"$ssh_dir/sshd.err" || continue
+		for _ in $(seq 1 50); do [ -s "$ssh_dir/sshd.pid" ] && break; sleep 0.1; done
+		[ -s "$ssh_dir/sshd.pid" ] || continue
+		sshd_pid=$(cat "$ssh_dir/sshd.pid")
+		port=$p
+		break
+	done
+	[ -n "$port" ] || why="sshd could not be started ($(tail -n 1 "$ssh_dir/sshd.err" "$ssh_dir/sshd.log" 2>/dev/null | tr '\n' ' '))"
+fi
+if [ -z "$why" ]; then
+	cat >"$ssh_dir/ssh_config" <<EOF
+Host farm-a
+  HostName 127.0.0.1
+Host farm-b
+  HostName 127.0.0.2
+Host *
+  Port $port
+  User $(id -un)
+  IdentityFile $ssh_dir/id
+  IdentitiesOnly yes
+  UserKnownHostsFile $ssh_dir/known_hosts
+  StrictHostKeyChecking accept-new
+  BatchMode yes
+  LogLevel ERROR
+EOF
+	ok=""
+	for _ in $(seq 1 50); do
+		ssh -F "$ssh_dir/ssh_config" farm-a true </dev/null 2>/dev/null &&
+			ssh -F "$ssh_dir/ssh_config" farm-b true </dev/null 2>/dev/null && { ok=yes; break; }
+		sleep 0.2
+	done
+	[ -n "$ok" ] || why="sshd started but ssh to it failed"
+fi
+
+if [ -n "$why" ]; then
+	skip "the farm tests: $why"
+else
+	ssh_cmd="ssh -F $ssh_dir/ssh_config"
+	home=$(ssh -F "$ssh_dir/ssh_config" farm-a 'pwd -P' </dev/null 2>/dev/null)
+	leftovers() { ls -a "$home" 2>/dev/null | grep '^\.choreo-render-' ; }
+	printf '# two hosts of two cores each\n2/farm-a\n2/farm-b\n' >"$tmp/hosts"
+	out=$tmp/farm
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" --joblog "$tmp/farm.joblog" -o "$out" "$tiny" \
+		>"$tmp/farm.log" 2>&1
+	status=$?
+	if [ $status = 0 ]; then pass; else
+		fail "the farm render exited with $status:"; tail -n 8 "$tmp/farm.log"; fi
+	check "every frame came back from the hosts, complete" all_pngs "$out/png" tiny 8 64 48
+	check "both hosts rendered frames ($(cut -f2 "$tmp/farm.joblog" | sed 1d | sort | uniq -c | tr '\n' ' '))" \
+		eval '[ "$(cut -f2 "$tmp/farm.joblog" | sed 1d | sort -u | tr "\n" " ")" = "farm-a farm-b " ]'
+	check "the frames reached the hosts over ssh (sshd saw both addresses)" \
+		eval 'grep -q "on 127.0.0.1 port $port" "$ssh_dir/sshd.log" && grep -q "on 127.0.0.2 port $port" "$ssh_dir/sshd.log"'
+	check "the farm leaves no work files on the hosts ($(leftovers | tr '\n' ' '))" test -z "$(leftovers)"
+	check "the farm leaves no packed frames here" test ! -e "$out/png/.farm"
+	same_pixels() { # A B
+		[ "$(compare -metric AE "$1" "$2" null: 2>&1)" = 0 ]
+	}
+	check "the farm's frames have the local render's pixels" eval \
+		'same_pixels "$out/png/tiny_0000.png" "$tmp/local/png/tiny_0000.png" && same_pixels "$out/png/tiny_0007.png" "$tmp/local/png/tiny_0007.png"'
+
+	# Resume over the farm: three frames gone, three rendered.
+	rm -f "$out/png/tiny_0001.png" "$out/png/tiny_0004.png" "$out/png/tiny_0006.png"
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$out" "$tiny" >"$tmp/farm2.log" 2>&1
+	status=$?
+	check "the farm resumes: renders only the 3 missing frames" \
+		eval '[ $status = 0 ] && grep -q "rendering 3 frames of tiny.*5 already rendered" "$tmp/farm2.log"'
+	check "after the farm's resume every frame is there" all_pngs "$out/png" tiny 8 64 48
+
+	# This machine as a host too (':'), beside one over ssh.
+	printf '1/:\n2/farm-b\n' >"$tmp/hosts-mixed"
+	"$render" -q --hosts "$tmp/hosts-mixed" --ssh "$ssh_cmd" -o "$tmp/mixed" "$tiny" 2>"$tmp/mixed.log"
+	status=$?
+	check "a hosts file with ':' (this machine) and a host renders every frame" \
+		eval '[ $status = 0 ] && all_pngs "$tmp/mixed/png" tiny 8 64 48'
+
+	# A failing frame on the farm: named with POV-Ray's message; no leftovers.
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/farm-broken" "$broken" >"$tmp/farm-broken.log" 2>&1
+	status=$?
+	check "a failing frame on the farm makes the status 1 (got $status)" test $status = 1
+	check "the farm names the failing frame with POV-Ray's message" \
+		grep -q '^choreo-render: frame 3 (broken_0003.pov) failed on .*frame 3 is broken on purpose' "$tmp/farm-broken.log"
+	check "the farm's other frames came back" test "$(count_pngs "$tmp/farm-broken/png")" = 7
+	check "a failed farm run leaves no work files on the hosts" test -z "$(leftovers)"
+
+	# A host that does not answer: its frames go to the other one.
+	printf '2/farm-a\n1/ssh -F %s -p 1 farm-b\n' "$ssh_dir/ssh_config" >"$tmp/hosts-down"
+	"$render" -q --hosts "$tmp/hosts-down" --ssh "$ssh_cmd" -o "$tmp/down" "$tiny" 2>"$tmp/down.log"
+	status=$?
+	check "with one host down, the other renders every frame (status $status)" \
+		eval '[ $status = 0 ] && all_pngs "$tmp/down/png" tiny 8 64 48'
+fi
+
+if [ $skipped -gt 0 ]; then
+	echo "render: $passed passed, $failed failed, $skipped skipped"
+else
+	echo "render: $passed passed, $failed failed"
+fi
+[ $failed = 0 ]
