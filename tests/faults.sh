@@ -1,5 +1,5 @@
 #!/bin/bash
-# Output faults (issue 4): a full disk, an unwritable folder, hostile paths in
+# Output faults: a full disk, an unwritable folder, hostile paths in
 # the output folder. Each must end in exit status 3 with the system's message,
 # leave no temporary file (.choreo-*.tmp), damage no frame that was there
 # before, never leave a truncated frame, and never write outside the output

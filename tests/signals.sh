@@ -1,5 +1,5 @@
 #!/bin/bash
-# SIGINT and SIGTERM at random moments of a 10,000-frame run (issue 4): after
+# SIGINT and SIGTERM at random moments of a 10,000-frame run: after
 # each, no temporary file (.choreo-*.tmp) is left, every frame present is
 # whole (the same bytes as a reference run's frame of that name), and the
 # process died of the signal (the shell sees 128+signo: 130, 143), so that a

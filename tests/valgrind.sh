@@ -1,5 +1,5 @@
 #!/bin/bash
-# Memory (issue 4): valgrind's memcheck over choreo on every example
+# Memory: valgrind's memcheck over choreo on every example
 # (--check, --info, --poses -f 0-10, --stdout, a full write) and on inputs
 # that fail (bad files from tests/bad, run from inside tests/bad, a bad
 # command line, output that cannot be written): no error, no leak, no file

@@ -1,0 +1,512 @@
+#!/usr/bin/env bash
+# The performance benchmark (make bench), as ratios measured side by side in one
+# run (absolute times mean little on a noisy machine):
+#
+#   tests/bench/bench.sh CHOREO_BINARY
+#
+# Prints a table and writes BENCH.md at the repository root. Every figure is
+# the median of BENCH_ROUNDS (default 5, at least 5) rounds; a round runs every
+# measurement once, in turn, so the runs of all figures are interleaved, and a
+# ratio is formed inside one round from runs made seconds apart. Min and max
+# over the rounds are printed beside the median.
+#
+# Knobs (environment): BENCH_ROUNDS, BENCH_DIR (scratch folder, default
+# build/bench; the floor runs there), BENCH_FLOOR_FRAMES (default: as many of
+# the 20,000 frames as fit in ~1.2 GB), BENCH_RENDER_SIZE (default 320x240),
+# BENCH_RENDER_FRAMES (default 40-51 of the demo), BENCH_CALLGRIND (1: also
+# count instructions for the scaling figure; default 1 when valgrind exists),
+# BENCH_RENDER_CMD (how to call the project's render command, see
+# render_project below), BENCH_KEEP=1 (keep the scratch folder),
+# BENCH_STRICT=1 (exit 1 when a target is missed).
+set -u
+export LC_ALL=C
+
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+given=${1:?usage: bench.sh CHOREO_BINARY}
+[ -x "$given" ] || { echo "bench: '$given' is not an executable" >&2; exit 2; }
+rounds=${BENCH_ROUNDS:-5}
+[ "$rounds" -ge 5 ] 2>/dev/null || { echo "bench: BENCH_ROUNDS must be at least 5" >&2; exit 2; }
+work=${BENCH_DIR:-$repo/build/bench}
+for tool in povray parallel /usr/bin/time cc awk; do
+	command -v "$tool" >/dev/null || { echo "bench: needs $tool (make deps)" >&2; exit 2; }
+done
+
+rm -rf "$work"
+mkdir -p "$work/bin" || exit 3
+[ "${BENCH_KEEP:-0}" = 1 ] || trap 'rm -rf "$work"' EXIT
+# Our own copy: a rebuild during the run must not change what is measured.
+choreo=$work/bin/choreo
+cp "$given" "$choreo"
+export CHOREO_SHAPES=$repo/shapes PATH=$work/bin:$PATH
+cc -O2 -std=c11 -o "$work/bin/floor" "$repo/tests/bench/floor.c" || exit 3
+nproc=$(nproc)
+started=$(date -u '+%Y-%m-%d %H:%M:%S UTC')
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+t_start=${EPOCHREALTIME/./}
+say() { printf 'bench: %s\n' "$*" >&2; }
+fail() { printf 'bench: error: %s\n' "$*" >&2; exit 3; }
+
+# --- measuring --------------------------------------------------------------
+
+# timeit CMD...: runs CMD (its redirections are the caller's); $us: wall µs.
+timeit() {
+	local s=${EPOCHREALTIME/./} rc
+	"$@"
+	rc=$?
+	us=$((${EPOCHREALTIME/./} - s))
+	return $rc
+}
+# Samples: one line "KEY VALUE" per round in $work/samples.
+add() { echo "$1 $2" >>"$work/samples"; }
+min_of() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "" || b + 0 < a + 0) print b; else print a }'; }
+div() { awk -v a="$1" -v b="$2" 'BEGIN { if (b + 0 <= 0) print -1; else printf "%.9g\n", a / b }'; }
+# stats KEY: "median min max count" of KEY's samples ("- - - 0" without any).
+stats() {
+	awk -v k="$1" '$1 == k { print $2 }' "$work/samples" 2>/dev/null | sort -g |
+		awk '{ v[NR] = $1 } END {
+			if (NR == 0) { print "- - - 0"; exit }
+			m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
+			printf "%.6g %.6g %.6g %d\n", m, v[1], v[NR], NR }'
+}
+median() { stats "$1" | cut -d' ' -f1; }
+fresh() { rm -rf "$@"; sync; }
+# phase NAME: the seconds since the last phase go to NAME's total.
+phase_at=${EPOCHREALTIME/./}
+declare -A phase_s
+phase() {
+	local t=${EPOCHREALTIME/./}
+	phase_s[$1]=$(( ${phase_s[$1]:-0} + t - phase_at ))
+	phase_at=$t
+} # a fresh folder, earlier writes settled
+run_choreo() { "$choreo" -q "$@" || fail "choreo $* failed"; }
+
+# --- the inputs --------------------------------------------------------------
+
+say "generating synthetic choreographies in $work"
+synth() { "$repo/tests/bench/synth.sh" "$work/$1" "$2" "$3" "$4" "$5" || fail "synth.sh $*"; }
+synth floor 20 60 20000 2000   # 20 x 60 bones, 20,000 frames
+synth b1k 20 50 2000 200       # 1,000 bones in a frame
+synth b10k 200 50 2000 200     # 10,000 bones
+synth b100k 2000 50 2000 20    # 100,000 bones
+synth long 1 60 1100000 100000 # one character, 100,000 entries, 1,100,000 frames
+synth mem 2 60 10000 1000      # 10,000 frames of 120 bones (~30 KB a frame)
+floor_yaml=$work/floor/synth.yaml
+
+# Floor: as many frames as fit in ~1.2 GB (and a tenth of the free space);
+# the source copy and one written copy exist at a time.
+run_choreo --stdout -f 0 "$floor_yaml" >"$work/floor/one.pov"
+frame_bytes=$(wc -c <"$work/floor/one.pov")
+avail_kb=$(df -Pk "$work" | awk 'NR == 2 { print $4 }')
+floor_frames=${BENCH_FLOOR_FRAMES:-$(awk -v b="$frame_bytes" -v a="$avail_kb" 'BEGIN {
+	n = 1.2e9 / b; m = a * 1024 * 0.1 / b; if (m < n) n = m; if (n > 20000) n = 20000
+	n = int(n / 100) * 100; if (n < 100) n = 100; print n }')}
+floor_list=0-$((floor_frames - 1))
+say "floor: $floor_frames frames of ~$((frame_bytes / 1024)) KiB, precomputing the source copy"
+run_choreo -o "$work/floor/src" -f "$floor_list" "$floor_yaml"
+file_bytes() { find "$1" -type f -printf '%s\n' | awk '{ n++; s += $1 } END { printf "%d/%.0f\n", n, s }'; }
+floor_files=$(file_bytes "$work/floor/src") # COUNT/BYTES
+floor_bytes=${floor_files#*/}
+
+# Parse: the frame POV-Ray parses is the one choreo writes in (a).
+parse_frame=1000
+parse_m_b1k=1000 parse_m_b10k=100 # frames of the long runs (b): ~245 MB each
+povray_parse() { # FILE: POV-Ray's own "Parse Time" in seconds
+	povray +W1 +H1 -D -F +I"$1" +L"$repo/shapes" 2>&1 |
+		sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' | head -n 1
+}
+
+# Scaling: frames of the long runs at each size (~245 MB each).
+scale_m_b1k=1000 scale_m_b100k=11
+
+# Render: the demo with a reduced image, the same for every way of rendering.
+render_size=${BENCH_RENDER_SIZE:-320x240}
+render_w=${render_size%x*} render_h=${render_size#*x}
+render_frames=${BENCH_RENDER_FRAMES:-40-51}
+r_first=${render_frames%-*} r_last=${render_frames#*-}
+r_count=$((r_last - r_first + 1))
+povray_opts="+W$render_w +H$render_h +A0.3 +AM2 -D -V -GA" # as tests/demo.sh
+rdir=$work/render
+mkdir -p "$rdir/src"
+sed "s/^image: .*/image: {width: $render_w, height: $render_h}/" "$repo/choreos/walk.yaml" >"$rdir/src/walk.yaml"
+ln -s "$repo/choreos/library" "$rdir/src/library"
+grep -q "^image: {width: $render_w, height: $render_h}" "$rdir/src/walk.yaml" || fail "cannot resize the demo"
+run_choreo -o "$rdir/scenes" -f "$render_frames" "$rdir/src/walk.yaml"
+printf '#include concat("walk_", str(frame_number, -4, 0), ".pov")\n' >"$rdir/scenes/master.pov"
+render_frame_list() { seq -f '%04g' "$r_first" "$r_last"; }
+# Contiguous slices of the frames for POV-Ray's animation mode: "FIRST LAST".
+render_slices() { # COUNT
+	awk -v a="$r_first" -v n="$r_count" -v k="$1" 'BEGIN {
+		for (i = 0; i < k; i++) { f = a + int(i * n / k); l = a + int((i + 1) * n / k) - 1
+			if (l >= f) print f, l } }'
+}
+png_count() { find "$1" -name '*.png' -size +0 2>/dev/null | wc -l; }
+png_size() { # FILE: WIDTHxHEIGHT from the IHDR chunk
+	od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
+}
+# The project's render command: tools/choreo-render -q --frames SLICE
+# CHOREO.yaml (its own default job count), run in a scratch copy of the demo
+# folder.
+# BENCH_RENDER_CMD replaces the call; it is evaluated in that folder with
+# $tool, $frames (FIRST-LAST) and $yaml (walk.yaml) set. Whatever it
+# does, it must leave the slice's PNGs somewhere under the folder.
+render_tool=$repo/tools/choreo-render
+render_project() { # DIR
+	local tool=$render_tool frames=$render_frames yaml=walk.yaml
+	(cd "$1" && if [ -n "${BENCH_RENDER_CMD:-}" ]; then eval "$BENCH_RENDER_CMD"
+		else "$tool" -q --frames "$frames" "$yaml"; fi) >"$1.log" 2>&1
+}
+# render_way KEY: renders the slice one way into a fresh folder, adds "fps".
+render_way() {
+	local key=$1 out=$rdir/png_$1
+	fresh "$out" "$rdir/proj_$1"
+	mkdir -p "$out"
+	case $key in
+	naive)
+		timeit /usr/bin/time -f '%U %S' -o "$rdir/naive.cpu" bash -c '
+			cd "$1" && for f in $(seq -f "%04g" "$2" "$3"); do
+				povray +Iwalk_$f.pov +O"$4/walk_$f.png" $5 >/dev/null 2>&1 || exit 1
+			done' naive "$rdir/scenes" "$r_first" "$r_last" "$out" "$povray_opts" ;;
+	frames_j1x | frames_j2x)
+		local j=$nproc; [ "$key" = frames_j2x ] && j=$((2 * nproc))
+		timeit bash -c 'render_frame_list | (cd "$1" && parallel --will-cite -j "$2" --halt now,fail=1 \
+			"povray +Iwalk_{}.pov +O$3/walk_{}.png $4 >/dev/null 2>&1")' \
+			frames "$rdir/scenes" "$j" "$out" "$povray_opts" ;;
+	slices_j1x | slices_j2x)
+		local j=$nproc; [ "$key" = slices_j2x ] && j=$((2 * nproc))
+		timeit bash -c 'render_slices "$2" | (cd "$1" && parallel --will-cite -j "$2" --colsep " " --halt now,fail=1 \
+			"povray +Imaster.pov +O$3/s{1}_.png +KFI{1} +KFF{2} $4 >/dev/null 2>&1")' \
+			slices "$rdir/scenes" "$j" "$out" "$povray_opts" ;;
+	project)
+		out=$rdir/proj_$1
+		cp -r "$rdir/src" "$out"
+		timeit render_project "$out" ;;
+	esac
+	local rc=$? n
+	n=$(png_count "$out")
+	if [ $rc -ne 0 ] || [ "$n" -ne "$r_count" ]; then
+		say "render $key: exit $rc, $n of $r_count PNGs (not counted)"
+		[ "$key" = project ] && [ -f "$out.log" ] && tail -n 5 "$out.log" >&2
+		return 1
+	fi
+	local first size
+	first=$(find "$out" -name '*.png' | head -n 1)
+	size=$(png_size "$first")
+	[ "$size" = "$render_size" ] || { say "render $key: PNGs are $size, not $render_size (not counted)"; return 1; }
+	add "fps_$key" "$(div "$r_count" "$((us))e-6")"
+	rm -rf "$out" "$out.log"
+}
+export -f render_frame_list render_slices
+export r_first r_last r_count
+
+# --- the rounds -------------------------------------------------------------
+
+: >"$work/samples"
+phase setup
+render_ways="project frames_j1x frames_j2x slices_j2x"
+for round in $(seq 1 "$rounds"); do
+	say "round $round of $rounds"
+
+	# 1. floor: choreo writing N frames vs the same bytes by a plain copy;
+	# each twice a round, in the order C P R R P C, the faster of its two runs
+	# kept. On this ext4 (mounted with discard, in a VM) the first writer after
+	# a GB of files was deleted is often slowed, whoever it is; the order gives
+	# each writer one run after another's deletion and one after its own or
+	# the copy's, and a single stall does not decide the round.
+	t_choreo="" t_plain="" t_rename="" checked=0
+	for way in choreo plain rename rename plain choreo; do
+		fresh "$work/floor/out"
+		case $way in
+		choreo)
+			timeit run_choreo -o "$work/floor/out" -f "$floor_list" "$floor_yaml"
+			t_choreo=$(min_of "$t_choreo" "$us"e-6)
+			if [ "$round$checked" = 10 ]; then
+				diff -r -q "$work/floor/src" "$work/floor/out" >/dev/null ||
+					fail "choreo's output differs between two runs: the floor would copy other bytes"
+				checked=1
+			fi ;;
+		plain)
+			t=$("$work/bin/floor" "$work/floor/src" "$work/floor/out") || fail "floor failed"
+			[ "$(file_bytes "$work/floor/out")" = "$floor_files" ] || fail "floor wrote other files or bytes"
+			t_plain=$(min_of "$t_plain" "$t") ;;
+		rename)
+			t=$("$work/bin/floor" --rename "$work/floor/src" "$work/floor/out") || fail "floor failed"
+			t_rename=$(min_of "$t_rename" "$t") ;;
+		esac
+	done
+	fresh "$work/floor/out"
+	add floor_choreo_s "$t_choreo"
+	add floor_bytes_per_s "$(div "$floor_bytes" "$t_plain")"
+	add floor_plain_s "$t_plain"
+	add floor_rename_s "$t_rename"
+	add floor "$(div "$t_choreo" "$t_plain")"
+	add floor_vs_rename "$(div "$t_choreo" "$t_rename")"
+
+	phase floor
+	# 2. parse: choreo's time for one frame vs POV-Ray's own Parse Time.
+	for size in b1k b10k; do
+		yaml=$work/$size/synth.yaml
+		rm -f "$work/$size/frame.pov"
+		timeit run_choreo --stdout -f "$parse_frame" "$yaml" >"$work/$size/frame.pov"
+		t_a=$us
+		m_var=parse_m_$size m=${!m_var}
+		fresh "$work/$size/out"
+		timeit /usr/bin/time -f '%U %S' -o "$work/$size/cpu" "$choreo" -q -o "$work/$size/out" -f "0-$((m - 1))" "$yaml" ||
+			fail "choreo failed on $size"
+		t_b=$(div "$us" "$m")
+		t_c=$(awk -v m="$m" '{ printf "%.9g", $1 / m }' "$work/$size/cpu")
+		fresh "$work/$size/out"
+		p=$(povray_parse "$work/$size/frame.pov")
+		[ -n "$p" ] || fail "no Parse Time from POV-Ray for $size"
+		bytes=$(wc -c <"$work/$size/frame.pov")
+		add "parse_a_$size" "$(div "$t_a"e-6 "$p")"
+		add "parse_b_$size" "$(div "$t_b"e-6 "$p")"
+		add "parse_c_$size" "$(div "$t_c" "$p")"
+		add "parse_io_$size" "$(div "$(div "$bytes" "$(awk '$1 == "floor_bytes_per_s" { v = $2 } END { print v }' "$work/samples")")" "$p")"
+		add "choreo_a_${size}_s" "$t_a"e-6
+		add "choreo_b_${size}_s" "$t_b"e-6
+		add "choreo_c_${size}_s" "$t_c"
+		add "povray_parse_${size}_s" "$p"
+	done
+
+	phase parse
+	# 3. seek: frame 1,000,000 of the long script vs frame 1, one process
+	# each; three pairs a round, alternating, summed.
+	s1=0 s2=0
+	for i in 1 2 3; do
+		timeit run_choreo --stdout -f 1 "$work/long/synth.yaml" >"$work/long/f1.pov"
+		s1=$((s1 + us))
+		timeit run_choreo --stdout -f 1000000 "$work/long/synth.yaml" >"$work/long/f1000000.pov"
+		s2=$((s2 + us))
+	done
+	add seek "$(div "$s2" "$s1")"
+	add seek_f1_s "$(div "$s1"e-6 3)"
+	add seek_f1m_s "$(div "$s2"e-6 3)"
+
+	phase seek
+	# 4. scaling: the cost of a frame inside a run, per drawn bone: (time of
+	# M frames - time of 1 frame) / (M - 1) / bones.
+	for size in b1k b100k; do
+		yaml=$work/$size/synth.yaml
+		m_var=scale_m_$size m=${!m_var}
+		bones=${size#b}; bones=${bones%k}000
+		fresh "$work/$size/out"
+		timeit run_choreo -o "$work/$size/out" -f 0 "$yaml"
+		t1=$us
+		fresh "$work/$size/out"
+		timeit run_choreo -o "$work/$size/out" -f "0-$((m - 1))" "$yaml"
+		tm=$us
+		fresh "$work/$size/out"
+		add "bone_${size}_ns" "$(awk -v a="$tm" -v b="$t1" -v m="$m" -v n="$bones" 'BEGIN { printf "%.6g", (a - b) * 1000 / (m - 1) / n }')"
+	done
+	add scaling "$(div "$(awk '$1 == "bone_b100k_ns" { v = $2 } END { print v }' "$work/samples")" \
+		"$(awk '$1 == "bone_b1k_ns" { v = $2 } END { print v }' "$work/samples")")"
+
+	phase scaling
+	# 5. memory: peak RSS writing 10,000 frames vs 10 frames.
+	for n in 10 10000; do
+		fresh "$work/mem/out"
+		/usr/bin/time -f '%M' -o "$work/mem/rss_$n" "$choreo" -q -o "$work/mem/out" -f "0-$((n - 1))" "$work/mem/synth.yaml" ||
+			fail "choreo failed on the memory choreography"
+	done
+	fresh "$work/mem/out"
+	add rss_10_kb "$(tail -n 1 "$work/mem/rss_10")"
+	add rss_10000_kb "$(tail -n 1 "$work/mem/rss_10000")"
+	add memory "$(div "$(tail -n 1 "$work/mem/rss_10000")" "$(tail -n 1 "$work/mem/rss_10")")"
+
+	phase memory
+	# 6. render throughput: frames per second, each way, vs the naive loop.
+	render_way naive || continue
+	add naive_cpu_s "$(awk '{ print $1 + $2 }' "$rdir/naive.cpu")"
+	naive=$(awk '$1 == "fps_naive" { v = $2 } END { print v }' "$work/samples")
+	for way in $render_ways; do
+		render_way "$way" || continue
+		last=$(awk -v k="fps_$way" '$1 == k { v = $2 } END { print v }' "$work/samples")
+		add "render_$way" "$(div "$last" "$naive")"
+	done
+	phase render
+done
+
+# Instruction counts (user space, deterministic) for the scaling figure: the
+# instructions of M frames minus those of 1 frame, per bone.
+callgrind_ir() { # YAML FRAMES: instructions of choreo writing FRAMES
+	fresh "$work/cg"
+	valgrind --tool=callgrind --callgrind-out-file=/dev/null "$choreo" -q -o "$work/cg" -f "$2" "$1" 2>&1 |
+		sed -n 's/.*Collected : *\([0-9]*\).*/\1/p'
+}
+if [ "${BENCH_CALLGRIND:-1}" = 1 ] && command -v valgrind >/dev/null; then
+	say "counting instructions (callgrind)"
+	a1=$(callgrind_ir "$work/b1k/synth.yaml" 0) a2=$(callgrind_ir "$work/b1k/synth.yaml" 0-100)
+	b1=$(callgrind_ir "$work/b100k/synth.yaml" 0) b2=$(callgrind_ir "$work/b100k/synth.yaml" 0-2)
+	fresh "$work/cg"
+	ir_b1k=$(awk -v a="$a1" -v b="$a2" 'BEGIN { printf "%.1f", (b - a) / 100 / 1000 }')
+	ir_b100k=$(awk -v a="$b1" -v b="$b2" 'BEGIN { printf "%.1f", (b - a) / 2 / 100000 }')
+	ir_ratio=$(div "$ir_b100k" "$ir_b1k")
+	phase callgrind
+else
+	ir_b1k=- ir_b100k=- ir_ratio=-
+fi
+
+# --- the report -------------------------------------------------------------
+
+misses=0 counting=1
+verdict() { # VALUE OP TARGET
+	awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN {
+		if (v == "-") { print "n/a"; exit }
+		ok = op == "<=" ? v + 0 <= t + 0 : v + 0 >= t + 0
+		print ok ? "met" : "MISSED" }'
+}
+rows=()
+row() { # LABEL KEY OP TARGET DETAIL
+	local s v
+	read -r med min max n <<<"$(stats "$2")"
+	v=$(verdict "$med" "$3" "$4")
+	[ "$v" = MISSED ] && [ "$counting" = 1 ] && misses=$((misses + 1))
+	[ "$v" = MISSED ] && [ "$counting" = 0 ] && v="not met (informative)"
+	[ "$n" = 0 ] && v="not measured"
+	rows+=("$(printf '| %s | %s | %s | %s | %s %s | %s | %s |' "$1" "$med" "$min" "$max" "$3" "$4" "$v" "$5")")
+}
+ms() { awk -v v="$(median "$1")" 'BEGIN { if (v == "-") print "-"; else printf "%.3g ms\n", v * 1000 }'; }
+sec() { awk -v v="$(median "$1")" 'BEGIN { if (v == "-") print "-"; else printf "%.3g s\n", v }'; }
+fps() { awk -v v="$(median "$1")" 'BEGIN { if (v == "-") print "-"; else printf "%.3g fps\n", v }'; }
+
+row "1 floor (choreo / plain copy)" floor "<=" 2.5 \
+	"choreo $(sec floor_choreo_s), copy $(sec floor_plain_s) for $floor_frames frames, $((floor_bytes / 1048576)) MiB"
+counting=0
+row "1' floor (choreo / copy with rename)" floor_vs_rename "<=" 2.5 \
+	"copy with temp + rename $(sec floor_rename_s) (choreo renames too; informative)"
+counting=1
+row "2a parse, 1,000 bones, one process" parse_a_b1k "<=" 0.005 \
+	"choreo --stdout -f $parse_frame $(ms choreo_a_b1k_s), POV-Ray Parse Time $(ms povray_parse_b1k_s)"
+row "2b parse, 1,000 bones, in a run" parse_b_b1k "<=" 0.005 \
+	"choreo $(ms choreo_b_b1k_s) a frame ($parse_m_b1k frames / $parse_m_b1k)"
+counting=0
+row "2c parse, 1,000 bones, user CPU in a run" parse_c_b1k "<=" 0.005 \
+	"choreo $(ms choreo_c_b1k_s) of user CPU a frame (no kernel time: the writing left out; informative)"
+counting=1
+row "2a parse, 10,000 bones, one process" parse_a_b10k "<=" 0.005 \
+	"choreo --stdout -f $parse_frame $(ms choreo_a_b10k_s), POV-Ray Parse Time $(ms povray_parse_b10k_s)"
+row "2b parse, 10,000 bones, in a run" parse_b_b10k "<=" 0.005 \
+	"choreo $(ms choreo_b_b10k_s) a frame ($parse_m_b10k frames / $parse_m_b10k)"
+counting=0
+row "2c parse, 10,000 bones, user CPU in a run" parse_c_b10k "<=" 0.005 \
+	"choreo $(ms choreo_c_b10k_s) of user CPU a frame (informative)"
+row "2io I/O floor alone, 1,000 bones" parse_io_b1k "<=" 0.005 \
+	"the plain copy's time for the frame's bytes / Parse Time: the best (b) can be while writing files"
+row "2io I/O floor alone, 10,000 bones" parse_io_b10k "<=" 0.005 \
+	"the same at 10,000 bones (informative)"
+counting=1
+row "3 seek (frame 1,000,000 / frame 1)" seek "<=" 1.2 \
+	"$(ms seek_f1m_s) / $(ms seek_f1_s), --stdout, one process each"
+row "4 scaling (per bone, 100,000 / 1,000)" scaling "<=" 1.3 \
+	"$(median bone_b100k_ns) / $(median bone_b1k_ns) ns a bone; instructions: $ir_b100k / $ir_b1k a bone = $ir_ratio"
+row "5 memory (RSS 10,000 / 10 frames)" memory "<=" 1.2 \
+	"$(median rss_10000_kb) / $(median rss_10_kb) KiB"
+row "6 render (project / naive loop)" render_project ">=" 3 \
+	"$(fps fps_project) vs $(fps fps_naive)"
+counting=0 # the 6' rows show what is reachable; the target is the project's
+row "6' parallel -j $nproc, one povray a frame" render_frames_j1x ">=" 3 "$(fps fps_frames_j1x)"
+row "6' parallel -j $((2 * nproc)), one povray a frame" render_frames_j2x ">=" 3 "$(fps fps_frames_j2x)"
+row "6' parallel -j $((2 * nproc)), animation slices" render_slices_j2x ">=" 3 "$(fps fps_slices_j2x) ($((2 * nproc)) slices, +KFI/+KFF)"
+naive_cpu=$(median naive_cpu_s)
+naive_wall=$(awk -v f="$(median fps_naive)" -v n="$r_count" 'BEGIN { if (f + 0 <= 0) print 0; else print n / f }')
+bound=$(awk -v w="$naive_wall" -v c="$naive_cpu" -v p="$nproc" 'BEGIN { if (c > 0) printf "%.2f", w / (c / p); else printf "-" }')
+
+header='| figure | median | min | max | target | verdict | what was measured (medians) |'
+rule='|---|---|---|---|---|---|---|'
+table=$(printf '%s\n%s\n' "$header" "$rule"; printf '%s\n' "${rows[@]}")
+elapsed=$(((${EPOCHREALTIME/./} - t_start) / 1000000))
+
+printf '\n%s\n\n' "$table"
+printf 'render: ceiling on %s cores from the naive loop'"'"'s CPU (%.3g s CPU, %.3g s wall for %d frames): %sx\n' \
+	"$nproc" "$naive_cpu" "$naive_wall" "$r_count" "$bound"
+phases=$(for k in floor parse seek scaling memory render callgrind; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
+printf 'bench: %d rounds in %d s (%s); written to BENCH.md\n' "$rounds" "$elapsed" "${phases%, }"
+
+cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
+mem=$(awk '/^MemTotal/ { printf "%.1f GiB", $2 / 1048576 }' /proc/meminfo)
+fs=$(df -PT "$work" | awk 'NR == 2 { print $2 " (" $1 ", mounted on " $7 ")" }')
+rev=$(git -C "$repo" rev-parse --short HEAD 2>/dev/null || echo unknown)
+dirty=$(git -C "$repo" status --porcelain -- generator 2>/dev/null | grep -q . && echo ", generator/ with uncommitted changes")
+{
+	cat <<EOF
+# Benchmark
+
+Written by \`tests/bench/bench.sh\` on $started ($elapsed s, $rounds rounds). Every figure is the median
+of $rounds interleaved rounds (each round runs every measurement once, in turn; a ratio is formed
+inside one round), with the min and max over the rounds.
+
+$table
+
+Render ceiling: the naive loop used $(printf '%.3g' "$naive_cpu") s of CPU for $r_count frames in $(printf '%.3g' "$naive_wall") s of
+wall time; with every one of the $nproc cores busy the best possible throughput is ${bound}x the naive loop
+at this resolution (CPU per frame grows with the image, the per-invocation idle does not).
+
+## Machine
+
+- \`uname -a\`: $(uname -a)
+- cores (nproc): $nproc; CPU: $cpu
+- memory: $mem
+- output folder: \`$work\` on $fs
+- choreo: $("$choreo" --version 2>/dev/null) from commit $rev$dirty, binary \`$given\` (copied before the run)
+- $(povray --version 2>&1 | grep -m1 '^POV-Ray'), $(parallel --version 2>/dev/null | head -n 1)
+
+## How each figure was measured
+
+Wall times are taken by bash's \`EPOCHREALTIME\` around each process (microseconds). Every output
+folder is deleted and \`sync\` run before each timed run, so that every run writes fresh files and
+none pays for another's write-back.
+
+1. **floor**: \`choreo -o DIR -f $floor_list\` on \`synth.sh 20 60 20000 2000\` (20 characters of 60
+   bones, a 20,000-frame choreography, scripts of 2,000 entries; $floor_frames frames written, chosen to
+   stay near 1.2 GB) ÷ \`tests/bench/floor\` writing the same files (the output of a run made before
+   the rounds, checked byte for byte against round 1's run, read into memory untimed) to a fresh
+   folder in the same file system: mkdir, then per file \`open(O_CREAT|O_EXCL)\`, one \`write\`,
+   \`close\`, no rename; its own clock around the writing only. Row 1' divides by the same copy
+   writing each file to a temporary name and renaming it into place, as choreo does. Each of the
+   three runs twice a round, in the order choreo, copy, copy with rename, copy with rename, copy,
+   choreo, and the faster of its two runs is kept: here the first writer after a GB of files was
+   deleted is often slowed (up to 2x for the copy), whoever it is, and that order gives each one
+   run after another writer's deletion and one after its own or a copy's.
+2. **parse**: POV-Ray's "Parse Time" from its report of \`povray +W1 +H1 -D -F +IFILE +Lshapes\`
+   on frame $parse_frame of \`synth.sh 20 50 2000 200\` (1,000 bones) and of \`synth.sh 200 50 2000 200\`
+   (10,000 bones), the file choreo wrote in the same round. choreo's time two ways: (a) one
+   process, \`choreo --stdout -f $parse_frame\` to a fresh file, start to exit (loading included); (b)
+   inside a run: \`choreo -o DIR -f 0-M\` over M = $parse_m_b1k and $parse_m_b10k frames (about 245 MB each), total ÷ M.
+   The target 0.005 is read as (b): the cost of scene text per frame against POV-Ray's cost of
+   parsing it; (a) adds loading the YAML and the process start, paid once per farm job, and
+   cannot be near 0.005 (a process start alone is about 1 ms). Informative rows: (c) the user CPU
+   time of run (b) ÷ M (\`/usr/bin/time %U\`: choreo's own work, the kernel's writing left out), and
+   "2io", the plain copy's time for the frame's bytes (at the copy's throughput measured in the
+   same round) ÷ Parse Time: the best ratio (b) can reach while frames are written to files.
+3. **seek**: \`synth.sh 1 60 1100000 100000\` (one character, a script of 100,000 entries,
+   1,100,000 frames); \`choreo --stdout -f 1000000\` ÷ \`choreo --stdout -f 1\`, one process each, both
+   to a file; three alternating pairs a round, summed.
+4. **scaling**: the cost of one frame inside a run, (time of \`-f 0-M\` − time of \`-f 0\`) ÷ M,
+   per drawn bone, at 100,000 bones (\`synth.sh 2000 50 2000 20\`, M = $((scale_m_b100k - 1))) ÷ at 1,000 bones (M = $((scale_m_b1k - 1))),
+   written to files (the same ~245 MB both ways). Wall time, file writing included. Beside it,
+   user-space instructions per bone from \`valgrind --tool=callgrind\` (2 frames minus 1 at
+   100,000 bones, 101 minus 1 at 1,000), which are exact but do not see the cache or the kernel.
+5. **memory**: \`/usr/bin/time -f %M\` (peak RSS) of \`choreo -o DIR -f 0-9999\` ÷ \`-f 0-9\` on
+   \`synth.sh 2 60 10000 1000\` (120 bones a frame, 10,000 frames).
+6. **render**: the demo \`choreos/walk.yaml\` with its image reduced to $render_size, frames
+   $render_frames ($r_count frames), POV-Ray options \`$povray_opts\` (those of tests/demo.sh); frames per
+   second, ÷ the naive loop's in the same round. The naive loop is a shell \`for\` of one
+   \`povray +Iwalk_NNNN.pov\` per frame over scenes written before the rounds. The project's render
+   command is \`tools/choreo-render -q --frames $render_frames walk.yaml\` (its default job count) in a
+   fresh copy of the demo folder (or \`BENCH_RENDER_CMD\`), timed from its start (it runs choreo
+   itself) to its exit, counted only when it leaves $r_count PNGs of $render_size. The 6' rows show what is
+   reachable with GNU parallel alone: one povray per frame with as many jobs as cores and twice as
+   many, and POV-Ray's animation mode over $((2 * nproc)) contiguous slices (\`+KFI/+KFF\`, a master
+   scene that includes \`walk_\` + frame_number), $((2 * nproc)) jobs. The ceiling is the naive loop's wall time
+   ÷ (its CPU time ÷ cores).
+
+The machine is shared: the load average was $load_before before the run and $(cut -d' ' -f1-3 /proc/loadavg) after it
+($nproc cores). Other work running at the same time slows both sides of a ratio alike only when it
+is steady; that is why each ratio is formed within a round and the median taken.
+EOF
+} >"$repo/BENCH.md"
+
+if [ "${BENCH_STRICT:-0}" = 1 ] && [ "$misses" -gt 0 ]; then
+	exit 1
+fi
+exit 0
