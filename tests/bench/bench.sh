@@ -33,7 +33,14 @@ done
 
 rm -rf "$work"
 mkdir -p "$work/bin" || exit 3
-[ "${BENCH_KEEP:-0}" = 1 ] || trap 'rm -rf "$work"' EXIT
+# A tmpfs for the scaling figure's informative row, when there is one.
+shm=""
+[ "$(stat -f -c %T /dev/shm 2>/dev/null)" = tmpfs ] && shm=$(mktemp -d /dev/shm/choreo-bench.XXXXXX 2>/dev/null)
+cleanup() {
+	[ -n "$shm" ] && rm -rf "$shm"
+	[ "${BENCH_KEEP:-0}" = 1 ] || rm -rf "$work"
+}
+trap cleanup EXIT
 # Our own copy: a rebuild during the run must not change what is measured.
 choreo=$work/bin/choreo
 cp "$given" "$choreo"
@@ -284,22 +291,29 @@ for round in $(seq 1 "$rounds"); do
 
 	phase seek
 	# 4. scaling: the cost of a frame inside a run, per drawn bone: (time of
-	# M frames - time of 1 frame) / (M - 1) / bones.
-	for size in b1k b100k; do
-		yaml=$work/$size/synth.yaml
-		m_var=scale_m_$size m=${!m_var}
-		bones=${size#b}; bones=${bones%k}000
-		fresh "$work/$size/out"
-		timeit run_choreo -o "$work/$size/out" -f 0 "$yaml"
-		t1=$us
-		fresh "$work/$size/out"
-		timeit run_choreo -o "$work/$size/out" -f "0-$((m - 1))" "$yaml"
-		tm=$us
-		fresh "$work/$size/out"
-		add "bone_${size}_ns" "$(awk -v a="$tm" -v b="$t1" -v m="$m" -v n="$bones" 'BEGIN { printf "%.6g", (a - b) * 1000 / (m - 1) / n }')"
+	# M frames - time of 1 frame) / (M - 1) / bones. Again written to a tmpfs
+	# (informative): choreo's own cost, without the file system's.
+	for where in disk shm; do
+		[ $where = shm ] && [ -z "$shm" ] && continue
+		for size in b1k b100k; do
+			yaml=$work/$size/synth.yaml
+			out=$work/$size/out
+			[ $where = shm ] && out=$shm/$size
+			m_var=scale_m_$size m=${!m_var}
+			bones=${size#b}; bones=${bones%k}000
+			fresh "$out"
+			timeit run_choreo -o "$out" -f 0 "$yaml"
+			t1=$us
+			fresh "$out"
+			timeit run_choreo -o "$out" -f "0-$((m - 1))" "$yaml"
+			tm=$us
+			fresh "$out"
+			add "bone_${size}_${where}_ns" "$(awk -v a="$tm" -v b="$t1" -v m="$m" -v n="$bones" 'BEGIN { printf "%.6g", (a - b) * 1000 / (m - 1) / n }')"
+		done
+		key=scaling; [ $where = shm ] && key=scaling_shm
+		add $key "$(div "$(awk -v k="bone_b100k_${where}_ns" '$1 == k { v = $2 } END { print v }' "$work/samples")" \
+			"$(awk -v k="bone_b1k_${where}_ns" '$1 == k { v = $2 } END { print v }' "$work/samples")")"
 	done
-	add scaling "$(div "$(awk '$1 == "bone_b100k_ns" { v = $2 } END { print v }' "$work/samples")" \
-		"$(awk '$1 == "bone_b1k_ns" { v = $2 } END { print v }' "$work/samples")")"
 
 	phase scaling
 	# 5. memory: peak RSS writing 10,000 frames vs 10 frames.
@@ -398,7 +412,13 @@ counting=1
 row "3 seek (frame 1,000,000 / frame 1)" seek "<=" 1.2 \
 	"$(ms seek_f1m_s) / $(ms seek_f1_s), --stdout, one process each"
 row "4 scaling (per bone, 100,000 / 1,000)" scaling "<=" 1.3 \
-	"$(median bone_b100k_ns) / $(median bone_b1k_ns) ns a bone; instructions: $ir_b100k / $ir_b1k a bone = $ir_ratio"
+	"$(median bone_b100k_disk_ns) / $(median bone_b1k_disk_ns) ns a bone; instructions: $ir_b100k / $ir_b1k a bone = $ir_ratio"
+if [ -n "$shm" ]; then
+	counting=0
+	row "4' scaling, written to a tmpfs" scaling_shm "<=" 1.3 \
+		"$(median bone_b100k_shm_ns) / $(median bone_b1k_shm_ns) ns a bone: choreo without the file system (informative)"
+	counting=1
+fi
 row "5 memory (RSS 10,000 / 10 frames)" memory "<=" 1.2 \
 	"$(median rss_10000_kb) / $(median rss_10_kb) KiB"
 row "6 render (project / naive loop)" render_project ">=" 3 \
@@ -486,6 +506,8 @@ none pays for another's write-back.
    written to files (the same ~245 MB both ways). Wall time, file writing included. Beside it,
    user-space instructions per bone from \`valgrind --tool=callgrind\` (2 frames minus 1 at
    100,000 bones, 101 minus 1 at 1,000), which are exact but do not see the cache or the kernel.
+   Row 4' is the same pair of runs written to a tmpfs (\`/dev/shm\`): choreo's own cost per bone,
+   without the file system's cost of large files.
 5. **memory**: \`/usr/bin/time -f %M\` (peak RSS) of \`choreo -o DIR -f 0-9999\` ÷ \`-f 0-9\` on
    \`synth.sh 2 60 10000 1000\` (120 bones a frame, 10,000 frames).
 6. **render**: the demo \`choreos/walk.yaml\` with its image reduced to $render_size, frames
