@@ -2,8 +2,8 @@
 # Installs, through apt-get, the Debian packages choreo's build, tests and demo
 # need, when one of them is missing. Needs root (or sudo) only when it installs.
 set -e
-packages="build-essential clang libyaml-dev libcmocka-dev pkg-config povray parallel ffmpeg
-imagemagick valgrind locales e2fsprogs rsync openssh-client openssh-server"
+packages="build-essential clang libclang-rt-dev libyaml-dev libcmocka-dev pkg-config povray parallel ffmpeg
+imagemagick fonts-dejavu-core valgrind locales e2fsprogs rsync openssh-client openssh-server"
 missing=""
 for p in $packages; do
 	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
