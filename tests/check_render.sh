@@ -25,5 +25,5 @@ for view in front back left right top bottom; do
 done
 mkdir -p "$(dirname "$sheet")"
 # shellcheck disable=SC2086 # one word per tile
-montage -label '%l' -pointsize 11 -geometry +2+2 -tile 4x $tiles "$sheet"
+montage -depth 8 -font DejaVu-Sans -label '%l' -pointsize 11 -geometry +2+2 -tile 4x $tiles "$sheet"
 echo "check-render: $sheet"

@@ -181,6 +181,13 @@ check "the contact sheet is a PNG bigger than two tiles" \
 	eval '[ "$(identify -format %m "$out/tiny_contact.png" 2>/dev/null)" = PNG ] && [ "$(identify -format %w "$out/tiny_contact.png")" -gt 128 ]'
 check "the demo ends by saying where the files are" grep -q "contact sheet  $out/tiny_contact.png" "$tmp/demo.log"
 
+# ---- make check-render: the ordinal views' contact sheet -------------------
+
+sh "$root/tests/check_render.sh" "$choreo" "$tiny" "$tmp/views.png" >"$tmp/views.log" 2>&1
+check "the check rendering's sheet is made (status $?)" test -s "$tmp/views.png"
+check "the sheet has 4 moments of 6 views (656x852, 160x120 tiles)" \
+	test "$(identify -format '%m %wx%h' "$tmp/views.png" 2>/dev/null)" = "PNG 656x852"
+
 # ---- the farm, over ssh on loopback -----------------------------------------
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo -n "$@"; fi; }
