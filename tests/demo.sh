@@ -12,7 +12,8 @@
 set -e
 choreo=${1:?usage: demo.sh CHOREO [CHOREOGRAPHY.yaml [OUT]]}
 yaml=${2:-choreos/walk.yaml}
-name=$(basename "$yaml" .yaml)
+name=$(basename "$yaml")
+name=${name%.yaml} name=${name%.yml}
 out=${3:-out/$name}
 here=$(cd "$(dirname "$0")/.." && pwd)
 render=$here/tools/choreo-render
@@ -25,22 +26,24 @@ done
 # Every frame, at the choreography's size, antialiased, four jobs per core.
 "$render" --choreo "$choreo" -o "$out" "$yaml"
 
-info=$("$choreo" --info "$yaml")
-fps=$(printf '%s\n' "$info" | tr ',{}' '\n\n\n' | sed -n 's/^[[:space:]]*"fps":[[:space:]]*\([0-9.]*\)[[:space:]]*$/\1/p' | head -n 1)
-[ -n "$fps" ] || { echo "demo: no fps in choreo --info" >&2; exit 3; }
-first=$(ls "$out/png" | grep "^${name}_[0-9]*\.png$" | head -n 1)
-digits=$(printf '%s' "$first" | sed "s/^${name}_\([0-9]*\)\.png$/\1/" | tr -d '\n' | wc -c)
-frames=$(ls "$out/png" | grep -c "^${name}_[0-9]*\.png$")
+# The frames of the choreography, whatever else is in the folder.
+info=$("$choreo" --info "$yaml" | tr ',{}' '\n\n\n')
+field() { printf '%s\n' "$info" | sed -n "s/^[[:space:]]*\"$1\":[[:space:]]*\([0-9.]*\)[[:space:]]*$/\1/p" | head -n 1; }
+fps=$(field fps) frames=$(field frames)
+[ -n "$fps" ] && [ -n "$frames" ] || { echo "demo: no fps or frames in choreo --info" >&2; exit 3; }
+last=$((frames - 1))
+digits=${#last}
+[ "$digits" -ge 4 ] || digits=4 # as choreo names its frames: the last one's digits, at least 4
 pattern="$out/png/${name}_%0${digits}d.png"
 echo "demo: assembling $frames frames at $fps fps" >&2
 
 # MP4: H.264, yuv420p for every player (even sides), the web-friendly moov first.
-ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" \
+ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" -frames:v "$frames" \
 	-vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -preset medium -crf 18 \
 	-pix_fmt yuv420p -movflags +faststart "$out/$name.mp4"
 
 # GIF: at most 320 wide, one palette made for the whole vignette.
-ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" \
+ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" -frames:v "$frames" \
 	-vf "scale='min(320,iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a" \
 	-loop 0 "$out/$name.gif"
 
@@ -49,18 +52,13 @@ ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" \
 step=$(( (frames + 23) / 24 ))
 [ "$step" -ge 1 ] || step=1
 set --
-n=0
-for png in $(ls "$out/png" | grep "^${name}_[0-9]*\.png$"); do
-	number=$(printf '%s' "$png" | sed "s/^${name}_0*\([0-9]\)/\1/; s/\.png$//")
-	if [ $((n % step)) -eq 0 ] || [ $n -eq $((frames - 1)) ]; then
-		set -- "$@" -label "frame $number" "$out/png/$png"
+for f in $(seq 0 $((frames - 1))); do
+	if [ $((f % step)) -eq 0 ] || [ $f -eq $((frames - 1)) ]; then
+		set -- "$@" -label "frame $f" "$out/png/$(printf "%s_%0${digits}d.png" "$name" "$f")"
 	fi
-	n=$((n + 1))
 done
 montage -depth 8 -font DejaVu-Sans -pointsize 13 -fill '#222222' -background '#f4f4f4' \
-	-geometry '200x150>+4+4' -tile 6x "$@" "$out/${name}_contact.png" 2>/dev/null ||
-	montage -depth 8 -pointsize 13 -background '#f4f4f4' -geometry '200x150>+4+4' -tile 6x \
-		"$@" "$out/${name}_contact.png"
+	-geometry '200x150>+4+4' -tile 6x "$@" "$out/${name}_contact.png"
 
 size() { du -h "$1" | cut -f1; }
 echo "demo: done. The vignette $name:"

@@ -60,8 +60,9 @@ out=$tmp/local
 if "$render" -o "$out" "$tiny" >"$tmp/local.log" 2>&1; then pass; else
 	fail "a local render exited with $?:"; tail -n 5 "$tmp/local.log"; fi
 check "a local render makes every frame a complete 64x48 PNG" all_pngs "$out/png" tiny 8 64 48
-check "a local render leaves no temporary file beside the PNGs" \
-	test -z "$(find "$out/png" -name '*.part*' -o -name '*.log' -o -name '.farm')"
+# What a render may leave beside its PNGs: their stamps and the folder's lock.
+leftovers_in() { find "$1" -mindepth 1 -maxdepth 1 -name '.*' ! -name '.*.stamp' ! -name .lock; }
+check "a local render leaves no temporary file beside the PNGs" test -z "$(leftovers_in "$out/png")"
 check "a local render shows progress (frames done of total)" grep -q '8/8 frames' "$tmp/local.log"
 
 before=$(mtimes "$out/png")
@@ -78,6 +79,14 @@ check "--size renders at that size" png_ok "$tmp/slice/png/tiny_0004.png" 32 24
 
 "$render" -q -o "$tmp/slice" -f 4 -s 48x36 "$tiny" 2>/dev/null
 check "a frame rendered at another size is rendered again" png_ok "$tmp/slice/png/tiny_0004.png" 48 36
+
+"$render" -q -o "$tmp/with space/out" -f 2 -s 016x012 "$tiny" 2>"$tmp/space.log"
+check "an output folder with a space, a size with leading zeros (status $?)" \
+	png_ok "$tmp/with space/out/png/tiny_0002.png" 16 12
+"$render" -f '' "$tiny" 2>/dev/null
+check "an empty frame list is status 2, not every frame" test $? = 2
+"$render" --povray-opts '+W99' "$tiny" 2>/dev/null
+check "a size in --povray-opts is status 2 (-s gives the size)" test $? = 2
 
 "$render" --frames 9 -o "$tmp/slice" "$tiny" 2>"$tmp/past.log"
 status=$?
@@ -148,6 +157,8 @@ check "SIGTERM says how to go on" grep -q 'run again' "$tmp/term.log"
 sleep 0.5
 check "SIGTERM leaves no POV-Ray running in the folder" \
 	test -z "$(pgrep -f "povray .*$out" 2>/dev/null)"
+check "SIGTERM leaves no job's file beside the PNGs ($(leftovers_in "$out/png" | tr '\n' ' '))" \
+	test -z "$(leftovers_in "$out/png")"
 "$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null
 check "the render stopped by SIGTERM resumes to every frame" all_pngs "$out/png" tiny 8 320 240
 
@@ -166,6 +177,8 @@ check "the other frames rendered" eval '[ "$(count_pngs "$out/png")" = 7 ] && [ 
 # ---- the demo's video, GIF and contact sheet --------------------------------
 
 out=$tmp/demo
+# A PNG that is not a frame of the choreography must not get into the video.
+mkdir -p "$out/png" && cp "$tmp/local/png/tiny_0000.png" "$out/png/tiny_0008.png"
 if sh "$root/tests/demo.sh" "$choreo" "$tiny" "$out" >"$tmp/demo.log" 2>&1; then pass; else
 	fail "tests/demo.sh on the tiny choreography:"; tail -n 5 "$tmp/demo.log"; fi
 frames_of() { # FILE: the frame count ffprobe reads
@@ -284,7 +297,7 @@ else
 	ssh_cmd="ssh -F $ssh_dir/ssh_config"
 	home=$(ssh -F "$ssh_dir/ssh_config" farm-a 'pwd -P' </dev/null 2>/dev/null)
 	leftovers() { ls -a "$home" 2>/dev/null | grep '^\.choreo-render-' ; }
-	printf '# two hosts of two cores each\n2/farm-a\n2/farm-b\n' >"$tmp/hosts"
+	printf '# two hosts of two cores each\n2/farm-a   # a comment after a host\n\n2/farm-b\n' >"$tmp/hosts"
 	out=$tmp/farm
 	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" --joblog "$tmp/farm.joblog" -o "$out" "$tiny" \
 		>"$tmp/farm.log" 2>&1
