@@ -18,6 +18,9 @@ typedef struct {
 	size_t sub_count, sub_cap;
 	const char *chain[MAX_CHAIN_DEPTH + 1]; /* figures being substituted */
 	int chain_length;
+	const figure_source *root;
+	const char **seen; /* would-be substitutes looked into (substitution off) */
+	size_t seen_count, seen_cap;
 } builder;
 
 static bool grow(loader *l, void **items, size_t *cap, size_t count,
@@ -262,19 +265,49 @@ static bool read_script(loader *l, const ynode *list, const figure *f,
 	return true;
 }
 
-/*
- * With substitution off, a script for a figure that would have replaced one of
- * the character's bones is left unused, not an error: the same choreography
- * serves a check rendering (the thesis: unavailable figures are ignored).
- */
-static bool would_substitute(const builder *b, const char *figure_name)
+static bool seen_before(const builder *b, const char *figure_name)
 {
-	if (b->substitute)
-		return false;
-	for (size_t i = 0; i < b->bone_count; i++)
-		if (strcmp(b->bones[i].bone->name, figure_name) == 0)
-			return library_has(b->l->lib, LIB_FIGURE, figure_name);
+	for (size_t i = 0; i < b->seen_count; i++)
+		if (strcmp(b->seen[i], figure_name) == 0)
+			return true;
 	return false;
+}
+
+/* Whether substitution would join the library figure `name` in place of a
+ * bone of f, or of a bone of a figure it would join there, and so on; each
+ * would-be substitute is looked into once (a cycle is the substituting
+ * run's error). */
+static bool would_join(builder *b, const figure_source *f, const char *name,
+		       int depth)
+{
+	loader *l = b->l;
+	for (size_t i = 0; i < f->figure.bone_count; i++) {
+		const char *bone_name = f->figure.bones[i].name;
+		if (!library_has(l->lib, LIB_FIGURE, bone_name))
+			continue;
+		if (strcmp(bone_name, name) == 0)
+			return true;
+		if (depth == MAX_CHAIN_DEPTH || seen_before(b, bone_name) ||
+		    !grow(l, (void **)&b->seen, &b->seen_cap, b->seen_count,
+			  sizeof(*b->seen)))
+			continue;
+		b->seen[b->seen_count++] = bone_name;
+		const figure_source *sub = load_figure(l, bone_name, f->bone_names[i]);
+		if (sub && would_join(b, sub, name, depth + 1))
+			return true;
+	}
+	return false;
+}
+
+/*
+ * With substitution off, a script for a figure that substitution would have
+ * joined to the character is left unused, not an error: the same
+ * choreography serves a check rendering (the thesis: unavailable figures are
+ * ignored).
+ */
+static bool would_substitute(builder *b, const char *figure_name)
+{
+	return !b->substitute && would_join(b, b->root, figure_name, 0);
 }
 
 static bool read_scripts(builder *b, const ynode *scripts)
@@ -404,6 +437,7 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 	const figure_source *src = load_figure(l, fig_name, fig);
 	if (!src || !join_figure(b, src, -1))
 		return false;
+	b->root = src;
 	if (scripts && !ynode_is_null(scripts) && !read_scripts(b, scripts))
 		return false;
 	if (path ? !read_path(l, path, out) : !still_path(l, out))

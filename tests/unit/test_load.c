@@ -305,6 +305,27 @@ static void substitute_false_ignores_the_substitute_script(void **state)
 	model_free(m);
 }
 
+/* Two levels deep: the substitute's own substitute joins with substitution
+ * on, and its script is left unused with substitution off. */
+static void substitute_false_ignores_a_deeper_substitute_script(void **state)
+{
+	(void)state;
+	model *m = load_ok(FIX "nosub_deep.yaml", false);
+	const character *a = find_character(m, "a");
+	const char *const joined[] = {"trunk", "deep_mid", "m_base", "deep_tip",
+				      "t_base"};
+	assert_bones(a, joined, 5);
+	assert_int_equal(a->part_count, 3);
+	assert_int_equal(a->substitution_count, 2);
+	assert_int_equal(a->parts[2].script.count, 1);
+	const character *b = find_character(m, "b");
+	const char *const plain[] = {"trunk", "deep_mid"};
+	assert_bones(b, plain, 2);
+	assert_int_equal(b->part_count, 1);
+	assert_int_equal(b->parts[0].script.count, 0);
+	model_free(m);
+}
+
 /* A figure that substitution would not have added is still an error. */
 static void substitute_false_then_no_such_figure(void **state)
 {
@@ -494,6 +515,7 @@ int main(void)
 		cmocka_unit_test(substitute_false_keeps_the_bone),
 		cmocka_unit_test(substitute_false_ignores_the_substitute_script),
 		cmocka_unit_test(substitute_false_then_no_such_figure),
+		cmocka_unit_test(substitute_false_ignores_a_deeper_substitute_script),
 		cmocka_unit_test(no_substitute_option),
 		cmocka_unit_test(substitution_cycle_is_reported),
 		cmocka_unit_test(translate_scaled_by_reference_after_scale),
