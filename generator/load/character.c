@@ -19,7 +19,7 @@ typedef struct {
 	const char *chain[MAX_CHAIN_DEPTH + 1]; /* figures being substituted */
 	int chain_length;
 	const figure_source *root;
-	const char **seen; /* would-be substitutes looked into (substitution off) */
+	const char **seen; /* would-be substitutes one search looked into */
 	size_t seen_count, seen_cap;
 } builder;
 
@@ -307,6 +307,7 @@ static bool would_join(builder *b, const figure_source *f, const char *name,
  */
 static bool would_substitute(builder *b, const char *figure_name)
 {
+	b->seen_count = 0; /* a search of its own for each name */
 	return !b->substitute && would_join(b, b->root, figure_name, 0);
 }
 

@@ -305,18 +305,20 @@ static void substitute_false_ignores_the_substitute_script(void **state)
 	model_free(m);
 }
 
-/* Two levels deep: the substitute's own substitute joins with substitution
- * on, and its script is left unused with substitution off. */
+/* Two and three levels deep: substitutes of substitutes join with
+ * substitution on, and their scripts are left unused with substitution off
+ * (each script name searched for on its own: deep_leaf lies inside deep_mid,
+ * which the search for deep_tip went through first). */
 static void substitute_false_ignores_a_deeper_substitute_script(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "nosub_deep.yaml", false);
 	const character *a = find_character(m, "a");
 	const char *const joined[] = {"trunk", "deep_mid", "m_base", "deep_tip",
-				      "t_base"};
-	assert_bones(a, joined, 5);
-	assert_int_equal(a->part_count, 3);
-	assert_int_equal(a->substitution_count, 2);
+				      "t_base", "deep_leaf", "l_base"};
+	assert_bones(a, joined, 7);
+	assert_int_equal(a->part_count, 4);
+	assert_int_equal(a->substitution_count, 3);
 	assert_int_equal(a->parts[2].script.count, 1);
 	const character *b = find_character(m, "b");
 	const char *const plain[] = {"trunk", "deep_mid"};
