@@ -42,12 +42,21 @@ typedef struct {
 	const int *role_parent;   /* -1 for the root role */
 } klass;
 
+/*
+ * How a segment moves in time: u in [0, 1] to u' (eval/ease.h). Both ends are
+ * given so that an ease can start and stop differently; one number e of the
+ * files is {e, e}.
+ */
+typedef struct {
+	double in, out; /* 0 linear .. 1 fully eased */
+} easing;
+
 /* One SubAction, resolved: where it starts and what it moves from and to. */
 typedef struct {
 	double start;  /* s_i, action time the entry begins */
 	double frames; /* between frames; 0 is a jump */
 	double hold;
-	double ease;           /* 0 linear .. 1 fully eased */
+	easing ease;
 	double from[CH_COUNT]; /* every channel at the end of the entry before */
 	double to[CH_COUNT];   /* every channel's target (kept if not given) */
 } subaction;
@@ -126,7 +135,7 @@ typedef struct {
 /* A keyed field: before the first key its value, after the last the last. */
 typedef struct {
 	double frame;
-	double ease; /* of the segment that ends at this key */
+	easing ease; /* of the segment that ends at this key */
 	vec3 value;  /* scalars use .x */
 } track_key;
 

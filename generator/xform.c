@@ -68,6 +68,11 @@ affine affine_translate(vec3 t)
 	return a;
 }
 
+double atan_degrees(double x)
+{
+	return atan(x) * (180 / pi);
+}
+
 /* Exact values at multiples of 90 degrees keep text free of 6.1e-17 noise. */
 static void cos_sin(double degrees, double *c, double *s)
 {

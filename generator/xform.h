@@ -33,6 +33,9 @@ double vec3_dot(vec3 a, vec3 b);
 vec3 vec3_cross(vec3 a, vec3 b);
 double vec3_length(vec3 a);
 
+/* atan(x) in degrees, in (-90, 90). */
+double atan_degrees(double x);
+
 affine affine_identity(void);
 affine affine_scale(vec3 s);
 affine affine_translate(vec3 t);

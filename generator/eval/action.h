@@ -10,9 +10,6 @@
 
 #include "../model.h"
 
-/* u' = (1 - e) u + e (3u^2 - 2u^3) */
-double ease_apply(double u, double e);
-
 void action_channels(const action *a, int role, double time,
 		     double out[CH_COUNT]);
 

@@ -1,6 +1,5 @@
 #include "pose.h"
 
-#include <math.h>
 #include <stdlib.h>
 
 #include "action.h"
@@ -40,7 +39,7 @@ void pose_free(pose *p)
 
 double focal_to_angle(double focal_length)
 {
-	return 2 * atan(18 / focal_length) * (180 / 3.14159265358979323846);
+	return 2 * atan_degrees(18 / focal_length);
 }
 
 static void pose_camera(camera_pose *out, const camera *c, double frame)

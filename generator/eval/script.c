@@ -2,18 +2,13 @@
 
 #include <math.h>
 
+#include "search.h"
+
 /* The last entry whose start is at or before `frame`; 0 before the first. */
 static size_t entry_at(const script *s, double frame)
 {
-	size_t lo = 0, hi = s->count;
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (s->start[mid] <= frame)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return lo;
+	size_t n = search_at_or_before(s->start, s->count, sizeof(*s->start), frame);
+	return n ? n - 1 : 0;
 }
 
 script_point script_at(const script *s, double frame)

@@ -65,8 +65,10 @@ static bool read_timing(loader *l, const ynode *n, subaction *e)
 		return false;
 	if (hold && !yread_count(hold, "hold", MAX_FRAMES, &h, l->d))
 		return false;
-	if (ease && !yread_number_in(ease, "ease", 0, 1, &e->ease, l->d))
+	double eased = 0;
+	if (ease && !yread_number_in(ease, "ease", 0, 1, &eased, l->d))
 		return false;
+	e->ease = (easing){eased, eased};
 	e->frames = (double)f;
 	e->hold = (double)h;
 	return true;

@@ -76,7 +76,7 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 		if (!v)
 			continue;
 		tk->frame = frames[i];
-		tk->ease = eases[i];
+		tk->ease = (easing){eases[i], eases[i]};
 		if (!read_value(l, v, f, &tk->value))
 			return false;
 		tk++;

@@ -18,6 +18,7 @@
 #include "near.h"
 
 #include "../../generator/eval/action.h"
+#include "../../generator/eval/ease.h"
 
 #define TOL 1e-12
 
@@ -41,7 +42,7 @@ static void build(subaction *out, const entry_spec *in, size_t n)
 		e->start = start;
 		e->frames = in[i].frames;
 		e->hold = in[i].hold;
-		e->ease = in[i].ease;
+		e->ease = (easing){in[i].ease, in[i].ease};
 		for (int c = 0; c < CH_COUNT; c++)
 			e->from[c] = e->to[c] = from[c];
 		for (int k = 0; k < in[i].count; k++)
@@ -132,24 +133,29 @@ static void expect_tilt(int role, double time, double tilt)
 	expect(role, time, want);
 }
 
+static easing even(double e)
+{
+	return (easing){e, e};
+}
+
 static void ease_values(void **state)
 {
 	(void)state;
 	const double es[] = {0, 0.5, 1};
 	for (int i = 0; i < 3; i++) {
-		assert_near(ease_apply(0, es[i]), 0, TOL);
-		assert_near(ease_apply(0.5, es[i]), 0.5, TOL);
-		assert_near(ease_apply(1, es[i]), 1, TOL);
+		assert_near(ease_apply(even(es[i]), 0), 0, TOL);
+		assert_near(ease_apply(even(es[i]), 0.5), 0.5, TOL);
+		assert_near(ease_apply(even(es[i]), 1), 1, TOL);
 	}
 	/* u = 1/4: 3u^2 - 2u^3 = 3/16 - 2/64 = 0.15625 */
-	assert_near(ease_apply(0.25, 0), 0.25, TOL);
-	assert_near(ease_apply(0.25, 1), 0.15625, TOL);
-	assert_near(ease_apply(0.25, 0.5), 0.203125, TOL);
+	assert_near(ease_apply(even(0), 0.25), 0.25, TOL);
+	assert_near(ease_apply(even(1), 0.25), 0.15625, TOL);
+	assert_near(ease_apply(even(0.5), 0.25), 0.203125, TOL);
 	/* u = 3/4: 27/16 - 54/64 = 0.84375 */
-	assert_near(ease_apply(0.75, 1), 0.84375, TOL);
-	assert_near(ease_apply(0.75, 0.5), 0.796875, TOL);
+	assert_near(ease_apply(even(1), 0.75), 0.84375, TOL);
+	assert_near(ease_apply(even(0.5), 0.75), 0.796875, TOL);
 	/* u = 0.1, e = 1: 0.03 - 0.002 */
-	assert_near(ease_apply(0.1, 1), 0.028, TOL);
+	assert_near(ease_apply(even(1), 0.1), 0.028, TOL);
 }
 
 /* SPEC 2.3's forearm: tilt 0 until 6, 35 at 12, 0 at 18, then held. */

@@ -22,10 +22,10 @@
  * key's ease belongs to no segment and must not matter.
  */
 static const track_key keys[] = {
-	{4, 1, {0, 0, 0}},
-	{10, 0, {12, 6, -6}},
-	{20, 1, {12, 6, 34}},
-	{24, 0.5, {-4, 6, 34}},
+	{4, {1, 1}, {0, 0, 0}},
+	{10, {0, 0}, {12, 6, -6}},
+	{20, {1, 1}, {12, 6, 34}},
+	{24, {0.5, 0.5}, {-4, 6, 34}},
 };
 static const track four = {keys, 4};
 
@@ -86,7 +86,7 @@ static void after_the_last_key(void **state)
 static void one_key(void **state)
 {
 	(void)state;
-	const track_key k[] = {{7, 1, {1.5, -2, 3}}};
+	const track_key k[] = {{7, {1, 1}, {1.5, -2, 3}}};
 	const track t = {k, 1};
 	const double frames[] = {-1, 0, 6.5, 7, 7.5, 1000};
 	for (size_t i = 0; i < sizeof(frames) / sizeof(frames[0]); i++) {
@@ -103,7 +103,7 @@ static void many_keys(void **state)
 	static track_key many[N];
 	for (int i = 0; i < N; i++) {
 		many[i].frame = 3.0 * i;
-		many[i].ease = i % 2 ? 1 : 0;
+		many[i].ease = i % 2 ? (easing){1, 1} : (easing){0, 0};
 		many[i].value = vec3_make(i, -2.0 * i, i * i);
 	}
 	const track t = {many, N};
