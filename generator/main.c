@@ -337,6 +337,14 @@ static int one_frame(run *r, long frame)
 	bool ok = r->o->mode == MODE_POSES
 			  ? povtext_poses(r->writer, &r->text, r->pose, frame)
 			  : povtext_frame(r->writer, &r->text, r->pose, frame);
+	const unwritable *bad = ok ? NULL : povtext_unwritable(r->writer);
+	if (bad) {
+		fprintf(stderr,
+			"choreo: error: frame %ld: %s reaches %g, past the 1e9 that "
+			"scene text can hold; nothing written from this frame on\n",
+			frame, bad->what, bad->value);
+		return EXIT_INPUT;
+	}
 	if (!ok) {
 		fprintf(stderr, "choreo: error: out of memory\n");
 		return EXIT_OUTPUT;

@@ -1,5 +1,7 @@
 #include "povtext.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -232,6 +234,8 @@ struct povtext {
 	bool checking;
 	textbuf fixed;
 	bone_text *bones; /* model->drawn_count */
+	unwritable bad;   /* after a frame refused for its numbers */
+	char bad_what[256];
 };
 
 static bool prepare_bone(povtext *w, const character *ch,
@@ -304,10 +308,110 @@ static void put_fixed(textbuf *b, const povtext *w, size_t at, size_t length)
 	b->length += length;
 }
 
+/* A number the scene text can hold: finite and at most 1e9 in size. */
+static bool writable(double v)
+{
+	return fabs(v) <= POVTEXT_MAX_MAGNITUDE;
+}
+
+static bool writable_vector(vec3 v)
+{
+	return writable(v.x) && writable(v.y) && writable(v.z);
+}
+
+static bool writable_matrix(const affine *a)
+{
+	for (int r = 0; r < 4; r++)
+		for (int c = 0; c < 3; c++)
+			if (!writable(a->m[r][c]))
+				return false;
+	return true;
+}
+
+/* The first number of v that the scene text cannot hold; 0 when none. */
+static double first_unwritable(const double *v, size_t n)
+{
+	for (size_t i = 0; i < n; i++)
+		if (!writable(v[i]))
+			return v[i];
+	return 0;
+}
+
+/* Records what could not be written: "KIND 'NAME'", or KIND alone. */
+static bool refuse(povtext *w, double value, const char *kind, const char *name,
+		   size_t name_length)
+{
+	w->bad.value = value;
+	w->bad.what = w->bad_what;
+	if (name)
+		snprintf(w->bad_what, sizeof(w->bad_what), "%s '%.*s'", kind,
+			 (int)name_length, name);
+	else
+		snprintf(w->bad_what, sizeof(w->bad_what), "%s", kind);
+	return false;
+}
+
+/* The bones' numbers, and (with everything) the camera's and lights'. */
+static bool check_numbers(povtext *w, const pose *p, bool everything)
+{
+	const model *m = w->model;
+	for (size_t i = 0; i < m->drawn_count; i++) {
+		const affine *a = &p->shapes[i];
+		/* a stick is drawn to its end: the pivot plus the bone's vector */
+		vec3 end = affine_apply(*a, vec3_make(0, 1, 0));
+		if (!writable_matrix(a) || (w->style.stick && !writable_vector(end))) {
+			const bone_text *t = &w->bones[i];
+			double v = first_unwritable(&a->m[0][0], 12);
+			return refuse(w, v != 0 ? v : first_unwritable(&end.x, 3),
+				      "bone", w->fixed.data + t->path, t->path_length);
+		}
+	}
+	if (!everything)
+		return true;
+	const camera_pose *c = &p->camera;
+	const ortho_camera *v = w->checking ? w->style.view : NULL;
+	double cam[] = {c->location.x, c->location.y, c->location.z,
+			c->look_at.x,  c->look_at.y,  c->look_at.z,
+			c->sky.x,      c->sky.y,      c->sky.z,
+			c->angle};
+	double view[] = {v ? v->location.x : 0, v ? v->location.y : 0,
+			 v ? v->location.z : 0, v ? v->look_at.x : 0,
+			 v ? v->look_at.y : 0,  v ? v->look_at.z : 0,
+			 v ? v->width : 0,      v ? v->height : 0};
+	if (!v && first_unwritable(cam, 10) != 0)
+		return refuse(w, first_unwritable(cam, 10), "the camera", NULL, 0);
+	if (v && first_unwritable(view, 8) != 0)
+		return refuse(w, first_unwritable(view, 8), "the view camera", NULL, 0);
+	for (size_t i = 0; i < m->light_count; i++) {
+		if (!writable_vector(p->lights[i].location) ||
+		    !writable_vector(p->lights[i].color)) {
+			const vec3 *l = &p->lights[i].location, *col = &p->lights[i].color;
+			double all[] = {l->x, l->y, l->z, col->x, col->y, col->z};
+			char number[32];
+			const char *name = m->lights[i].name;
+			if (!name) {
+				snprintf(number, sizeof(number), "%zu", i + 1);
+				name = number;
+			}
+			return refuse(w, first_unwritable(all, 6), "light", name,
+				      strlen(name));
+		}
+	}
+	return true;
+}
+
+const unwritable *povtext_unwritable(const povtext *w)
+{
+	return w->bad.what ? &w->bad : NULL;
+}
+
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 {
 	const check_style *style = w->checking ? &w->style : NULL;
 	b->length = 0;
+	w->bad.what = NULL;
+	if (!check_numbers(w, p, true))
+		return false;
 	if (!put_header(b, p, frame, style) ||
 	    !put_camera_and_lights(b, p, style))
 		return false;
@@ -328,6 +432,9 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 {
 	b->length = 0;
+	w->bad.what = NULL;
+	if (!check_numbers(w, p, false))
+		return false;
 	for (size_t i = 0; i < w->model->drawn_count; i++) {
 		const bone_text *t = &w->bones[i];
 		if (!reserve(b, t->path_length + bone_room))

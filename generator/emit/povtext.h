@@ -48,10 +48,27 @@ typedef struct povtext povtext;
 povtext *povtext_new(const model *m, const check_style *style);
 void povtext_free(povtext *w);
 
-/* The scene text of `frame`, posed in p (a pose of the writer's model). */
+/* The largest size of a number in the scene text (SPEC 7). */
+#define POVTEXT_MAX_MAGNITUDE 1e9
+
+/* The scene text of `frame`, posed in p (a pose of the writer's model).
+ * False when memory runs out, or when a number of the frame is not finite or
+ * is past POVTEXT_MAX_MAGNITUDE: then povtext_unwritable() says which, and
+ * the buffer holds nothing to write. */
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame);
 /* --poses: one line per drawn bone, `FRAME CHARACTER/FIGURE/BONE` and the 12
- * numbers of its matrix, in the scene text's order and number format. */
+ * numbers of its matrix, in the scene text's order and number format. Fails
+ * as povtext_frame does. */
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame);
+
+/* After a false return of the writers: the number that could not be written
+ * and what holds it ("bone 'CHARACTER/FIGURE/BONE'", "the camera", "light
+ * 'NAME'"), borrowed until the next call; NULL when memory ran out. */
+typedef struct {
+	double value;
+	const char *what;
+} unwritable;
+
+const unwritable *povtext_unwritable(const povtext *w);
 
 #endif

@@ -8,6 +8,7 @@
 #include "character.h"
 #include "includes.h"
 #include "loader.h"
+#include "reach.h"
 #include "tracks.h"
 
 static const char *const top_keys[] = {
@@ -238,6 +239,28 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 	return true;
 }
 
+/* SPEC 7: no number in the scene text past 1e9, whatever the frame. */
+static bool check_reach(loader *l, const ynode *n, const character *c)
+{
+	reach r = character_reach(c);
+	if (r.bound <= YNODE_MAX_MAGNITUDE)
+		return true;
+	char size[48];
+	if (r.bound < 1e15)
+		snprintf(size, sizeof(size), "%.0f", r.bound);
+	else if (r.bound < REACH_HUGE)
+		snprintf(size, sizeof(size), "%.3g", r.bound);
+	else
+		snprintf(size, sizeof(size), "more than %g", REACH_HUGE);
+	const character_bone *cb = r.where;
+	diag_error(l->d, ynode_pos(n),
+		   "bone '%s/%s' of character '%s' can reach %s in the scene text, "
+		   "past 1e9: scales multiply and translations add up down its "
+		   "bone chain and path",
+		   c->parts[cb->part].figure->name, cb->bone->name, c->name, size);
+	return false;
+}
+
 static bool read_characters(loader *l, const ynode *list, bool substitute,
 			    model *m)
 {
@@ -247,7 +270,8 @@ static bool read_characters(loader *l, const ynode *list, bool substitute,
 	if (!cs)
 		return loader_out_of_memory(l);
 	for (size_t i = 0; i < list->count; i++) {
-		if (!load_character(l, list->items[i], substitute, &cs[i]))
+		if (!load_character(l, list->items[i], substitute, &cs[i]) ||
+		    !check_reach(l, list->items[i], &cs[i]))
 			return false;
 		for (size_t j = 0; j < i; j++) {
 			if (strcmp(cs[j].name, cs[i].name) == 0) {

@@ -17,6 +17,7 @@
  *    x) with texture T_Fixture; its hidden and zero-length bones draw nothing.
  */
 #include <ctype.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -355,6 +356,39 @@ static void buffer_is_replaced(void **state)
 	test_free(d);
 }
 
+/* The last guard (SPEC 7): a number the scene text cannot hold (infinite,
+ * not a number, past 1e9) refuses the frame and names what holds it. */
+static void unwritable_numbers_refuse_the_frame(void **state)
+{
+	fixture *f = *state;
+	const double bad[] = {INFINITY, -INFINITY, NAN, 1.000001e9, -2e9};
+	for (size_t i = 0; i < sizeof(bad) / sizeof(*bad); i++) {
+		for (int poses = 0; poses < 2; poses++) {
+			pose_frame(f->p, 7);
+			f->p->shapes[1].m[3][2] = bad[i]; /* g_base's pivot z */
+			bool ok = poses ? povtext_poses(f->w, &f->b, f->p, 7)
+					: povtext_frame(f->w, &f->b, f->p, 7);
+			assert_false(ok);
+			const unwritable *u = povtext_unwritable(f->w);
+			assert_non_null(u);
+			assert_string_equal(u->what, "bone 'h/gadget/g_base'");
+			assert_true(isnan(bad[i]) ? isnan(u->value) : u->value == bad[i]);
+		}
+	}
+	pose_frame(f->p, 7);
+	f->p->camera.look_at.y = 1e10;
+	assert_false(povtext_frame(f->w, &f->b, f->p, 7));
+	assert_string_equal(povtext_unwritable(f->w)->what, "the camera");
+	assert_true(povtext_poses(f->w, &f->b, f->p, 7)); /* no camera there */
+	/* 1e9 itself is written, and a good frame clears the refusal */
+	pose_frame(f->p, 7);
+	f->p->shapes[1].m[3][2] = -1e9;
+	assert_true(povtext_frame(f->w, &f->b, f->p, 7));
+	assert_null(povtext_unwritable(f->w));
+	f->b.data[f->b.length - 1] = '\0'; /* the last newline */
+	assert_non_null(strstr(f->b.data, ", -1000000000>"));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -365,6 +399,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(poses_lines, setup, teardown),
 		cmocka_unit_test_setup_teardown(poses_follow_the_scene_text, setup, teardown),
 		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup, teardown),
+		cmocka_unit_test_setup_teardown(unwritable_numbers_refuse_the_frame, setup,
+						teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
