@@ -37,7 +37,8 @@ LIB_SRC := generator/arena.c generator/diag.c generator/xform.c generator/model.
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
-MAIN_OBJ := $(BUILD)/generator/main.o
+# main.c and the subcommands it dispatches to (generator/cmd_*.c)
+MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))
 
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
@@ -68,6 +69,7 @@ test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
+	@tests/diff.sh $(BUILD)/choreo
 	@tests/povray.sh $(BUILD)/choreo
 	@tests/faults.sh $(BUILD)/choreo
 	@tests/signals.sh $(BUILD)/choreo

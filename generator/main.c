@@ -13,6 +13,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cmd_diff.h"
 #include "emit/info.h"
 #include "emit/output.h"
 #include "emit/povtext.h"
@@ -52,6 +53,7 @@ typedef struct {
 
 static const char usage_text[] =
 	"usage: choreo [options] CHOREOGRAPHY.yaml\n"
+	"       choreo diff [--tolerance T] A B   (choreo diff --help)\n"
 	"  -o, --output DIR      where frames go (default: out/NAME)\n"
 	"  -L, --library DIR     library folder searched first; may repeat\n"
 	"  -f, --frames LIST     frames to write: 12 | 0-95 | 0-95/4 | 0,12,37\n"
@@ -453,6 +455,8 @@ static int print_info(const model *m)
 
 int main(int argc, char **argv)
 {
+	if (argc > 1 && strcmp(argv[1], "diff") == 0)
+		return diff_command(argc - 1, argv + 1);
 	options o;
 	memset(&o, 0, sizeof(o));
 	int status = parse_options(argc, argv, &o);

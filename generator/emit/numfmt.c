@@ -1,9 +1,11 @@
 #include "numfmt.h"
 
+#include <locale.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef unsigned __int128 u128;
@@ -131,5 +133,51 @@ size_t numfmt(char *out, double v)
 		out[len++] = '-';
 	len += write_u64(out + len, (uint64_t)(micros / 1000000u));
 	len += write_fraction(out + len, (uint32_t)(micros % 1000000u));
+	return len;
+}
+
+static size_t digits_at(const char *s, size_t n)
+{
+	size_t i = 0;
+	while (i < n && s[i] >= '0' && s[i] <= '9')
+		i++;
+	return i;
+}
+
+size_t numread(const char *s, size_t n, double *out)
+{
+	size_t len = n && s[0] == '-';
+	size_t whole = digits_at(s + len, n - len);
+	if (whole == 0)
+		return 0;
+	len += whole;
+	size_t point = len;
+	if (len < n && s[len] == '.') {
+		size_t fraction = digits_at(s + len + 1, n - len - 1);
+		if (fraction == 0)
+			return 0;
+		len += 1 + fraction;
+	}
+	if (len > NUMFMT_MAX)
+		return 0;
+	/* strtod's decimal point is the locale's: give it that one. */
+	const char *decimal = localeconv()->decimal_point;
+	size_t decimal_length = strlen(decimal);
+	char text[NUMFMT_MAX + 16];
+	if (decimal_length > 8)
+		return 0;
+	memcpy(text, s, point);
+	size_t at = point;
+	if (point < len) {
+		memcpy(text + at, decimal, decimal_length);
+		at += decimal_length;
+		memcpy(text + at, s + point + 1, len - point - 1);
+		at += len - point - 1;
+	}
+	text[at] = '\0';
+	double v = strtod(text, NULL);
+	if (!isfinite(v))
+		return 0;
+	*out = v;
 	return len;
 }

@@ -17,4 +17,14 @@ enum { NUMFMT_MAX = 320 };
 
 size_t numfmt(char *out, double v);
 
+/*
+ * numread: the reverse, for readers of choreo's own text. Reads at s (n bytes
+ * available, no terminator needed) a number in the grammar numfmt writes,
+ * -?[0-9]+(\.[0-9]+)?: no '+', no exponent, no bare point, at most NUMFMT_MAX
+ * characters. Returns the characters read, or 0 when no such number starts at
+ * s or its value is not finite; *out gets the nearest double, whatever the
+ * locale.
+ */
+size_t numread(const char *s, size_t n, double *out);
+
 #endif

@@ -1,0 +1,134 @@
+#!/bin/sh
+# choreo diff end to end (SPEC 11): two runs of the demo, the second with one
+# library action changed in a temporary copy of the library, and diff must
+# report exactly the bones of the roles that the change moves, in exactly the
+# frames where the action plays, and nothing else.
+#
+#   tests/diff.sh CHOREO
+#
+# The change: the action `wave` gets a first entry `{roll: 7}` for its role
+# r_forearm, a jump at action time 0 that no later entry undoes (none gives
+# roll), so the forearm is rolled 7 degrees about its own long axis for the
+# whole action and nowhere else. A roll alone leaves the forearm's pivot and
+# end in place: only its side axes tell. Moved: the bone playing r_forearm
+# and the one playing its child r_hand (biped.yaml), in every figure that
+# plays wave, at every frame of each wave entry; when wave is a script's last
+# entry, also after it, where the figure keeps its last pose (SPEC 3). The
+# frames come from `choreo --info`, not from this script.
+choreo=${1:?usage: tests/diff.sh CHOREO}
+root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-diff.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT TERM
+failed=0
+fail() {
+	echo "diff: FAIL: $*" >&2
+	failed=1
+}
+
+demo=$root/choreos/walk.yaml
+cp -R "$root/choreos/library" "$tmp/library" || exit 2
+awk '{ print } /^  r_forearm:/ { print "    - {roll: 7}" }' \
+	"$root/choreos/library/actions/wave.yaml" >"$tmp/library/actions/wave.yaml"
+grep -q '^    - {roll: 7}$' "$tmp/library/actions/wave.yaml" ||
+	{ echo "diff: the change did not apply to wave.yaml" >&2; exit 2; }
+
+"$choreo" -q -o "$tmp/a" "$demo" || exit 2
+"$choreo" -q -L "$tmp/library" -o "$tmp/b" "$demo" || exit 2
+"$choreo" --info "$demo" >"$tmp/info" || exit 2
+
+# CHARACTER FIGURE FIRST END for each entry of wave, from the JSON summary
+# (one figure a line); END is the choreography's last frame + 1 for a last entry.
+awk '
+/"frames": [0-9]+,$/ && !total { total = $2 + 0 }
+/"name": "/ { split($0, q, "\""); name = q[4] }
+/"figure": "/ {
+	split($0, q, "\""); figure = q[4]
+	n = split($0, entries, "\\{\"action\": \"")
+	for (i = 2; i <= n; i++) {
+		split(entries[i], w, "\"")
+		line = entries[i]
+		gsub(/[^0-9]+/, " ", line)
+		split(line, v, " ")
+		frames = v[1]; hold = v[2]; repeat = v[3]; start = v[4]
+		end = start + repeat * (frames + hold)
+		if (i == n) end = total
+		if (w[1] == "wave") print name, figure, start, end
+	}
+}' "$tmp/info" >"$tmp/plays"
+[ -s "$tmp/plays" ] || fail "no figure of the demo plays wave"
+
+"$choreo" --poses -f 0 "$demo" >"$tmp/poses" || exit 2
+while read -r character figure first end; do
+	for role in r_forearm r_hand; do
+		grep -q " $character/$figure/$role " "$tmp/poses" ||
+			fail "the demo's $character/$figure has no bone $role"
+		f=$first
+		while [ "$f" -lt "$end" ]; do
+			printf 'walk_%04d.pov %s/%s/%s\n' "$f" "$character" "$figure" "$role"
+			f=$((f + 1))
+		done
+	done
+done <"$tmp/plays" | sort >"$tmp/expected"
+
+"$choreo" diff "$tmp/a" "$tmp/b" >"$tmp/out" 2>"$tmp/err"
+status=$?
+[ $status -eq 1 ] || fail "diff of the changed runs: status $status, not 1"
+[ -s "$tmp/err" ] && fail "diff wrote to standard error: $(cat "$tmp/err")"
+tail -n 1 "$tmp/out" | grep -q '^summary: 96 frames compared, ' ||
+	fail "the last line is not the summary: $(tail -n 1 "$tmp/out")"
+sed '$d' "$tmp/out" >"$tmp/lines"
+grep -v ' moved [0-9.e+-]*$' "$tmp/lines" >"$tmp/other" &&
+	fail "lines other than moves: $(head -3 "$tmp/other")"
+awk '{ print $1, $2 }' "$tmp/lines" | sort >"$tmp/reported"
+if ! cmp -s "$tmp/expected" "$tmp/reported"; then
+	fail "reported moves differ from the expected (< expected, > reported):"
+	diff "$tmp/expected" "$tmp/reported" | head -20 >&2
+fi
+moves=$(wc -l <"$tmp/expected")
+grep -q "^summary: 96 frames compared, [0-9]* differ, $moves moved past 1e-06," "$tmp/out" ||
+	fail "the summary does not count $moves moves: $(tail -n 1 "$tmp/out")"
+
+# A tolerance above the largest move: nothing, status 0.
+"$choreo" diff --tolerance 1 "$tmp/a" "$tmp/b" >"$tmp/out" ||
+	fail "diff --tolerance 1: status $?, not 0"
+[ "$(wc -l <"$tmp/out")" -eq 1 ] || fail "diff --tolerance 1 printed more than the summary"
+
+# The same run twice: nothing moved, status 0.
+"$choreo" -q -o "$tmp/a2" "$demo" || exit 2
+"$choreo" diff "$tmp/a" "$tmp/a2" >"$tmp/out" || fail "diff of the same run: status $?, not 0"
+[ "$(cat "$tmp/out")" = "summary: 96 frames compared, 0 differ, 0 moved past 1e-06, largest 0, 0 only in one, 0 frames only in one" ] ||
+	fail "diff of the same run: $(cat "$tmp/out")"
+
+# Frames in one folder only; two single files.
+rm "$tmp/a2/walk_0005.pov"
+"$choreo" diff "$tmp/a2" "$tmp/a" >"$tmp/out"
+[ $? -eq 1 ] && grep -qx 'walk_0005.pov only in B' "$tmp/out" ||
+	fail "a frame only in B: $(head -3 "$tmp/out")"
+read -r character figure first end <"$tmp/plays"
+frame=$(printf 'walk_%04d.pov' "$first")
+"$choreo" diff "$tmp/a/$frame" "$tmp/b/$frame" >"$tmp/out"
+[ $? -eq 1 ] && grep -q "^$frame $character/$figure/r_forearm moved " "$tmp/out" ||
+	fail "two files: $(head -3 "$tmp/out")"
+
+# Usage errors and unreadable input: status 2, and where.
+expect_2() {
+	"$choreo" diff "$@" >/dev/null 2>"$tmp/err"
+	[ $? -eq 2 ] || fail "choreo diff $*: status not 2"
+}
+expect_2 "$tmp/a"
+expect_2 --tolerance -1 "$tmp/a" "$tmp/b"
+expect_2 "$tmp/a" "$tmp/b/walk_0001.pov"
+expect_2 "$tmp/a/walk_0001.pov" "$tmp/nothing.pov"
+grep -q "cannot read '$tmp/nothing.pov'" "$tmp/err" || fail "unreadable: $(cat "$tmp/err")"
+sed '0,/ matrix </s// matrix <x/' "$tmp/a/walk_0001.pov" >"$tmp/bad.pov"
+line=$(grep -n ' matrix <x' "$tmp/bad.pov" | cut -d: -f1)
+column=$(($(sed -n "${line}p" "$tmp/bad.pov" | sed 's/ matrix <x.*//' | wc -c) + 9))
+expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"
+grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp/err" ||
+	fail "malformed: $(cat "$tmp/err")"
+
+if [ $failed -eq 0 ]; then
+	echo "diff: passed ($moves moves of r_forearm and r_hand found where wave plays)"
+fi
+exit $failed
