@@ -17,7 +17,7 @@ CC ?= cc
 BUILD ?= build
 
 WARNINGS := -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
-	-Wdouble-promotion -Wvla
+	-Wdouble-promotion -Wvla -Wformat-nonliteral
 ifeq ($(CI),true)
 WARNINGS += -Werror
 endif
@@ -33,7 +33,8 @@ ifneq (,$(strip $(foreach f,$(UNSAFE_MATH),$(findstring $(f),$(CC) $(CFLAGS) $(O
 $(error choreo refuses -ffast-math and its parts: its output must be the same bytes everywhere)
 endif
 
-LIB_SRC := generator/arena.c generator/diag.c generator/xform.c generator/model.c \
+LIB_SRC := generator/arena.c generator/diag.c generator/frames.c generator/xform.c \
+	generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)

@@ -35,6 +35,11 @@ void *xmalloc(size_t size)
 	return refused() ? NULL : malloc(size ? size : 1);
 }
 
+void *xcalloc(size_t count, size_t size)
+{
+	return refused() ? NULL : calloc(count ? count : 1, size ? size : 1);
+}
+
 void *xrealloc(void *p, size_t size)
 {
 	return refused() ? NULL : realloc(p, size ? size : 1);

@@ -6,7 +6,7 @@
  * arena_free takes NULL.
  *
  * The test hook: arena_fail_after(n) makes the n-th allocation from now fail
- * (every arena_alloc and every xmalloc/xrealloc call counts), so tests can walk
+ * (every arena_alloc and every xmalloc/xcalloc/xrealloc call counts), so tests can walk
  * every out-of-memory path; arena_fail_after(0) turns it off.
  */
 #ifndef CHOREO_ARENA_H
@@ -24,8 +24,10 @@ void *arena_array(arena *a, size_t count, size_t size);
 char *arena_strndup(arena *a, const char *s, size_t n);
 char *arena_strdup(arena *a, const char *s);
 
-/* malloc/realloc through the same test hook, for buffers outside an arena. */
+/* malloc/calloc/realloc through the same test hook, for buffers outside an
+ * arena. */
 void *xmalloc(size_t size);
+void *xcalloc(size_t count, size_t size);
 void *xrealloc(void *p, size_t size);
 
 void arena_fail_after(unsigned long n);

@@ -77,10 +77,20 @@ void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 		}
 	}
 	if (!line) {
-		d->out_of_memory = true;
+		diag_out_of_memory(d);
 		return;
 	}
 	d->lines[d->count++] = line;
+}
+
+void diag_out_of_memory(diag_list *d)
+{
+	d->out_of_memory = true;
+}
+
+bool diag_ran_out_of_memory(const diag_list *d)
+{
+	return d->out_of_memory;
 }
 
 size_t diag_count(const diag_list *d)

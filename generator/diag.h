@@ -4,13 +4,16 @@
  * A diag_list owns copies of every message and file name it is given; callers
  * keep ownership of what they pass. Positions are 1-based (libyaml's marks are
  * 0-based: callers add 1). A line of 0 means "the whole file" and prints as
- * `FILE: error: ...`. Out of memory while recording is remembered and printed as
- * one final "out of memory" line. Control characters in a message print as `?`,
- * so that one diagnostic is always one line.
+ * `FILE: error: ...`. Out of memory, whether a loader ran out
+ * (diag_out_of_memory) or recording itself did, is remembered and printed as
+ * one final `choreo: error: out of memory` line, without a position. Control
+ * characters in a message print as `?`, so that one diagnostic is always one
+ * line.
  */
 #ifndef CHOREO_DIAG_H
 #define CHOREO_DIAG_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -27,6 +30,9 @@ void diag_free(diag_list *d);
 /* Records `FILE:LINE:COLUMN: error: MESSAGE` (printf-style message). */
 void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
+/* Records that memory ran out: the load stops, and it is not the input's fault. */
+void diag_out_of_memory(diag_list *d);
+bool diag_ran_out_of_memory(const diag_list *d);
 size_t diag_count(const diag_list *d);
 /* Writes every recorded error, one per line, in the order recorded. */
 void diag_print(const diag_list *d, FILE *to);

@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,7 @@
 #include "emit/povtext.h"
 #include "eval/pose.h"
 #include "eval/view.h"
+#include "frames.h"
 #include "load/choreo.h"
 
 #ifndef CHOREO_VERSION
@@ -29,22 +31,16 @@
 #endif
 
 enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
-enum { MAX_LIBRARIES = 64, MAX_RANGES = 4096 };
+enum { MAX_LIBRARIES = 64 };
 
 typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES } mode;
-
-/* One item of --frames: first..last by step. */
-typedef struct {
-	long first, last, step;
-} frame_range;
 
 typedef struct {
 	const char *choreography;
 	const char *output;
 	const char *libraries[MAX_LIBRARIES];
 	size_t library_count;
-	frame_range ranges[MAX_RANGES];
-	size_t range_count;
+	frame_list frames; /* count 0: every frame */
 	mode mode;
 	bool no_substitute, quiet, verbose;
 	bool stick, has_view;
@@ -71,87 +67,48 @@ static const char usage_text[] =
 	"  -h, --help            this text\n"
 	"      --version         choreo's version\n";
 
-static int usage_error(const char *fmt, const char *arg)
+/* `choreo: error: MESSAGE` on standard error: every error that is not the
+ * input's (those come from diag, with their position). */
+static void verror(const char *fmt, va_list ap) __attribute__((format(printf, 1, 0)));
+static void verror(const char *fmt, va_list ap)
 {
-	fprintf(stderr, "choreo: error: ");
-	fprintf(stderr, fmt, arg);
-	fprintf(stderr, "\ntry 'choreo --help'\n");
+	fputs("choreo: error: ", stderr);
+	vfprintf(stderr, fmt, ap);
+	fputs("\n", stderr);
+}
+
+static void error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void error(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	verror(fmt, ap);
+	va_end(ap);
+}
+
+/* A command-line mistake: the error, a pointer to --help, status 2. */
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int usage_error(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	verror(fmt, ap);
+	va_end(ap);
+	fputs("try 'choreo --help'\n", stderr);
 	return EXIT_USAGE;
 }
 
-/* A whole number in [0, LONG_MAX); end gets the first character after it. */
-static bool read_long(const char *s, const char **end, long *out)
+/* Out of memory, wherever it happens: one message, one status. */
+static int out_of_memory(void)
 {
-	if (*s < '0' || *s > '9')
-		return false;
-	errno = 0;
-	char *e;
-	long v = strtol(s, &e, 10);
-	if (errno)
-		return false;
-	*end = e;
-	*out = v;
-	return true;
-}
-
-static const char frame_forms[] = "write 12, 0-95, 0-95/4 or 0,12,37";
-
-/* NULL, or what is wrong with the item at s. */
-static const char *parse_range(const char *s, const char **end, frame_range *r)
-{
-	if (!read_long(s, &s, &r->first))
-		return frame_forms;
-	r->last = r->first;
-	r->step = 1;
-	if (*s == '-' && !read_long(s + 1, &s, &r->last))
-		return frame_forms;
-	if (*s == '/' && !read_long(s + 1, &s, &r->step))
-		return frame_forms;
-	*end = s;
-	if (r->step < 1)
-		return "a step must be at least 1";
-	if (r->last < r->first)
-		return "a range must not run backward";
-	return NULL;
-}
-
-/* NULL, or what is wrong with the list. */
-static const char *parse_frames(options *o, const char *text)
-{
-	const char *s = text;
-	o->range_count = 0;
-	for (;;) {
-		if (o->range_count == MAX_RANGES)
-			return "more than 4096 items";
-		const char *why = parse_range(s, &s, &o->ranges[o->range_count++]);
-		if (why)
-			return why;
-		if (*s == '\0')
-			return NULL;
-		if (*s++ != ',')
-			return frame_forms;
-	}
-}
-
-static int frames_error(const char *text, const char *why)
-{
-	fprintf(stderr, "choreo: error: bad frame list '%s': %s\ntry 'choreo --help'\n",
-		text, why);
-	return EXIT_USAGE;
+	error("out of memory");
+	return EXIT_OUTPUT;
 }
 
 static bool is_folder(const char *path)
 {
 	struct stat st;
 	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-static long frames_asked(const options *o)
-{
-	long n = 0;
-	for (size_t i = 0; i < o->range_count; i++)
-		n += (o->ranges[i].last - o->ranges[i].first) / o->ranges[i].step + 1;
-	return n;
 }
 
 static int parse_options(int argc, char **argv, options *o)
@@ -182,15 +139,15 @@ static int parse_options(int argc, char **argv, options *o)
 		case 'o': o->output = optarg; break;
 		case 'L':
 			if (o->library_count == MAX_LIBRARIES)
-				return usage_error("more than 64 -L folders%s", "");
+				return usage_error("more than 64 -L folders");
 			if (!is_folder(optarg))
 				return usage_error("library folder '%s' does not exist", optarg);
 			o->libraries[o->library_count++] = optarg;
 			break;
 		case 'f': {
-			const char *why = parse_frames(o, optarg);
+			const char *why = frame_list_parse(&o->frames, optarg);
 			if (why)
-				return frames_error(optarg, why);
+				return usage_error("bad frame list '%s': %s", optarg, why);
 			break;
 		}
 		case OPT_STDOUT: o->mode = MODE_STDOUT; break;
@@ -213,10 +170,11 @@ static int parse_options(int argc, char **argv, options *o)
 		default: return usage_error("unknown option '%s'", argv[optind - 1]);
 		}
 	}
+	if (optind == argc)
+		return usage_error("no choreography file given");
 	if (optind != argc - 1)
-		return usage_error(optind == argc ? "no choreography file given%s"
-						  : "one choreography file at a time, not '%s'",
-				   optind == argc ? "" : argv[optind + 1]);
+		return usage_error("one choreography file at a time, not '%s'",
+				   argv[optind + 1]);
 	o->choreography = argv[optind];
 	return 0;
 }
@@ -256,17 +214,15 @@ static const char *shapes_folder(char *buf, size_t n)
 
 static int check_frames(const options *o, const model *m)
 {
-	for (size_t i = 0; i < o->range_count; i++) {
-		if (o->ranges[i].last >= m->frames) {
-			fprintf(stderr,
-				"choreo: error: frame %ld is past the last frame %ld of '%s'\n",
-				o->ranges[i].last, m->frames - 1, o->choreography);
+	for (size_t i = 0; i < o->frames.count; i++) {
+		if (o->frames.ranges[i].last >= m->frames) {
+			error("frame %ld is past the last frame %ld of '%s'",
+			      o->frames.ranges[i].last, m->frames - 1, o->choreography);
 			return EXIT_USAGE;
 		}
 	}
-	if (o->mode == MODE_STDOUT && frames_asked(o) != 1) {
-		fprintf(stderr, "choreo: error: --stdout writes exactly one frame; "
-				"choose it with -f\n");
+	if (o->mode == MODE_STDOUT && frame_list_count(&o->frames) != 1) {
+		error("--stdout writes exactly one frame; choose it with -f");
 		return EXIT_USAGE;
 	}
 	return 0;
@@ -274,8 +230,7 @@ static int check_frames(const options *o, const model *m)
 
 static int write_error(const char *what, const char *where)
 {
-	fprintf(stderr, "choreo: error: cannot write %s '%s': %s\n", what, where,
-		strerror(errno));
+	error("cannot write %s '%s': %s", what, where, strerror(errno));
 	return EXIT_OUTPUT;
 }
 
@@ -341,16 +296,13 @@ static int one_frame(run *r, long frame)
 			  : povtext_frame(r->writer, &r->text, r->pose, frame);
 	const unwritable *bad = ok ? NULL : povtext_unwritable(r->writer);
 	if (bad) {
-		fprintf(stderr,
-			"choreo: error: frame %ld: %s reaches %g, past the 1e9 that "
-			"scene text can hold; nothing written from this frame on\n",
-			frame, bad->what, bad->value);
+		error("frame %ld: %s reaches %g, past the 1e9 that scene text can "
+		      "hold; nothing written from this frame on",
+		      frame, bad->what, bad->value);
 		return EXIT_INPUT;
 	}
-	if (!ok) {
-		fprintf(stderr, "choreo: error: out of memory\n");
-		return EXIT_OUTPUT;
-	}
+	if (!ok)
+		return out_of_memory();
 	if (r->o->mode != MODE_WRITE)
 		return emit_stdout(&r->text);
 	char name[512];
@@ -365,7 +317,7 @@ static int one_frame(run *r, long frame)
 static int all_frames(run *r)
 {
 	const options *o = r->o;
-	if (o->range_count == 0) {
+	if (o->frames.count == 0) {
 		for (long f = 0; f < r->m->frames; f++) {
 			int status = one_frame(r, f);
 			if (status)
@@ -373,9 +325,9 @@ static int all_frames(run *r)
 		}
 		return 0;
 	}
-	for (size_t i = 0; i < o->range_count; i++) {
-		for (long f = o->ranges[i].first; f <= o->ranges[i].last;
-		     f += o->ranges[i].step) {
+	for (size_t i = 0; i < o->frames.count; i++) {
+		const frame_range *fr = &o->frames.ranges[i];
+		for (long f = fr->first; f <= fr->last; f += fr->step) {
 			int status = one_frame(r, f);
 			if (status)
 				return status;
@@ -411,7 +363,8 @@ static check_style check_rendering(const options *o, pose *p, ortho_camera *view
 static int write_frames(const options *o, const model *m)
 {
 	run r = {o, m, pose_new(m), {NULL, 0, 0}, o->output, frame_digits(m->frames - 1),
-		 0, o->range_count ? frames_asked(o) : m->frames, NULL, {0, false, false}};
+		 0, o->frames.count ? frame_list_count(&o->frames) : m->frames, NULL,
+		 {0, false, false}};
 	char *folder = NULL;
 	check_style style;
 	ortho_camera view;
@@ -425,8 +378,7 @@ static int write_frames(const options *o, const model *m)
 	int status = 0;
 	const char *failed;
 	if (!r.pose || !r.folder || !r.writer) {
-		fprintf(stderr, "choreo: error: out of memory\n");
-		status = EXIT_OUTPUT;
+		status = out_of_memory();
 	} else if (o->mode == MODE_WRITE && !output_make_folder(r.folder)) {
 		status = write_error("folder", r.folder);
 	} else if (o->mode == MODE_WRITE &&
@@ -448,7 +400,7 @@ static int write_frames(const options *o, const model *m)
 static int print_info(const model *m)
 {
 	textbuf b = {NULL, 0, 0};
-	int status = info_json(&b, m) ? emit_stdout(&b) : EXIT_OUTPUT;
+	int status = info_json(&b, m) ? emit_stdout(&b) : out_of_memory();
 	textbuf_free(&b);
 	return status;
 }
@@ -466,15 +418,14 @@ int main(int argc, char **argv)
 	load_options lo = {o.libraries, o.library_count,
 			   shapes_folder(shapes, sizeof(shapes)), o.no_substitute};
 	diag_list *d = diag_new();
-	if (!d) {
-		fprintf(stderr, "choreo: error: out of memory\n");
-		return EXIT_INPUT;
-	}
+	if (!d)
+		return out_of_memory();
 	model *m = choreo_load(o.choreography, &lo, d);
 	if (!m) {
 		diag_print(d, stderr);
+		status = diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
 		diag_free(d);
-		return EXIT_INPUT;
+		return status;
 	}
 	diag_free(d);
 	status = check_frames(&o, m);

@@ -125,8 +125,8 @@ static bool join_figure(builder *b, const figure_source *src, int parent)
 	int part = (int)b->part_count;
 	if (!add_part(b, f))
 		return false;
-	int *index = calloc(f->bone_count, sizeof(*index));
-	bool *left_out = calloc(f->bone_count, sizeof(*left_out));
+	int *index = xcalloc(f->bone_count, sizeof(*index));
+	bool *left_out = xcalloc(f->bone_count, sizeof(*left_out));
 	bool ok = index && left_out;
 	if (!ok)
 		loader_out_of_memory(b->l);

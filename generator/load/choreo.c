@@ -370,10 +370,8 @@ model *choreo_load(const char *path, const load_options *o, diag_list *d)
 	model *m = out ? arena_alloc(out, sizeof(*m)) : NULL;
 	loader l = {out, scratch, NULL, d, NULL, NULL, NULL, NULL, NULL, 0, NULL, 0};
 	bool ok = m && scratch && (l.lib = library_new(scratch, d));
-	if (!ok) {
-		diag_pos p = {"choreo", 0, 0};
-		diag_error(d, p, "out of memory");
-	}
+	if (!ok)
+		diag_out_of_memory(d);
 	for (size_t i = 0; ok && i < o->library_count; i++)
 		ok = library_add_folder(l.lib, o->library_folders[i]) ||
 		     loader_out_of_memory(&l);

@@ -118,8 +118,7 @@ const ynode *library_find(library *lib, lib_kind kind, const char *name,
 	cached *c = lookup(lib, kind, name);
 	*failed = false;
 	if (!c) {
-		diag_pos p = {"choreo", 0, 0};
-		diag_error(lib->d, p, "out of memory");
+		diag_out_of_memory(lib->d);
 		*failed = true;
 		return NULL;
 	}

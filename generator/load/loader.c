@@ -35,8 +35,7 @@ bool loader_cache(loader *l, loaded **list, const char *name, void *object)
 
 bool loader_out_of_memory(loader *l)
 {
-	diag_pos p = {"choreo", 0, 0};
-	diag_error(l->d, p, "out of memory");
+	diag_out_of_memory(l->d);
 	return false;
 }
 

@@ -37,7 +37,7 @@ static unsigned char *read_file(const char *path, size_t *size, diag_list *d)
 	}
 	unsigned char *buf = xmalloc((size_t)st.st_size + 1);
 	if (!buf) {
-		diag_error(d, file_pos(path), "out of memory");
+		diag_out_of_memory(d);
 		fclose(f);
 		return NULL;
 	}
@@ -108,7 +108,7 @@ static diag_pos mark_pos(const builder *b, yaml_mark_t m)
 
 static bool out_of_memory(builder *b)
 {
-	diag_error(b->d, file_pos(b->path), "out of memory");
+	diag_out_of_memory(b->d);
 	return false;
 }
 
@@ -362,7 +362,7 @@ ynode *ydoc_read(arena *a, const char *path, diag_list *d)
 	builder *b = xmalloc(sizeof(*b));
 	yaml_parser_t parser;
 	if (!b || !yaml_parser_initialize(&parser)) {
-		diag_error(d, file_pos(path), "out of memory");
+		diag_out_of_memory(d);
 		free(b);
 		free(text);
 		return NULL;

@@ -2,11 +2,14 @@
  * Out of memory: the n-th allocation fails, for every n of a small load, and
  * every time the result is a clean error (or, once n passes the load's last
  * allocation, a model), never a crash or a leak (make asan checks the leaks).
+ * The error is always the one line `choreo: error: out of memory`.
  */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 #include <cmocka.h>
 
@@ -15,6 +18,19 @@
 #include "../../generator/load/choreo.h"
 
 static const load_options options = {NULL, 0, "shapes", false};
+
+/* What the user sees: one line without a position, whatever ran out. */
+static void assert_only_out_of_memory(const diag_list *d)
+{
+	char *text = NULL;
+	size_t size = 0;
+	FILE *f = open_memstream(&text, &size);
+	assert_non_null(f);
+	diag_print(d, f);
+	fclose(f);
+	assert_string_equal(text, "choreo: error: out of memory\n");
+	free(text);
+}
 
 /* Loads, poses and writes one frame with allocation n failing; true once the
  * whole run needed fewer than n allocations. */
@@ -27,8 +43,10 @@ static bool run_failing_at(const char *path, unsigned long n)
 		return false;
 	}
 	model *m = choreo_load(path, &options, d);
-	bool clean = m ? diag_count(d) == 0 : diag_count(d) > 0;
+	bool clean = m ? diag_count(d) == 0 : diag_ran_out_of_memory(d);
 	assert_true(clean);
+	if (!m)
+		assert_only_out_of_memory(d);
 	bool finished = false;
 	if (m) {
 		pose *p = pose_new(m);

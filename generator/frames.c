@@ -1,0 +1,66 @@
+#include "frames.h"
+
+#include <errno.h>
+#include <stdbool.h>
+#include <stdlib.h>
+
+/* A whole number in [0, LONG_MAX); end gets the first character after it. */
+static bool read_long(const char *s, const char **end, long *out)
+{
+	if (*s < '0' || *s > '9')
+		return false;
+	errno = 0;
+	char *e;
+	long v = strtol(s, &e, 10);
+	if (errno)
+		return false;
+	*end = e;
+	*out = v;
+	return true;
+}
+
+static const char frame_forms[] = "write 12, 0-95, 0-95/4 or 0,12,37";
+
+/* NULL, or what is wrong with the item at s. */
+static const char *parse_range(const char *s, const char **end, frame_range *r)
+{
+	if (!read_long(s, &s, &r->first))
+		return frame_forms;
+	r->last = r->first;
+	r->step = 1;
+	if (*s == '-' && !read_long(s + 1, &s, &r->last))
+		return frame_forms;
+	if (*s == '/' && !read_long(s + 1, &s, &r->step))
+		return frame_forms;
+	*end = s;
+	if (r->step < 1)
+		return "a step must be at least 1";
+	if (r->last < r->first)
+		return "a range must not run backward";
+	return NULL;
+}
+
+const char *frame_list_parse(frame_list *out, const char *text)
+{
+	const char *s = text;
+	out->count = 0;
+	for (;;) {
+		if (out->count == FRAMES_MAX_RANGES)
+			return "more than 4096 items";
+		const char *why = parse_range(s, &s, &out->ranges[out->count++]);
+		if (why)
+			return why;
+		if (*s == '\0')
+			return NULL;
+		if (*s++ != ',')
+			return frame_forms;
+	}
+}
+
+long frame_list_count(const frame_list *l)
+{
+	long n = 0;
+	for (size_t i = 0; i < l->count; i++)
+		n += (l->ranges[i].last - l->ranges[i].first) / l->ranges[i].step + 1;
+	return n;
+}

@@ -1,0 +1,34 @@
+/*
+ * frames: the frame list of `-f` (SPEC section 5): 12 | 0-95 | 0-95/4 |
+ * 0,12,37, items combined with commas.
+ *
+ * A frame_list is a plain value the caller owns (it holds its ranges; nothing
+ * allocates). frame_list_parse() fills it from the text, or leaves it
+ * unspecified and says what is wrong, in words fit for "bad frame list 'TEXT':
+ * WHY" (a static string). Items keep the order written; each is first..last by
+ * step, with first <= last and step >= 1. Whether a frame is past the end of a
+ * choreography is the caller's to check.
+ */
+#ifndef CHOREO_FRAMES_H
+#define CHOREO_FRAMES_H
+
+#include <stddef.h>
+
+enum { FRAMES_MAX_RANGES = 4096 };
+
+typedef struct {
+	long first, last, step;
+} frame_range;
+
+typedef struct {
+	frame_range ranges[FRAMES_MAX_RANGES];
+	size_t count; /* at least 1 after a parse that succeeded */
+} frame_list;
+
+/* NULL when `text` is a frame list, else what is wrong with it. */
+const char *frame_list_parse(frame_list *out, const char *text);
+
+/* How many frames the list asks for, counting a frame each time it is named. */
+long frame_list_count(const frame_list *l);
+
+#endif
