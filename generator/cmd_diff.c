@@ -5,6 +5,7 @@
 #include <getopt.h>
 #include <math.h>
 #include <stdbool.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,11 +31,15 @@ static const char diff_usage[] =
 	"  -h, --help            this text\n"
 	"Exit status: 0 nothing moved, 1 something did, 2 trouble.\n";
 
-static int diff_usage_error(const char *fmt, const char *arg)
+static int diff_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int diff_usage_error(const char *fmt, ...)
 {
+	va_list ap;
+	va_start(ap, fmt);
 	fprintf(stderr, "choreo diff: error: ");
-	fprintf(stderr, fmt, arg);
+	vfprintf(stderr, fmt, ap);
 	fprintf(stderr, "\ntry 'choreo diff --help'\n");
+	va_end(ap);
 	return DIFF_TROUBLE;
 }
 
