@@ -23,6 +23,8 @@ WARNINGS += -Werror
 endif
 OPT ?= -O2 -g
 SHAPES_DIR := $(PREFIX)/share/choreo/shapes
+MAN_DIR := $(PREFIX)/share/man
+COMPLETION_DIR := $(PREFIX)/share/bash-completion/completions
 CPPFLAGS += -DCHOREO_VERSION='"$(VERSION)"' -DCHOREO_SHAPES_DIR='"$(SHAPES_DIR)"'
 CFLAGS += -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) $(WARNINGS) -ffp-contract=off -MMD -MP
 LDLIBS += -lyaml -lm
@@ -71,6 +73,7 @@ test: deps all $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
+	@tests/completion.sh
 	@tests/povray.sh $(BUILD)/choreo
 	@tests/faults.sh $(BUILD)/choreo
 	@tests/signals.sh $(BUILD)/choreo
@@ -112,6 +115,11 @@ install: all
 	install -m 755 $(BUILD)/choreo $(DESTDIR)$(PREFIX)/bin/choreo
 	install -m 755 tools/choreo-render $(DESTDIR)$(PREFIX)/bin/choreo-render
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
+	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
+	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
+	install -m 644 docs/man/choreo.5 $(DESTDIR)$(MAN_DIR)/man5
+	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo
+	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo-render
 
 clean:
 	rm -rf build

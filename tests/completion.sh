@@ -1,0 +1,74 @@
+#!/bin/bash
+# The bash completion of tools/completion/choreo: sourced, then asked what it
+# offers on a few command lines (COMP_WORDS and COMP_CWORD, as bash sets them)
+# in a folder with one file of each kind.
+#
+#   tests/completion.sh
+here=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-completion.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT TERM
+# shellcheck source=../tools/completion/choreo
+. "$here/tools/completion/choreo" || exit 2
+cd "$tmp" || exit 2
+mkdir lib 'my shots'
+touch walk.yaml run.yml jump.bvh walk_0001.pov walk_0002.pov notes.txt
+passed=0 failed=0
+
+# expect FUNCTION "EXPECTED WORDS" WORD... : the line is the words, the cursor
+# at the end of the last one; COMPREPLY, sorted, must be EXPECTED.
+expect()
+{
+	local fn=$1 want=$2
+	shift 2
+	COMP_WORDS=("$@")
+	COMP_CWORD=$(($# - 1))
+	COMP_LINE="$*"
+	COMP_POINT=${#COMP_LINE}
+	COMPREPLY=()
+	"$fn" 2>/dev/null
+	local got
+	got=$(printf '%s\n' "${COMPREPLY[@]}" | sort -u | tr '\n' ' ')
+	got=${got% }
+	if [ "$got" = "$want" ]; then
+		passed=$((passed + 1))
+	else
+		failed=$((failed + 1))
+		echo "completion: FAIL: '$*' offers '$got', expected '$want'" >&2
+	fi
+}
+
+expect _choreo "--view" choreo --vi
+expect _choreo "--stdout --stick" choreo --st
+expect _choreo "back bottom" choreo --view b
+expect _choreo "back bottom front left right top" choreo -f 3 --view ''
+expect _choreo "top" choreo --view = t
+expect _choreo "import" choreo im
+expect _choreo "diff import lib my shots run.yml walk.yaml" choreo ''
+expect _choreo "lib my shots run.yml walk.yaml" choreo -q ''
+expect _choreo "walk.yaml" choreo -q w
+expect _choreo "lib my shots" choreo -o ''
+expect _choreo "lib" choreo -L l
+expect _choreo "" choreo -f ''
+expect _choreo "jump.bvh lib my shots" choreo import ''
+expect _choreo "--class --contacts" choreo import --c
+expect _choreo "lib" choreo import -o l
+expect _choreo "lib my shots walk_0001.pov walk_0002.pov" choreo diff ''
+expect _choreo "--tolerance" choreo diff --t
+expect _choreo_render "--quality --quiet" choreo-render --qu
+expect _choreo_render "draft final" choreo-render -Q ''
+expect _choreo_render "lib my shots run.yml walk.yaml" choreo-render -s 320x240 ''
+expect _choreo_render "notes.txt" choreo-render --hosts n
+expect _choreo_render "lib my shots" choreo-render -o ''
+
+# Both commands are registered.
+for command in choreo choreo-render; do
+	if complete -p "$command" >/dev/null 2>&1; then
+		passed=$((passed + 1))
+	else
+		failed=$((failed + 1))
+		echo "completion: FAIL: no completion registered for $command" >&2
+	fi
+done
+echo "completion: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,5 @@
+class: probe
+bones:
+  root:
+    leg:
+#@class

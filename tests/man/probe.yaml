@@ -1,0 +1,36 @@
+choreography: probe
+#@choreography
+image:
+  width: 64
+  #@image
+camera:
+  keys:
+    - frame: 0
+      location: [0, 1, -5]
+      look_at:
+        character: p
+        #@target
+      #@camera_key
+  #@camera
+lights:
+  - location: [0, 5, -5]
+    #@light
+  - keys:
+      - frame: 0
+        location: [0, 5, -5]
+        #@light_key
+characters:
+  - name: p
+    figure: probe
+    #@character
+    path:
+      follow: [leg]
+      #@path
+      keys:
+        - frame: 0
+          at: [0, 0, 0]
+          #@path_key
+    scripts:
+      probe:
+        - action: probe
+          #@entry

@@ -1,0 +1,138 @@
+#!/bin/bash
+# choreo(5) lists exactly the keys choreo accepts, place by place.
+#
+#   tests/man_keys.sh CHOREO
+#
+# The keys come from choreo itself, not from a list kept here. tests/man/ is a
+# small choreography and library with a marker comment `#@PLACE` in every kind
+# of mapping choreo reads (a bone, a SubAction, a key of the camera ...). For
+# each place the marker becomes an unknown key, and choreo's message for it,
+# which must point at that very line, lists the keys allowed there: each must
+# be documented in the sections of docs/man/choreo.5 that the place maps to
+# below. Then, the other way, each key documented in those sections is put at
+# the marker of a place that maps to its section: choreo must not call it
+# unknown there. A key is documented as the tag of a .TP paragraph written
+# `.B KEY:` or `.BR KEY: "..."`, under the nearest .SH or .SS heading.
+choreo=${1:?usage: tests/man_keys.sh CHOREO}
+case $choreo in
+/*) ;;
+*/*) choreo=$(pwd)/$choreo ;;
+*) choreo=$(command -v "$choreo") ;;
+esac
+[ -x "$choreo" ] || { echo "man_keys: $choreo is not an executable" >&2; exit 2; }
+root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+manual=$root/docs/man/choreo.5
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-man.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT TERM
+passed=0 failed=0
+fail() { failed=$((failed + 1)); echo "man_keys: FAIL: $*" >&2; }
+
+# PLACE and the manual's sections that document its keys.
+places='class|CLASS FILES
+figure|FIGURE FILES
+bone|A bone
+rotate|rotate
+action|ACTION FILES
+subaction|A SubAction
+rotation|A rotation
+choreography|CHOREOGRAPHY FILES
+image|image
+camera|The camera|Animated values
+camera_key|The camera|A key
+target|A tracking target
+light|A light|Animated values
+light_key|A light|A key
+character|A character
+path|A path|Animated values
+path_key|A path|A key
+entry|A script entry'
+
+# "SECTION|KEY" for every key the manual documents.
+documented=$(awk '
+	/^\.S[HS] / { section = substr($0, 5); gsub(/"/, "", section); next }
+	/^\.TP/ { tag = 1; next }
+	tag && /^\.BR? / {
+		key = $2; gsub(/"/, "", key)
+		if (key ~ /^[a-z_]+:$/) print section "|" substr(key, 1, length(key) - 1)
+	}
+	{ tag = 0 }' "$manual")
+[ -n "$documented" ] || { echo "man_keys: no keys found in $manual" >&2; exit 2; }
+
+# probe PLACE KEY: the fixture with KEY (and a null value) at PLACE's marker,
+# in $tmp/case; prints the file and line of the marker, "FILE:LINE".
+probe() {
+	rm -rf "$tmp/case" && cp -R "$root/tests/man" "$tmp/case" || exit 2
+	local file
+	file=$(cd "$tmp/case" && grep -rl "#@$1\$" .) || return 1
+	file=${file#./}
+	local line
+	line=$(grep -n "#@$1\$" "$tmp/case/$file" | cut -d: -f1)
+	sed -i "s/#@$1\$/$2: ~/" "$tmp/case/$file"
+	echo "$file:$line"
+}
+run() { (cd "$tmp/case" && "$choreo" --check -L library probe.yaml 2>&1 >/dev/null); }
+
+# The fixture itself is a good choreography.
+rm -rf "$tmp/case" && cp -R "$root/tests/man" "$tmp/case"
+if ! out=$(run) || [ -n "$out" ]; then
+	echo "man_keys: tests/man/probe.yaml does not load: $out" >&2
+	exit 1
+fi
+
+# The keys allowed at a place, one a line, from choreo's message for an
+# unknown key there: the quoted words after the unknown key itself.
+allowed_keys() {
+	printf '%s\n' "$1" | sed -n "s/.*unknown key 'zz_not_a_key' in [^;:]*[;:]//p" |
+		grep -o "'[a-z_]*'" | tr -d "'"
+}
+
+while IFS='|' read -r place sections; do
+	at=$(probe "$place" zz_not_a_key) || { fail "no marker #@$place in tests/man"; continue; }
+	message=$(run)
+	case $message in
+	"$at":*"unknown key 'zz_not_a_key'"*) ;;
+	"library/$at":*"unknown key 'zz_not_a_key'"*) ;;
+	*) fail "#@$place: no unknown-key message at $at: $message"; continue ;;
+	esac
+	keys=$(allowed_keys "$message")
+	if [ -z "$keys" ]; then
+		fail "#@$place: choreo lists no allowed keys: $message"
+		continue
+	fi
+	for key in $keys; do
+		found=
+		IFS='|' read -ra wanted <<<"$sections"
+		for section in "${wanted[@]}"; do
+			grep -qxF "$section|$key" <<<"$documented" && found=1
+		done
+		if [ -n "$found" ]; then
+			passed=$((passed + 1))
+		else
+			fail "choreo accepts '$key' at #@$place ($at), but choreo(5) does not document it under ${sections//|/ or }"
+		fi
+	done
+done <<<"$places"
+
+# The other way: every documented key is accepted at some place of its section.
+while IFS='|' read -r section key; do
+	tried=
+	accepted=
+	while IFS='|' read -r place sections; do
+		case "|$sections|" in *"|$section|"*) ;; *) continue ;; esac
+		tried=1
+		at=$(probe "$place" "$key") || continue
+		message=$(run)
+		case $message in *"unknown key '$key'"*) ;; *) accepted=1; break ;; esac
+	done <<<"$places"
+	if [ -z "$tried" ]; then
+		fail "choreo(5) section '$section' documents '$key', but no place of tests/man maps to it"
+	elif [ -z "$accepted" ]; then
+		fail "choreo(5) documents '$key' under '$section', but choreo calls it unknown there"
+	else
+		passed=$((passed + 1))
+	fi
+done <<<"$documented"
+
+echo "man_keys: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
