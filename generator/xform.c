@@ -159,3 +159,99 @@ affine affine_align_y(vec3 d)
 			a.m[r][c] = col[c][r];
 	return a;
 }
+
+quat quat_identity(void)
+{
+	quat q = {1, 0, 0, 0};
+	return q;
+}
+
+/* Hamilton's product b a: a point turned by a, then by b. */
+quat quat_then(quat a, quat b)
+{
+	quat q = {
+		b.w * a.w - b.x * a.x - b.y * a.y - b.z * a.z,
+		b.w * a.x + b.x * a.w + b.y * a.z - b.z * a.y,
+		b.w * a.y - b.x * a.z + b.y * a.w + b.z * a.x,
+		b.w * a.z + b.x * a.y - b.y * a.x + b.z * a.w,
+	};
+	return q;
+}
+
+static quat quat_about(double degrees, int axis)
+{
+	double c, s;
+	cos_sin(degrees / 2, &c, &s);
+	quat q = {c, 0, 0, 0};
+	if (axis == 0)
+		q.x = s;
+	else if (axis == 1)
+		q.y = s;
+	else
+		q.z = s;
+	return q;
+}
+
+quat quat_roll_tilt_swivel(double roll, double tilt, double swivel)
+{
+	return quat_then(quat_then(quat_about(roll, 1), quat_about(tilt, 0)),
+			 quat_about(swivel, 2));
+}
+
+double quat_dot(quat a, quat b)
+{
+	return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+quat quat_negate(quat q)
+{
+	quat n = {-q.w, -q.x, -q.y, -q.z};
+	return n;
+}
+
+quat quat_mirror_x(quat q)
+{
+	quat m = {q.w, q.x, -q.y, -q.z};
+	return m;
+}
+
+static quat quat_normalize(quat q)
+{
+	double n = sqrt(quat_dot(q, q));
+	quat u = {q.w / n, q.x / n, q.y / n, q.z / n};
+	return u;
+}
+
+/* The column-vector matrix of q, transposed into rows (images of the axes). */
+affine quat_to_affine(quat q)
+{
+	q = quat_normalize(q);
+	double w = q.w, x = q.x, y = q.y, z = q.z;
+	affine a = {{
+		{1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)},
+		{2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)},
+		{2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)},
+		{0, 0, 0},
+	}};
+	return a;
+}
+
+quat quat_slerp(quat a, quat b, double u)
+{
+	quat d = {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
+	quat s = {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
+	/* the angle between a and b, accurate near 0 and near pi */
+	double angle = 2 * atan2(sqrt(quat_dot(d, d)), sqrt(quat_dot(s, s)));
+	double wa, wb;
+	if (angle < 1e-9) {
+		wa = 1 - u;
+		wb = u;
+	} else {
+		double sine = sin(angle);
+		wa = sin((1 - u) * angle) / sine;
+		wb = sin(u * angle) / sine;
+	}
+	quat q = {wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y,
+		  wa * a.z + wb * b.z};
+	return quat_normalize(q);
+}

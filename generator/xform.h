@@ -50,6 +50,34 @@ affine affine_roll_tilt_swivel(double roll, double tilt, double swivel);
 /* The smallest rotation that carries +y onto the direction of d (d nonzero);
  * 180 degrees about z when d points along -y. */
 affine affine_align_y(vec3 d);
+
+/*
+ * Unit quaternions (w, x, y, z) for rotations, in POV-Ray's convention: the
+ * quaternion of `rotate` by a degrees about the unit axis n is
+ * (cos a/2, sin a/2 n), and quat_to_affine() gives the same matrix as the
+ * affine_rotate_* functions (rows the images of the axes). quat_then(a, b) is
+ * "a, then b", as affine_then.
+ */
+typedef struct {
+	double w, x, y, z;
+} quat;
+
+quat quat_identity(void);
+quat quat_then(quat a, quat b);
+/* The quaternion of affine_roll_tilt_swivel(roll, tilt, swivel). */
+quat quat_roll_tilt_swivel(double roll, double tilt, double swivel);
+double quat_dot(quat a, quat b);
+quat quat_negate(quat q);
+/* The rotation reflected through the x = 0 plane: (w, x, -y, -z). */
+quat quat_mirror_x(quat q);
+/* The matrix of a unit quaternion (normalized first). */
+affine quat_to_affine(quat q);
+/*
+ * From a (u = 0) to b (u = 1) along the great arc between them as given:
+ * the caller picks the hemisphere (quat_dot(a, b) >= 0 is the shorter arc).
+ * Below an angle of 1e-9 between them, linear and normalized.
+ */
+quat quat_slerp(quat a, quat b, double u);
 /* "a, then b". Inline: the per-bone path calls it several times a bone. */
 static inline affine affine_then(affine a, affine b)
 {

@@ -393,6 +393,131 @@ static void apply_rows_and_translation(void **state)
 	assert_vec_near(t, 3, -2, 1.5, 0);
 }
 
+/* ---- quaternions ---- */
+
+static void assert_affine_near(affine a, affine b, double tol)
+{
+	for (int r = 0; r < 4; r++)
+		assert_row(&a, r, b.m[r][0], b.m[r][1], b.m[r][2], tol);
+}
+
+static void quat_quarter_turn_about_x(void **state)
+{
+	(void)state;
+	/* rotate <90,0,0>: (cos 45, sin 45, 0, 0); y goes to z, z to -y */
+	quat q = quat_roll_tilt_swivel(0, 90, 0);
+	assert_near(q.w, sqrt(0.5), TOL);
+	assert_near(q.x, sqrt(0.5), TOL);
+	assert_near(q.y, 0, TOL);
+	assert_near(q.z, 0, TOL);
+	affine m = quat_to_affine(q);
+	assert_row(&m, 0, 1, 0, 0, TOL);
+	assert_row(&m, 1, 0, 0, 1, TOL);
+	assert_row(&m, 2, 0, -1, 0, TOL);
+	assert_no_translation(&m);
+}
+
+static void quat_single_axes(void **state)
+{
+	(void)state;
+	/* roll 30 about y: x goes to <cos 30, 0, -sin 30> (rotate_y's row) */
+	double c = cos(30 * pi / 180), s = sin(30 * pi / 180);
+	affine r = quat_to_affine(quat_roll_tilt_swivel(30, 0, 0));
+	assert_row(&r, 0, c, 0, -s, TOL);
+	affine w = quat_to_affine(quat_roll_tilt_swivel(0, 0, 30));
+	assert_row(&w, 0, c, s, 0, TOL);
+	assert_row(&w, 1, -s, c, 0, TOL);
+}
+
+static void quat_matches_roll_tilt_swivel(void **state)
+{
+	(void)state;
+	static const double triples[][3] = {
+		{30, 40, 50}, {-120, 75, 10}, {179, -179, 90}, {0, 0, 0},
+		{360, 45, -270}, {12.5, -0.25, 300},
+	};
+	for (size_t i = 0; i < sizeof(triples) / sizeof(triples[0]); i++) {
+		const double *t = triples[i];
+		assert_affine_near(quat_to_affine(quat_roll_tilt_swivel(t[0], t[1], t[2])),
+				   affine_roll_tilt_swivel(t[0], t[1], t[2]), TOL);
+	}
+}
+
+static void quat_then_is_first_argument_first(void **state)
+{
+	(void)state;
+	quat a = quat_roll_tilt_swivel(20, -35, 70);
+	quat b = quat_roll_tilt_swivel(-110, 15, 5);
+	affine ab = affine_then(affine_roll_tilt_swivel(20, -35, 70),
+				affine_roll_tilt_swivel(-110, 15, 5));
+	assert_affine_near(quat_to_affine(quat_then(a, b)), ab, TOL);
+	/* tilt 90 then swivel 90: y goes to z (tilt), z stays (swivel) */
+	affine m = quat_to_affine(quat_then(quat_roll_tilt_swivel(0, 90, 0),
+					    quat_roll_tilt_swivel(0, 0, 90)));
+	vec3 y = affine_apply(m, vec3_make(0, 1, 0));
+	assert_vec_near(y, 0, 0, 1, TOL);
+	/* x: tilt keeps it, swivel 90 takes it to y */
+	vec3 x = affine_apply(m, vec3_make(1, 0, 0));
+	assert_vec_near(x, 0, 1, 0, TOL);
+}
+
+static void quat_mirror_reflects_through_x0(void **state)
+{
+	(void)state;
+	/* M R M with M = diag(-1, 1, 1): entry (i, j) times s_i s_j */
+	affine r = affine_roll_tilt_swivel(30, 40, 50);
+	affine want = r;
+	const double sign[3] = {-1, 1, 1};
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			want.m[i][j] = sign[i] * sign[j] * r.m[i][j];
+	quat m = quat_mirror_x(quat_roll_tilt_swivel(30, 40, 50));
+	assert_affine_near(quat_to_affine(m), want, TOL);
+	/* the same as roll and swivel negated, tilt kept */
+	assert_affine_near(want, affine_roll_tilt_swivel(-30, 40, -50), TOL);
+}
+
+static void quat_slerp_ends_and_constant_speed(void **state)
+{
+	(void)state;
+	quat a = quat_identity(), b = quat_roll_tilt_swivel(0, 90, 0);
+	assert_affine_near(quat_to_affine(quat_slerp(a, b, 0)), affine_identity(), TOL);
+	assert_affine_near(quat_to_affine(quat_slerp(a, b, 1)), affine_rotate_x(90), TOL);
+	/* a third of the way is tilt 30: y goes to <0, cos 30, sin 30> */
+	vec3 y = affine_apply(quat_to_affine(quat_slerp(a, b, 1.0 / 3)),
+			      vec3_make(0, 1, 0));
+	assert_vec_near(y, 0, 0.866025403784439, 0.5, TOL);
+}
+
+static void quat_slerp_170_to_minus_170_turns_20(void **state)
+{
+	(void)state;
+	quat a = quat_roll_tilt_swivel(170, 0, 0);
+	quat b = quat_roll_tilt_swivel(-170, 0, 0);
+	assert_true(quat_dot(a, b) < 0); /* the shorter arc is through -b */
+	b = quat_negate(b);
+	/* a quarter of the way is roll 175, half is roll 180 */
+	vec3 x = affine_apply(quat_to_affine(quat_slerp(a, b, 0.25)),
+			      vec3_make(1, 0, 0));
+	assert_vec_near(x, -0.9961946980917455, 0, -0.0871557427476582, TOL);
+	vec3 h = affine_apply(quat_to_affine(quat_slerp(a, b, 0.5)),
+			      vec3_make(1, 0, 0));
+	assert_vec_near(h, -1, 0, 0, TOL);
+}
+
+static void quat_slerp_tiny_angle_is_normalized_lerp(void **state)
+{
+	(void)state;
+	quat a = quat_identity();
+	quat b = quat_roll_tilt_swivel(0, 1e-8, 0); /* 1.7e-10 radians */
+	quat q = quat_slerp(a, b, 0.5);
+	assert_near(quat_dot(q, q), 1, 1e-15);
+	assert_near(q.x, b.x / 2, 1e-20);
+	quat same = quat_slerp(b, b, 0.3);
+	assert_near(same.w, b.w, 1e-15);
+	assert_near(same.x, b.x, 1e-20);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -414,6 +539,14 @@ int main(void)
 		cmocka_unit_test(then_applies_first_argument_first),
 		cmocka_unit_test(then_general_matrices),
 		cmocka_unit_test(apply_rows_and_translation),
+		cmocka_unit_test(quat_quarter_turn_about_x),
+		cmocka_unit_test(quat_single_axes),
+		cmocka_unit_test(quat_matches_roll_tilt_swivel),
+		cmocka_unit_test(quat_then_is_first_argument_first),
+		cmocka_unit_test(quat_mirror_reflects_through_x0),
+		cmocka_unit_test(quat_slerp_ends_and_constant_speed),
+		cmocka_unit_test(quat_slerp_170_to_minus_170_turns_20),
+		cmocka_unit_test(quat_slerp_tiny_angle_is_normalized_lerp),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
