@@ -18,7 +18,11 @@
 #include "arena.h"
 #include "xform.h"
 
-/* The animated channels of a bone, in the order of this enum. */
+/*
+ * The animated channels of a bone, in the order of this enum. A bone's action
+ * rotation is up to ROTATIONS_MAX triples (SPEC 9), each angle a channel: the
+ * first triple is CH_ROLL, CH_TILT, CH_SWIVEL, the others follow the scale.
+ */
 enum channel {
 	CH_ROLL,
 	CH_TILT,
@@ -29,11 +33,28 @@ enum channel {
 	CH_SX,
 	CH_SY,
 	CH_SZ,
+	CH_ROLL2,
+	CH_TILT2,
+	CH_SWIVEL2,
+	CH_ROLL3,
+	CH_TILT3,
+	CH_SWIVEL3,
 	CH_COUNT
 };
 
+enum { ROTATIONS_MAX = 3 };
+
+/* The channel of angle 0 (roll), 1 (tilt) or 2 (swivel) of a triple 0..2. */
+static inline int channel_angle(int triple, int angle)
+{
+	return triple == 0 ? CH_ROLL + angle : CH_ROLL2 + 3 * (triple - 1) + angle;
+}
+
 /* Rest values: rotations and translation 0, scale 1. */
 extern const double channel_rest[CH_COUNT];
+
+/* The whole action rotation of a bone's channels: its triples in order. */
+quat channels_rotation(const double ch[CH_COUNT]);
 
 typedef struct {
 	const char *name;
@@ -59,6 +80,9 @@ typedef struct {
 	easing ease;
 	double from[CH_COUNT]; /* every channel at the end of the entry before */
 	double to[CH_COUNT];   /* every channel's target (kept if not given) */
+	/* slerp actions: the whole rotation at both ends, to_q on the shorter
+	 * arc from from_q (quat_dot >= 0) */
+	quat from_q, to_q;
 } subaction;
 
 typedef struct {
@@ -73,6 +97,8 @@ typedef struct {
 	double length;    /* L, in action frames */
 	vec3 advance;
 	const subaction_list *by_role; /* klass->role_count lists */
+	bool cyclic;
+	bool slerp; /* interpolate: slerp (SPEC 9); else channel by channel */
 } action;
 
 typedef struct {
@@ -81,7 +107,7 @@ typedef struct {
 	int parent; /* index into the figure's bones; -1 for the patriarch */
 	vec3 position, extent;
 	double radius;
-	vec3 rest;           /* roll, tilt, swivel in degrees */
+	vec3 rest[ROTATIONS_MAX]; /* roll, tilt, swivel triples in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
 	affine rest_matrix;  /* the rest orientation as a rotation */
 	bool rest_is_identity;

@@ -14,22 +14,83 @@ static size_t entries_begun(const subaction_list *list, double time)
 				   sizeof(list->entries[0]), time);
 }
 
-void action_channels(const action *a, int role, double time,
-		     double out[CH_COUNT])
+/*
+ * The entry that is playing at `time`, NULL before the first entry. *done
+ * tells that its targets are reached (a hold, a jump, after the last entry);
+ * otherwise *u is the eased u inside its between frames.
+ */
+static const subaction *playing(const action *a, int role, double time,
+				double *u, bool *done)
 {
 	const subaction_list *list = &a->by_role[role];
 	size_t begun = entries_begun(list, time);
-	if (begun == 0) {
-		memcpy(out, channel_rest, sizeof(channel_rest));
-		return;
-	}
+	if (begun == 0)
+		return NULL;
 	const subaction *e = &list->entries[begun - 1];
 	double into = time - e->start;
-	if (into >= e->frames) {
+	*done = into >= e->frames;
+	if (!*done)
+		*u = ease_apply(e->ease, into / e->frames);
+	return e;
+}
+
+static void interpolate(const subaction *e, double u, bool done,
+			double out[CH_COUNT])
+{
+	if (done) {
 		memcpy(out, e->to, sizeof(e->to));
 		return;
 	}
-	double u = ease_apply(e->ease, into / e->frames);
 	for (int c = 0; c < CH_COUNT; c++)
 		out[c] = e->from[c] + (e->to[c] - e->from[c]) * u;
+}
+
+void action_channels(const action *a, int role, double time,
+		     double out[CH_COUNT])
+{
+	double u = 0;
+	bool done;
+	const subaction *e = playing(a, role, time, &u, &done);
+	if (!e)
+		memcpy(out, channel_rest, sizeof(channel_rest));
+	else
+		interpolate(e, u, done, out);
+}
+
+void motion_rest(motion *out)
+{
+	memcpy(out->ch, channel_rest, sizeof(channel_rest));
+	out->slerped = false;
+}
+
+void action_motion(const action *a, int role, double time, motion *out)
+{
+	double u = 0;
+	bool done;
+	const subaction *e = playing(a, role, time, &u, &done);
+	if (!e) {
+		motion_rest(out);
+		return;
+	}
+	interpolate(e, u, done, out->ch);
+	/* at u' = 1 the target exactly, from its angles */
+	out->slerped = a->slerp && !done && u != 1;
+	if (out->slerped)
+		out->rotation = quat_slerp(e->from_q, e->to_q, u);
+}
+
+quat motion_rotation(const motion *m)
+{
+	return m->slerped ? m->rotation : channels_rotation(m->ch);
+}
+
+void motion_mirror(motion *m)
+{
+	for (int t = 0; t < ROTATIONS_MAX; t++) {
+		m->ch[channel_angle(t, 0)] = -m->ch[channel_angle(t, 0)];
+		m->ch[channel_angle(t, 2)] = -m->ch[channel_angle(t, 2)];
+	}
+	m->ch[CH_TX] = -m->ch[CH_TX];
+	if (m->slerped)
+		m->rotation = quat_mirror_x(m->rotation);
 }

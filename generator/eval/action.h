@@ -1,16 +1,42 @@
 /*
- * action evaluation: a bone role's channel values at an action time (SPEC 3).
+ * action evaluation: a bone role's channel values at an action time (SPEC 3),
+ * and its whole motion (SPEC 9: slerped rotations, SPEC 8.2: mirrored).
  *
- * Pure: reads the action, writes CH_COUNT values into `out` (caller's array).
- * Before the first entry, and for a role the action does not list, every
- * channel is at rest; after the last entry the last targets stay.
+ * Pure: reads the action, writes into the caller's arrays. Before the first
+ * entry, and for a role the action does not list, every channel is at rest;
+ * after the last entry the last targets stay.
  */
 #ifndef CHOREO_EVAL_ACTION_H
 #define CHOREO_EVAL_ACTION_H
 
 #include "../model.h"
 
+/* Every channel interpolated channel by channel (the `euler` way). */
 void action_channels(const action *a, int role, double time,
 		     double out[CH_COUNT]);
+
+/*
+ * A bone's motion: its channels, and when `slerped` its action rotation as a
+ * quaternion instead of the angle channels (which then are not used).
+ */
+typedef struct {
+	double ch[CH_COUNT];
+	bool slerped;
+	quat rotation;
+} motion;
+
+/* The motion of `role` at action time `time`: channel by channel, or for a
+ * slerp action between a SubAction's ends, its rotation slerped. */
+void action_motion(const action *a, int role, double time, motion *out);
+
+/* Every channel at rest. */
+void motion_rest(motion *out);
+
+/* The action rotation as a quaternion, slerped or from the angle channels. */
+quat motion_rotation(const motion *m);
+
+/* The motion reflected through x = 0: every roll and swivel and the
+ * translation's x negated, tilt and scale kept; a quaternion (w,x,-y,-z). */
+void motion_mirror(motion *m);
 
 #endif

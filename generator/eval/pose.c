@@ -51,14 +51,32 @@ static void pose_camera(camera_pose *out, const camera *c, double frame)
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
 }
 
+/* ACTION: the slerped quaternion, or the triples in order; a zero triple
+ * past the first is left out, so that one triple gives today's matrix. */
+static affine action_rotation(const motion *mo)
+{
+	if (mo->slerped)
+		return quat_to_affine(mo->rotation);
+	const double *ch = mo->ch;
+	affine m = affine_roll_tilt_swivel(ch[CH_ROLL], ch[CH_TILT], ch[CH_SWIVEL]);
+	for (int t = 1; t < ROTATIONS_MAX; t++) {
+		double r = ch[channel_angle(t, 0)], i = ch[channel_angle(t, 1)],
+		       w = ch[channel_angle(t, 2)];
+		if (r != 0 || i != 0 || w != 0)
+			m = affine_then(m, affine_roll_tilt_swivel(r, i, w));
+	}
+	return m;
+}
+
 /*
  * A bone's frame: scale S, rotate ACTION, rotate REST, translate position + kT.
  * Written out: scaling rows and adding a translation to a rotation give the
  * same numbers as the general products with their zeros and ones.
  */
-static affine bone_local(const bone *b, const double ch[CH_COUNT], double k)
+static affine bone_local(const bone *b, const motion *mo, double k)
 {
-	affine m = affine_roll_tilt_swivel(ch[CH_ROLL], ch[CH_TILT], ch[CH_SWIVEL]);
+	const double *ch = mo->ch;
+	affine m = action_rotation(mo);
 	for (int c = 0; c < 3; c++) {
 		m.m[0][c] *= ch[CH_SX];
 		m.m[1][c] *= ch[CH_SY];
@@ -72,14 +90,13 @@ static affine bone_local(const bone *b, const double ch[CH_COUNT], double k)
 	return m;
 }
 
-static void bone_channels(const character_bone *cb, const script_point *sp,
-			  double ch[CH_COUNT])
+static void bone_motion(const character_bone *cb, const script_point *sp,
+			motion *out)
 {
 	if (sp->action)
-		action_channels(sp->action, cb->bone->role, sp->time, ch);
+		action_motion(sp->action, cb->bone->role, sp->time, out);
 	else
-		for (int c = 0; c < CH_COUNT; c++)
-			ch[c] = channel_rest[c];
+		motion_rest(out);
 }
 
 /* Poses one character; returns how many drawn bones it wrote. */
@@ -94,9 +111,9 @@ static size_t pose_character(const character *ch, double frame, affine *world,
 	for (size_t i = 0; i < ch->bone_count; i++) {
 		const character_bone *cb = &ch->bones[i];
 		const script_point *sp = &points[cb->part];
-		double channels[CH_COUNT];
-		bone_channels(cb, sp, channels);
-		affine local = bone_local(cb->bone, channels, sp->action ? sp->k : 1);
+		motion mo;
+		bone_motion(cb, sp, &mo);
+		affine local = bone_local(cb->bone, &mo, sp->action ? sp->k : 1);
 		world[i] = affine_then(local, cb->parent < 0 ? root
 							     : world[cb->parent]);
 		if (cb->drawn)

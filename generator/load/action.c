@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "loader.h"
+#include "rotations.h"
 
 typedef struct {
 	action *action;
@@ -34,14 +35,44 @@ static bool read_scale(loader *l, const ynode *n, double to[CH_COUNT])
 	return true;
 }
 
-static bool read_targets(loader *l, const ynode *n, double to[CH_COUNT])
+static bool read_angles(loader *l, const ynode *n, double to[CH_COUNT])
 {
 	static const char *const angles[] = {"roll", "tilt", "swivel"};
+	const ynode *list = ymap_get(n, "rotations");
+	if (!list) {
+		for (int c = 0; c < 3; c++) {
+			const ynode *v = ymap_get(n, angles[c]);
+			if (v && !yread_number(v, angles[c], &to[CH_ROLL + c], l->d))
+				return false;
+		}
+		return true;
+	}
 	for (int c = 0; c < 3; c++) {
 		const ynode *v = ymap_get(n, angles[c]);
-		if (v && !yread_number(v, angles[c], &to[CH_ROLL + c], l->d))
+		if (v) {
+			diag_error(l->d, ynode_pos(v),
+				   "'%s' goes inside the first triple of rotations "
+				   "when a SubAction has rotations",
+				   angles[c]);
 			return false;
+		}
 	}
+	double values[ROTATIONS_MAX][3];
+	bool given[ROTATIONS_MAX][3];
+	int count;
+	if (!read_rotation_list(l, list, "rotations", values, given, &count))
+		return false;
+	for (int t = 0; t < count; t++)
+		for (int c = 0; c < 3; c++)
+			if (given[t][c])
+				to[channel_angle(t, c)] = values[t][c];
+	return true;
+}
+
+static bool read_targets(loader *l, const ynode *n, double to[CH_COUNT])
+{
+	if (!read_angles(l, n, to))
+		return false;
 	const ynode *translate = ymap_get(n, "translate");
 	if (translate) {
 		vec3 t;
@@ -53,6 +84,15 @@ static bool read_targets(loader *l, const ynode *n, double to[CH_COUNT])
 	}
 	const ynode *scale = ymap_get(n, "scale");
 	return !scale || read_scale(l, scale, to);
+}
+
+/* Both ends of a SubAction as quaternions, the target on the shorter arc. */
+static void set_quats(subaction *e)
+{
+	e->from_q = channels_rotation(e->from);
+	e->to_q = channels_rotation(e->to);
+	if (quat_dot(e->from_q, e->to_q) < 0)
+		e->to_q = quat_negate(e->to_q);
 }
 
 static bool read_timing(loader *l, const ynode *n, subaction *e)
@@ -75,11 +115,11 @@ static bool read_timing(loader *l, const ynode *n, subaction *e)
 }
 
 static bool read_subactions(loader *l, const ynode *list, subaction_list *out,
-			    double *length)
+			    action *a)
 {
 	static const char *const keys[] = {"roll",   "tilt",   "swivel",
-					   "translate", "scale", "frames",
-					   "hold",   "ease",   NULL};
+					   "rotations", "translate", "scale",
+					   "frames", "hold",   "ease",   NULL};
 	if (!yread_sequence(list, "the SubActions of a role", l->d))
 		return false;
 	subaction *entries = arena_array(l->out, list->count, sizeof(*entries));
@@ -96,6 +136,8 @@ static bool read_subactions(loader *l, const ynode *list, subaction_list *out,
 		memcpy(e->to, from, sizeof(e->to));
 		if (!read_targets(l, n, e->to) || !read_timing(l, n, e))
 			return false;
+		if (a->slerp)
+			set_quats(e);
 		e->start = start;
 		start += e->frames + e->hold;
 		from = e->to;
@@ -108,8 +150,8 @@ static bool read_subactions(loader *l, const ynode *list, subaction_list *out,
 	}
 	out->entries = entries;
 	out->count = list->count;
-	if (start > *length)
-		*length = start;
+	if (start > a->length)
+		a->length = start;
 	return true;
 }
 
@@ -146,17 +188,32 @@ static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
 				return false;
 			}
 		}
-		if (!read_subactions(l, ymap_value(bones, i), &lists[r], &a->length))
+		if (!read_subactions(l, ymap_value(bones, i), &lists[r], a))
 			return false;
 	}
 	a->by_role = lists;
 	return true;
 }
 
+static bool read_interpolate(loader *l, const ynode *n, action *a)
+{
+	const char *how;
+	if (!yread_name(n, "interpolate", &how, l->d))
+		return false;
+	if (strcmp(how, "slerp") != 0 && strcmp(how, "euler") != 0) {
+		diag_error(l->d, ynode_pos(n),
+			   "interpolate must be 'euler' or 'slerp', not '%.64s'", how);
+		return false;
+	}
+	a->slerp = strcmp(how, "slerp") == 0;
+	return true;
+}
+
 static bool read_header(loader *l, const ynode *root, action_source *src)
 {
-	static const char *const keys[] = {"action", "class",   "reference",
-					   "cyclic", "advance", "bones", NULL};
+	static const char *const keys[] = {"action",  "class",	 "reference",
+					   "cyclic",  "advance", "interpolate",
+					   "bones",   NULL};
 	if (!ymap_check(root, "an action", keys, l->d))
 		return false;
 	action *a = src->action;
@@ -164,14 +221,15 @@ static bool read_header(loader *l, const ynode *root, action_source *src)
 	const ynode *reference = ymap_get(root, "reference");
 	const ynode *cyclic = ymap_get(root, "cyclic");
 	const ynode *advance = ymap_get(root, "advance");
-	bool is_cyclic;
+	const ynode *interpolate = ymap_get(root, "interpolate");
 	return class_node &&
 	       yread_name(class_node, "class", &src->class_name, l->d) &&
 	       ymap_require(root, "bones", "an action", l->d) &&
 	       (!reference ||
 		yread_positive(reference, "reference", &a->reference, l->d)) &&
-	       (!cyclic || yread_bool(cyclic, "cyclic", &is_cyclic, l->d)) &&
-	       (!advance || yread_vec3(advance, "advance", &a->advance, l->d));
+	       (!cyclic || yread_bool(cyclic, "cyclic", &a->cyclic, l->d)) &&
+	       (!advance || yread_vec3(advance, "advance", &a->advance, l->d)) &&
+	       (!interpolate || read_interpolate(l, interpolate, a));
 }
 
 static action_source *read_action(loader *l, const char *name, const ynode *ref)

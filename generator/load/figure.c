@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "loader.h"
+#include "rotations.h"
 
 typedef struct {
 	loader *l;
@@ -17,19 +18,42 @@ static const char *const bone_keys[] = {
 	"shape", "color",   "texture",	"diffuse",  "specular", "visible",
 	"children", NULL};
 
-static bool read_rotate(loader *l, const ynode *n, vec3 *out)
+/* A rest orientation: one triple, or a list of 1 to 3 applied in order. */
+static bool read_rotate(loader *l, const ynode *n, bone *b)
 {
-	static const char *const keys[] = {"roll", "tilt", "swivel", NULL};
-	if (!ymap_check(n, "rotate", keys, l->d))
+	double angles[ROTATIONS_MAX][3] = {{0}};
+	int count = 1;
+	if (n->kind == YNODE_SEQUENCE
+		    ? !read_rotation_list(l, n, "rotate", angles, NULL, &count)
+		    : !read_rotation_triple(l, n, "rotate", angles[0], NULL))
 		return false;
-	double v[3] = {0, 0, 0};
-	for (int i = 0; i < 3; i++) {
-		const ynode *x = ymap_get(n, keys[i]);
-		if (x && !yread_number(x, keys[i], &v[i], l->d))
-			return false;
-	}
-	*out = vec3_make(v[0], v[1], v[2]);
+	for (int t = 0; t < ROTATIONS_MAX; t++)
+		b->rest[t] = vec3_make(angles[t][0], angles[t][1], angles[t][2]);
 	return true;
+}
+
+static bool is_zero(vec3 v)
+{
+	return v.x == 0 && v.y == 0 && v.z == 0;
+}
+
+/* The rest triples' product; a zero triple is left out, so that one triple
+ * gives its own matrix exactly. */
+static void set_rest_matrix(bone *b)
+{
+	b->rest_matrix = affine_roll_tilt_swivel(b->rest[0].x, b->rest[0].y,
+						 b->rest[0].z);
+	b->rest_is_identity = is_zero(b->rest[0]);
+	for (int t = 1; t < ROTATIONS_MAX; t++) {
+		if (is_zero(b->rest[t]))
+			continue;
+		affine r = affine_roll_tilt_swivel(b->rest[t].x, b->rest[t].y,
+						   b->rest[t].z);
+		b->rest_matrix = b->rest_is_identity
+					 ? r
+					 : affine_then(b->rest_matrix, r);
+		b->rest_is_identity = false;
+	}
 }
 
 static bool read_color(loader *l, const ynode *n, const char *what, double max,
@@ -122,13 +146,12 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 	if (radius &&
 	    !yread_positive(radius, "radius", &b->radius, l->d))
 		return false;
-	if (rotate && !read_rotate(l, rotate, &b->rest))
+	if (rotate && !read_rotate(l, rotate, b))
 		return false;
 	if (visible && !yread_bool(visible, "visible", &b->visible, l->d))
 		return false;
 	b->to_bone = shape_to_bone(b);
-	b->rest_matrix = affine_roll_tilt_swivel(b->rest.x, b->rest.y, b->rest.z);
-	b->rest_is_identity = b->rest.x == 0 && b->rest.y == 0 && b->rest.z == 0;
+	set_rest_matrix(b);
 	return true;
 }
 

@@ -18,9 +18,9 @@
 
 #define TOL 1e-12
 
-static action walk = {"walk", NULL, 0, 24, {0, 0, 0}, NULL};
-static action walkend = {"walkend", NULL, 0, 8, {0, 0, 0}, NULL};
-static action walkstart = {"walkstart", NULL, 0, 10, {0, 0, 0}, NULL};
+static action walk = {.name = "walk", .length = 24};
+static action walkend = {.name = "walkend", .length = 8};
+static action walkstart = {.name = "walkstart", .length = 10};
 
 static void expect(const script *s, double frame, const action *a,
 		   size_t entry, double time)
