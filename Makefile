@@ -1,7 +1,7 @@
 # choreo: choreography files in, one POV-Ray scene per frame out.
 #
 #   make            build build/choreo
-#   make test       unit, golden, bad input, POV-Ray, faults, render tests
+#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
 #   make demo       the demo vignette choreos/walk.yaml, rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
 #   make bench      the performance ratios, written to BENCH.md
@@ -76,6 +76,7 @@ test: deps all $(UNIT_BIN)
 	@tests/completion.sh
 	@tests/povray.sh $(BUILD)/choreo
 	@tests/faults.sh $(BUILD)/choreo
+	@tests/hostile.sh $(BUILD)/choreo
 	@tests/signals.sh $(BUILD)/choreo
 	@tests/determinism.sh $(BUILD)/choreo
 	@tests/render.sh $(BUILD)/choreo

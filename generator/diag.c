@@ -54,6 +54,46 @@ static char *join_position(diag_pos at, const char *message)
 	return s;
 }
 
+/* The length of the well-formed UTF-8 sequence at s, or 0. */
+static size_t utf8_length(const unsigned char *s)
+{
+	size_t n = s[0] < 0x80 ? 1 : s[0] < 0xc2 ? 0 : s[0] < 0xe0 ? 2
+		 : s[0] < 0xf0 ? 3 : s[0] < 0xf5 ? 4 : 0;
+	for (size_t i = 1; i < n; i++)
+		if ((s[i] & 0xc0) != 0x80)
+			return 0;
+	if ((n == 3 && s[0] == 0xe0 && s[1] < 0xa0) || /* overlong */
+	    (n == 3 && s[0] == 0xed && s[1] >= 0xa0) || /* surrogate */
+	    (n == 4 && s[0] == 0xf0 && s[1] < 0x90) ||
+	    (n == 4 && s[0] == 0xf4 && s[1] >= 0x90))
+		return 0;
+	return n;
+}
+
+/*
+ * One diagnostic, one line, and nothing a terminal obeys: each control
+ * character (C0, DEL, and C1, U+0080 to U+009F, which some terminals take as
+ * escapes) and each byte that is not well-formed UTF-8 becomes '?', in place.
+ */
+static void make_printable(char *line)
+{
+	unsigned char *in = (unsigned char *)line, *out = in;
+	while (*in) {
+		size_t n = utf8_length(in);
+		bool control = n == 0 || (n == 1 && (*in < 0x20 || *in == 0x7f)) ||
+			       (n == 2 && in[0] == 0xc2 && in[1] < 0xa0);
+		if (control) {
+			*out++ = '?';
+			in += n ? n : 1;
+		} else {
+			memmove(out, in, n);
+			out += n;
+			in += n;
+		}
+	}
+	*out = '\0';
+}
+
 void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 {
 	va_list ap;
@@ -62,9 +102,8 @@ void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 	va_end(ap);
 	char *line = message ? join_position(at, message) : NULL;
 	free(message);
-	for (char *c = line; c && *c; c++) /* one diagnostic, one line */
-		if ((unsigned char)*c < 0x20 || *c == 0x7f)
-			*c = '?';
+	if (line)
+		make_printable(line);
 	if (d->count == d->cap) {
 		size_t cap = d->cap ? d->cap * 2 : 8;
 		char **grown = realloc(d->lines, cap * sizeof(*grown));

@@ -111,6 +111,17 @@ static bool is_folder(const char *path)
 	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+/* --help and --version: the text, and status 3 when it cannot be written
+ * (a full disk, a closed pipe), as GNU's close_stdout does; -1 otherwise. */
+static int print_and_leave(const char *text)
+{
+	if (fputs(text, stdout) == EOF || fflush(stdout) != 0 || ferror(stdout)) {
+		error("cannot write to 'standard output': %s", strerror(errno));
+		return EXIT_OUTPUT;
+	}
+	return -1;
+}
+
 static int parse_options(int argc, char **argv, options *o)
 {
 	enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
@@ -164,8 +175,8 @@ static int parse_options(int argc, char **argv, options *o)
 		case OPT_STICK: o->stick = true; break;
 		case 'q': o->quiet = true; break;
 		case 'v': o->verbose = true; break;
-		case 'h': fputs(usage_text, stdout); return -1;
-		case OPT_VERSION: puts("choreo " CHOREO_VERSION); return -1;
+		case 'h': return print_and_leave(usage_text);
+		case OPT_VERSION: return print_and_leave("choreo " CHOREO_VERSION "\n");
 		case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
 		default: return usage_error("unknown option '%s'", argv[optind - 1]);
 		}
@@ -221,7 +232,8 @@ static int check_frames(const options *o, const model *m)
 			return EXIT_USAGE;
 		}
 	}
-	if (o->mode == MODE_STDOUT && frame_list_count(&o->frames) != 1) {
+	if (o->mode == MODE_STDOUT &&
+	    (o->frames.count ? frame_list_count(&o->frames) : m->frames) != 1) {
 		error("--stdout writes exactly one frame; choose it with -f");
 		return EXIT_USAGE;
 	}
@@ -336,6 +348,47 @@ static int all_frames(run *r)
 	return 0;
 }
 
+/* The longest file name the file system of `folder` (or of its nearest
+ * existing parent, when it does not exist yet) allows. */
+static long name_max(const char *folder)
+{
+	char path[PATH_MAX];
+	snprintf(path, sizeof(path), "%s", folder);
+	for (;;) {
+		errno = 0;
+		long n = pathconf(path, _PC_NAME_MAX);
+		if (n > 0)
+			return n;
+		char *slash = strrchr(path, '/');
+		if (!slash || slash == path)
+			break;
+		*slash = '\0';
+	}
+	long n = pathconf(folder[0] == '/' ? "/" : ".", _PC_NAME_MAX);
+	return n > 0 ? n : NAME_MAX;
+}
+
+/* Before the folder is made: the default folder stays inside out/, and the
+ * frames' names fit the file system. */
+static int check_output(const options *o, const model *m, const char *folder,
+			int digits)
+{
+	if (!o->output && (strcmp(m->basename, ".") == 0 ||
+			   strcmp(m->basename, "..") == 0)) {
+		error("the default output folder '%s' would not be inside 'out/'; "
+		      "choose a folder with -o",
+		      folder);
+		return EXIT_USAGE;
+	}
+	size_t length = strlen(m->basename) + 1 + (size_t)digits + 4;
+	if ((long)length > name_max(folder)) {
+		error("cannot write frame '%s_%0*d.pov' in '%s': %s", m->basename,
+		      digits, 0, folder, strerror(ENAMETOOLONG));
+		return EXIT_OUTPUT;
+	}
+	return 0;
+}
+
 static char *default_output(const model *m)
 {
 	size_t n = strlen(m->basename) + 8;
@@ -379,6 +432,9 @@ static int write_frames(const options *o, const model *m)
 	const char *failed;
 	if (!r.pose || !r.folder || !r.writer) {
 		status = out_of_memory();
+	} else if (o->mode == MODE_WRITE &&
+		   (status = check_output(o, m, r.folder, r.digits)) != 0) {
+		/* said */
 	} else if (o->mode == MODE_WRITE && !output_make_folder(r.folder)) {
 		status = write_error("folder", r.folder);
 	} else if (o->mode == MODE_WRITE &&

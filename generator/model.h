@@ -205,6 +205,7 @@ typedef struct {
 	const char *path;
 	const char *text;
 	size_t length;
+	unsigned mode;        /* the source's permission bits */
 	bool declares_shapes; /* declares a shape some bone uses */
 } include_file;
 

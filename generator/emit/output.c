@@ -97,7 +97,7 @@ static void guard(bool on, sigset_t *saved)
 	}
 }
 
-static int open_temp(const char *folder, char *path, size_t n)
+static int open_temp(const char *folder, char *path, size_t n, unsigned mode)
 {
 	static unsigned long serial;
 	for (int attempt = 0; attempt < 100; attempt++) {
@@ -105,7 +105,8 @@ static int open_temp(const char *folder, char *path, size_t n)
 			 serial++);
 		sigset_t saved;
 		guard(true, &saved);
-		int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+		int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
+			      (mode_t)mode);
 		if (fd >= 0) {
 			memcpy(pending, path, strlen(path) + 1);
 			have_pending = 1;
@@ -150,13 +151,19 @@ static bool finish_temp(const char *temp, const char *final_path, bool keep)
 bool output_write(const char *folder, const char *name, const char *data,
 		  size_t length)
 {
+	return output_write_as(folder, name, data, length, 0644);
+}
+
+bool output_write_as(const char *folder, const char *name, const char *data,
+		     size_t length, unsigned mode)
+{
 	char temp[4096], final_path[4096];
 	if ((size_t)snprintf(final_path, sizeof(final_path), "%s/%s", folder,
 			     name) >= sizeof(final_path)) {
 		errno = ENAMETOOLONG;
 		return false;
 	}
-	int fd = open_temp(folder, temp, sizeof(temp));
+	int fd = open_temp(folder, temp, sizeof(temp), mode);
 	if (fd < 0)
 		return false;
 	bool ok = write_all(fd, data, length);
@@ -179,7 +186,9 @@ bool output_stage_includes(const char *folder, const model *m,
 {
 	for (size_t i = 0; i < m->include_count; i++) {
 		const include_file *f = &m->includes[i];
-		if (!output_write(folder, f->name, f->text, f->length)) {
+		/* never more readable than the source (SPEC 7) */
+		if (!output_write_as(folder, f->name, f->text, f->length,
+				     f->mode & 0644)) {
 			*failed_name = f->name;
 			return false;
 		}

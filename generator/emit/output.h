@@ -23,11 +23,15 @@ void frame_file_name(char *out, size_t n, const char *base, long frame,
 
 /* Creates the folder and its missing parents. */
 bool output_make_folder(const char *folder);
-/* Writes folder/name atomically (temp file + rename). */
+/* Writes folder/name atomically (temp file + rename), mode 0644 less the
+ * umask. */
 bool output_write(const char *folder, const char *name, const char *data,
 		  size_t length);
-/* Copies the model's include files into the folder. On failure *failed_name
- * tells which. */
+/* The same with the given permission bits (less the umask). */
+bool output_write_as(const char *folder, const char *name, const char *data,
+		     size_t length, unsigned mode);
+/* Copies the model's include files into the folder, each with its source's
+ * permissions and no more than 0644. On failure *failed_name tells which. */
 bool output_stage_includes(const char *folder, const model *m,
 			   const char **failed_name);
 

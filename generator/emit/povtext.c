@@ -76,13 +76,49 @@ static void put_matrix(textbuf *b, const affine *a, const char *separator)
 /* Worst case of one bone's lines: names, 17 numbers and the fixed words. */
 enum { bone_room = 3 * 64 + 17 * NUMFMT_MAX + 3 * 40 + 256 };
 
-static void put_bone_path(textbuf *b, const character *c, const character_bone *cb)
+/* CHARACTER/FIGURE/BONE; a figure that stands in a character more than once
+ * (substituted for two bones) is FIGURE#2, FIGURE#3 ... from its second
+ * instance on, in depth-first order, so that every path is distinct. */
+static void put_bone_path(textbuf *b, const character *c, const character_bone *cb,
+			  int instance)
 {
 	put(b, c->name);
 	put(b, "/");
 	put(b, c->parts[cb->part].figure->name);
+	if (instance > 1) {
+		put(b, "#");
+		put_long(b, instance);
+	}
 	put(b, "/");
 	put(b, cb->bone->name);
+}
+
+/* Per bone of the character, which instance of its figure it belongs to
+ * (1, 2 ...): a new one starts at each patriarch. Parents come first. */
+static int *figure_instances(const character *c)
+{
+	int figures = 0; /* ordinals of the character's figures stay below */
+	for (size_t p = 0; p < c->part_count; p++)
+		if (c->parts[p].figure->ordinal >= figures)
+			figures = c->parts[p].figure->ordinal + 1;
+	int *instance = xmalloc(sizeof(*instance) * (c->bone_count + 1));
+	int *seen = xmalloc(sizeof(*seen) * ((size_t)figures + 1));
+	if (!instance || !seen) {
+		free(instance);
+		free(seen);
+		return NULL;
+	}
+	memset(seen, 0, sizeof(*seen) * ((size_t)figures + 1));
+	for (size_t i = 0; i < c->bone_count; i++) {
+		const character_bone *cb = &c->bones[i];
+		const figure *f = c->parts[cb->part].figure;
+		if (cb->bone == f->bones || cb->parent < 0)
+			instance[i] = ++seen[f->ordinal];
+		else
+			instance[i] = instance[cb->parent];
+	}
+	free(seen);
+	return instance;
 }
 
 static void put_texture(textbuf *b, const bone *bn, bool plain)
@@ -239,7 +275,7 @@ struct povtext {
 };
 
 static bool prepare_bone(povtext *w, const character *ch,
-			 const character_bone *cb, bone_text *t)
+			 const character_bone *cb, int instance, bone_text *t)
 {
 	textbuf *f = &w->fixed;
 	if (!reserve(f, bone_room))
@@ -248,7 +284,7 @@ static bool prepare_bone(povtext *w, const character *ch,
 	t->prefix = f->length;
 	put(f, "// bone ");
 	t->path = f->length;
-	put_bone_path(f, ch, cb);
+	put_bone_path(f, ch, cb, instance);
 	t->path_length = f->length - t->path;
 	put(f, "\n");
 	if (!w->style.stick) {
@@ -282,9 +318,13 @@ povtext *povtext_new(const model *m, const check_style *style)
 	size_t drawn = 0;
 	for (size_t c = 0; ok && c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
+		int *instance = figure_instances(ch);
+		ok = instance != NULL;
 		for (size_t i = 0; ok && i < ch->bone_count; i++)
 			if (ch->bones[i].drawn)
-				ok = prepare_bone(w, ch, &ch->bones[i], &w->bones[drawn++]);
+				ok = prepare_bone(w, ch, &ch->bones[i], instance[i],
+						  &w->bones[drawn++]);
+		free(instance);
 	}
 	if (!ok) {
 		povtext_free(w);

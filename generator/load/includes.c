@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "includes.h"
+#include "infile.h"
 
 static bool is_file_name(const char *s)
 {
@@ -47,15 +48,58 @@ static bool add_declaration(loader *l, declarations *ds, const char *start,
 	return true;
 }
 
-/* Records every `#declare NAME` of an include file's text. */
+/*
+ * Where POV-Ray's tokenizer resumes after what starts at p: a comment or a
+ * string is skipped whole (to the end of the text when it is not closed, as
+ * POV-Ray would stop there). A `// ...` comment runs to the end of its line;
+ * a block comment nests, each `/ *` inside opening one more level; a string
+ * ends at a quote that no backslash escapes.
+ */
+static const char *skip_comment_or_string(const char *p, const char *end)
+{
+	if (*p == '"') {
+		for (p++; p < end; p++) {
+			if (*p == '\\' && p + 1 < end)
+				p++;
+			else if (*p == '"')
+				return p + 1;
+		}
+		return end;
+	}
+	if (p + 1 < end && p[1] == '/') {
+		const char *nl = memchr(p, '\n', (size_t)(end - p));
+		return nl ? nl + 1 : end;
+	}
+	if (p + 1 < end && p[1] == '*') {
+		size_t depth = 1;
+		for (p += 2; p < end && depth > 0; p++) {
+			if (*p == '*' && p + 1 < end && p[1] == '/') {
+				depth--;
+				p++;
+			} else if (*p == '/' && p + 1 < end && p[1] == '*') {
+				depth++;
+				p++;
+			}
+		}
+		return p;
+	}
+	return p + 1; /* a plain slash */
+}
+
+/* Records every `#declare NAME` of an include file's text, outside comments
+ * and strings. */
 static bool scan_declares(loader *l, const char *text, size_t length,
 			  size_t file, declarations *ds)
 {
 	const char *end = text + length;
-	for (const char *p = text; p < end; p++) {
-		if (*p != '#')
+	for (const char *p = text; p < end;) {
+		if (*p == '"' || *p == '/') {
+			p = skip_comment_or_string(p, end);
 			continue;
-		const char *q = p + 1;
+		}
+		if (*p++ != '#')
+			continue;
+		const char *q = p;
 		while (q < end && (*q == ' ' || *q == '\t'))
 			q++;
 		if ((size_t)(end - q) < 8 || memcmp(q, "declare", 7) != 0 ||
@@ -70,6 +114,7 @@ static bool scan_declares(loader *l, const char *text, size_t length,
 		if (q != start &&
 		    !add_declaration(l, ds, start, (size_t)(q - start), file))
 			return false;
+		p = q;
 	}
 	return true;
 }
@@ -77,45 +122,36 @@ static bool scan_declares(loader *l, const char *text, size_t length,
 static bool read_text(loader *l, const char *path, const ynode *ref,
 		      include_file *out)
 {
-	FILE *f = fopen(path, "rb");
-	if (!f) {
-		diag_error(l->d, ynode_pos(ref), "cannot read include file '%s'",
-			   out->name);
+	infile in;
+	const char *why;
+	switch (infile_read(path, (size_t)YNODE_MAX_FILE, &in, &why)) {
+	case INFILE_OK:
+		break;
+	case INFILE_NOT_REGULAR:
+		diag_error(l->d, ynode_pos(ref),
+			   "cannot read include file '%s': '%s' is %s, not a regular "
+			   "file",
+			   out->name, path, why);
 		return false;
-	}
-	size_t cap = 4096, length = 0;
-	char *text = xmalloc(cap);
-	size_t n;
-	while (text && (n = fread(text + length, 1, cap - length, f)) > 0) {
-		length += n;
-		if (length > (size_t)YNODE_MAX_FILE)
-			break;
-		if (length == cap) {
-			char *grown = xrealloc(text, cap * 2);
-			if (!grown) {
-				free(text);
-				text = NULL;
-			}
-			text = grown;
-			cap *= 2;
-		}
-	}
-	fclose(f);
-	if (!text)
-		return loader_out_of_memory(l);
-	if (length > (size_t)YNODE_MAX_FILE) {
-		free(text);
+	case INFILE_TOO_LARGE:
 		diag_error(l->d, ynode_pos(ref), "include file '%s' is larger than 64 MiB",
 			   out->name);
 		return false;
+	case INFILE_ERROR:
+		diag_error(l->d, ynode_pos(ref), "cannot read include file '%s': %s",
+			   out->name, why);
+		return false;
+	case INFILE_NO_MEMORY:
+		return loader_out_of_memory(l);
 	}
-	char *copy = arena_strndup(l->out, text, length);
-	free(text);
+	char *copy = arena_strndup(l->out, in.text, in.length);
+	free(in.text);
 	if (!copy)
 		return loader_out_of_memory(l);
 	out->path = arena_strdup(l->out, path);
 	out->text = copy;
-	out->length = length;
+	out->length = in.length;
+	out->mode = in.mode;
 	return out->path != NULL || loader_out_of_memory(l);
 }
 

@@ -62,10 +62,12 @@ bool library_add_folder(library *lib, const char *path)
 	return true;
 }
 
+/* Something is there: a file that is not a regular one is found too, and its
+ * reader then says what it is rather than the name being unknown. */
 static bool is_file(const char *path)
 {
 	struct stat st;
-	return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+	return stat(path, &st) == 0;
 }
 
 /* folder/sub/name, or folder/name when sub is NULL; arena-allocated. */

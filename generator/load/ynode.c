@@ -6,8 +6,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <yaml.h>
+
+#include "infile.h"
 
 /* ---- reading the file ---------------------------------------------------- */
 
@@ -19,38 +20,27 @@ static diag_pos file_pos(const char *path)
 
 static unsigned char *read_file(const char *path, size_t *size, diag_list *d)
 {
-	FILE *f = fopen(path, "rb");
-	if (!f) {
-		diag_error(d, file_pos(path), "cannot read: %s", strerror(errno));
+	infile in;
+	const char *why;
+	switch (infile_read(path, (size_t)YNODE_MAX_FILE, &in, &why)) {
+	case INFILE_OK:
+		*size = in.length;
+		return (unsigned char *)in.text;
+	case INFILE_NOT_REGULAR:
+		diag_error(d, file_pos(path), "cannot read: %s, not a regular file",
+			   why);
 		return NULL;
-	}
-	struct stat st;
-	if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-		diag_error(d, file_pos(path), "cannot read: not a regular file");
-		fclose(f);
-		return NULL;
-	}
-	if (st.st_size > YNODE_MAX_FILE) {
+	case INFILE_TOO_LARGE:
 		diag_error(d, file_pos(path), "file is larger than 64 MiB");
-		fclose(f);
 		return NULL;
-	}
-	unsigned char *buf = xmalloc((size_t)st.st_size + 1);
-	if (!buf) {
-		diag_out_of_memory(d);
-		fclose(f);
+	case INFILE_ERROR:
+		diag_error(d, file_pos(path), "cannot read: %s", why);
 		return NULL;
+	case INFILE_NO_MEMORY:
+		break;
 	}
-	size_t n = fread(buf, 1, (size_t)st.st_size, f);
-	int failed = ferror(f);
-	fclose(f);
-	if (failed) {
-		diag_error(d, file_pos(path), "cannot read: %s", strerror(errno));
-		free(buf);
-		return NULL;
-	}
-	*size = n;
-	return buf;
+	diag_out_of_memory(d);
+	return NULL;
 }
 
 /* ---- building the tree from libyaml's events ------------------------------ */

@@ -161,6 +161,25 @@ static void control_characters_print_as_question_marks(void **state)
 	diag_free(d);
 }
 
+/* C1 controls (U+0080..U+009F: U+009B is a CSI to some terminals) and bytes
+ * that are not UTF-8 are replaced too; U+00A0 and other characters stay. */
+static void c1_controls_and_broken_utf8_print_as_question_marks(void **state)
+{
+	(void)state;
+	diag_list *d = diag_new();
+	diag_pos at = {"x\xc2\x9b" "1m.yaml", 3, 1};
+	diag_error(d, at, "name '%s'", "a\xc2\x80" "b\xc2\x9f" "c\xc2\xa0" "d");
+	diag_error(d, at, "raw \x9b" "2J, cut \xe2\x82, over \xc0\xaf, "
+			  "euro \xe2\x82\xac, emoji \xf0\x9f\x98\x80");
+	char *text = printed(d);
+	assert_string_equal(text,
+			    "x?1m.yaml:3:1: error: name 'a?b?c\xc2\xa0" "d'\n"
+			    "x?1m.yaml:3:1: error: raw ?2J, cut ??, over ??, euro "
+			    "\xe2\x82\xac, emoji \xf0\x9f\x98\x80\n");
+	test_free(text);
+	diag_free(d);
+}
+
 static void errors_print_in_order_one_per_line(void **state)
 {
 	(void)state;
@@ -207,6 +226,7 @@ int main(void)
 		cmocka_unit_test(error_with_position),
 		cmocka_unit_test(line_zero_is_the_whole_file),
 		cmocka_unit_test(control_characters_print_as_question_marks),
+		cmocka_unit_test(c1_controls_and_broken_utf8_print_as_question_marks),
 		cmocka_unit_test(errors_print_in_order_one_per_line),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,0 +1,9 @@
+# Broken on purpose: its second bone's shape is declared only inside
+# a nested block comment of ghosts.inc.
+figure: haunted_block
+patriarch:
+  name: body
+  extent: [0, 1, 0]
+  shape: Solid
+  children:
+    - {name: spirit, extent: [0, 1, 0], shape: Ghost_block}

@@ -1,0 +1,248 @@
+#!/bin/bash
+# Hostile inputs that need files made at test time (SPEC 7): input files that
+# are not regular files, include permissions, output names, the command line's
+# edges. Each case checks the exit status, the exact message and that nothing
+# was written where nothing should be.
+#
+#   tests/hostile.sh CHOREO
+#
+#   (a) a FIFO, a device and a folder as the choreography, a figure file or an
+#       include file: named as what they are, never opened (no hang)
+#   (b) include copies no wider than their source (0600, 0640, 0755, 0444)
+#   (c) the default output folder stays inside out/ (base names '.' and '..')
+#   (d) a base name whose frame names are too long: refused before any folder
+#   (e) --help and --version into a full disk or a closed standard output
+#   (f) --stdout without -f on a one-frame choreography
+#   (g) one figure substituted for two bones: distinct `// bone` paths
+#   (h) C1 control characters in a message
+#
+# Messages are compared under LC_ALL=C.
+choreo=${1:?usage: tests/hostile.sh CHOREO}
+case $choreo in
+/*) ;;
+*/*) choreo=$(pwd)/$choreo ;;
+*) choreo=$(command -v "$choreo") ;;
+esac
+if [ ! -x "$choreo" ]; then
+	echo "hostile: $choreo is not an executable" >&2
+	exit 2
+fi
+root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+export LC_ALL=C
+export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-hostile.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+trap 'exit 130' INT TERM
+passed=0 failed=0
+if command -v timeout >/dev/null 2>&1; then guard="timeout 10"; else guard=; fi
+
+begin() { case_name=$1 case_ok=1; }
+bad() {
+	[ $case_ok = 1 ] && echo "hostile: FAIL $case_name"
+	echo "    $1"
+	case_ok=0
+}
+end() {
+	if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+}
+
+# expect STATUS MESSAGE ARGS...: runs choreo in $tmp/run and checks the exit
+# status and standard error (one exact line; MESSAGE '' for none).
+expect() {
+	local want=$1 message=$2
+	shift 2
+	(cd "$tmp/run" && $guard "$choreo" "$@" >"$tmp/out" 2>"$tmp/err")
+	local st=$?
+	[ "$st" = "$want" ] || bad "exit status $st, expected $want"
+	if [ -z "$message" ]; then
+		[ -s "$tmp/err" ] && bad "standard error: $(head -n 3 "$tmp/err")"
+	elif [ "$(cat "$tmp/err")" != "$message" ]; then
+		bad "standard error: $(head -n 3 "$tmp/err")"
+		bad "expected:       $message"
+	fi
+}
+
+# A small library: figure `stub`, figure `body` whose bones `l_arm` and
+# `r_arm` are figures of their own, each with a bone `hand`, the figure
+# `hand` substituted for both.
+run=$tmp/run
+mkdir -p "$run/lib/figures"
+cat >"$run/lib/figures/stub.yaml" <<'EOF'
+figure: stub
+patriarch: {name: pole, extent: [0, 1, 0]}
+EOF
+cat >"$run/lib/figures/body.yaml" <<'EOF'
+figure: body
+patriarch:
+  name: chest
+  extent: [0, 0.5, 0]
+  children:
+    - {name: l_arm, extent: [-0.3, 0, 0]}
+    - {name: r_arm, extent: [0.3, 0, 0]}
+EOF
+for side in l r; do
+	cat >"$run/lib/figures/${side}_arm.yaml" <<EOF
+figure: ${side}_arm
+patriarch:
+  name: upper
+  extent: [0, -0.3, 0]
+  children:
+    - {name: hand, extent: [0, -0.1, 0]}
+EOF
+done
+cat >"$run/lib/figures/hand.yaml" <<'EOF'
+figure: hand
+patriarch:
+  name: palm
+  extent: [0, -0.05, 0]
+  children:
+    - {name: finger, extent: [0, -0.04, 0]}
+EOF
+# scene FILE FIGURE [INCLUDES]: a one-frame choreography of FIGURE
+scene() {
+	cat >"$1" <<EOF
+choreography: scene
+library: [lib]
+frames: 1
+camera: {location: [0, 1, -4], look_at: [0, 1, 0]}
+include: [$3]
+characters:
+  - {name: who, figure: $2}
+EOF
+}
+scene "$run/good.yaml" stub
+if ! (cd "$run" && "$choreo" --check good.yaml); then
+	echo "hostile: FAIL the control choreography does not load"
+	exit 1
+fi
+
+# ------------------------------------------------------------------ (a)
+mkfifo "$run/fifo.yaml" "$run/fifo.inc"
+mkdir "$run/folder.yaml"
+ln -s /dev/zero "$run/zero.yaml"
+begin "(a) a FIFO as the choreography"
+expect 1 "fifo.yaml: error: cannot read: a FIFO, not a regular file" fifo.yaml
+end
+begin "(a) a folder as the choreography"
+expect 1 "folder.yaml: error: cannot read: a folder, not a regular file" folder.yaml
+end
+begin "(a) a link to /dev/zero as the choreography"
+expect 1 "zero.yaml: error: cannot read: a device, not a regular file" zero.yaml
+end
+for kind in FIFO folder device; do
+	begin "(a) a $kind as a figure file"
+	rm -rf "$run/lib/figures/odd.yaml"
+	case $kind in
+	FIFO) mkfifo "$run/lib/figures/odd.yaml" ;;
+	folder) mkdir "$run/lib/figures/odd.yaml" ;;
+	device) ln -s /dev/zero "$run/lib/figures/odd.yaml" ;;
+	esac
+	scene "$run/odd.yaml" odd
+	article=a
+	[ $kind = folder ] && what="a folder" || what="a $kind"
+	expect 1 "lib/figures/odd.yaml: error: cannot read: $what, not a regular file" odd.yaml
+	rm -rf "$run/lib/figures/odd.yaml"
+	end
+done
+begin "(a) a FIFO as an include file"
+scene "$run/inc.yaml" stub fifo.inc
+expect 1 "inc.yaml:5:11: error: cannot read include file 'fifo.inc': './fifo.inc' is a FIFO, not a regular file" inc.yaml
+end
+
+# ------------------------------------------------------------------ (b)
+begin "(b) include copies no wider than their source"
+for mode in 600 640 755 444; do
+	echo "#declare Mode_$mode = 1;" >"$run/m$mode.inc"
+	chmod $mode "$run/m$mode.inc"
+done
+scene "$run/modes.yaml" stub "m600.inc, m640.inc, m755.inc, m444.inc"
+(umask 022 && expect 0 "" -o out/modes modes.yaml)
+for pair in 600:600 640:640 755:644 444:444; do
+	got=$(stat -c %a "$run/out/modes/m${pair%:*}.inc" 2>/dev/null)
+	[ "$got" = "${pair#*:}" ] || bad "m${pair%:*}.inc copied as ${got:-nothing}, expected ${pair#*:}"
+done
+got=$(stat -c %a "$run/out/modes/modes_0000.pov" 2>/dev/null)
+[ "$got" = 644 ] || bad "a frame is ${got:-missing}, expected 644"
+end
+
+# ------------------------------------------------------------------ (c)
+for base in .. .; do
+	begin "(c) the default output of base name '$base'"
+	cp "$run/good.yaml" "$run/$base.yaml"
+	rm -rf "$run/out"
+	expect 2 "choreo: error: the default output folder 'out/$base' would not be inside 'out/'; choose a folder with -o" "$base.yaml"
+	[ -e "$run/out" ] && bad "out/ was made"
+	[ -e "$run/${base}_0000.pov" ] && bad "a frame was written beside the choreography"
+	expect 0 "" -o "$tmp/dots" "$base.yaml"
+	[ -f "$tmp/dots/${base}_0000.pov" ] || bad "-o did not get the frame"
+	rm -rf "$tmp/dots"
+	end
+done
+
+# ------------------------------------------------------------------ (d)
+begin "(d) frame names longer than the file system allows"
+long=$(printf 'n%.0s' $(seq 1 248))
+cp "$run/good.yaml" "$run/$long.yaml"
+rm -rf "$run/out"
+expect 3 "choreo: error: cannot write frame '${long}_0000.pov' in 'out/$long': File name too long" "$long.yaml"
+[ -e "$run/out" ] && bad "out/ was made"
+short=${long:0:246} # 246 + _0000.pov is 255
+cp "$run/good.yaml" "$run/$short.yaml"
+expect 0 "" "$short.yaml"
+[ -f "$run/out/$short/${short}_0000.pov" ] || bad "a 255-byte frame name was refused"
+end
+
+# ------------------------------------------------------------------ (e)
+for option in --help --version; do
+	begin "(e) $option into a full disk and a closed standard output"
+	if [ -c /dev/full ]; then
+		(cd "$run" && "$choreo" $option >/dev/full 2>"$tmp/err")
+		st=$?
+		[ $st = 3 ] || bad "exit status $st into /dev/full, expected 3"
+		[ "$(cat "$tmp/err")" = "choreo: error: cannot write to 'standard output': No space left on device" ] ||
+			bad "standard error: $(cat "$tmp/err")"
+	fi
+	(cd "$run" && "$choreo" $option >&- 2>"$tmp/err")
+	st=$?
+	[ $st = 3 ] || bad "exit status $st with standard output closed, expected 3"
+	(cd "$run" && "$choreo" $option >"$tmp/out" 2>"$tmp/err")
+	st=$?
+	[ $st = 0 ] && [ -s "$tmp/out" ] && [ ! -s "$tmp/err" ] || bad "$option itself fails ($st)"
+	end
+done
+
+# ------------------------------------------------------------------ (f)
+begin "(f) --stdout without -f on a one-frame choreography"
+expect 0 "" --stdout good.yaml
+grep -qx '// frame 0' "$tmp/out" || bad "standard output does not hold frame 0"
+grep -qx '// bone who/stub/pole' "$tmp/out" || bad "standard output lacks the bone"
+(cd "$run" && "$choreo" -o "$tmp/f" good.yaml) && cmp -s "$tmp/out" "$tmp/f/good_0000.pov" ||
+	bad "--stdout differs from the frame written to a folder"
+end
+
+# ------------------------------------------------------------------ (g)
+begin "(g) one figure substituted for two bones"
+scene "$run/twice.yaml" body
+expect 0 "" --poses twice.yaml
+paths=$(cut -d' ' -f2 "$tmp/out")
+want="who/body/chest
+who/l_arm/upper
+who/hand/palm
+who/hand/finger
+who/r_arm/upper
+who/hand#2/palm
+who/hand#2/finger"
+[ "$paths" = "$want" ] || bad "paths: $(echo $paths)"
+[ "$(sort "$tmp/out" | cut -d' ' -f2 | uniq -d)" = "" ] || bad "two bones share a path"
+(cd "$run" && "$choreo" --stdout twice.yaml) | grep '^// bone ' | cut -d' ' -f3 >"$tmp/text_paths"
+[ "$(cat "$tmp/text_paths")" = "$want" ] || bad "the scene text's paths differ from --poses"
+end
+
+# ------------------------------------------------------------------ (h)
+begin "(h) C1 control characters in a message"
+c1=$(printf 'a\302\233''31m/b.yaml') # U+009B, a CSI to some terminals
+expect 1 "a?31m/b.yaml: error: cannot read: No such file or directory" "$c1"
+end
+
+echo "hostile: $passed passed, $failed failed"
+[ $failed = 0 ]
