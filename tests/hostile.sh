@@ -236,6 +236,8 @@ who/hand#2/finger"
 [ "$(sort "$tmp/out" | cut -d' ' -f2 | uniq -d)" = "" ] || bad "two bones share a path"
 (cd "$run" && "$choreo" --stdout twice.yaml) | grep '^// bone ' | cut -d' ' -f3 >"$tmp/text_paths"
 [ "$(cat "$tmp/text_paths")" = "$want" ] || bad "the scene text's paths differ from --poses"
+(cd "$run" && "$choreo" -q -o "$tmp/ta" twice.yaml && "$choreo" -q -o "$tmp/tb" twice.yaml &&
+	"$choreo" diff "$tmp/ta" "$tmp/tb" >/dev/null) || bad "choreo diff does not read the paths"
 end
 
 # ------------------------------------------------------------------ (h)

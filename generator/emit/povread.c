@@ -182,7 +182,24 @@ static bool read_light(cursor *c, pov_light *l)
 	       expect_end(c);
 }
 
-/* CHARACTER/FIGURE/BONE, each a name: the rest of a `// bone ` line. */
+/* Cuts a figure's instance number (`#2`, `#3` ...: a figure that stands in a
+ * character more than once) off name; false when what follows '#' is not one. */
+static bool cut_instance(char *name)
+{
+	char *hash = strchr(name, '#');
+	if (!hash)
+		return true;
+	const char *n = hash + 1;
+	size_t digits = strspn(n, "0123456789");
+	if (digits == 0 || digits > 9 || n[digits] != '\0' || n[0] == '0' ||
+	    (digits == 1 && n[0] == '1'))
+		return false;
+	*hash = '\0';
+	return true;
+}
+
+/* CHARACTER/FIGURE/BONE, each a name (FIGURE perhaps with its instance,
+ * FIGURE#2): the rest of a `// bone ` line. */
 static bool read_bone_path(cursor *c, arena *a, const char **out)
 {
 	size_t start = c->at;
@@ -195,7 +212,8 @@ static bool read_bone_path(cursor *c, arena *a, const char **out)
 		snprintf(name, sizeof(name), "%.*s", (int)(len < 70 ? len : 70),
 			 c->text + from);
 		bool last = part == 2;
-		if (len > 63 || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
+		bool instance_ok = part != 1 || cut_instance(name);
+		if (!instance_ok || len > 73 || (part != 1 && len > 63) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
 			diag_error(c->d, position(c, start),
 				   "a bone line names CHARACTER/FIGURE/BONE, each a "
 				   "name ([A-Za-z_][A-Za-z0-9_-], at most 63)");
