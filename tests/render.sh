@@ -162,10 +162,24 @@ check "SIGTERM leaves no job's file beside the PNGs ($(leftovers_in "$out/png" |
 "$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null
 check "the render stopped by SIGTERM resumes to every frame" all_pngs "$out/png" tiny 8 320 240
 
+# ---- a flaky POV-Ray --------------------------------------------------------
+
+# POV-Ray 3.7 waits 2 to 3 s of wall time for its worker thread to start, then
+# gives up with "Timed out waiting for worker thread startup" and status 1,
+# before it reads the scene: on a loaded machine that fails a frame now and
+# then. tests/render/flaky-povray fails the way a loaded machine makes it fail,
+# on the calls for the frames chosen, and then runs the real POV-Ray.
+mkdir -p "$tmp/flaky/bin" "$tmp/flaky/calls"
+ln -s "$root/tests/render/flaky-povray" "$tmp/flaky/bin/povray"
+FLAKY_POVRAY=$(command -v povray)
+export FLAKY_POVRAY FLAKY_DIR=$tmp/flaky/calls FLAKY_FAILS=""
+flaky() { PATH=$tmp/flaky/bin:$PATH "$@"; }
+calls() { cat "$FLAKY_DIR/$1.calls" 2>/dev/null || echo 0; }
+
 # ---- a failing frame --------------------------------------------------------
 
 out=$tmp/broken
-"$render" -o "$out" "$broken" >"$tmp/broken.log" 2>&1
+flaky "$render" -o "$out" "$broken" >"$tmp/broken.log" 2>&1
 status=$?
 check "a frame POV-Ray cannot render makes the status 1 (got $status)" test $status = 1
 check "the failure names the frame and gives POV-Ray's message" \
@@ -173,14 +187,36 @@ check "the failure names the frame and gives POV-Ray's message" \
 check "the last line lists the frames not rendered" \
 	eval 'tail -n 1 "$tmp/broken.log" | grep -q "1 of 8 frames not rendered: 3$"'
 check "the other frames rendered" eval '[ "$(count_pngs "$out/png")" = 7 ] && [ ! -e "$out/png/broken_0003.png" ]'
+check "a frame that fails with a message about the scene is not tried again ($(calls broken_0003.pov) runs)" \
+	test "$(calls broken_0003.pov)" = 1
+
+# A frame whose POV-Ray fails three times without a word about the scene.
+FLAKY_FAILS="tiny_0001.pov=3,timeout" flaky "$render" -f 1 -o "$tmp/flaky/out" "$tiny" >"$tmp/flaky3.log" 2>&1
+status=$?
+check "a frame that fails three times without a scene message fails (status $status)" test $status = 1
+check "it was run three times, tried again twice ($(calls tiny_0001.pov) runs)" test "$(calls tiny_0001.pov)" = 3
+check "each retry is said on standard error" \
+	eval '[ "$(grep -c "^choreo-render: frame 1 (tiny_0001.pov) on .*: POV-Ray exited with status 1: Timed out waiting for worker thread startup; trying again ([12] of 2)$" "$tmp/flaky3.log")" = 2 ]'
+check "the failure gives POV-Ray's last words" \
+	grep -q '^choreo-render: frame 1 (tiny_0001.pov) failed on .*: POV-Ray exited with status 1: Timed out waiting for worker thread startup$' "$tmp/flaky3.log"
 
 # ---- the demo's video, GIF and contact sheet --------------------------------
 
 out=$tmp/demo
 # A PNG that is not a frame of the choreography must not get into the video.
 mkdir -p "$out/png" && cp "$tmp/local/png/tiny_0000.png" "$out/png/tiny_0008.png"
-if sh "$root/tests/demo.sh" "$choreo" "$tiny" "$out" >"$tmp/demo.log" 2>&1; then pass; else
-	fail "tests/demo.sh on the tiny choreography:"; tail -n 5 "$tmp/demo.log"; fi
+# make demo's path with a flaky POV-Ray: frames whose first runs fail as on a
+# loaded machine are tried again, and the demo ends with every frame.
+rm -f "$FLAKY_DIR"/*
+FLAKY_FAILS="tiny_0000.pov=1,timeout tiny_0002.pov=1,segv tiny_0005.pov=2,silent"
+if FLAKY_FAILS=$FLAKY_FAILS flaky sh "$root/tests/demo.sh" "$choreo" "$tiny" "$out" >"$tmp/demo.log" 2>&1; then pass; else
+	fail "tests/demo.sh on the tiny choreography, POV-Ray flaky:"; tail -n 5 "$tmp/demo.log"; fi
+check "the demo's flaky frames were tried again ($(calls tiny_0000.pov), $(calls tiny_0002.pov), $(calls tiny_0005.pov) runs)" \
+	test "$(calls tiny_0000.pov) $(calls tiny_0002.pov) $(calls tiny_0005.pov) $(calls tiny_0001.pov)" = "2 2 3 1"
+check "the demo says each retry, with what POV-Ray did" eval \
+	'grep -q "^choreo-render: frame 2 (tiny_0002.pov) on .*: POV-Ray was killed by signal 11; trying again (1 of 2)$" "$tmp/demo.log" &&
+	 grep -q "^choreo-render: frame 5 (tiny_0005.pov) on .*: POV-Ray exited with status 1 and said nothing; trying again (2 of 2)$" "$tmp/demo.log"'
+check "the demo's flaky render ends with every frame" all_pngs "$out/png" tiny 8 64 48
 frames_of() { # FILE: the frame count ffprobe reads
 	ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
 		-of csv=p=0 "$1" 2>/dev/null | tr -d ' \n'
