@@ -170,6 +170,19 @@ typedef struct {
 	size_t count; /* at least 1 */
 } track;
 
+/*
+ * A path that follows contacts (SPEC 8.1): the bones of the character's own
+ * figure whose ends are its contact points, in `follow` order, and the chain
+ * that poses them: those bones and their ancestors, parents first.
+ */
+typedef struct {
+	size_t count;          /* 0: a keyed path, not followed */
+	const int *contacts;   /* per contact: its index into chain */
+	size_t chain_count;
+	const int *chain;        /* indices into the character's bones, ascending */
+	const int *chain_parent; /* index into chain; -1: the character frame */
+} follow_list;
+
 typedef struct {
 	const char *bone;   /* the replaced bone */
 	const char *figure; /* the substitute */
@@ -185,7 +198,8 @@ typedef struct {
 	size_t drawn_count;
 	const substitution *substitutions;
 	size_t substitution_count;
-	track at, heading;
+	track at, heading; /* with follow, `at` has one key: the start */
+	follow_list follow;
 } character;
 
 typedef struct {

@@ -1,8 +1,10 @@
 #include "pose.h"
 
+#include <assert.h>
 #include <stdlib.h>
 
 #include "action.h"
+#include "path.h"
 #include "track.h"
 
 pose *pose_new(const model *m)
@@ -19,9 +21,20 @@ pose *pose_new(const model *m)
 		if (m->characters[c].part_count > parts)
 			parts = m->characters[c].part_count;
 	p->points = xmalloc(sizeof(*p->points) * parts);
-	if (!p->lights || !p->world || !p->shapes || !p->points) {
+	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
+	for (size_t c = 0; p->paths && c < m->character_count; c++)
+		p->paths[c] = NULL;
+	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths) {
 		pose_free(p);
 		return NULL;
+	}
+	for (size_t c = 0; c < m->character_count; c++) {
+		if (!m->characters[c].follow.count)
+			continue;
+		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
+			pose_free(p);
+			return NULL;
+		}
 	}
 	return p;
 }
@@ -34,6 +47,9 @@ void pose_free(pose *p)
 	free(p->world);
 	free(p->shapes);
 	free(p->points);
+	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
+		path_runs_free(p->paths[c]);
+	free(p->paths);
 	free(p);
 }
 
@@ -99,21 +115,41 @@ static void bone_motion(const character_bone *cb, const script_point *sp,
 		motion_rest(out);
 }
 
+/* A bone's frame in its parent's space at its figure's script point. */
+static affine bone_frame(const character_bone *cb, const script_point *sp)
+{
+	motion mo;
+	bone_motion(cb, sp, &mo);
+	return bone_local(cb->bone, &mo, sp->action ? sp->k : 1);
+}
+
+void pose_chain(const character *ch, double frame, affine *out)
+{
+	const follow_list *f = &ch->follow;
+	script_point sp = script_at(&ch->parts[0].script, frame);
+	for (size_t i = 0; i < f->chain_count; i++) {
+		const character_bone *cb = &ch->bones[f->chain[i]];
+		assert(cb->part == 0);
+		affine local = bone_frame(cb, &sp);
+		out[i] = f->chain_parent[i] < 0
+				 ? local
+				 : affine_then(local, out[f->chain_parent[i]]);
+	}
+}
+
 /* Poses one character; returns how many drawn bones it wrote. */
-static size_t pose_character(const character *ch, double frame, affine *world,
-			     affine *shapes, script_point *points)
+static size_t pose_character(const character *ch, const path_runs *runs,
+			     double frame, affine *world, affine *shapes,
+			     script_point *points)
 {
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
-				  affine_translate(track_at(&ch->at, frame)));
+				  affine_translate(path_at(ch, runs, frame)));
 	for (size_t i = 0; i < ch->part_count; i++)
 		points[i] = script_at(&ch->parts[i].script, frame);
 	size_t drawn = 0;
 	for (size_t i = 0; i < ch->bone_count; i++) {
 		const character_bone *cb = &ch->bones[i];
-		const script_point *sp = &points[cb->part];
-		motion mo;
-		bone_motion(cb, sp, &mo);
-		affine local = bone_local(cb->bone, &mo, sp->action ? sp->k : 1);
+		affine local = bone_frame(cb, &points[cb->part]);
 		world[i] = affine_then(local, cb->parent < 0 ? root
 							     : world[cb->parent]);
 		if (cb->drawn)
@@ -133,7 +169,7 @@ void pose_frame(pose *p, double frame)
 	size_t bones = 0, drawn = 0;
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
-		drawn += pose_character(ch, frame, p->world + bones,
+		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
 					p->shapes + drawn, p->points);
 		bones += ch->bone_count;
 	}

@@ -5,11 +5,14 @@
  * pose_free(), which takes NULL); pose_frame() fills them for a frame and is a
  * pure function of (model, frame): nothing carries from one call to the next,
  * so frames can be asked for in any order. The pose borrows the model.
+ * pose_new() also builds what each followed path needs (path_runs_new(), a
+ * pure function of the model) before any frame is asked for.
  */
 #ifndef CHOREO_EVAL_POSE_H
 #define CHOREO_EVAL_POSE_H
 
 #include "../model.h"
+#include "path.h"
 #include "script.h"
 
 typedef struct {
@@ -30,11 +33,20 @@ typedef struct {
 	/* Per drawn bone, same order: shape space to world (SPEC 6, matrix). */
 	affine *shapes;
 	script_point *points; /* scratch: one per figure part of a character */
+	path_runs **paths;    /* per character: its followed path, or NULL */
 } pose;
 
 pose *pose_new(const model *m);
 void pose_free(pose *p);
 void pose_frame(pose *p, double frame);
+
+/*
+ * The character-frame matrices (bone to character frame, before the path's
+ * heading and position) of ch->follow's chain at `frame`: out[i] for chain[i],
+ * chain_count of them. Pure; the seam the followed path measures its contacts
+ * through, with the same numbers pose_frame() uses for the bones.
+ */
+void pose_chain(const character *ch, double frame, affine *out);
 
 /* 2 atan(18 / focal_length), in degrees: the horizontal angle on 36 mm film. */
 double focal_to_angle(double focal_length);

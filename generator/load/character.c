@@ -1,4 +1,5 @@
 #include "character.h"
+#include "follow.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -366,8 +367,9 @@ static bool read_path(loader *l, const ynode *n, character *c)
 		{"at", 3, false, {0, 0, 0}, -1e9, 1e9},
 		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9},
 	};
+	static const char *const follow[] = {"follow", NULL};
 	track tracks[2];
-	if (!read_tracks(l, n, "a path", fields, 2, NULL, tracks, NULL))
+	if (!read_tracks(l, n, "a path", fields, 2, follow, tracks, NULL))
 		return false;
 	c->at = tracks[0];
 	c->heading = tracks[1];
@@ -443,5 +445,5 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return false;
 	if (path ? !read_path(l, path, out) : !still_path(l, out))
 		return false;
-	return finish(b, out);
+	return finish(b, out) && load_follow(l, path, out);
 }

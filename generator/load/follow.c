@@ -1,0 +1,128 @@
+/* A path's `follow:` (SPEC 8.1): contact roles resolved to bones and chains. */
+#include "follow.h"
+
+#include <string.h>
+
+#include "ynode.h"
+
+/* With follow, `at` only at the start: the static field or the first key. */
+static bool check_at_only_first(loader *l, const ynode *path)
+{
+	const ynode *keys = ymap_get(path, "keys");
+	if (!keys)
+		return true;
+	for (size_t i = 1; i < keys->count; i++) {
+		const ynode *at = ymap_get(keys->items[i], "at");
+		if (at) {
+			diag_error(l->d, ynode_pos(at),
+				   "a path that follows contacts takes 'at' only at its start, not in a later key");
+			return false;
+		}
+	}
+	return true;
+}
+
+/* The character bone of the own figure (part 0) playing `role`, or -1. */
+static int own_bone(const character *c, int role)
+{
+	for (size_t i = 0; i < c->bone_count; i++)
+		if (c->bones[i].part == 0 && c->bones[i].bone->role == role)
+			return (int)i;
+	return -1;
+}
+
+static bool read_roles(loader *l, const ynode *list, const character *c,
+		       int *bones)
+{
+	const klass *k = c->parts[0].figure->klass;
+	for (size_t i = 0; i < list->count; i++) {
+		const ynode *item = list->items[i];
+		const char *role;
+		if (!yread_name(item, "contact role", &role, l->d))
+			return false;
+		int r = class_role(k, role);
+		if (r < 0) {
+			char hint[DIAG_HINT_MAX];
+			diag_error(l->d, ynode_pos(item),
+				   "unknown contact role '%s' in follow: class '%s' has no such role%s",
+				   role, k->name,
+				   diag_hint(hint, role, k->roles, k->role_count));
+			return false;
+		}
+		for (size_t j = 0; j < i; j++) {
+			if (strcmp(list->items[j]->text, role) == 0) {
+				diag_error(l->d, ynode_pos(item),
+					   "contact role '%s' is named twice in follow",
+					   role);
+				return false;
+			}
+		}
+		bones[i] = own_bone(c, r);
+		if (bones[i] < 0) {
+			diag_error(l->d, ynode_pos(item),
+				   "contact role '%s' is not in the character: it hangs below a substituted bone",
+				   role);
+			return false;
+		}
+	}
+	return true;
+}
+
+/* The contact bones and their ancestors, ascending, with parents in chain. */
+static bool build_chain(loader *l, character *c, const int *bones,
+			size_t count)
+{
+	bool *needed = arena_array(l->scratch, c->bone_count, sizeof(*needed));
+	int *at = arena_array(l->scratch, c->bone_count, sizeof(*at));
+	if (!needed || !at)
+		return loader_out_of_memory(l);
+	for (size_t i = 0; i < count; i++)
+		for (int b = bones[i]; b >= 0 && !needed[b]; b = c->bones[b].parent)
+			needed[b] = true;
+	size_t n = 0;
+	for (size_t b = 0; b < c->bone_count; b++)
+		n += needed[b];
+	int *chain = arena_array(l->out, n, sizeof(*chain));
+	int *parent = arena_array(l->out, n, sizeof(*parent));
+	int *contacts = arena_array(l->out, count, sizeof(*contacts));
+	if (!chain || !parent || !contacts)
+		return loader_out_of_memory(l);
+	size_t k = 0;
+	for (size_t b = 0; b < c->bone_count; b++) {
+		if (!needed[b])
+			continue;
+		int p = c->bones[b].parent;
+		at[b] = (int)k;
+		chain[k] = (int)b;
+		parent[k++] = p < 0 ? -1 : at[p];
+	}
+	for (size_t i = 0; i < count; i++)
+		contacts[i] = at[bones[i]];
+	c->follow.count = count;
+	c->follow.contacts = contacts;
+	c->follow.chain_count = n;
+	c->follow.chain = chain;
+	c->follow.chain_parent = parent;
+	return true;
+}
+
+bool load_follow(loader *l, const ynode *path, character *c)
+{
+	const ynode *list = path ? ymap_get(path, "follow") : NULL;
+	if (!list)
+		return true;
+	if (!yread_sequence(list, "follow", l->d))
+		return false;
+	if (list->count == 0) {
+		diag_error(l->d, ynode_pos(list),
+			   "follow must name at least one contact role");
+		return false;
+	}
+	if (!check_at_only_first(l, path))
+		return false;
+	int *bones = arena_array(l->scratch, list->count, sizeof(*bones));
+	if (!bones)
+		return loader_out_of_memory(l);
+	return read_roles(l, list, c, bones) &&
+	       build_chain(l, c, bones, list->count);
+}
