@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "pose.h"
+#include "search.h"
 #include "track.h"
 
 /* Contacts within this of the lowest are tied (SPEC 8.1). */
@@ -131,16 +132,10 @@ static double heading_still_until(const path_runs *r, double f)
 {
 	const track *h = &r->ch->heading;
 	const track_key *k = h->keys;
-	if (f < k[0].frame)
+	size_t n = search_at_or_before(&k[0].frame, h->count, sizeof(*k), f);
+	if (n == 0)
 		return r->still_until[0];
-	size_t lo = 0, hi = h->count; /* k[lo].frame <= f */
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (k[mid].frame <= f)
-			lo = mid;
-		else
-			hi = mid;
-	}
+	size_t lo = n - 1;
 	if (f == k[lo].frame || lo + 1 == h->count ||
 	    k[lo + 1].value.x == k[lo].value.x)
 		return r->still_until[lo];
@@ -475,31 +470,18 @@ path_runs *path_runs_new(const character *ch)
 /* The block that holds frame f (f >= 0): the last that starts at or before it. */
 static const block *block_at(const path_runs *r, double f)
 {
-	size_t lo = 0, hi = r->block_count;
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (r->blocks[mid].start <= f)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return &r->blocks[lo];
+	size_t n = search_at_or_before(&r->blocks[0].start, r->block_count,
+				       sizeof(*r->blocks), f);
+	return &r->blocks[n ? n - 1 : 0];
 }
 
 /* The last of `count` changes at or before `at`, or NULL. */
 static const change *change_at(const change *c, size_t count, double at)
 {
-	if (count == 0 || c[0].at > at)
+	if (count == 0)
 		return NULL;
-	size_t lo = 0, hi = count;
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (c[mid].at <= at)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return &c[lo];
+	size_t n = search_at_or_before(&c[0].at, count, sizeof(*c), at);
+	return n ? &c[n - 1] : NULL;
 }
 
 /* The changes' sum over frames up to and with f, and p(f). */
@@ -508,7 +490,9 @@ static vec3 changes_until(const path_runs *r, double f, int *planted)
 	const block *b = block_at(r, f);
 	*planted = b->state;
 	if (!b->periodic) {
-		const change *c = change_at(r->changes + b->first, b->count, f);
+		const change *c = b->count ? change_at(r->changes + b->first,
+						       b->count, f)
+					   : NULL;
 		if (!c)
 			return b->before;
 		*planted = c->to;

@@ -44,7 +44,7 @@ static bool read_roles(loader *l, const ynode *list, const character *c,
 		if (r < 0) {
 			char hint[DIAG_HINT_MAX];
 			diag_error(l->d, ynode_pos(item),
-				   "unknown contact role '%s' in follow: class '%s' has no such role%s",
+				   "unknown bone role '%s' in follow (class '%s')%s",
 				   role, k->name,
 				   diag_hint(hint, role, k->roles, k->role_count));
 			return false;
