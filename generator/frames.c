@@ -1,6 +1,7 @@
 #include "frames.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <stdbool.h>
 #include <stdlib.h>
 
@@ -57,10 +58,25 @@ const char *frame_list_parse(frame_list *out, const char *text)
 	}
 }
 
+long frame_range_count(const frame_range *r)
+{
+	long spans = (r->last - r->first) / r->step; /* first <= last: no overflow */
+	return spans == LONG_MAX ? LONG_MAX : spans + 1;
+}
+
+long frame_range_at(const frame_range *r, long k)
+{
+	return r->first + k * r->step; /* at most last */
+}
+
 long frame_list_count(const frame_list *l)
 {
 	long n = 0;
-	for (size_t i = 0; i < l->count; i++)
-		n += (l->ranges[i].last - l->ranges[i].first) / l->ranges[i].step + 1;
+	for (size_t i = 0; i < l->count; i++) {
+		long more = frame_range_count(&l->ranges[i]);
+		if (more > LONG_MAX - n)
+			return LONG_MAX;
+		n += more;
+	}
 	return n;
 }

@@ -28,7 +28,13 @@ typedef struct {
 /* NULL when `text` is a frame list, else what is wrong with it. */
 const char *frame_list_parse(frame_list *out, const char *text);
 
-/* How many frames the list asks for, counting a frame each time it is named. */
+/* How many frames the list asks for, counting a frame each time it is named;
+ * LONG_MAX when there are more. */
 long frame_list_count(const frame_list *l);
+
+/* The frames of one range, and its k-th frame (0 <= k < the count), so that
+ * a loop over them never steps past last (a step may be near LONG_MAX). */
+long frame_range_count(const frame_range *r);
+long frame_range_at(const frame_range *r, long k);
 
 #endif

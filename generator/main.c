@@ -339,8 +339,8 @@ static int all_frames(run *r)
 	}
 	for (size_t i = 0; i < o->frames.count; i++) {
 		const frame_range *fr = &o->frames.ranges[i];
-		for (long f = fr->first; f <= fr->last; f += fr->step) {
-			int status = one_frame(r, f);
+		for (long k = 0, n = frame_range_count(fr); k < n; k++) {
+			int status = one_frame(r, frame_range_at(fr, k));
 			if (status)
 				return status;
 		}

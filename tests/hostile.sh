@@ -15,6 +15,7 @@
 #   (f) --stdout without -f on a one-frame choreography
 #   (g) one figure substituted for two bones: distinct `// bone` paths
 #   (h) C1 control characters in a message
+#   (i) -f steps and ranges near LONG_MAX
 #
 # Messages are compared under LC_ALL=C.
 choreo=${1:?usage: tests/hostile.sh CHOREO}
@@ -244,6 +245,16 @@ end
 begin "(h) C1 control characters in a message"
 c1=$(printf 'a\302\233''31m/b.yaml') # U+009B, a CSI to some terminals
 expect 1 "a?31m/b.yaml: error: cannot read: No such file or directory" "$c1"
+end
+
+# ------------------------------------------------------------------ (i)
+begin "(i) -f steps and ranges near LONG_MAX"
+printf 'choreography: ten\nlibrary: [lib]\nframes: 30\ncamera: {location: [0, 1, -4], look_at: [0, 1, 0]}\ncharacters:\n  - {name: who, figure: stub}\n' >"$run/ten.yaml"
+expect 0 "" -o "$tmp/steps" -f 23/9223372036854775807,2-29/9223372036854775806 ten.yaml
+[ "$(ls "$tmp/steps" | grep pov | tr '\n' ' ')" = "ten_0002.pov ten_0023.pov " ] ||
+	bad "frames written: $(ls "$tmp/steps" | tr '\n' ' ')"
+expect 2 "choreo: error: frame 9223372036854775806 is past the last frame 29 of 'ten.yaml'" -o "$tmp/steps2" -f 0-9223372036854775806/3 ten.yaml
+[ -e "$tmp/steps2" ] && bad "a folder was made for a refused list"
 end
 
 echo "hostile: $passed passed, $failed failed"

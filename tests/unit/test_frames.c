@@ -111,6 +111,26 @@ static void numbers_past_long_are_refused(void **state)
 	refused_with("0-99999999999999999999999", forms);
 }
 
+/* A step or a range near LONG_MAX never overflows: 23/LONG_MAX is frame 23
+ * alone, and the k-th frame of a range is never past its last. */
+static void steps_near_long_max(void **state)
+{
+	(void)state;
+	parses("23/9223372036854775807");
+	assert_int_equal(frame_list_count(&list), 1);
+	assert_int_equal(frame_range_count(&list.ranges[0]), 1);
+	assert_int_equal(frame_range_at(&list.ranges[0], 0), 23);
+	parses("5-9223372036854775806/4611686018427387903");
+	assert_int_equal(frame_range_count(&list.ranges[0]), 2);
+	assert_int_equal(frame_range_at(&list.ranges[0], 1), 4611686018427387908L);
+	parses("0-9223372036854775806");
+	assert_int_equal(frame_range_count(&list.ranges[0]), 9223372036854775807L);
+	assert_int_equal(frame_range_at(&list.ranges[0], 9223372036854775806L),
+			 9223372036854775806L);
+	parses("0-9223372036854775806,0-9223372036854775806");
+	assert_int_equal(frame_list_count(&list), 9223372036854775807L); /* saturated */
+}
+
 static void at_most_4096_items(void **state)
 {
 	(void)state;
@@ -139,6 +159,7 @@ int main(void)
 		cmocka_unit_test(not_a_list),
 		cmocka_unit_test(steps_and_directions),
 		cmocka_unit_test(numbers_past_long_are_refused),
+		cmocka_unit_test(steps_near_long_max),
 		cmocka_unit_test(at_most_4096_items),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
