@@ -38,7 +38,7 @@ endif
 LIB_SRC := generator/arena.c generator/diag.c generator/frames.c generator/xform.c \
 	generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
-	$(wildcard generator/emit/*.c)
+	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 # main.c and the subcommands it dispatches to (generator/cmd_*.c)
 MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))

@@ -21,6 +21,7 @@
 #include "eval/pose.h"
 #include "eval/view.h"
 #include "frames.h"
+#include "cmd_import.h"
 #include "load/choreo.h"
 
 #ifndef CHOREO_VERSION
@@ -50,6 +51,7 @@ typedef struct {
 static const char usage_text[] =
 	"usage: choreo [options] CHOREOGRAPHY.yaml\n"
 	"       choreo diff [--tolerance T] A B   (choreo diff --help)\n"
+	"       choreo import [options] FILE.bvh   (choreo import --help)\n"
 	"  -o, --output DIR      where frames go (default: out/NAME)\n"
 	"  -L, --library DIR     library folder searched first; may repeat\n"
 	"  -f, --frames LIST     frames to write: 12 | 0-95 | 0-95/4 | 0,12,37\n"
@@ -465,6 +467,8 @@ int main(int argc, char **argv)
 {
 	if (argc > 1 && strcmp(argv[1], "diff") == 0)
 		return diff_command(argc - 1, argv + 1);
+	if (argc > 1 && strcmp(argv[1], "import") == 0)
+		return import_command(argc - 1, argv + 1);
 	options o;
 	memset(&o, 0, sizeof(o));
 	int status = parse_options(argc, argv, &o);

@@ -7,7 +7,9 @@
 # Each tests/bad/NAME.yaml is run from inside tests/bad as
 # `CHOREO -o OUTDIR NAME.yaml` (OUTDIR a path that does not exist yet) and must
 # exit 1, print exactly tests/bad/NAME.err on standard error and nothing on
-# standard output, create no OUTDIR, and leave tests/bad as it was. Each line of
+# standard output, create no OUTDIR, and leave tests/bad as it was. Each
+# tests/bad/NAME.bvh is run the same way as `CHOREO import -o OUTDIR NAME.bvh`
+# (SPEC 10; the big ones are written by tests/bad/generate_bvh.sh). Each line of
 # tests/bad/cmdline.list, `NAME STATUS ARGS...`, is run the same way as
 # `CHOREO -o OUTDIR ARGS...` and checked against tests/bad/cmdline/NAME.err
 # with its own status (TMP in ARGS is this run's temporary folder, and the
@@ -63,7 +65,7 @@ run() {
 	case_ok=1
 	out=$tmp/out.$case_name
 	start=$(now_ms)
-	(cd "$here" && exec $guard "$choreo" -o "$out" "$@") \
+	(cd "$here" && exec $guard "$choreo" $subcommand -o "$out" "$@") \
 		</dev/null >"$tmp/stdout" 2>"$tmp/stderr.raw"
 	status=$?
 	end=$(now_ms)
@@ -114,10 +116,18 @@ else
 fi
 if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 
+subcommand=
 for yaml in "$here"/*.yaml; do
 	name=$(basename "$yaml" .yaml)
 	run "$name" 1 "$here/$name.err" "$name.yaml"
 done
+
+subcommand=import
+for bvh in "$here"/*.bvh; do
+	name=$(basename "$bvh" .bvh)
+	run "$name" 1 "$here/$name.err" "$name.bvh"
+done
+subcommand=
 
 # A choreography file past 64 MiB, made here (sparse) rather than committed.
 dd if=/dev/null of="$tmp/too_large.yaml" bs=1 count=0 seek=67108865 2>/dev/null
@@ -145,8 +155,8 @@ run file_name_not_a_name 1 "$here/cmdline/file_name_not_a_name.err" "$evil"
 # Every expected message has its case.
 for err in "$here"/*.err; do
 	name=$(basename "$err" .err)
-	if [ ! -f "$here/$name.yaml" ]; then
-		echo "bad: FAIL $name: $name.err has no $name.yaml"
+	if [ ! -f "$here/$name.yaml" ] && [ ! -f "$here/$name.bvh" ]; then
+		echo "bad: FAIL $name: $name.err has no $name.yaml or $name.bvh"
 		failed=$((failed + 1))
 	fi
 done

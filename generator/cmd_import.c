@@ -1,0 +1,301 @@
+#include "cmd_import.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "emit/output.h"
+#include "load/ynode.h"
+#include "import/plan.h"
+#include "import/write.h"
+
+enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
+enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
+
+static const char usage_text[] =
+	"usage: choreo import [options] FILE.bvh\n"
+	"  -o DIR            the library folder written (default: .): classes/CLASS.yaml,\n"
+	"                    figures/NAME.yaml, actions/NAME.yaml and NAME.yaml\n"
+	"      --name NAME   figure, action and choreography (default: the file's name)\n"
+	"      --class CLASS the class (default: NAME)\n"
+	"      --scale S     lengths times S (default 1)\n"
+	"      --fps N       the choreography's frame rate (default: 1 / Frame Time)\n"
+	"      --in-place    the ROOT's x and z travel left to a path that follows\n"
+	"                    the contacts\n"
+	"      --contacts A,B  the bones the path follows (default: the lowest End\n"
+	"                    Site on each side of the ROOT)\n"
+	"      --force       write over files that are there\n"
+	"  -v, --verbose     say what was written\n"
+	"  -h, --help        this text\n";
+
+typedef struct {
+	const char *file, *libdir, *name, *klass, *contacts;
+	double scale, fps;
+	bool in_place, force, verbose;
+} import_options;
+
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int usage_error(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	fputs("choreo: error: ", stderr);
+	vfprintf(stderr, fmt, ap);
+	fputs("\ntry 'choreo import --help'\n", stderr);
+	va_end(ap);
+	return EXIT_USAGE;
+}
+
+/* A whole-string number in [lo, hi]. */
+static bool number_option(const char *text, double lo, double hi, double *out)
+{
+	char *end;
+	errno = 0;
+	double v = strtod(text, &end);
+	if (end == text || *end || errno || !isfinite(v) || v < lo || v > hi)
+		return false;
+	*out = v;
+	return true;
+}
+
+static int parse_options(int argc, char **argv, import_options *o)
+{
+	enum { OPT_NAME = 256, OPT_CLASS, OPT_SCALE, OPT_FPS, OPT_IN_PLACE,
+	       OPT_CONTACTS, OPT_FORCE };
+	static const struct option longs[] = {
+		{"output", required_argument, NULL, 'o'},
+		{"name", required_argument, NULL, OPT_NAME},
+		{"class", required_argument, NULL, OPT_CLASS},
+		{"scale", required_argument, NULL, OPT_SCALE},
+		{"fps", required_argument, NULL, OPT_FPS},
+		{"in-place", no_argument, NULL, OPT_IN_PLACE},
+		{"contacts", required_argument, NULL, OPT_CONTACTS},
+		{"force", no_argument, NULL, OPT_FORCE},
+		{"verbose", no_argument, NULL, 'v'},
+		{"help", no_argument, NULL, 'h'},
+		{NULL, 0, NULL, 0},
+	};
+	opterr = 0;
+	optind = 1;
+	int c;
+	while ((c = getopt_long(argc, argv, ":o:vh", longs, NULL)) != -1) {
+		switch (c) {
+		case 'o': o->libdir = optarg; break;
+		case OPT_NAME:
+			if (!is_name(optarg))
+				return usage_error("--name '%s' is not a name "
+						   "([A-Za-z_][A-Za-z0-9_-], at most 63)", optarg);
+			o->name = optarg;
+			break;
+		case OPT_CLASS:
+			if (!is_name(optarg))
+				return usage_error("--class '%s' is not a name "
+						   "([A-Za-z_][A-Za-z0-9_-], at most 63)", optarg);
+			o->klass = optarg;
+			break;
+		case OPT_SCALE:
+			if (!number_option(optarg, 1e-9, 1e9, &o->scale))
+				return usage_error("--scale must be a positive number up to 1e9, "
+						   "not '%s'", optarg);
+			break;
+		case OPT_FPS:
+			if (!number_option(optarg, 0.001, 10000, &o->fps))
+				return usage_error("--fps must be a number from 0.001 to 10000, "
+						   "not '%s'", optarg);
+			break;
+		case OPT_IN_PLACE: o->in_place = true; break;
+		case OPT_CONTACTS: o->contacts = optarg; break;
+		case OPT_FORCE: o->force = true; break;
+		case 'v': o->verbose = true; break;
+		case 'h': fputs(usage_text, stdout); return -1;
+		case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
+		default: return usage_error("unknown option '%s'", argv[optind - 1]);
+		}
+	}
+	if (o->contacts && !o->in_place)
+		return usage_error("--contacts '%s' needs --in-place", o->contacts);
+	if (optind != argc - 1)
+		return optind == argc ? usage_error("no BVH file given")
+				      : usage_error("one BVH file at a time, not '%s'",
+						    argv[optind + 1]);
+	o->file = argv[optind];
+	return 0;
+}
+
+/* The file's base name without its extension, made a name. */
+static void default_name(const char *file, char out[IMPORT_NAME_MAX + 1])
+{
+	const char *slash = strrchr(file, '/');
+	const char *base = slash ? slash + 1 : file;
+	char stem[4096];
+	snprintf(stem, sizeof(stem), "%s", base);
+	char *dot = strrchr(stem, '.');
+	if (dot && dot != stem)
+		*dot = '\0';
+	import_make_name(stem, out);
+}
+
+/* The bones the path follows: --contacts, or the default pair. */
+static int find_contacts(const import_options *o, const import_plan *p, int out[2])
+{
+	if (!o->contacts) {
+		if (import_default_contacts(p, &out[0], &out[1]))
+			return 0;
+		fprintf(stderr, "%s: error: --in-place finds no bone ending in an End Site "
+				"on each side of the ROOT; name two with --contacts\n",
+			o->file);
+		return EXIT_INPUT;
+	}
+	const char *comma = strchr(o->contacts, ',');
+	char names[2][128];
+	if (!comma || strchr(comma + 1, ',') ||
+	    snprintf(names[0], sizeof(names[0]), "%.*s", (int)(comma - o->contacts),
+		     o->contacts) >= (int)sizeof(names[0]) ||
+	    snprintf(names[1], sizeof(names[1]), "%s", comma + 1) >= (int)sizeof(names[1]))
+		return usage_error("--contacts takes two bone names, A,B, not '%s'",
+				   o->contacts);
+	for (int i = 0; i < 2; i++) {
+		out[i] = import_bone_named(p, names[i]);
+		if (out[i] < 0) {
+			fprintf(stderr, "choreo: error: --contacts: no bone '%s' in '%s'\n",
+				names[i], o->file);
+			return EXIT_USAGE;
+		}
+	}
+	if (out[0] == out[1])
+		return usage_error("--contacts names '%s' twice", names[0]);
+	return 0;
+}
+
+/* The frame rate and F (SPEC 10), or an error at the Frame Time. */
+static int timing(const import_options *o, const bvh *take, import_settings *s)
+{
+	double fps = o->fps;
+	if (fps == 0)
+		fps = fmin(10000, fmax(1, round(1 / take->frame_time)));
+	double f = round((double)(take->frame_count - 1) * fps * take->frame_time);
+	if (f + 1 > MAX_FRAMES) {
+		fprintf(stderr, "%s:%d:%d: error: the take is more than %d frames long at "
+				"%g fps\n",
+			o->file, take->frame_time_line, take->frame_time_column, MAX_FRAMES,
+			fps);
+		return EXIT_INPUT;
+	}
+	s->fps = fps;
+	s->entry_frames = f < 1 ? 1 : (long)f;
+	return 0;
+}
+
+typedef struct {
+	const char *folder, *name;
+	const textbuf *text;
+} planned_file;
+
+static int write_files(const import_options *o, const planned_file *files, size_t n)
+{
+	char path[8192];
+	for (size_t i = 0; i < n && !o->force; i++) {
+		snprintf(path, sizeof(path), "%s/%s", files[i].folder, files[i].name);
+		struct stat st;
+		if (lstat(path, &st) == 0) {
+			fprintf(stderr, "choreo: error: '%s' is there already; --force "
+					"writes over it\n", path);
+			return EXIT_OUTPUT;
+		}
+	}
+	for (size_t i = 0; i < n; i++) {
+		if (!output_make_folder(files[i].folder)) {
+			fprintf(stderr, "choreo: error: cannot write folder '%s': %s\n",
+				files[i].folder, strerror(errno));
+			return EXIT_OUTPUT;
+		}
+		if (!output_write(files[i].folder, files[i].name, files[i].text->data,
+				  files[i].text->length)) {
+			fprintf(stderr, "choreo: error: cannot write '%s/%s': %s\n",
+				files[i].folder, files[i].name, strerror(errno));
+			return EXIT_OUTPUT;
+		}
+		if (o->verbose)
+			fprintf(stderr, "choreo: wrote %s/%s\n", files[i].folder,
+				files[i].name);
+	}
+	return 0;
+}
+
+static int write_library(const import_options *o, const import_settings *s,
+			 const import_texts *t)
+{
+	char folders[3][4200], names[4][80];
+	const char *kinds[] = {"classes", "figures", "actions"};
+	for (int i = 0; i < 3; i++)
+		if (snprintf(folders[i], sizeof(folders[i]), "%s/%s", o->libdir,
+			     kinds[i]) >= (int)sizeof(folders[i]))
+			return usage_error("library folder '%s' is too long", o->libdir);
+	snprintf(names[0], sizeof(names[0]), "%s.yaml", s->klass);
+	for (int i = 1; i < 4; i++)
+		snprintf(names[i], sizeof(names[i]), "%s.yaml", s->name);
+	planned_file files[] = {
+		{folders[0], names[0], &t->klass},
+		{folders[1], names[1], &t->figure},
+		{folders[2], names[2], &t->action},
+		{o->libdir, names[3], &t->choreography},
+	};
+	return write_files(o, files, sizeof(files) / sizeof(*files));
+}
+
+static int import_take(const import_options *o, const bvh *take, diag_list *d)
+{
+	import_plan *p = import_plan_make(o->file, take, o->scale, d);
+	if (!p) {
+		diag_print(d, stderr);
+		return EXIT_INPUT;
+	}
+	char name[IMPORT_NAME_MAX + 1];
+	if (o->name)
+		snprintf(name, sizeof(name), "%s", o->name);
+	else
+		default_name(o->file, name);
+	import_settings s = {name, o->klass ? o->klass : name, 0, 0, o->in_place, {0, 0}};
+	int status = timing(o, take, &s);
+	if (status == 0 && o->in_place)
+		status = find_contacts(o, p, s.contacts);
+	import_texts t;
+	memset(&t, 0, sizeof(t));
+	if (status == 0 && !import_texts_make(p, &s, &t)) {
+		fprintf(stderr, "choreo: error: out of memory\n");
+		status = EXIT_OUTPUT;
+	}
+	if (status == 0)
+		status = write_library(o, &s, &t);
+	import_texts_free(&t);
+	import_plan_free(p);
+	return status;
+}
+
+int import_command(int argc, char **argv)
+{
+	import_options o = {NULL, ".", NULL, NULL, NULL, 1, 0, false, false, false};
+	int status = parse_options(argc, argv, &o);
+	if (status)
+		return status < 0 ? 0 : status;
+	diag_list *d = diag_new();
+	if (!d) {
+		fprintf(stderr, "choreo: error: out of memory\n");
+		return EXIT_INPUT;
+	}
+	bvh *take = bvh_read(o.file, o.scale, d);
+	if (!take) {
+		diag_print(d, stderr);
+		status = EXIT_INPUT;
+	} else {
+		status = import_take(&o, take, d);
+	}
+	bvh_free(take);
+	diag_free(d);
+	return status;
+}

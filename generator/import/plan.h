@@ -1,0 +1,86 @@
+/*
+ * plan: a BVH take turned into what `choreo import` writes (SPEC 10), in
+ * memory, before anything is written.
+ *
+ * import_plan_make() borrows the take for the plan's life and returns an
+ * owned plan (import_plan_free() takes NULL), or NULL after recording why at
+ * the take's positions (limits past SPEC 7, numbers past 1e9 once scaled).
+ * It converts to POV-Ray's space: z of every OFFSET and position negated, X
+ * and Y rotation angles negated, Z kept, lengths times the scale. Bones are in
+ * depth-first order, parents first; a joint's link bones to its further
+ * children come right after it.
+ */
+#ifndef CHOREO_IMPORT_PLAN_H
+#define CHOREO_IMPORT_PLAN_H
+
+#include <stdbool.h>
+
+#include "../diag.h"
+#include "../load/bvh.h"
+#include "../xform.h"
+
+enum { IMPORT_NAME_MAX = 63 };
+
+/*
+ * A name made from `raw` (SPEC 10): each character outside the name rule
+ * becomes `_` (a UTF-8 sequence is one character), `_` goes before a leading
+ * digit or `-`, and the whole is cut to 63 characters. out holds 64 bytes.
+ */
+void import_make_name(const char *raw, char out[IMPORT_NAME_MAX + 1]);
+
+/* One rotation triple of a bone (SPEC 9): per slot roll (y), tilt (x),
+ * swivel (z), the row column that drives it, or -1 when it has none. */
+typedef struct {
+	int column[3];
+} import_triple;
+
+typedef struct {
+	char name[IMPORT_NAME_MAX + 1];
+	int parent; /* bone index, -1 for the ROOT */
+	int node;   /* the take's node; -1 for a link bone */
+	int link_to; /* a link bone's child node in the take; -1 for a joint */
+	bool ends_in_end_site; /* its extent is an End Site's OFFSET */
+	vec3 position, extent;
+	int triple_count; /* 0 to 3, in the order they apply */
+	import_triple triples[3];
+	int translate_column[3]; /* x, y, z: column, or -1 (no channel: 0) */
+} import_bone;
+
+typedef struct {
+	const char *path; /* the take's file, for messages */
+	const bvh *take;
+	double scale;
+	import_bone *bones;
+	int bone_count;
+	/* Per frame and column, the value written: a rotation channel's angle
+	 * converted and unwrapped; a position channel's translate (the channel
+	 * converted, minus the converted OFFSET). */
+	double *values;
+	vec3 lo, hi; /* the box of every pivot and end over every frame */
+	vec3 rest_lo, rest_hi; /* the same in the rest pose (every channel 0) */
+} import_plan;
+
+import_plan *import_plan_make(const char *path, const bvh *take, double scale,
+			      diag_list *d);
+void import_plan_free(import_plan *p);
+
+/* A converted value of frame f's column c. */
+static inline double import_value(const import_plan *p, long f, int c)
+{
+	return p->values[(size_t)f * p->take->column_count + (size_t)c];
+}
+
+/* The bone's local frame at captured frame f (frame -1: the rest pose). */
+affine import_bone_local(const import_plan *p, const import_bone *b, long f);
+
+/* The bone index of `name`, or -1. */
+int import_bone_named(const import_plan *p, const char *name);
+
+/*
+ * The default contacts of --in-place: of the bones whose extent ends in an End
+ * Site, the one with the lowest end in the rest pose on each side of the
+ * ROOT's pivot (x below it, then above it). False when a side has none.
+ */
+bool import_default_contacts(const import_plan *p, int *left, int *right);
+
+#endif
