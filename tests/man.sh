@@ -1,7 +1,9 @@
 #!/bin/bash
-# choreo(5) lists exactly the keys choreo accepts, place by place.
+# The manuals: choreo(5) lists exactly the keys choreo accepts, place by
+# place; its examples of a figure, an action and a choreography load; groff
+# reads every page in docs/man without a warning.
 #
-#   tests/man_keys.sh CHOREO
+#   tests/man.sh CHOREO
 #
 # The keys come from choreo itself, not from a list kept here. tests/man/ is a
 # small choreography and library with a marker comment `#@PLACE` in every kind
@@ -13,20 +15,20 @@
 # the marker of a place that maps to its section: choreo must not call it
 # unknown there. A key is documented as the tag of a .TP paragraph written
 # `.B KEY:` or `.BR KEY: "..."`, under the nearest .SH or .SS heading.
-choreo=${1:?usage: tests/man_keys.sh CHOREO}
+choreo=${1:?usage: tests/man.sh CHOREO}
 case $choreo in
 /*) ;;
 */*) choreo=$(pwd)/$choreo ;;
 *) choreo=$(command -v "$choreo") ;;
 esac
-[ -x "$choreo" ] || { echo "man_keys: $choreo is not an executable" >&2; exit 2; }
+[ -x "$choreo" ] || { echo "man: $choreo is not an executable" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
 manual=$root/docs/man/choreo.5
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-man.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT TERM
 passed=0 failed=0
-fail() { failed=$((failed + 1)); echo "man_keys: FAIL: $*" >&2; }
+fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 
 # PLACE and the manual's sections that document its keys.
 places='class|CLASS FILES
@@ -57,7 +59,7 @@ documented=$(awk '
 		if (key ~ /^[a-z_]+:$/) print section "|" substr(key, 1, length(key) - 1)
 	}
 	{ tag = 0 }' "$manual")
-[ -n "$documented" ] || { echo "man_keys: no keys found in $manual" >&2; exit 2; }
+[ -n "$documented" ] || { echo "man: no keys found in $manual" >&2; exit 2; }
 
 # probe PLACE KEY: the fixture with KEY (and a null value) at PLACE's marker,
 # in $tmp/case; prints the file and line of the marker, "FILE:LINE".
@@ -76,7 +78,7 @@ run() { (cd "$tmp/case" && "$choreo" --check -L library probe.yaml 2>&1 >/dev/nu
 # The fixture itself is a good choreography.
 rm -rf "$tmp/case" && cp -R "$root/tests/man" "$tmp/case"
 if ! out=$(run) || [ -n "$out" ]; then
-	echo "man_keys: tests/man/probe.yaml does not load: $out" >&2
+	echo "man: tests/man/probe.yaml does not load: $out" >&2
 	exit 1
 fi
 
@@ -134,5 +136,44 @@ while IFS='|' read -r section key; do
 	fi
 done <<<"$documented"
 
-echo "man_keys: $passed passed, $failed failed"
+# The examples: choreo(5)'s figure, action and choreography, one library.
+mkdir -p "$tmp/example/library/figures" "$tmp/example/library/actions"
+awk -v dir="$tmp/example" '
+	/^\.SH / { kind = $2 }
+	/^\.EX/ { inside = 1; text = ""; next }
+	/^\.EE/ {
+		inside = 0
+		if (kind == "FIGURE") file = dir "/library/figures/" name ".yaml"
+		else if (kind == "ACTION") file = dir "/library/actions/" name ".yaml"
+		else if (kind == "CHOREOGRAPHY") file = dir "/example.yaml"
+		else next
+		printf "%s", text > file
+		close(file)
+		next
+	}
+	inside {
+		line = $0
+		gsub(/\\-/, "-", line)
+		if (text == "") { name = line; sub(/^[a-z]*: */, "", name); sub(/ .*/, "", name) }
+		text = text line "\n"
+	}' "$manual"
+if message=$(cd "$tmp/example" && "$choreo" --check example.yaml 2>&1); then
+	passed=$((passed + 1))
+else
+	fail "the examples of choreo(5) do not load: $message"
+fi
+
+# groff's own warnings (-ww), where groff is installed.
+if command -v groff >/dev/null 2>&1; then
+	for page in "$root"/docs/man/*.[1-9]; do
+		warnings=$(groff -man -ww -z "$page" 2>&1)
+		if [ -z "$warnings" ]; then
+			passed=$((passed + 1))
+		else
+			fail "groff warns about ${page#"$root"/}: $warnings"
+		fi
+	done
+fi
+
+echo "man: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
