@@ -158,11 +158,24 @@ typedef struct {
 	bool drawn; /* visible, nonzero extent, not replaced by a substitute */
 } character_bone;
 
+/*
+ * What a camera key's point follows (SPEC 11): a character's path position
+ * (bone -1) or the end of one of its bones, the image of the end of the
+ * bone's extent. `world` is that bone's index among the bones of every
+ * character in order (a pose's world array).
+ */
+typedef struct {
+	size_t character; /* index into model->characters */
+	long bone;        /* index into the character's bones; -1: its path position */
+	size_t world;
+} track_target;
+
 /* A keyed field: before the first key its value, after the last the last. */
 typedef struct {
 	double frame;
 	easing ease; /* of the segment that ends at this key */
-	vec3 value;  /* scalars use .x */
+	vec3 value;  /* scalars use .x; with a target, the offset added to its point */
+	const track_target *target; /* NULL: the value itself */
 } track_key;
 
 typedef struct {
@@ -198,6 +211,7 @@ typedef struct {
 	size_t drawn_count;
 	const substitution *substitutions;
 	size_t substitution_count;
+	bool substitute; /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
 } character;

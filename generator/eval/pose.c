@@ -21,10 +21,12 @@ pose *pose_new(const model *m)
 		if (m->characters[c].part_count > parts)
 			parts = m->characters[c].part_count;
 	p->points = xmalloc(sizeof(*p->points) * parts);
+	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
-	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths) {
+	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
+	    !p->positions) {
 		pose_free(p);
 		return NULL;
 	}
@@ -50,6 +52,7 @@ void pose_free(pose *p)
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
+	free(p->positions);
 	free(p);
 }
 
@@ -58,10 +61,27 @@ double focal_to_angle(double focal_length)
 	return 2 * atan_degrees(18 / focal_length);
 }
 
-static void pose_camera(camera_pose *out, const camera *c, double frame)
+/* A camera key's point at the frame posed in p: its value, or its target's
+ * point plus the value as an offset. */
+static vec3 camera_key_point(const track_key *key, const void *context)
 {
-	out->location = track_at(&c->location, frame);
-	out->look_at = track_at(&c->look_at, frame);
+	const pose *p = context;
+	const track_target *t = key->target;
+	if (!t)
+		return key->value;
+	vec3 at = p->positions[t->character];
+	if (t->bone >= 0) {
+		const character *ch = &p->model->characters[t->character];
+		at = affine_apply(p->world[t->world], ch->bones[t->bone].bone->extent);
+	}
+	return vec3_add(at, key->value);
+}
+
+static void pose_camera(pose *p, const camera *c, double frame)
+{
+	camera_pose *out = &p->camera;
+	out->location = track_points_at(&c->location, frame, camera_key_point, p);
+	out->look_at = track_points_at(&c->look_at, frame, camera_key_point, p);
 	out->sky = track_at(&c->sky, frame);
 	double fov = track_at(&c->fov, frame).x;
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
@@ -140,10 +160,11 @@ void pose_chain(const character *ch, double frame, affine *out)
 /* Poses one character; returns how many drawn bones it wrote. */
 static size_t pose_character(const character *ch, const path_runs *runs,
 			     double frame, affine *world, affine *shapes,
-			     script_point *points)
+			     script_point *points, vec3 *position)
 {
+	*position = path_at(ch, runs, frame);
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
-				  affine_translate(path_at(ch, runs, frame)));
+				  affine_translate(*position));
 	for (size_t i = 0; i < ch->part_count; i++)
 		points[i] = script_at(&ch->parts[i].script, frame);
 	size_t drawn = 0;
@@ -161,7 +182,6 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;
-	pose_camera(&p->camera, &m->camera, frame);
 	for (size_t i = 0; i < m->light_count; i++) {
 		p->lights[i].location = track_at(&m->lights[i].location, frame);
 		p->lights[i].color = track_at(&m->lights[i].color, frame);
@@ -170,7 +190,8 @@ void pose_frame(pose *p, double frame)
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
 		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
-					p->shapes + drawn, p->points);
+					p->shapes + drawn, p->points, &p->positions[c]);
 		bones += ch->bone_count;
 	}
+	pose_camera(p, &m->camera, frame);
 }

@@ -7,6 +7,8 @@
  * so frames can be asked for in any order. The pose borrows the model.
  * pose_new() also builds what each followed path needs (path_runs_new(), a
  * pure function of the model) before any frame is asked for.
+ * The camera is posed last: a key that tracks a character (SPEC 11) takes
+ * its point from the posed bones.
  */
 #ifndef CHOREO_EVAL_POSE_H
 #define CHOREO_EVAL_POSE_H
@@ -32,6 +34,8 @@ typedef struct {
 	affine *world;
 	/* Per drawn bone, same order: shape space to world (SPEC 6, matrix). */
 	affine *shapes;
+	/* Per character: its path position (the character frame's origin). */
+	vec3 *positions;
 	script_point *points; /* scratch: one per figure part of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
 } pose;

@@ -3,6 +3,10 @@
  *
  * Before the first key the first value, after the last the last; in between
  * linear, eased by the arriving key's ease. Pure, O(log keys).
+ *
+ * track_points_at is the same rule over each key's point at the frame being
+ * made (SPEC 11: a key may track a character): `point` gives it, for the key
+ * and `context`, and is asked only for the keys the frame needs.
  */
 #ifndef CHOREO_EVAL_TRACK_H
 #define CHOREO_EVAL_TRACK_H
@@ -10,5 +14,9 @@
 #include "../model.h"
 
 vec3 track_at(const track *t, double frame);
+
+typedef vec3 (*key_point)(const track_key *key, const void *context);
+vec3 track_points_at(const track *t, double frame, key_point point,
+		     const void *context);
 
 #endif

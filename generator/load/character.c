@@ -364,8 +364,8 @@ static bool read_scripts(builder *b, const ynode *scripts)
 static bool read_path(loader *l, const ynode *n, character *c)
 {
 	static const field_spec fields[] = {
-		{"at", 3, false, {0, 0, 0}, -1e9, 1e9},
-		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9},
+		{"at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
+		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9, false},
 	};
 	static const char *const follow[] = {"follow", NULL};
 	track tracks[2];
@@ -437,6 +437,7 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return loader_out_of_memory(l);
 	b->l = l;
 	b->substitute = substitute && substitute_all;
+	out->substitute = b->substitute;
 	const figure_source *src = load_figure(l, fig_name, fig);
 	if (!src || !join_figure(b, src, -1))
 		return false;

@@ -9,6 +9,7 @@
 #include "includes.h"
 #include "loader.h"
 #include "reach.h"
+#include "tracking.h"
 #include "tracks.h"
 
 static const char *const top_keys[] = {
@@ -178,11 +179,11 @@ static const ynode *second_lens(const ynode *camera_node)
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9},
-		{"look_at", 3, true, {0, 0, 0}, -1e9, 1e9},
-		{"sky", 3, false, {0, 1, 0}, -1e9, 1e9},
-		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9},
-		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6},
+		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, true},
+		{"look_at", 3, true, {0, 0, 0}, -1e9, 1e9, true},
+		{"sky", 3, false, {0, 1, 0}, -1e9, 1e9, false},
+		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9, false},
+		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6, false},
 	};
 	track tracks[5];
 	bool given[5];
@@ -205,8 +206,8 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9},
-		{"color", 3, false, {1, 1, 1}, 0, 1000},
+		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, false},
+		{"color", 3, false, {1, 1, 1}, 0, 1000, false},
 	};
 	static const char *const other[] = {"name", NULL};
 	if (!yread_sequence(list, "lights", l->d))
@@ -360,7 +361,7 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	       (!lights || read_lights(l, lights, m)) &&
 	       (!characters ||
 		read_characters(l, characters, !o->no_substitute, m)) &&
-	       read_frames(l, root, m);
+	       resolve_camera_tracking(l, cam, m) && read_frames(l, root, m);
 }
 
 model *choreo_load(const char *path, const load_options *o, diag_list *d)

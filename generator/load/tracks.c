@@ -24,6 +24,33 @@ static bool read_value(loader *l, const ynode *n, const field_spec *f,
 	return true;
 }
 
+bool is_tracked(const ynode *value)
+{
+	return value->kind == YNODE_MAPPING;
+}
+
+/* {character, bone, offset}: the offset into the key's value, and a target
+ * for the caller to resolve. */
+static bool read_tracked(loader *l, const ynode *n, const field_spec *f,
+			 track_key *key)
+{
+	static const char *const known[] = {"character", "bone", "offset", NULL};
+	char what[64];
+	snprintf(what, sizeof(what), "a tracking %s", f->name);
+	if (!ymap_check(n, what, known, l->d) ||
+	    !ymap_require(n, "character", what, l->d))
+		return false;
+	const ynode *offset = ymap_get(n, "offset");
+	field_spec plain = *f;
+	plain.name = "offset";
+	key->value = vec3_make(0, 0, 0);
+	track_target *t = arena_alloc(l->out, sizeof(*t));
+	if (!t)
+		return loader_out_of_memory(l);
+	key->target = t;
+	return !offset || read_value(l, offset, &plain, &key->value);
+}
+
 /* Allowed keys: the fields, the caller's, and `extra` (keys or frame+ease). */
 static const char **key_list(loader *l, const field_spec *fields, size_t count,
 			     const char *const *other, const char *const *extra)
@@ -77,7 +104,8 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 			continue;
 		tk->frame = frames[i];
 		tk->ease = (easing){eases[i], eases[i]};
-		if (!read_value(l, v, f, &tk->value))
+		if (f->trackable && is_tracked(v) ? !read_tracked(l, v, f, tk)
+						  : !read_value(l, v, f, &tk->value))
 			return false;
 		tk++;
 	}

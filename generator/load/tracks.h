@@ -17,6 +17,7 @@ typedef struct {
 	bool required; /* some key must give it */
 	vec3 fallback; /* when no key gives it */
 	double lo, hi; /* every component's range */
+	bool trackable; /* a key may give {character, bone, offset} instead */
 } field_spec;
 
 /*
@@ -28,6 +29,15 @@ typedef struct {
 bool read_tracks(loader *l, const ynode *n, const char *what,
 		 const field_spec *fields, size_t count,
 		 const char *const *other_keys, track *out, bool *given);
+
+/*
+ * A trackable field's value given as a mapping `{character: C, bone: B,
+ * offset: [x, y, z]}` (SPEC 11) is checked here (`character` required,
+ * `offset` default [0, 0, 0] stored as the key's value) and its key gets a
+ * target to fill: resolve_camera_tracking (tracking.h) resolves the names
+ * once the characters are loaded.
+ */
+bool is_tracked(const ynode *value);
 
 /* The last key frame of a track. */
 double track_last_frame(const track *t);

@@ -22,10 +22,10 @@
  * key's ease belongs to no segment and must not matter.
  */
 static const track_key keys[] = {
-	{4, {1, 1}, {0, 0, 0}},
-	{10, {0, 0}, {12, 6, -6}},
-	{20, {1, 1}, {12, 6, 34}},
-	{24, {0.5, 0.5}, {-4, 6, 34}},
+	{4, {1, 1}, {0, 0, 0}, NULL},
+	{10, {0, 0}, {12, 6, -6}, NULL},
+	{20, {1, 1}, {12, 6, 34}, NULL},
+	{24, {0.5, 0.5}, {-4, 6, 34}, NULL},
 };
 static const track four = {keys, 4};
 
@@ -86,7 +86,7 @@ static void after_the_last_key(void **state)
 static void one_key(void **state)
 {
 	(void)state;
-	const track_key k[] = {{7, {1, 1}, {1.5, -2, 3}}};
+	const track_key k[] = {{7, {1, 1}, {1.5, -2, 3}, NULL}};
 	const track t = {k, 1};
 	const double frames[] = {-1, 0, 6.5, 7, 7.5, 1000};
 	for (size_t i = 0; i < sizeof(frames) / sizeof(frames[0]); i++) {

@@ -1,0 +1,254 @@
+#include "tracking.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A name in a sorted table: what it names and where. */
+typedef struct {
+	const char *name;
+	int part; /* bones: the figure part; characters: 0 */
+	size_t index;
+} entry;
+
+static int by_name_part_index(const void *x, const void *y)
+{
+	const entry *a = x, *b = y;
+	int order = strcmp(a->name, b->name);
+	if (order)
+		return order;
+	if (a->part != b->part)
+		return a->part < b->part ? -1 : 1;
+	return (a->index > b->index) - (a->index < b->index);
+}
+
+/* The first entry of (name, part), part -1 for any part; NULL if none. */
+static const entry *find(const entry *table, size_t count, const char *name, int part)
+{
+	size_t lo = 0, hi = count;
+	entry key = {name, part, 0};
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (by_name_part_index(&table[mid], &key) < 0)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	if (lo == count || strcmp(table[lo].name, name) != 0 ||
+	    (part >= 0 && table[lo].part != part))
+		return NULL;
+	return &table[lo];
+}
+
+typedef struct {
+	loader *l;
+	const model *m;
+	entry *characters;
+	entry **bones; /* per character, built when first needed */
+	size_t *first_world; /* per character: its first bone's world index */
+} resolver;
+
+static bool make_tables(resolver *r)
+{
+	const model *m = r->m;
+	r->characters = arena_array(r->l->scratch, m->character_count + 1, sizeof(entry));
+	r->bones = arena_array(r->l->scratch, m->character_count + 1, sizeof(entry *));
+	r->first_world = arena_array(r->l->scratch, m->character_count + 1, sizeof(size_t));
+	if (!r->characters || !r->bones || !r->first_world)
+		return loader_out_of_memory(r->l);
+	size_t world = 0;
+	for (size_t i = 0; i < m->character_count; i++) {
+		r->characters[i] = (entry){m->characters[i].name, 0, i};
+		r->first_world[i] = world;
+		world += m->characters[i].bone_count;
+	}
+	qsort(r->characters, m->character_count, sizeof(entry), by_name_part_index);
+	return true;
+}
+
+static const entry *bone_table(resolver *r, size_t c)
+{
+	const character *ch = &r->m->characters[c];
+	if (r->bones[c])
+		return r->bones[c];
+	entry *t = arena_array(r->l->scratch, ch->bone_count + 1, sizeof(*t));
+	if (!t) {
+		loader_out_of_memory(r->l);
+		return NULL;
+	}
+	for (size_t i = 0; i < ch->bone_count; i++)
+		t[i] = (entry){ch->bones[i].bone->name, ch->bones[i].part, i};
+	qsort(t, ch->bone_count, sizeof(*t), by_name_part_index);
+	return r->bones[c] = t;
+}
+
+/* Names in file order, for a did-you-mean (an error's path only). */
+static const char **character_names(resolver *r)
+{
+	const char **names = arena_array(r->l->scratch, r->m->character_count + 1,
+					 sizeof(*names));
+	for (size_t i = 0; names && i < r->m->character_count; i++)
+		names[i] = r->m->characters[i].name;
+	return names;
+}
+
+static const char **part_names(resolver *r, const character *ch)
+{
+	const char **names = arena_array(r->l->scratch, ch->part_count + 1, sizeof(*names));
+	for (size_t i = 0; names && i < ch->part_count; i++)
+		names[i] = ch->parts[i].figure->name;
+	return names;
+}
+
+static const char **bone_names(resolver *r, const character *ch, int part, size_t *count)
+{
+	const char **names = arena_array(r->l->scratch, ch->bone_count + 1, sizeof(*names));
+	*count = 0;
+	for (size_t i = 0; names && i < ch->bone_count; i++)
+		if (ch->bones[i].part == part)
+			names[(*count)++] = ch->bones[i].bone->name;
+	return names;
+}
+
+static bool find_character(resolver *r, const ynode *n, size_t *out)
+{
+	const char *name;
+	if (!yread_name(n, "character", &name, r->l->d))
+		return false;
+	const entry *e = find(r->characters, r->m->character_count, name, -1);
+	if (e) {
+		*out = e->index;
+		return true;
+	}
+	const char **names = character_names(r);
+	if (!names)
+		return loader_out_of_memory(r->l);
+	char hint[DIAG_HINT_MAX];
+	diag_error(r->l->d, ynode_pos(n), "unknown character '%s'%s", name,
+		   diag_hint(hint, name, names, r->m->character_count));
+	return false;
+}
+
+/* FIGURE/BONE or BONE into its two names (figure NULL without one). */
+static bool split_bone(resolver *r, const ynode *n, char *figure_name, char *bone_name)
+{
+	const char *text;
+	if (!yread_string(n, "bone", &text, r->l->d))
+		return false;
+	const char *slash = strchr(text, '/');
+	size_t figure_length = slash ? (size_t)(slash - text) : 0;
+	const char *rest = slash ? slash + 1 : text;
+	bool ok = figure_length < 64 && strlen(rest) < 64;
+	if (ok) {
+		memcpy(figure_name, text, figure_length);
+		figure_name[figure_length] = '\0';
+		strcpy(bone_name, rest);
+		ok = (!slash || is_name(figure_name)) && is_name(bone_name);
+	}
+	if (!ok)
+		diag_error(r->l->d, ynode_pos(n),
+			   "bone must be FIGURE/BONE or BONE, each a name "
+			   "([A-Za-z_][A-Za-z0-9_-], at most 63), not '%s'", text);
+	return ok;
+}
+
+/* The part of character c whose figure is `figure`, or -1 (reported). With
+ * substitution off, a bone named like the figure stands in: *stand_in. */
+static int find_part(resolver *r, size_t c, const ynode *n, const char *figure_name,
+		     long *stand_in)
+{
+	const character *ch = &r->m->characters[c];
+	*stand_in = -1;
+	for (size_t i = 0; i < ch->part_count; i++)
+		if (strcmp(ch->parts[i].figure->name, figure_name) == 0)
+			return (int)i;
+	const entry *table = bone_table(r, c);
+	if (!table)
+		return -1;
+	const entry *e = ch->substitute ? NULL : find(table, ch->bone_count, figure_name, -1);
+	if (e) {
+		*stand_in = (long)e->index;
+		return -1;
+	}
+	const char **names = part_names(r, ch);
+	if (!names) {
+		loader_out_of_memory(r->l);
+		return -1;
+	}
+	char hint[DIAG_HINT_MAX];
+	diag_error(r->l->d, ynode_pos(n), "character '%s' has no figure '%s'%s", ch->name,
+		   figure_name, diag_hint(hint, figure_name, names, ch->part_count));
+	return -1;
+}
+
+static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
+{
+	char figure_name[64], bone_name[64];
+	if (!split_bone(r, n, figure_name, bone_name))
+		return false;
+	int part = 0;
+	if (figure_name[0]) {
+		part = find_part(r, c, n, figure_name, out);
+		if (part < 0)
+			return *out >= 0;
+	}
+	const character *ch = &r->m->characters[c];
+	const entry *table = bone_table(r, c);
+	if (!table)
+		return false;
+	const entry *e = find(table, ch->bone_count, bone_name, part);
+	if (e) {
+		*out = (long)e->index;
+		return true;
+	}
+	size_t count;
+	const char **names = bone_names(r, ch, part, &count);
+	if (!names)
+		return loader_out_of_memory(r->l);
+	char hint[DIAG_HINT_MAX];
+	diag_error(r->l->d, ynode_pos(n), "figure '%s' of character '%s' has no bone '%s'%s",
+		   ch->parts[part].figure->name, ch->name, bone_name,
+		   diag_hint(hint, bone_name, names, count));
+	return false;
+}
+
+/* One tracking mapping (already checked by read_tracks) into its target. */
+static bool resolve(resolver *r, const ynode *n, bool look_at, track_target *t)
+{
+	const ynode *bone_node = ymap_get(n, "bone");
+	if (!find_character(r, ymap_get(n, "character"), &t->character))
+		return false;
+	t->bone = look_at ? 0 : -1; /* the patriarch's end, the path position */
+	if (bone_node && !find_bone(r, t->character, bone_node, &t->bone))
+		return false;
+	t->world = r->first_world[t->character] + (size_t)(t->bone < 0 ? 0 : t->bone);
+	return true;
+}
+
+/* The keys of one field in file order: the j-th key giving it is keys[j]. */
+static bool resolve_field(resolver *r, const ynode *camera_node, const char *field,
+			  const track *t)
+{
+	const ynode *keys = ymap_get(camera_node, "keys");
+	const ynode *const *items = keys ? (const ynode *const *)keys->items : &camera_node;
+	size_t count = keys ? keys->count : 1, j = 0;
+	for (size_t i = 0; i < count; i++) {
+		const ynode *v = ymap_get(items[i], field);
+		if (!v)
+			continue;
+		const track_key *key = &t->keys[j++];
+		/* the loader's own key, still being filled */
+		track_target *target = (track_target *)key->target;
+		if (target && !resolve(r, v, strcmp(field, "look_at") == 0, target))
+			return false;
+	}
+	return true;
+}
+
+bool resolve_camera_tracking(loader *l, const ynode *camera_node, model *m)
+{
+	resolver r = {l, m, NULL, NULL, NULL};
+	return make_tables(&r) &&
+	       resolve_field(&r, camera_node, "location", &m->camera.location) &&
+	       resolve_field(&r, camera_node, "look_at", &m->camera.look_at);
+}
