@@ -71,6 +71,7 @@ deps:
 test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
+	@tests/slide.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
 	@tests/completion.sh

@@ -12,134 +12,158 @@ light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -2.6239, 1.06, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -2.35, 1.06, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <0, 0, -0.148, 0, 0.42, 0, 0.148, 0, 0, -2.6239, 1.23, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <0, 0, -0.148, 0, 0.42, 0, 0.148, 0, 0, -2.35, 1.23, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <0, 0, -0.04, 0, 0.1, 0, 0.04, 0, 0, -2.6239, 1.65, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, -0.04, 0, 0.1, 0, 0.04, 0, 0, -2.35, 1.65, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <0, 0, -0.082, 0, 0.25, 0, 0.082, 0, 0, -2.6239, 1.75, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0, 0, -0.082, 0, 0.25, 0, 0.082, 0, 0, -2.35, 1.75, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <0, 0, -0.012, 0.012, 0, 0, 0, -0.012, 0, -2.5529, 1.878, 1.229> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.012, 0.012, 0, 0, 0, -0.012, 0, -2.279, 1.878, 1.229> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <0, 0, -0.012, 0.012, 0, 0, 0, -0.012, 0, -2.5529, 1.878, 1.171> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.012, 0.012, 0, 0, 0, -0.012, 0, -2.279, 1.878, 1.171> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <0, 0.003139, 0.04489, 0, -0.339172, 0.023717, 0.045, 0, 0, -2.6239, 1.605, 1.378> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0, 0.003139, 0.04489, 0, -0.339172, 0.023717, 0.045, 0, 0, -2.35, 1.605, 1.378> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <0, 0.002511, 0.035912, 0.052094, -0.294723, 0.020609, 0.035453, 0.006236, -0.000436, -2.6239, 1.265828, 1.401717> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0, 0.002511, 0.035912, 0.052094, -0.294723, 0.020609, 0.035453, 0.006236, -0.000436, -2.35, 1.265828, 1.401717> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <0, 0.00293, 0.041898, 0.019101, -0.108065, 0.007557, 0.041362, 0.007275, -0.000509, -2.571806, 0.971106, 1.422326> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0, 0.00293, 0.041898, 0.019101, -0.108065, 0.007557, 0.041362, 0.007275, -0.000509, -2.297906, 0.971106, 1.422326> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0, -0.003139, 0.04489, 0, -0.339172, -0.023717, 0.045, 0, 0, -2.6239, 1.605, 1.022> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0, -0.003139, 0.04489, 0, -0.339172, -0.023717, 0.045, 0, 0, -2.35, 1.605, 1.022> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0, -0.002511, 0.035912, 0.052094, -0.294723, -0.020609, 0.035453, 0.006236, 0.000436, -2.6239, 1.265828, 0.998283> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0, -0.002511, 0.035912, 0.052094, -0.294723, -0.020609, 0.035453, 0.006236, 0.000436, -2.35, 1.265828, 0.998283> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0, -0.00293, 0.041898, 0.019101, -0.108065, -0.007557, 0.041362, 0.007275, 0.000509, -2.571806, 0.971106, 0.977674> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0, -0.00293, 0.041898, 0.019101, -0.108065, -0.007557, 0.041362, 0.007275, 0.000509, -2.297906, 0.971106, 0.977674> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
-object { Limb matrix <0, 0, 0.07, 0, -0.5, 0, 0.07, 0, 0, -2.6239, 1.06, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, 0, -0.5, 0, 0.07, 0, 0, -2.35, 1.06, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
-object { Limb matrix <0, 0, 0.052, 0, -0.475, 0, 0.052, 0, 0, -2.6239, 0.56, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, 0, -0.475, 0, 0.052, 0, 0, -2.35, 0.56, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_foot
-object { Foot matrix <0, 0, -0.085, 0.204, 0, 0, 0, -0.085, 0, -2.6239, 0.085, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.204, 0, 0, 0, -0.085, 0, -2.35, 0.085, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+// bone tall/tall_man/l_heel
+object { Limb matrix <0, 0, -0.005, -0.034, -0.085, 0, -0.004642, 0.001857, 0, -2.35, 0.085, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+// bone tall/tall_man/l_toe
+object { Limb matrix <0, 0, -0.005, 0.147, -0.085, 0, -0.002503, -0.004328, 0, -2.35, 0.085, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0, 0, 0.07, 0, -0.5, 0, 0.07, 0, 0, -2.6239, 1.06, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, 0, -0.5, 0, 0.07, 0, 0, -2.35, 1.06, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0, 0, 0.052, 0, -0.475, 0, 0.052, 0, 0, -2.6239, 0.56, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, 0, -0.475, 0, 0.052, 0, 0, -2.35, 0.56, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <0, 0, -0.085, 0.204, 0, 0, 0, -0.085, 0, -2.6239, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.204, 0, 0, 0, -0.085, 0, -2.35, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+// bone tall/tall_man/r_heel
+object { Limb matrix <0, 0, -0.005, -0.034, -0.085, 0, -0.004642, 0.001857, 0, -2.35, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+// bone tall/tall_man/r_toe
+object { Limb matrix <0, 0, -0.005, 0.147, -0.085, 0, -0.002503, -0.004328, 0, -2.35, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
-object { Pelvis matrix <0, 0, -0.14, 0, 0.15, 0, 0.14, 0, 0, -2.6858, 0.935, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <0, 0, -0.14, 0, 0.15, 0, 0.14, 0, 0, -2.48, 0.935, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
-object { Torso matrix <0, 0, -0.155, 0, 0.36, 0, 0.155, 0, 0, -2.6858, 1.085, -0.8> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <0, 0, -0.155, 0, 0.36, 0, 0.155, 0, 0, -2.48, 1.085, -0.8> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/neck
-object { Limb matrix <0, 0, -0.045, 0, 0.08, 0, 0.045, 0, 0, -2.6858, 1.445, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, -0.045, 0, 0.08, 0, 0.045, 0, 0, -2.48, 1.445, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/skull
-object { Skull matrix <0, 0, -0.086, 0, 0.23, 0, 0.086, 0, 0, -2.6858, 1.525, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Skull matrix <0, 0, -0.086, 0, 0.23, 0, 0.086, 0, 0, -2.48, 1.525, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/hair
-object { Hair matrix <0, 0, -0.086, 0, 0.23, 0, 0.086, 0, 0, -2.6858, 1.525, -0.8> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
+object { Hair matrix <0, 0, -0.086, 0, 0.23, 0, 0.086, 0, 0, -2.48, 1.525, -0.8> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby_head/jaw
-object { Jaw matrix <0, 0, -0.064, 0.072, -0.068, 0, -0.043944, -0.046529, 0, -2.6958, 1.61, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Jaw matrix <0, 0, -0.064, 0.072, -0.068, 0, -0.043944, -0.046529, 0, -2.49, 1.61, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/mouth
-object { Mouth matrix <0, 0, -0.03, 0, 0.035, 0, 0.03, 0, 0, -2.6458, 1.565, -0.8> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
+object { Mouth matrix <0, 0, -0.03, 0, 0.035, 0, 0.03, 0, 0, -2.44, 1.565, -0.8> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
 // bone bobby/bobby_head/nose
-object { Nose matrix <0, 0, -0.017, 0.026, -0.012, 0, -0.007124, -0.015435, 0, -2.6038, 1.63, -0.8> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
+object { Nose matrix <0, 0, -0.017, 0.026, -0.012, 0, -0.007124, -0.015435, 0, -2.398, 1.63, -0.8> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_eye
-object { Eye matrix <0, 0, -0.016, 0.016, 0, 0, 0, -0.016, 0, -2.6128, 1.653, -0.769> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <0, 0, -0.016, 0.016, 0, 0, 0, -0.016, 0, -2.407, 1.653, -0.769> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/l_pupil
-object { Pupil matrix <0, 0, -0.009, 0.003, 0, 0, 0, -0.009, 0, -2.5968, 1.653, -0.769> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <0, 0, -0.009, 0.003, 0, 0, 0, -0.009, 0, -2.391, 1.653, -0.769> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/r_eye
-object { Eye matrix <0, 0, -0.016, 0.016, 0, 0, 0, -0.016, 0, -2.6128, 1.653, -0.831> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <0, 0, -0.016, 0.016, 0, 0, 0, -0.016, 0, -2.407, 1.653, -0.831> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/r_pupil
-object { Pupil matrix <0, 0, -0.009, 0.003, 0, 0, 0, -0.009, 0, -2.5968, 1.653, -0.831> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <0, 0, -0.009, 0.003, 0, 0, 0, -0.009, 0, -2.391, 1.653, -0.831> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/l_lid
-object { Lid matrix <0, 0, -0.0185, 0.016021, 0.00925, 0, 0.00925, -0.016021, 0, -2.6128, 1.653, -0.769> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <0, 0, -0.0185, 0.016021, 0.00925, 0, 0.00925, -0.016021, 0, -2.407, 1.653, -0.769> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_lid
-object { Lid matrix <0, 0, -0.0185, 0.016021, 0.00925, 0, 0.00925, -0.016021, 0, -2.6128, 1.653, -0.831> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <0, 0, -0.0185, 0.016021, 0.00925, 0, 0.00925, -0.016021, 0, -2.407, 1.653, -0.831> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_brow
-object { Brow matrix <-0.001325, 0.006304, -0.000868, -0.008, 0.003, 0.034, 0.006188, 0.001483, 0.001325, -2.6038, 1.683, -0.786> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <-0.001325, 0.006304, -0.000868, -0.008, 0.003, 0.034, 0.006188, 0.001483, 0.001325, -2.398, 1.683, -0.786> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/r_brow
-object { Brow matrix <0.001325, -0.006304, -0.000868, -0.008, 0.003, -0.034, 0.006188, 0.001483, -0.001325, -2.6038, 1.683, -0.814> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <0.001325, -0.006304, -0.000868, -0.008, 0.003, -0.034, 0.006188, 0.001483, -0.001325, -2.398, 1.683, -0.814> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/l_ear
-object { Ear matrix <0, 0.003062, -0.021786, 0, 0.049513, 0.006959, 0.022, 0, 0, -2.6958, 1.615, -0.716> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <0, 0.003062, -0.021786, 0, 0.049513, 0.006959, 0.022, 0, 0, -2.49, 1.615, -0.716> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_ear
-object { Ear matrix <0, -0.003062, -0.021786, 0, 0.049513, -0.006959, 0.022, 0, 0, -2.6958, 1.615, -0.884> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <0, -0.003062, -0.021786, 0, 0.049513, -0.006959, 0.022, 0, 0, -2.49, 1.615, -0.884> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_upperarm
-object { Limb matrix <0, 0.004358, 0.04981, 0, -0.288896, 0.025275, 0.05, 0, 0, -2.6858, 1.405, -0.615> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0, 0.004358, 0.04981, 0, -0.288896, 0.025275, 0.05, 0, 0, -2.48, 1.405, -0.615> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/l_forearm
-object { Limb matrix <0, 0.003486, 0.039848, 0.045149, -0.255076, 0.022316, 0.039392, 0.006919, -0.000605, -2.6858, 1.116104, -0.589725> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0.003486, 0.039848, 0.045149, -0.255076, 0.022316, 0.039392, 0.006919, -0.000605, -2.48, 1.116104, -0.589725> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_hand
-object { Hand matrix <0, 0.003922, 0.044829, 0.017365, -0.098106, 0.008583, 0.044316, 0.007784, -0.000681, -2.640651, 0.861028, -0.567409> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0, 0.003922, 0.044829, 0.017365, -0.098106, 0.008583, 0.044316, 0.007784, -0.000681, -2.434851, 0.861028, -0.567409> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <0, -0.004358, 0.04981, 0, -0.288896, -0.025275, 0.05, 0, 0, -2.6858, 1.405, -0.985> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0, -0.004358, 0.04981, 0, -0.288896, -0.025275, 0.05, 0, 0, -2.48, 1.405, -0.985> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <0, -0.003486, 0.039848, 0.045149, -0.255076, -0.022316, 0.039392, 0.006919, 0.000605, -2.6858, 1.116104, -1.010275> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, -0.003486, 0.039848, 0.045149, -0.255076, -0.022316, 0.039392, 0.006919, 0.000605, -2.48, 1.116104, -1.010275> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <0, -0.003922, 0.044829, 0.017365, -0.098106, -0.008583, 0.044316, 0.007784, 0.000681, -2.640651, 0.861028, -1.032591> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0, -0.003922, 0.044829, 0.017365, -0.098106, -0.008583, 0.044316, 0.007784, 0.000681, -2.434851, 0.861028, -1.032591> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
-object { Limb matrix <0, 0, 0.075, 0, -0.44, 0, 0.075, 0, 0, -2.6858, 0.935, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.075, 0, -0.44, 0, 0.075, 0, 0, -2.48, 0.935, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf
-object { Limb matrix <0, 0, 0.058, 0, -0.42, 0, 0.058, 0, 0, -2.6858, 0.495, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.058, 0, -0.42, 0, 0.058, 0, 0, -2.48, 0.495, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_foot
-object { Foot matrix <0, 0, -0.075, 0.18, 0, 0, 0, -0.075, 0, -2.6858, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <0, 0, -0.075, 0.18, 0, 0, 0, -0.075, 0, -2.48, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+// bone bobby/bobby/l_heel
+object { Limb matrix <0, 0, -0.005, -0.03, -0.075, 0, -0.004642, 0.001857, 0, -2.48, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+// bone bobby/bobby/l_toe
+object { Limb matrix <0, 0, -0.005, 0.13, -0.075, 0, -0.002499, -0.004331, 0, -2.48, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_thigh
-object { Limb matrix <0, 0, 0.075, 0, -0.44, 0, 0.075, 0, 0, -2.6858, 0.935, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.075, 0, -0.44, 0, 0.075, 0, 0, -2.48, 0.935, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_calf
-object { Limb matrix <0, 0, 0.058, 0, -0.42, 0, 0.058, 0, 0, -2.6858, 0.495, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.058, 0, -0.42, 0, 0.058, 0, 0, -2.48, 0.495, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_foot
-object { Foot matrix <0, 0, -0.075, 0.18, 0, 0, 0, -0.075, 0, -2.6858, 0.075, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <0, 0, -0.075, 0.18, 0, 0, 0, -0.075, 0, -2.48, 0.075, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+// bone bobby/bobby/r_heel
+object { Limb matrix <0, 0, -0.005, -0.03, -0.075, 0, -0.004642, 0.001857, 0, -2.48, 0.075, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+// bone bobby/bobby/r_toe
+object { Limb matrix <0, 0, -0.005, 0.13, -0.075, 0, -0.002499, -0.004331, 0, -2.48, 0.075, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/pelvis
-object { Pelvis matrix <0, 0, -0.15, 0, 0.13, 0, 0.15, 0, 0, -0.8477, 0.81, 0> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Pelvis matrix <0, 0, -0.15, 0, 0.13, 0, 0.15, 0, 0, -0.42, 0.81, 0> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <0, 0, -0.185, 0, 0.32, 0, 0.185, 0, 0, -0.8477, 0.94, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <0, 0, -0.185, 0, 0.32, 0, 0.185, 0, 0, -0.42, 0.94, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <0, 0, -0.055, 0, 0.06, 0, 0.055, 0, 0, -0.8477, 1.26, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, -0.055, 0, 0.06, 0, 0.055, 0, 0, -0.42, 1.26, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <0, 0, -0.095, 0, 0.235, 0, 0.095, 0, 0, -0.8477, 1.32, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0, 0, -0.095, 0, 0.235, 0, 0.095, 0, 0, -0.42, 1.32, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <0, 0, -0.014, 0.014, 0, 0, 0, -0.014, 0, -0.7657, 1.441, 0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.014, 0.014, 0, 0, 0, -0.014, 0, -0.338, 1.441, 0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <0, 0, -0.014, 0.014, 0, 0, 0, -0.014, 0, -0.7657, 1.441, -0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.014, 0.014, 0, 0, 0, -0.014, 0, -0.338, 1.441, -0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <0, 0.006272, 0.059671, 0, -0.258576, 0.027177, 0.06, 0, 0, -0.8477, 1.225, 0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0.006272, 0.059671, 0, -0.258576, 0.027177, 0.06, 0, 0, -0.42, 1.225, 0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <0, 0.005226, 0.049726, 0.039939, -0.225265, 0.023676, 0.04924, 0.008635, -0.000908, -0.8477, 0.966424, 0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0.005226, 0.049726, 0.039939, -0.225265, 0.023676, 0.04924, 0.008635, -0.000908, -0.42, 0.966424, 0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <0, 0.005226, 0.049726, 0.015628, -0.088147, 0.009265, 0.04924, 0.008635, -0.000908, -0.807761, 0.741159, 0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0, 0.005226, 0.049726, 0.015628, -0.088147, 0.009265, 0.04924, 0.008635, -0.000908, -0.380061, 0.741159, 0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <0, -0.006272, 0.059671, 0, -0.258576, -0.027177, 0.06, 0, 0, -0.8477, 1.225, -0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, -0.006272, 0.059671, 0, -0.258576, -0.027177, 0.06, 0, 0, -0.42, 1.225, -0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <0, -0.005226, 0.049726, 0.039939, -0.225265, -0.023676, 0.04924, 0.008635, 0.000908, -0.8477, 0.966424, -0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, -0.005226, 0.049726, 0.039939, -0.225265, -0.023676, 0.04924, 0.008635, 0.000908, -0.42, 0.966424, -0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <0, -0.005226, 0.049726, 0.015628, -0.088147, -0.009265, 0.04924, 0.008635, 0.000908, -0.807761, 0.741159, -0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0, -0.005226, 0.049726, 0.015628, -0.088147, -0.009265, 0.04924, 0.008635, 0.000908, -0.380061, 0.741159, -0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.8477, 0.81, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.42, 0.81, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <0, 0, 0.068, 0, -0.36, 0, 0.068, 0, 0, -0.8477, 0.425, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.068, 0, -0.36, 0, 0.068, 0, 0, -0.42, 0.425, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <0, 0, -0.065, 0.156, 0, 0, 0, -0.065, 0, -0.8477, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.065, 0.156, 0, 0, 0, -0.065, 0, -0.42, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+// bone short/short_man/l_heel
+object { Limb matrix <0, 0, -0.005, -0.026, -0.065, 0, -0.004642, 0.001857, 0, -0.42, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+// bone short/short_man/l_toe
+object { Limb matrix <0, 0, -0.005, 0.113, -0.065, 0, -0.002493, -0.004334, 0, -0.42, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
-object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.8477, 0.81, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.42, 0.81, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf
-object { Limb matrix <0, 0, 0.068, 0, -0.36, 0, 0.068, 0, 0, -0.8477, 0.425, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.068, 0, -0.36, 0, 0.068, 0, 0, -0.42, 0.425, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_foot
-object { Foot matrix <0, 0, -0.065, 0.156, 0, 0, 0, -0.065, 0, -0.8477, 0.065, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.065, 0.156, 0, 0, 0, -0.065, 0, -0.42, 0.065, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+// bone short/short_man/r_heel
+object { Limb matrix <0, 0, -0.005, -0.026, -0.065, 0, -0.004642, 0.001857, 0, -0.42, 0.065, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+// bone short/short_man/r_toe
+object { Limb matrix <0, 0, -0.005, 0.113, -0.065, 0, -0.002493, -0.004334, 0, -0.42, 0.065, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }

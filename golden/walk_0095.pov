@@ -12,134 +12,158 @@ light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.1, 1.06, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.101057, 1.06, 1.31572> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <-0.104652, 0, -0.104652, -0.00485, 0.419944, 0.00485, 0.104638, 0.002417, -0.104638, 1.1, 1.23, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.104652, 0, -0.104652, -0.00485, 0.419944, 0.00485, 0.104638, 0.002417, -0.104638, 1.101057, 1.23, 1.31572> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <-0.021789, -0.0003, -0.033543, 0.002547, 0.099935, -0.002547, 0.033529, -0.001409, -0.021768, 1.09515, 1.649944, 1.20485> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.021789, -0.0003, -0.033543, 0.002547, 0.099935, -0.002547, 0.033529, -0.001409, -0.021768, 1.096207, 1.649944, 1.320571> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <-0.044668, -0.000614, -0.068763, 0.006367, 0.249838, -0.006367, 0.068734, -0.002889, -0.044624, 1.097697, 1.749879, 1.202303> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.044668, -0.000614, -0.068763, 0.006367, 0.249838, -0.006367, 0.068734, -0.002889, -0.044624, 1.098754, 1.749879, 1.318024> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.176268, 1.875512, 1.184724> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.177325, 1.875512, 1.300445> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.144673, 1.875077, 1.136087> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.145731, 1.875077, 1.251807> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <0.031639, 0.004115, 0.031734, 0.025899, -0.33853, 0.018079, 0.031816, 0.000735, -0.031816, 1.221534, 1.60495, 1.330196> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.031639, 0.004115, 0.031734, 0.025899, -0.33853, 0.018079, 0.031816, 0.000735, -0.031816, 1.222592, 1.60495, 1.445916> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <0.025311, 0.003292, 0.025387, 0.059336, -0.293314, -0.021122, 0.02459, 0.006803, -0.025398, 1.247433, 1.26642, 1.348274> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.025311, 0.003292, 0.025387, 0.059336, -0.293314, -0.021122, 0.02459, 0.006803, -0.025398, 1.248491, 1.26642, 1.463995> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <0.02953, 0.003841, 0.029618, 0.021757, -0.107548, -0.007745, 0.028688, 0.007937, -0.029631, 1.306769, 0.973106, 1.327153> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.02953, 0.003841, 0.029618, 0.021757, -0.107548, -0.007745, 0.028688, 0.007937, -0.029631, 1.307827, 0.973106, 1.442873> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0.031734, -0.004115, 0.031639, -0.018079, -0.33853, -0.025899, 0.031816, 0.000735, -0.031816, 0.969804, 1.60495, 1.078466> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.031734, -0.004115, 0.031639, -0.018079, -0.33853, -0.025899, 0.031816, 0.000735, -0.031816, 0.970862, 1.60495, 1.194186> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0.025387, -0.003292, 0.025311, 0.021122, -0.293314, -0.059336, 0.025398, 0.006803, -0.02459, 0.951726, 1.26642, 1.052567> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.025387, -0.003292, 0.025311, 0.021122, -0.293314, -0.059336, 0.025398, 0.006803, -0.02459, 0.952783, 1.26642, 1.168287> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0.029618, -0.003841, 0.02953, 0.007745, -0.107548, -0.021757, 0.029631, 0.007937, -0.028688, 0.972847, 0.973106, 0.993231> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.029618, -0.003841, 0.02953, 0.007745, -0.107548, -0.021757, 0.029631, 0.007937, -0.028688, 0.973905, 0.973106, 1.108951> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
-object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.167175, 1.06, 1.267175> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.168233, 1.06, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
-object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.167175, 0.56, 1.267175> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.168233, 0.56, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_foot
-object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.167175, 0.085, 1.267175> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.168233, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+// bone tall/tall_man/l_heel
+object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.168233, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+// bone tall/tall_man/l_toe
+object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.168233, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.032825, 1.06, 1.132825> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.033882, 1.06, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.032825, 0.56, 1.132825> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.033882, 0.56, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.032825, 0.085, 1.132825> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.033882, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+// bone tall/tall_man/r_heel
+object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.033882, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+// bone tall/tall_man/r_toe
+object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.033882, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
-object { Pelvis matrix <-0.107246, 0, -0.08999, 0, 0.15, 0, 0.08999, 0, -0.107246, 0.6, 0.935, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <-0.107246, 0, -0.08999, 0, 0.15, 0, 0.08999, 0, -0.107246, 0.599342, 0.935, -0.685802> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
-object { Torso matrix <-0.118574, 0.008112, -0.099496, 0.014433, 0.359507, 0.012111, 0.099632, 0, -0.118737, 0.6, 1.085, -0.8> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.118574, 0.008112, -0.099496, 0.014433, 0.359507, 0.012111, 0.099632, 0, -0.118737, 0.599342, 1.085, -0.685802> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/neck
-object { Limb matrix <-0.037286, -0.001562, -0.025146, -0.002139, 0.079951, -0.001795, 0.025166, -0.000164, -0.037305, 0.614433, 1.444507, -0.787889> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.037286, -0.001562, -0.025146, -0.002139, 0.079951, -0.001795, 0.025166, -0.000164, -0.037305, 0.613775, 1.444507, -0.673691> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/skull
-object { Skull matrix <-0.072133, -0.00343, -0.046701, -0.007149, 0.229815, -0.005834, 0.046751, -0.000378, -0.072182, 0.612294, 1.524458, -0.789684> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Skull matrix <-0.072133, -0.00343, -0.046701, -0.007149, 0.229815, -0.005834, 0.046751, -0.000378, -0.072182, 0.611637, 1.524458, -0.675486> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/hair
-object { Hair matrix <-0.072133, -0.00343, -0.046701, -0.007149, 0.229815, -0.005834, 0.046751, -0.000378, -0.072182, 0.612294, 1.524458, -0.789684> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
+object { Hair matrix <-0.072133, -0.00343, -0.046701, -0.007149, 0.229815, -0.005834, 0.046751, -0.000378, -0.072182, 0.611637, 1.524458, -0.675486> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby_head/jaw
-object { Jaw matrix <-0.053681, -0.002552, -0.034754, 0.041254, -0.068262, -0.058706, -0.022442, -0.046298, 0.038063, 0.604216, 1.609433, -0.783447> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Jaw matrix <-0.053681, -0.002552, -0.034754, 0.041254, -0.068262, -0.058706, -0.022442, -0.046298, 0.038063, 0.603558, 1.609433, -0.669249> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/mouth
-object { Mouth matrix <-0.025163, -0.001196, -0.016291, -0.001088, 0.034972, -0.000888, 0.016308, -0.000132, -0.02518, 0.632795, 1.56425, -0.824272> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
+object { Mouth matrix <-0.025163, -0.001196, -0.016291, -0.001088, 0.034972, -0.000888, 0.016308, -0.000132, -0.02518, 0.632138, 1.56425, -0.710074> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
 // bone bobby/bobby_head/nose
-object { Nose matrix <-0.014259, -0.000678, -0.009232, 0.014507, -0.012105, -0.021518, -0.003393, -0.015392, 0.006371, 0.653607, 1.629013, -0.861172> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
+object { Nose matrix <-0.014259, -0.000678, -0.009232, 0.014507, -0.012105, -0.021518, -0.003393, -0.015392, 0.006371, 0.652949, 1.629013, -0.746974> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_eye
-object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.00007, -0.013429, 0.000497, -0.015987, 0.000406, 0.674001, 1.65327, -0.837367> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.00007, -0.013429, 0.000497, -0.015987, 0.000406, 0.673343, 1.65327, -0.723169> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/l_pupil
-object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.00028, -0.008993, 0.000228, 0.682699, 1.6532, -0.850797> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.00028, -0.008993, 0.000228, 0.682041, 1.6532, -0.736599> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/r_eye
-object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.00007, -0.013429, 0.000497, -0.015987, 0.000406, 0.621998, 1.650798, -0.871036> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.00007, -0.013429, 0.000497, -0.015987, 0.000406, 0.62134, 1.650798, -0.756838> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/r_pupil
-object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.00028, -0.008993, 0.000228, 0.630695, 1.650727, -0.884465> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.00028, -0.008993, 0.000228, 0.630038, 1.650727, -0.770267> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/l_lid
-object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008422, 0.009172, -0.013682, 0.005526, -0.016049, -0.007357, 0.674001, 1.65327, -0.837367> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008422, 0.009172, -0.013682, 0.005526, -0.016049, -0.007357, 0.673343, 1.65327, -0.723169> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_lid
-object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008422, 0.009172, -0.013682, 0.005526, -0.016049, -0.007357, 0.621998, 1.650798, -0.871036> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008422, 0.009172, -0.013682, 0.005526, -0.016049, -0.007357, 0.62134, 1.650798, -0.756838> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_brow
-object { Brow matrix <-0.001644, 0.00627, 0.000481, 0.024076, 0.004389, 0.025102, 0.004429, 0.001508, -0.004512, 0.663702, 1.682528, -0.854914> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <-0.001644, 0.00627, 0.000481, 0.024076, 0.004389, 0.025102, 0.004429, 0.001508, -0.004512, 0.663044, 1.682528, -0.740716> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/r_brow
-object { Brow matrix <0.000188, -0.006339, -0.001424, -0.03296, 0.001677, -0.011825, 0.002206, 0.001402, -0.005951, 0.640217, 1.681412, -0.870119> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <0.000188, -0.006339, -0.001424, -0.03296, 0.001677, -0.011825, 0.002206, 0.001402, -0.005951, 0.639559, 1.681412, -0.755921> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/l_ear
-object { Ear matrix <-0.018368, 0.002191, -0.011908, 0.004298, 0.049751, 0.002523, 0.011959, -0.000097, -0.018465, 0.674516, 1.617779, -0.737958> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <-0.018368, 0.002191, -0.011908, 0.004298, 0.049751, 0.002523, 0.011959, -0.000097, -0.018465, 0.673859, 1.617779, -0.62376> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_ear
-object { Ear matrix <-0.018178, -0.003928, -0.011753, -0.007376, 0.049196, -0.005035, 0.011959, -0.000097, -0.018465, 0.533605, 1.61108, -0.829189> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <-0.018178, -0.003928, -0.011753, -0.007376, 0.049196, -0.005035, 0.011959, -0.000097, -0.018465, 0.532947, 1.61108, -0.714991> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_upperarm
-object { Limb matrix <0.038279, 0.001745, 0.03212, 0.007753, -0.289823, 0.006506, 0.032139, 0, -0.038302, 0.754353, 1.394879, -0.670482> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.038279, 0.001745, 0.03212, 0.007753, -0.289823, 0.006506, 0.032139, 0, -0.038302, 0.753696, 1.394879, -0.556284> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/l_forearm
-object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035866, -0.255894, -0.028842, 0.025135, 0.006942, -0.030332, 0.762106, 1.105056, -0.663977> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035866, -0.255894, -0.028842, 0.025135, 0.006942, -0.030332, 0.761449, 1.105056, -0.549779> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_hand
-object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013795, -0.098421, -0.011093, 0.028277, 0.007809, -0.034124, 0.797973, 0.849162, -0.692818> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013795, -0.098421, -0.011093, 0.028277, 0.007809, -0.034124, 0.797315, 0.849162, -0.578621> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <-0.011836, -0.047553, -0.009932, -0.155835, 0.086561, -0.228741, 0.040472, -0.003999, -0.029086, 0.471305, 1.414244, -0.907988> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.011836, -0.047553, -0.009932, -0.155835, 0.086561, -0.228741, 0.040472, -0.003999, -0.029086, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <-0.01805, -0.015075, -0.032356, -0.015247, 0.238423, -0.102576, 0.035619, -0.005224, -0.017437, 0.315471, 1.500805, -1.136729> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.01805, -0.015075, -0.032356, -0.015247, 0.238423, -0.102576, 0.035619, -0.005224, -0.017437, 0.314813, 1.500805, -1.022531> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <-0.019506, -0.024072, -0.032635, -0.013848, 0.083473, -0.053296, 0.040071, -0.005877, -0.019616, 0.300223, 1.739228, -1.239305> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.019506, -0.024072, -0.032635, -0.013848, 0.083473, -0.053296, 0.040071, -0.005877, -0.019616, 0.299566, 1.739228, -1.125107> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
-object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.665114, 0.935, -0.745363> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.664456, 0.935, -0.631165> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf
-object { Limb matrix <0.044431, 0, 0.037282, 0, -0.42, 0, 0.037282, 0, -0.044431, 0.665114, 0.495, -0.745363> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.044431, 0, 0.037282, 0, -0.42, 0, 0.037282, 0, -0.044431, 0.664456, 0.495, -0.631165> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_foot
-object { Foot matrix <-0.057453, 0, -0.048209, 0.115702, 0, -0.137888, 0, -0.075, 0, 0.665114, 0.075, -0.745363> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <-0.057453, 0, -0.048209, 0.115702, 0, -0.137888, 0, -0.075, 0, 0.664456, 0.075, -0.631165> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+// bone bobby/bobby/l_heel
+object { Limb matrix <-0.00383, 0, -0.003214, -0.019284, -0.075, 0.022981, -0.002984, 0.001857, 0.003556, 0.664456, 0.075, -0.631165> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+// bone bobby/bobby/l_toe
+object { Limb matrix <-0.00383, 0, -0.003214, 0.083562, -0.075, -0.099586, -0.001606, -0.004331, 0.001914, 0.664456, 0.075, -0.631165> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_thigh
-object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.534886, 0.935, -0.854637> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.534229, 0.935, -0.740439> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_calf
-object { Limb matrix <0.044431, 0, 0.037282, 0, -0.42, 0, 0.037282, 0, -0.044431, 0.534886, 0.495, -0.854637> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.044431, 0, 0.037282, 0, -0.42, 0, 0.037282, 0, -0.044431, 0.534229, 0.495, -0.740439> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_foot
-object { Foot matrix <-0.057453, 0, -0.048209, 0.115702, 0, -0.137888, 0, -0.075, 0, 0.534886, 0.075, -0.854637> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <-0.057453, 0, -0.048209, 0.115702, 0, -0.137888, 0, -0.075, 0, 0.534229, 0.075, -0.740439> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+// bone bobby/bobby/r_heel
+object { Limb matrix <-0.00383, 0, -0.003214, -0.019284, -0.075, 0.022981, -0.002984, 0.001857, 0.003556, 0.534229, 0.075, -0.740439> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+// bone bobby/bobby/r_toe
+object { Limb matrix <-0.00383, 0, -0.003214, 0.083562, -0.075, -0.099586, -0.001606, -0.004331, 0.001914, 0.534229, 0.075, -0.740439> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/pelvis
-object { Pelvis matrix <-0.129904, 0, -0.075, 0, 0.13, 0, 0.075, 0, -0.129904, 2, 0.81, 0> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Pelvis matrix <-0.129904, 0, -0.075, 0, 0.13, 0, 0.075, 0, -0.129904, 2.004646, 0.81, 0.540152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <-0.160215, 0, -0.0925, -0.001576, 0.319984, 0.002729, 0.092496, 0.001822, -0.160207, 2, 0.94, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <-0.160215, 0, -0.0925, -0.000082, 0.32, 0.000143, 0.0925, 0.000095, -0.160215, 2.004646, 0.94, 0.540152> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <-0.049258, -0.000066, -0.024468, -0.000579, 0.059989, 0.001003, 0.024462, 0.00106, -0.049249, 1.998424, 1.259984, 0.002729> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.042503, -0.000373, -0.034905, 0.001246, 0.059948, -0.002158, 0.034889, -0.002253, -0.042458, 2.004563, 1.26, 0.540295> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <-0.085082, -0.000115, -0.042262, -0.002269, 0.234956, 0.00393, 0.042252, 0.001831, -0.085067, 1.997845, 1.319973, 0.003732> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.073414, -0.000645, -0.060291, 0.00488, 0.234797, -0.008452, 0.060262, -0.003892, -0.073337, 2.005809, 1.319948, 0.538137> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <-0.012538, -0.000017, -0.006228, 0.006227, 0.00027, -0.012536, 0.000135, -0.013997, -0.000234, 2.063597, 1.442572, -0.052545> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.086612, 1.437715, 0.492062> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <-0.012538, -0.000017, -0.006228, 0.006227, 0.00027, -0.012536, 0.000135, -0.013997, -0.000234, 2.002697, 1.44249, -0.082796> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.034063, 1.437254, 0.448906> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <0.051566, 0.007054, 0.029852, 0.027746, -0.258184, 0.013083, 0.029999, 0.000591, -0.051959, 2.184792, 1.224986, 0.109931> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.051672, 0.006313, 0.029836, 0.023757, -0.258557, 0.013562, 0.03, 0.000031, -0.051962, 2.190768, 1.225, 0.647779> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <0.042972, 0.005879, 0.024877, 0.04414, -0.22453, -0.023189, 0.023692, 0.009107, -0.043078, 2.212538, 0.966802, 0.123014> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.04306, 0.005261, 0.024864, 0.040666, -0.225228, -0.022773, 0.023827, 0.00866, -0.043096, 2.214524, 0.966443, 0.661342> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <0.042972, 0.005879, 0.024877, 0.017272, -0.08786, -0.009074, 0.023692, 0.009107, -0.043078, 2.256678, 0.742272, 0.099825> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.04306, 0.005261, 0.024864, 0.015913, -0.088133, -0.008911, 0.023827, 0.00866, -0.043096, 2.25519, 0.741215, 0.638568> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <0.051636, -0.007054, 0.029732, -0.025203, -0.258184, -0.017487, 0.029999, 0.000591, -0.051959, 1.812401, 1.224986, -0.105069> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.051675, -0.006313, 0.029831, -0.023624, -0.258557, -0.013793, 0.03, 0.000031, -0.051962, 1.818377, 1.225, 0.432779> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <0.04303, -0.005879, 0.024776, -0.001988, -0.22453, -0.049821, 0.025461, 0.009107, -0.042057, 1.787198, 0.966802, -0.122556> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.043062, -0.005261, 0.024859, -0.000611, -0.225228, -0.046604, 0.025409, 0.00866, -0.042183, 1.794753, 0.966443, 0.418987> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <0.04303, -0.005879, 0.024776, -0.000778, -0.08786, -0.019495, 0.025461, 0.009107, -0.042057, 1.78521, 0.742272, -0.172377> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.043062, -0.005261, 0.024859, -0.000239, -0.088133, -0.018236, 0.025409, 0.00866, -0.042183, 1.794142, 0.741215, 0.372382> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 2.069282, 0.81, 0.04> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 2.073928, 0.81, 0.580152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 2.069282, 0.425, 0.04> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 2.073928, 0.425, 0.580152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 2.069282, 0.065, 0.04> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 2.073928, 0.065, 0.580152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+// bone short/short_man/l_heel
+object { Limb matrix <-0.00433, 0, -0.0025, -0.013, -0.065, 0.022517, -0.002321, 0.001857, 0.00402, 2.073928, 0.065, 0.580152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+// bone short/short_man/l_toe
+object { Limb matrix <-0.00433, 0, -0.0025, 0.0565, -0.065, -0.097861, -0.001247, -0.004334, 0.002159, 2.073928, 0.065, 0.580152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
-object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 1.930718, 0.81, -0.04> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 1.935363, 0.81, 0.500152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf
-object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 1.930718, 0.425, -0.04> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 1.935363, 0.425, 0.500152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_foot
-object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 1.930718, 0.065, -0.04> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 1.935363, 0.065, 0.500152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+// bone short/short_man/r_heel
+object { Limb matrix <-0.00433, 0, -0.0025, -0.013, -0.065, 0.022517, -0.002321, 0.001857, 0.00402, 1.935363, 0.065, 0.500152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+// bone short/short_man/r_toe
+object { Limb matrix <-0.00433, 0, -0.0025, 0.0565, -0.065, -0.097861, -0.001247, -0.004334, 0.002159, 1.935363, 0.065, 0.500152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }

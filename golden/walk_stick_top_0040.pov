@@ -5,206 +5,242 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 background { color rgb <0.62, 0.75, 0.9> }
-camera { orthographic location <-0.252667, 14.79515, -0.06896> sky <0, 0, 1> right x*5.693893 up y*4.27042 look_at <-0.252667, 1.037881, -0.06896> }
-light_source { <-0.252667, 14.79515, -0.06896> color rgb <0.6, 0.6, 0.6> }
+camera { orthographic location <-0.138072, 14.35373, 0.124466> sky <0, 0, 1> right x*5.493241 up y*4.11993 look_at <-0.138072, 1.016584, 0.124466> }
+light_source { <-0.138072, 14.35373, 0.124466> color rgb <0.6, 0.6, 0.6> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-cylinder { <-0.710811, 1.008244, 1.2>, <-0.710811, 1.178244, 1.2>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.710811, 1.008244, 1.2>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.560913, 1.008431, 1.2>, <-0.560913, 1.178431, 1.2>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.560913, 1.008431, 1.2>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/spine
-cylinder { <-0.710811, 1.178244, 1.2>, <-0.681573, 1.597221, 1.198133>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.710811, 1.178244, 1.2>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.560913, 1.178431, 1.2>, <-0.531616, 1.597408, 1.2>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.560913, 1.178431, 1.2>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/neck
-cylinder { <-0.681573, 1.597221, 1.198133>, <-0.681577, 1.697218, 1.197308>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.681573, 1.597221, 1.198133>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.531616, 1.597408, 1.2>, <-0.5316, 1.697407, 1.199529>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.531616, 1.597408, 1.2>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/head
-cylinder { <-0.681577, 1.697218, 1.197308>, <-0.681587, 1.947209, 1.195245>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.681577, 1.697218, 1.197308>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.5316, 1.697407, 1.199529>, <-0.53156, 1.947404, 1.19835>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.5316, 1.697407, 1.199529>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_eye
-cylinder { <-0.610686, 1.825458, 1.225505>, <-0.598686, 1.825459, 1.225548>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.610686, 1.825458, 1.225505>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.460575, 1.825531, 1.227913>, <-0.448575, 1.825529, 1.227911>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.460575, 1.825531, 1.227913>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_eye
-cylinder { <-0.610479, 1.824979, 1.167507>, <-0.598479, 1.82498, 1.16755>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.610479, 1.824979, 1.167507>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.460584, 1.825257, 1.169914>, <-0.448584, 1.825255, 1.169912>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.460584, 1.825257, 1.169914>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_upperarm
-cylinder { <-0.694366, 1.553797, 1.376065>, <-0.881412, 1.270165, 1.388969>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.694366, 1.553797, 1.376065>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.546754, 1.553356, 1.377593>, <-0.733979, 1.269706, 1.38703>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.546754, 1.553356, 1.377593>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_forearm
-cylinder { <-0.881412, 1.270165, 1.388969>, <-1.000519, 0.995264, 1.404553>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.881412, 1.270165, 1.388969>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.733979, 1.269706, 1.38703>, <-0.853305, 0.994767, 1.400073>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.733979, 1.269706, 1.38703>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_hand
-cylinder { <-1.000519, 0.995264, 1.404553>, <-1.044192, 0.894466, 1.410267>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-1.000519, 0.995264, 1.404553>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.853305, 0.994767, 1.400073>, <-0.897058, 0.893957, 1.404855>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.853305, 0.994767, 1.400073>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_upperarm
-cylinder { <-0.675045, 1.550865, 1.020602>, <-0.584649, 1.223437, 1.005787>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.675045, 1.550865, 1.020602>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.522755, 1.551678, 1.022407>, <-0.432201, 1.224292, 1.007625>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.522755, 1.551678, 1.022407>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_forearm
-cylinder { <-0.584649, 1.223437, 1.005787>, <-0.338551, 1.051915, 1.009794>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.584649, 1.223437, 1.005787>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.432201, 1.224292, 1.007625>, <-0.186193, 1.052724, 1.014265>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.432201, 1.224292, 1.007625>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_hand
-cylinder { <-0.338551, 1.051915, 1.009794>, <-0.248315, 0.989024, 1.011263>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.338551, 1.051915, 1.009794>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.186193, 1.052724, 1.014265>, <-0.09599, 0.989816, 1.0167>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.186193, 1.052724, 1.014265>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_thigh
-cylinder { <-0.704758, 1.008244, 1.294807>, <-0.544441, 0.534753, 1.284571>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.704758, 1.008244, 1.294807>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.560913, 1.008431, 1.295>, <-0.343663, 0.558095, 1.295>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.560913, 1.008431, 1.295>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_calf
-cylinder { <-0.544441, 0.534753, 1.284571>, <-0.39214, 0.084937, 1.274847>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.544441, 0.534753, 1.284571>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.343663, 0.558095, 1.295>, <-0.27293, 0.088391, 1.295>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.343663, 0.558095, 1.295>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/l_foot
-cylinder { <-0.39214, 0.084937, 1.274847>, <-0.189107, 0.099956, 1.261883>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.39214, 0.084937, 1.274847>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.27293, 0.088391, 1.295>, <-0.070807, 0.115999, 1.295>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.27293, 0.088391, 1.295>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+// bone tall/tall_man/l_heel
+cylinder { <-0.27293, 0.088391, 1.295>, <-0.295114, -0.000428, 1.295>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.27293, 0.088391, 1.295>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+// bone tall/tall_man/l_toe
+cylinder { <-0.27293, 0.088391, 1.295>, <-0.115779, 0.024067, 1.295>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.27293, 0.088391, 1.295>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_thigh
-cylinder { <-0.716864, 1.008244, 1.105193>, <-0.900193, 0.543214, 1.116898>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.716864, 1.008244, 1.105193>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.560913, 1.008431, 1.105>, <-0.581779, 0.508866, 1.105>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.560913, 1.008431, 1.105>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_calf
-cylinder { <-0.900193, 0.543214, 1.116898>, <-1.171334, 0.153589, 1.134211>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.900193, 0.543214, 1.116898>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.581779, 0.508866, 1.105>, <-0.893965, 0.150865, 1.105>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.581779, 0.508866, 1.105>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone tall/tall_man/r_foot
-cylinder { <-1.171334, 0.153589, 1.134211>, <-0.977471, 0.091302, 1.121833>, 0.025515 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
-sphere { <-1.171334, 0.153589, 1.134211>, 0.051029 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.893965, 0.150865, 1.105>, <-0.722599, 0.040188, 1.105>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.893965, 0.150865, 1.105>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+// bone tall/tall_man/r_heel
+cylinder { <-0.893965, 0.150865, 1.105>, <-0.968642, 0.097909, 1.105>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.893965, 0.150865, 1.105>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+// bone tall/tall_man/r_toe
+cylinder { <-0.893965, 0.150865, 1.105>, <-0.816596, -0.00029, 1.105>, 0.024674 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.893965, 0.150865, 1.105>, 0.049349 pigment { color rgb <0.9, 0.2, 0.15> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/pelvis
-cylinder { <-0.827667, 0.925667, -0.8>, <-0.827667, 1.075667, -0.8>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.827667, 0.925667, -0.8>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.723942, 0.9185, -0.8>, <-0.723942, 1.0685, -0.8>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.723942, 0.9185, -0.8>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/spine
-cylinder { <-0.827667, 1.075667, -0.8>, <-0.802568, 1.43479, -0.800827>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.827667, 1.075667, -0.8>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.723942, 1.0685, -0.8>, <-0.69883, 1.427623, -0.8>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.723942, 1.0685, -0.8>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/neck
-cylinder { <-0.802568, 1.43479, -0.800827>, <-0.802569, 1.514789, -0.801155>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.802568, 1.43479, -0.800827>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.69883, 1.427623, -0.8>, <-0.698827, 1.507623, -0.800188>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.69883, 1.427623, -0.8>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/skull
-cylinder { <-0.802569, 1.514789, -0.801155>, <-0.802573, 1.744787, -0.802099>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.802569, 1.514789, -0.801155>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.698827, 1.507623, -0.800188>, <-0.698818, 1.737622, -0.800727>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.698827, 1.507623, -0.800188>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/hair
-cylinder { <-0.802569, 1.514789, -0.801155>, <-0.802573, 1.744787, -0.802099>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.802569, 1.514789, -0.801155>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.698827, 1.507623, -0.800188>, <-0.698818, 1.737622, -0.800727>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.698827, 1.507623, -0.800188>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/jaw
-cylinder { <-0.812548, 1.599791, -0.800828>, <-0.740711, 1.531773, -0.805415>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.812548, 1.599791, -0.800828>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.7088, 1.592625, -0.799705>, <-0.63697, 1.52461, -0.804456>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.7088, 1.592625, -0.799705>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/mouth
-cylinder { <-0.762661, 1.554778, -0.804022>, <-0.762662, 1.589778, -0.804166>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.762661, 1.554778, -0.804022>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.658918, 1.547615, -0.80301>, <-0.658917, 1.582615, -0.803092>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.658918, 1.547615, -0.80301>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/nose
-cylinder { <-0.720758, 1.619767, -0.807128>, <-0.694817, 1.60776, -0.808835>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.720758, 1.619767, -0.807128>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.617014, 1.612606, -0.806027>, <-0.591075, 1.600601, -0.807772>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.617014, 1.612606, -0.806027>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/l_eye
-cylinder { <-0.727643, 1.642896, -0.775685>, <-0.711679, 1.642892, -0.776766>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.727643, 1.642896, -0.775685>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.623877, 1.63568, -0.774539>, <-0.607915, 1.635677, -0.77563>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.623877, 1.63568, -0.774539>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/l_pupil
-cylinder { <-0.711679, 1.642892, -0.776766>, <-0.708686, 1.642891, -0.776969>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.711679, 1.642892, -0.776766>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.607915, 1.635677, -0.77563>, <-0.604922, 1.635677, -0.775835>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.607915, 1.635677, -0.77563>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/r_eye
-cylinder { <-0.731833, 1.642642, -0.837543>, <-0.71587, 1.642638, -0.838624>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.731833, 1.642642, -0.837543>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.628106, 1.635536, -0.836394>, <-0.612143, 1.635532, -0.837486>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.628106, 1.635536, -0.836394>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/r_pupil
-cylinder { <-0.71587, 1.642638, -0.838624>, <-0.712876, 1.642637, -0.838827>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.71587, 1.642638, -0.838624>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.612143, 1.635532, -0.837486>, <-0.60915, 1.635532, -0.83769>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.612143, 1.635532, -0.837486>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/l_lid
-cylinder { <-0.727643, 1.642896, -0.775685>, <-0.711658, 1.652141, -0.776806>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.727643, 1.642896, -0.775685>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.623877, 1.63568, -0.774539>, <-0.607893, 1.644927, -0.775653>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.623877, 1.63568, -0.774539>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/r_lid
-cylinder { <-0.731833, 1.642642, -0.837543>, <-0.715848, 1.651888, -0.838663>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.731833, 1.642642, -0.837543>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.628106, 1.635536, -0.836394>, <-0.612122, 1.644782, -0.837509>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.628106, 1.635536, -0.836394>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/l_brow
-cylinder { <-0.719813, 1.672824, -0.793377>, <-0.725497, 1.675965, -0.758927>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.719813, 1.672824, -0.793377>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.616057, 1.665639, -0.792183>, <-0.621719, 1.66872, -0.757724>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.616057, 1.665639, -0.792183>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/r_brow
-cylinder { <-0.721705, 1.672709, -0.821313>, <-0.731985, 1.675572, -0.854707>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.721705, 1.672709, -0.821313>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.617966, 1.665573, -0.820118>, <-0.628267, 1.668496, -0.8535>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.617966, 1.665573, -0.820118>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/l_ear
-cylinder { <-0.806871, 1.605135, -0.717041>, <-0.806401, 1.654676, -0.710302>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.806871, 1.605135, -0.717041>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.703071, 1.597821, -0.715912>, <-0.702594, 1.64735, -0.709086>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.703071, 1.597821, -0.715912>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby_head/r_ear
-cylinder { <-0.818225, 1.604447, -0.884656>, <-0.818696, 1.653931, -0.891801>, 0.025515 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.818225, 1.604447, -0.884656>, 0.051029 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.714529, 1.597428, -0.883521>, <-0.715002, 1.646925, -0.890579>, 0.024674 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.714529, 1.597428, -0.883521>, 0.049349 pigment { color rgb <0.1, 0.7, 0.25> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/l_upperarm
-cylinder { <-0.81012, 1.395646, -0.615798>, <-0.914732, 1.126116, -0.593213>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.81012, 1.395646, -0.615798>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.707822, 1.388154, -0.615105>, <-0.812613, 1.118589, -0.593808>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.707822, 1.388154, -0.615105>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/l_forearm
-cylinder { <-0.914732, 1.126116, -0.593213>, <-0.964998, 0.871993, -0.570967>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.914732, 1.126116, -0.593213>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.812613, 1.118589, -0.593808>, <-0.863056, 0.864429, -0.572401>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.812613, 1.118589, -0.593808>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/l_hand
-cylinder { <-0.964998, 0.871993, -0.570967>, <-0.984331, 0.774254, -0.562411>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.964998, 0.871993, -0.570967>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.863056, 0.864429, -0.572401>, <-0.882457, 0.766675, -0.564168>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.863056, 0.864429, -0.572401>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/r_upperarm
-cylinder { <-0.800593, 1.394128, -0.985672>, <-0.784507, 1.10553, -1.009167>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.800593, 1.394128, -0.985672>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.695418, 1.387287, -0.984895>, <-0.679156, 1.098729, -1.008772>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.695418, 1.387287, -0.984895>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/r_forearm
-cylinder { <-0.784507, 1.10553, -1.009167>, <-0.675307, 0.870124, -1.025271>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.784507, 1.10553, -1.009167>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.679156, 1.098729, -1.008772>, <-0.569839, 0.863348, -1.02444>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.679156, 1.098729, -1.008772>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/r_hand
-cylinder { <-0.675307, 0.870124, -1.025271>, <-0.633306, 0.779583, -1.031465>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.675307, 0.870124, -1.025271>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.569839, 0.863348, -1.02444>, <-0.527794, 0.772817, -1.030466>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.569839, 0.863348, -1.02444>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/l_thigh
-cylinder { <-0.824868, 0.925667, -0.715046>, <-0.768736, 0.489266, -0.716895>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.824868, 0.925667, -0.715046>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.723942, 0.9185, -0.715>, <-0.605542, 0.49473, -0.715>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.723942, 0.9185, -0.715>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/l_calf
-cylinder { <-0.768736, 0.489266, -0.716895>, <-0.715156, 0.072701, -0.71866>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.768736, 0.489266, -0.716895>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.605542, 0.49473, -0.715>, <-0.620609, 0.075, -0.715>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.605542, 0.49473, -0.715>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/l_foot
-cylinder { <-0.715156, 0.072701, -0.71866>, <-0.535254, 0.072701, -0.724586>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.715156, 0.072701, -0.71866>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.620609, 0.075, -0.715>, <-0.440609, 0.075, -0.715>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.620609, 0.075, -0.715>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+// bone bobby/bobby/l_heel
+cylinder { <-0.620609, 0.075, -0.715>, <-0.650609, 0, -0.715>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.620609, 0.075, -0.715>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+// bone bobby/bobby/l_toe
+cylinder { <-0.620609, 0.075, -0.715>, <-0.490609, 0, -0.715>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.620609, 0.075, -0.715>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/r_thigh
-cylinder { <-0.830465, 0.925667, -0.884954>, <-0.85348, 0.48627, -0.884196>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.830465, 0.925667, -0.884954>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.723942, 0.9185, -0.885>, <-0.718775, 0.47853, -0.885>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.723942, 0.9185, -0.885>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/r_calf
-cylinder { <-0.85348, 0.48627, -0.884196>, <-1.182756, 0.225771, -0.873349>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-0.85348, 0.48627, -0.884196>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-0.718775, 0.47853, -0.885>, <-1.00769, 0.173689, -0.885>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-0.718775, 0.47853, -0.885>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone bobby/bobby/r_foot
-cylinder { <-1.182756, 0.225771, -0.873349>, <-1.013703, 0.164207, -0.878918>, 0.025515 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
-sphere { <-1.182756, 0.225771, -0.873349>, 0.051029 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+cylinder { <-1.00769, 0.173689, -0.885>, <-0.853766, 0.080376, -0.885>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-1.00769, 0.173689, -0.885>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+// bone bobby/bobby/r_heel
+cylinder { <-1.00769, 0.173689, -0.885>, <-1.072224, 0.125106, -0.885>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-1.00769, 0.173689, -0.885>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+// bone bobby/bobby/r_toe
+cylinder { <-1.00769, 0.173689, -0.885>, <-0.935403, 0.042161, -0.885>, 0.024674 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
+sphere { <-1.00769, 0.173689, -0.885>, 0.049349 pigment { color rgb <0.15, 0.45, 0.9> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/pelvis
-cylinder { <0.952233, 0.801911, 0>, <0.952233, 0.931911, 0>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.952233, 0.801911, 0>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.177081, 0.7957, 0.130374>, <1.177081, 0.9257, 0.130374>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.177081, 0.7957, 0.130374>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/spine
-cylinder { <0.952233, 0.931911, 0>, <0.974543, 1.251132, 0.000735>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.952233, 0.931911, 0>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.177081, 0.9257, 0.130374>, <1.198557, 1.24492, 0.136462>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.177081, 0.9257, 0.130374>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/neck
-cylinder { <0.974543, 1.251132, 0.000735>, <0.974542, 1.311131, 0.000981>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.974543, 1.251132, 0.000735>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.198557, 1.24492, 0.136462>, <1.198521, 1.30492, 0.136598>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.198557, 1.24492, 0.136462>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/head
-cylinder { <0.974542, 1.311131, 0.000981>, <0.974539, 1.546129, 0.001945>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.974542, 1.311131, 0.000981>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.198521, 1.30492, 0.136598>, <1.198379, 1.53992, 0.137131>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.198521, 1.30492, 0.136598>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_eye
-cylinder { <1.056559, 1.431992, 0.035433>, <1.070559, 1.431992, 0.035425>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <1.056559, 1.431992, 0.035433>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.268062, 1.425837, 0.191954>, <1.28153, 1.425836, 0.195773>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.268062, 1.425837, 0.191954>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_eye
-cylinder { <1.056522, 1.432271, -0.032567>, <1.070522, 1.432271, -0.032574>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <1.056522, 1.432271, -0.032567>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.286613, 1.425996, 0.126533>, <1.300082, 1.425996, 0.130353>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.286613, 1.425996, 0.126533>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_upperarm
-cylinder { <0.977639, 1.215335, 0.215581>, <0.992207, 0.957004, 0.241128>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.977639, 1.215335, 0.215581>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.144537, 1.209502, 0.344494>, <1.151677, 0.951215, 0.373425>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.144537, 1.209502, 0.344494>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_forearm
-cylinder { <0.992207, 0.957004, 0.241128>, <1.088921, 0.749082, 0.258878>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.992207, 0.957004, 0.241128>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.151677, 0.951215, 0.373425>, <1.240114, 0.743322, 0.416543>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.151677, 0.951215, 0.373425>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_hand
-cylinder { <1.088921, 0.749082, 0.258878>, <1.126766, 0.667722, 0.265824>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <1.088921, 0.749082, 0.258878>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.240114, 0.743322, 0.416543>, <1.27472, 0.661972, 0.433416>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.240114, 0.743322, 0.416543>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_upperarm
-cylinder { <0.966567, 1.217099, -0.214272>, <0.872695, 0.975884, -0.238838>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.966567, 1.217099, -0.214272>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.247879, 1.21051, -0.072902>, <1.163765, 0.969256, -0.12108>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.247879, 1.21051, -0.072902>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_forearm
-cylinder { <0.872695, 0.975884, -0.238838>, <0.828154, 0.75148, -0.262479>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.872695, 0.975884, -0.238838>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.163765, 0.969256, -0.12108>, <1.126977, 0.744812, -0.155311>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.163765, 0.969256, -0.12108>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_hand
-cylinder { <0.828154, 0.75148, -0.262479>, <0.810724, 0.66367, -0.271731>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.828154, 0.75148, -0.262479>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.126977, 0.744812, -0.155311>, <1.112582, 0.656986, -0.168706>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.126977, 0.744812, -0.155311>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_thigh
-cylinder { <0.9496, 0.801911, 0.079957>, <0.900484, 0.42006, 0.078339>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.9496, 0.801911, 0.079957>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.155262, 0.7957, 0.207341>, <1.165874, 0.410858, 0.210349>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.155262, 0.7957, 0.207341>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_calf
-cylinder { <0.900484, 0.42006, 0.078339>, <0.854558, 0.063005, 0.076826>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.900484, 0.42006, 0.078339>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.165874, 0.410858, 0.210349>, <1.070265, 0.064846, 0.183245>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.165874, 0.410858, 0.210349>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/l_foot
-cylinder { <0.854558, 0.063005, 0.076826>, <1.010473, 0.063005, 0.081962>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.854558, 0.063005, 0.076826>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.070265, 0.064846, 0.183245>, <1.220351, 0.064846, 0.225793>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.070265, 0.064846, 0.183245>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+// bone short/short_man/l_heel
+cylinder { <1.070265, 0.064846, 0.183245>, <1.045251, -0.000154, 0.176154>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.070265, 0.064846, 0.183245>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+// bone short/short_man/l_toe
+cylinder { <1.070265, 0.064846, 0.183245>, <1.178981, -0.000154, 0.214065>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.070265, 0.064846, 0.183245>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_thigh
-cylinder { <0.954867, 0.801911, -0.079957>, <1.105217, 0.447517, -0.075004>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <0.954867, 0.801911, -0.079957>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.1989, 0.7957, 0.053407>, <1.402199, 0.473872, 0.11104>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.1989, 0.7957, 0.053407>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_calf
-cylinder { <1.105217, 0.447517, -0.075004>, <1.111497, 0.087572, -0.074797>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <1.105217, 0.447517, -0.075004>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.402199, 0.473872, 0.11104>, <1.261965, 0.1447, 0.071285>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.402199, 0.473872, 0.11104>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
 // bone short/short_man/r_foot
-cylinder { <1.111497, 0.087572, -0.074797>, <1.267032, 0.098454, -0.069674>, 0.025515 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
-sphere { <1.111497, 0.087572, -0.074797>, 0.051029 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+cylinder { <1.261965, 0.1447, 0.071285>, <1.411806, 0.135789, 0.113763>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.261965, 0.1447, 0.071285>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+// bone short/short_man/r_heel
+cylinder { <1.261965, 0.1447, 0.071285>, <1.23342, 0.081291, 0.063193>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.261965, 0.1447, 0.071285>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+// bone short/short_man/r_toe
+cylinder { <1.261965, 0.1447, 0.071285>, <1.366932, 0.073351, 0.101042>, 0.024674 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }
+sphere { <1.261965, 0.1447, 0.071285>, 0.049349 pigment { color rgb <0.95, 0.65, 0.1> } finish { ambient 1 diffuse 0 } }

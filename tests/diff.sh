@@ -121,7 +121,7 @@ expect_2 --tolerance -1 "$tmp/a" "$tmp/b"
 expect_2 "$tmp/a" "$tmp/b/walk_0001.pov"
 expect_2 "$tmp/a/walk_0001.pov" "$tmp/nothing.pov"
 grep -q "cannot read '$tmp/nothing.pov'" "$tmp/err" || fail "unreadable: $(cat "$tmp/err")"
-sed '0,/ matrix </s// matrix <x/' "$tmp/a/walk_0001.pov" >"$tmp/bad.pov"
+sed '0,/ matrix </s// matrix <x /' "$tmp/a/walk_0001.pov" >"$tmp/bad.pov"
 line=$(grep -n ' matrix <x' "$tmp/bad.pov" | cut -d: -f1)
 column=$(($(sed -n "${line}p" "$tmp/bad.pov" | sed 's/ matrix <x.*//' | wc -c) + 9))
 expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"

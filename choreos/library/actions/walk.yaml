@@ -1,41 +1,216 @@
 # One cycle of walking: two steps, 24 frames at natural timing (one second
 # at 24 fps). Frame 0 (and 24, the pose repeats) is the left heel striking
-# the floor: left leg forward, right leg behind, right arm forward, left arm
-# back. Legs: the stance leg stays straight and sweeps from -22 to +22
-# degrees at a steady rate while its foot stays flat (foot = -(thigh + calf));
-# the trailing foot rolls onto its toe and the knee bends 58 degrees to carry
-# it forward. The pelvis bobs down at double support (translate, at the
-# reference size: 0.15 m of pelvis, legs 0.86 m long), rolls 4 degrees with
-# the legs; the chest leans 4 degrees forward and counter-rolls. The arms
-# follow the thesis (section 4.1): the upper arm starts 30 degrees back,
-# swings forward for 12 frames and back for 12; the forearm holds 6 frames,
-# swings 35 degrees forward in 6, returns in 6 and holds 6.
-# Positive tilt swings a hanging limb backward; negative swings it forward.
-# advance: the stance foot travels 4 L sin(22) + 4 (0.085) sin(4) per cycle.
+# the floor, the right foot behind rolling on its toe: both feet are on the
+# floor for two frames of each step (double support), and one foot is on the
+# floor at every frame, so a path that follows the heels and toes carries
+# the figure smoothly. The legs are solved by inverse kinematics for bobby's
+# legs (tools/walk-legs.py writes them, a pose a frame): the stance foot
+# rolls over its heel (frames 0-2), stands flat (2-8) and rolls onto its toe
+# (8-14), its point on the floor fixed while the body goes 0.62 m a step at
+# the reference size, at a steady speed; the swing foot clears the floor.
+# The pelvis bobs down at heel strike (translate, at the reference size:
+# 0.15 m of pelvis, legs 0.86 m long); the chest leans 4 degrees forward and
+# counter-rolls. The arms follow the thesis (section 4.1): the upper arm
+# starts 30 degrees back, swings forward for 12 frames and back for 12; the
+# forearm holds 6 frames, swings 35 degrees forward in 6, returns in 6 and
+# holds 6. Positive tilt swings a hanging limb backward, and tips a foot's
+# toe down.
 action: walk
 class: biped
 reference: 0.15
 cyclic: true
-advance: [0, 0, 1.3124]
+advance: [0, 0, 1.24]
 bones:
-  pelvis:   # bob (translate, at reference size) and roll with the legs
-    - {roll: 4, translate: [0, -0.059, 0]}
-    - {roll: 2.83, translate: [0, -0.014, 0], frames: 3}
-    - {roll: 0, translate: [0, 0, 0], frames: 3}
-    - {roll: -2.83, translate: [0, -0.014, 0], frames: 3}
-    - {roll: -4, translate: [0, -0.059, 0], frames: 3}
-    - {roll: -2.83, translate: [0, -0.014, 0], frames: 3}
-    - {roll: 0, translate: [0, 0, 0], frames: 3}
-    - {roll: 2.83, translate: [0, -0.014, 0], frames: 3}
-    - {roll: 4, translate: [0, -0.059, 0], frames: 3}
+  pelvis:   # the bob, at the reference size
+    - {translate: [0, -0.04800, 0]}
+    - {translate: [0, -0.04519, 0], frames: 1}
+    - {translate: [0, -0.03750, 0], frames: 1}
+    - {translate: [0, -0.02700, 0], frames: 1}
+    - {translate: [0, -0.01650, 0], frames: 1}
+    - {translate: [0, -0.00881, 0], frames: 1}
+    - {translate: [0, -0.00600, 0], frames: 1}
+    - {translate: [0, -0.00881, 0], frames: 1}
+    - {translate: [0, -0.01650, 0], frames: 1}
+    - {translate: [0, -0.02700, 0], frames: 1}
+    - {translate: [0, -0.03750, 0], frames: 1}
+    - {translate: [0, -0.04519, 0], frames: 1}
+    - {translate: [0, -0.04800, 0], frames: 1}
+    - {translate: [0, -0.04519, 0], frames: 1}
+    - {translate: [0, -0.03750, 0], frames: 1}
+    - {translate: [0, -0.02700, 0], frames: 1}
+    - {translate: [0, -0.01650, 0], frames: 1}
+    - {translate: [0, -0.00881, 0], frames: 1}
+    - {translate: [0, -0.00600, 0], frames: 1}
+    - {translate: [0, -0.00881, 0], frames: 1}
+    - {translate: [0, -0.01650, 0], frames: 1}
+    - {translate: [0, -0.02700, 0], frames: 1}
+    - {translate: [0, -0.03750, 0], frames: 1}
+    - {translate: [0, -0.04519, 0], frames: 1}
+    - {translate: [0, -0.04800, 0], frames: 1}
+  l_thigh:
+    - {tilt: -23.810689}
+    - {tilt: -25.996417, frames: 1}
+    - {tilt: -23.438610, frames: 1}
+    - {tilt: -20.171380, frames: 1}
+    - {tilt: -15.610252, frames: 1}
+    - {tilt: -10.744808, frames: 1}
+    - {tilt: -6.615570, frames: 1}
+    - {tilt: -3.797672, frames: 1}
+    - {tilt: -1.641764, frames: 1}
+    - {tilt: -1.273460, frames: 1}
+    - {tilt: -2.240081, frames: 1}
+    - {tilt: -2.540613, frames: 1}
+    - {tilt: -1.143187, frames: 1}
+    - {tilt: 2.833623, frames: 1}
+    - {tilt: 10.567316, frames: 1}
+    - {tilt: 6.272945, frames: 1}
+    - {tilt: -0.672900, frames: 1}
+    - {tilt: -9.261629, frames: 1}
+    - {tilt: -18.392430, frames: 1}
+    - {tilt: -26.823706, frames: 1}
+    - {tilt: -33.288566, frames: 1}
+    - {tilt: -36.796849, frames: 1}
+    - {tilt: -36.843222, frames: 1}
+    - {tilt: -33.207150, frames: 1}
+    - {tilt: -23.810689, frames: 1}
+  l_calf:
+    - {tilt: 8.156383}
+    - {tilt: 18.318891, frames: 1}
+    - {tilt: 19.116933, frames: 1}
+    - {tilt: 19.724595, frames: 1}
+    - {tilt: 17.666141, frames: 1}
+    - {tilt: 14.890737, frames: 1}
+    - {tilt: 13.547678, frames: 1}
+    - {tilt: 14.890737, frames: 1}
+    - {tilt: 17.666141, frames: 1}
+    - {tilt: 23.888789, frames: 1}
+    - {tilt: 32.323882, frames: 1}
+    - {tilt: 38.781895, frames: 1}
+    - {tilt: 41.248199, frames: 1}
+    - {tilt: 38.378667, frames: 1}
+    - {tilt: 28.330106, frames: 1}
+    - {tilt: 35.683234, frames: 1}
+    - {tilt: 44.136447, frames: 1}
+    - {tilt: 51.859924, frames: 1}
+    - {tilt: 57.290149, frames: 1}
+    - {tilt: 59.260842, frames: 1}
+    - {tilt: 57.172607, frames: 1}
+    - {tilt: 51.069329, frames: 1}
+    - {tilt: 41.424309, frames: 1}
+    - {tilt: 28.503347, frames: 1}
+    - {tilt: 8.156383, frames: 1}
+  l_foot:
+    - {tilt: 1.654306}
+    - {tilt: 0.677527, frames: 1}
+    - {tilt: 4.321677, frames: 1}
+    - {tilt: 0.446786, frames: 1}
+    - {tilt: -2.055889, frames: 1}
+    - {tilt: -4.145929, frames: 1}
+    - {tilt: -6.932108, frames: 1}
+    - {tilt: -11.093065, frames: 1}
+    - {tilt: -16.024377, frames: 1}
+    - {tilt: -20.203786, frames: 1}
+    - {tilt: -21.083801, frames: 1}
+    - {tilt: -18.241283, frames: 1}
+    - {tilt: -13.105012, frames: 1}
+    - {tilt: -7.623832, frames: 1}
+    - {tilt: -2.897422, frames: 1}
+    - {tilt: -7.179766, frames: 1}
+    - {tilt: -12.238122, frames: 1}
+    - {tilt: -16.903663, frames: 1}
+    - {tilt: -20.172294, frames: 1}
+    - {tilt: -21.437136, frames: 1}
+    - {tilt: -20.609466, frames: 1}
+    - {tilt: -17.967112, frames: 1}
+    - {tilt: -13.806512, frames: 1}
+    - {tilt: -8.072610, frames: 1}
+    - {tilt: 1.654306, frames: 1}
+  r_thigh:
+    - {tilt: -1.143187}
+    - {tilt: 2.833623, frames: 1}
+    - {tilt: 10.567316, frames: 1}
+    - {tilt: 6.272945, frames: 1}
+    - {tilt: -0.672900, frames: 1}
+    - {tilt: -9.261629, frames: 1}
+    - {tilt: -18.392430, frames: 1}
+    - {tilt: -26.823706, frames: 1}
+    - {tilt: -33.288566, frames: 1}
+    - {tilt: -36.796849, frames: 1}
+    - {tilt: -36.843222, frames: 1}
+    - {tilt: -33.207150, frames: 1}
+    - {tilt: -23.810689, frames: 1}
+    - {tilt: -25.996417, frames: 1}
+    - {tilt: -23.438610, frames: 1}
+    - {tilt: -20.171380, frames: 1}
+    - {tilt: -15.610252, frames: 1}
+    - {tilt: -10.744808, frames: 1}
+    - {tilt: -6.615570, frames: 1}
+    - {tilt: -3.797672, frames: 1}
+    - {tilt: -1.641764, frames: 1}
+    - {tilt: -1.273460, frames: 1}
+    - {tilt: -2.240081, frames: 1}
+    - {tilt: -2.540613, frames: 1}
+    - {tilt: -1.143187, frames: 1}
+  r_calf:
+    - {tilt: 41.248199}
+    - {tilt: 38.378667, frames: 1}
+    - {tilt: 28.330106, frames: 1}
+    - {tilt: 35.683234, frames: 1}
+    - {tilt: 44.136447, frames: 1}
+    - {tilt: 51.859924, frames: 1}
+    - {tilt: 57.290149, frames: 1}
+    - {tilt: 59.260842, frames: 1}
+    - {tilt: 57.172607, frames: 1}
+    - {tilt: 51.069329, frames: 1}
+    - {tilt: 41.424309, frames: 1}
+    - {tilt: 28.503347, frames: 1}
+    - {tilt: 8.156383, frames: 1}
+    - {tilt: 18.318891, frames: 1}
+    - {tilt: 19.116933, frames: 1}
+    - {tilt: 19.724595, frames: 1}
+    - {tilt: 17.666141, frames: 1}
+    - {tilt: 14.890737, frames: 1}
+    - {tilt: 13.547678, frames: 1}
+    - {tilt: 14.890737, frames: 1}
+    - {tilt: 17.666141, frames: 1}
+    - {tilt: 23.888789, frames: 1}
+    - {tilt: 32.323882, frames: 1}
+    - {tilt: 38.781895, frames: 1}
+    - {tilt: 41.248199, frames: 1}
+  r_foot:
+    - {tilt: -13.105012}
+    - {tilt: -7.623832, frames: 1}
+    - {tilt: -2.897422, frames: 1}
+    - {tilt: -7.179766, frames: 1}
+    - {tilt: -12.238122, frames: 1}
+    - {tilt: -16.903663, frames: 1}
+    - {tilt: -20.172294, frames: 1}
+    - {tilt: -21.437136, frames: 1}
+    - {tilt: -20.609466, frames: 1}
+    - {tilt: -17.967112, frames: 1}
+    - {tilt: -13.806512, frames: 1}
+    - {tilt: -8.072610, frames: 1}
+    - {tilt: 1.654306, frames: 1}
+    - {tilt: 0.677527, frames: 1}
+    - {tilt: 4.321677, frames: 1}
+    - {tilt: 0.446786, frames: 1}
+    - {tilt: -2.055889, frames: 1}
+    - {tilt: -4.145929, frames: 1}
+    - {tilt: -6.932108, frames: 1}
+    - {tilt: -11.093065, frames: 1}
+    - {tilt: -16.024377, frames: 1}
+    - {tilt: -20.203786, frames: 1}
+    - {tilt: -21.083801, frames: 1}
+    - {tilt: -18.241283, frames: 1}
+    - {tilt: -13.105012, frames: 1}
   spine:   # leans forward, shoulders counter-roll
-    - {roll: -7, tilt: 4}
-    - {roll: 7, frames: 12, ease: 1}
-    - {roll: -7, frames: 12, ease: 1}
+    - {roll: -4, tilt: 4}
+    - {roll: 4, frames: 12, ease: 1}
+    - {roll: -4, frames: 12, ease: 1}
   neck:   # keeps the head level and looking ahead
-    - {roll: 3, tilt: -4}
-    - {roll: -3, frames: 12, ease: 1}
-    - {roll: 3, frames: 12, ease: 1}
+    - {roll: 4, tilt: -4}
+    - {roll: -4, frames: 12, ease: 1}
+    - {roll: 4, frames: 12, ease: 1}
   l_upperarm:   # back 30, forward to -20, back
     - {tilt: 30}
     - {tilt: -20, frames: 12, ease: 1}
@@ -54,49 +229,3 @@ bones:
     - {tilt: 0, frames: 6}
     - {hold: 12}
     - {tilt: -35, frames: 6}
-  l_thigh:   # stance 0-12 (straight, steady), push-off 12-14, swing 14-24
-    - {tilt: -22}
-    - {tilt: 22, frames: 12}
-    - {tilt: 21, frames: 2}
-    - {tilt: -6, frames: 3}
-    - {tilt: -23, frames: 3}
-    - {tilt: -22, frames: 4}
-  l_calf:
-    - {tilt: 0, hold: 12}
-    - {tilt: 30, frames: 2}
-    - {tilt: 58, frames: 3}
-    - {tilt: 22, frames: 3}
-    - {tilt: 3, frames: 2}
-    - {tilt: 0, frames: 2}
-  l_foot:   # flat on the floor 3-12, on its toe at 14
-    - {tilt: 16}
-    - {tilt: 11, frames: 3}
-    - {tilt: -22, frames: 9}
-    - {tilt: -11, frames: 2}
-    - {tilt: -42, frames: 3}
-    - {tilt: -3, frames: 3}
-    - {tilt: 13.5, frames: 2}
-    - {tilt: 16, frames: 2}
-  r_thigh:   # the left leg half a cycle (12 frames) later
-    - {tilt: 22}
-    - {tilt: 21, frames: 2}
-    - {tilt: -6, frames: 3}
-    - {tilt: -23, frames: 3}
-    - {tilt: -22, frames: 4}
-    - {tilt: 22, frames: 12}
-  r_calf:
-    - {tilt: 0}
-    - {tilt: 30, frames: 2}
-    - {tilt: 58, frames: 3}
-    - {tilt: 22, frames: 3}
-    - {tilt: 3, frames: 2}
-    - {tilt: 0, frames: 2, hold: 12}
-  r_foot:
-    - {tilt: -22}
-    - {tilt: -11, frames: 2}
-    - {tilt: -42, frames: 3}
-    - {tilt: -3, frames: 3}
-    - {tilt: 13.5, frames: 2}
-    - {tilt: 16, frames: 2}
-    - {tilt: 11, frames: 3}
-    - {tilt: -22, frames: 9}

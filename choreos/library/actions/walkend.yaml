@@ -1,25 +1,118 @@
-# From the walk's frame 0 (left heel down, right leg behind) back to standing
-# (12 frames): the left foot stays planted while the body rocks over it,
-# slowing down; the right foot pushes off, swings forward and lands beside
-# the left one. The body travels 0.334 m at the reference size (pelvis
-# 0.15 m, legs 0.86 m; times pelvis / 0.15 for other figures): 0.198 by
-# frame 4, 0.303 by frame 8; a path keyed so keeps the left foot from
-# sliding.
+# From the walk's frame 0 (left heel down, right foot behind on its toe)
+# back to standing (12 frames): the left foot stays on the floor, rolling
+# down from its heel, while the body rocks over it, slowing down evenly (it
+# travels 0.31 m at the reference size); the right foot leaves on its toe,
+# swings forward and lands flat beside the left one at frame 9. The legs are
+# solved by tools/walk-legs.py, a pose a frame; translations are at the
+# reference size (pelvis 0.15 m, legs 0.86 m).
 action: walkend
 class: biped
 reference: 0.15
-advance: [0, 0, 0.334]
+advance: [0, 0, 0.31]
 bones:
-  pelvis:   # rises out of the bob, stops rolling
-    - {roll: 4, translate: [0, -0.059, 0]}
-    - {roll: 1.5, translate: [0, -0.011, 0], frames: 4}
-    - {roll: 0.5, translate: [0, -0.0005, 0], frames: 4}
-    - {roll: 0, translate: [0, 0, 0], frames: 4}
+  pelvis:   # rises out of the bob
+    - {translate: [0, -0.04800, 0]}
+    - {translate: [0, -0.04718, 0], frames: 1}
+    - {translate: [0, -0.04478, 0], frames: 1}
+    - {translate: [0, -0.04097, 0], frames: 1}
+    - {translate: [0, -0.03600, 0], frames: 1}
+    - {translate: [0, -0.03021, 0], frames: 1}
+    - {translate: [0, -0.02400, 0], frames: 1}
+    - {translate: [0, -0.01779, 0], frames: 1}
+    - {translate: [0, -0.01200, 0], frames: 1}
+    - {translate: [0, -0.00703, 0], frames: 1}
+    - {translate: [0, -0.00322, 0], frames: 1}
+    - {translate: [0, -0.00082, 0], frames: 1}
+    - {translate: [0, 0.00000, 0], frames: 1}
+  l_thigh:
+    - {tilt: -23.810689}
+    - {tilt: -26.681045, frames: 1}
+    - {tilt: -25.884903, frames: 1}
+    - {tilt: -24.879177, frames: 1}
+    - {tilt: -22.896760, frames: 1}
+    - {tilt: -20.364844, frames: 1}
+    - {tilt: -17.513336, frames: 1}
+    - {tilt: -14.491905, frames: 1}
+    - {tilt: -11.408924, frames: 1}
+    - {tilt: -8.349370, frames: 1}
+    - {tilt: -5.384998, frames: 1}
+    - {tilt: -2.580897, frames: 1}
+    - {tilt: 0, frames: 1}
+  l_calf:
+    - {tilt: 8.156383}
+    - {tilt: 19.355620, frames: 1}
+    - {tilt: 22.719846, frames: 1}
+    - {tilt: 26.343884, frames: 1}
+    - {tilt: 27.459850, frames: 1}
+    - {tilt: 26.876812, frames: 1}
+    - {tilt: 25.025338, frames: 1}
+    - {tilt: 22.193747, frames: 1}
+    - {tilt: 18.602325, frames: 1}
+    - {tilt: 14.433725, frames: 1}
+    - {tilt: 9.847918, frames: 1}
+    - {tilt: 4.990812, frames: 1}
+    - {tilt: 0.000000, frames: 1}
+  l_foot:
+    - {tilt: 1.654306}
+    - {tilt: 0.325424, frames: 1}
+    - {tilt: 3.165058, frames: 1}
+    - {tilt: -1.464708, frames: 1}
+    - {tilt: -4.563089, frames: 1}
+    - {tilt: -6.511968, frames: 1}
+    - {tilt: -7.512001, frames: 1}
+    - {tilt: -7.701841, frames: 1}
+    - {tilt: -7.193401, frames: 1}
+    - {tilt: -6.084355, frames: 1}
+    - {tilt: -4.462921, frames: 1}
+    - {tilt: -2.409915, frames: 1}
+    - {tilt: 0.000000, frames: 1}
+  r_thigh:
+    - {tilt: -1.143187}
+    - {tilt: 2.228047, frames: 1}
+    - {tilt: 7.746445, frames: 1}
+    - {tilt: 2.890385, frames: 1}
+    - {tilt: -3.944630, frames: 1}
+    - {tilt: -11.116218, frames: 1}
+    - {tilt: -16.666838, frames: 1}
+    - {tilt: -18.834039, frames: 1}
+    - {tilt: -16.551605, frames: 1}
+    - {tilt: -8.349370, frames: 1}
+    - {tilt: -5.384998, frames: 1}
+    - {tilt: -2.580897, frames: 1}
+    - {tilt: 0, frames: 1}
+  r_calf:
+    - {tilt: 41.248199}
+    - {tilt: 39.437933, frames: 1}
+    - {tilt: 33.427019, frames: 1}
+    - {tilt: 41.926883, frames: 1}
+    - {tilt: 49.376262, frames: 1}
+    - {tilt: 53.398237, frames: 1}
+    - {tilt: 52.334429, frames: 1}
+    - {tilt: 45.659451, frames: 1}
+    - {tilt: 33.660449, frames: 1}
+    - {tilt: 14.433725, frames: 1}
+    - {tilt: 9.847918, frames: 1}
+    - {tilt: 4.990812, frames: 1}
+    - {tilt: 0.000000, frames: 1}
+  r_foot:
+    - {tilt: -13.105012}
+    - {tilt: -8.077522, frames: 1}
+    - {tilt: -5.173464, frames: 1}
+    - {tilt: -10.599828, frames: 1}
+    - {tilt: -16.208816, frames: 1}
+    - {tilt: -20.276642, frames: 1}
+    - {tilt: -21.672968, frames: 1}
+    - {tilt: -20.048229, frames: 1}
+    - {tilt: -15.326283, frames: 1}
+    - {tilt: -6.084355, frames: 1}
+    - {tilt: -4.462921, frames: 1}
+    - {tilt: -2.409915, frames: 1}
+    - {tilt: 0.000000, frames: 1}
   spine:   # from the walk's lean back to upright
-    - {roll: -7, tilt: 4}
+    - {roll: -4, tilt: 4}
     - {roll: 0, tilt: 0, frames: 12, ease: 1}
   neck:
-    - {roll: 3, tilt: -4}
+    - {roll: 4, tilt: -4}
     - {roll: 0, tilt: 0, frames: 12, ease: 1}
   l_upperarm:   # arms from the walk's frame 0 to hanging
     - {tilt: 30}
@@ -31,32 +124,3 @@ bones:
     - {tilt: -35}
     - {tilt: 0, frames: 10, ease: 1}
     - {hold: 2}
-  l_thigh:   # the left leg, just landed, stands and comes upright
-    - {tilt: -22}
-    - {tilt: -9, frames: 4}
-    - {tilt: -2, frames: 4}
-    - {tilt: 0, frames: 4}
-  l_foot:
-    - {tilt: 16}
-    - {tilt: 12.25, frames: 3}
-    - {tilt: 9, frames: 1}
-    - {tilt: 2, frames: 4}
-    - {tilt: 0, frames: 4}
-  r_thigh:   # the right leg pushes off and swings forward beside it
-    - {tilt: 22}
-    - {tilt: 21, frames: 2}
-    - {tilt: 6, frames: 3}
-    - {tilt: -4, frames: 3}
-    - {tilt: 0, frames: 4}
-  r_calf:
-    - {tilt: 0}
-    - {tilt: 30, frames: 2}
-    - {tilt: 52, frames: 3}
-    - {tilt: 20, frames: 3}
-    - {tilt: 0, frames: 4}
-  r_foot:
-    - {tilt: -22}
-    - {tilt: -11, frames: 2}
-    - {tilt: -48, frames: 3}
-    - {tilt: -18, frames: 3}
-    - {tilt: 0, frames: 4}

@@ -1,24 +1,117 @@
 # From standing (the rest pose) to the start of a step: the walk's frame 0
-# (12 frames). The right foot stays planted while the body rocks forward
-# over it, slowly at first, so that the hips reach the walk's speed at the
-# end; the left foot peels off heel first and swings forward to land on its
-# heel. Translations are at the reference size (pelvis 0.15 m, legs 0.86 m).
-# The body travels 0.327 m at the reference size (times pelvis / 0.15 for
-# other figures): 0.031 by frame 4, 0.137 by frame 8; a path keyed so keeps
-# the right foot from sliding.
+# (12 frames). The right foot stays on the floor, flat, then rolls onto its
+# toe as in the walk, while the body rocks forward over it, slowly at first
+# (it travels 0.31 m at the reference size, speeding up evenly to the walk's
+# speed); the left foot rolls onto its toe, lifts and swings forward to land
+# on its heel. The legs are solved by tools/walk-legs.py, a pose a frame;
+# translations are at the reference size (pelvis 0.15 m, legs 0.86 m).
 action: walkstart
 class: biped
 reference: 0.15
-advance: [0, 0, 0.327]
+advance: [0, 0, 0.31]
 bones:
-  pelvis:   # settles into the walk's bob and roll
-    - {roll: 0.5, translate: [0, -0.0005, 0], frames: 4}
-    - {roll: 1.5, translate: [0, -0.011, 0], frames: 4}
-    - {roll: 4, translate: [0, -0.059, 0], frames: 4}
+  pelvis:   # settles into the walk's bob
+    - {translate: [0, 0.00000, 0]}
+    - {translate: [0, -0.00082, 0], frames: 1}
+    - {translate: [0, -0.00322, 0], frames: 1}
+    - {translate: [0, -0.00703, 0], frames: 1}
+    - {translate: [0, -0.01200, 0], frames: 1}
+    - {translate: [0, -0.01779, 0], frames: 1}
+    - {translate: [0, -0.02400, 0], frames: 1}
+    - {translate: [0, -0.03021, 0], frames: 1}
+    - {translate: [0, -0.03600, 0], frames: 1}
+    - {translate: [0, -0.04097, 0], frames: 1}
+    - {translate: [0, -0.04478, 0], frames: 1}
+    - {translate: [0, -0.04718, 0], frames: 1}
+    - {translate: [0, -0.04800, 0], frames: 1}
+  l_thigh:
+    - {tilt: 0}
+    - {tilt: -9.630467, frames: 1}
+    - {tilt: -16.878274, frames: 1}
+    - {tilt: -19.739165, frames: 1}
+    - {tilt: -24.679177, frames: 1}
+    - {tilt: -29.505238, frames: 1}
+    - {tilt: -33.985593, frames: 1}
+    - {tilt: -37.600571, frames: 1}
+    - {tilt: -39.744854, frames: 1}
+    - {tilt: -39.919688, frames: 1}
+    - {tilt: -37.821329, frames: 1}
+    - {tilt: -33.177045, frames: 1}
+    - {tilt: -23.810689, frames: 1}
+  l_calf:
+    - {tilt: 0.000000}
+    - {tilt: 19.048919, frames: 1}
+    - {tilt: 32.417808, frames: 1}
+    - {tilt: 38.414844, frames: 1}
+    - {tilt: 47.256677, frames: 1}
+    - {tilt: 53.411259, frames: 1}
+    - {tilt: 56.766071, frames: 1}
+    - {tilt: 57.066560, frames: 1}
+    - {tilt: 54.186452, frames: 1}
+    - {tilt: 48.215765, frames: 1}
+    - {tilt: 39.353339, frames: 1}
+    - {tilt: 27.460299, frames: 1}
+    - {tilt: 8.156383, frames: 1}
+  l_foot:
+    - {tilt: 0.000000}
+    - {tilt: -4.418452, frames: 1}
+    - {tilt: -0.539535, frames: 1}
+    - {tilt: 1.324321, frames: 1}
+    - {tilt: -3.602725, frames: 1}
+    - {tilt: -7.883265, frames: 1}
+    - {tilt: -11.280478, frames: 1}
+    - {tilt: -13.513970, frames: 1}
+    - {tilt: -14.393617, frames: 1}
+    - {tilt: -13.796077, frames: 1}
+    - {tilt: -11.554765, frames: 1}
+    - {tilt: -7.258028, frames: 1}
+    - {tilt: 1.654306, frames: 1}
+  r_thigh:
+    - {tilt: 0}
+    - {tilt: -2.293776, frames: 1}
+    - {tilt: -4.233334, frames: 1}
+    - {tilt: -5.746901, frames: 1}
+    - {tilt: -6.756950, frames: 1}
+    - {tilt: -7.179159, frames: 1}
+    - {tilt: -6.920590, frames: 1}
+    - {tilt: -5.875213, frames: 1}
+    - {tilt: -3.911984, frames: 1}
+    - {tilt: -2.587359, frames: 1}
+    - {tilt: -2.665754, frames: 1}
+    - {tilt: -2.607877, frames: 1}
+    - {tilt: -1.143187, frames: 1}
+  r_calf:
+    - {tilt: 0.000000}
+    - {tilt: 4.990812, frames: 1}
+    - {tilt: 9.847918, frames: 1}
+    - {tilt: 14.433725, frames: 1}
+    - {tilt: 18.602325, frames: 1}
+    - {tilt: 22.193747, frames: 1}
+    - {tilt: 25.025338, frames: 1}
+    - {tilt: 26.876812, frames: 1}
+    - {tilt: 27.459850, frames: 1}
+    - {tilt: 29.631895, frames: 1}
+    - {tilt: 34.640458, frames: 1}
+    - {tilt: 39.301883, frames: 1}
+    - {tilt: 41.248199, frames: 1}
+  r_foot:
+    - {tilt: 0.000000}
+    - {tilt: -2.697036, frames: 1}
+    - {tilt: -5.614584, frames: 1}
+    - {tilt: -8.686824, frames: 1}
+    - {tilt: -11.845375, frames: 1}
+    - {tilt: -15.014587, frames: 1}
+    - {tilt: -18.104748, frames: 1}
+    - {tilt: -21.001599, frames: 1}
+    - {tilt: -23.547866, frames: 1}
+    - {tilt: -24.632993, frames: 1}
+    - {tilt: -22.974704, frames: 1}
+    - {tilt: -18.694005, frames: 1}
+    - {tilt: -13.105012, frames: 1}
   spine:   # to the walk's lean and counter-roll
-    - {roll: -7, tilt: 4, frames: 12, ease: 1}
+    - {roll: -4, tilt: 4, frames: 12, ease: 1}
   neck:
-    - {roll: 3, tilt: -4, frames: 12, ease: 1}
+    - {roll: 4, tilt: -4, frames: 12, ease: 1}
   l_upperarm:   # to the walk's frame 0: left arm back, right arm forward
     - {tilt: 30, frames: 12, ease: 1}
   r_upperarm:
@@ -26,40 +119,3 @@ bones:
   r_forearm:
     - {hold: 4}
     - {tilt: -35, frames: 8, ease: 1}
-  l_thigh:   # the left leg swings forward to strike with its heel
-    - {tilt: 0}
-    - {tilt: 0.5, frames: 2}
-    - {tilt: -4, frames: 1}
-    - {tilt: -9, frames: 1}
-    - {tilt: -16, frames: 2}
-    - {tilt: -24, frames: 3}
-    - {tilt: -22.5, frames: 2}
-    - {tilt: -22, frames: 1}
-  l_calf:
-    - {tilt: 0}
-    - {tilt: 1, frames: 2}
-    - {tilt: 11, frames: 1}
-    - {tilt: 23, frames: 1}
-    - {tilt: 45, frames: 2}
-    - {tilt: 14, frames: 3}
-    - {tilt: 2, frames: 2}
-    - {tilt: 0, frames: 1}
-  l_foot:
-    - {tilt: 0}
-    - {tilt: -1.5, frames: 2}
-    - {tilt: -6, frames: 1}
-    - {tilt: -8, frames: 1}
-    - {tilt: -25, frames: 2}
-    - {tilt: 6, frames: 3}
-    - {tilt: 14.5, frames: 2}
-    - {tilt: 16, frames: 1}
-  r_thigh:   # the right leg stands, sweeping back, its foot flat
-    - {tilt: 0}
-    - {tilt: 2, frames: 4}
-    - {tilt: 9, frames: 4}
-    - {tilt: 22, frames: 4}
-  r_foot:
-    - {tilt: 0}
-    - {tilt: -2, frames: 4}
-    - {tilt: -9, frames: 4}
-    - {tilt: -22, frames: 4}

@@ -86,8 +86,17 @@ patriarch:
           color: [0.16, 0.24, 0.5]
           specular: 0.1
           children:
-            - {name: l_foot, extent: [0, 0, 0.18], radius: 0.075, shape: Foot,
-               color: [0.25, 0.15, 0.08], specular: 0.3}
+            - name: l_foot
+              extent: [0, 0, 0.18]
+              radius: 0.075
+              shape: Foot
+              color: [0.25, 0.15, 0.08]
+              specular: 0.3
+              children:   # the sole's contacts: under the heel, under the toes
+                - {name: l_heel, position: [0, 0, 0], extent: [0, -0.075, -0.03], radius: 0.005,
+                   color: [0.25, 0.15, 0.08]}
+                - {name: l_toe, position: [0, 0, 0], extent: [0, -0.075, 0.13], radius: 0.005,
+                   color: [0.25, 0.15, 0.08]}
     - name: r_thigh
       position: [0.085, 0, 0]
       extent: [0, -0.44, 0]
@@ -101,5 +110,14 @@ patriarch:
           color: [0.16, 0.24, 0.5]
           specular: 0.1
           children:
-            - {name: r_foot, extent: [0, 0, 0.18], radius: 0.075, shape: Foot,
-               color: [0.25, 0.15, 0.08], specular: 0.3}
+            - name: r_foot
+              extent: [0, 0, 0.18]
+              radius: 0.075
+              shape: Foot
+              color: [0.25, 0.15, 0.08]
+              specular: 0.3
+              children:   # the sole's contacts: under the heel, under the toes
+                - {name: r_heel, position: [0, 0, 0], extent: [0, -0.075, -0.03], radius: 0.005,
+                   color: [0.25, 0.15, 0.08]}
+                - {name: r_toe, position: [0, 0, 0], extent: [0, -0.075, 0.13], radius: 0.005,
+                   color: [0.25, 0.15, 0.08]}

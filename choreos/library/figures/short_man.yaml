@@ -86,8 +86,17 @@ patriarch:
           color: [0.42, 0.29, 0.17]
           specular: 0.05
           children:
-            - {name: l_foot, extent: [0, 0, 0.156], radius: 0.065, shape: Foot,
-               color: [0.08, 0.07, 0.07], specular: 0.5}
+            - name: l_foot
+              extent: [0, 0, 0.156]
+              radius: 0.065
+              shape: Foot
+              color: [0.08, 0.07, 0.07]
+              specular: 0.5
+              children:   # the sole's contacts: under the heel, under the toes
+                - {name: l_heel, position: [0, 0, 0], extent: [0, -0.065, -0.026], radius: 0.005,
+                   color: [0.08, 0.07, 0.07]}
+                - {name: l_toe, position: [0, 0, 0], extent: [0, -0.065, 0.113], radius: 0.005,
+                   color: [0.08, 0.07, 0.07]}
     - name: r_thigh
       position: [0.08, 0, 0]
       extent: [0, -0.385, 0]
@@ -101,5 +110,14 @@ patriarch:
           color: [0.42, 0.29, 0.17]
           specular: 0.05
           children:
-            - {name: r_foot, extent: [0, 0, 0.156], radius: 0.065, shape: Foot,
-               color: [0.08, 0.07, 0.07], specular: 0.5}
+            - name: r_foot
+              extent: [0, 0, 0.156]
+              radius: 0.065
+              shape: Foot
+              color: [0.08, 0.07, 0.07]
+              specular: 0.5
+              children:   # the sole's contacts: under the heel, under the toes
+                - {name: r_heel, position: [0, 0, 0], extent: [0, -0.065, -0.026], radius: 0.005,
+                   color: [0.08, 0.07, 0.07]}
+                - {name: r_toe, position: [0, 0, 0], extent: [0, -0.065, 0.113], radius: 0.005,
+                   color: [0.08, 0.07, 0.07]}

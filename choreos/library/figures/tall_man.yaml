@@ -86,8 +86,17 @@ patriarch:
           color: [0.33, 0.34, 0.38]
           specular: 0.1
           children:
-            - {name: l_foot, extent: [0, 0, 0.204], radius: 0.085, shape: Foot,
-               color: [0.1, 0.1, 0.12], specular: 0.5}
+            - name: l_foot
+              extent: [0, 0, 0.204]
+              radius: 0.085
+              shape: Foot
+              color: [0.1, 0.1, 0.12]
+              specular: 0.5
+              children:   # the sole's contacts: under the heel, under the toes
+                - {name: l_heel, position: [0, 0, 0], extent: [0, -0.085, -0.034], radius: 0.005,
+                   color: [0.1, 0.1, 0.12]}
+                - {name: l_toe, position: [0, 0, 0], extent: [0, -0.085, 0.147], radius: 0.005,
+                   color: [0.1, 0.1, 0.12]}
     - name: r_thigh
       position: [0.095, 0, 0]
       extent: [0, -0.5, 0]
@@ -101,5 +110,14 @@ patriarch:
           color: [0.33, 0.34, 0.38]
           specular: 0.1
           children:
-            - {name: r_foot, extent: [0, 0, 0.204], radius: 0.085, shape: Foot,
-               color: [0.1, 0.1, 0.12], specular: 0.5}
+            - name: r_foot
+              extent: [0, 0, 0.204]
+              radius: 0.085
+              shape: Foot
+              color: [0.1, 0.1, 0.12]
+              specular: 0.5
+              children:   # the sole's contacts: under the heel, under the toes
+                - {name: r_heel, position: [0, 0, 0], extent: [0, -0.085, -0.034], radius: 0.005,
+                   color: [0.1, 0.1, 0.12]}
+                - {name: r_toe, position: [0, 0, 0], extent: [0, -0.085, 0.147], radius: 0.005,
+                   color: [0.1, 0.1, 0.12]}

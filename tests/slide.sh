@@ -1,0 +1,53 @@
+#!/bin/sh
+# The planted-contact slide of the demo (SPEC 8.1): no ice skating.
+#
+#   tests/slide.sh CHOREO [CHOREOGRAPHY]   (default choreos/walk.yaml)
+#
+# From `CHOREO --poses`, per character and frame f: the contacts are the
+# bones named *_heel and *_toe (the demo's follow list), a contact's point is
+# its bone's end (the matrix's y row plus its translation), and the planted
+# one is the lowest at f (among those within 2e-6 of the lowest, the scene
+# text's rounding, the one that moves least). Its world x, z from frame f to
+# f + 1 must not move by more than 2e-6, on any frame; the total and the
+# largest step per character are printed.
+choreo=${1:?usage: tests/slide.sh CHOREO [CHOREOGRAPHY]}
+choreography=${2:-choreos/walk.yaml}
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-slide.XXXXXX") || exit 2
+trap 'rm -rf "$tmp"' EXIT
+if ! "$choreo" --poses "$choreography" >"$tmp/poses"; then
+	echo "slide: FAIL: choreo --poses $choreography failed"
+	exit 1
+fi
+awk -v limit=2e-6 '
+{
+	n = split($2, part, "/"); bone = part[n]
+	if (bone !~ /_(heel|toe)$/) next
+	f = $1; ch = part[1]
+	x[f, ch, bone] = $6 + $12; y[f, ch, bone] = $7 + $13; z[f, ch, bone] = $8 + $14
+	if (!((ch, bone) in seen)) { seen[ch, bone] = 1; count[ch]++; name[ch, count[ch]] = bone }
+	if (f > last) last = f
+}
+END {
+	failed = 0
+	for (ch in count) {
+		if (count[ch] < 2) { printf "slide: FAIL %s: %d contact bones\n", ch, count[ch]; failed = 1; continue }
+		total = 0; worst = 0; at = 0
+		for (f = 0; f < last; f++) {
+			low = 1e30
+			for (i = 1; i <= count[ch]; i++) if (y[f, ch, name[ch, i]] < low) low = y[f, ch, name[ch, i]]
+			best = 1e30
+			for (i = 1; i <= count[ch]; i++) {
+				b = name[ch, i]
+				if (y[f, ch, b] > low + 2e-6) continue
+				dx = x[f + 1, ch, b] - x[f, ch, b]; dz = z[f + 1, ch, b] - z[f, ch, b]
+				d = sqrt(dx * dx + dz * dz); if (d < best) best = d
+			}
+			total += best
+			if (best > worst) { worst = best; at = f }
+		}
+		verdict = worst > limit ? "FAIL" : "ok"
+		if (worst > limit) failed = 1
+		printf "slide: %s %s: %.6f m in all, at most %.2g m a frame (frame %d)\n", verdict, ch, total, worst, at
+	}
+	exit failed
+}' "$tmp/poses"
