@@ -90,12 +90,12 @@ run_choreo() { "$choreo" -q "$@" || fail "choreo $* failed"; }
 # --- the inputs --------------------------------------------------------------
 
 say "generating synthetic choreographies in $work"
-synth() { "$repo/tests/bench/synth.sh" "$work/$1" "$2" "$3" "$4" "$5" || fail "synth.sh $*"; }
+synth() { "$repo/tests/bench/synth.sh" "$work/$1" "$2" "$3" "$4" "$5" "${6:-}" || fail "synth.sh $*"; }
 synth floor 20 60 20000 2000   # 20 x 60 bones, 20,000 frames
 synth b1k 20 50 2000 200       # 1,000 bones in a frame
 synth b10k 200 50 2000 200     # 10,000 bones
 synth b100k 2000 50 2000 20    # 100,000 bones
-synth long 1 60 1100000 100000 # one character, 100,000 entries, 1,100,000 frames
+synth long 1 60 1100000 100000 b6,b12 # one character, 100,000 entries, 1,100,000 frames, a followed path
 synth mem 2 60 10000 1000      # 10,000 frames of 120 bones (~30 KB a frame)
 floor_yaml=$work/floor/synth.yaml
 
@@ -498,8 +498,8 @@ none pays for another's write-back.
    time of run (b) ÷ M (\`/usr/bin/time %U\`: choreo's own work, the kernel's writing left out), and
    "2io", the plain copy's time for the frame's bytes (at the copy's throughput measured in the
    same round) ÷ Parse Time: the best ratio (b) can reach while frames are written to files.
-3. **seek**: \`synth.sh 1 60 1100000 100000\` (one character, a script of 100,000 entries,
-   1,100,000 frames); \`choreo --stdout -f 1000000\` ÷ \`choreo --stdout -f 1\`, one process each, both
+3. **seek**: \`synth.sh 1 60 1100000 100000 b6,b12\` (one character, a script of 100,000 entries,
+   1,100,000 frames, its path following the ends of two chains while its heading turns 90 degrees); \`choreo --stdout -f 1000000\` ÷ \`choreo --stdout -f 1\`, one process each, both
    to a file; three alternating pairs a round, summed.
 4. **scaling**: the cost of one frame inside a run, (time of \`-f 0-M\` − time of \`-f 0\`) ÷ M,
    per drawn bone, at 100,000 bones (\`synth.sh 2000 50 2000 20\`, M = $((scale_m_b100k - 1))) ÷ at 1,000 bones (M = $((scale_m_b1k - 1))),

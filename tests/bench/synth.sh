@@ -1,13 +1,16 @@
 #!/bin/sh
 # Writes a synthetic choreography for benchmarks into DIR:
-#   synth.sh DIR CHARACTERS BONES FRAMES ENTRIES
+#   synth.sh DIR CHARACTERS BONES FRAMES ENTRIES [FOLLOW]
 # CHARACTERS characters of one figure of BONES bones (a tree of chains of 6),
-# each with a script of ENTRIES entries that spans FRAMES frames.
+# each with a script of ENTRIES entries that spans FRAMES frames. With FOLLOW
+# (roles, comma-separated: say b6,b12, the ends of the first two chains) each
+# path follows those contacts from its start instead of keying `at` at the
+# end; the heading is keyed at both ends either way.
 set -e
-dir=$1 characters=$2 bones=$3 frames=$4 entries=$5
+dir=$1 characters=$2 bones=$3 frames=$4 entries=$5 follow=${6:-}
 mkdir -p "$dir/library/classes" "$dir/library/figures" "$dir/library/actions"
 awk -v dir="$dir" -v chars="$characters" -v bones="$bones" -v frames="$frames" \
-    -v entries="$entries" '
+    -v entries="$entries" -v follow="$follow" '
 function parent(i) { return i % 6 == 1 || i == 1 ? 0 : i - 1 }
 function indent(n,  s) { s = ""; while (n-- > 0) s = s "  "; return s }
 BEGIN {
@@ -35,7 +38,13 @@ BEGIN {
 	printf "choreography: synth\nlibrary: [library]\nframes: %d\ncamera:\n  keys:\n    - {frame: 0, location: [0, 2, -12], look_at: [0, 1, 0], focal_length: 35}\n    - {frame: %d, location: [4, 2, -12], focal_length: 50, ease: 1}\nlights:\n  - {name: key, location: [-5, 8, -5]}\ncharacters:\n", frames, frames - 1 > ch
 	per = int(frames / entries); if (per < 1) per = 1
 	for (c = 0; c < chars; c++) {
-		printf "  - name: c%d\n    figure: synth\n    path:\n      keys:\n        - {frame: 0, at: [%d, 0, 0], heading: 0}\n        - {frame: %d, at: [%d, 0, 5], heading: 90}\n    scripts:\n      synth: [", c, c - chars / 2, frames - 1, c - chars / 2 > ch
+		printf "  - name: c%d\n    figure: synth\n    path:\n", c > ch
+		if (follow != "") {
+			gsub(/,/, ", ", follow)
+			printf "      follow: [%s]\n      keys:\n        - {frame: 0, at: [%d, 0, 0], heading: 0}\n        - {frame: %d, heading: 90}\n", follow, c - chars / 2, frames - 1 > ch
+		} else
+			printf "      keys:\n        - {frame: 0, at: [%d, 0, 0], heading: 0}\n        - {frame: %d, at: [%d, 0, 5], heading: 90}\n", c - chars / 2, frames - 1, c - chars / 2 > ch
+		printf "    scripts:\n      synth: [" > ch
 		for (e = 0; e < entries; e++) printf "%s[sway, %d, %d]", e ? ", " : "", per - (e % 3 == 0 && per > 1), (e % 3 == 0 && per > 1) > ch
 		print "]" > ch
 	}
