@@ -69,12 +69,12 @@ object { Limb matrix <0, 0, -0.005, -0.03, -0.075, 0, -0.004642, 0.001857, 0, 3.
 // bone bobby/bobby/l_toe
 object { Limb matrix <0, 0, -0.005, 0.13, -0.075, 0, -0.002499, -0.004331, 0, 3.6139, 0.075, 0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_thigh
-object { Limb matrix <0, 0, 0.075, 0.13883, -0.417524, 0, 0.071169, 0.023664, 0, 3.6139, 0.929, -0.085> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.075, 0.140544, -0.41695, 0, 0.071071, 0.023956, 0, 3.6139, 0.929, -0.085> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_calf
-object { Limb matrix <0, 0, 0.058, -0.263731, -0.326873, 0, 0.04514, -0.03642, 0, 3.75273, 0.511476, -0.085> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.058, -0.265445, -0.325483, 0, 0.044948, -0.036657, 0, 3.754444, 0.51205, -0.085> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_foot
-object { Foot matrix <0, 0, -0.075, 0.170472, -0.057786, 0, -0.024077, -0.07103, 0, 3.488999, 0.184604, -0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <0, 0, -0.075, 0.170472, -0.057786, 0, -0.024077, -0.07103, 0, 3.488999, 0.186567, -0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
 // bone bobby/bobby/r_heel
-object { Limb matrix <0, 0, -0.005, -0.05249, -0.061399, 0, -0.003801, 0.003249, 0, 3.488999, 0.184604, -0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.05249, -0.061399, 0, -0.003801, 0.003249, 0, 3.488999, 0.186567, -0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_toe
-object { Limb matrix <0, 0, -0.005, 0.099041, -0.112764, 0, -0.003757, -0.0033, 0, 3.488999, 0.184604, -0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.099041, -0.112764, 0, -0.003757, -0.0033, 0, 3.488999, 0.186567, -0.085> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }

@@ -12,49 +12,49 @@ light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -0.560913, 1.008431, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -0.543365, 1.008431, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <0.009977, -0.000698, -0.147662, 0.029298, 0.418977, 0, 0.147302, -0.0103, 0.010001, -0.560913, 1.178431, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <0.009977, -0.000698, -0.147662, 0.029298, 0.418977, 0, 0.147302, -0.0103, 0.010001, -0.543365, 1.178431, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <-0.000007, -0.000189, -0.04, 0.000016, 0.099999, -0.000471, 0.04, -0.000006, -0.000007, -0.531616, 1.597408, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.000007, -0.000189, -0.04, 0.000016, 0.099999, -0.000471, 0.04, -0.000006, -0.000007, -0.514068, 1.597408, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <-0.000014, -0.000387, -0.081999, 0.00004, 0.249997, -0.001178, 0.082, -0.000013, -0.000013, -0.5316, 1.697407, 1.199529> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.000014, -0.000387, -0.081999, 0.00004, 0.249997, -0.001178, 0.082, -0.000013, -0.000013, -0.514052, 1.697407, 1.199529> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <-0.000002, -0.000057, -0.012, 0.012, -0.000002, -0.000002, -0.000002, -0.012, 0.000057, -0.460575, 1.825531, 1.227913> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.000002, -0.000057, -0.012, 0.012, -0.000002, -0.000002, -0.000002, -0.012, 0.000057, -0.443026, 1.825531, 1.227913> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <-0.000002, -0.000057, -0.012, 0.012, -0.000002, -0.000002, -0.000002, -0.012, 0.000057, -0.460584, 1.825257, 1.169914> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.000002, -0.000057, -0.012, 0.012, -0.000002, -0.000002, -0.000002, -0.012, 0.000057, -0.443036, 1.825257, 1.169914> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <-0.002807, 0.003343, 0.044788, -0.187225, -0.28365, 0.009437, 0.037458, -0.024585, 0.004183, -0.546754, 1.553356, 1.377593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.002807, 0.003343, 0.044788, -0.187225, -0.28365, 0.009437, 0.037458, -0.024585, 0.004183, -0.529206, 1.553356, 1.377593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <-0.002246, 0.002674, 0.03583, -0.119326, -0.274939, 0.013043, 0.032953, -0.014154, 0.003122, -0.733979, 1.269706, 1.38703> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.002246, 0.002674, 0.03583, -0.119326, -0.274939, 0.013043, 0.032953, -0.014154, 0.003122, -0.716431, 1.269706, 1.38703> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <-0.00262, 0.00312, 0.041802, -0.043753, -0.100811, 0.004782, 0.038446, -0.016513, 0.003642, -0.853305, 0.994767, 1.400073> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.00262, 0.00312, 0.041802, -0.043753, -0.100811, 0.004782, 0.038446, -0.016513, 0.003642, -0.835757, 0.994767, 1.400073> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <-0.003245, -0.00292, 0.044788, 0.090554, -0.327386, -0.014782, 0.043253, 0.011788, 0.003902, -0.522755, 1.551678, 1.022407> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.003245, -0.00292, 0.044788, 0.090554, -0.327386, -0.014782, 0.043253, 0.011788, 0.003902, -0.505207, 1.551678, 1.022407> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <-0.002596, -0.002336, 0.03583, 0.246008, -0.171569, 0.00664, 0.020439, 0.029439, 0.0034, -0.432201, 1.224292, 1.007625> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.002596, -0.002336, 0.03583, 0.246008, -0.171569, 0.00664, 0.020439, 0.029439, 0.0034, -0.414653, 1.224292, 1.007625> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <-0.003029, -0.002725, 0.041802, 0.090203, -0.062908, 0.002435, 0.023846, 0.034346, 0.003967, -0.186193, 1.052724, 1.014265> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.003029, -0.002725, 0.041802, 0.090203, -0.062908, 0.002435, 0.023846, 0.034346, 0.003967, -0.168645, 1.052724, 1.014265> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
-object { Limb matrix <0, 0, 0.07, 0.217251, -0.450336, 0, 0.063047, 0.030415, 0, -0.560913, 1.008431, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, 0.217251, -0.450336, 0, 0.063047, 0.030415, 0, -0.543365, 1.008431, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
-object { Limb matrix <0, 0, 0.052, 0.070733, -0.469704, 0, 0.05142, 0.007743, 0, -0.343663, 0.558095, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, 0.070733, -0.469704, 0, 0.05142, 0.007743, 0, -0.326115, 0.558095, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_foot
-object { Foot matrix <0, 0, -0.085, 0.202123, 0.027608, 0, 0.011503, -0.084218, 0, -0.27293, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.202123, 0.027608, 0, 0.011503, -0.084218, 0, -0.255382, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_heel
-object { Limb matrix <0, 0, -0.005, -0.022184, -0.088819, 0, -0.004851, 0.001212, 0, -0.27293, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.022184, -0.088819, 0, -0.004851, 0.001212, 0, -0.255382, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/l_toe
-object { Limb matrix <0, 0, -0.005, 0.157151, -0.064324, 0, -0.001894, -0.004627, 0, -0.27293, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.157151, -0.064324, 0, -0.001894, -0.004627, 0, -0.255382, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0, 0, 0.07, -0.020866, -0.499564, 0, 0.069939, -0.002921, 0, -0.560913, 1.008431, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, -0.018448, -0.49966, 0, 0.069952, -0.002583, 0, -0.543365, 1.008431, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0, 0, 0.052, -0.312186, -0.358001, 0, 0.039192, -0.034176, 0, -0.581779, 0.508866, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, -0.314597, -0.355884, 0, 0.03896, -0.03444, 0, -0.561813, 0.508771, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <0, 0, -0.085, 0.171367, -0.110677, 0, -0.046116, -0.071403, 0, -0.893965, 0.150865, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.171367, -0.110677, 0, -0.046116, -0.071403, 0, -0.87641, 0.152887, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_heel
-object { Limb matrix <0, 0, -0.005, -0.074677, -0.052957, 0, -0.002892, 0.004079, 0, -0.893965, 0.150865, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.074677, -0.052957, 0, -0.002892, 0.004079, 0, -0.87641, 0.152887, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_toe
-object { Limb matrix <0, 0, -0.005, 0.077369, -0.151156, 0, -0.004451, -0.002278, 0, -0.893965, 0.150865, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.077369, -0.151156, 0, -0.004451, -0.002278, 0, -0.87641, 0.152887, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <0, 0, -0.14, 0, 0.15, 0, 0.14, 0, 0, -0.723942, 0.9185, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
@@ -114,56 +114,56 @@ object { Limb matrix <0, 0, -0.005, -0.03, -0.075, 0, -0.004642, 0.001857, 0, -0
 // bone bobby/bobby/l_toe
 object { Limb matrix <0, 0, -0.005, 0.13, -0.075, 0, -0.002499, -0.004331, 0, -0.620609, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_thigh
-object { Limb matrix <0, 0, 0.075, 0.005167, -0.43997, 0, 0.074995, 0.000881, 0, -0.723942, 0.9185, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.075, 0.007961, -0.439928, 0, 0.074988, 0.001357, 0, -0.723942, 0.9185, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_calf
-object { Limb matrix <0, 0, 0.058, -0.288915, -0.304841, 0, 0.042097, -0.039898, 0, -0.718775, 0.47853, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.058, -0.291708, -0.302169, 0, 0.041728, -0.040284, 0, -0.715982, 0.478572, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_foot
-object { Foot matrix <0, 0, -0.075, 0.153924, -0.093313, 0, -0.03888, -0.064135, 0, -1.00769, 0.173689, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <0, 0, -0.075, 0.153924, -0.093313, 0, -0.03888, -0.064135, 0, -1.00769, 0.176403, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
 // bone bobby/bobby/r_heel
-object { Limb matrix <0, 0, -0.005, -0.064535, -0.048583, 0, -0.003007, 0.003995, 0, -1.00769, 0.173689, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.064535, -0.048583, 0, -0.003007, 0.003995, 0, -1.00769, 0.176403, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_toe
-object { Limb matrix <0, 0, -0.005, 0.072287, -0.131528, 0, -0.004382, -0.002408, 0, -1.00769, 0.173689, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.072287, -0.131528, 0, -0.004382, -0.002408, 0, -1.00769, 0.176403, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/pelvis
-object { Pelvis matrix <0.040911, 0, -0.144313, 0, 0.13, 0, 0.144313, 0, 0.040911, 1.177081, 0.7957, 0.130374> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Pelvis matrix <0.040911, 0, -0.144313, 0, 0.13, 0, 0.144313, 0, 0.040911, 1.261855, 0.7957, 0.122466> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <0.044461, 0.000434, -0.179577, 0.021476, 0.31922, 0.006088, 0.179148, -0.012898, 0.044324, 1.177081, 0.9257, 0.130374> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <0.044461, 0.000434, -0.179577, 0.021476, 0.31922, 0.006088, 0.179148, -0.012898, 0.044324, 1.261855, 0.9257, 0.122466> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <0.015005, 0.000129, -0.052913, -0.000036, 0.06, 0.000136, 0.052914, -0.000002, 0.015005, 1.198557, 1.24492, 0.136462> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.015005, 0.000129, -0.052913, -0.000036, 0.06, 0.000136, 0.052914, -0.000002, 0.015005, 1.283331, 1.24492, 0.128554> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <0.025918, 0.000223, -0.091396, -0.000141, 0.234999, 0.000533, 0.091396, -0.000004, 0.025918, 1.198521, 1.30492, 0.136598> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0.025918, 0.000223, -0.091396, -0.000141, 0.234999, 0.000533, 0.091396, -0.000004, 0.025918, 1.283295, 1.30492, 0.12869> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <0.003819, 0.000033, -0.013469, 0.013469, -0.000001, 0.003819, 0.000008, -0.014, -0.000032, 1.268062, 1.425837, 0.191954> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.003819, 0.000033, -0.013469, 0.013469, -0.000001, 0.003819, 0.000008, -0.014, -0.000032, 1.352836, 1.425837, 0.184045> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <0.003819, 0.000033, -0.013469, 0.013469, -0.000001, 0.003819, 0.000008, -0.014, -0.000032, 1.286613, 1.425996, 0.126533> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.003819, 0.000033, -0.013469, 0.013469, -0.000001, 0.003819, 0.000008, -0.014, -0.000032, 1.371387, 1.425996, 0.118625> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <-0.01392, 0.006117, 0.058042, 0.00714, -0.258287, 0.028931, 0.05834, 0.003143, 0.01366, 1.144537, 1.209502, 0.344494> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.01392, 0.006117, 0.058042, 0.00714, -0.258287, 0.028931, 0.05834, 0.003143, 0.01366, 1.229311, 1.209502, 0.336586> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <-0.0116, 0.005097, 0.048368, 0.088438, -0.207893, 0.043118, 0.044675, 0.020773, 0.008525, 1.151677, 0.951215, 0.373425> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.0116, 0.005097, 0.048368, 0.088438, -0.207893, 0.043118, 0.044675, 0.020773, 0.008525, 1.236451, 0.951215, 0.365517> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <-0.0116, 0.005097, 0.048368, 0.034606, -0.08135, 0.016872, 0.044675, 0.020773, 0.008525, 1.240114, 0.743322, 0.416543> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.0116, 0.005097, 0.048368, 0.034606, -0.08135, 0.016872, 0.044675, 0.020773, 0.008525, 1.324888, 0.743322, 0.408635> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <-0.014762, -0.006396, 0.057803, -0.084115, -0.241254, -0.048178, 0.054821, -0.021436, 0.011628, 1.247879, 1.21051, -0.072902> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.014762, -0.006396, 0.057803, -0.084115, -0.241254, -0.048178, 0.054821, -0.021436, 0.011628, 1.332653, 1.21051, -0.08081> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <-0.012302, -0.00533, 0.048169, -0.036787, -0.224444, -0.034231, 0.047799, -0.009535, 0.011152, 1.163765, 0.969256, -0.12108> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.012302, -0.00533, 0.048169, -0.036787, -0.224444, -0.034231, 0.047799, -0.009535, 0.011152, 1.248539, 0.969256, -0.128988> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <-0.012302, -0.00533, 0.048169, -0.014395, -0.087826, -0.013395, 0.047799, -0.009535, 0.011152, 1.126977, 0.744812, -0.155311> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.012302, -0.00533, 0.048169, -0.014395, -0.087826, -0.013395, 0.047799, -0.009535, 0.011152, 1.211751, 0.744812, -0.163219> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <-0.024547, 0, 0.086588, 0.010612, -0.384842, 0.003008, 0.086552, 0.002579, 0.024537, 1.155262, 0.7957, 0.207341> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.024547, 0, 0.086588, 0.010612, -0.384842, 0.003008, 0.086552, 0.002579, 0.024537, 1.240036, 0.7957, 0.199433> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <-0.018546, 0, 0.065422, -0.095609, -0.346012, -0.027104, 0.06288, -0.018771, 0.017826, 1.165874, 0.410858, 0.210349> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.018546, 0, 0.065422, -0.095609, -0.346012, -0.027104, 0.06288, -0.018771, 0.017826, 1.250648, 0.410858, 0.202441> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <0.017728, 0, -0.062536, 0.150086, 0, 0.042547, 0, -0.065, 0, 1.070265, 0.064846, 0.183245> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0.017728, 0, -0.062536, 0.150086, 0, 0.042547, 0, -0.065, 0, 1.155039, 0.064846, 0.175337> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_heel
-object { Limb matrix <0.001364, 0, -0.00481, -0.025014, -0.065, -0.007091, -0.004466, 0.001857, -0.001266, 1.070265, 0.064846, 0.183245> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.001364, 0, -0.00481, -0.025014, -0.065, -0.007091, -0.004466, 0.001857, -0.001266, 1.155039, 0.064846, 0.175337> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/l_toe
-object { Limb matrix <0.001364, 0, -0.00481, 0.108716, -0.065, 0.03082, -0.002399, -0.004334, -0.00068, 1.070265, 0.064846, 0.183245> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.001364, 0, -0.00481, 0.108716, -0.065, 0.03082, -0.002399, -0.004334, -0.00068, 1.155039, 0.064846, 0.175337> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
-object { Limb matrix <-0.024547, 0, 0.086588, 0.203298, -0.321828, 0.057633, 0.07238, 0.049397, 0.020519, 1.1989, 0.7957, 0.053407> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.024547, 0, 0.086588, 0.20409, -0.321286, 0.057857, 0.072258, 0.049589, 0.020484, 1.283674, 0.7957, 0.045499> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf
-object { Limb matrix <-0.018546, 0, 0.065422, -0.140233, -0.329172, -0.039754, 0.05982, -0.027532, 0.016958, 1.402199, 0.473872, 0.11104> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.018546, 0, 0.065422, -0.141008, -0.328814, -0.039974, 0.059755, -0.027684, 0.01694, 1.487764, 0.474414, 0.103356> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_foot
-object { Foot matrix <0.017728, 0, -0.062536, 0.149841, -0.008911, 0.042478, -0.003572, -0.064894, -0.001013, 1.261965, 0.1447, 0.071285> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0.017728, 0, -0.062536, 0.149841, -0.008911, 0.042478, -0.003572, -0.064894, -0.001013, 1.346756, 0.145599, 0.063382> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_heel
-object { Limb matrix <0.001364, 0, -0.00481, -0.028546, -0.063409, -0.008092, -0.004357, 0.002119, -0.001235, 1.261965, 0.1447, 0.071285> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.001364, 0, -0.00481, -0.028546, -0.063409, -0.008092, -0.004357, 0.002119, -0.001235, 1.346756, 0.145599, 0.063382> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_toe
-object { Limb matrix <0.001364, 0, -0.00481, 0.104966, -0.071349, 0.029757, -0.002633, -0.004185, -0.000746, 1.261965, 0.1447, 0.071285> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.001364, 0, -0.00481, 0.104966, -0.071349, 0.029757, -0.002633, -0.004185, -0.000746, 1.346756, 0.145599, 0.063382> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }

@@ -12,49 +12,49 @@ light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.101057, 1.06, 1.31572> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.135973, 1.06, 1.31572> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <-0.104652, 0, -0.104652, -0.00485, 0.419944, 0.00485, 0.104638, 0.002417, -0.104638, 1.101057, 1.23, 1.31572> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.104652, 0, -0.104652, -0.00485, 0.419944, 0.00485, 0.104638, 0.002417, -0.104638, 1.135973, 1.23, 1.31572> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <-0.021789, -0.0003, -0.033543, 0.002547, 0.099935, -0.002547, 0.033529, -0.001409, -0.021768, 1.096207, 1.649944, 1.320571> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.021789, -0.0003, -0.033543, 0.002547, 0.099935, -0.002547, 0.033529, -0.001409, -0.021768, 1.131123, 1.649944, 1.320571> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <-0.044668, -0.000614, -0.068763, 0.006367, 0.249838, -0.006367, 0.068734, -0.002889, -0.044624, 1.098754, 1.749879, 1.318024> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.044668, -0.000614, -0.068763, 0.006367, 0.249838, -0.006367, 0.068734, -0.002889, -0.044624, 1.13367, 1.749879, 1.318024> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.177325, 1.875512, 1.300445> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.212241, 1.875512, 1.300445> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.145731, 1.875077, 1.251807> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.180646, 1.875077, 1.251807> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <0.031639, 0.004115, 0.031734, 0.025899, -0.33853, 0.018079, 0.031816, 0.000735, -0.031816, 1.222592, 1.60495, 1.445916> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.031639, 0.004115, 0.031734, 0.025899, -0.33853, 0.018079, 0.031816, 0.000735, -0.031816, 1.257507, 1.60495, 1.445916> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <0.025311, 0.003292, 0.025387, 0.059336, -0.293314, -0.021122, 0.02459, 0.006803, -0.025398, 1.248491, 1.26642, 1.463995> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.025311, 0.003292, 0.025387, 0.059336, -0.293314, -0.021122, 0.02459, 0.006803, -0.025398, 1.283406, 1.26642, 1.463995> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <0.02953, 0.003841, 0.029618, 0.021757, -0.107548, -0.007745, 0.028688, 0.007937, -0.029631, 1.307827, 0.973106, 1.442873> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.02953, 0.003841, 0.029618, 0.021757, -0.107548, -0.007745, 0.028688, 0.007937, -0.029631, 1.342742, 0.973106, 1.442873> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0.031734, -0.004115, 0.031639, -0.018079, -0.33853, -0.025899, 0.031816, 0.000735, -0.031816, 0.970862, 1.60495, 1.194186> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.031734, -0.004115, 0.031639, -0.018079, -0.33853, -0.025899, 0.031816, 0.000735, -0.031816, 1.005777, 1.60495, 1.194186> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0.025387, -0.003292, 0.025311, 0.021122, -0.293314, -0.059336, 0.025398, 0.006803, -0.02459, 0.952783, 1.26642, 1.168287> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.025387, -0.003292, 0.025311, 0.021122, -0.293314, -0.059336, 0.025398, 0.006803, -0.02459, 0.987698, 1.26642, 1.168287> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0.029618, -0.003841, 0.02953, 0.007745, -0.107548, -0.021757, 0.029631, 0.007937, -0.028688, 0.973905, 0.973106, 1.108951> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.029618, -0.003841, 0.02953, 0.007745, -0.107548, -0.021757, 0.029631, 0.007937, -0.028688, 1.00882, 0.973106, 1.108951> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
-object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.168233, 1.06, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.203148, 1.06, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
-object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.168233, 0.56, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.203148, 0.56, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_foot
-object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.168233, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.203148, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_heel
-object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.168233, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.203148, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/l_toe
-object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.168233, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.203148, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.033882, 1.06, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.068798, 1.06, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.033882, 0.56, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.068798, 0.56, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.033882, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.068798, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_heel
-object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.033882, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.068798, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_toe
-object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.033882, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.068798, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <-0.107246, 0, -0.08999, 0, 0.15, 0, 0.08999, 0, -0.107246, 0.599342, 0.935, -0.685802> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
@@ -124,46 +124,46 @@ object { Limb matrix <-0.00383, 0, -0.003214, -0.019284, -0.075, 0.022981, -0.00
 // bone bobby/bobby/r_toe
 object { Limb matrix <-0.00383, 0, -0.003214, 0.083562, -0.075, -0.099586, -0.001606, -0.004331, 0.001914, 0.534229, 0.075, -0.740439> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/pelvis
-object { Pelvis matrix <-0.129904, 0, -0.075, 0, 0.13, 0, 0.075, 0, -0.129904, 2.004646, 0.81, 0.540152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Pelvis matrix <-0.129904, 0, -0.075, 0, 0.13, 0, 0.075, 0, -0.129904, 2.143386, 0.81, 0.612344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <-0.160215, 0, -0.0925, -0.000082, 0.32, 0.000143, 0.0925, 0.000095, -0.160215, 2.004646, 0.94, 0.540152> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <-0.160215, 0, -0.0925, -0.000082, 0.32, 0.000143, 0.0925, 0.000095, -0.160215, 2.143386, 0.94, 0.612344> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <-0.042503, -0.000373, -0.034905, 0.001246, 0.059948, -0.002158, 0.034889, -0.002253, -0.042458, 2.004563, 1.26, 0.540295> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.042503, -0.000373, -0.034905, 0.001246, 0.059948, -0.002158, 0.034889, -0.002253, -0.042458, 2.143304, 1.26, 0.612487> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <-0.073414, -0.000645, -0.060291, 0.00488, 0.234797, -0.008452, 0.060262, -0.003892, -0.073337, 2.005809, 1.319948, 0.538137> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.073414, -0.000645, -0.060291, 0.00488, 0.234797, -0.008452, 0.060262, -0.003892, -0.073337, 2.14455, 1.319948, 0.610329> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.086612, 1.437715, 0.492062> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.225352, 1.437715, 0.564253> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.034063, 1.437254, 0.448906> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.172803, 1.437254, 0.521098> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <0.051672, 0.006313, 0.029836, 0.023757, -0.258557, 0.013562, 0.03, 0.000031, -0.051962, 2.190768, 1.225, 0.647779> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.051672, 0.006313, 0.029836, 0.023757, -0.258557, 0.013562, 0.03, 0.000031, -0.051962, 2.329508, 1.225, 0.719971> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <0.04306, 0.005261, 0.024864, 0.040666, -0.225228, -0.022773, 0.023827, 0.00866, -0.043096, 2.214524, 0.966443, 0.661342> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.04306, 0.005261, 0.024864, 0.040666, -0.225228, -0.022773, 0.023827, 0.00866, -0.043096, 2.353265, 0.966443, 0.733533> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <0.04306, 0.005261, 0.024864, 0.015913, -0.088133, -0.008911, 0.023827, 0.00866, -0.043096, 2.25519, 0.741215, 0.638568> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.04306, 0.005261, 0.024864, 0.015913, -0.088133, -0.008911, 0.023827, 0.00866, -0.043096, 2.393931, 0.741215, 0.71076> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <0.051675, -0.006313, 0.029831, -0.023624, -0.258557, -0.013793, 0.03, 0.000031, -0.051962, 1.818377, 1.225, 0.432779> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.051675, -0.006313, 0.029831, -0.023624, -0.258557, -0.013793, 0.03, 0.000031, -0.051962, 1.957117, 1.225, 0.504971> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <0.043062, -0.005261, 0.024859, -0.000611, -0.225228, -0.046604, 0.025409, 0.00866, -0.042183, 1.794753, 0.966443, 0.418987> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.043062, -0.005261, 0.024859, -0.000611, -0.225228, -0.046604, 0.025409, 0.00866, -0.042183, 1.933494, 0.966443, 0.491178> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <0.043062, -0.005261, 0.024859, -0.000239, -0.088133, -0.018236, 0.025409, 0.00866, -0.042183, 1.794142, 0.741215, 0.372382> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.043062, -0.005261, 0.024859, -0.000239, -0.088133, -0.018236, 0.025409, 0.00866, -0.042183, 1.932883, 0.741215, 0.444574> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 2.073928, 0.81, 0.580152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 2.212668, 0.81, 0.652344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 2.073928, 0.425, 0.580152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 2.212668, 0.425, 0.652344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 2.073928, 0.065, 0.580152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 2.212668, 0.065, 0.652344> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_heel
-object { Limb matrix <-0.00433, 0, -0.0025, -0.013, -0.065, 0.022517, -0.002321, 0.001857, 0.00402, 2.073928, 0.065, 0.580152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.00433, 0, -0.0025, -0.013, -0.065, 0.022517, -0.002321, 0.001857, 0.00402, 2.212668, 0.065, 0.652344> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/l_toe
-object { Limb matrix <-0.00433, 0, -0.0025, 0.0565, -0.065, -0.097861, -0.001247, -0.004334, 0.002159, 2.073928, 0.065, 0.580152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.00433, 0, -0.0025, 0.0565, -0.065, -0.097861, -0.001247, -0.004334, 0.002159, 2.212668, 0.065, 0.652344> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
-object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 1.935363, 0.81, 0.500152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 2.074104, 0.81, 0.572344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf
-object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 1.935363, 0.425, 0.500152> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0.05889, 0, 0.034, 0, -0.36, 0, 0.034, 0, -0.05889, 2.074104, 0.425, 0.572344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_foot
-object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 1.935363, 0.065, 0.500152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.056292, 0, -0.0325, 0.078, 0, -0.1351, 0, -0.065, 0, 2.074104, 0.065, 0.572344> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_heel
-object { Limb matrix <-0.00433, 0, -0.0025, -0.013, -0.065, 0.022517, -0.002321, 0.001857, 0.00402, 1.935363, 0.065, 0.500152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.00433, 0, -0.0025, -0.013, -0.065, 0.022517, -0.002321, 0.001857, 0.00402, 2.074104, 0.065, 0.572344> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_toe
-object { Limb matrix <-0.00433, 0, -0.0025, 0.0565, -0.065, -0.097861, -0.001247, -0.004334, 0.002159, 1.935363, 0.065, 0.500152> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.00433, 0, -0.0025, 0.0565, -0.065, -0.097861, -0.001247, -0.004334, 0.002159, 2.074104, 0.065, 0.572344> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }

@@ -38,11 +38,13 @@ def ankle_on(point, b, ground_z, up=0.0):
 
 
 def leaving(t, off):
-    """A toe that leaves the floor at frame `off` is 1 mm up there, so that
-    at that frame the other foot is the lower one: the path then follows the
-    foot that stays (SPEC 8.1 measures the step from f to f + 1 with the
-    contact planted at f)."""
-    return 0.001 * max(0.0, t - (off - 1))
+    """A toe that leaves the floor at frame `off` rises 2 mm a frame over
+    the two frames before, its place on the floor kept, so that the other
+    foot (down from frame off - 2) is the lower one well before it goes,
+    whatever the figure's proportions and timing: the path then follows the
+    foot that stays (SPEC 8.1 steps from f to f + 1 with the contact planted
+    at f)."""
+    return 0.002 * max(0.0, t - (off - 2))
 
 
 def ease(s):

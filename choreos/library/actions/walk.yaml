@@ -61,17 +61,17 @@ bones:
     - {tilt: -2.240081, frames: 1}
     - {tilt: -2.540613, frames: 1}
     - {tilt: -1.143187, frames: 1}
-    - {tilt: 2.833623, frames: 1}
-    - {tilt: 10.567316, frames: 1}
-    - {tilt: 6.272945, frames: 1}
-    - {tilt: -0.672900, frames: 1}
-    - {tilt: -9.261629, frames: 1}
-    - {tilt: -18.392430, frames: 1}
-    - {tilt: -26.823706, frames: 1}
-    - {tilt: -33.288566, frames: 1}
-    - {tilt: -36.796849, frames: 1}
-    - {tilt: -36.843222, frames: 1}
-    - {tilt: -33.207150, frames: 1}
+    - {tilt: 2.521675, frames: 1}
+    - {tilt: 9.944965, frames: 1}
+    - {tilt: 5.796279, frames: 1}
+    - {tilt: -1.036675, frames: 1}
+    - {tilt: -9.549588, frames: 1}
+    - {tilt: -18.627720, frames: 1}
+    - {tilt: -27.014880, frames: 1}
+    - {tilt: -33.435112, frames: 1}
+    - {tilt: -36.897007, frames: 1}
+    - {tilt: -36.899364, frames: 1}
+    - {tilt: -33.227104, frames: 1}
     - {tilt: -23.810689, frames: 1}
   l_calf:
     - {tilt: 8.156383}
@@ -87,17 +87,17 @@ bones:
     - {tilt: 32.323882, frames: 1}
     - {tilt: 38.781895, frames: 1}
     - {tilt: 41.248199, frames: 1}
-    - {tilt: 38.378667, frames: 1}
-    - {tilt: 28.330106, frames: 1}
-    - {tilt: 35.683234, frames: 1}
-    - {tilt: 44.136447, frames: 1}
-    - {tilt: 51.859924, frames: 1}
-    - {tilt: 57.290149, frames: 1}
-    - {tilt: 59.260842, frames: 1}
-    - {tilt: 57.172607, frames: 1}
-    - {tilt: 51.069329, frames: 1}
-    - {tilt: 41.424309, frames: 1}
-    - {tilt: 28.503347, frames: 1}
+    - {tilt: 39.126013, frames: 1}
+    - {tilt: 29.781674, frames: 1}
+    - {tilt: 36.831227, frames: 1}
+    - {tilt: 45.027533, frames: 1}
+    - {tilt: 52.553510, frames: 1}
+    - {tilt: 57.826415, frames: 1}
+    - {tilt: 59.663855, frames: 1}
+    - {tilt: 57.459465, frames: 1}
+    - {tilt: 51.256146, frames: 1}
+    - {tilt: 41.527656, frames: 1}
+    - {tilt: 28.540848, frames: 1}
     - {tilt: 8.156383, frames: 1}
   l_foot:
     - {tilt: 1.654306}
@@ -113,31 +113,31 @@ bones:
     - {tilt: -21.083801, frames: 1}
     - {tilt: -18.241283, frames: 1}
     - {tilt: -13.105012, frames: 1}
-    - {tilt: -7.623832, frames: 1}
-    - {tilt: -2.897422, frames: 1}
-    - {tilt: -7.179766, frames: 1}
-    - {tilt: -12.238122, frames: 1}
-    - {tilt: -16.903663, frames: 1}
-    - {tilt: -20.172294, frames: 1}
-    - {tilt: -21.437136, frames: 1}
-    - {tilt: -20.609466, frames: 1}
-    - {tilt: -17.967112, frames: 1}
-    - {tilt: -13.806512, frames: 1}
-    - {tilt: -8.072610, frames: 1}
+    - {tilt: -8.059230, frames: 1}
+    - {tilt: -3.726639, frames: 1}
+    - {tilt: -7.851093, frames: 1}
+    - {tilt: -12.765433, frames: 1}
+    - {tilt: -17.309291, frames: 1}
+    - {tilt: -20.473270, frames: 1}
+    - {tilt: -21.648975, frames: 1}
+    - {tilt: -20.749777, frames: 1}
+    - {tilt: -18.053770, frames: 1}
+    - {tilt: -13.853717, frames: 1}
+    - {tilt: -8.090157, frames: 1}
     - {tilt: 1.654306, frames: 1}
   r_thigh:
     - {tilt: -1.143187}
-    - {tilt: 2.833623, frames: 1}
-    - {tilt: 10.567316, frames: 1}
-    - {tilt: 6.272945, frames: 1}
-    - {tilt: -0.672900, frames: 1}
-    - {tilt: -9.261629, frames: 1}
-    - {tilt: -18.392430, frames: 1}
-    - {tilt: -26.823706, frames: 1}
-    - {tilt: -33.288566, frames: 1}
-    - {tilt: -36.796849, frames: 1}
-    - {tilt: -36.843222, frames: 1}
-    - {tilt: -33.207150, frames: 1}
+    - {tilt: 2.521675, frames: 1}
+    - {tilt: 9.944965, frames: 1}
+    - {tilt: 5.796279, frames: 1}
+    - {tilt: -1.036675, frames: 1}
+    - {tilt: -9.549588, frames: 1}
+    - {tilt: -18.627720, frames: 1}
+    - {tilt: -27.014880, frames: 1}
+    - {tilt: -33.435112, frames: 1}
+    - {tilt: -36.897007, frames: 1}
+    - {tilt: -36.899364, frames: 1}
+    - {tilt: -33.227104, frames: 1}
     - {tilt: -23.810689, frames: 1}
     - {tilt: -25.996417, frames: 1}
     - {tilt: -23.438610, frames: 1}
@@ -153,17 +153,17 @@ bones:
     - {tilt: -1.143187, frames: 1}
   r_calf:
     - {tilt: 41.248199}
-    - {tilt: 38.378667, frames: 1}
-    - {tilt: 28.330106, frames: 1}
-    - {tilt: 35.683234, frames: 1}
-    - {tilt: 44.136447, frames: 1}
-    - {tilt: 51.859924, frames: 1}
-    - {tilt: 57.290149, frames: 1}
-    - {tilt: 59.260842, frames: 1}
-    - {tilt: 57.172607, frames: 1}
-    - {tilt: 51.069329, frames: 1}
-    - {tilt: 41.424309, frames: 1}
-    - {tilt: 28.503347, frames: 1}
+    - {tilt: 39.126013, frames: 1}
+    - {tilt: 29.781674, frames: 1}
+    - {tilt: 36.831227, frames: 1}
+    - {tilt: 45.027533, frames: 1}
+    - {tilt: 52.553510, frames: 1}
+    - {tilt: 57.826415, frames: 1}
+    - {tilt: 59.663855, frames: 1}
+    - {tilt: 57.459465, frames: 1}
+    - {tilt: 51.256146, frames: 1}
+    - {tilt: 41.527656, frames: 1}
+    - {tilt: 28.540848, frames: 1}
     - {tilt: 8.156383, frames: 1}
     - {tilt: 18.318891, frames: 1}
     - {tilt: 19.116933, frames: 1}
@@ -179,17 +179,17 @@ bones:
     - {tilt: 41.248199, frames: 1}
   r_foot:
     - {tilt: -13.105012}
-    - {tilt: -7.623832, frames: 1}
-    - {tilt: -2.897422, frames: 1}
-    - {tilt: -7.179766, frames: 1}
-    - {tilt: -12.238122, frames: 1}
-    - {tilt: -16.903663, frames: 1}
-    - {tilt: -20.172294, frames: 1}
-    - {tilt: -21.437136, frames: 1}
-    - {tilt: -20.609466, frames: 1}
-    - {tilt: -17.967112, frames: 1}
-    - {tilt: -13.806512, frames: 1}
-    - {tilt: -8.072610, frames: 1}
+    - {tilt: -8.059230, frames: 1}
+    - {tilt: -3.726639, frames: 1}
+    - {tilt: -7.851093, frames: 1}
+    - {tilt: -12.765433, frames: 1}
+    - {tilt: -17.309291, frames: 1}
+    - {tilt: -20.473270, frames: 1}
+    - {tilt: -21.648975, frames: 1}
+    - {tilt: -20.749777, frames: 1}
+    - {tilt: -18.053770, frames: 1}
+    - {tilt: -13.853717, frames: 1}
+    - {tilt: -8.090157, frames: 1}
     - {tilt: 1.654306, frames: 1}
     - {tilt: 0.677527, frames: 1}
     - {tilt: 4.321677, frames: 1}

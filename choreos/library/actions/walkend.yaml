@@ -68,42 +68,42 @@ bones:
     - {tilt: 0.000000, frames: 1}
   r_thigh:
     - {tilt: -1.143187}
-    - {tilt: 2.228047, frames: 1}
-    - {tilt: 7.746445, frames: 1}
-    - {tilt: 2.890385, frames: 1}
-    - {tilt: -3.944630, frames: 1}
-    - {tilt: -11.116218, frames: 1}
-    - {tilt: -16.666838, frames: 1}
-    - {tilt: -18.834039, frames: 1}
-    - {tilt: -16.551605, frames: 1}
+    - {tilt: 1.925131, frames: 1}
+    - {tilt: 7.224193, frames: 1}
+    - {tilt: 2.501796, frames: 1}
+    - {tilt: -4.235125, frames: 1}
+    - {tilt: -11.335010, frames: 1}
+    - {tilt: -16.822145, frames: 1}
+    - {tilt: -18.925609, frames: 1}
+    - {tilt: -16.584927, frames: 1}
     - {tilt: -8.349370, frames: 1}
     - {tilt: -5.384998, frames: 1}
     - {tilt: -2.580897, frames: 1}
     - {tilt: 0, frames: 1}
   r_calf:
     - {tilt: 41.248199}
-    - {tilt: 39.437933, frames: 1}
-    - {tilt: 33.427019, frames: 1}
-    - {tilt: 41.926883, frames: 1}
-    - {tilt: 49.376262, frames: 1}
-    - {tilt: 53.398237, frames: 1}
-    - {tilt: 52.334429, frames: 1}
-    - {tilt: 45.659451, frames: 1}
-    - {tilt: 33.660449, frames: 1}
+    - {tilt: 40.166784, frames: 1}
+    - {tilt: 34.673961, frames: 1}
+    - {tilt: 42.891613, frames: 1}
+    - {tilt: 50.100991, frames: 1}
+    - {tilt: 53.921649, frames: 1}
+    - {tilt: 52.681746, frames: 1}
+    - {tilt: 45.852782, frames: 1}
+    - {tilt: 33.728782, frames: 1}
     - {tilt: 14.433725, frames: 1}
     - {tilt: 9.847918, frames: 1}
     - {tilt: 4.990812, frames: 1}
     - {tilt: 0.000000, frames: 1}
   r_foot:
     - {tilt: -13.105012}
-    - {tilt: -8.077522, frames: 1}
-    - {tilt: -5.173464, frames: 1}
-    - {tilt: -10.599828, frames: 1}
-    - {tilt: -16.208816, frames: 1}
-    - {tilt: -20.276642, frames: 1}
-    - {tilt: -21.672968, frames: 1}
-    - {tilt: -20.048229, frames: 1}
-    - {tilt: -15.326283, frames: 1}
+    - {tilt: -8.503457, frames: 1}
+    - {tilt: -5.898154, frames: 1}
+    - {tilt: -11.175970, frames: 1}
+    - {tilt: -16.643050, frames: 1}
+    - {tilt: -20.581263, frames: 1}
+    - {tilt: -21.864978, frames: 1}
+    - {tilt: -20.149990, frames: 1}
+    - {tilt: -15.361294, frames: 1}
     - {tilt: -6.084355, frames: 1}
     - {tilt: -4.462921, frames: 1}
     - {tilt: -2.409915, frames: 1}

@@ -27,44 +27,44 @@ bones:
   l_thigh:
     - {tilt: 0}
     - {tilt: -9.630467, frames: 1}
-    - {tilt: -16.878274, frames: 1}
-    - {tilt: -19.739165, frames: 1}
-    - {tilt: -24.679177, frames: 1}
-    - {tilt: -29.505238, frames: 1}
-    - {tilt: -33.985593, frames: 1}
-    - {tilt: -37.600571, frames: 1}
-    - {tilt: -39.744854, frames: 1}
-    - {tilt: -39.919688, frames: 1}
-    - {tilt: -37.821329, frames: 1}
-    - {tilt: -33.177045, frames: 1}
+    - {tilt: -17.339816, frames: 1}
+    - {tilt: -20.325996, frames: 1}
+    - {tilt: -25.151059, frames: 1}
+    - {tilt: -29.895447, frames: 1}
+    - {tilt: -34.307050, frames: 1}
+    - {tilt: -37.857218, frames: 1}
+    - {tilt: -39.937112, frames: 1}
+    - {tilt: -40.049040, frames: 1}
+    - {tilt: -37.893269, frames: 1}
+    - {tilt: -33.202443, frames: 1}
     - {tilt: -23.810689, frames: 1}
   l_calf:
     - {tilt: 0.000000}
     - {tilt: 19.048919, frames: 1}
-    - {tilt: 32.417808, frames: 1}
-    - {tilt: 38.414844, frames: 1}
-    - {tilt: 47.256677, frames: 1}
-    - {tilt: 53.411259, frames: 1}
-    - {tilt: 56.766071, frames: 1}
-    - {tilt: 57.066560, frames: 1}
-    - {tilt: 54.186452, frames: 1}
-    - {tilt: 48.215765, frames: 1}
-    - {tilt: 39.353339, frames: 1}
-    - {tilt: 27.460299, frames: 1}
+    - {tilt: 33.359571, frames: 1}
+    - {tilt: 39.612466, frames: 1}
+    - {tilt: 48.214980, frames: 1}
+    - {tilt: 54.190462, frames: 1}
+    - {tilt: 57.390154, frames: 1}
+    - {tilt: 57.548909, frames: 1}
+    - {tilt: 54.538464, frames: 1}
+    - {tilt: 48.450061, frames: 1}
+    - {tilt: 39.484804, frames: 1}
+    - {tilt: 27.508074, frames: 1}
     - {tilt: 8.156383, frames: 1}
   l_foot:
     - {tilt: 0.000000}
     - {tilt: -4.418452, frames: 1}
-    - {tilt: -0.539535, frames: 1}
-    - {tilt: 1.324321, frames: 1}
-    - {tilt: -3.602725, frames: 1}
-    - {tilt: -7.883265, frames: 1}
-    - {tilt: -11.280478, frames: 1}
-    - {tilt: -13.513970, frames: 1}
-    - {tilt: -14.393617, frames: 1}
-    - {tilt: -13.796077, frames: 1}
-    - {tilt: -11.554765, frames: 1}
-    - {tilt: -7.258028, frames: 1}
+    - {tilt: -1.019755, frames: 1}
+    - {tilt: 0.713530, frames: 1}
+    - {tilt: -4.089146, frames: 1}
+    - {tilt: -8.272260, frames: 1}
+    - {tilt: -11.583103, frames: 1}
+    - {tilt: -13.739672, frames: 1}
+    - {tilt: -14.553371, frames: 1}
+    - {tilt: -13.901021, frames: 1}
+    - {tilt: -11.614291, frames: 1}
+    - {tilt: -7.280406, frames: 1}
     - {tilt: 1.654306, frames: 1}
   r_thigh:
     - {tilt: 0}
