@@ -35,7 +35,7 @@ ifneq (,$(strip $(foreach f,$(UNSAFE_MATH),$(findstring $(f),$(CC) $(CFLAGS) $(O
 $(error choreo refuses -ffast-math and its parts: its output must be the same bytes everywhere)
 endif
 
-LIB_SRC := generator/arena.c generator/diag.c generator/frames.c generator/xform.c \
+LIB_SRC := generator/arena.c generator/diag.c generator/frames.c generator/strmap.c generator/xform.c \
 	generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c)

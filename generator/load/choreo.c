@@ -5,6 +5,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "../strmap.h"
 #include "character.h"
 #include "includes.h"
 #include "loader.h"
@@ -203,6 +204,20 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	return true;
 }
 
+/* Whether `name` (kept alive by the caller) is seen for the first time in
+ * *seen, a set made on first use; false when out of memory. */
+static bool first_of_its_name(loader *l, strmap **seen, const char *name,
+			      bool *fresh)
+{
+	if (!*seen && !(*seen = strmap_new(l->scratch)))
+		return loader_out_of_memory(l);
+	void **slot = strmap_slot(*seen, name, fresh);
+	if (!slot)
+		return loader_out_of_memory(l);
+	*slot = (void *)name;
+	return true;
+}
+
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[] = {
@@ -213,6 +228,7 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 	if (!yread_sequence(list, "lights", l->d))
 		return false;
 	light *lights = arena_array(l->out, list->count + 1, sizeof(*lights));
+	strmap *names = NULL;
 	if (!lights)
 		return loader_out_of_memory(l);
 	for (size_t i = 0; i < list->count; i++) {
@@ -223,15 +239,16 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 		const ynode *name = ymap_get(n, "name");
 		if (name && !yread_name(name, "light name", &lights[i].name, l->d))
 			return false;
-		for (size_t j = 0; name && j < i; j++) {
-			if (lights[j].name && strcmp(lights[j].name, lights[i].name) == 0) {
-				diag_error(l->d, ynode_pos(name),
-					   "two lights are named '%s'", lights[i].name);
-				return false;
-			}
-		}
 		if (name && !(lights[i].name = arena_strdup(l->out, lights[i].name)))
 			return loader_out_of_memory(l);
+		bool fresh = true;
+		if (name && !first_of_its_name(l, &names, lights[i].name, &fresh))
+			return false;
+		if (!fresh) {
+			diag_error(l->d, ynode_pos(name), "two lights are named '%s'",
+				   lights[i].name);
+			return false;
+		}
 		lights[i].location = tracks[0];
 		lights[i].color = tracks[1];
 	}
@@ -268,18 +285,20 @@ static bool read_characters(loader *l, const ynode *list, bool substitute,
 	if (!yread_sequence(list, "characters", l->d))
 		return false;
 	character *cs = arena_array(l->out, list->count + 1, sizeof(*cs));
+	strmap *names = NULL;
 	if (!cs)
 		return loader_out_of_memory(l);
 	for (size_t i = 0; i < list->count; i++) {
 		if (!load_character(l, list->items[i], substitute, &cs[i]) ||
 		    !check_reach(l, list->items[i], &cs[i]))
 			return false;
-		for (size_t j = 0; j < i; j++) {
-			if (strcmp(cs[j].name, cs[i].name) == 0) {
-				diag_error(l->d, ynode_pos(ymap_get(list->items[i], "name")),
-					   "two characters are named '%s'", cs[i].name);
-				return false;
-			}
+		bool fresh;
+		if (!first_of_its_name(l, &names, cs[i].name, &fresh))
+			return false;
+		if (!fresh) {
+			diag_error(l->d, ynode_pos(ymap_get(list->items[i], "name")),
+				   "two characters are named '%s'", cs[i].name);
+			return false;
 		}
 		m->bone_count += cs[i].bone_count;
 		m->drawn_count += cs[i].drawn_count;
@@ -369,7 +388,7 @@ model *choreo_load(const char *path, const load_options *o, diag_list *d)
 	arena *out = arena_new();
 	arena *scratch = arena_new();
 	model *m = out ? arena_alloc(out, sizeof(*m)) : NULL;
-	loader l = {out, scratch, NULL, d, NULL, NULL, NULL, NULL, NULL, 0, NULL, 0};
+	loader l = {.out = out, .scratch = scratch, .d = d};
 	bool ok = m && scratch && (l.lib = library_new(scratch, d));
 	if (!ok)
 		diag_out_of_memory(d);

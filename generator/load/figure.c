@@ -310,11 +310,13 @@ static const figure_source *parse_figure(loader *l, const char *name,
 	if (!ymap_check(root, "a figure", keys, l->d))
 		return NULL;
 	const ynode *patriarch = ymap_require(root, "patriarch", "a figure", l->d);
-	bone_walk *w = arena_alloc(l->scratch, sizeof(*w));
-	if (!w) {
+	/* one walk for every figure: 256 bones' room, reused, not one per figure */
+	if (!l->figure_walk && !(l->figure_walk = arena_alloc(l->scratch, sizeof(bone_walk)))) {
 		loader_out_of_memory(l);
 		return NULL;
 	}
+	bone_walk *w = l->figure_walk;
+	memset(w, 0, sizeof(*w));
 	w->l = l;
 	if (!patriarch || !walk_bone(w, patriarch, -1, 1))
 		return NULL;

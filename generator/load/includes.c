@@ -202,5 +202,5 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 	l->declared_in = ds.files;
 	l->declared_count = ds.count;
 	l->includes = out;
-	return true;
+	return loader_index_declarations(l);
 }

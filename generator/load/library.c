@@ -1,5 +1,7 @@
 #include "library.h"
 
+#include "../strmap.h"
+
 #include <dirent.h>
 #include <stdio.h>
 #include <string.h>
@@ -10,9 +12,7 @@ typedef struct folder {
 	const char *path;
 } folder;
 
-typedef struct cached {
-	struct cached *next;
-	lib_kind kind;
+typedef struct {
 	const char *name;
 	const char *path; /* NULL: no folder has it */
 	const ynode *root;
@@ -29,7 +29,7 @@ struct library {
 	arena *arena;
 	diag_list *d;
 	folder *folders, **tail;
-	cached *cache;
+	strmap *cache[3]; /* per kind: name to cached, any names in linear time */
 	name_list listed[3];
 };
 
@@ -87,15 +87,16 @@ static char *join(arena *a, const char *dir, const char *sub, const char *name)
 
 static cached *lookup(library *lib, lib_kind kind, const char *name)
 {
-	for (cached *c = lib->cache; c; c = c->next)
-		if (c->kind == kind && strcmp(c->name, name) == 0)
-			return c;
-	cached *c = arena_alloc(lib->arena, sizeof(*c));
+	if (!lib->cache[kind] && !(lib->cache[kind] = strmap_new(lib->arena)))
+		return NULL;
+	cached *c = strmap_get(lib->cache[kind], name);
+	if (c)
+		return c;
+	c = arena_alloc(lib->arena, sizeof(*c));
 	char *file = arena_alloc(lib->arena, strlen(name) + 6);
 	if (!c || !file || !(c->name = arena_strdup(lib->arena, name)))
 		return NULL;
 	snprintf(file, strlen(name) + 6, "%s.yaml", name);
-	c->kind = kind;
 	for (folder *f = lib->folders; f && !c->path; f = f->next) {
 		char *p = join(lib->arena, f->path, kind_folder[kind], file);
 		if (!p)
@@ -103,8 +104,11 @@ static cached *lookup(library *lib, lib_kind kind, const char *name)
 		if (is_file(p))
 			c->path = p;
 	}
-	c->next = lib->cache;
-	lib->cache = c;
+	bool added;
+	void **slot = strmap_slot(lib->cache[kind], c->name, &added);
+	if (!slot)
+		return NULL;
+	*slot = c;
 	return c;
 }
 

@@ -2,34 +2,43 @@
 
 #include <string.h>
 
+#include "../strmap.h"
+
+/* Names to loaded objects (NULL for a failure), in a table whose cost does
+ * not depend on the names. */
 struct loaded {
-	loaded *next;
-	const char *name;
-	void *object;
+	strmap *map;
 };
+
+typedef struct {
+	void *object;
+} cached_object;
 
 void *loader_cached(loader *l, loaded *const *list, const char *name,
 		    bool *seen)
 {
 	(void)l;
-	for (loaded *e = *list; e; e = e->next) {
-		if (strcmp(e->name, name) == 0) {
-			*seen = true;
-			return e->object;
-		}
-	}
-	*seen = false;
-	return NULL;
+	const cached_object *c = *list ? strmap_get((*list)->map, name) : NULL;
+	*seen = c != NULL;
+	return c ? c->object : NULL;
 }
 
 bool loader_cache(loader *l, loaded **list, const char *name, void *object)
 {
-	loaded *e = arena_alloc(l->scratch, sizeof(*e));
-	if (!e || !(e->name = arena_strdup(l->scratch, name)))
+	if (!*list) {
+		loaded *made = arena_alloc(l->scratch, sizeof(*made));
+		if (!made || !(made->map = strmap_new(l->scratch)))
+			return loader_out_of_memory(l);
+		*list = made;
+	}
+	cached_object *c = arena_alloc(l->scratch, sizeof(*c));
+	char *key = arena_strdup(l->scratch, name);
+	bool added;
+	void **slot = c && key ? strmap_slot((*list)->map, key, &added) : NULL;
+	if (!slot)
 		return loader_out_of_memory(l);
-	e->object = object;
-	e->next = *list;
-	*list = e;
+	c->object = object;
+	*slot = c;
 	return true;
 }
 
@@ -39,19 +48,41 @@ bool loader_out_of_memory(loader *l)
 	return false;
 }
 
+/* The include files declaring one identifier: a list through `next`. */
+struct declaration {
+	size_t file;
+	const declaration *next;
+};
+
 bool loader_declared(const loader *l, const char *ident)
 {
-	for (size_t i = 0; i < l->declared_count; i++)
-		if (strcmp(l->declared[i], ident) == 0)
-			return true;
-	return false;
+	return l->declared_map && strmap_get(l->declared_map, ident) != NULL;
 }
 
 void loader_uses_shape(loader *l, const char *ident)
 {
-	for (size_t i = 0; i < l->declared_count; i++)
-		if (strcmp(l->declared[i], ident) == 0)
-			l->includes[l->declared_in[i]].declares_shapes = true;
+	const declaration *d = l->declared_map ? strmap_get(l->declared_map, ident)
+					       : NULL;
+	for (; d; d = d->next)
+		l->includes[d->file].declares_shapes = true;
+}
+
+bool loader_index_declarations(loader *l)
+{
+	if (!(l->declared_map = strmap_new(l->scratch)))
+		return loader_out_of_memory(l);
+	for (size_t i = 0; i < l->declared_count; i++) {
+		declaration *d = arena_alloc(l->scratch, sizeof(*d));
+		bool added;
+		void **slot = d ? strmap_slot(l->declared_map, l->declared[i], &added)
+				: NULL;
+		if (!slot)
+			return loader_out_of_memory(l);
+		d->file = l->declared_in[i];
+		d->next = *slot;
+		*slot = d;
+	}
+	return true;
 }
 
 static const char *const kind_key[] = {"class", "figure", "action"};

@@ -22,6 +22,7 @@ enum {
 };
 
 typedef struct loaded loaded;
+typedef struct declaration declaration;
 
 typedef struct {
 	arena *out;
@@ -32,8 +33,10 @@ typedef struct {
 	const char *const *declared; /* identifiers the include files declare */
 	const size_t *declared_in;   /* for each, the include file declaring it */
 	size_t declared_count;
+	struct strmap *declared_map; /* identifier to its declarations */
 	include_file *includes; /* the model's, while loading */
 	int figures_loaded;
+	void *figure_walk; /* figure.c's scratch for one figure, reused */
 } loader;
 
 /* The object cached under (list, name), or NULL; *seen tells a cached NULL. */
@@ -42,6 +45,8 @@ void *loader_cached(loader *l, loaded *const *list, const char *name,
 /* Caches `object` (NULL for a failure) under name; false when out of memory. */
 bool loader_cache(loader *l, loaded **list, const char *name, void *object);
 bool loader_out_of_memory(loader *l);
+/* Indexes the declarations for the two calls below; false when out of memory. */
+bool loader_index_declarations(loader *l);
 /* True when `ident` is declared by an include file. */
 bool loader_declared(const loader *l, const char *ident);
 /* Marks the include file that declares shape `ident` as one the bones need. */

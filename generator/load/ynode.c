@@ -8,6 +8,7 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "../strmap.h"
 #include "infile.h"
 
 /* ---- reading the file ---------------------------------------------------- */
@@ -53,14 +54,10 @@ typedef struct {
 	char *anchor;
 } open_node;
 
-typedef struct anchor_entry {
-	struct anchor_entry *next;
-	const char *name;
+typedef struct {
 	ynode *node;
 	size_t weight;
 } anchor_entry;
-
-enum { anchor_buckets = 1024 };
 
 typedef struct {
 	arena *arena;
@@ -71,24 +68,8 @@ typedef struct {
 	ynode *root;
 	size_t root_weight;
 	int documents;
-	anchor_entry *anchors[anchor_buckets];
+	strmap *anchors; /* name to anchor_entry: any names, linear time */
 } builder;
-
-static unsigned hash_name(const char *s)
-{
-	unsigned h = 2166136261u;
-	while (*s)
-		h = (h ^ (unsigned char)*s++) * 16777619u;
-	return h % anchor_buckets;
-}
-
-static anchor_entry *find_anchor(builder *b, const char *name)
-{
-	for (anchor_entry *e = b->anchors[hash_name(name)]; e; e = e->next)
-		if (strcmp(e->name, name) == 0)
-			return e;
-	return NULL;
-}
 
 static diag_pos mark_pos(const builder *b, yaml_mark_t m)
 {
@@ -102,17 +83,19 @@ static bool out_of_memory(builder *b)
 	return false;
 }
 
+/* A name given again names the newer node from here on (YAML 1.1). */
 static bool remember_anchor(builder *b, const char *name, ynode *n,
 			    size_t weight)
 {
 	anchor_entry *e = arena_alloc(b->arena, sizeof(*e));
-	if (!e || !(e->name = arena_strdup(b->arena, name)))
+	char *key = arena_strdup(b->arena, name);
+	bool added;
+	void **slot = e && key ? strmap_slot(b->anchors, key, &added) : NULL;
+	if (!slot)
 		return out_of_memory(b);
-	unsigned h = hash_name(name);
 	e->node = n;
 	e->weight = weight;
-	e->next = b->anchors[h];
-	b->anchors[h] = e;
+	*slot = e;
 	return true;
 }
 
@@ -235,7 +218,7 @@ static bool on_alias(builder *b, const yaml_event_t *ev)
 			return false;
 		}
 	}
-	anchor_entry *e = find_anchor(b, name);
+	anchor_entry *e = strmap_get(b->anchors, name);
 	if (!e) {
 		diag_error(b->d, mark_pos(b, ev->start_mark),
 			   "unknown alias '*%s'", name);
@@ -361,8 +344,9 @@ ynode *ydoc_read(arena *a, const char *path, diag_list *d)
 	b->arena = a;
 	b->path = path;
 	b->d = d;
+	b->anchors = strmap_new(a);
 	yaml_parser_set_input_string(&parser, text, size);
-	bool ok = parse_events(b, &parser, text, size);
+	bool ok = b->anchors ? parse_events(b, &parser, text, size) : out_of_memory(b);
 	yaml_parser_delete(&parser);
 	while (b->depth > 0)
 		free(b->stack[--b->depth].items);

@@ -98,6 +98,8 @@ synth b100k 2000 50 2000 20    # 100,000 bones
 synth long 1 60 1100000 100000 b6,b12 # one character, 100,000 entries, 1,100,000 frames, a followed path
 synth mem 2 60 10000 1000      # 10,000 frames of 120 bones (~30 KB a frame)
 floor_yaml=$work/floor/synth.yaml
+# Complexity: inputs at 1x and 10x of each kind (tests/bench/complexity.sh).
+"$repo/tests/bench/complexity.sh" gen "$work/complexity" || fail "complexity.sh gen"
 
 # Floor: as many frames as fit in ~1.2 GB (and a tenth of the free space);
 # the source copy and one written copy exist at a time.
@@ -328,6 +330,16 @@ for round in $(seq 1 "$rounds"); do
 	add memory "$(div "$(tail -n 1 "$work/mem/rss_10000")" "$(tail -n 1 "$work/mem/rss_10")")"
 
 	phase memory
+	# 7. complexity: --check at 10x the input / at 1x, in CPU time.
+	"$repo/tests/bench/complexity.sh" run "$work/complexity" "$choreo" 1 >"$work/complexity.round" ||
+		fail "complexity.sh run"
+	while read -r kind ratio c1 c10 w1 w10; do
+		add "complexity_$kind" "$ratio"
+		add "complexity_${kind}_1x_s" "$c1"
+		add "complexity_${kind}_10x_s" "$c10"
+	done <"$work/complexity.round"
+
+	phase complexity
 	# 6. render throughput: frames per second, each way, vs the naive loop.
 	render_way naive || continue
 	add naive_cpu_s "$(awk '{ print $1 + $2 }' "$rdir/naive.cpu")"
@@ -421,6 +433,17 @@ if [ -n "$shm" ]; then
 fi
 row "5 memory (RSS 10,000 / 10 frames)" memory "<=" 1.2 \
 	"$(median rss_10000_kb) / $(median rss_10_kb) KiB"
+for kind in lights characters anchors bones declares; do
+	case $kind in
+	lights) what="10,000 vs 100,000 named lights" ;;
+	characters) what="10,000 vs 100,000 characters" ;;
+	anchors) what="10,000 vs 100,000 anchors, their names in one bucket of a 1024-bucket FNV-1a table" ;;
+	bones) what="10,000 vs 100,000 distinct bone names, each a would-be substitute" ;;
+	declares) what="0.3 vs 3 million #declares in one include, 256 shapes among the last" ;;
+	esac
+	row "7 complexity, $kind (10x / 1x)" "complexity_$kind" "<=" 12 \
+		"--check CPU time $(sec "complexity_${kind}_10x_s") / $(sec "complexity_${kind}_1x_s"): $what"
+done
 row "6 render (project / naive loop)" render_project ">=" 3 \
 	"$(fps fps_project) vs $(fps fps_naive)"
 counting=0 # the 6' rows show what is reachable; the target is the project's
@@ -439,7 +462,7 @@ elapsed=$(((${EPOCHREALTIME/./} - t_start) / 1000000))
 printf '\n%s\n\n' "$table"
 printf 'render: ceiling on %s cores from the naive loop'"'"'s CPU (%.3g s CPU, %.3g s wall for %d frames): %sx\n' \
 	"$nproc" "$naive_cpu" "$naive_wall" "$r_count" "$bound"
-phases=$(for k in floor parse seek scaling memory render callgrind; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
+phases=$(for k in floor parse seek scaling memory complexity render callgrind; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
 printf 'bench: %d rounds in %d s (%s); written to BENCH.md\n' "$rounds" "$elapsed" "${phases%, }"
 
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
@@ -521,6 +544,13 @@ none pays for another's write-back.
    many, and POV-Ray's animation mode over $((2 * nproc)) contiguous slices (\`+KFI/+KFF\`, a master
    scene that includes \`walk_\` + frame_number), $((2 * nproc)) jobs. The ceiling is the naive loop's wall time
    ÷ (its CPU time ÷ cores).
+7. **complexity**: \`choreo --check\` at 10 times the input ÷ at 1 time, for each kind of
+   \`tests/bench/complexity.sh\`: lights, characters, YAML anchors whose names all fall into one
+   bucket of a 1024-bucket FNV-1a table, distinct bone names (characters of 100 substituted
+   figures of 99 bones), and 0.3 vs 3 million \`#declare\`s with a 256-bone figure whose shapes are
+   among the last declared. Linear is 10. Measured in CPU time (user + system, \`/usr/bin/time\`),
+   one run of each a round: the wall time of a process that runs for seconds on a shared
+   machine measures the others' load as much as its own work.
 
 The machine is shared: the load average was $load_before before the run and $(cut -d' ' -f1-3 /proc/loadavg) after it
 ($nproc cores). Other work running at the same time slows both sides of a ratio alike only when it
