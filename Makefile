@@ -35,8 +35,9 @@ ifneq (,$(strip $(foreach f,$(UNSAFE_MATH),$(findstring $(f),$(CC) $(CFLAGS) $(O
 $(error choreo refuses -ffast-math and its parts: its output must be the same bytes everywhere)
 endif
 
-LIB_SRC := generator/arena.c generator/diag.c generator/frames.c generator/strmap.c generator/xform.c \
-	generator/model.c \
+# The ground floor (every generator/*.c but main.c and the subcommands), then
+# the floors above it.
+LIB_SRC := $(filter-out generator/main.c generator/cmd_%.c,$(wildcard generator/*.c)) \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)

@@ -16,17 +16,9 @@ static void add(json *j, const char *s)
 	size_t n = strlen(s);
 	if (!j->ok)
 		return;
-	if (j->b->cap - j->b->length < n + NUMFMT_MAX) {
-		size_t cap = j->b->cap ? j->b->cap : 4096;
-		while (cap - j->b->length < n + NUMFMT_MAX)
-			cap *= 2;
-		char *grown = xrealloc(j->b->data, cap);
-		if (!grown) {
-			j->ok = false;
-			return;
-		}
-		j->b->data = grown;
-		j->b->cap = cap;
+	if (!textbuf_reserve(j->b, n + NUMFMT_MAX)) {
+		j->ok = false;
+		return;
 	}
 	memcpy(j->b->data + j->b->length, s, n);
 	j->b->length += n;

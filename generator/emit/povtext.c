@@ -11,29 +11,6 @@
 #define CHOREO_VERSION "unknown"
 #endif
 
-void textbuf_free(textbuf *b)
-{
-	free(b->data);
-	b->data = NULL;
-	b->length = b->cap = 0;
-}
-
-/* Room for `more` bytes; callers then append without checking. */
-static bool reserve(textbuf *b, size_t more)
-{
-	if (b->cap - b->length >= more)
-		return true;
-	size_t cap = b->cap ? b->cap : 4096;
-	while (cap - b->length < more)
-		cap *= 2;
-	char *grown = xrealloc(b->data, cap);
-	if (!grown)
-		return false;
-	b->data = grown;
-	b->cap = cap;
-	return true;
-}
-
 static void put(textbuf *b, const char *s)
 {
 	size_t n = strlen(s);
@@ -155,7 +132,7 @@ static bool put_header(textbuf *b, const pose *p, long frame,
 	size_t room = 1024 + 4 * NUMFMT_MAX + strlen(m->name);
 	for (size_t i = 0; i < m->include_count; i++)
 		room += strlen(m->includes[i].name) + 16;
-	if (!reserve(b, room))
+	if (!textbuf_reserve(b, room))
 		return false;
 	put(b, "// choreo " CHOREO_VERSION "\n// choreography ");
 	put(b, m->name);
@@ -199,7 +176,7 @@ static bool put_camera_and_lights(textbuf *b, const pose *p,
 {
 	const model *m = p->model;
 	const camera_pose *c = &p->camera;
-	if (!reserve(b, 256 + 16 * NUMFMT_MAX + m->light_count * (64 + 6 * NUMFMT_MAX)))
+	if (!textbuf_reserve(b, 256 + 16 * NUMFMT_MAX + m->light_count * (64 + 6 * NUMFMT_MAX)))
 		return false;
 	if (style && style->view) {
 		put_view(b, style->view);
@@ -278,7 +255,7 @@ static bool prepare_bone(povtext *w, const character *ch,
 			 const character_bone *cb, int instance, bone_text *t)
 {
 	textbuf *f = &w->fixed;
-	if (!reserve(f, bone_room))
+	if (!textbuf_reserve(f, bone_room))
 		return false;
 	t->figure = ch->parts[cb->part].figure->ordinal;
 	t->prefix = f->length;
@@ -457,7 +434,7 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 		return false;
 	for (size_t i = 0; i < w->model->drawn_count; i++) {
 		const bone_text *t = &w->bones[i];
-		if (!reserve(b, t->prefix_length + t->suffix_length + bone_room))
+		if (!textbuf_reserve(b, t->prefix_length + t->suffix_length + bone_room))
 			return false;
 		put_fixed(b, w, t->prefix, t->prefix_length);
 		if (w->style.stick)
@@ -477,7 +454,7 @@ bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 		return false;
 	for (size_t i = 0; i < w->model->drawn_count; i++) {
 		const bone_text *t = &w->bones[i];
-		if (!reserve(b, t->path_length + bone_room))
+		if (!textbuf_reserve(b, t->path_length + bone_room))
 			return false;
 		put_long(b, frame);
 		put(b, " ");

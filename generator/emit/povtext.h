@@ -1,10 +1,10 @@
 /*
  * povtext: one posed frame as text (SPEC section 6), into a reused buffer.
  *
- * A textbuf is owned by its user: start it zeroed, reuse it across frames
- * (each call replaces its content), free it with textbuf_free. The writers
- * return false only when memory runs out. Every number goes through numfmt, so
- * the text is the same bytes on every machine and in every locale.
+ * The writers fill a textbuf (textbuf.h) of the caller's, replacing its
+ * content, and return false when they cannot (below). Every number goes
+ * through numfmt, so the text is the same bytes on every machine and in every
+ * locale.
  */
 #ifndef CHOREO_POVTEXT_H
 #define CHOREO_POVTEXT_H
@@ -14,13 +14,8 @@
 
 #include "../eval/pose.h"
 #include "../eval/view.h"
+#include "textbuf.h"
 
-typedef struct {
-	char *data;
-	size_t length, cap;
-} textbuf;
-
-void textbuf_free(textbuf *b);
 
 /*
  * A check rendering (SPEC 5): the figures only, without the choreography's

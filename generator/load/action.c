@@ -21,17 +21,11 @@ static bool read_scale(loader *l, const ynode *n, double to[CH_COUNT])
 		return true;
 	}
 	vec3 v;
-	if (!yread_vec3(n, "scale", &v, l->d))
+	if (!yread_vec3_positive(n, "scale", &v, l->d))
 		return false;
-	double c[3] = {v.x, v.y, v.z};
-	for (int i = 0; i < 3; i++) {
-		if (c[i] < 1e-6) {
-			diag_error(l->d, ynode_pos(n->items[i]),
-				   "scale must be positive, not %s", n->items[i]->text);
-			return false;
-		}
-		to[CH_SX + i] = c[i];
-	}
+	to[CH_SX] = v.x;
+	to[CH_SY] = v.y;
+	to[CH_SZ] = v.z;
 	return true;
 }
 
@@ -181,13 +175,8 @@ static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
 				   diag_hint(hint, role, k->roles, k->role_count));
 			return false;
 		}
-		for (size_t j = 0; j < i; j++) {
-			if (strcmp(ymap_key(bones, j), role) == 0) {
-				diag_error(l->d, ynode_pos(key),
-					   "duplicate key '%s' in bones", role);
-				return false;
-			}
-		}
+		if (!ymap_key_is_new(bones, i, "bones", l->d))
+			return false;
 		if (!read_subactions(l, ymap_value(bones, i), &lists[r], a))
 			return false;
 	}

@@ -331,13 +331,8 @@ static bool read_scripts(builder *b, const ynode *scripts)
 		const char *name;
 		if (!yread_name(key, "figure", &name, l->d))
 			return false;
-		for (size_t j = 0; j < i; j++) {
-			if (strcmp(ymap_key(scripts, j), name) == 0) {
-				diag_error(l->d, ynode_pos(key),
-					   "duplicate key '%s' in scripts", name);
-				return false;
-			}
-		}
+		if (!ymap_key_is_new(scripts, i, "scripts", l->d))
+			return false;
 		const script *first = NULL; /* a figure met twice shares it */
 		for (size_t p = 0; p < b->part_count; p++) {
 			figure_part *part = &b->parts[p];

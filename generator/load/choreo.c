@@ -26,19 +26,6 @@ static char *folder_of(arena *a, const char *path)
 	return arena_strndup(a, path, slash == path ? 1 : (size_t)(slash - path));
 }
 
-/* Letters, digits, '_', '-' and '.', not empty: safe in a file name and in a
- * scene's comment line. */
-static bool is_file_part(const char *s)
-{
-	if (!*s)
-		return false;
-	for (; *s; s++)
-		if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-			    "0123456789_-.", *s))
-			return false;
-	return true;
-}
-
 /* The file's base name without a .yaml or .yml suffix. */
 static char *base_name(arena *a, const char *path)
 {
@@ -61,14 +48,9 @@ static bool add_library_folders(loader *l, const ynode *list, const char *beside
 		if (!yread_string(list->items[i], "a library folder", &folder, l->d))
 			return false;
 		const char *path = folder;
-		if (folder[0] != '/' && strcmp(beside, ".") != 0) {
-			size_t n = strlen(beside) + strlen(folder) + 2;
-			char *joined = arena_alloc(l->scratch, n);
-			if (!joined)
-				return loader_out_of_memory(l);
-			snprintf(joined, n, "%s/%s", beside, folder);
-			path = joined;
-		}
+		if (folder[0] != '/' && strcmp(beside, ".") != 0 &&
+		    !(path = path_join(l->scratch, beside, folder)))
+			return loader_out_of_memory(l);
 		struct stat st;
 		if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
 			diag_error(l->d, ynode_pos(list->items[i]),
@@ -112,19 +94,9 @@ static bool read_settings(loader *l, const ynode *root, model *m)
 		m->height = (int)h;
 	}
 	if (background) {
-		vec3 c;
-		if (!yread_vec3(background, "background", &c, l->d))
+		if (!yread_vec3_in(background, "background", 0, 1, &m->background,
+				   l->d))
 			return false;
-		double v[3] = {c.x, c.y, c.z};
-		for (int i = 0; i < 3; i++) {
-			if (v[i] < 0 || v[i] > 1) {
-				diag_error(l->d, ynode_pos(background->items[i]),
-					   "background components must be between 0 and 1, not %s",
-					   background->items[i]->text);
-				return false;
-			}
-		}
-		m->background = c;
 	}
 	return true;
 }
@@ -398,7 +370,7 @@ model *choreo_load(const char *path, const load_options *o, diag_list *d)
 	const char *beside = ok ? folder_of(scratch, path) : NULL;
 	if (ok && (!beside || !(m->basename = base_name(out, path))))
 		ok = loader_out_of_memory(&l);
-	if (ok && !is_file_part(m->basename)) {
+	if (ok && !is_file_name(m->basename)) {
 		diag_pos p = {path, 0, 0};
 		diag_error(d, p,
 			   "the base name '%s' names the frames, so it must have "

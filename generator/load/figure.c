@@ -59,18 +59,7 @@ static void set_rest_matrix(bone *b)
 static bool read_color(loader *l, const ynode *n, const char *what, double max,
 		       vec3 *out)
 {
-	if (!yread_vec3(n, what, out, l->d))
-		return false;
-	double c[3] = {out->x, out->y, out->z};
-	for (int i = 0; i < 3; i++) {
-		if (c[i] < 0 || c[i] > max) {
-			diag_error(l->d, ynode_pos(n->items[i]),
-				   "%s components must be between 0 and %g, not %s",
-				   what, max, n->items[i]->text);
-			return false;
-		}
-	}
-	return true;
+	return yread_vec3_in(n, what, 0, max, out, l->d);
 }
 
 static bool read_look(loader *l, const ynode *n, bone *b)

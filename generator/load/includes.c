@@ -1,20 +1,15 @@
 /* Include files: found, read once, and scanned for the identifiers they declare. */
 #include <ctype.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "includes.h"
 #include "infile.h"
 
-static bool is_file_name(const char *s)
+/* A plain file name that cannot name a folder ('.', '..'). */
+static bool is_include_name(const char *s)
 {
-	if (!s[0] || s[0] == '.' || strlen(s) > 128)
-		return false;
-	for (; *s; s++)
-		if (!isalnum((unsigned char)*s) && !strchr("_.-", *s))
-			return false;
-	return true;
+	return s[0] != '.' && strlen(s) <= 128 && is_file_name(s);
 }
 
 typedef struct {
@@ -162,7 +157,7 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 	declarations ds = {NULL, NULL, 0, 0};
 	for (size_t i = 0; i < count; i++) {
 		const include_request *w = &wanted[i];
-		if (!is_file_name(w->name)) {
+		if (!is_include_name(w->name)) {
 			diag_error(l->d, ynode_pos(w->ref),
 				   "include file '%.64s' must be a plain file name "
 				   "(letters, digits, '_', '-', '.')",

@@ -70,18 +70,14 @@ static bool is_file(const char *path)
 	return stat(path, &st) == 0;
 }
 
-/* folder/sub/name, or folder/name when sub is NULL; arena-allocated. */
-static char *join(arena *a, const char *dir, const char *sub, const char *name)
+char *path_join(arena *a, const char *dir, const char *name)
 {
-	size_t n = strlen(dir) + (sub ? strlen(sub) : 0) + strlen(name) + 3;
+	size_t n = strlen(dir) + strlen(name) + 2;
 	char *p = arena_alloc(a, n);
 	if (!p)
 		return NULL;
 	const char *sep = dir[0] && dir[strlen(dir) - 1] != '/' ? "/" : "";
-	if (sub)
-		snprintf(p, n, "%s%s%s/%s", dir, sep, sub, name);
-	else
-		snprintf(p, n, "%s%s%s", dir, sep, name);
+	snprintf(p, n, "%s%s%s", dir, sep, name);
 	return p;
 }
 
@@ -93,12 +89,13 @@ static cached *lookup(library *lib, lib_kind kind, const char *name)
 	if (c)
 		return c;
 	c = arena_alloc(lib->arena, sizeof(*c));
-	char *file = arena_alloc(lib->arena, strlen(name) + 6);
+	size_t n = strlen(kind_folder[kind]) + strlen(name) + 7;
+	char *file = arena_alloc(lib->arena, n);
 	if (!c || !file || !(c->name = arena_strdup(lib->arena, name)))
 		return NULL;
-	snprintf(file, strlen(name) + 6, "%s.yaml", name);
+	snprintf(file, n, "%s/%s.yaml", kind_folder[kind], name);
 	for (folder *f = lib->folders; f && !c->path; f = f->next) {
-		char *p = join(lib->arena, f->path, kind_folder[kind], file);
+		char *p = path_join(lib->arena, f->path, file);
 		if (!p)
 			return NULL;
 		if (is_file(p))
@@ -141,16 +138,16 @@ const ynode *library_find(library *lib, lib_kind kind, const char *name,
 const char *library_find_file(library *lib, const char *first,
 			      const char *name, const char *last)
 {
-	char *p = join(lib->arena, first, NULL, name);
+	char *p = path_join(lib->arena, first, name);
 	if (p && is_file(p))
 		return p;
 	for (folder *f = lib->folders; f; f = f->next) {
-		p = join(lib->arena, f->path, NULL, name);
+		p = path_join(lib->arena, f->path, name);
 		if (p && is_file(p))
 			return p;
 	}
 	if (last) {
-		p = join(lib->arena, last, NULL, name);
+		p = path_join(lib->arena, last, name);
 		if (p && is_file(p))
 			return p;
 	}
@@ -184,7 +181,7 @@ bool library_names(library *lib, lib_kind kind, const char *const **names,
 {
 	name_list *list = &lib->listed[kind];
 	for (folder *f = lib->folders; f && !list->listed; f = f->next) {
-		char *path = join(lib->arena, f->path, NULL, kind_folder[kind]);
+		char *path = path_join(lib->arena, f->path, kind_folder[kind]);
 		DIR *dir = path ? opendir(path) : NULL;
 		if (!path)
 			return false;

@@ -41,6 +41,10 @@ bool library_names(library *lib, lib_kind kind, const char *const **names,
 const char *library_find_file(library *lib, const char *first,
 			      const char *name, const char *last);
 
+/* dir/name, with no second '/' when dir ends in one; from the arena, NULL
+ * when out of memory. */
+char *path_join(arena *a, const char *dir, const char *name);
+
 /* "class", "figure", "action" */
 const char *lib_kind_name(lib_kind kind);
 

@@ -10,18 +10,7 @@ static bool read_value(loader *l, const ynode *n, const field_spec *f,
 		out->y = out->z = 0;
 		return yread_number_in(n, f->name, f->lo, f->hi, &out->x, l->d);
 	}
-	if (!yread_vec3(n, f->name, out, l->d))
-		return false;
-	double c[3] = {out->x, out->y, out->z};
-	for (int i = 0; i < 3; i++) {
-		if (c[i] < f->lo || c[i] > f->hi) {
-			diag_error(l->d, ynode_pos(n->items[i]),
-				   "%s components must be between %g and %g, not %s",
-				   f->name, f->lo, f->hi, n->items[i]->text);
-			return false;
-		}
-	}
-	return true;
+	return yread_vec3_in(n, f->name, f->lo, f->hi, out, l->d);
 }
 
 bool is_tracked(const ynode *value)

@@ -1,6 +1,5 @@
 #include "ynode.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -437,10 +436,17 @@ static bool check_key(const ynode *map, size_t i, const char *what,
 			   what, diag_hint(hint, k->text, known, n));
 		return false;
 	}
+	return ymap_key_is_new(map, i, what, d);
+}
+
+bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
+		     diag_list *d)
+{
+	const char *key = ymap_key(map, i);
 	for (size_t j = 0; j < i; j++) {
-		if (strcmp(ymap_key(map, j), k->text) == 0) {
-			diag_error(d, ynode_pos(k), "duplicate key '%s' in %s",
-				   k->text, what);
+		if (strcmp(ymap_key(map, j), key) == 0) {
+			diag_error(d, ynode_pos(ymap_key_node(map, i)),
+				   "duplicate key '%s' in %s", key, what);
 			return false;
 		}
 	}
@@ -659,6 +665,42 @@ bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d)
 	return true;
 }
 
+/* Each component of a vec3 read from n in [lo, hi]; `positive` words the
+ * message as yread_positive does. */
+static bool vec3_components_in(const ynode *n, const char *what, double lo,
+			       double hi, bool positive, vec3 v, diag_list *d)
+{
+	double c[3] = {v.x, v.y, v.z};
+	for (int i = 0; i < 3; i++) {
+		if (c[i] >= lo && c[i] <= hi)
+			continue;
+		if (positive)
+			diag_error(d, ynode_pos(n->items[i]),
+				   "%s must be positive, not %s", what,
+				   n->items[i]->text);
+		else
+			diag_error(d, ynode_pos(n->items[i]),
+				   "%s components must be between %g and %g, not %s",
+				   what, lo, hi, n->items[i]->text);
+		return false;
+	}
+	return true;
+}
+
+bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
+		   vec3 *out, diag_list *d)
+{
+	return yread_vec3(n, what, out, d) &&
+	       vec3_components_in(n, what, lo, hi, false, *out, d);
+}
+
+bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
+			 diag_list *d)
+{
+	return yread_vec3(n, what, out, d) &&
+	       vec3_components_in(n, what, 1e-6, HUGE_VAL, true, *out, d);
+}
+
 bool yread_string(const ynode *n, const char *what, const char **out,
 		  diag_list *d)
 {
@@ -692,6 +734,16 @@ bool is_ident(const char *s)
 		return false;
 	for (size_t i = 1; s[i]; i++)
 		if (i > 39 || !name_char(s[i]))
+			return false;
+	return true;
+}
+
+bool is_file_name(const char *s)
+{
+	if (!*s)
+		return false;
+	for (; *s; s++)
+		if (!name_char(*s) && *s != '-' && *s != '.')
 			return false;
 	return true;
 }

@@ -65,6 +65,13 @@ const ynode *ymap_get(const ynode *map, const char *key);
  */
 bool ymap_check(const ynode *map, const char *what, const char *const *known,
 		diag_list *d);
+/*
+ * For mappings whose keys are the user's (bone roles, figure names), checked
+ * key by key as they are read: false after recording "duplicate key 'KEY' in
+ * WHAT" when key i repeats one of the keys before it.
+ */
+bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
+		     diag_list *d);
 /* Records "missing key 'KEY' in WHAT" at the mapping when absent. */
 const ynode *ymap_require(const ynode *map, const char *key, const char *what,
 			  diag_list *d);
@@ -82,6 +89,13 @@ bool yread_count(const ynode *n, const char *what, long max, long *out,
 		 diag_list *d);
 bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d);
 bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d);
+/* A vec3 whose components are each in [lo, hi]: "WHAT components must be
+ * between LO and HI, not X" at the first that is not. */
+bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
+		   vec3 *out, diag_list *d);
+/* A vec3 whose components are each at least 1e-6, as yread_positive. */
+bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
+			 diag_list *d);
 /* Any scalar that is not null. */
 bool yread_string(const ynode *n, const char *what, const char **out,
 		  diag_list *d);
@@ -94,6 +108,9 @@ bool yread_ident(const ynode *n, const char *what, const char **out,
 
 bool is_name(const char *s);
 bool is_ident(const char *s);
+/* A file name choreo takes or makes (include files, the frames' base name):
+ * not empty, only letters, digits, '_', '-' and '.', whatever the locale. */
+bool is_file_name(const char *s);
 
 /* Absolute value bound for every number read: keeps scenes in POV-Ray's range. */
 #define YNODE_MAX_MAGNITUDE 1e9
