@@ -1,5 +1,6 @@
 #include "path.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -50,7 +51,7 @@ typedef struct {
  */
 typedef struct {
 	double start;
-	int state;   /* p(start - 1) */
+	int state;   /* p(start - 1); for the block at frame 0, p(0) */
 	vec3 before; /* the changes' sum over frames before start */
 	bool periodic;
 	size_t first, count;
@@ -73,19 +74,24 @@ struct path_runs {
 	affine *chain;       /* scratch while building */
 };
 
-static bool grow(void **items, size_t *cap, size_t count, size_t size)
+/*
+ * Room for item `count` in an array of `*cap` items of `size` bytes: the
+ * array itself, or a larger one in its place (*cap updated), or NULL when out
+ * of memory (the old array kept). Use: `T *p = grow(a, ...); if (!p) ...; a = p`.
+ */
+static void *grow(void *items, size_t *cap, size_t count, size_t size)
 {
 	if (count < *cap)
-		return true;
+		return items;
 	size_t n = *cap ? *cap * 2 : 16;
+	if (n < count + 1)
+		n = count + 1;
 	if (n > SIZE_MAX / size)
-		return false;
-	void *p = xrealloc(*items, n * size);
-	if (!p)
-		return false;
-	*items = p;
-	*cap = n;
-	return true;
+		return NULL;
+	void *p = xrealloc(items, n * size);
+	if (p)
+		*cap = n;
+	return p;
 }
 
 static vec3 turned(double heading, vec3 v)
@@ -149,11 +155,14 @@ static play *play_new(path_runs *r, double start, long span)
 	const character *ch = r->ch;
 	size_t n = ch->follow.count;
 	play *p = xmalloc(sizeof(*p));
-	if (!p || !grow((void **)&r->plays, &r->play_cap, r->play_count,
-			sizeof(*r->plays))) {
+	play **plays = p ? grow(r->plays, &r->play_cap, r->play_count,
+				sizeof(*plays))
+			 : NULL;
+	if (!plays) {
 		free(p);
 		return NULL;
 	}
+	r->plays = plays;
 	r->plays[r->play_count++] = p;
 	memset(p, 0, sizeof(*p));
 	p->start = start;
@@ -186,9 +195,11 @@ static play *play_new(path_runs *r, double start, long span)
 		p->ties[u] = -1;
 		if (tied < 2)
 			continue;
-		ok = grow((void **)&p->tie_pool, &pool_cap, pool_count + n - 1, 1);
-		if (!ok)
+		unsigned char *pool = grow(p->tie_pool, &pool_cap,
+					   pool_count + n - 1, 1);
+		if (!(ok = pool != NULL))
 			break;
+		p->tie_pool = pool;
 		p->ties[u] = (long)pool_count;
 		for (size_t i = 0; i < n; i++)
 			p->tie_pool[pool_count++] = c[i].y - c[low].y <= TIE;
@@ -220,9 +231,10 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 			pose_chain(r->ch, frame, r->chain);
 			vec3 jump = vec3_sub(contact(r->ch, r->chain, next),
 					     contact(r->ch, r->chain, q));
-			if (!grow((void **)&w->changes, &cap, w->count,
-				  sizeof(*w->changes)))
+			change *c = grow(w->changes, &cap, w->count, sizeof(*c));
+			if (!c)
 				return NULL;
+			w->changes = c;
 			sum = vec3_add(sum, jump);
 			w->changes[w->count++] = (change){(double)u, next, sum};
 		}
@@ -286,9 +298,11 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k)
 
 static block *block_add(path_runs *r, double start, int state, vec3 before)
 {
-	if (!grow((void **)&r->blocks, &r->block_cap, r->block_count,
-		  sizeof(*r->blocks)))
+	block *blocks = grow(r->blocks, &r->block_cap, r->block_count,
+			     sizeof(*blocks));
+	if (!blocks)
 		return NULL;
+	r->blocks = blocks;
 	block *b = &r->blocks[r->block_count++];
 	memset(b, 0, sizeof(*b));
 	b->start = start;
@@ -324,9 +338,11 @@ static bool walk_explicit(walker *w, play *p, double start)
 		before = c->sum;
 		w->sum = vec3_add(w->sum, turned(track_at(&r->ch->heading, frame).x,
 						 jump));
-		if (!grow((void **)&r->changes, &r->change_cap, r->change_count,
-			  sizeof(*r->changes)))
+		change *all = grow(r->changes, &r->change_cap, r->change_count,
+				   sizeof(*all));
+		if (!all)
 			return false;
+		r->changes = all;
 		r->changes[r->change_count++] = (change){frame, c->to, w->sum};
 		b->count++;
 	}
@@ -525,7 +541,8 @@ vec3 path_at(const character *ch, const path_runs *r, double frame)
 		return track_at(&ch->at, frame);
 	int planted;
 	vec3 sum = changes_until(r, frame < 0 ? 0 : floor(frame), &planted);
-	affine chain[256];
+	affine chain[256]; /* a chain is bones of one figure: at most 256 */
+	assert(ch->follow.chain_count <= 256);
 	vec3 c = contact_at(ch, chain, planted, frame);
 	vec3 p = vec3_sub(vec3_add(r->origin, sum),
 			  turned(track_at(&ch->heading, frame).x, c));
