@@ -8,7 +8,8 @@
 #   make golden     rewrite golden/ on purpose (read the diff before committing)
 #   make asan       the test suite under AddressSanitizer + UBSan
 #   make valgrind   the examples and bad inputs under valgrind
-#   make fuzz       libFuzzer over the loader and the writer (FUZZ_SECONDS=300)
+#   make fuzz       libFuzzer over the loader, the writer and the BVH import
+#                   (FUZZ_SECONDS=300 each)
 #   make install    PREFIX=/usr/local
 
 VERSION := 0.1.0
@@ -143,3 +144,10 @@ fuzz: deps
 	-cp tests/bad/*.yaml build/fuzz/corpus/ 2>/dev/null
 	build/fuzz/fuzz_load -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
 		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
+	@mkdir -p build/fuzz/bvh_corpus
+	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \
+		-o build/fuzz/fuzz_bvh tests/fuzz/fuzz_bvh.c $(LIB_SRC) -lyaml -lm
+	cp tests/bad/*.bvh tests/unit/fixtures/bvh/*.bvh build/fuzz/bvh_corpus/
+	head -c 60000 choreos/mocap/131_01.bvh >build/fuzz/bvh_corpus/131_01_head.bvh
+	build/fuzz/fuzz_bvh -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
+		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/bvh- build/fuzz/bvh_corpus

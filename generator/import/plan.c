@@ -166,10 +166,10 @@ static bool name_bones(import_plan *p)
 				name_bone(p, order, named++, p->take->nodes[b->node].name);
 				continue;
 			}
-			const bvh_node *child = &p->take->nodes[b->link_to];
-			char child_name[IMPORT_NAME_MAX + 1];
-			import_make_name(child->name ? child->name : "End Site",
-					 child_name);
+			const char *child_name = "End_Site";
+			for (int j = 0; j < p->bone_count; j++)
+				if (p->bones[j].node == b->link_to)
+					child_name = p->bones[j].name;
 			char raw[3 * IMPORT_NAME_MAX];
 			snprintf(raw, sizeof(raw), "%s_to_%s", p->bones[b->parent].name,
 				 child_name);
