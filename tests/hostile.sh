@@ -16,6 +16,8 @@
 #   (g) one figure substituted for two bones: distinct `// bone` paths
 #   (h) C1 control characters in a message
 #   (i) -f steps and ranges near LONG_MAX
+#   (j) 65,536 bones in a character and 1,000,000 in a frame: at the limits,
+#       and one past each
 #
 # Messages are compared under LC_ALL=C.
 choreo=${1:?usage: tests/hostile.sh CHOREO}
@@ -255,6 +257,48 @@ expect 0 "" -o "$tmp/steps" -f 23/9223372036854775807,2-29/9223372036854775806 t
 	bad "frames written: $(ls "$tmp/steps" | tr '\n' ' ')"
 expect 2 "choreo: error: frame 9223372036854775806 is past the last frame 29 of 'ten.yaml'" -o "$tmp/steps2" -f 0-9223372036854775806/3 ten.yaml
 [ -e "$tmp/steps2" ] && bad "a folder was made for a refused list"
+end
+
+# ------------------------------------------------------------------ (j)
+# A figure of 256 bones, 255 of them substituted by figures of 256 bones:
+# 65,536 bones in one character, the limit; one bone more is refused. And
+# 1,000,000 drawn bones in a frame (the limit), then one more.
+begin "(j) 65,536 bones in a character and 1,000,000 in a frame, at the limit and past it"
+awk -v dir="$run/lib/figures" 'BEGIN {
+	f = dir "/top.yaml"
+	print "figure: top\npatriarch:\n  name: root\n  extent: [0, 0.1, 0]\n  children:" > f
+	for (i = 1; i < 256; i++) {
+		printf "    - {name: s%d, extent: [0, 0.1, 0]}\n", i > f
+		g = dir "/s" i ".yaml"
+		printf "figure: s%d\npatriarch:\n  name: s%d_0\n  extent: [0, 0.1, 0]\n  children:\n", i, i > g
+		for (j = 1; j < 256; j++) printf "    - {name: s%d_%d, extent: [0, 0.1, 0]}\n", i, j > g
+		close(g)
+	}
+	close(f)
+	f = dir "/wide.yaml"
+	print "figure: wide\npatriarch:\n  name: w0\n  extent: [0, 0.1, 0]\n  children:" > f
+	for (i = 1; i < 256; i++) printf "    - {name: w%d, extent: [0, 0.1, 0]}\n", i > f
+	close(f)
+	f = dir "/narrow.yaml"
+	print "figure: narrow\npatriarch:\n  name: n0\n  extent: [0, 0.1, 0]\n  children:" > f
+	for (i = 1; i < 64; i++) printf "    - {name: n%d, extent: [0, 0.1, 0]}\n", i > f
+	close(f)
+}'
+scene "$run/limit.yaml" top
+expect 0 "" --check limit.yaml
+sed 's/^    - {name: s7_255, extent: \[0, 0.1, 0\]}$/&\n    - {name: tiny, extent: [0, 0.1, 0]}/' \
+	"$run/lib/figures/s7.yaml" >"$run/lib/figures/s7.new"
+sed -i '/^    - {name: s7_1, /d' "$run/lib/figures/s7.new" # still 256 bones in s7
+mv "$run/lib/figures/s7.new" "$run/lib/figures/s7.yaml"
+printf 'figure: tiny\npatriarch: {name: tiny_0, extent: [0, 0.1, 0]}\n' >"$run/lib/figures/tiny.yaml"
+expect 1 "lib/figures/s255.yaml:260:14: error: more than 65536 bones in a character" --check limit.yaml
+# 3,906 characters of 256 drawn bones and one of 64: 1,000,000; then 65
+header='choreography: drawn\nlibrary: [lib]\nframes: 1\ncamera: {location: [0, 1, -4], look_at: [0, 1, 0]}\ncharacters:\n'
+{ printf "$header"; awk 'BEGIN { for (i = 1; i <= 3906; i++) printf "  - {name: c%d, figure: wide}\n", i }'
+	echo "  - {name: last, figure: narrow}"; } >"$run/drawn.yaml"
+expect 0 "" --check drawn.yaml
+printf '    - {name: n64, extent: [0, 0.1, 0]}\n' >>"$run/lib/figures/narrow.yaml"
+expect 1 "drawn.yaml:3912:5: error: character 'last' brings the bones drawn in a frame to 1000001, more than 1000000" --check drawn.yaml
 end
 
 echo "hostile: $passed passed, $failed failed"

@@ -274,6 +274,13 @@ static bool read_characters(loader *l, const ynode *list, bool substitute,
 		}
 		m->bone_count += cs[i].bone_count;
 		m->drawn_count += cs[i].drawn_count;
+		if (m->drawn_count > MAX_DRAWN_BONES) {
+			diag_error(l->d, ynode_pos(list->items[i]),
+				   "character '%s' brings the bones drawn in a frame to "
+				   "%zu, more than %d",
+				   cs[i].name, m->drawn_count, MAX_DRAWN_BONES);
+			return false;
+		}
 	}
 	m->characters = cs;
 	m->character_count = list->count;

@@ -17,7 +17,8 @@
 enum {
 	MAX_FIGURE_BONES = 256,
 	MAX_CHAIN_DEPTH = 64,
-	MAX_CHARACTER_BONES = 1 << 20,
+	MAX_CHARACTER_BONES = 65536, /* after substitution */
+	MAX_DRAWN_BONES = 1000000,   /* in one frame, over every character */
 	MAX_FRAMES = 10000000,
 };
 

@@ -64,3 +64,30 @@ awk 'BEGIN {
 	print "  - name: " substr(s, 1, 10000)
 	print "    figure: sticky"
 }' >name_10000_chars.yaml
+
+# Amplification through substitution: figure amp0 has two bones whose
+# figures (amp0_l, amp0_r) each hang amp1 in their place, and so on down to
+# amp14: every level doubles the bones, 98,299 in all, past the 65,536 a
+# character may have once substituted. A few small files.
+awk 'BEGIN {
+	top = 14
+	for (k = 0; k <= top; k++) {
+		f = "library/figures/amp" k ".yaml"
+		printf "# Broken on purpose (with amp0 .. amp%d): a level of a tree that doubles\n", top > f
+		printf "# its bones at every level through substitution.\nfigure: amp%d\n", k > f
+		printf "patriarch:\n  name: p\n  extent: [0, 0.1, 0]\n" > f
+		if (k < top) {
+			printf "  children:\n    - {name: amp%d_l, extent: [-0.1, 0, 0]}\n", k > f
+			printf "    - {name: amp%d_r, extent: [0.1, 0, 0]}\n", k > f
+			for (s = 0; s < 2; s++) {
+				side = s ? "r" : "l"
+				g = "library/figures/amp" k "_" side ".yaml"
+				printf "# Broken on purpose: one half of amp%d, where amp%d hangs.\n", k, k + 1 > g
+				printf "figure: amp%d_%s\npatriarch: {name: amp%d, extent: [0, 0.1, 0]}\n", k, side, k + 1 > g
+				close(g)
+			}
+		}
+		close(f)
+	}
+}'
+

@@ -1,0 +1,3 @@
+# Broken on purpose: one half of amp13, where amp14 hangs.
+figure: amp13_l
+patriarch: {name: amp14, extent: [0, 0.1, 0]}

@@ -1,0 +1,3 @@
+# Broken on purpose: one half of amp2, where amp3 hangs.
+figure: amp2_l
+patriarch: {name: amp3, extent: [0, 0.1, 0]}

@@ -1,0 +1,9 @@
+# Broken on purpose (with amp0 .. amp14): a level of a tree that doubles
+# its bones at every level through substitution.
+figure: amp4
+patriarch:
+  name: p
+  extent: [0, 0.1, 0]
+  children:
+    - {name: amp4_l, extent: [-0.1, 0, 0]}
+    - {name: amp4_r, extent: [0.1, 0, 0]}

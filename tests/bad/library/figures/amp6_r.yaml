@@ -1,0 +1,3 @@
+# Broken on purpose: one half of amp6, where amp7 hangs.
+figure: amp6_r
+patriarch: {name: amp7, extent: [0, 0.1, 0]}
