@@ -18,7 +18,9 @@
 # bone: it blinks, says "hello", blinks, and says "bye" on a script of its
 # own while his body walks, stops and waves.
 #
-# The camera follows them and zooms from 28 mm to 45 mm.
+# The camera tracks Bobby (SPEC 11): it rides with his path, each key with an
+# offset of its own, turns from a fixed point to his pelvis as he stops, and
+# zooms from 28 mm to 45 mm.
 choreography: walk
 library: [library]
 fps: 24
@@ -26,10 +28,17 @@ frames: 96
 image: {width: 640, height: 480}
 background: [0.62, 0.75, 0.9]
 include: [choreo_stage.inc]
-camera:
+camera:                     # rides with Bobby, then aims past him at the group
   keys:
-    - {frame: 0, location: [1.0, 1.4, -5.8], look_at: [-2.0, 1.2, 0.1], focal_length: 28}
-    - {frame: 96, location: [2.7, 1.4, -4.8], look_at: [0.95, 1.05, 0.1], focal_length: 45, ease: 1}
+    - frame: 0
+      location: {character: bobby, offset: [3.48, 1.4, -5.0]}
+      look_at: [-2.0, 1.2, 0.1]
+      focal_length: 28
+    - frame: 72                  # Bobby has stopped: so does the camera
+      location: {character: bobby, offset: [2.1, 1.4, -4.114]}
+      look_at: {character: bobby, offset: [0.35, -0.035, 0.786]}
+      ease: 1
+    - {frame: 96, focal_length: 45, ease: 1}
 lights:
   - {name: sun, location: [-6, 10, -8], color: [1, 0.96, 0.88]}
   - {name: fill, location: [7, 4, -6], color: [0.32, 0.36, 0.44]}

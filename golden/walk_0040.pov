@@ -7,7 +7,7 @@ global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 #include "choreo_stage.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { perspective location <1.639468, 1.4, -5.423843> sky <0, 1, 0> right x*image_width/image_height angle 55.249436 look_at <-0.890336, 1.143576, 0.1> }
+camera { perspective location <1.951531, 1.4, -5.283471> sky <0, 1, 0> right x*image_width/image_height angle 55.249436 look_at <-1.052024, 1.102932, 0.033539> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }

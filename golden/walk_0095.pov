@@ -7,7 +7,7 @@ global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 #include "choreo_stage.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { perspective location <2.69945, 1.4, -4.800323> sky <0, 1, 0> right x*image_width/image_height angle 43.607645 look_at <0.949046, 1.050048, 0.1> }
+camera { perspective location <2.699342, 1.4, -4.799802> sky <0, 1, 0> right x*image_width/image_height angle 43.607645 look_at <0.949342, 1.05, 0.100198> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
