@@ -152,6 +152,62 @@ static ynode *new_node(builder *b, ynode_kind kind, yaml_mark_t mark)
 	return n;
 }
 
+/* "!!str" for YAML's own tags, the tag itself otherwise. */
+static const char *shown_tag(const char *tag, char *buf, size_t n)
+{
+	static const char core[] = "tag:yaml.org,2002:";
+	if (strncmp(tag, core, sizeof(core) - 1) == 0) {
+		snprintf(buf, n, "!!%.40s", tag + sizeof(core) - 1);
+		return buf;
+	}
+	snprintf(buf, n, "%.40s", tag);
+	return buf;
+}
+
+/* The node's explicit tag, when it is one of those choreo reads and fits a
+ * node of its kind; false after recording why otherwise. */
+static bool read_tag(builder *b, ynode *n, const yaml_char_t *tag,
+		     yaml_mark_t mark)
+{
+	static const struct {
+		const char *name;
+		ynode_tag tag;
+		ynode_kind kind;
+	} known[] = {
+		{"!", YNODE_TAG_STR, YNODE_SCALAR},
+		{"tag:yaml.org,2002:str", YNODE_TAG_STR, YNODE_SCALAR},
+		{"tag:yaml.org,2002:int", YNODE_TAG_INT, YNODE_SCALAR},
+		{"tag:yaml.org,2002:float", YNODE_TAG_FLOAT, YNODE_SCALAR},
+		{"tag:yaml.org,2002:bool", YNODE_TAG_BOOL, YNODE_SCALAR},
+		{"tag:yaml.org,2002:null", YNODE_TAG_NULL, YNODE_SCALAR},
+		{"tag:yaml.org,2002:seq", YNODE_TAG_SEQ, YNODE_SEQUENCE},
+		{"tag:yaml.org,2002:map", YNODE_TAG_MAP, YNODE_MAPPING},
+	};
+	n->tag = YNODE_TAG_NONE;
+	if (!tag)
+		return true;
+	char shown[64];
+	for (size_t i = 0; i < sizeof(known) / sizeof(*known); i++) {
+		if (strcmp((const char *)tag, known[i].name) != 0)
+			continue;
+		if (known[i].kind != n->kind && !(n->kind != YNODE_SCALAR && i == 0)) {
+			diag_error(b->d, mark_pos(b, mark), "tag '%s' on %s",
+				   shown_tag((const char *)tag, shown, sizeof(shown)),
+				   n->kind == YNODE_MAPPING  ? "a mapping"
+				   : n->kind == YNODE_SEQUENCE ? "a list"
+							       : "a scalar");
+			return false;
+		}
+		n->tag = n->kind == YNODE_SCALAR ? known[i].tag : YNODE_TAG_NONE;
+		return true;
+	}
+	diag_error(b->d, mark_pos(b, mark),
+		   "tag '%s' is not one choreo reads (!!str, !!int, !!float, "
+		   "!!bool, !!null, !!seq, !!map)",
+		   shown_tag((const char *)tag, shown, sizeof(shown)));
+	return false;
+}
+
 static bool on_scalar(builder *b, const yaml_event_t *ev)
 {
 	ynode *n = new_node(b, YNODE_SCALAR, ev->start_mark);
@@ -163,6 +219,8 @@ static bool on_scalar(builder *b, const yaml_event_t *ev)
 	if (!n->text)
 		return out_of_memory(b);
 	n->plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+	if (!read_tag(b, n, ev->data.scalar.tag, ev->start_mark))
+		return false;
 	if (ev->data.scalar.anchor &&
 	    !remember_anchor(b, (const char *)ev->data.scalar.anchor, n, 1))
 		return false;
@@ -170,7 +228,7 @@ static bool on_scalar(builder *b, const yaml_event_t *ev)
 }
 
 static bool on_start(builder *b, const yaml_event_t *ev, ynode_kind kind,
-		     yaml_char_t *anchor)
+		     yaml_char_t *anchor, yaml_char_t *tag)
 {
 	if (b->depth == YNODE_MAX_DEPTH) {
 		diag_error(b->d, mark_pos(b, ev->start_mark),
@@ -178,7 +236,7 @@ static bool on_start(builder *b, const yaml_event_t *ev, ynode_kind kind,
 		return false;
 	}
 	ynode *n = new_node(b, kind, ev->start_mark);
-	if (!n)
+	if (!n || !read_tag(b, n, tag, ev->start_mark))
 		return false;
 	open_node *o = &b->stack[b->depth++];
 	memset(o, 0, sizeof(*o));
@@ -240,10 +298,12 @@ static bool on_event(builder *b, const yaml_event_t *ev)
 		return on_scalar(b, ev);
 	case YAML_SEQUENCE_START_EVENT:
 		return on_start(b, ev, YNODE_SEQUENCE,
-				ev->data.sequence_start.anchor);
+				ev->data.sequence_start.anchor,
+				ev->data.sequence_start.tag);
 	case YAML_MAPPING_START_EVENT:
 		return on_start(b, ev, YNODE_MAPPING,
-				ev->data.mapping_start.anchor);
+				ev->data.mapping_start.anchor,
+				ev->data.mapping_start.tag);
 	case YAML_SEQUENCE_END_EVENT:
 	case YAML_MAPPING_END_EVENT:
 		return on_end(b, ev);
@@ -369,7 +429,9 @@ diag_pos ynode_pos(const ynode *n)
 
 bool ynode_is_null(const ynode *n)
 {
-	return n->kind == YNODE_SCALAR && n->plain &&
+	if (n->kind == YNODE_SCALAR && n->tag == YNODE_TAG_NULL)
+		return true;
+	return n->kind == YNODE_SCALAR && n->plain && n->tag == YNODE_TAG_NONE &&
 	       (n->length == 0 || strcmp(n->text, "~") == 0 ||
 		strcmp(n->text, "null") == 0 || strcmp(n->text, "Null") == 0 ||
 		strcmp(n->text, "NULL") == 0);
@@ -536,16 +598,58 @@ static bool is_nonfinite_word(const char *s)
 	return false;
 }
 
+static const char *tag_name(ynode_tag t)
+{
+	static const char *const names[] = {"", "!!str", "!!int", "!!float",
+					    "!!bool", "!!null", "!!seq", "!!map"};
+	return names[t];
+}
+
+/* A tagged scalar read as another type than its tag says is refused. */
+static bool tag_allows(const ynode *n, const char *what, const char *kind,
+		       ynode_tag a, ynode_tag b, diag_list *d)
+{
+	if (n->tag == YNODE_TAG_NONE || n->tag == a || n->tag == b)
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be %s, not a value tagged '%s'", what,
+		   kind, tag_name(n->tag));
+	return false;
+}
+
+/* [-+]? digits */
+static bool integer_text(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	return *s && strspn(s, "0123456789") == strlen(s);
+}
+
+/* [-+]? 0 digit...: an integer with a leading zero, which YAML 1.1 reads as
+ * octal (024 is 20) or not as a number at all (089). */
+static bool leading_zero(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	return s[0] == '0' && s[1] >= '0' && s[1] <= '9' && integer_text(s);
+}
+
 bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 {
-	if (!expect_scalar(n, what, "a number", d))
+	if (!expect_scalar(n, what, "a number", d) ||
+	    !tag_allows(n, what, "a number", YNODE_TAG_INT, YNODE_TAG_FLOAT, d))
 		return false;
-	if (n->plain && is_nonfinite_word(n->text)) {
+	bool tagged = n->tag == YNODE_TAG_INT || n->tag == YNODE_TAG_FLOAT;
+	if (n->tag == YNODE_TAG_INT && !integer_text(n->text)) {
+		diag_error(d, ynode_pos(n), "%s is tagged '!!int' but '%.64s' is not an integer",
+			   what, n->text);
+		return false;
+	}
+	if ((n->plain || tagged) && is_nonfinite_word(n->text)) {
 		diag_error(d, ynode_pos(n), "%s must be a finite number, not '%s'",
 			   what, n->text);
 		return false;
 	}
-	if (!n->plain) {
+	if (!n->plain && !tagged) {
 		diag_error(d, ynode_pos(n),
 			   "%s must be a number, not the quoted string '%.64s'", what,
 			   n->text);
@@ -554,6 +658,17 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 	if (!decimal_syntax(n->text)) {
 		diag_error(d, ynode_pos(n), "%s must be a number, not '%.64s'", what,
 			   n->text);
+		return false;
+	}
+	if (leading_zero(n->text)) {
+		const char *digits = n->text + (n->text[0] == '-' || n->text[0] == '+');
+		size_t zeros = strspn(digits, "0");
+		bool octal = strspn(digits, "01234567") == strlen(digits);
+		diag_error(d, ynode_pos(n),
+			   "%s '%.64s' has a leading zero, which YAML 1.1 %s; write %s%s",
+			   what, n->text,
+			   octal ? "reads as octal" : "does not read as a number",
+			   n->text[0] == '-' ? "-" : "", digits[zeros] ? digits + zeros : "0");
 		return false;
 	}
 	double v = strtod(n->text, NULL);
@@ -631,7 +746,8 @@ bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d)
 					  "YES", "on", "On", "ON"};
 	static const char *const no[] = {"false", "False", "FALSE", "no", "No",
 					 "NO", "off", "Off", "OFF"};
-	if (!expect_scalar(n, what, "true or false", d))
+	if (!expect_scalar(n, what, "true or false", d) ||
+	    !tag_allows(n, what, "true or false", YNODE_TAG_BOOL, YNODE_TAG_BOOL, d))
 		return false;
 	for (size_t i = 0; n->plain && i < sizeof(yes) / sizeof(*yes); i++) {
 		if (strcmp(n->text, yes[i]) == 0 || strcmp(n->text, no[i]) == 0) {
@@ -704,7 +820,8 @@ bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
 bool yread_string(const ynode *n, const char *what, const char **out,
 		  diag_list *d)
 {
-	if (!expect_scalar(n, what, "a string", d))
+	if (!expect_scalar(n, what, "a string", d) ||
+	    !tag_allows(n, what, "a string", YNODE_TAG_STR, YNODE_TAG_STR, d))
 		return false;
 	*out = n->text;
 	return true;

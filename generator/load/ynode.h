@@ -31,9 +31,23 @@ enum {
 
 typedef enum { YNODE_SCALAR, YNODE_SEQUENCE, YNODE_MAPPING } ynode_kind;
 
+/* The type an explicit tag claims (`!!str 24`), checked by the reads below;
+ * YNODE_TAG_NONE without a tag. Other tags are refused when read. */
+typedef enum {
+	YNODE_TAG_NONE,
+	YNODE_TAG_STR, /* !!str, or the non-specific ! */
+	YNODE_TAG_INT,
+	YNODE_TAG_FLOAT,
+	YNODE_TAG_BOOL,
+	YNODE_TAG_NULL,
+	YNODE_TAG_SEQ,
+	YNODE_TAG_MAP,
+} ynode_tag;
+
 typedef struct ynode ynode;
 struct ynode {
 	ynode_kind kind;
+	ynode_tag tag;
 	const char *file;
 	int line, column;
 	bool plain;       /* a scalar written without quotes */
