@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 
 #include "emit/output.h"
-#include "load/ynode.h"
+#include "names.h"
 #include "import/plan.h"
 #include "import/write.h"
 

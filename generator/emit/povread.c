@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "../arena.h"
-#include "../load/ynode.h"
+#include "../names.h"
 #include "numfmt.h"
 
 /* One line being read: where it is and how far the reader got. */

@@ -3,7 +3,7 @@
 
 #include <string.h>
 
-#include "ynode.h"
+#include "yread.h"
 
 /* With follow, `at` only at the start: the static field or the first key. */
 static bool check_at_only_first(loader *l, const ynode *path)

@@ -12,7 +12,9 @@
 #define CHOREO_LOADER_H
 
 #include "../model.h"
+#include "../names.h"
 #include "library.h"
+#include "yread.h"
 
 enum {
 	MAX_FIGURE_BONES = 256,

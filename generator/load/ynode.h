@@ -1,16 +1,13 @@
 /*
- * ynode: a YAML file read into a small tree of checked nodes, and typed reads.
+ * ynode: a YAML file read with libyaml into a small tree of nodes.
  *
  * ydoc_read() parses one file with libyaml into nodes allocated from the
  * caller's arena (the caller frees the arena; nothing else to free). Aliases
  * are kept as shared nodes, never copied; a document whose alias expansion
  * passes YNODE_MAX_EXPANDED nodes, nesting deeper than YNODE_MAX_DEPTH, or a
  * file larger than YNODE_MAX_FILE is refused. Every node knows its file and its
- * 1-based line and column, so that every reader below can report where.
- *
- * The readers record a diagnostic at the offending node and return false on bad
- * input; they never print. Strings they return are NUL-terminated and borrowed
- * from the node (the arena).
+ * 1-based line and column, so that every reader (yread.h) can report where.
+ * The queries below only look: they check nothing and record nothing.
  */
 #ifndef CHOREO_YNODE_H
 #define CHOREO_YNODE_H
@@ -20,7 +17,6 @@
 
 #include "../arena.h"
 #include "../diag.h"
-#include "../xform.h"
 
 enum {
 	YNODE_MAX_DEPTH = 512,
@@ -31,7 +27,7 @@ enum {
 
 typedef enum { YNODE_SCALAR, YNODE_SEQUENCE, YNODE_MAPPING } ynode_kind;
 
-/* The type an explicit tag claims (`!!str 24`), checked by the reads below;
+/* The type an explicit tag claims (`!!str 24`), checked by the reads (yread.h);
  * YNODE_TAG_NONE without a tag. Other tags are refused when read. */
 typedef enum {
 	YNODE_TAG_NONE,
@@ -71,62 +67,5 @@ const ynode *ymap_key_node(const ynode *map, size_t i);
 const ynode *ymap_value(const ynode *map, size_t i);
 /* The value of `key`, or NULL. */
 const ynode *ymap_get(const ynode *map, const char *key);
-
-/*
- * Checks that `map` is a mapping (`what` names it in the message), and that
- * its keys are plain scalars, unique, and among `known` (NULL-terminated);
- * an unknown key gets a `did you mean` when one known key is close.
- */
-bool ymap_check(const ynode *map, const char *what, const char *const *known,
-		diag_list *d);
-/*
- * For mappings whose keys are the user's (bone roles, figure names), checked
- * key by key as they are read: false after recording "duplicate key 'KEY' in
- * WHAT" when key i repeats one of the keys before it.
- */
-bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
-		     diag_list *d);
-/* Records "missing key 'KEY' in WHAT" at the mapping when absent. */
-const ynode *ymap_require(const ynode *map, const char *key, const char *what,
-			  diag_list *d);
-
-bool yread_sequence(const ynode *n, const char *what, diag_list *d);
-bool yread_number(const ynode *n, const char *what, double *out, diag_list *d);
-/* A number in [lo, hi]. */
-bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
-		     double *out, diag_list *d);
-/* A number of at least 1e-6 ("positive": sizes, scales, lengths). */
-bool yread_positive(const ynode *n, const char *what, double *out,
-		    diag_list *d);
-/* A whole number in [0, max]. */
-bool yread_count(const ynode *n, const char *what, long max, long *out,
-		 diag_list *d);
-bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d);
-bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d);
-/* A vec3 whose components are each in [lo, hi]: "WHAT components must be
- * between LO and HI, not X" at the first that is not. */
-bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
-		   vec3 *out, diag_list *d);
-/* A vec3 whose components are each at least 1e-6, as yread_positive. */
-bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
-			 diag_list *d);
-/* Any scalar that is not null. */
-bool yread_string(const ynode *n, const char *what, const char **out,
-		  diag_list *d);
-/* A name: [A-Za-z_][A-Za-z0-9_-]{0,62}. */
-bool yread_name(const ynode *n, const char *what, const char **out,
-		diag_list *d);
-/* A POV-Ray identifier: [A-Z][A-Za-z0-9_]{0,39}. */
-bool yread_ident(const ynode *n, const char *what, const char **out,
-		 diag_list *d);
-
-bool is_name(const char *s);
-bool is_ident(const char *s);
-/* A file name choreo takes or makes (include files, the frames' base name):
- * not empty, only letters, digits, '_', '-' and '.', whatever the locale. */
-bool is_file_name(const char *s);
-
-/* Absolute value bound for every number read: keeps scenes in POV-Ray's range. */
-#define YNODE_MAX_MAGNITUDE 1e9
 
 #endif

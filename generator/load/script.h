@@ -1,0 +1,18 @@
+/*
+ * script: one figure's script read into prefix sums (SPEC section 3).
+ *
+ * Internal to load/. load_script() reads a script list, each entry NAME,
+ * [NAME, FRAMES], [NAME, FRAMES, HOLD] or a mapping with `action`, `frames`,
+ * `hold` and `repeat`; loads each action for the figure's class; and fills
+ * `out` (model.h's script: per entry its action, F, F + H, repeat, start C_k
+ * and translation factor k) with arrays from l->out. Repeats are not expanded.
+ * False after recording why at the offending node.
+ */
+#ifndef CHOREO_LOAD_SCRIPT_H
+#define CHOREO_LOAD_SCRIPT_H
+
+#include "loader.h"
+
+bool load_script(loader *l, const ynode *list, const figure *f, script *out);
+
+#endif

@@ -1,0 +1,398 @@
+#include "yread.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../names.h"
+
+/* ---- mappings -------------------------------------------------------------- */
+
+static size_t count_known(const char *const *known)
+{
+	size_t n = 0;
+	while (known[n])
+		n++;
+	return n;
+}
+
+static bool check_key(const ynode *map, size_t i, const char *what,
+		      const char *const *known, diag_list *d)
+{
+	const ynode *k = ymap_key_node(map, i);
+	if (k->kind != YNODE_SCALAR) {
+		diag_error(d, ynode_pos(k), "a key in %s must be a plain name, not %s",
+			   what, ynode_kind_name(k));
+		return false;
+	}
+	size_t n = count_known(known);
+	bool listed = false;
+	for (size_t j = 0; j < n && !listed; j++)
+		listed = strcmp(k->text, known[j]) == 0;
+	if (!listed) {
+		char hint[DIAG_HINT_MAX];
+		diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s%s", k->text,
+			   what, diag_hint(hint, k->text, known, n));
+		return false;
+	}
+	return ymap_key_is_new(map, i, what, d);
+}
+
+bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
+		     diag_list *d)
+{
+	const char *key = ymap_key(map, i);
+	for (size_t j = 0; j < i; j++) {
+		if (strcmp(ymap_key(map, j), key) == 0) {
+			diag_error(d, ynode_pos(ymap_key_node(map, i)),
+				   "duplicate key '%s' in %s", key, what);
+			return false;
+		}
+	}
+	return true;
+}
+
+bool ymap_check(const ynode *map, const char *what, const char *const *known,
+		diag_list *d)
+{
+	if (map->kind != YNODE_MAPPING) {
+		diag_error(d, ynode_pos(map), "expected a mapping for %s, found %s",
+			   what, ynode_kind_name(map));
+		return false;
+	}
+	for (size_t i = 0; i < map->count; i++)
+		if (!check_key(map, i, what, known, d))
+			return false;
+	return true;
+}
+
+const ynode *ymap_require(const ynode *map, const char *key, const char *what,
+			  diag_list *d)
+{
+	const ynode *v = ymap_get(map, key);
+	if (!v)
+		diag_error(d, ynode_pos(map), "missing key '%s' in %s", key, what);
+	return v;
+}
+
+/* ---- typed reads ----------------------------------------------------------- */
+
+static bool expect_scalar(const ynode *n, const char *what, const char *kind,
+			  diag_list *d)
+{
+	if (n->kind == YNODE_SCALAR && !ynode_is_null(n))
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be %s, not %s", what, kind,
+		   ynode_kind_name(n));
+	return false;
+}
+
+bool yread_sequence(const ynode *n, const char *what, diag_list *d)
+{
+	if (n->kind == YNODE_SEQUENCE)
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be a list, not %s", what,
+		   ynode_kind_name(n));
+	return false;
+}
+
+/* YAML 1.1 decimal: [-+]? (digits [. digits?] | . digits) ([eE] [-+]? digits)? */
+static bool decimal_syntax(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	size_t whole = strspn(s, "0123456789");
+	s += whole;
+	size_t fraction = 0;
+	if (*s == '.') {
+		s++;
+		fraction = strspn(s, "0123456789");
+		s += fraction;
+	}
+	if (whole == 0 && fraction == 0)
+		return false;
+	if (*s == 'e' || *s == 'E') {
+		s++;
+		if (*s == '-' || *s == '+')
+			s++;
+		size_t exponent = strspn(s, "0123456789");
+		if (exponent == 0)
+			return false;
+		s += exponent;
+	}
+	return *s == '\0';
+}
+
+static bool is_nonfinite_word(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	const char *words[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN",
+			       "inf", "nan", "NaN", "infinity", "Infinity"};
+	for (size_t i = 0; i < sizeof(words) / sizeof(*words); i++)
+		if (strcmp(s, words[i]) == 0)
+			return true;
+	return false;
+}
+
+static const char *tag_name(ynode_tag t)
+{
+	static const char *const names[] = {"", "!!str", "!!int", "!!float",
+					    "!!bool", "!!null", "!!seq", "!!map"};
+	return names[t];
+}
+
+/* A tagged scalar read as another type than its tag says is refused. */
+static bool tag_allows(const ynode *n, const char *what, const char *kind,
+		       ynode_tag a, ynode_tag b, diag_list *d)
+{
+	if (n->tag == YNODE_TAG_NONE || n->tag == a || n->tag == b)
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be %s, not a value tagged '%s'", what,
+		   kind, tag_name(n->tag));
+	return false;
+}
+
+/* [-+]? digits */
+static bool integer_text(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	return *s && strspn(s, "0123456789") == strlen(s);
+}
+
+/* [-+]? 0 digit...: an integer with a leading zero, which YAML 1.1 reads as
+ * octal (024 is 20) or not as a number at all (089). */
+static bool leading_zero(const char *s)
+{
+	if (*s == '-' || *s == '+')
+		s++;
+	return s[0] == '0' && s[1] >= '0' && s[1] <= '9' && integer_text(s);
+}
+
+bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
+{
+	if (!expect_scalar(n, what, "a number", d) ||
+	    !tag_allows(n, what, "a number", YNODE_TAG_INT, YNODE_TAG_FLOAT, d))
+		return false;
+	bool tagged = n->tag == YNODE_TAG_INT || n->tag == YNODE_TAG_FLOAT;
+	if (n->tag == YNODE_TAG_INT && !integer_text(n->text)) {
+		diag_error(d, ynode_pos(n), "%s is tagged '!!int' but '%.64s' is not an integer",
+			   what, n->text);
+		return false;
+	}
+	if ((n->plain || tagged) && is_nonfinite_word(n->text)) {
+		diag_error(d, ynode_pos(n), "%s must be a finite number, not '%s'",
+			   what, n->text);
+		return false;
+	}
+	if (!n->plain && !tagged) {
+		diag_error(d, ynode_pos(n),
+			   "%s must be a number, not the quoted string '%.64s'", what,
+			   n->text);
+		return false;
+	}
+	if (!decimal_syntax(n->text)) {
+		diag_error(d, ynode_pos(n), "%s must be a number, not '%.64s'", what,
+			   n->text);
+		return false;
+	}
+	if (leading_zero(n->text)) {
+		const char *digits = n->text + (n->text[0] == '-' || n->text[0] == '+');
+		size_t zeros = strspn(digits, "0");
+		bool octal = strspn(digits, "01234567") == strlen(digits);
+		diag_error(d, ynode_pos(n),
+			   "%s '%.64s' has a leading zero, which YAML 1.1 %s; write %s%s",
+			   what, n->text,
+			   octal ? "reads as octal" : "does not read as a number",
+			   n->text[0] == '-' ? "-" : "", digits[zeros] ? digits + zeros : "0");
+		return false;
+	}
+	double v = strtod(n->text, NULL);
+	if (!isfinite(v) || fabs(v) > YNODE_MAX_MAGNITUDE) {
+		diag_error(d, ynode_pos(n),
+			   "%s is out of range: '%.64s' (at most 1e9 in size)", what,
+			   n->text);
+		return false;
+	}
+	*out = v == 0 ? 0 : v; /* no -0 from the input */
+	return true;
+}
+
+bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
+		     double *out, diag_list *d)
+{
+	double v;
+	if (!yread_number(n, what, &v, d))
+		return false;
+	if (v < lo || v > hi) {
+		char los[32], his[32];
+		snprintf(los, sizeof(los), "%g", lo);
+		snprintf(his, sizeof(his), "%g", hi);
+		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s",
+			   what, los, his, n->text);
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
+bool yread_positive(const ynode *n, const char *what, double *out,
+		    diag_list *d)
+{
+	double v;
+	if (!yread_number(n, what, &v, d))
+		return false;
+	if (v < 1e-6) {
+		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what,
+			   n->text);
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
+bool yread_count(const ynode *n, const char *what, long max, long *out,
+		 diag_list *d)
+{
+	double v;
+	if (!yread_number(n, what, &v, d))
+		return false;
+	if (v != floor(v)) {
+		diag_error(d, ynode_pos(n), "%s must be a whole number, not %s",
+			   what, n->text);
+		return false;
+	}
+	if (v < 0) {
+		diag_error(d, ynode_pos(n), "%s must not be negative, not %s", what,
+			   n->text);
+		return false;
+	}
+	if (v > (double)max) {
+		diag_error(d, ynode_pos(n), "%s must be at most %ld, not %s", what,
+			   max, n->text);
+		return false;
+	}
+	*out = (long)v;
+	return true;
+}
+
+bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d)
+{
+	static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes",
+					  "YES", "on", "On", "ON"};
+	static const char *const no[] = {"false", "False", "FALSE", "no", "No",
+					 "NO", "off", "Off", "OFF"};
+	if (!expect_scalar(n, what, "true or false", d) ||
+	    !tag_allows(n, what, "true or false", YNODE_TAG_BOOL, YNODE_TAG_BOOL, d))
+		return false;
+	for (size_t i = 0; n->plain && i < sizeof(yes) / sizeof(*yes); i++) {
+		if (strcmp(n->text, yes[i]) == 0 || strcmp(n->text, no[i]) == 0) {
+			*out = strcmp(n->text, yes[i]) == 0;
+			return true;
+		}
+	}
+	diag_error(d, ynode_pos(n), "%s must be true or false, not '%.64s'", what,
+		   n->text);
+	return false;
+}
+
+bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d)
+{
+	if (n->kind != YNODE_SEQUENCE || n->count != 3) {
+		if (n->kind == YNODE_SEQUENCE)
+			diag_error(d, ynode_pos(n),
+				   "%s must be a list of 3 numbers, not %zu", what,
+				   n->count);
+		else
+			diag_error(d, ynode_pos(n),
+				   "%s must be a list of 3 numbers [x, y, z], not %s",
+				   what, ynode_kind_name(n));
+		return false;
+	}
+	double v[3];
+	for (int i = 0; i < 3; i++)
+		if (!yread_number(n->items[i], what, &v[i], d))
+			return false;
+	*out = vec3_make(v[0], v[1], v[2]);
+	return true;
+}
+
+/* Each component of a vec3 read from n in [lo, hi]; `positive` words the
+ * message as yread_positive does. */
+static bool vec3_components_in(const ynode *n, const char *what, double lo,
+			       double hi, bool positive, vec3 v, diag_list *d)
+{
+	double c[3] = {v.x, v.y, v.z};
+	for (int i = 0; i < 3; i++) {
+		if (c[i] >= lo && c[i] <= hi)
+			continue;
+		if (positive)
+			diag_error(d, ynode_pos(n->items[i]),
+				   "%s must be positive, not %s", what,
+				   n->items[i]->text);
+		else
+			diag_error(d, ynode_pos(n->items[i]),
+				   "%s components must be between %g and %g, not %s",
+				   what, lo, hi, n->items[i]->text);
+		return false;
+	}
+	return true;
+}
+
+bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
+		   vec3 *out, diag_list *d)
+{
+	return yread_vec3(n, what, out, d) &&
+	       vec3_components_in(n, what, lo, hi, false, *out, d);
+}
+
+bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
+			 diag_list *d)
+{
+	return yread_vec3(n, what, out, d) &&
+	       vec3_components_in(n, what, 1e-6, HUGE_VAL, true, *out, d);
+}
+
+bool yread_string(const ynode *n, const char *what, const char **out,
+		  diag_list *d)
+{
+	if (!expect_scalar(n, what, "a string", d) ||
+	    !tag_allows(n, what, "a string", YNODE_TAG_STR, YNODE_TAG_STR, d))
+		return false;
+	*out = n->text;
+	return true;
+}
+
+static bool read_checked(const ynode *n, const char *what, const char **out,
+			 bool (*valid)(const char *), const char *rule,
+			 diag_list *d)
+{
+	if (!yread_string(n, what, out, d))
+		return false;
+	if (strlen(*out) != n->length || !valid(*out)) {
+		char shown[44];
+		size_t len = n->length > 40 ? 40 : n->length;
+		for (size_t i = 0; i < len; i++) /* a NUL must not cut it short */
+			shown[i] = n->text[i] ? n->text[i] : '?';
+		strcpy(shown + len, n->length > 40 ? "..." : "");
+		diag_error(d, ynode_pos(n), "%s '%s' is not a %s", what, shown, rule);
+		return false;
+	}
+	return true;
+}
+
+bool yread_name(const ynode *n, const char *what, const char **out,
+		diag_list *d)
+{
+	return read_checked(n, what, out, is_name,
+			    "name ([A-Za-z_][A-Za-z0-9_-], at most 63)", d);
+}
+
+bool yread_ident(const ynode *n, const char *what, const char **out,
+		 diag_list *d)
+{
+	return read_checked(n, what, out, is_ident,
+			    "POV-Ray identifier ([A-Z][A-Za-z0-9_], at most 40)", d);
+}

@@ -1,0 +1,70 @@
+/*
+ * yread: checked reads of ynode trees, the one place each rule of the files
+ * is checked (SPEC 2 and 7): mapping keys, numbers, counts, vectors, names.
+ *
+ * Each reader records one diagnostic at the offending node and returns false
+ * on bad input; none prints. Strings they return are NUL-terminated and
+ * borrowed from the node (its arena). `what` names the value in messages.
+ */
+#ifndef CHOREO_YREAD_H
+#define CHOREO_YREAD_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "../diag.h"
+#include "../xform.h"
+#include "ynode.h"
+
+/* Absolute value bound for every number read: keeps scenes in POV-Ray's range. */
+#define YNODE_MAX_MAGNITUDE 1e9
+
+/*
+ * Checks that `map` is a mapping (`what` names it in the message), and that
+ * its keys are plain scalars, unique, and among `known` (NULL-terminated);
+ * an unknown key gets a `did you mean` when one known key is close.
+ */
+bool ymap_check(const ynode *map, const char *what, const char *const *known,
+		diag_list *d);
+/*
+ * For mappings whose keys are the user's (bone roles, figure names), checked
+ * key by key as they are read: false after recording "duplicate key 'KEY' in
+ * WHAT" when key i repeats one of the keys before it.
+ */
+bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
+		     diag_list *d);
+/* Records "missing key 'KEY' in WHAT" at the mapping when absent. */
+const ynode *ymap_require(const ynode *map, const char *key, const char *what,
+			  diag_list *d);
+
+bool yread_sequence(const ynode *n, const char *what, diag_list *d);
+bool yread_number(const ynode *n, const char *what, double *out, diag_list *d);
+/* A number in [lo, hi]. */
+bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
+		     double *out, diag_list *d);
+/* A number of at least 1e-6 ("positive": sizes, scales, lengths). */
+bool yread_positive(const ynode *n, const char *what, double *out,
+		    diag_list *d);
+/* A whole number in [0, max]. */
+bool yread_count(const ynode *n, const char *what, long max, long *out,
+		 diag_list *d);
+bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d);
+bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d);
+/* A vec3 whose components are each in [lo, hi]: "WHAT components must be
+ * between LO and HI, not X" at the first that is not. */
+bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
+		   vec3 *out, diag_list *d);
+/* A vec3 whose components are each at least 1e-6, as yread_positive. */
+bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
+			 diag_list *d);
+/* Any scalar that is not null. */
+bool yread_string(const ynode *n, const char *what, const char **out,
+		  diag_list *d);
+/* A name: [A-Za-z_][A-Za-z0-9_-]{0,62}. */
+bool yread_name(const ynode *n, const char *what, const char **out,
+		diag_list *d);
+/* A POV-Ray identifier: [A-Z][A-Za-z0-9_]{0,39}. */
+bool yread_ident(const ynode *n, const char *what, const char **out,
+		 diag_list *d);
+
+#endif
