@@ -310,9 +310,8 @@ static int one_frame(run *r, long frame)
 			  : povtext_frame(r->writer, &r->text, r->pose, frame);
 	const unwritable *bad = ok ? NULL : povtext_unwritable(r->writer);
 	if (bad) {
-		error("frame %ld: %s reaches %g, past the 1e9 that scene text can "
-		      "hold; nothing written from this frame on",
-		      frame, bad->what, bad->value);
+		error("frame %ld: %s %s; nothing written from this frame on", frame,
+		      bad->what, bad->why);
 		return EXIT_INPUT;
 	}
 	if (!ok)

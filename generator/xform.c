@@ -1,6 +1,7 @@
 #include "xform.h"
 
 #include <math.h>
+#include <stddef.h>
 
 static const double pi = 3.14159265358979323846;
 
@@ -40,6 +41,20 @@ vec3 vec3_cross(vec3 a, vec3 b)
 {
 	return vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z,
 			 a.x * b.y - a.y * b.x);
+}
+
+const char *camera_degeneracy(vec3 location, vec3 look_at, vec3 sky)
+{
+	vec3 view = vec3_sub(look_at, location);
+	if (fabs(view.x) < 1e-6 && fabs(view.y) < 1e-6 && fabs(view.z) < 1e-6)
+		return "its location is its look_at";
+	double sky_length = vec3_length(sky);
+	if (!(sky_length >= 1e-6))
+		return "its sky has no length";
+	double sine = vec3_length(vec3_cross(view, sky)) / (vec3_length(view) * sky_length);
+	if (!(sine >= 1e-9))
+		return "its sky is parallel to the view from location to look_at";
+	return NULL;
 }
 
 double vec3_length(vec3 a)

@@ -31,6 +31,13 @@ vec3 vec3_scale(vec3 a, double s);
 vec3 vec3_lerp(vec3 a, vec3 b, double u);
 double vec3_dot(vec3 a, vec3 b);
 vec3 vec3_cross(vec3 a, vec3 b);
+
+/* What makes a camera degenerate for POV-Ray (SPEC 7): its location on its
+ * look_at (closer than 1e-6 in every coordinate: the scene text's 6 decimals
+ * could print them alike), a sky of zero length, or a sky parallel to the
+ * view (within 1e-9 of the sine). NULL when the camera is sound; else the
+ * words, "its location is its look_at" ... */
+const char *camera_degeneracy(vec3 location, vec3 look_at, vec3 sky);
 double vec3_length(vec3 a);
 
 /* atan(x) in degrees, in (-90, 90). */

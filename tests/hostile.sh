@@ -18,6 +18,8 @@
 #   (i) -f steps and ranges near LONG_MAX
 #   (j) 65,536 bones in a character and 1,000,000 in a frame: at the limits,
 #       and one past each
+#   (k) a camera that passes through its look_at between keys: the frames
+#       before it, then status 1 naming the frame
 #
 # Messages are compared under LC_ALL=C.
 choreo=${1:?usage: tests/hostile.sh CHOREO}
@@ -299,6 +301,26 @@ header='choreography: drawn\nlibrary: [lib]\nframes: 1\ncamera: {location: [0, 1
 expect 0 "" --check drawn.yaml
 printf '    - {name: n64, extent: [0, 0.1, 0]}\n' >>"$run/lib/figures/narrow.yaml"
 expect 1 "drawn.yaml:3912:5: error: character 'last' brings the bones drawn in a frame to 1000001, more than 1000000" --check drawn.yaml
+end
+
+# ------------------------------------------------------------------ (k)
+begin "(k) a camera that passes through its look_at between two keys"
+cat >"$run/through.yaml" <<'EOF'
+choreography: through
+library: [lib]
+frames: 11
+camera:
+  keys:
+    - {frame: 0, location: [0, 1, -4], look_at: [0, 1, 0]}
+    - {frame: 10, location: [0, 1, 4]}
+characters:
+  - {name: who, figure: stub}
+EOF
+expect 1 "choreo: error: frame 5: the camera cannot aim: its location is its look_at; nothing written from this frame on" -o "$tmp/through" through.yaml
+[ "$(ls "$tmp/through" | grep -c '^through_00[0-9][0-9].pov$')" = 5 ] ||
+	bad "frames written: $(ls "$tmp/through" | tr '\n' ' ') (expected 0 to 4)"
+ls -a "$tmp/through" | grep -q '^\.choreo-' && bad "a temporary file was left"
+expect 0 "" --check through.yaml # the keys themselves are sound
 end
 
 echo "hostile: $passed passed, $failed failed"

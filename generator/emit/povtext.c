@@ -248,7 +248,7 @@ struct povtext {
 	textbuf fixed;
 	bone_text *bones; /* model->drawn_count */
 	unwritable bad;   /* after a frame refused for its numbers */
-	char bad_what[256];
+	char bad_what[256], bad_why[128];
 };
 
 static bool prepare_bone(povtext *w, const character *ch,
@@ -360,6 +360,9 @@ static bool refuse(povtext *w, double value, const char *kind, const char *name,
 {
 	w->bad.value = value;
 	w->bad.what = w->bad_what;
+	w->bad.why = w->bad_why;
+	snprintf(w->bad_why, sizeof(w->bad_why),
+		 "reaches %g, past the 1e9 that scene text can hold", value);
 	if (name)
 		snprintf(w->bad_what, sizeof(w->bad_what), "%s '%.*s'", kind,
 			 (int)name_length, name);
@@ -397,6 +400,12 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 			 v ? v->width : 0,      v ? v->height : 0};
 	if (!v && first_unwritable(cam, 10) != 0)
 		return refuse(w, first_unwritable(cam, 10), "the camera", NULL, 0);
+	const char *degenerate = v ? NULL : camera_degeneracy(c->location, c->look_at, c->sky);
+	if (degenerate) {
+		refuse(w, 0, "the camera", NULL, 0);
+		snprintf(w->bad_why, sizeof(w->bad_why), "cannot aim: %s", degenerate);
+		return false;
+	}
 	if (v && first_unwritable(view, 8) != 0)
 		return refuse(w, first_unwritable(view, 8), "the view camera", NULL, 0);
 	for (size_t i = 0; i < m->light_count; i++) {

@@ -47,21 +47,24 @@ void povtext_free(povtext *w);
 #define POVTEXT_MAX_MAGNITUDE 1e9
 
 /* The scene text of `frame`, posed in p (a pose of the writer's model).
- * False when memory runs out, or when a number of the frame is not finite or
- * is past POVTEXT_MAX_MAGNITUDE: then povtext_unwritable() says which, and
- * the buffer holds nothing to write. */
+ * False when memory runs out, when a number of the frame is not finite or is
+ * past POVTEXT_MAX_MAGNITUDE, or when the camera is degenerate: then
+ * povtext_unwritable() says which, and the buffer holds nothing to write. */
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame);
 /* --poses: one line per drawn bone, `FRAME CHARACTER/FIGURE/BONE` and the 12
  * numbers of its matrix, in the scene text's order and number format. Fails
  * as povtext_frame does. */
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame);
 
-/* After a false return of the writers: the number that could not be written
- * and what holds it ("bone 'CHARACTER/FIGURE/BONE'", "the camera", "light
- * 'NAME'"), borrowed until the next call; NULL when memory ran out. */
+/* After a false return of the writers: what holds the number that could not
+ * be written ("bone 'CHARACTER/FIGURE/BONE'", "the camera", "light 'NAME'"),
+ * the number, and why in words ("reaches inf, past the 1e9 ..."; for a
+ * degenerate camera, what is wrong with it: see camera_degeneracy), borrowed
+ * until the next call; NULL when memory ran out. */
 typedef struct {
 	double value;
 	const char *what;
+	const char *why;
 } unwritable;
 
 const unwritable *povtext_unwritable(const povtext *w);

@@ -2,6 +2,7 @@
 #include "choreo.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -149,6 +150,57 @@ static const ynode *second_lens(const ynode *camera_node)
 	return camera_node;
 }
 
+/* A track's value at `frame` when the keys give it there exactly (at a key,
+ * before the first, after the last) and it tracks nothing; false otherwise. */
+static bool exact_value(const track *t, double frame, vec3 *out)
+{
+	size_t lo = 0, hi = t->count - 1;
+	if (frame <= t->keys[0].frame)
+		hi = 0;
+	else if (frame >= t->keys[hi].frame)
+		lo = hi;
+	while (lo < hi) { /* keys strictly increase */
+		size_t mid = lo + (hi - lo) / 2;
+		if (t->keys[mid].frame < frame)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	const track_key *k = &t->keys[lo];
+	if (k->target || (frame > t->keys[0].frame && frame < t->keys[t->count - 1].frame &&
+			  k->frame != frame))
+		return false;
+	*out = k->value;
+	return true;
+}
+
+/* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
+ * camera) where its location, look_at and sky are all given exactly; frames
+ * in between are checked as they are written. */
+static bool check_camera_aim(loader *l, const ynode *n, const camera *c)
+{
+	const ynode *keys = ymap_get(n, "keys");
+	size_t count = keys ? keys->count : 1;
+	for (size_t i = 0; i < count; i++) {
+		const ynode *at = keys ? keys->items[i] : n;
+		double frame = 0;
+		const ynode *f = keys ? ymap_get(at, "frame") : NULL;
+		if (f && !yread_number(f, "frame", &frame, l->d))
+			return false;
+		vec3 location, look_at, sky;
+		if (!exact_value(&c->location, frame, &location) ||
+		    !exact_value(&c->look_at, frame, &look_at) ||
+		    !exact_value(&c->sky, frame, &sky))
+			continue;
+		const char *why = camera_degeneracy(location, look_at, sky);
+		if (why) {
+			diag_error(l->d, ynode_pos(at), "the camera cannot aim: %s", why);
+			return false;
+		}
+	}
+	return true;
+}
+
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
@@ -173,7 +225,7 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	c->sky = tracks[2];
 	c->focal = !given[3];
 	c->fov = given[3] ? tracks[3] : tracks[4];
-	return true;
+	return check_camera_aim(l, n, c);
 }
 
 /* Whether `name` (kept alive by the caller) is seen for the first time in
@@ -336,6 +388,42 @@ static bool read_frames(loader *l, const ynode *root, model *m)
 	return true;
 }
 
+/* The frame that file `name` would be (BASE_0037.pov, with as many digits as
+ * the frames' names have), or -1. */
+static long frame_named(const model *m, const char *name)
+{
+	size_t base = strlen(m->basename);
+	if (strncmp(name, m->basename, base) != 0 || name[base] != '_')
+		return -1;
+	const char *digits = name + base + 1;
+	size_t count = strspn(digits, "0123456789");
+	size_t wanted = 4;
+	for (long last = m->frames - 1; last >= 10000; last /= 10)
+		wanted++;
+	if (count != wanted || strcmp(digits + count, ".pov") != 0)
+		return -1;
+	long frame = strtol(digits, NULL, 10);
+	return frame < m->frames ? frame : -1;
+}
+
+/* SPEC 7: an include copied into the output folder under a frame's name
+ * would be overwritten by that frame (or overwrite it). */
+static bool check_include_names(loader *l, const ynode *root, const model *m)
+{
+	const ynode *list = ymap_get(root, "include");
+	for (size_t i = 1; list && i < m->include_count; i++) {
+		long frame = frame_named(m, m->includes[i].name);
+		if (frame >= 0) {
+			diag_error(l->d, ynode_pos(list->items[i - 1]),
+				   "include file '%s' has the name of frame %ld of this "
+				   "choreography, which is written beside it; rename it",
+				   m->includes[i].name, frame);
+			return false;
+		}
+	}
+	return true;
+}
+
 static bool read_choreography(loader *l, const ynode *root, const char *beside,
 			      const load_options *o, model *m)
 {
@@ -359,7 +447,8 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	       (!lights || read_lights(l, lights, m)) &&
 	       (!characters ||
 		read_characters(l, characters, !o->no_substitute, m)) &&
-	       resolve_camera_tracking(l, cam, m) && read_frames(l, root, m);
+	       resolve_camera_tracking(l, cam, m) && read_frames(l, root, m) &&
+	       check_include_names(l, root, m);
 }
 
 model *choreo_load(const char *path, const load_options *o, diag_list *d)

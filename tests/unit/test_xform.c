@@ -518,6 +518,27 @@ static void quat_slerp_tiny_angle_is_normalized_lerp(void **state)
 	assert_near(same.x, b.x, 1e-20);
 }
 
+/* SPEC 7: a camera on its look_at, with a zero sky or a sky along the view. */
+static void degenerate_cameras(void **state)
+{
+	(void)state;
+	vec3 up = vec3_make(0, 1, 0);
+	assert_null(camera_degeneracy(vec3_make(0, 1, -4), vec3_make(0, 1, 0), up));
+	assert_string_equal(camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3), up),
+			    "its location is its look_at");
+	/* closer than the scene text's 6 decimals can tell apart */
+	assert_non_null(camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3.0000004), up));
+	assert_null(camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3.00001), up));
+	assert_string_equal(camera_degeneracy(vec3_make(0, 5, 0), vec3_make(0, 0, 0), up),
+			    "its sky is parallel to the view from location to look_at");
+	assert_non_null(camera_degeneracy(vec3_make(0, 0, 0), vec3_make(0, -3, 0), up));
+	assert_string_equal(camera_degeneracy(vec3_make(0, 1, -4), vec3_make(0, 1, 0),
+					      vec3_make(0, 0, 0)),
+			    "its sky has no length");
+	/* a sky slightly off the view is sound */
+	assert_null(camera_degeneracy(vec3_make(0, 5, 0), vec3_make(0, 0, 0.01), up));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -547,6 +568,7 @@ int main(void)
 		cmocka_unit_test(quat_slerp_ends_and_constant_speed),
 		cmocka_unit_test(quat_slerp_170_to_minus_170_turns_20),
 		cmocka_unit_test(quat_slerp_tiny_angle_is_normalized_lerp),
+		cmocka_unit_test(degenerate_cameras),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
