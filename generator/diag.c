@@ -145,7 +145,41 @@ void diag_print(const diag_list *d, FILE *to)
 		fprintf(to, "choreo: error: out of memory\n");
 }
 
-/* Optimal string alignment distance, capped: returns limit + 1 when farther. */
+static char lower(char c)
+{
+	return c >= 'A' && c <= 'Z' ? (char)(c - 'A' + 'a') : c;
+}
+
+/* Letters compared without their case: 'ball' is one typo from 'Bell'. */
+static bool same_letter(char a, char b)
+{
+	return lower(a) == lower(b);
+}
+
+static bool same_but_case(const char *a, const char *b)
+{
+	while (*a && same_letter(*a, *b))
+		a++, b++;
+	return *a == '\0' && *b == '\0';
+}
+
+/* The one known name that is the word in another case, or NULL. */
+static const char *other_case(const char *word, const char *const *known, size_t count)
+{
+	const char *found = NULL;
+	size_t names = 0;
+	for (size_t i = 0; i < count; i++) {
+		if (strcmp(word, known[i]) == 0 || !same_but_case(word, known[i]) ||
+		    (found && strcmp(found, known[i]) == 0))
+			continue;
+		found = known[i];
+		names++;
+	}
+	return names == 1 ? found : NULL;
+}
+
+/* Optimal string alignment distance, letters without their case, capped:
+ * returns limit + 1 when farther. */
 static size_t edit_distance(const char *a, const char *b, size_t limit)
 {
 	size_t la = strlen(a), lb = strlen(b);
@@ -160,14 +194,14 @@ static size_t edit_distance(const char *a, const char *b, size_t limit)
 		d[0][j] = j;
 	for (size_t i = 1; i <= la; i++) {
 		for (size_t j = 1; j <= lb; j++) {
-			size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+			size_t cost = same_letter(a[i - 1], b[j - 1]) ? 0 : 1;
 			size_t best = d[i - 1][j - 1] + cost;
 			if (d[i - 1][j] + 1 < best)
 				best = d[i - 1][j] + 1;
 			if (d[i][j - 1] + 1 < best)
 				best = d[i][j - 1] + 1;
-			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] &&
-			    a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
+			if (i > 1 && j > 1 && same_letter(a[i - 1], b[j - 2]) &&
+			    same_letter(a[i - 2], b[j - 1]) && d[i - 2][j - 2] + 1 < best)
 				best = d[i - 2][j - 2] + 1;
 			d[i][j] = best;
 		}
@@ -178,6 +212,9 @@ static size_t edit_distance(const char *a, const char *b, size_t limit)
 const char *diag_suggest(const char *word, const char *const *known,
 			 size_t count)
 {
+	const char *recased = other_case(word, known, count);
+	if (recased)
+		return recased;
 	size_t len = strlen(word);
 	size_t limit = len <= 2 ? 0 : len <= 4 ? 1 : len <= 8 ? 2 : 3;
 	const char *best = NULL;

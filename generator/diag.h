@@ -41,6 +41,8 @@ void diag_print(const diag_list *d, FILE *to);
  * The one candidate among `known` (count names) within a small edit distance
  * of `word`, or NULL when none is close or two are equally close. The distance
  * allowed grows with the word: none up to 2 letters, 1 up to 4, 2 up to 8, 3 beyond.
+ * Case does not count: the one name that is the word in another case wins
+ * ('ball' finds 'Ball'), and letters are compared without their case.
  */
 const char *diag_suggest(const char *word, const char *const *known,
 			 size_t count);

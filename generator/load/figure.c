@@ -62,6 +62,21 @@ static bool read_color(loader *l, const ynode *n, const char *what, double max,
 	return yread_vec3_in(n, what, 0, max, out, l->d);
 }
 
+/* A shape or texture: a POV-Ray identifier. One written in another case
+ * than its declaration ('ball') is not one, and is told which it is. */
+static bool read_declared(loader *l, const ynode *n, const char *what, const char **out)
+{
+	char hint[DIAG_HINT_MAX];
+	if (n->kind == YNODE_SCALAR && !is_ident(n->text) &&
+	    diag_hint(hint, n->text, l->declared, l->declared_count)[0]) {
+		diag_error(l->d, ynode_pos(n),
+			   "%s '%.40s' is not a POV-Ray identifier ([A-Z][A-Za-z0-9_], at "
+			   "most 40)%s", what, n->text, hint);
+		return false;
+	}
+	return yread_ident(n, what, out, l->d);
+}
+
 static bool read_look(loader *l, const ynode *n, bone *b)
 {
 	const ynode *shape = ymap_get(n, "shape");
@@ -73,14 +88,14 @@ static bool read_look(loader *l, const ynode *n, bone *b)
 	b->color = vec3_make(0.8, 0.8, 0.8);
 	b->diffuse = 0.6;
 	b->specular = 0;
-	if (shape && !yread_ident(shape, "shape", &b->shape, l->d))
+	if (shape && !read_declared(l, shape, "shape", &b->shape))
 		return false;
 	if (texture && color) {
 		diag_error(l->d, ynode_pos(color),
 			   "a bone takes color or texture, not both");
 		return false;
 	}
-	if (texture && !yread_ident(texture, "texture", &b->texture, l->d))
+	if (texture && !read_declared(l, texture, "texture", &b->texture))
 		return false;
 	if (color && !read_color(l, color, "color", 1, &b->color))
 		return false;

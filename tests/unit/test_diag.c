@@ -78,6 +78,23 @@ static void suggest_tie_is_null(void **state)
 }
 
 /* None up to 2 letters, 1 up to 4, 2 up to 8, 3 beyond. */
+/* Case does not count: a POV-Ray identifier written in lower case finds
+ * its declaration, even a short one past the edit distance's reach. */
+static void suggest_ignores_case(void **state)
+{
+	(void)state;
+	const char *const shapes[] = {"Limb", "Ball", "Box", "Bell"};
+	assert_string_equal(diag_suggest("ball", shapes, 4), "Ball");
+	assert_string_equal(diag_suggest("BOX", shapes, 4), "Box");
+	assert_string_equal(diag_suggest("lmb", shapes, 4), "Limb");
+	const char *const two[] = {"Ab", "aB"};
+	assert_null(diag_suggest("ab", two, 2)); /* two names in other cases */
+	const char *const twice[] = {"Ab", "Ab"};
+	assert_string_equal(diag_suggest("ab", twice, 2), "Ab");
+	const char *const names[] = {"stan", "Stan"};
+	assert_string_equal(diag_suggest("STAN", names + 1, 1), "Stan");
+}
+
 static void suggest_distance_grows_with_the_word(void **state)
 {
 	(void)state;
@@ -222,6 +239,7 @@ int main(void)
 		cmocka_unit_test(suggest_closest_of_several),
 		cmocka_unit_test(suggest_nothing_for_junk),
 		cmocka_unit_test(suggest_tie_is_null),
+		cmocka_unit_test(suggest_ignores_case),
 		cmocka_unit_test(suggest_distance_grows_with_the_word),
 		cmocka_unit_test(error_with_position),
 		cmocka_unit_test(line_zero_is_the_whole_file),
