@@ -61,6 +61,9 @@ typedef struct {
 	size_t role_count;
 	const char *const *roles; /* depth-first, parents first */
 	const int *role_parent;   /* -1 for the root role */
+	/* Per role, its mirror partner (itself when unpaired); NULL when the
+	 * class names no mirror pairs and cannot play mirrored (SPEC 8.2). */
+	const int *mirror_of;
 } klass;
 
 /*
@@ -128,6 +131,15 @@ typedef struct {
 	int ordinal;             /* 0, 1, 2 ... in the order figures were loaded */
 } figure;
 
+/* How a script entry plays its action (SPEC 8.2); every play of a repeated
+ * entry has them. All false and 0: the action as it is. */
+typedef struct {
+	bool mirror;
+	bool reverse;
+	double phase; /* [0, 1), cyclic actions only */
+	double blend; /* frames, at most the entry's span */
+} play_options;
+
 /*
  * A script as prefix sums over its entries as written: entry k plays its
  * action repeat[k] times in a row, each play span[k] = F_k + H_k frames long,
@@ -143,6 +155,7 @@ typedef struct {
 	const double *start;  /* C_k */
 	const double *k;      /* translation factor for the entry's action */
 	double total;         /* the frames the whole script covers */
+	const play_options *options; /* per entry; NULL: none anywhere */
 } script;
 
 /* One figure inside a character: its own script. */

@@ -94,3 +94,20 @@ void motion_mirror(motion *m)
 	if (m->slerped)
 		m->rotation = quat_mirror_x(m->rotation);
 }
+
+void motion_blend(const motion *before, const motion *now, double w,
+		  bool slerp, motion *out)
+{
+	bool by_slerp = slerp || before->slerped || now->slerped;
+	quat rotation = quat_identity();
+	if (by_slerp) {
+		quat from = motion_rotation(before), to = motion_rotation(now);
+		if (quat_dot(from, to) < 0)
+			to = quat_negate(to);
+		rotation = quat_slerp(from, to, w);
+	}
+	for (int c = 0; c < CH_COUNT; c++)
+		out->ch[c] = (1 - w) * before->ch[c] + w * now->ch[c];
+	out->slerped = by_slerp;
+	out->rotation = rotation;
+}

@@ -39,4 +39,12 @@ quat motion_rotation(const motion *m);
  * translation's x negated, tilt and scale kept; a quaternion (w,x,-y,-z). */
 void motion_mirror(motion *m);
 
+/*
+ * (1 - w) before + w now, channel by channel; the rotation by slerp (the
+ * shorter arc) when `slerp` or when either side holds a slerped rotation.
+ * `out` may be `now`.
+ */
+void motion_blend(const motion *before, const motion *now, double w,
+		  bool slerp, motion *out);
+
 #endif

@@ -105,11 +105,12 @@ static affine action_rotation(const motion *mo)
 }
 
 /*
- * A bone's frame: scale S, rotate ACTION, rotate REST, translate position + kT.
- * Written out: scaling rows and adding a translation to a rotation give the
- * same numbers as the general products with their zeros and ones.
+ * A bone's frame: scale S, rotate ACTION, rotate REST, translate position + kT
+ * (the motion's translation is kT already). Written out: scaling rows and
+ * adding a translation to a rotation give the same numbers as the general
+ * products with their zeros and ones.
  */
-static affine bone_local(const bone *b, const motion *mo, double k)
+static affine bone_local(const bone *b, const motion *mo)
 {
 	const double *ch = mo->ch;
 	affine m = action_rotation(mo);
@@ -120,19 +121,47 @@ static affine bone_local(const bone *b, const motion *mo, double k)
 	}
 	if (!b->rest_is_identity)
 		m = affine_then(m, b->rest_matrix);
-	m.m[3][0] = b->position.x + ch[CH_TX] * k;
-	m.m[3][1] = b->position.y + ch[CH_TY] * k;
-	m.m[3][2] = b->position.z + ch[CH_TZ] * k;
+	m.m[3][0] = b->position.x + ch[CH_TX];
+	m.m[3][1] = b->position.y + ch[CH_TY];
+	m.m[3][2] = b->position.z + ch[CH_TZ];
 	return m;
+}
+
+/* A role's motion in one play: mirrored, the partner's reflected; its
+ * translation scaled by the play's k. */
+static void play_motion(const play_point *pp, int role, motion *out)
+{
+	if (!pp->action) {
+		motion_rest(out);
+		return;
+	}
+	const action *a = pp->action;
+	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
+		      out);
+	if (pp->mirror)
+		motion_mirror(out);
+	out->ch[CH_TX] *= pp->k;
+	out->ch[CH_TY] *= pp->k;
+	out->ch[CH_TZ] *= pp->k;
 }
 
 static void bone_motion(const character_bone *cb, const script_point *sp,
 			motion *out)
 {
-	if (sp->action)
-		action_motion(sp->action, cb->bone->role, sp->time, out);
-	else
-		motion_rest(out);
+	play_point now = script_play(sp);
+	play_motion(&now, cb->bone->role, out);
+	if (sp->weight < 1) {
+		motion before;
+		play_motion(&sp->before, cb->bone->role, &before);
+		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
+	}
+}
+
+void pose_bone_motion(const character *ch, size_t i, double frame, motion *out)
+{
+	const character_bone *cb = &ch->bones[i];
+	script_point sp = script_at(&ch->parts[cb->part].script, frame);
+	bone_motion(cb, &sp, out);
 }
 
 /* A bone's frame in its parent's space at its figure's script point. */
@@ -140,7 +169,7 @@ static affine bone_frame(const character_bone *cb, const script_point *sp)
 {
 	motion mo;
 	bone_motion(cb, sp, &mo);
-	return bone_local(cb->bone, &mo, sp->action ? sp->k : 1);
+	return bone_local(cb->bone, &mo);
 }
 
 void pose_chain(const character *ch, double frame, affine *out)

@@ -14,6 +14,7 @@
 #define CHOREO_EVAL_POSE_H
 
 #include "../model.h"
+#include "action.h"
 #include "path.h"
 #include "script.h"
 
@@ -51,6 +52,13 @@ void pose_frame(pose *p, double frame);
  * through, with the same numbers pose_frame() uses for the bones.
  */
 void pose_chain(const character *ch, double frame, affine *out);
+
+/*
+ * The motion that poses bone i of character ch at `frame`: its part's script
+ * played (mirrored, phased, reversed as the entry says) and blended, the
+ * translation already times k. What pose_frame() builds the bone's frame from.
+ */
+void pose_bone_motion(const character *ch, size_t i, double frame, motion *out);
 
 /* 2 atan(18 / focal_length), in degrees: the horizontal angle on 36 mm film. */
 double focal_to_angle(double focal_length);

@@ -1,6 +1,7 @@
 /* Action files (SPEC 2.3): per-role lists of SubActions, resolved at load. */
 #include <string.h>
 
+#include "easing.h"
 #include "loader.h"
 #include "rotations.h"
 
@@ -99,10 +100,9 @@ static bool read_timing(loader *l, const ynode *n, subaction *e)
 		return false;
 	if (hold && !yread_count(hold, "hold", MAX_FRAMES, &h, l->d))
 		return false;
-	double eased = 0;
-	if (ease && !yread_number_in(ease, "ease", 0, 1, &eased, l->d))
+	e->ease = (easing){0, 0};
+	if (ease && !read_easing(l, ease, &e->ease))
 		return false;
-	e->ease = (easing){eased, eased};
 	e->frames = (double)f;
 	e->hold = (double)h;
 	return true;

@@ -94,9 +94,75 @@ const klass *make_class(loader *l, const char *name, const char *const *roles,
 	return k;
 }
 
+/* A role named in the mirror pairs: a known role, not met in another pair. */
+static int mirror_role(loader *l, const klass *k, const ynode *n,
+		       const int *partner)
+{
+	const char *role;
+	if (!yread_name(n, "bone role", &role, l->d))
+		return -1;
+	int r = class_role(k, role);
+	if (r < 0) {
+		char hint[DIAG_HINT_MAX];
+		diag_error(l->d, ynode_pos(n),
+			   "unknown bone role '%s' in the mirror pairs of class '%s'%s",
+			   role, k->name, diag_hint(hint, role, k->roles, k->role_count));
+		return -1;
+	}
+	if (partner[r] >= 0) {
+		diag_error(l->d, ynode_pos(n),
+			   "role '%s' is in two mirror pairs of class '%s'", role,
+			   k->name);
+		return -1;
+	}
+	return r;
+}
+
+/* `mirror: {l_thigh: r_thigh, ...}`: each pair once, a role in at most one
+ * pair and never with itself; an unpaired role is its own mirror. */
+static bool read_mirror(loader *l, const ynode *pairs, klass *k)
+{
+	if (pairs->kind != YNODE_MAPPING) {
+		diag_error(l->d, ynode_pos(pairs),
+			   "mirror must be a mapping of role pairs, not %s",
+			   ynode_kind_name(pairs));
+		return false;
+	}
+	int *partner = arena_array(l->out, k->role_count, sizeof(*partner));
+	if (!partner)
+		return loader_out_of_memory(l);
+	for (size_t i = 0; i < k->role_count; i++)
+		partner[i] = -1;
+	for (size_t i = 0; i < pairs->count; i++) {
+		int a = mirror_role(l, k, ymap_key_node(pairs, i), partner);
+		if (a < 0)
+			return false;
+		const ynode *other = ymap_value(pairs, i);
+		if (other->kind == YNODE_SCALAR &&
+		    strcmp(other->text, k->roles[a]) == 0) {
+			diag_error(l->d, ynode_pos(other),
+				   "role '%s' is paired with itself in the mirror pairs "
+				   "of class '%s'",
+				   k->roles[a], k->name);
+			return false;
+		}
+		partner[a] = a; /* taken, while its partner is read */
+		int b = mirror_role(l, k, other, partner);
+		if (b < 0)
+			return false;
+		partner[a] = b;
+		partner[b] = a;
+	}
+	for (size_t i = 0; i < k->role_count; i++)
+		if (partner[i] < 0)
+			partner[i] = (int)i;
+	k->mirror_of = partner;
+	return true;
+}
+
 static const klass *parse_class(loader *l, const char *name, const ynode *root)
 {
-	static const char *const keys[] = {"class", "bones", NULL};
+	static const char *const keys[] = {"class", "bones", "mirror", NULL};
 	if (!ymap_check(root, "a class", keys, l->d))
 		return NULL;
 	const ynode *bones = ymap_require(root, "bones", "a class", l->d);
@@ -115,7 +181,11 @@ static const klass *parse_class(loader *l, const char *name, const ynode *root)
 	w->l = l;
 	if (!walk_roles(w, bones, -1, 1))
 		return NULL;
-	return make_class(l, name, w->roles, w->parents, w->count);
+	const klass *k = make_class(l, name, w->roles, w->parents, w->count);
+	const ynode *mirror = ymap_get(root, "mirror");
+	if (k && mirror && !read_mirror(l, mirror, (klass *)k))
+		return NULL;
+	return k;
 }
 
 const klass *load_class(loader *l, const char *name, const ynode *ref)

@@ -7,12 +7,14 @@
 typedef struct {
 	const ynode *name;
 	const ynode *frames, *hold, *repeat;
+	const ynode *mirror, *phase, *reverse, *blend;
 } entry_nodes;
 
 static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 {
-	static const char *const keys[] = {"action", "frames", "hold", "repeat",
-					   NULL};
+	static const char *const keys[] = {"action", "frames",	"hold",
+					   "repeat", "mirror",	"phase",
+					   "reverse", "blend", NULL};
 	memset(e, 0, sizeof(*e));
 	if (n->kind == YNODE_SCALAR) {
 		e->name = n;
@@ -37,12 +39,66 @@ static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 	e->frames = ymap_get(n, "frames");
 	e->hold = ymap_get(n, "hold");
 	e->repeat = ymap_get(n, "repeat");
+	e->mirror = ymap_get(n, "mirror");
+	e->phase = ymap_get(n, "phase");
+	e->reverse = ymap_get(n, "reverse");
+	e->blend = ymap_get(n, "blend");
 	return e->name != NULL;
 }
+
+/* mirror, phase, reverse and blend of an entry (SPEC 8.2), checked against
+ * its action and its span. */
+static bool entry_options(loader *l, const entry_nodes *e, const action *a,
+			  double span, play_options *o)
+{
+	if (e->mirror && !yread_bool(e->mirror, "mirror", &o->mirror, l->d))
+		return false;
+	if (o->mirror && !a->klass->mirror_of) {
+		diag_error(l->d, ynode_pos(e->mirror),
+			   "action '%s' cannot play mirrored: class '%s' names no "
+			   "mirror pairs",
+			   a->name, a->klass->name);
+		return false;
+	}
+	if (e->reverse && !yread_bool(e->reverse, "reverse", &o->reverse, l->d))
+		return false;
+	if (e->phase) {
+		if (!yread_number(e->phase, "phase", &o->phase, l->d))
+			return false;
+		if (o->phase < 0 || o->phase >= 1) {
+			diag_error(l->d, ynode_pos(e->phase),
+				   "phase must be at least 0 and less than 1, not %s",
+				   e->phase->text);
+			return false;
+		}
+		if (!a->cyclic) {
+			diag_error(l->d, ynode_pos(e->phase),
+				   "phase needs a cyclic action; action '%s' is not "
+				   "marked 'cyclic: true'",
+				   a->name);
+			return false;
+		}
+	}
+	if (e->blend) {
+		if (!yread_number_in(e->blend, "blend", 0, MAX_FRAMES, &o->blend,
+				     l->d))
+			return false;
+		if (o->blend > span) {
+			diag_error(l->d, ynode_pos(e->blend),
+				   "blend of %s frames is longer than the entry's span "
+				   "of %g frames",
+				   e->blend->text, span);
+			return false;
+		}
+	}
+	return true;
+}
+
 
 typedef struct {
 	const action **actions;
 	double *frames, *span, *repeat, *start, *k;
+	play_options *options;
 } script_arrays;
 
 static bool script_entry(loader *l, const ynode *n, const figure *f,
@@ -70,6 +126,8 @@ static bool script_entry(loader *l, const ynode *n, const figure *f,
 		diag_error(l->d, ynode_pos(e.repeat), "repeat must be at least 1");
 		return false;
 	}
+	if (!entry_options(l, &e, a, (double)(frames + hold), &s->options[i]))
+		return false;
 	s->actions[i] = a;
 	s->frames[i] = (double)frames;
 	s->span[i] = (double)(frames + hold);
@@ -97,8 +155,10 @@ bool load_script(loader *l, const ynode *list, const figure *f, script *out)
 		arena_array(l->out, n + 1, sizeof(double)),
 		arena_array(l->out, n + 1, sizeof(double)),
 		arena_array(l->out, n + 1, sizeof(double)),
+		arena_array(l->out, n + 1, sizeof(play_options)),
 	};
-	if (!s.actions || !s.frames || !s.span || !s.repeat || !s.start || !s.k)
+	if (!s.actions || !s.frames || !s.span || !s.repeat || !s.start || !s.k ||
+	    !s.options)
 		return loader_out_of_memory(l);
 	double total = 0;
 	for (size_t i = 0; i < n; i++)
@@ -111,6 +171,7 @@ bool load_script(loader *l, const ynode *list, const figure *f, script *out)
 	out->repeat = s.repeat;
 	out->start = s.start;
 	out->k = s.k;
+	out->options = s.options;
 	out->total = total;
 	return true;
 }

@@ -3,9 +3,11 @@
  *
  * Internal to load/. load_script() reads a script list, each entry NAME,
  * [NAME, FRAMES], [NAME, FRAMES, HOLD] or a mapping with `action`, `frames`,
- * `hold` and `repeat`; loads each action for the figure's class; and fills
- * `out` (model.h's script: per entry its action, F, F + H, repeat, start C_k
- * and translation factor k) with arrays from l->out. Repeats are not expanded.
+ * `hold`, `repeat`, `mirror`, `phase`, `reverse` and `blend` (SPEC 8.2);
+ * loads each action for the figure's class; and fills `out` (model.h's
+ * script: per entry its action, F, F + H, repeat, start C_k, translation
+ * factor k and play options) with arrays from l->out. Repeats are not
+ * expanded.
  * False after recording why at the offending node.
  */
 #ifndef CHOREO_LOAD_SCRIPT_H

@@ -3,6 +3,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "easing.h"
+
 static bool read_value(loader *l, const ynode *n, const field_spec *f,
 		       vec3 *out)
 {
@@ -65,7 +67,7 @@ static const char **key_list(loader *l, const field_spec *fields, size_t count,
 
 /* One field over the key mappings: every key that gives it, in order. */
 static bool field_track(loader *l, const ynode *const *key_nodes,
-			const double *frames, const double *eases, size_t keys,
+			const double *frames, const easing *eases, size_t keys,
 			const field_spec *f, const ynode *owner, const char *what,
 			track *out, bool *given)
 {
@@ -92,7 +94,7 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 		if (!v)
 			continue;
 		tk->frame = frames[i];
-		tk->ease = (easing){eases[i], eases[i]};
+		tk->ease = eases[i];
 		if (f->trackable && is_tracked(v) ? !read_tracked(l, v, f, tk)
 						  : !read_value(l, v, f, &tk->value))
 			return false;
@@ -103,16 +105,16 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 
 static bool read_key_times(loader *l, const ynode *key, const char *what,
 			   const char *const *allowed, double *frame,
-			   double *ease, double previous)
+			   easing *ease, double previous)
 {
 	if (!ymap_check(key, what, allowed, l->d))
 		return false;
 	const ynode *f = ymap_require(key, "frame", what, l->d);
 	const ynode *e = ymap_get(key, "ease");
 	long whole;
-	*ease = 0;
+	*ease = (easing){0, 0};
 	if (!f || !yread_count(f, "frame", MAX_FRAMES, &whole, l->d) ||
-	    (e && !yread_number_in(e, "ease", 0, 1, ease, l->d)))
+	    (e && !read_easing(l, e, ease)))
 		return false;
 	*frame = (double)whole;
 	if (*frame <= previous) {
@@ -139,7 +141,8 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 	const ynode *single[1] = {n};
 	const ynode *const *key_nodes = single;
 	size_t key_count = 1;
-	double zero = 0, *frames = &zero, *eases = &zero;
+	double zero = 0, *frames = &zero;
+	easing linear = {0, 0}, *eases = &linear;
 	if (keys) {
 		for (size_t i = 0; i < count; i++) {
 			const ynode *v = ymap_get(n, fields[i].name);

@@ -85,7 +85,7 @@ static const entry_spec lifted[] = {
 
 static subaction forearm_entries[4], busy_entries[4], lifted_entries[2];
 static subaction_list lists[4];
-static klass test_class = {"test", 4, role_names, role_parents};
+static klass test_class = {"test", 4, role_names, role_parents, NULL};
 static action test_action;
 
 static int setup(void **state)

@@ -47,7 +47,7 @@ static const double table_repeat[] = {1, 1, 1, 1, 1};
 static const double table_start[] = {0, 12, 20, 22, 34};
 static const double table_k[] = {1, 2, 3, 4, 5};
 static const script table = {5, table_actions, table_frames, table_span,
-			     table_repeat, table_start, table_k, 46};
+			     table_repeat, table_start, table_k, 46, NULL};
 
 static void thesis_frame_37(void **state)
 {
@@ -93,7 +93,7 @@ static void past_the_end_keeps_the_last_pose(void **state)
 static void empty_script_is_rest(void **state)
 {
 	(void)state;
-	script empty = {0, NULL, NULL, NULL, NULL, NULL, NULL, 0};
+	script empty = {0, NULL, NULL, NULL, NULL, NULL, NULL, 0, NULL};
 	assert_null(script_at(&empty, 0).action);
 	assert_null(script_at(&empty, 37).action);
 }
@@ -109,7 +109,7 @@ static const double rep_repeat[] = {3, 1, 2};
 static const double rep_start[] = {0, 42, 44};
 static const double rep_k[] = {1, 1, 1};
 static const script rep = {3, rep_actions, rep_frames, rep_span, rep_repeat,
-			   rep_start, rep_k, 54};
+			   rep_start, rep_k, 54, NULL};
 
 static void repeat_plays(void **state)
 {
@@ -145,7 +145,7 @@ static void span_of_one_frame(void **state)
 	(void)state;
 	static const action *const one_action[] = {&walkend};
 	static const double one[] = {1}, zero[] = {0};
-	script s = {1, one_action, one, one, one, zero, one, 1};
+	script s = {1, one_action, one, one, one, zero, one, 1, NULL};
 	expect(&s, 0, &walkend, 0, 0);
 	expect(&s, 0.5, &walkend, 0, 4);
 	expect(&s, 1, &walkend, 0, 8);
@@ -169,7 +169,7 @@ static void million_entries(void **state)
 		frames[i] = span[i] = repeat[i] = k[i] = 1;
 		start[i] = (double)i;
 	}
-	script s = {N, actions, frames, span, repeat, start, k, N};
+	script s = {N, actions, frames, span, repeat, start, k, N, NULL};
 	expect(&s, 999999, &walkend, 999999, 0);
 	expect(&s, 999998.5, &walk, 999998, 12);
 	expect(&s, 500000, &walk, 500000, 0);
