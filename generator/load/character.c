@@ -1,8 +1,11 @@
 #include "character.h"
 #include "follow.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "../strmap.h"
 
 #include "script.h"
 #include "tracks.h"
@@ -21,8 +24,8 @@ typedef struct {
 	const char *chain[MAX_CHAIN_DEPTH + 1]; /* figures being substituted */
 	int chain_length;
 	const figure_source *root;
-	const char **seen; /* would-be substitutes one search looked into */
-	size_t seen_count, seen_cap;
+	strmap *seen_set; /* would-be substitutes to the search that looked in */
+	uintptr_t search; /* the current search: 1, 2 ... */
 } builder;
 
 static bool grow(loader *l, void **items, size_t *cap, size_t count,
@@ -30,7 +33,7 @@ static bool grow(loader *l, void **items, size_t *cap, size_t count,
 {
 	if (count < *cap)
 		return true;
-	size_t more = *cap ? *cap * 2 : 16;
+	size_t more = *cap ? *cap * 2 : 4; /* most characters are small */
 	void *grown = arena_array(l->scratch, more, size);
 	if (!grown)
 		return loader_out_of_memory(l);
@@ -154,11 +157,20 @@ static bool join_figure(builder *b, const figure_source *src, int parent)
 	return ok;
 }
 
-static bool seen_before(const builder *b, const char *figure_name)
+/* Whether this search looked into figure_name already; marks it if not
+ * (false as well when out of memory, reported: the search then stops). */
+static bool seen_before(builder *b, const char *figure_name)
 {
-	for (size_t i = 0; i < b->seen_count; i++)
-		if (strcmp(b->seen[i], figure_name) == 0)
-			return true;
+	loader *l = b->l;
+	if (!b->seen_set && !(b->seen_set = strmap_new(l->scratch)))
+		return !loader_out_of_memory(l);
+	bool added;
+	void **slot = strmap_slot(b->seen_set, figure_name, &added);
+	if (!slot)
+		return !loader_out_of_memory(l);
+	if ((uintptr_t)*slot == b->search)
+		return true;
+	*slot = (void *)b->search;
 	return false;
 }
 
@@ -176,11 +188,8 @@ static bool would_join(builder *b, const figure_source *f, const char *name,
 			continue;
 		if (strcmp(bone_name, name) == 0)
 			return true;
-		if (depth == MAX_CHAIN_DEPTH || seen_before(b, bone_name) ||
-		    !grow(l, (void **)&b->seen, &b->seen_cap, b->seen_count,
-			  sizeof(*b->seen)))
+		if (depth == MAX_CHAIN_DEPTH || seen_before(b, bone_name))
 			continue;
-		b->seen[b->seen_count++] = bone_name;
 		const figure_source *sub = load_figure(l, bone_name, f->bone_names[i]);
 		if (sub && would_join(b, sub, name, depth + 1))
 			return true;
@@ -196,7 +205,7 @@ static bool would_join(builder *b, const figure_source *f, const char *name,
  */
 static bool would_substitute(builder *b, const char *figure_name)
 {
-	b->seen_count = 0; /* a search of its own for each name */
+	b->search++; /* a search of its own for each name */
 	return !b->substitute && would_join(b, b->root, figure_name, 0);
 }
 
@@ -209,23 +218,41 @@ static bool read_scripts(builder *b, const ynode *scripts)
 			   ynode_kind_name(scripts));
 		return false;
 	}
+	/* the parts of each figure name, as lists through next[]: any number of
+	 * scripts and parts in linear time */
 	const char **names = arena_array(l->scratch, b->part_count, sizeof(*names));
-	if (!names)
+	size_t *next = arena_array(l->scratch, b->part_count, sizeof(*next));
+	strmap *parts = strmap_new(l->scratch), *written = strmap_new(l->scratch);
+	if (!names || !next || !parts || !written)
 		return loader_out_of_memory(l);
-	for (size_t p = 0; p < b->part_count; p++)
+	for (size_t p = b->part_count; p-- > 0;) {
 		names[p] = b->parts[p].figure->name;
+		bool added;
+		void **slot = strmap_slot(parts, names[p], &added);
+		if (!slot)
+			return loader_out_of_memory(l);
+		next[p] = added ? SIZE_MAX : (size_t)(uintptr_t)*slot - 1;
+		*slot = (void *)(uintptr_t)(p + 1);
+	}
 	for (size_t i = 0; i < scripts->count; i++) {
 		const ynode *key = ymap_key_node(scripts, i);
 		const char *name;
 		if (!yread_name(key, "figure", &name, l->d))
 			return false;
-		if (!ymap_key_is_new(scripts, i, "scripts", l->d))
+		bool fresh;
+		void **seen = strmap_slot(written, name, &fresh);
+		if (!seen)
+			return loader_out_of_memory(l);
+		if (!fresh) {
+			diag_error(l->d, ynode_pos(key), "duplicate key '%s' in scripts",
+				   name);
 			return false;
+		}
+		*seen = (void *)name;
 		const script *first = NULL; /* a figure met twice shares it */
-		for (size_t p = 0; p < b->part_count; p++) {
+		size_t at = (size_t)(uintptr_t)strmap_get(parts, name);
+		for (size_t p = at ? at - 1 : SIZE_MAX; p != SIZE_MAX; p = next[p]) {
 			figure_part *part = &b->parts[p];
-			if (strcmp(part->figure->name, name) != 0)
-				continue;
 			if (first)
 				part->script = *first;
 			else if (!load_script(l, ymap_value(scripts, i),
