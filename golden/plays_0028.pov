@@ -23,11 +23,11 @@ object { Eye matrix <-0.013915, 0.000486, -0.001463, 0.001463, -0.000051, -0.013
 // bone lefty/short_man/r_eye
 object { Eye matrix <-0.013915, 0.000486, -0.001463, 0.001463, -0.000051, -0.013923, -0.000489, -0.013991, 0, 1.364342, 1.441332, -0.085105> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone lefty/short_man/l_upperarm
-object { Limb matrix <-0.019534, 0.056731, 0, 0.237458, 0.081763, -0.067293, -0.014683, -0.005056, -0.057956, 1.59979, 1.235862, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.019233, 0.056779, 0.002501, 0.238441, 0.083477, -0.061462, -0.014225, -0.002253, -0.058246, 1.59979, 1.235862, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone lefty/short_man/l_forearm
-object { Limb matrix <-0.041808, 0.022997, 0.014942, 0.086418, 0.201762, -0.068732, -0.01998, -0.00688, -0.045315, 1.837248, 1.317625, -0.067293> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.041809, 0.022509, 0.015664, 0.088054, 0.204266, -0.058498, -0.019637, -0.004637, -0.045748, 1.83823, 1.319338, -0.061462> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone lefty/short_man/l_hand
-object { Hand matrix <-0.035521, 0.033566, 0.010565, 0.052141, 0.065546, -0.03294, -0.01998, -0.00688, -0.045315, 1.923666, 1.519387, -0.136025> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.03543, 0.033235, 0.011839, 0.05276, 0.06672, -0.029408, -0.019637, -0.004637, -0.045748, 1.926285, 1.523604, -0.11996> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone lefty/short_man/r_upperarm
 object { Limb matrix <0.059918, -0.00314, 0, -0.013607, -0.259644, 0, 0, 0, -0.06, 1.170379, 1.213357, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone lefty/short_man/r_forearm
@@ -97,11 +97,11 @@ object { Limb matrix <0.039829, 0.003306, 0.001643, 0.018759, -0.253396, 0.05512
 // bone righty/bobby/l_hand
 object { Hand matrix <0.044808, 0.003719, 0.001848, 0.007215, -0.09746, 0.0212, 0.002589, -0.009366, -0.043938, 0.22335, 0.851486, 0.158725> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone righty/bobby/r_upperarm
-object { Limb matrix <0.045988, -0.019399, 0.002954, -0.105397, -0.260669, -0.071015, 0.007406, 0.010188, -0.048388, -0.182735, 1.374383, -0.022829> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.045684, -0.01922, 0.006596, -0.101764, -0.263883, -0.064107, 0.010251, 0.007784, -0.048315, -0.182735, 1.374383, -0.022829> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone righty/bobby/r_forearm
-object { Limb matrix <0.034033, -0.021014, -0.000422, -0.094707, -0.14955, -0.190434, 0.015149, 0.025081, -0.02723, -0.288132, 1.113713, -0.093844> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.033942, -0.021003, 0.002609, -0.083809, -0.158803, -0.188037, 0.016783, 0.023707, -0.027501, -0.2845, 1.110499, -0.086937> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone righty/bobby/r_hand
-object { Hand matrix <0.038287, -0.023641, -0.000475, -0.036426, -0.057519, -0.073244, 0.017042, 0.028216, -0.030634, -0.38284, 0.964163, -0.284279> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.038185, -0.023628, 0.002935, -0.032234, -0.061078, -0.072322, 0.018881, 0.02667, -0.030939, -0.368308, 0.951697, -0.274973> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone righty/bobby/l_thigh
 object { Limb matrix <0.075, 0, 0, 0, -0.424142, -0.117062, 0, 0.019954, -0.072297, 0.085, 0.903896, 0> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone righty/bobby/l_calf

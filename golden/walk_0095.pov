@@ -98,11 +98,11 @@ object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035866, -0.255894, -0.0288
 // bone bobby/bobby/l_hand
 object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013795, -0.098421, -0.011093, 0.028277, 0.007809, -0.034124, 0.797315, 0.849162, -0.578621> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <-0.011836, -0.047553, -0.009932, -0.155835, 0.086561, -0.228741, 0.040472, -0.003999, -0.029086, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.010491, -0.047581, -0.011226, -0.167027, 0.088696, -0.219852, 0.039505, -0.001488, -0.030613, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <-0.01805, -0.015075, -0.032356, -0.015247, 0.238423, -0.102576, 0.035619, -0.005224, -0.017437, 0.314813, 1.500805, -1.022531> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.018667, -0.014591, -0.032228, -0.027435, 0.241136, -0.093278, 0.035124, -0.003296, -0.018853, 0.30362, 1.50294, -1.013642> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <-0.019506, -0.024072, -0.032635, -0.013848, 0.083473, -0.053296, 0.040071, -0.005877, -0.019616, 0.299566, 1.739228, -1.125107> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.019811, -0.023621, -0.032781, -0.018736, 0.084716, -0.04972, 0.039515, -0.003708, -0.021209, 0.276185, 1.744076, -1.10692> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
 object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.664456, 0.935, -0.631165> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf

@@ -6,8 +6,8 @@
 global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { orthographic location <-0.074921, 1.018192, -13.415873> sky <0, 1, 0> right x*5.632173 up y*4.22413 look_at <-0.074921, 1.018192, 0.124466> }
-light_source { <-0.074921, 1.018192, -13.415873> color rgb <0.6, 0.6, 0.6> }
+camera { orthographic location <-0.074921, 1.018192, -13.47828> sky <0, 1, 0> right x*5.632173 up y*4.22413 look_at <-0.074921, 1.018192, 0.102786> }
+light_source { <-0.074921, 1.018192, -13.47828> color rgb <0.6, 0.6, 0.6> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
