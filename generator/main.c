@@ -15,9 +15,11 @@
 #include <unistd.h>
 
 #include "cmd_diff.h"
+#include "emit/animation.h"
 #include "emit/info.h"
 #include "emit/output.h"
 #include "emit/povtext.h"
+#include "emit/runlist.h"
 #include "eval/pose.h"
 #include "eval/view.h"
 #include "frames.h"
@@ -34,7 +36,7 @@
 enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
 enum { MAX_LIBRARIES = 64 };
 
-typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES } mode;
+typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST } mode;
 
 typedef struct {
 	const char *choreography;
@@ -44,7 +46,7 @@ typedef struct {
 	frame_list frames; /* count 0: every frame */
 	mode mode;
 	bool no_substitute, quiet, verbose;
-	bool stick, has_view;
+	bool stick, has_view, inline_includes;
 	view_side view;
 } options;
 
@@ -59,6 +61,10 @@ static const char usage_text[] =
 	"      --check           load and validate everything, write nothing\n"
 	"      --poses           print one line per drawn bone and frame instead\n"
 	"      --info            print a JSON summary\n"
+	"      --list            print what a run would write, one a line: name,\n"
+	"                        fps, image, frames, folder, then each include file,\n"
+	"                        animation file and frame (number and file name)\n"
+	"      --inline          write each frame with its include files in it\n"
 	"      --no-substitute   turn figure substitution off\n"
 	"      --view VIEW       check rendering from front, back, left, right, top\n"
 	"                        or bottom: an orthographic camera framing every bone\n"
@@ -127,7 +133,7 @@ static int print_and_leave(const char *text)
 static int parse_options(int argc, char **argv, options *o)
 {
 	enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
-	       OPT_VIEW, OPT_STICK };
+	       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE };
 	static const struct option longs[] = {
 		{"output", required_argument, NULL, 'o'},
 		{"library", required_argument, NULL, 'L'},
@@ -139,6 +145,8 @@ static int parse_options(int argc, char **argv, options *o)
 		{"no-substitute", no_argument, NULL, OPT_NOSUB},
 		{"view", required_argument, NULL, OPT_VIEW},
 		{"stick", no_argument, NULL, OPT_STICK},
+		{"list", no_argument, NULL, OPT_LIST},
+		{"inline", no_argument, NULL, OPT_INLINE},
 		{"quiet", no_argument, NULL, 'q'},
 		{"verbose", no_argument, NULL, 'v'},
 		{"help", no_argument, NULL, 'h'},
@@ -175,6 +183,8 @@ static int parse_options(int argc, char **argv, options *o)
 			o->has_view = true;
 			break;
 		case OPT_STICK: o->stick = true; break;
+		case OPT_LIST: o->mode = MODE_LIST; break;
+		case OPT_INLINE: o->inline_includes = true; break;
 		case 'q': o->quiet = true; break;
 		case 'v': o->verbose = true; break;
 		case 'h': return print_and_leave(usage_text);
@@ -408,10 +418,34 @@ static check_style check_rendering(const options *o, pose *p, ortho_camera *view
 	if (!b.empty)
 		style.stick_radius = 0.004 * vec3_length(vec3_sub(b.hi, b.lo));
 	if (o->has_view) {
-		*view = view_camera(o->view, b, (double)p->model->width / p->model->height);
+		*view = view_camera(o->view, b);
 		style.view = view;
 	}
 	return style;
+}
+
+/* NAME.ini and the master scene NAME.pov, once every frame is written. */
+static int write_animation(const options *o, const model *m, const char *folder)
+{
+	frame_set set;
+	textbuf b = {NULL, 0, 0};
+	char name[512];
+	int status = 0;
+	if (!frame_set_make(&set, &o->frames, m->frames))
+		return out_of_memory();
+	animation_ini_name(name, sizeof(name), m->basename);
+	if (!animation_ini(&b, m, &set))
+		status = out_of_memory();
+	else if (!output_write(folder, name, b.data, b.length))
+		status = write_error("file", name);
+	animation_scene_name(name, sizeof(name), m->basename);
+	if (status == 0 && !animation_scene(&b, m, &set))
+		status = out_of_memory();
+	else if (status == 0 && !output_write(folder, name, b.data, b.length))
+		status = write_error("file", name);
+	textbuf_free(&b);
+	frame_set_free(&set);
+	return status;
 }
 
 static int write_frames(const options *o, const model *m)
@@ -426,6 +460,8 @@ static int write_frames(const options *o, const model *m)
 		style = check_rendering(o, r.pose, &view);
 	r.writer = r.pose ? povtext_new(m, o->stick || o->has_view ? &style : NULL)
 			  : NULL;
+	if (r.writer && o->inline_includes)
+		povtext_inline_includes(r.writer);
 	progress_start(&r.progress, o->mode == MODE_WRITE && !o->quiet);
 	if (!r.folder)
 		r.folder = folder = default_output(m);
@@ -443,6 +479,8 @@ static int write_frames(const options *o, const model *m)
 		status = write_error("include file", failed);
 	} else {
 		status = all_frames(&r);
+		if (status == 0 && o->mode == MODE_WRITE)
+			status = write_animation(o, m, r.folder);
 	}
 	progress_end(&r.progress);
 	if (status == 0 && o->verbose && o->mode == MODE_WRITE)
@@ -450,6 +488,25 @@ static int write_frames(const options *o, const model *m)
 	textbuf_free(&r.text);
 	povtext_free(r.writer);
 	pose_free(r.pose);
+	free(folder);
+	return status;
+}
+
+static int print_list(const options *o, const model *m)
+{
+	frame_set set;
+	textbuf b = {NULL, 0, 0};
+	char *folder = o->output ? NULL : default_output(m);
+	int status = (o->output || folder) && frame_set_make(&set, &o->frames, m->frames)
+			     ? 0 : out_of_memory();
+	if (status == 0) {
+		runlist_check check = {o->stick, o->has_view, o->view};
+		status = runlist_text(&b, m, &set, o->output ? o->output : folder,
+				      o->stick || o->has_view ? &check : NULL)
+				 ? emit_stdout(&b) : out_of_memory();
+		frame_set_free(&set);
+	}
+	textbuf_free(&b);
 	free(folder);
 	return status;
 }
@@ -492,6 +549,8 @@ int main(int argc, char **argv)
 		output_catch_signals();
 		if (o.mode == MODE_INFO)
 			status = print_info(m);
+		else if (o.mode == MODE_LIST)
+			status = print_list(&o, m);
 		else if (o.mode != MODE_CHECK)
 			status = write_frames(&o, m);
 	}

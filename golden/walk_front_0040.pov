@@ -6,7 +6,7 @@
 global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { orthographic location <-0.074921, 1.018192, -13.47828> sky <0, 1, 0> right x*5.632173 up y*4.22413 look_at <-0.074921, 1.018192, 0.102786> }
+camera { orthographic location <-0.074921, 1.018192, -13.47828> sky <0, 1, 0> right x*max(5.632173, 2.340378*image_width/image_height) up y*max(2.340378, 5.632173*image_height/image_width) look_at <-0.074921, 1.018192, 0.102786> }
 light_source { <-0.074921, 1.018192, -13.47828> color rgb <0.6, 0.6, 0.6> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }

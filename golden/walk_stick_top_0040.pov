@@ -5,7 +5,7 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 background { color rgb <0.62, 0.75, 0.9> }
-camera { orthographic location <-0.074921, 14.599258, 0.102786> sky <0, 0, 1> right x*5.632173 up y*4.22413 look_at <-0.074921, 1.018192, 0.102786> }
+camera { orthographic location <-0.074921, 14.599258, 0.102786> sky <0, 0, 1> right x*max(5.632173, 3.268323*image_width/image_height) up y*max(3.268323, 5.632173*image_height/image_width) look_at <-0.074921, 1.018192, 0.102786> }
 light_source { <-0.074921, 14.599258, 0.102786> color rgb <0.6, 0.6, 0.6> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }

@@ -1,29 +1,66 @@
 #!/bin/sh
 # A quick check rendering: the six ordinal views of a choreography as stick
-# figures, at four moments, in one low-resolution contact sheet.
+# figures, at four moments, in one low-resolution contact sheet, with a
+# legend of the figures and their colours and, under each tile, the way its
+# view looks (in the world's axes: "front" looks along +z from -z, whichever
+# way the figures face). Each view's moments are rendered by one POV-Ray run,
+# through the NAME.ini that choreo writes beside them; choreo --list says the
+# names, the moments, the directions and the colours.
 #   tests/check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]
 set -e
 choreo=${1:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
 choreography=${2:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
-name=$(basename "$choreography" .yaml)
-sheet=${3:-out/$name-views.png}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-frames=$("$choreo" --info --no-substitute "$choreography" | sed -n 's/^  "frames": \([0-9]*\),$/\1/p')
+list=$("$choreo" --list --no-substitute --stick "$choreography")
+value() { printf '%s\n' "$list" | sed -n "s/^$1 //p"; }
+name=$(value name) frames=$(value frames)
+sheet=${3:-out/$name-views.png}
 moments="0,$((frames / 3)),$((2 * frames / 3)),$((frames - 1))"
-for view in front back left right top bottom; do
+views="front back left right top bottom"
+for view in $views; do
 	"$choreo" -q --no-substitute --stick --view "$view" -f "$moments" -o "$work/$view" "$choreography"
+	"$choreo" --list --no-substitute --view "$view" -f "$moments" "$choreography" >"$work/$view.list"
 done
-ls "$work"/*/*.pov | parallel --will-cite -j "$(nproc)" \
-	'cd {//} && povray +I{/} +W160 +H120 -D -V -GA +O{/.}.png >/dev/null 2>&1'
+printf '%s\n' $views | parallel --will-cite -j "$(nproc)" \
+	"cd $work/{} && povray $name.ini +W160 +H120 -D -V -GA >povray.log 2>&1"
+
+# The tiles: each view's moments in order (POV-Ray's numbers, as many digits
+# each, sort as the frames), labelled with the view, where it looks from and
+# the frame.
+font="-font DejaVu-Sans"
 tiles=""
-for view in front back left right top bottom; do
+for view in $views; do
+	set -- $(sed -n 's/^frame \([0-9]*\) .*/\1/p' "$work/$view.list")
+	from=$(sed -n 's/^view [a-z]* \(from [-+][xyz]\),.*/\1/p' "$work/$view.list")
 	for png in "$work/$view"/*.png; do
-		convert "$png" -set label "$view $(basename "$png" .png | sed 's/.*_0*\([0-9]\)/\1/')" "$png"
+		convert "$png" -set label "$view ($from), $1" "$png"
 		tiles="$tiles $png"
+		shift
 	done
 done
-mkdir -p "$(dirname "$sheet")"
 # shellcheck disable=SC2086 # one word per tile
-montage -depth 8 -font DejaVu-Sans -label '%l' -pointsize 11 -geometry +2+2 -tile 4x $tiles "$sheet"
+montage -depth 8 $font -label '%l' -pointsize 11 -geometry +2+2 -tile 4x $tiles "$work/tiles.png"
+
+# The legend: a swatch of each figure's colour (choreo gives it in linear rgb;
+# the PNG holds it sRGB-encoded, as POV-Ray writes it) and its name.
+printf '%s\n' "$list" | sed -n 's/^stick //p' | awk '
+	function srgb(c) { return int(255 * (c <= 0.0031308 ? 12.92 * c : 1.055 * c ^ (1 / 2.4) - 0.055) + 0.5) }
+	{ name = $0; sub(/^[^ ]* [^ ]* [^ ]* /, "", name)
+	  printf "#%02x%02x%02x %s\n", srgb($1), srgb($2), srgb($3), name }' >"$work/legend.txt"
+set -- "$work/legend0.png"
+convert -background '#f4f4f4' -fill '#222222' $font -pointsize 12 label:'Figures: ' "$work/legend0.png"
+while read -r color figure; do
+	item=$work/legend$(($# + 1)).png
+	convert -background '#f4f4f4' -size 14x14 "xc:$color" +size -fill '#222222' $font -pointsize 12 \
+		label:" $figure    " -gravity center +append "$item"
+	set -- "$@" "$item"
+done <"$work/legend.txt"
+convert -background '#f4f4f4' "$@" -gravity center +append "$work/legend.png"
+convert -background '#f4f4f4' -fill '#222222' $font -pointsize 11 -size "$(identify -format %w "$work/tiles.png")x" \
+	caption:"Stick figures, one colour per figure. Each view looks along the world's axes, from the side it names: front from -z along +z, left from -x along +x, top from +y down; not from a figure's own front." \
+	"$work/note.png"
+mkdir -p "$(dirname "$sheet")"
+convert -background '#f4f4f4' "$work/legend.png" "$work/note.png" "$work/tiles.png" -gravity center -append \
+	+repage -depth 8 "$sheet"
 echo "check-render: $sheet"

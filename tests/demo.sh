@@ -12,9 +12,6 @@
 set -e
 choreo=${1:?usage: demo.sh CHOREO [CHOREOGRAPHY.yaml [OUT]]}
 yaml=${2:-choreos/walk.yaml}
-name=$(basename "$yaml")
-name=${name%.yaml} name=${name%.yml}
-out=${3:-out/$name}
 here=$(cd "$(dirname "$0")/.." && pwd)
 render=$here/tools/choreo-render
 
@@ -23,27 +20,35 @@ for tool in povray parallel ffmpeg ffprobe montage; do
 		{ echo "demo: $tool is missing (make deps installs it)" >&2; exit 3; }
 done
 
+# What choreo writes for it (choreo --list): the base name, fps, frame count,
+# folder and each frame's file name.
+list=$("$choreo" ${3:+-o "$3"} --list "$yaml")
+value() { printf '%s\n' "$list" | sed -n "s/^$1 //p"; }
+name=$(value name) fps=$(value fps) frames=$(value frames) out=$(value folder)
+
 # Every frame, at the choreography's size, antialiased, four jobs per core.
 "$render" --choreo "$choreo" -o "$out" "$yaml"
 
-# The frames of the choreography, whatever else is in the folder.
-info=$("$choreo" --info "$yaml" | tr ',{}' '\n\n\n')
-field() { printf '%s\n' "$info" | sed -n "s/^[[:space:]]*\"$1\":[[:space:]]*\([0-9.]*\)[[:space:]]*$/\1/p" | head -n 1; }
-fps=$(field fps) frames=$(field frames)
-[ -n "$fps" ] && [ -n "$frames" ] || { echo "demo: no fps or frames in choreo --info" >&2; exit 3; }
-last=$((frames - 1))
-digits=${#last}
-[ "$digits" -ge 4 ] || digits=4 # as choreo names its frames: the last one's digits, at least 4
-pattern="$out/png/${name}_%0${digits}d.png"
+# The frames of the choreography in order, whatever else is in the folder,
+# linked as 000000.png, 000001.png ... for ffmpeg.
+seq_dir=$(mktemp -d)
+trap 'rm -rf "$seq_dir"' EXIT
+printf '%s\n' "$list" | sed -n 's/^frame [0-9]* \(.*\)\.pov$/\1.png/p' | {
+	i=0
+	while IFS= read -r png; do
+		ln -s "$(cd "$out/png" && pwd)/$png" "$seq_dir/$(printf %06d $i).png"
+		i=$((i + 1))
+	done
+}
 echo "demo: assembling $frames frames at $fps fps" >&2
 
 # MP4: H.264, yuv420p for every player (even sides), the web-friendly moov first.
-ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" -frames:v "$frames" \
+ffmpeg -loglevel error -y -framerate "$fps" -i "$seq_dir/%06d.png" -frames:v "$frames" \
 	-vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -preset medium -crf 18 \
 	-pix_fmt yuv420p -movflags +faststart "$out/$name.mp4"
 
 # GIF: at most 320 wide, one palette made for the whole vignette.
-ffmpeg -loglevel error -y -framerate "$fps" -i "$pattern" -frames:v "$frames" \
+ffmpeg -loglevel error -y -framerate "$fps" -i "$seq_dir/%06d.png" -frames:v "$frames" \
 	-vf "scale='min(320,iw)':-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a" \
 	-loop 0 "$out/$name.gif"
 
@@ -54,7 +59,7 @@ step=$(( (frames + 23) / 24 ))
 set --
 for f in $(seq 0 $((frames - 1))); do
 	if [ $((f % step)) -eq 0 ] || [ $f -eq $((frames - 1)) ]; then
-		set -- "$@" -label "frame $f" "$out/png/$(printf "%s_%0${digits}d.png" "$name" "$f")"
+		set -- "$@" -label "frame $f" "$seq_dir/$(printf %06d "$f").png"
 	fi
 done
 montage -depth 8 -font DejaVu-Sans -pointsize 13 -fill '#222222' -background '#f4f4f4' \

@@ -71,6 +71,32 @@ check "a second render exits 0" test $? = 0
 check "a second render renders nothing" grep -q 'all 8 frames already rendered' "$tmp/again.log"
 check "a second render leaves the PNGs alone" test "$before" = "$(mtimes "$out/png")"
 
+# ---- POV-Ray's own way: NAME.ini and the master scene ----------------------
+
+same_pixels() { # A B
+	[ "$(compare -metric AE "$1" "$2" null: 2>&1)" = 0 ]
+}
+# choreo wrote tiny.ini and tiny.pov beside the frames: POV-Ray's animation
+# loop renders a slice of them, frame for frame the pixels of choreo-render.
+(cd "$out" && povray tiny.ini +SF2 +EF4 >"$tmp/ini.log" 2>&1)
+check "povray tiny.ini +SF2 +EF4 renders frames 2 to 4 as POV-Ray names them" \
+	test "$(cd "$out" && ls tiny[0-9].png | tr '\n' ' ')" = "tiny2.png tiny3.png tiny4.png "
+check "POV-Ray's animation has choreo-render's pixels, frame for frame" eval \
+	'for f in 2 3 4; do same_pixels "$out/tiny$f.png" "$out/png/tiny_000$f.png" || exit 1; done'
+"$CHOREO" -q -f 1-7/3 -o "$tmp/stepped" "$tiny" && (cd "$tmp/stepped" && povray tiny.ini >/dev/null 2>&1)
+check "frames written by -f 1-7/3: the ini renders exactly those, by their numbers" eval \
+	'[ "$(cd "$tmp/stepped" && ls tiny[0-9].png | tr "\n" " ")" = "tiny1.png tiny4.png tiny7.png " ] &&
+	 same_pixels "$tmp/stepped/tiny7.png" "$out/png/tiny_0007.png"'
+"$CHOREO" -q -f 6,0,1 -o "$tmp/uneven" "$tiny" && (cd "$tmp/uneven" && povray tiny.ini >/dev/null 2>&1)
+check "frames not evenly spaced (-f 6,0,1): POV-Ray's frames 1 to 3 are frames 0, 1 and 6" eval \
+	'same_pixels "$tmp/uneven/tiny1.png" "$out/png/tiny_0000.png" && same_pixels "$tmp/uneven/tiny3.png" "$out/png/tiny_0006.png"'
+# --inline: a frame that needs no other file, as the farm sends it.
+mkdir -p "$tmp/inline/alone"
+"$CHOREO" -q --inline -f 5 -o "$tmp/inline" "$tiny" && cp "$tmp/inline/tiny_0005.pov" "$tmp/inline/alone/"
+(cd "$tmp/inline/alone" && povray +Itiny_0005.pov +W64 +H48 +A0.3 +AM2 -D >/dev/null 2>&1)
+check "a frame written with --inline renders alone, with the pixels of the frame and its includes" \
+	same_pixels "$tmp/inline/alone/tiny_0005.png" "$out/png/tiny_0005.png"
+
 "$render" -q -o "$tmp/slice" -f 1-7/3,0 -s 32x24 -Q draft "$tiny" 2>"$tmp/slice.log"
 check "--frames 1-7/3,0 --size 32x24 exits 0" test $? = 0
 check "--frames renders exactly the frames of the slice" \
@@ -234,8 +260,14 @@ check "the demo ends by saying where the files are" grep -q "contact sheet  $out
 
 sh "$root/tests/check_render.sh" "$choreo" "$tiny" "$tmp/views.png" >"$tmp/views.log" 2>&1
 check "the check rendering's sheet is made (status $?)" test -s "$tmp/views.png"
-check "the sheet has 4 moments of 6 views (656x852, 160x120 tiles)" \
-	test "$(identify -format '%m %wx%h' "$tmp/views.png" 2>/dev/null)" = "PNG 656x852"
+check "the sheet has 4 moments of 6 views (656 wide, 160x120 tiles) under a legend and a note" eval \
+	'[ "$(identify -format "%m %w" "$tmp/views.png" 2>/dev/null)" = "PNG 656" ] &&
+	 [ "$(identify -format %h "$tmp/views.png")" -gt 852 ]'
+"$CHOREO" --list --stick --view left -f 0 "$tiny" >"$tmp/views.list"
+check "--list names the view's direction and each figure's stick colour, for the legend" eval \
+	'grep -qx "view left from -x, looking along +x" "$tmp/views.list" &&
+	 [ "$(grep "^stick " "$tmp/views.list")" = "stick 0.9 0.2 0.15 short_man" ]'
+
 
 # ---- the farm, over ssh on loopback -----------------------------------------
 
@@ -347,9 +379,6 @@ else
 		eval 'grep -q "on 127.0.0.1 port $port" "$ssh_dir/sshd.log" && grep -q "on 127.0.0.2 port $port" "$ssh_dir/sshd.log"'
 	check "the farm leaves no work files on the hosts ($(leftovers | tr '\n' ' '))" test -z "$(leftovers)"
 	check "the farm leaves no packed frames here" test ! -e "$out/png/.farm"
-	same_pixels() { # A B
-		[ "$(compare -metric AE "$1" "$2" null: 2>&1)" = 0 ]
-	}
 	check "the farm's frames have the local render's pixels" eval \
 		'same_pixels "$out/png/tiny_0000.png" "$tmp/local/png/tiny_0000.png" && same_pixels "$out/png/tiny_0007.png" "$tmp/local/png/tiny_0007.png"'
 

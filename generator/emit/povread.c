@@ -120,14 +120,36 @@ static bool expect_end(cursor *c)
 	return c->at == c->length || fail_expected(c, "the end of the line");
 }
 
-/* `right x*image_width/image_height` (perspective) or `right x*W`. */
+/* A check rendering's side: `max(A, B*image_width/image_height)` (with
+ * `ratio` the words after B); *out gets A, the side the view frames. */
+static bool read_fitted(cursor *c, double *out, const char *ratio)
+{
+	double other;
+	return expect(c, "max(") && read_number(c, out) && expect(c, ",") &&
+	       read_number(c, &other) && expect(c, ratio) && expect(c, ")");
+}
+
+/* `right x*image_width/image_height` (perspective), `right x*W`, or a
+ * check rendering's `right x*max(W, H*image_width/image_height)`. */
 static bool read_right(cursor *c, pov_camera *cam)
 {
 	if (!expect(c, "x*"))
 		return false;
+	if (c->at < c->length && c->text[c->at] == 'm')
+		return read_fitted(c, &cam->width, "*image_width/image_height");
 	if (c->at < c->length && c->text[c->at] >= 'a' && c->text[c->at] <= 'z')
 		return expect(c, "image_width/image_height");
 	return read_number(c, &cam->width);
+}
+
+/* `up y*H` or a check rendering's `up y*max(H, W*image_height/image_width)`. */
+static bool read_up(cursor *c, pov_camera *cam)
+{
+	if (!expect(c, "y*"))
+		return false;
+	if (c->at < c->length && c->text[c->at] == 'm')
+		return read_fitted(c, &cam->height, "*image_height/image_width");
+	return read_number(c, &cam->height);
 }
 
 static bool read_camera_field(cursor *c, pov_camera *cam, const char *word,
@@ -148,7 +170,7 @@ static bool read_camera_field(cursor *c, pov_camera *cam, const char *word,
 	else if (strcmp(word, "right") == 0)
 		return read_right(c, cam);
 	else if (strcmp(word, "up") == 0)
-		return expect(c, "y*") && read_number(c, &cam->height);
+		return read_up(c, cam);
 	else {
 		diag_error(c->d, position(c, start), "unknown camera field '%s'", word);
 		return false;

@@ -125,8 +125,68 @@ static bool wanted(const include_file *f, const check_style *style)
 	return !style || (!style->stick && f->declares_shapes);
 }
 
+/* The include file of that name among the model's, or NULL. */
+static const include_file *include_named(const model *m, const char *name, size_t n)
+{
+	for (size_t i = 0; i < m->include_count; i++)
+		if (strlen(m->includes[i].name) == n && memcmp(m->includes[i].name, name, n) == 0)
+			return &m->includes[i];
+	return NULL;
+}
+
+/* The name of a line `#include "NAME"` (spaces and tabs around), or NULL. */
+static const char *included_name(const char *line, const char *end, size_t *n)
+{
+	while (line < end && (*line == ' ' || *line == '\t'))
+		line++;
+	if ((size_t)(end - line) < 10 || memcmp(line, "#include", 8) != 0)
+		return NULL;
+	line += 8;
+	while (line < end && (*line == ' ' || *line == '\t'))
+		line++;
+	if (line == end || *line++ != '"')
+		return NULL;
+	const char *name = line;
+	while (line < end && *line != '"')
+		line++;
+	if (line == end)
+		return NULL;
+	*n = (size_t)(line - name);
+	for (line++; line < end; line++)
+		if (*line != ' ' && *line != '\t' && *line != '\r')
+			return NULL;
+	return name;
+}
+
+/* An include file's text, with each of its own #include lines that names
+ * another of the model's include files replaced by that file's text, the
+ * line kept as a comment (8 levels deep at most). */
+static bool put_inlined(textbuf *b, const model *m, const include_file *f, int depth)
+{
+	const char *s = f->text, *end = f->text + f->length;
+	while (s < end) {
+		const char *eol = memchr(s, '\n', (size_t)(end - s));
+		const char *next = eol ? eol + 1 : end;
+		size_t n = 0;
+		const char *name = depth < 8 ? included_name(s, eol ? eol : end, &n) : NULL;
+		const include_file *inner = name ? include_named(m, name, n) : NULL;
+		if (!textbuf_reserve(b, (size_t)(next - s) + 4))
+			return false;
+		if (inner)
+			put(b, "// ");
+		memcpy(b->data + b->length, s, (size_t)(next - s));
+		b->length += (size_t)(next - s);
+		if (!eol)
+			put(b, "\n");
+		if (inner && !put_inlined(b, m, inner, depth + 1))
+			return false;
+		s = next;
+	}
+	return true;
+}
+
 static bool put_header(textbuf *b, const pose *p, long frame,
-		       const check_style *style)
+		       const check_style *style, bool inline_includes)
 {
 	const model *m = p->model;
 	size_t room = 1024 + 4 * NUMFMT_MAX + strlen(m->name);
@@ -144,9 +204,14 @@ static bool put_header(textbuf *b, const pose *p, long frame,
 	for (size_t i = 0; i < m->include_count; i++) {
 		if (!wanted(&m->includes[i], style))
 			continue;
+		if (inline_includes)
+			put(b, "// ");
 		put(b, "#include \"");
 		put(b, m->includes[i].name);
 		put(b, "\"\n");
+		if (inline_includes && (!put_inlined(b, m, &m->includes[i], 1) ||
+					!textbuf_reserve(b, 512 + 3 * NUMFMT_MAX)))
+			return false;
 	}
 	put(b, "background { color rgb ");
 	put_vector(b, m->background);
@@ -160,11 +225,16 @@ static void put_view(textbuf *b, const ortho_camera *v)
 	put_vector(b, v->location);
 	put(b, " sky ");
 	put_vector(b, v->sky);
-	put(b, " right x*");
-	put_number(b, v->width);
-	put(b, " up y*");
-	put_number(b, v->height);
-	put(b, " look_at ");
+	/* at least `across` wide and `upward` high, at the image's aspect */
+	put(b, " right x*max(");
+	put_number(b, v->across);
+	put(b, ", ");
+	put_number(b, v->upward);
+	put(b, "*image_width/image_height) up y*max(");
+	put_number(b, v->upward);
+	put(b, ", ");
+	put_number(b, v->across);
+	put(b, "*image_height/image_width) look_at ");
 	put_vector(b, v->look_at);
 	put(b, " }\nlight_source { ");
 	put_vector(b, v->location);
@@ -207,12 +277,17 @@ static const vec3 stick_colors[] = {
 	{0.6, 0.25, 0.8}, {0.1, 0.7, 0.75}, {0.85, 0.3, 0.6},  {0.45, 0.45, 0.45},
 };
 
+vec3 povtext_stick_color(int figure_ordinal)
+{
+	return stick_colors[figure_ordinal % (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
+}
+
 static void put_stick(textbuf *b, const affine *s, int part, double radius)
 {
 	vec3 pivot = vec3_make(s->m[3][0], s->m[3][1], s->m[3][2]);
 	vec3 end = affine_apply(*s, vec3_make(0, 1, 0));
 	const char *flat = " finish { ambient 1 diffuse 0 } }\n";
-	vec3 color = stick_colors[part % (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
+	vec3 color = povtext_stick_color(part);
 	put(b, "cylinder { ");
 	put_vector(b, pivot);
 	put(b, ", ");
@@ -244,7 +319,7 @@ typedef struct {
 struct povtext {
 	const model *model;
 	check_style style;
-	bool checking;
+	bool checking, inline_includes;
 	textbuf fixed;
 	bone_text *bones; /* model->drawn_count */
 	unwritable bad;   /* after a frame refused for its numbers */
@@ -308,6 +383,11 @@ povtext *povtext_new(const model *m, const check_style *style)
 		return NULL;
 	}
 	return w;
+}
+
+void povtext_inline_includes(povtext *w)
+{
+	w->inline_includes = true;
 }
 
 void povtext_free(povtext *w)
@@ -397,7 +477,7 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 	double view[] = {v ? v->location.x : 0, v ? v->location.y : 0,
 			 v ? v->location.z : 0, v ? v->look_at.x : 0,
 			 v ? v->look_at.y : 0,  v ? v->look_at.z : 0,
-			 v ? v->width : 0,      v ? v->height : 0};
+			 v ? v->across : 0,     v ? v->upward : 0};
 	if (!v && first_unwritable(cam, 10) != 0)
 		return refuse(w, first_unwritable(cam, 10), "the camera", NULL, 0);
 	const char *degenerate = v ? NULL : camera_degeneracy(c->location, c->look_at, c->sky);
@@ -438,7 +518,7 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, true))
 		return false;
-	if (!put_header(b, p, frame, style) ||
+	if (!put_header(b, p, frame, style, w->inline_includes) ||
 	    !put_camera_and_lights(b, p, style))
 		return false;
 	for (size_t i = 0; i < w->model->drawn_count; i++) {

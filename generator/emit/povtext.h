@@ -41,10 +41,19 @@ typedef struct {
 typedef struct povtext povtext;
 
 povtext *povtext_new(const model *m, const check_style *style);
+/* From now on each frame holds its include files' text in place of its
+ * #include lines (each kept as a comment), and so does an include file for
+ * each of its own #include lines that names another of them: a frame that
+ * needs no other file, for a render farm. */
+void povtext_inline_includes(povtext *w);
 void povtext_free(povtext *w);
 
 /* The largest size of a number in the scene text (SPEC 7). */
 #define POVTEXT_MAX_MAGNITUDE 1e9
+
+/* A stick figure's flat colour (linear rgb), by its figure's ordinal: eight
+ * colours, in turn. */
+vec3 povtext_stick_color(int figure_ordinal);
 
 /* The scene text of `frame`, posed in p (a pose of the writer's model).
  * False when memory runs out, when a number of the frame is not finite or is

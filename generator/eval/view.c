@@ -3,10 +3,11 @@
 #include <math.h>
 #include <string.h>
 
+static const char *const names[] = {"front", "back", "left",
+				    "right", "top",  "bottom"};
+
 bool view_side_named(const char *name, view_side *out)
 {
-	static const char *const names[] = {"front", "back", "left",
-					    "right", "top",  "bottom"};
 	for (int i = 0; i < 6; i++) {
 		if (strcmp(name, names[i]) == 0) {
 			*out = (view_side)i;
@@ -54,8 +55,22 @@ box view_bounds(pose *p)
 	return b;
 }
 
+const char *view_side_name(view_side side)
+{
+	return names[side];
+}
+
+const char *view_looks_along(view_side side)
+{
+	static const char *const along[] = {
+		"from -z, looking along +z", "from +z, looking along -z",
+		"from -x, looking along +x", "from +x, looking along -x",
+		"from +y, looking down -y",  "from -y, looking up +y"};
+	return along[side];
+}
+
 /* The camera sits 2 box diagonals out; 10% of margin around the box. */
-ortho_camera view_camera(view_side side, box b, double aspect)
+ortho_camera view_camera(view_side side, box b)
 {
 	static const vec3 from[6] = {{0, 0, -1}, {0, 0, 1},  {-1, 0, 0},
 				     {1, 0, 0},	 {0, 1, 0},  {0, -1, 0}};
@@ -67,16 +82,17 @@ ortho_camera view_camera(view_side side, box b, double aspect)
 	case VIEW_LEFT: case VIEW_RIGHT: across = size.z; upward = size.y; break;
 	default: across = size.x; upward = size.z; break;
 	}
-	double height = fmax(upward, across / aspect) * 1.1;
-	if (height <= 0)
-		height = 1;
 	ortho_camera c;
 	double distance = 2 * vec3_length(size) + 1;
 	c.look_at = center;
 	c.location = vec3_add(center, vec3_scale(from[side], distance));
 	c.sky = side == VIEW_TOP || side == VIEW_BOTTOM ? vec3_make(0, 0, 1)
 							: vec3_make(0, 1, 0);
-	c.height = height;
-	c.width = height * aspect;
+	/* a box flat in this view still shows: the other side sets the size;
+	 * one that is a point shows a unit square */
+	if (across <= 0 && upward <= 0)
+		across = upward = 1 / 1.1;
+	c.across = across * 1.1;
+	c.upward = upward * 1.1;
 	return c;
 }

@@ -1,4 +1,9 @@
-/* Check renderings: the box over a whole choreography and the ordinal cameras. */
+/*
+ * Check renderings: the box over a whole choreography, the ordinal cameras,
+ * and the words that label a view. A camera gives the sides of the box as
+ * seen from its side, with a tenth of margin; the scene text fits them to the
+ * image it is rendered at (so no aspect enters here).
+ */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -36,7 +41,7 @@ static void cameras_look_from_their_side(void **state)
 		     {VIEW_LEFT, -1, 0, 0},  {VIEW_RIGHT, 1, 0, 0},
 		     {VIEW_TOP, 0, 1, 0},    {VIEW_BOTTOM, 0, -1, 0}};
 	for (size_t i = 0; i < 6; i++) {
-		ortho_camera c = view_camera(sides[i].side, unit_box, 4.0 / 3.0);
+		ortho_camera c = view_camera(sides[i].side, unit_box);
 		assert_vec_near(c.look_at, 1, 1, 3, 1e-12);
 		vec3 d = vec3_sub(c.location, c.look_at);
 		double n = vec3_length(d);
@@ -45,34 +50,86 @@ static void cameras_look_from_their_side(void **state)
 				sides[i].dz, 1e-12);
 		bool vertical = sides[i].dy != 0;
 		assert_vec_near(c.sky, 0, vertical ? 0 : 1, vertical ? 1 : 0, 0);
-		assert_near(c.width / c.height, 4.0 / 3.0, 1e-12);
 	}
 }
 
-/* The box fits with a tenth of margin on its tighter side. */
+/* Each side sees two of the box's sides, each with a tenth of margin. */
 static void cameras_frame_the_box(void **state)
 {
 	(void)state;
-	/* front: 4 wide, 2 high; at 4:3 the width decides: 4 * 1.1 */
-	ortho_camera front = view_camera(VIEW_FRONT, unit_box, 4.0 / 3.0);
-	assert_near(front.width, 4.4, 1e-12);
-	assert_near(front.height, 3.3, 1e-12);
-	/* left: 2 across (z), 2 high: the height decides: 2 * 1.1 */
-	ortho_camera left = view_camera(VIEW_LEFT, unit_box, 4.0 / 3.0);
-	assert_near(left.height, 2.2, 1e-12);
-	assert_near(left.width, 2.2 * 4 / 3, 1e-12);
-	/* top: 4 across (x), 2 up the picture (z) */
-	ortho_camera top = view_camera(VIEW_TOP, unit_box, 1.0);
-	assert_near(top.width, 4.4, 1e-12);
+	/* front and back: x across (4), y upward (2) */
+	ortho_camera c = view_camera(VIEW_FRONT, unit_box);
+	assert_near(c.across, 4.4, 1e-12);
+	assert_near(c.upward, 2.2, 1e-12);
+	c = view_camera(VIEW_BACK, unit_box);
+	assert_near(c.across, 4.4, 1e-12);
+	/* left and right: z across (2), y upward (2) */
+	c = view_camera(VIEW_LEFT, unit_box);
+	assert_near(c.across, 2.2, 1e-12);
+	assert_near(c.upward, 2.2, 1e-12);
+	/* top and bottom: x across (4), z up the picture (2), sky +z */
+	c = view_camera(VIEW_TOP, unit_box);
+	assert_near(c.across, 4.4, 1e-12);
+	assert_near(c.upward, 2.2, 1e-12);
+	c = view_camera(VIEW_BOTTOM, unit_box);
+	assert_near(c.upward, 2.2, 1e-12);
+}
+
+/* Two box diagonals and one unit out from the centre. */
+static void cameras_stand_off_the_box(void **state)
+{
+	(void)state;
+	double d = 2 * sqrt(16 + 4 + 4) + 1;
+	ortho_camera c = view_camera(VIEW_RIGHT, unit_box);
+	assert_vec_near(c.location, 1 + d, 1, 3, 1e-12);
+	c = view_camera(VIEW_BOTTOM, unit_box);
+	assert_vec_near(c.location, 1, 1 - d, 3, 1e-12);
 }
 
 static void empty_box_still_has_a_camera(void **state)
 {
 	(void)state;
-	box none = {{0, 0, 0}, {0, 0, 0}, true};
-	ortho_camera c = view_camera(VIEW_FRONT, none, 2.0);
-	assert_true(c.height > 0);
-	assert_near(c.width, 2 * c.height, 1e-12);
+	box none = {{0, 0, 0}, {0, 0, 0}, true}; /* no bone: a unit box */
+	ortho_camera c = view_camera(VIEW_FRONT, none);
+	assert_near(c.across, 1.1, 1e-12);
+	assert_near(c.upward, 1.1, 1e-12);
+	assert_vec_near(c.look_at, 0, 0, 0, 0);
+}
+
+/* A box flat in the view still shows: its other side sets the image's size
+ * (the scene text's max() takes it), and a point shows a unit square. */
+static void flat_boxes_still_show(void **state)
+{
+	(void)state;
+	box flat = {{0, 0, 0}, {2, 0, 1}, false};
+	ortho_camera c = view_camera(VIEW_FRONT, flat);
+	assert_near(c.across, 2.2, 1e-12);
+	assert_near(c.upward, 0, 0);
+	box point = {{1, 1, 1}, {1, 1, 1}, false};
+	c = view_camera(VIEW_LEFT, point);
+	assert_near(c.across, 1, 1e-12);
+	assert_near(c.upward, 1, 1e-12);
+}
+
+/* The words a check rendering's sheet shows: the world's axes, not a figure's
+ * front. */
+static void views_say_where_they_look(void **state)
+{
+	(void)state;
+	assert_string_equal(view_side_name(VIEW_FRONT), "front");
+	assert_string_equal(view_side_name(VIEW_BOTTOM), "bottom");
+	assert_string_equal(view_looks_along(VIEW_FRONT), "from -z, looking along +z");
+	assert_string_equal(view_looks_along(VIEW_BACK), "from +z, looking along -z");
+	assert_string_equal(view_looks_along(VIEW_LEFT), "from -x, looking along +x");
+	assert_string_equal(view_looks_along(VIEW_RIGHT), "from +x, looking along -x");
+	assert_string_equal(view_looks_along(VIEW_TOP), "from +y, looking down -y");
+	assert_string_equal(view_looks_along(VIEW_BOTTOM), "from -y, looking up +y");
+	/* the names read back to their sides */
+	for (int i = 0; i < 6; i++) {
+		view_side v;
+		assert_true(view_side_named(view_side_name((view_side)i), &v));
+		assert_int_equal(v, i);
+	}
 }
 
 /* Every pivot and end of every frame is inside, and the box is tight. */
@@ -121,7 +178,10 @@ int main(void)
 		cmocka_unit_test(side_names),
 		cmocka_unit_test(cameras_look_from_their_side),
 		cmocka_unit_test(cameras_frame_the_box),
+		cmocka_unit_test(cameras_stand_off_the_box),
 		cmocka_unit_test(empty_box_still_has_a_camera),
+		cmocka_unit_test(flat_boxes_still_show),
+		cmocka_unit_test(views_say_where_they_look),
 		cmocka_unit_test(bounds_hold_every_frame),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
