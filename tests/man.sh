@@ -60,44 +60,54 @@ documented=$(awk '
 	}
 	{ tag = 0 }' "$manual")
 [ -n "$documented" ] || { echo "man: no keys found in $manual" >&2; exit 2; }
+declare -A is_documented
+while read -r entry; do is_documented[$entry]=1; done <<<"$documented"
+
+# Where each marker is: "FILE:LINE" by place, FILE relative to tests/man.
+rm -rf "$tmp/case" && cp -R "$root/tests/man" "$tmp/case" || exit 2
+declare -A marker
+while IFS=: read -r file line text; do
+	marker[${text##*#@}]=${file#./}:$line
+done < <(cd "$tmp/case" && grep -rn '#@[a-z_]*$' .)
 
 # probe PLACE KEY: the fixture with KEY (and a null value) at PLACE's marker,
-# in $tmp/case; prints the file and line of the marker, "FILE:LINE".
+# in $tmp/case, and $at set to the marker's "FILE:LINE"; then message=$(run)
+# and unprobe put the file back. False when tests/man has no such marker.
 probe() {
-	rm -rf "$tmp/case" && cp -R "$root/tests/man" "$tmp/case" || exit 2
-	local file
-	file=$(cd "$tmp/case" && grep -rl "#@$1\$" .) || return 1
-	file=${file#./}
-	local line
-	line=$(grep -n "#@$1\$" "$tmp/case/$file" | cut -d: -f1)
-	sed -i "s/#@$1\$/$2: ~/" "$tmp/case/$file"
-	echo "$file:$line"
+	at=${marker[$1]:-}
+	[ -n "$at" ] || return 1
+	probed=$tmp/case/${at%:*}
+	original=$(<"$probed")
+	printf '%s\n' "${original//"#@$1"/"$2: ~"}" >"$probed"
 }
+unprobe() { printf '%s\n' "$original" >"$probed"; }
 run() { (cd "$tmp/case" && "$choreo" --check -L library probe.yaml 2>&1 >/dev/null); }
 
 # The fixture itself is a good choreography.
-rm -rf "$tmp/case" && cp -R "$root/tests/man" "$tmp/case"
 if ! out=$(run) || [ -n "$out" ]; then
 	echo "man: tests/man/probe.yaml does not load: $out" >&2
 	exit 1
 fi
 
 # The keys allowed at a place, one a line, from choreo's message for an
-# unknown key there: the quoted words after the unknown key itself.
+# unknown key with no close match: "unknown key 'K' in WHAT; the keys here
+# are 'a', 'b' and 'c'", the quoted words after WHAT.
 allowed_keys() {
 	printf '%s\n' "$1" | sed -n "s/.*unknown key 'zz_not_a_key' in [^;:]*[;:]//p" |
 		grep -o "'[a-z_]*'" | tr -d "'"
 }
 
 while IFS='|' read -r place sections; do
-	at=$(probe "$place" zz_not_a_key) || { fail "no marker #@$place in tests/man"; continue; }
+	probe "$place" zz_not_a_key || { fail "no marker #@$place in tests/man"; continue; }
 	message=$(run)
+	unprobe
 	case $message in
 	"$at":*"unknown key 'zz_not_a_key'"*) ;;
 	"library/$at":*"unknown key 'zz_not_a_key'"*) ;;
 	*) fail "#@$place: no unknown-key message at $at: $message"; continue ;;
 	esac
 	keys=$(allowed_keys "$message")
+	case $message in *...) fail "#@$place: choreo cut its list of keys short: $message"; continue ;; esac
 	if [ -z "$keys" ]; then
 		fail "#@$place: choreo lists no allowed keys: $message"
 		continue
@@ -106,7 +116,7 @@ while IFS='|' read -r place sections; do
 		found=
 		IFS='|' read -ra wanted <<<"$sections"
 		for section in "${wanted[@]}"; do
-			grep -qxF "$section|$key" <<<"$documented" && found=1
+			[ -n "${is_documented[$section|$key]:-}" ] && found=1
 		done
 		if [ -n "$found" ]; then
 			passed=$((passed + 1))
@@ -123,8 +133,9 @@ while IFS='|' read -r section key; do
 	while IFS='|' read -r place sections; do
 		case "|$sections|" in *"|$section|"*) ;; *) continue ;; esac
 		tried=1
-		at=$(probe "$place" "$key") || continue
+		probe "$place" "$key" || continue
 		message=$(run)
+		unprobe
 		case $message in *"unknown key '$key'"*) ;; *) accepted=1; break ;; esac
 	done <<<"$places"
 	if [ -z "$tried" ]; then
