@@ -76,7 +76,7 @@ test: deps all $(UNIT_BIN)
 	@tests/slide.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
-	@tests/completion.sh
+	@tests/completion.sh $(BUILD)/choreo
 	@tests/povray.sh $(BUILD)/choreo
 	@tests/faults.sh $(BUILD)/choreo
 	@tests/hostile.sh $(BUILD)/choreo

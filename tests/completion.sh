@@ -1,9 +1,18 @@
 #!/bin/bash
 # The bash completion of tools/completion/choreo: sourced, then asked what it
 # offers on a few command lines (COMP_WORDS and COMP_CWORD, as bash sets them)
-# in a folder with one file of each kind.
+# in a folder with one file of each kind; and the options it offers after '-'
+# are exactly those that `choreo --help`, `choreo import --help`, `choreo diff
+# --help` and `choreo-render --help` list.
 #
-#   tests/completion.sh
+#   tests/completion.sh CHOREO
+choreo=${1:?usage: tests/completion.sh CHOREO}
+case $choreo in
+/*) ;;
+*/*) choreo=$(pwd)/$choreo ;;
+*) choreo=$(command -v "$choreo") ;;
+esac
+[ -x "$choreo" ] || { echo "completion: $choreo is not an executable" >&2; exit 2; }
 here=$(cd "$(dirname "$0")/.." && pwd) || exit 2
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-completion.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
@@ -60,6 +69,18 @@ expect _choreo_render "draft final" choreo-render -Q ''
 expect _choreo_render "lib my shots run.yml walk.yaml" choreo-render -s 320x240 ''
 expect _choreo_render "notes.txt" choreo-render --hosts n
 expect _choreo_render "lib my shots" choreo-render -o ''
+
+# The options of a usage text: the first column of its lines that start with
+# an option, each word there that starts with '-'.
+help_options()
+{
+	"$@" --help | sed -n 's/^ \{1,\}\(-[^ ].*\)$/\1/p' | sed 's/  .*//' |
+		tr ' ,' '\n\n' | grep -- '^-' | sort -u | tr '\n' ' ' | sed 's/ $//'
+}
+expect _choreo "$(help_options "$choreo")" choreo -
+expect _choreo "$(help_options "$choreo" import)" choreo import -
+expect _choreo "$(help_options "$choreo" diff)" choreo diff -
+expect _choreo_render "$(help_options "$here/tools/choreo-render")" choreo-render -
 
 # Both commands are registered.
 for command in choreo choreo-render; do
