@@ -97,6 +97,7 @@ synth b10k 200 50 2000 200     # 10,000 bones
 synth b100k 2000 50 2000 20    # 100,000 bones
 synth long 1 60 1100000 100000 b6,b12 # one character, 100,000 entries, 1,100,000 frames, a followed path
 synth mem 2 60 10000 1000      # 10,000 frames of 120 bones (~30 KB a frame)
+"$repo/tests/bench/subactions.sh" "$work/subactions" 100000 || fail "subactions.sh" # an action of 100,000 SubActions a bone
 floor_yaml=$work/floor/synth.yaml
 # Complexity: inputs at 1x and 10x of each kind (tests/bench/complexity.sh).
 "$repo/tests/bench/complexity.sh" gen "$work/complexity" || fail "complexity.sh gen"
@@ -290,6 +291,18 @@ for round in $(seq 1 "$rounds"); do
 	add seek "$(div "$s2" "$s1")"
 	add seek_f1_s "$(div "$s1"e-6 3)"
 	add seek_f1m_s "$(div "$s2"e-6 3)"
+	# 3'. seek in one action of 100,000 SubActions a bone: its frame 99,999
+	# vs frame 1, the same way.
+	s1=0 s2=0
+	for i in 1 2 3; do
+		timeit run_choreo --stdout -f 1 "$work/subactions/subactions.yaml" >"$work/subactions/f1.pov"
+		s1=$((s1 + us))
+		timeit run_choreo --stdout -f 99999 "$work/subactions/subactions.yaml" >"$work/subactions/f99999.pov"
+		s2=$((s2 + us))
+	done
+	add seek_action "$(div "$s2" "$s1")"
+	add seek_action_f1_s "$(div "$s1"e-6 3)"
+	add seek_action_fend_s "$(div "$s2"e-6 3)"
 
 	phase seek
 	# 4. scaling: the cost of a frame inside a run, per drawn bone: (time of
@@ -423,6 +436,8 @@ row "2io I/O floor alone, 10,000 bones" parse_io_b10k "<=" 0.005 \
 counting=1
 row "3 seek (frame 1,000,000 / frame 1)" seek "<=" 1.2 \
 	"$(ms seek_f1m_s) / $(ms seek_f1_s), --stdout, one process each"
+row "3' seek in an action (frame 99,999 / frame 1)" seek_action "<=" 1.2 \
+	"$(ms seek_action_fend_s) / $(ms seek_action_f1_s), one action of 100,000 SubActions a bone"
 row "4 scaling (per bone, 100,000 / 1,000)" scaling "<=" 1.3 \
 	"$(median bone_b100k_disk_ns) / $(median bone_b1k_disk_ns) ns a bone; instructions: $ir_b100k / $ir_b1k a bone = $ir_ratio"
 if [ -n "$shm" ]; then
@@ -524,6 +539,9 @@ none pays for another's write-back.
 3. **seek**: \`synth.sh 1 60 1100000 100000 b6,b12\` (one character, a script of 100,000 entries,
    1,100,000 frames, its path following the ends of two chains while its heading turns 90 degrees); \`choreo --stdout -f 1000000\` ÷ \`choreo --stdout -f 1\`, one process each, both
    to a file; three alternating pairs a round, summed.
+   Row 3' is the same measure in one long action: \`tests/bench/subactions.sh\` (a figure of two
+   bones whose action has 100,000 SubActions a bone, each one frame: two rotation triples and a
+   translation, or a swivel with an ease pair), its frame 99,999 ÷ its frame 1.
 4. **scaling**: the cost of one frame inside a run, (time of \`-f 0-M\` − time of \`-f 0\`) ÷ M,
    per drawn bone, at 100,000 bones (\`synth.sh 2000 50 2000 20\`, M = $((scale_m_b100k - 1))) ÷ at 1,000 bones (M = $((scale_m_b1k - 1))),
    written to files (the same ~245 MB both ways). Wall time, file writing included. Beside it,
