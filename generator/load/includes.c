@@ -1,8 +1,10 @@
 /* Include files: found, read once, and scanned for the identifiers they declare. */
 #include <ctype.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "../strmap.h"
 #include "includes.h"
 #include "infile.h"
 
@@ -155,6 +157,9 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 		   include_file *out)
 {
 	declarations ds = {NULL, NULL, 0, 0};
+	strmap *listed = strmap_new(l->scratch); /* name to its index + 1 */
+	if (!listed)
+		return loader_out_of_memory(l);
 	for (size_t i = 0; i < count; i++) {
 		const include_request *w = &wanted[i];
 		if (!is_include_name(w->name)) {
@@ -164,10 +169,14 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 				   w->name);
 			return false;
 		}
-		for (size_t j = 0; j < i; j++) {
-			if (strcmp(wanted[j].name, w->name) != 0)
-				continue;
-			if (j == 0)
+		bool fresh;
+		void **slot = strmap_slot(listed, w->name, &fresh);
+		if (!slot)
+			return loader_out_of_memory(l);
+		if (fresh) {
+			*slot = (void *)(uintptr_t)(i + 1);
+		} else {
+			if ((uintptr_t)*slot == 1)
 				diag_error(l->d, ynode_pos(w->ref),
 					   "include file '%s' is always included; leave "
 					   "it out of include",

@@ -16,8 +16,8 @@
 #   tests/bench/complexity.sh run DIR CHOREO [TRIES] one round: "KIND RATIO T1 T10"
 #   tests/bench/complexity.sh CHOREO                 both, one round, a table
 #
-# A time is the CPU time (user + system) of the process, the least of TRIES
-# runs (default 2): on a shared machine the wall time measures the others'
+# A time is the CPU time (user + system, to the millisecond) of the process,
+# the least of TRIES runs (default 2): on a shared machine the wall time measures the others'
 # load as much as choreo (the table prints the wall times beside it).
 set -u
 export LC_ALL=C
@@ -95,18 +95,17 @@ gen() { # DIR
 }
 
 best_of() { # TRIES CHOREO FILE: "CPU WALL" seconds, the run of least CPU
-	local best="" wall="" i s w
+	local best="" wall="" i t TIMEFORMAT='%3U %3S %3R'
 	for ((i = 0; i < $1; i++)); do
-		s=${EPOCHREALTIME/./}
-		/usr/bin/time -f '%U %S' -o "$3.cpu" "$2" --check "$3" || return 1
-		w=$((${EPOCHREALTIME/./} - s))
-		t=$(awk '{ printf "%.2f", $1 + $2 }' "$3.cpu")
+		# bash's time: the child's user and system time to the millisecond
+		t=$({ time "$2" --check "$3" >/dev/null 2>&1; } 2>&1) || return 1
+		read -r u s r <<<"$t"
+		t=$(awk -v u="$u" -v s="$s" 'BEGIN { printf "%.3f", u + s }')
 		if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN { exit !(a < b) }'; then
-			best=$t wall=$w
+			best=$t wall=$r
 		fi
 	done
-	rm -f "$3.cpu"
-	awk -v c="$best" -v w="$wall" 'BEGIN { printf "%.2f %.2f", c, w / 1e6 }'
+	echo "$best $wall"
 }
 
 run() { # DIR CHOREO [TRIES]: per kind "KIND RATIO CPU1 CPU10 WALL1 WALL10"
@@ -116,8 +115,7 @@ run() { # DIR CHOREO [TRIES]: per kind "KIND RATIO CPU1 CPU10 WALL1 WALL10"
 		read -r c1 w1 <<<"$(cd "$1" && best_of "${3:-2}" "$2" "${kind}_$small.yaml")" &&
 			read -r c10 w10 <<<"$(cd "$1" && best_of "${3:-2}" "$2" "${kind}_$big.yaml")" &&
 			[ -n "$c1" ] && [ -n "$c10" ] || { echo "complexity: $kind failed" >&2; return 1; }
-		# CPU times are counted in 10 ms ticks: at least one tick at 1x
-		echo "$kind $(awk -v a="$c10" -v b="$c1" 'BEGIN { if (b < 0.01) b = 0.01; printf "%.3g", a / b }') $c1 $c10 $w1 $w10"
+		echo "$kind $(awk -v a="$c10" -v b="$c1" 'BEGIN { if (b < 0.001) b = 0.001; printf "%.3g", a / b }') $c1 $c10 $w1 $w10"
 	done
 }
 
