@@ -246,29 +246,54 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 	return w;
 }
 
-/* Two entries that play the same way: their plays sample the same. */
+static const play_options no_options = {false, false, 0, 0};
+
+static const play_options *options_of(const script *s, size_t k)
+{
+	return s->options ? &s->options[k] : &no_options;
+}
+
+/*
+ * A blending entry's first play starts from the play before it, and its later
+ * plays from its own end: its plays are sampled for it alone.
+ */
+static bool entry_blends(const script *s, size_t k)
+{
+	return options_of(s, k)->blend > 0;
+}
+
+/* Two entries that play the same way (neither blends): their plays sample
+ * the same. */
 static bool entries_alike(const script *s, size_t a, size_t b)
 {
+	const play_options *oa = options_of(s, a), *ob = options_of(s, b);
 	return s->actions[a] == s->actions[b] && s->frames[a] == s->frames[b] &&
-	       s->span[a] == s->span[b] && s->k[a] == s->k[b];
+	       s->span[a] == s->span[b] && s->k[a] == s->k[b] &&
+	       oa->mirror == ob->mirror && oa->reverse == ob->reverse &&
+	       oa->phase == ob->phase;
 }
 
 /*
  * Plays by entry, shared between alike entries: a small open-addressed table
- * from an entry to the first alike entry's play.
+ * from an entry to the first alike entry's play. A blending entry's plays are
+ * its own: the first, and the later ones (kept while its plays are walked).
  */
 typedef struct {
 	const script *s;
 	size_t size;      /* a power of two */
 	long *entry;      /* -1: empty */
 	play **made;
+	long later_of;    /* the blending entry whose later play is `later` */
+	play *later;
 } play_cache;
 
 static uint64_t entry_hash(const script *s, size_t k)
 {
+	const play_options *o = options_of(s, k);
 	uint64_t h = (uint64_t)(uintptr_t)s->actions[k] * 0x9e3779b97f4a7c15u;
-	double v[3] = {s->frames[k], s->span[k], s->k[k]};
-	for (int i = 0; i < 3; i++) {
+	double v[4] = {s->frames[k], s->span[k], s->k[k],
+		       o->phase + 2 * o->mirror + 4 * o->reverse};
+	for (int i = 0; i < 4; i++) {
 		uint64_t bits;
 		memcpy(&bits, &v[i], sizeof(bits));
 		h = (h ^ bits) * 0x100000001b3u;
@@ -277,12 +302,24 @@ static uint64_t entry_hash(const script *s, size_t k)
 	return h;
 }
 
-static play *entry_play(path_runs *r, play_cache *pc, size_t k)
+/* The play that plays j of entry k sample. */
+static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 {
 	const script *s = pc->s;
+	if (entry_blends(s, k)) {
+		if (j == 0)
+			return play_new(r, s->start[k], (long)s->span[k]);
+		if (pc->later_of != (long)k) {
+			pc->later = play_new(r, s->start[k] + s->span[k],
+					     (long)s->span[k]);
+			pc->later_of = (long)k;
+		}
+		return pc->later;
+	}
 	size_t i = (size_t)entry_hash(s, k) & (pc->size - 1);
 	while (pc->entry[i] >= 0) {
-		if (entries_alike(s, (size_t)pc->entry[i], k))
+		if (!entry_blends(s, (size_t)pc->entry[i]) &&
+		    entries_alike(s, (size_t)pc->entry[i], k))
 			return pc->made[i];
 		i = (i + 1) & (pc->size - 1);
 	}
@@ -377,7 +414,7 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 {
 	const script *s = pc->s;
 	double span = s->span[k], start = s->start[k] + j * span;
-	play *p = entry_play(w->r, pc, k);
+	play *p = entry_play(w->r, pc, k, j);
 	if (!p)
 		return 0;
 	const play_walk *pw = play_walk_from(w->r, p, w->state);
@@ -385,6 +422,8 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 		return 0;
 	double still = heading_still_until(w->r, start);
 	double plays = fmin(s->repeat[k] - j, floor((still - start) / span));
+	if (j == 0 && entry_blends(s, k))
+		plays = 1; /* the later plays are another play */
 	if (pw->out == w->state && plays >= 2)
 		return walk_periodic(w, p, start, plays, pw) ? plays : 0;
 	return walk_explicit(w, p, start) ? 1 : 0;
@@ -416,7 +455,7 @@ static bool walk_script(path_runs *r)
 	const script *s = &r->ch->parts[0].script;
 	pose_chain(r->ch, 0, r->chain);
 	walker w = {r, lowest(r->ch, r->chain), {0, 0, 0}, false};
-	play_cache pc = {s, 1, NULL, NULL};
+	play_cache pc = {s, 1, NULL, NULL, -1, NULL};
 	while (pc.size < 2 * s->count)
 		pc.size *= 2;
 	pc.entry = xmalloc(sizeof(*pc.entry) * pc.size);

@@ -5,8 +5,9 @@
  * two legs of length 1 from a hip at height 1, so a leg at tilt t (in the
  * character frame) ends at (0, 1 - cos t, -sin t). The expected positions
  * are worked out by hand from SPEC 8.1's recurrence, with Y(h) taking
- * (0, y, z) to (z sin h, y, z cos h); the last test checks random access
- * against the recurrence itself, frame by frame.
+ * (0, y, z) to (z sin h, y, z cos h); the last tests check random access
+ * against the recurrence itself, frame by frame, on a long script and on
+ * the demo.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -137,8 +138,8 @@ static void test_tie_rule(void **state)
 /* Contact r's end in the character frame at frame f, from pose_chain. */
 static vec3 contact(const character *ch, double f, int r)
 {
-	affine chain[8];
-	assert_true(ch->follow.chain_count <= 8);
+	affine chain[32];
+	assert_true(ch->follow.chain_count <= 32);
 	pose_chain(ch, f, chain);
 	int i = ch->follow.contacts[r];
 	return affine_apply(chain[i], ch->bones[ch->follow.chain[i]].bone->extent);
@@ -165,20 +166,21 @@ static int planted(const character *ch, double f, int before)
 	return low;
 }
 
-/* Every frame of a long script, asked for last to first, against the
+/* Every frame of character c's script, asked for last to first, against the
  * recurrence walked forward; the planted contact's world x, z stay put. */
-static void test_random_access_matches_recurrence(void **state)
+static void matches_recurrence(const char *path, size_t c, int n,
+			       int min_changes)
 {
-	(void)state;
-	model *m = load_ok(FIX "follow_long.yaml");
-	const character *ch = &m->characters[0];
-	enum { N = 420 };
-	static vec3 want[N];
-	static int want_p[N];
+	model *m = load_ok(path);
+	const character *ch = &m->characters[c];
+	vec3 *want = malloc(sizeof(*want) * (size_t)n);
+	int *want_p = malloc(sizeof(*want_p) * (size_t)n);
+	assert_non_null(want);
+	assert_non_null(want_p);
 	vec3 at = track_at(&ch->at, 0);
 	want[0] = at;
 	want_p[0] = planted(ch, 0, -1);
-	for (int f = 0; f + 1 < N; f++) {
+	for (int f = 0; f + 1 < n; f++) {
 		int p = want_p[f];
 		vec3 step = vec3_sub(turn(track_at(&ch->heading, f).x, contact(ch, f, p)),
 				     turn(track_at(&ch->heading, f + 1).x,
@@ -190,12 +192,12 @@ static void test_random_access_matches_recurrence(void **state)
 	path_runs *r = path_runs_new(ch);
 	assert_non_null(r);
 	int changes = 0;
-	for (int f = N - 1; f >= 0; f--) {
+	for (int f = n - 1; f >= 0; f--) {
 		assert_int_equal(path_planted(r, f), want_p[f]);
 		assert_vec_near(path_at(ch, r, f), want[f].x, want[f].y, want[f].z,
 				1e-9);
 		changes += f > 0 && want_p[f] != want_p[f - 1];
-		if (f + 1 < N) {
+		if (f + 1 < n) {
 			int p = want_p[f];
 			vec3 now = vec3_add(path_at(ch, r, f),
 					    turn(track_at(&ch->heading, f).x,
@@ -207,9 +209,27 @@ static void test_random_access_matches_recurrence(void **state)
 			assert_near(next.z, now.z, 1e-9);
 		}
 	}
-	assert_true(changes > 50); /* the test walks many runs */
+	assert_true(changes >= min_changes); /* the test walks many runs */
+	free(want);
+	free(want_p);
 	path_runs_free(r);
 	model_free(m);
+}
+
+/* strider's long script: repeats, timings, reverse, blends, still and
+ * turning headings. */
+static void test_random_access_matches_recurrence(void **state)
+{
+	(void)state;
+	matches_recurrence(FIX "follow_long.yaml", 0, 460, 50);
+}
+
+/* The demo's three walkers: mirrored, phased and blended plays, a curve. */
+static void test_demo_matches_recurrence(void **state)
+{
+	(void)state;
+	for (size_t c = 0; c < 3; c++)
+		matches_recurrence("choreos/walk.yaml", c, 110, 8);
 }
 
 /* A frame between two frames: p(f), h(f + t), c(f + t). */
@@ -243,6 +263,7 @@ int main(void)
 		cmocka_unit_test(test_heading_change_while_planted),
 		cmocka_unit_test(test_tie_rule),
 		cmocka_unit_test(test_random_access_matches_recurrence),
+		cmocka_unit_test(test_demo_matches_recurrence),
 		cmocka_unit_test(test_sub_frame),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
