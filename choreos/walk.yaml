@@ -12,7 +12,12 @@
 # as his own legs carry it, at any size and timing. Only the start is given.
 # The short man walks a curve (his heading turns while he walks); all three
 # turn to the camera as they stop, pivoting on the foot that stands while
-# the other swings.
+# the other swings. The tall man leads with his right foot: walkstart and
+# walkend mirrored (the biped's mirror pairs), the walk a half cycle on
+# (phase 0.5, the same cycle started at the right heel); he waves with his
+# left hand, the wave mirrored. Bobby stands a moment (stand, started a
+# quarter into its cycle) and waves; each entry after walkend blends from
+# where the one before ended, so nothing pops.
 #
 # Bobby's head is the library figure bobby_head, substituted for his head
 # bone: it blinks, says "hello", blinks, and says "bye" on a script of its
@@ -53,7 +58,11 @@ characters:
         - {frame: 68, heading: 90}
         - {frame: 76, heading: 135, ease: 1}
     scripts:
-      tall_man: [walkstart, {action: walk, frames: 27, repeat: 2}, walkend, stand]
+      tall_man:                  # leads with his right foot, waves with his left hand
+        - {action: walkstart, mirror: true}
+        - {action: walk, frames: 27, repeat: 2, phase: 0.5}
+        - {action: walkend, mirror: true}
+        - {action: wave, mirror: true, blend: 6}
   - name: bobby
     figure: bobby
     path:
@@ -63,7 +72,12 @@ characters:
         - {frame: 62, heading: 90}
         - {frame: 70, heading: 140, ease: 1}
     scripts:
-      bobby: [walkstart, {action: walk, repeat: 2}, walkend, wave]
+      bobby:                     # stops, looks about, waves
+        - walkstart
+        - {action: walk, repeat: 2}
+        - walkend
+        - {action: stand, frames: 12, phase: 0.25, blend: 4}
+        - {action: wave, blend: 6}
       bobby_head: [[blink, 8, 4], hello, [blink, 8, 16], bye]
   - name: short
     figure: short_man

@@ -12,49 +12,49 @@ light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -0.543365, 1.008431, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -0.542389, 1.008431, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <0.009977, -0.000698, -0.147662, 0.029298, 0.418977, 0, 0.147302, -0.0103, 0.010001, -0.543365, 1.178431, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.009977, 0.000698, -0.147662, 0.029298, 0.418977, 0, 0.147302, -0.0103, -0.010001, -0.542389, 1.178431, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <-0.000007, -0.000189, -0.04, 0.000016, 0.099999, -0.000471, 0.04, -0.000006, -0.000007, -0.514068, 1.597408, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.000007, 0.000189, -0.04, 0.000016, 0.099999, 0.000471, 0.04, -0.000006, 0.000007, -0.513091, 1.597408, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <-0.000014, -0.000387, -0.081999, 0.00004, 0.249997, -0.001178, 0.082, -0.000013, -0.000013, -0.514052, 1.697407, 1.199529> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0.000014, 0.000387, -0.081999, 0.00004, 0.249997, 0.001178, 0.082, -0.000013, 0.000013, -0.513075, 1.697407, 1.200471> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <-0.000002, -0.000057, -0.012, 0.012, -0.000002, -0.000002, -0.000002, -0.012, 0.000057, -0.443026, 1.825531, 1.227913> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.000002, 0.000057, -0.012, 0.012, -0.000002, 0.000002, -0.000002, -0.012, -0.000057, -0.44206, 1.825257, 1.230086> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <-0.000002, -0.000057, -0.012, 0.012, -0.000002, -0.000002, -0.000002, -0.012, 0.000057, -0.443036, 1.825257, 1.169914> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.000002, 0.000057, -0.012, 0.012, -0.000002, 0.000002, -0.000002, -0.012, -0.000057, -0.44205, 1.825531, 1.172087> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <-0.002807, 0.003343, 0.044788, -0.187225, -0.28365, 0.009437, 0.037458, -0.024585, 0.004183, -0.529206, 1.553356, 1.377593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.003245, 0.00292, 0.044788, 0.090554, -0.327386, 0.014782, 0.043253, 0.011788, -0.003902, -0.504231, 1.551678, 1.377593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <-0.002246, 0.002674, 0.03583, -0.119326, -0.274939, 0.013043, 0.032953, -0.014154, 0.003122, -0.716431, 1.269706, 1.38703> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.002596, 0.002336, 0.03583, 0.246008, -0.171569, -0.00664, 0.020439, 0.029439, -0.0034, -0.413677, 1.224292, 1.392375> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <-0.00262, 0.00312, 0.041802, -0.043753, -0.100811, 0.004782, 0.038446, -0.016513, 0.003642, -0.835757, 0.994767, 1.400073> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.003029, 0.002725, 0.041802, 0.090203, -0.062908, -0.002435, 0.023846, 0.034346, -0.003967, -0.167668, 1.052724, 1.385735> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <-0.003245, -0.00292, 0.044788, 0.090554, -0.327386, -0.014782, 0.043253, 0.011788, 0.003902, -0.505207, 1.551678, 1.022407> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.002807, -0.003343, 0.044788, -0.187225, -0.28365, -0.009437, 0.037458, -0.024585, -0.004183, -0.52823, 1.553356, 1.022407> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <-0.002596, -0.002336, 0.03583, 0.246008, -0.171569, 0.00664, 0.020439, 0.029439, 0.0034, -0.414653, 1.224292, 1.007625> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.002246, -0.002674, 0.03583, -0.119326, -0.274939, -0.013043, 0.032953, -0.014154, -0.003122, -0.715455, 1.269706, 1.01297> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <-0.003029, -0.002725, 0.041802, 0.090203, -0.062908, 0.002435, 0.023846, 0.034346, 0.003967, -0.168645, 1.052724, 1.014265> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.00262, -0.00312, 0.041802, -0.043753, -0.100811, -0.004782, 0.038446, -0.016513, -0.003642, -0.834781, 0.994767, 0.999927> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
-object { Limb matrix <0, 0, 0.07, 0.217251, -0.450336, 0, 0.063047, 0.030415, 0, -0.543365, 1.008431, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, -0.018448, -0.49966, 0, 0.069952, -0.002583, 0, -0.542389, 1.008431, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
-object { Limb matrix <0, 0, 0.052, 0.070733, -0.469704, 0, 0.05142, 0.007743, 0, -0.326115, 0.558095, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, -0.314597, -0.355884, 0, 0.03896, -0.03444, 0, -0.560837, 0.508771, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_foot
-object { Foot matrix <0, 0, -0.085, 0.202123, 0.027608, 0, 0.011503, -0.084218, 0, -0.255382, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.171367, -0.110677, 0, -0.046116, -0.071403, 0, -0.875434, 0.152887, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_heel
-object { Limb matrix <0, 0, -0.005, -0.022184, -0.088819, 0, -0.004851, 0.001212, 0, -0.255382, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.074677, -0.052957, 0, -0.002892, 0.004079, 0, -0.875434, 0.152887, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/l_toe
-object { Limb matrix <0, 0, -0.005, 0.157151, -0.064324, 0, -0.001894, -0.004627, 0, -0.255382, 0.088391, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.077369, -0.151156, 0, -0.004451, -0.002278, 0, -0.875434, 0.152887, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0, 0, 0.07, -0.018448, -0.49966, 0, 0.069952, -0.002583, 0, -0.543365, 1.008431, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, 0.217251, -0.450336, 0, 0.063047, 0.030415, 0, -0.542389, 1.008431, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0, 0, 0.052, -0.314597, -0.355884, 0, 0.03896, -0.03444, 0, -0.561813, 0.508771, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, 0.070733, -0.469704, 0, 0.05142, 0.007743, 0, -0.325138, 0.558095, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <0, 0, -0.085, 0.171367, -0.110677, 0, -0.046116, -0.071403, 0, -0.87641, 0.152887, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.202123, 0.027608, 0, 0.011503, -0.084218, 0, -0.254405, 0.088391, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_heel
-object { Limb matrix <0, 0, -0.005, -0.074677, -0.052957, 0, -0.002892, 0.004079, 0, -0.87641, 0.152887, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.022184, -0.088819, 0, -0.004851, 0.001212, 0, -0.254405, 0.088391, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_toe
-object { Limb matrix <0, 0, -0.005, 0.077369, -0.151156, 0, -0.004451, -0.002278, 0, -0.87641, 0.152887, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.157151, -0.064324, 0, -0.001894, -0.004627, 0, -0.254405, 0.088391, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <0, 0, -0.14, 0, 0.15, 0, 0.14, 0, 0, -0.723942, 0.9185, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine

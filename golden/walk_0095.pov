@@ -12,49 +12,49 @@ light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
-object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.135973, 1.06, 1.31572> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.271299, 1.06, 1.260071> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <-0.104652, 0, -0.104652, -0.00485, 0.419944, 0.00485, 0.104638, 0.002417, -0.104638, 1.135973, 1.23, 1.31572> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.104508, -0.007746, -0.104508, -0.015543, 0.419424, -0.015543, 0.104652, 0, -0.104652, 1.271299, 1.23, 1.260071> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <-0.021789, -0.0003, -0.033543, 0.002547, 0.099935, -0.002547, 0.033529, -0.001409, -0.021768, 1.131123, 1.649944, 1.320571> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.025156, 0.001388, -0.031069, 0.002468, 0.099939, 0.002468, 0.031084, -0.000146, -0.025175, 1.255756, 1.649424, 1.244528> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <-0.044668, -0.000614, -0.068763, 0.006367, 0.249838, -0.006367, 0.068734, -0.002889, -0.044624, 1.13367, 1.749879, 1.318024> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.051569, 0.002846, -0.063691, 0.006169, 0.249848, 0.006169, 0.063722, -0.000299, -0.051608, 1.258224, 1.749363, 1.246995> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.212241, 1.875512, 1.300445> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.007547, 0.000416, -0.009321, 0.009325, -0.000044, -0.007552, -0.000296, -0.011993, -0.000296, 1.334795, 1.87602, 1.227994> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <-0.006537, -0.00009, -0.010063, 0.010059, -0.000423, -0.00653, -0.000306, -0.011992, 0.000306, 1.180646, 1.875077, 1.251807> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.007547, 0.000416, -0.009321, 0.009325, -0.000044, -0.007552, -0.000296, -0.011993, -0.000296, 1.298319, 1.878033, 1.182944> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <0.031639, 0.004115, 0.031734, 0.025899, -0.33853, 0.018079, 0.031816, 0.000735, -0.031816, 1.257507, 1.60495, 1.445916> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.009303, 0.043034, -0.009303, 0.284302, 0.096019, 0.159853, 0.02286, -0.003405, -0.038611, 1.383114, 1.613802, 1.371886> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <0.025311, 0.003292, 0.025387, 0.059336, -0.293314, -0.021122, 0.02459, 0.006803, -0.025398, 1.283406, 1.26642, 1.463995> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.030255, 0.014109, -0.013475, 0.122825, 0.273499, 0.010596, 0.012783, -0.004448, -0.033359, 1.667416, 1.709821, 1.531738> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <0.02953, 0.003841, 0.029618, 0.021757, -0.107548, -0.007745, 0.028688, 0.007937, -0.029631, 1.342742, 0.973106, 1.442873> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.031649, 0.023049, -0.015201, 0.060858, 0.090945, 0.011193, 0.014913, -0.00519, -0.038919, 1.790241, 1.98332, 1.542334> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0.031734, -0.004115, 0.031639, -0.018079, -0.33853, -0.025899, 0.031816, 0.000735, -0.031816, 1.005777, 1.60495, 1.194186> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.031815, -0.000785, 0.031815, -0.004196, -0.339948, -0.004196, 0.03182, 0, -0.03182, 1.131729, 1.59517, 1.1205> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0.025387, -0.003292, 0.025311, 0.021122, -0.293314, -0.059336, 0.025398, 0.006803, -0.02459, 0.987698, 1.26642, 1.168287> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.025452, -0.000628, 0.025452, 0.03319, -0.295397, -0.040482, 0.025146, 0.00625, -0.024992, 1.127533, 1.255222, 1.116305> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0.029618, -0.003841, 0.02953, 0.007745, -0.107548, -0.021757, 0.029631, 0.007937, -0.028688, 1.00882, 0.973106, 1.108951> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.029694, -0.000733, 0.029694, 0.01217, -0.108312, -0.014844, 0.029337, 0.007292, -0.029157, 1.160724, 0.959825, 1.075822> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
-object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.203148, 1.06, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.338474, 1.06, 1.327246> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
-object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.203148, 0.56, 1.382896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.338474, 0.56, 1.327246> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_foot
-object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.203148, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.338474, 0.085, 1.327246> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_heel
-object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.203148, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.338474, 0.085, 1.327246> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/l_toe
-object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.203148, 0.085, 1.382896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.338474, 0.085, 1.327246> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.068798, 1.06, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.204124, 1.06, 1.192896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.068798, 0.56, 1.248545> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.03677, 0, 0.03677, 0, -0.475, 0, 0.03677, 0, -0.03677, 1.204124, 0.56, 1.192896> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.068798, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <-0.060104, 0, -0.060104, 0.14425, 0, -0.14425, 0, -0.085, 0, 1.204124, 0.085, 1.192896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_heel
-object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.068798, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, -0.024042, -0.085, 0.024042, -0.003283, 0.001857, 0.003283, 1.204124, 0.085, 1.192896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_toe
-object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.068798, 0.085, 1.248545> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.00177, -0.004328, 0.00177, 1.204124, 0.085, 1.192896> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <-0.107246, 0, -0.08999, 0, 0.15, 0, 0.08999, 0, -0.107246, 0.599342, 0.935, -0.685802> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
@@ -98,11 +98,11 @@ object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035866, -0.255894, -0.0288
 // bone bobby/bobby/l_hand
 object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013795, -0.098421, -0.011093, 0.028277, 0.007809, -0.034124, 0.797315, 0.849162, -0.578621> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <-0.010491, -0.047581, -0.011226, -0.167027, 0.088696, -0.219852, 0.039505, -0.001488, -0.030613, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.011836, -0.047553, -0.009932, -0.155835, 0.086561, -0.228741, 0.040472, -0.003999, -0.029086, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <-0.018667, -0.014591, -0.032228, -0.027435, 0.241136, -0.093278, 0.035124, -0.003296, -0.018853, 0.30362, 1.50294, -1.013642> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.016917, 0.004641, -0.035948, 0.043666, 0.256002, 0.012503, 0.035619, -0.005224, -0.017437, 0.314813, 1.500805, -1.022531> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <-0.019811, -0.023621, -0.032781, -0.018736, 0.084716, -0.04972, 0.039515, -0.003708, -0.021209, 0.276185, 1.744076, -1.10692> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.016914, 0.014803, -0.038985, 0.025653, 0.093528, 0.024383, 0.040071, -0.005877, -0.019616, 0.358479, 1.756807, -1.010028> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
 object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.664456, 0.935, -0.631165> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf
