@@ -11,8 +11,9 @@
 # roll), so the forearm is rolled 7 degrees about its own long axis for the
 # whole action and nowhere else. A roll alone leaves the forearm's pivot and
 # end in place: only its side axes tell. Moved: the bone playing r_forearm
-# and the one playing its child r_hand (biped.yaml), in every figure that
-# plays wave, at every frame of each wave entry; when wave is a script's last
+# and the one playing its child r_hand (biped.yaml; l_forearm and l_hand for
+# a mirrored wave), in every figure that plays wave, at every frame of each
+# wave entry (but the first of a blended one); when wave is a script's last
 # entry, also after it, where the figure keeps its last pose (SPEC 3). The
 # frames come from `choreo --info`, not from this script.
 choreo=${1:?usage: tests/diff.sh CHOREO}
@@ -37,8 +38,10 @@ grep -q '^    - {roll: 7}$' "$tmp/library/actions/wave.yaml" ||
 "$choreo" -q -L "$tmp/library" -o "$tmp/b" "$demo" || exit 2
 "$choreo" --info "$demo" >"$tmp/info" || exit 2
 
-# CHARACTER FIGURE FIRST END for each entry of wave, from the JSON summary
-# (one figure a line); END is the choreography's last frame + 1 for a last entry.
+# CHARACTER FIGURE FIRST END SIDE for each entry of wave, from the JSON
+# summary (one figure a line); END is the choreography's last frame + 1 for a
+# last entry. A mirrored wave moves the left forearm and hand (SIDE l); a
+# blended one shows nothing at its first frame, where the blend's weight is 0.
 awk '
 /"frames": [0-9]+,$/ && !total { total = $2 + 0 }
 /"name": "/ { split($0, q, "\""); name = q[4] }
@@ -48,19 +51,22 @@ awk '
 	for (i = 2; i <= n; i++) {
 		split(entries[i], w, "\"")
 		line = entries[i]
+		mirror = index(line, "\"mirror\": true") > 0
+		blend = match(line, /"blend": [0-9.]+/) > 0
+		sub(/, "(phase|blend)".*/, "", line)
 		gsub(/[^0-9]+/, " ", line)
 		split(line, v, " ")
 		frames = v[1]; hold = v[2]; repeat = v[3]; start = v[4]
 		end = start + repeat * (frames + hold)
 		if (i == n) end = total
-		if (w[1] == "wave") print name, figure, start, end
+		if (w[1] == "wave") print name, figure, start + blend, end, mirror ? "l" : "r"
 	}
 }' "$tmp/info" >"$tmp/plays"
 [ -s "$tmp/plays" ] || fail "no figure of the demo plays wave"
 
 "$choreo" --poses -f 0 "$demo" >"$tmp/poses" || exit 2
-while read -r character figure first end; do
-	for role in r_forearm r_hand; do
+while read -r character figure first end side; do
+	for role in "${side}_forearm" "${side}_hand"; do
 		grep -q " $character/$figure/$role " "$tmp/poses" ||
 			fail "the demo's $character/$figure has no bone $role"
 		f=$first
@@ -105,10 +111,10 @@ rm "$tmp/a2/walk_0005.pov"
 "$choreo" diff "$tmp/a2" "$tmp/a" >"$tmp/out"
 [ $? -eq 1 ] && grep -qx 'walk_0005.pov only in B' "$tmp/out" ||
 	fail "a frame only in B: $(head -3 "$tmp/out")"
-read -r character figure first end <"$tmp/plays"
+read -r character figure first end side <"$tmp/plays"
 frame=$(printf 'walk_%04d.pov' "$first")
 "$choreo" diff "$tmp/a/$frame" "$tmp/b/$frame" >"$tmp/out"
-[ $? -eq 1 ] && grep -q "^$frame $character/$figure/r_forearm moved " "$tmp/out" ||
+[ $? -eq 1 ] && grep -q "^$frame $character/$figure/${side}_forearm moved " "$tmp/out" ||
 	fail "two files: $(head -3 "$tmp/out")"
 
 # Usage errors and unreadable input: status 2, and where.
@@ -129,6 +135,6 @@ grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp
 	fail "malformed: $(cat "$tmp/err")"
 
 if [ $failed -eq 0 ]; then
-	echo "diff: passed ($moves moves of r_forearm and r_hand found where wave plays)"
+	echo "diff: passed ($moves moves of the forearm and hand found where wave plays)"
 fi
 exit $failed

@@ -38,6 +38,25 @@ static void add_number(json *j, double v)
 		j->b->length += numfmt(j->b->data + j->b->length, v);
 }
 
+/* An entry's play options (SPEC 8.2), those it gives only. */
+static void add_options(json *j, const play_options *o)
+{
+	if (!o)
+		return;
+	if (o->mirror)
+		add(j, ", \"mirror\": true");
+	if (o->phase > 0) {
+		add(j, ", \"phase\": ");
+		add_number(j, o->phase);
+	}
+	if (o->reverse)
+		add(j, ", \"reverse\": true");
+	if (o->blend > 0) {
+		add(j, ", \"blend\": ");
+		add_number(j, o->blend);
+	}
+}
+
 static void add_script(json *j, const script *s)
 {
 	add(j, "[");
@@ -52,6 +71,7 @@ static void add_script(json *j, const script *s)
 		add_number(j, s->repeat[k]);
 		add(j, ", \"start\": ");
 		add_number(j, s->start[k]);
+		add_options(j, s->options ? &s->options[k] : NULL);
 		add(j, "}");
 	}
 	add(j, "]");
