@@ -24,11 +24,11 @@ object { Eye matrix <-0.007547, 0.000416, -0.009321, 0.009325, -0.000044, -0.007
 // bone tall/tall_man/r_eye
 object { Eye matrix <-0.007547, 0.000416, -0.009321, 0.009325, -0.000044, -0.007552, -0.000296, -0.011993, -0.000296, 1.298319, 1.878033, 1.182944> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <-0.009303, 0.043034, -0.009303, 0.284302, 0.096019, 0.159853, 0.02286, -0.003405, -0.038611, 1.383114, 1.613802, 1.371886> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.010358, 0.043056, -0.007995, 0.275093, 0.098463, 0.173864, 0.024333, -0.001172, -0.037836, 1.383114, 1.613802, 1.371886> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <-0.030255, 0.014109, -0.013475, 0.122825, 0.273499, 0.010596, 0.012783, -0.004448, -0.033359, 1.667416, 1.709821, 1.531738> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.030194, 0.01368, -0.014043, 0.113402, 0.276561, 0.025579, 0.014112, -0.002734, -0.033006, 1.658207, 1.712265, 1.54575> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <-0.031649, 0.023049, -0.015201, 0.060858, 0.090945, 0.011193, 0.014913, -0.00519, -0.038919, 1.790241, 1.98332, 1.542334> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.031815, 0.022633, -0.015478, 0.057425, 0.092285, 0.016909, 0.016464, -0.00319, -0.038506, 1.771609, 1.988826, 1.571329> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
 object { Limb matrix <0.031815, -0.000785, 0.031815, -0.004196, -0.339948, -0.004196, 0.03182, 0, -0.03182, 1.131729, 1.59517, 1.1205> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
@@ -98,11 +98,11 @@ object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035866, -0.255894, -0.0288
 // bone bobby/bobby/l_hand
 object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013795, -0.098421, -0.011093, 0.028277, 0.007809, -0.034124, 0.797315, 0.849162, -0.578621> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <-0.011836, -0.047553, -0.009932, -0.155835, 0.086561, -0.228741, 0.040472, -0.003999, -0.029086, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.009178, -0.047646, -0.012067, -0.123848, 0.086548, -0.24753, 0.04427, -0.00268, -0.023087, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <-0.016917, 0.004641, -0.035948, 0.043666, 0.256002, 0.012503, 0.035619, -0.005224, -0.017437, 0.314813, 1.500805, -1.022531> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.011756, 0.004807, -0.03793, 0.035371, 0.256678, 0.02157, 0.037844, -0.004185, -0.01226, 0.3468, 1.500791, -1.04132> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <-0.016914, 0.014803, -0.038985, 0.025653, 0.093528, 0.024383, 0.040071, -0.005877, -0.019616, 0.358479, 1.756807, -1.010028> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.011563, 0.015011, -0.040816, 0.019713, 0.09369, 0.028871, 0.042575, -0.004708, -0.013793, 0.382171, 1.757469, -1.01975> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
 object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.664456, 0.935, -0.631165> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf

@@ -6,8 +6,8 @@
 global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { orthographic location <-0.074921, 1.055996, -13.565647> sky <0, 1, 0> right x*5.632173 up y*4.22413 look_at <-0.074921, 1.055996, 0.224895> }
-light_source { <-0.074921, 1.055996, -13.565647> color rgb <0.6, 0.6, 0.6> }
+camera { orthographic location <-0.074921, 1.056563, -13.589479> sky <0, 1, 0> right x*max(5.632173, 2.424796*image_width/image_height) up y*max(2.424796, 5.632173*image_height/image_width) look_at <-0.074921, 1.056563, 0.16799> }
+light_source { <-0.074921, 1.056563, -13.589479> color rgb <0.6, 0.6, 0.6> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
