@@ -6,6 +6,29 @@
 
 enum { chunk_size = 64 * 1024, align = 16 };
 
+/*
+ * Under AddressSanitizer every allocation is followed by a poisoned gap, and
+ * what a chunk has not handed out yet is poisoned too, so that a write past
+ * the end of an arena allocation is reported as it would be for malloc.
+ */
+#if defined(__SANITIZE_ADDRESS__)
+#define ARENA_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ARENA_ASAN 1
+#endif
+#endif
+#ifdef ARENA_ASAN
+#include <sanitizer/asan_interface.h>
+enum { redzone = align };
+#define poison(p, n) ASAN_POISON_MEMORY_REGION((p), (n))
+#define unpoison(p, n) ASAN_UNPOISON_MEMORY_REGION((p), (n))
+#else
+enum { redzone = 0 };
+#define poison(p, n) ((void)(p), (void)(n))
+#define unpoison(p, n) ((void)(p), (void)(n))
+#endif
+
 struct chunk {
 	struct chunk *next;
 	size_t used, size;
@@ -59,6 +82,7 @@ void arena_free(arena *a)
 		return;
 	for (struct chunk *c = a->head, *next; c; c = next) {
 		next = c->next;
+		unpoison(c->data, c->size);
 		free(c);
 	}
 	free(a);
@@ -68,7 +92,10 @@ void *arena_alloc(arena *a, size_t size)
 {
 	if (refused())
 		return NULL;
-	size = (size + align - 1) & ~(size_t)(align - 1);
+	size_t asked = size;
+	if (size > SIZE_MAX - 2 * align)
+		return NULL;
+	size = ((size + align - 1) & ~(size_t)(align - 1)) + redzone;
 	if (size == 0)
 		size = align;
 	struct chunk *c = a->head;
@@ -83,10 +110,12 @@ void *arena_alloc(arena *a, size_t size)
 		c->used = 0;
 		c->next = a->head;
 		a->head = c;
+		poison(c->data, want);
 	}
 	void *p = c->data + c->used;
 	c->used += size;
-	memset(p, 0, size);
+	unpoison(p, asked);
+	memset(p, 0, asked);
 	return p;
 }
 

@@ -1,5 +1,7 @@
 #include "numfmt.h"
 
+#include <assert.h>
+
 #include <locale.h>
 #include <math.h>
 #include <stdbool.h>
@@ -109,6 +111,7 @@ static size_t write_micros(char *out, int negative, uint64_t micros)
 
 size_t numfmt(char *out, double v)
 {
+	assert(isfinite(v)); /* the writers refuse what is not, before */
 	uint64_t fast;
 	if (round_micros_fast(fabs(v), &fast))
 		return write_micros(out, v < 0, fast);

@@ -1,5 +1,6 @@
 #include "povtext.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,15 +12,18 @@
 #define CHOREO_VERSION "unknown"
 #endif
 
+/* The puts append within what the caller reserved (textbuf_reserve). */
 static void put(textbuf *b, const char *s)
 {
 	size_t n = strlen(s);
+	assert(b->cap - b->length >= n);
 	memcpy(b->data + b->length, s, n);
 	b->length += n;
 }
 
 static void put_number(textbuf *b, double v)
 {
+	assert(b->cap - b->length >= NUMFMT_MAX);
 	b->length += numfmt(b->data + b->length, v);
 }
 

@@ -1,5 +1,6 @@
 #include "action.h"
 
+#include <assert.h>
 #include <string.h>
 
 #include "ease.h"
@@ -22,6 +23,7 @@ static size_t entries_begun(const subaction_list *list, double time)
 static const subaction *playing(const action *a, int role, double time,
 				double *u, bool *done)
 {
+	assert(role >= 0 && (size_t)role < a->klass->role_count);
 	const subaction_list *list = &a->by_role[role];
 	size_t begun = entries_begun(list, time);
 	if (begun == 0)

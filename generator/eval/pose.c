@@ -200,6 +200,7 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 	for (size_t i = 0; i < ch->bone_count; i++) {
 		const character_bone *cb = &ch->bones[i];
 		affine local = bone_frame(cb, &points[cb->part]);
+		assert(cb->parent < (int)i); /* parents first (model.h) */
 		world[i] = affine_then(local, cb->parent < 0 ? root
 							     : world[cb->parent]);
 		if (cb->drawn)

@@ -1,5 +1,6 @@
 #include "script.h"
 
+#include <assert.h>
 #include <math.h>
 
 #include "search.h"
@@ -53,6 +54,7 @@ script_point script_at(const script *s, double frame)
 	if (s->count == 0)
 		return p;
 	size_t k = entry_at(s, frame);
+	assert(k < s->count);
 	double u = frame - s->start[k];
 	double play = floor(u / s->span[k]);
 	if (play > s->repeat[k] - 1)

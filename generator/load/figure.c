@@ -6,7 +6,7 @@
 
 typedef struct {
 	loader *l;
-	bone bones[MAX_FIGURE_BONES];
+	bone *bones; /* MAX_FIGURE_BONES, an allocation of its own */
 	const ynode *names[MAX_FIGURE_BONES];
 	const ynode *roles[MAX_FIGURE_BONES]; /* the `as` node, or the name */
 	const char *role_names[MAX_FIGURE_BONES];
@@ -178,9 +178,6 @@ static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
 	const ynode *name = ymap_require(n, "name", "a bone", l->d);
 	if (!name)
 		return false;
-	bone *b = &w->bones[w->count];
-	if (!yread_name(name, "bone name", &b->name, l->d))
-		return false;
 	if (w->count == MAX_FIGURE_BONES || depth > MAX_CHAIN_DEPTH) {
 		diag_error(l->d, ynode_pos(name),
 			   w->count == MAX_FIGURE_BONES
@@ -190,6 +187,9 @@ static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
 							: MAX_CHAIN_DEPTH);
 		return false;
 	}
+	bone *b = &w->bones[w->count];
+	if (!yread_name(name, "bone name", &b->name, l->d))
+		return false;
 	for (size_t i = 0; i < w->count; i++) {
 		if (strcmp(w->bones[i].name, b->name) == 0) {
 			diag_error(l->d, ynode_pos(name),
@@ -307,6 +307,15 @@ static const klass *figure_class(bone_walk *w, const char *name,
 	return make_class(l, name, w->role_names, parents, w->count);
 }
 
+static bone_walk *new_walk(loader *l)
+{
+	bone_walk *w = arena_alloc(l->scratch, sizeof(*w));
+	if (w && !(w->bones = arena_array(l->scratch, MAX_FIGURE_BONES,
+					  sizeof(*w->bones))))
+		return NULL;
+	return w;
+}
+
 static const figure_source *parse_figure(loader *l, const char *name,
 					 const ynode *root)
 {
@@ -314,13 +323,17 @@ static const figure_source *parse_figure(loader *l, const char *name,
 	if (!ymap_check(root, "a figure", keys, l->d))
 		return NULL;
 	const ynode *patriarch = ymap_require(root, "patriarch", "a figure", l->d);
-	/* one walk for every figure: 256 bones' room, reused, not one per figure */
-	if (!l->figure_walk && !(l->figure_walk = arena_alloc(l->scratch, sizeof(bone_walk)))) {
+	/* one walk for every figure: 256 bones' room, reused, not one per
+	 * figure; the bones apart, so that a sanitizer sees past their end */
+	if (!l->figure_walk && !(l->figure_walk = new_walk(l))) {
 		loader_out_of_memory(l);
 		return NULL;
 	}
 	bone_walk *w = l->figure_walk;
+	bone *room = w->bones;
 	memset(w, 0, sizeof(*w));
+	memset(room, 0, MAX_FIGURE_BONES * sizeof(*room));
+	w->bones = room;
 	w->l = l;
 	if (!patriarch || !walk_bone(w, patriarch, -1, 1))
 		return NULL;
