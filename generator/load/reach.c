@@ -25,14 +25,18 @@ static double max_d(double a, double b)
 }
 
 /* The largest scale factor and translation length one role's channels take
- * over every entry of a script; rest is scale 1, translation 0. */
+ * over every entry of a script (a mirrored entry gives it its partner's; a
+ * blend stays between the two it mixes); rest is scale 1, translation 0. */
 static void channel_bounds(const script *s, int role, double *scale,
 			   double *shift)
 {
 	*scale = 1;
 	*shift = 0;
 	for (size_t k = 0; k < s->count; k++) {
-		const subaction_list *list = &s->actions[k]->by_role[role];
+		const action *a = s->actions[k];
+		bool mirror = s->options && s->options[k].mirror;
+		const subaction_list *list =
+			&a->by_role[mirror ? a->klass->mirror_of[role] : role];
 		for (size_t i = 0; i < list->count; i++) {
 			const double *to = list->entries[i].to;
 			for (int c = CH_SX; c <= CH_SZ; c++)
