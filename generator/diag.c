@@ -221,6 +221,8 @@ const char *diag_suggest(const char *word, const char *const *known,
 	size_t best_distance = limit + 1;
 	bool tie = false;
 	for (size_t i = 0; i < count; i++) {
+		if (strcmp(word, known[i]) == 0)
+			continue; /* never "did you mean" the word itself */
 		size_t dist = edit_distance(word, known[i], limit);
 		if (dist < best_distance) {
 			best = known[i];

@@ -149,6 +149,18 @@ for kind in FIFO folder device; do
 	rm -rf "$run/lib/figures/odd.yaml"
 	end
 done
+for kind in dangling loop; do
+	begin "(a) a $kind link as a figure file"
+	rm -rf "$run/lib/figures/odd.yaml"
+	case $kind in
+	dangling) ln -s nowhere.yaml "$run/lib/figures/odd.yaml"; why="No such file or directory" ;;
+	loop) ln -s odd.yaml "$run/lib/figures/odd.yaml"; why="Too many levels of symbolic links" ;;
+	esac
+	scene "$run/odd.yaml" odd
+	expect 1 "lib/figures/odd.yaml: error: cannot read: $why" odd.yaml
+	rm -f "$run/lib/figures/odd.yaml"
+	end
+done
 begin "(a) a FIFO as an include file"
 scene "$run/inc.yaml" stub fifo.inc
 expect 1 "inc.yaml:5:11: error: cannot read include file 'fifo.inc': './fifo.inc' is a FIFO, not a regular file" inc.yaml
@@ -255,7 +267,7 @@ end
 begin "(i) -f steps and ranges near LONG_MAX"
 printf 'choreography: ten\nlibrary: [lib]\nframes: 30\ncamera: {location: [0, 1, -4], look_at: [0, 1, 0]}\ncharacters:\n  - {name: who, figure: stub}\n' >"$run/ten.yaml"
 expect 0 "" -o "$tmp/steps" -f 23/9223372036854775807,2-29/9223372036854775806 ten.yaml
-[ "$(ls "$tmp/steps" | grep pov | tr '\n' ' ')" = "ten_0002.pov ten_0023.pov " ] ||
+[ "$(ls "$tmp/steps" | grep '^ten_' | tr '\n' ' ')" = "ten_0002.pov ten_0023.pov " ] ||
 	bad "frames written: $(ls "$tmp/steps" | tr '\n' ' ')"
 expect 2 "choreo: error: frame 9223372036854775806 is past the last frame 29 of 'ten.yaml'" -o "$tmp/steps2" -f 0-9223372036854775806/3 ten.yaml
 [ -e "$tmp/steps2" ] && bad "a folder was made for a refused list"

@@ -19,8 +19,13 @@ bool frame_set_make(frame_set *s, const frame_list *asked, long total)
 	} else {
 		for (size_t i = 0; i < asked->count; i++) {
 			const frame_range *r = &asked->ranges[i];
-			for (long f = r->first; f <= r->last && f < total; f += r->step)
+			/* by count: a step near LONG_MAX must not overflow */
+			for (long k = 0, n = frame_range_count(r); k < n; k++) {
+				long f = frame_range_at(r, k);
+				if (f >= total)
+					break;
 				s->bits[f / 8] |= (unsigned char)(1u << (f % 8));
+			}
 		}
 	}
 	long gap = 0, previous = -1;

@@ -406,13 +406,23 @@ static long frame_named(const model *m, const char *name)
 	return frame < m->frames ? frame : -1;
 }
 
-/* SPEC 7: an include copied into the output folder under a frame's name
- * would be overwritten by that frame (or overwrite it). */
+/* SPEC 7: an include copied into the output folder under a frame's name (or
+ * that of NAME.pov and NAME.ini, the animation files) would be overwritten. */
 static bool check_include_names(loader *l, const ynode *root, const model *m)
 {
 	const ynode *list = ymap_get(root, "include");
 	for (size_t i = 1; list && i < m->include_count; i++) {
-		long frame = frame_named(m, m->includes[i].name);
+		const char *name = m->includes[i].name;
+		size_t base = strlen(m->basename);
+		if (strncmp(name, m->basename, base) == 0 &&
+		    (strcmp(name + base, ".pov") == 0 || strcmp(name + base, ".ini") == 0)) {
+			diag_error(l->d, ynode_pos(list->items[i - 1]),
+				   "include file '%s' has the name of the animation file "
+				   "this choreography writes beside its frames; rename it",
+				   name);
+			return false;
+		}
+		long frame = frame_named(m, name);
 		if (frame >= 0) {
 			diag_error(l->d, ynode_pos(list->items[i - 1]),
 				   "include file '%s' has the name of frame %ld of this "

@@ -62,12 +62,13 @@ bool library_add_folder(library *lib, const char *path)
 	return true;
 }
 
-/* Something is there: a file that is not a regular one is found too, and its
- * reader then says what it is rather than the name being unknown. */
+/* Something is there: a file that is not a regular one (or a link that
+ * leads nowhere) is found too, and its reader then says what it is rather
+ * than the name being unknown. */
 static bool is_file(const char *path)
 {
 	struct stat st;
-	return stat(path, &st) == 0;
+	return stat(path, &st) == 0 || lstat(path, &st) == 0;
 }
 
 char *path_join(arena *a, const char *dir, const char *name)
