@@ -31,6 +31,21 @@ static int own_bone(const character *c, int role)
 	return -1;
 }
 
+/* The nearest ancestor of the own figure's bone playing `role` that is in the
+ * character: the bone a substitute replaced, which leaves its children out. */
+static const char *replaced_above(const character *c, int role)
+{
+	const figure *f = c->parts[0].figure;
+	int b = 0;
+	while (b < (int)f->bone_count && f->bones[b].role != role)
+		b++;
+	for (int up = b < (int)f->bone_count ? f->bones[b].parent : -1; up >= 0;
+	     up = f->bones[up].parent)
+		if (own_bone(c, f->bones[up].role) >= 0)
+			return f->bones[up].name;
+	return "?";
+}
+
 static bool read_roles(loader *l, const ynode *list, const character *c,
 		       int *bones)
 {
@@ -60,8 +75,8 @@ static bool read_roles(loader *l, const ynode *list, const character *c,
 		bones[i] = own_bone(c, r);
 		if (bones[i] < 0) {
 			diag_error(l->d, ynode_pos(item),
-				   "contact role '%s' is not in the character: it hangs below a substituted bone",
-				   role);
+				   "contact role '%s' is not in the character: it hangs below '%s', which a substitute replaces",
+				   role, replaced_above(c, r));
 			return false;
 		}
 	}
