@@ -48,7 +48,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard gen
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all test valgrind golden demo render check-render bench asan fuzz install clean deps
+.PHONY: all check check-unit check-golden check-bad test valgrind golden demo render check-render bench asan fuzz install clean deps
 
 all: $(BUILD)/choreo
 
@@ -69,6 +69,17 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
 # Installs the packages the build and the tests need, when they are missing.
 deps:
 	@tests/deps.sh
+
+# The edit-compile-test loop: unit, golden and bad input, side by side (under
+# a minute on 2 cores). `make test` runs these and every slower suite.
+check:
+	@$(MAKE) --no-print-directory -j3 check-unit check-golden check-bad
+check-unit: $(UNIT_BIN)
+	@tests/run_unit.sh $(UNIT_BIN)
+check-golden: all
+	@tests/golden.sh $(BUILD)/choreo
+check-bad: all
+	@tests/bad.sh $(BUILD)/choreo
 
 test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)

@@ -22,21 +22,12 @@
 # saving it:  cd tests/bad && CHOREO -o /tmp/x NAME.yaml 2>NAME.err
 # The big cases (list_too_long, deep_nesting, name_10000_chars, the figures
 # many_bones and deep_chain) are written by tests/bad/generate.sh.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/bad.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-if [ ! -x "$choreo" ]; then
-	echo "bad: $choreo is not an executable" >&2
-	exit 2
-fi
+use_choreo bad
 here=$(cd "$(dirname "$0")/bad" && pwd) || exit 2
 slow_ms=${BAD_SLOW_MS:-1000}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-bad.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+make_tmp bad
 passed=0 failed=0
 
 # A guard against a hang, where timeout(1) exists.

@@ -7,6 +7,7 @@
 # through the NAME.ini that choreo writes beside them; choreo --list says the
 # names, the moments, the directions and the colours.
 #   tests/check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]
+. "$(dirname "$0")/lib.sh"
 set -e
 choreo=${1:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
 choreography=${2:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}

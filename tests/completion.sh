@@ -6,6 +6,7 @@
 # --help` and `choreo-render --help` list.
 #
 #   tests/completion.sh CHOREO
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/completion.sh CHOREO}
 case $choreo in
 /*) ;;
@@ -14,9 +15,7 @@ case $choreo in
 esac
 [ -x "$choreo" ] || { echo "completion: $choreo is not an executable" >&2; exit 2; }
 here=$(cd "$(dirname "$0")/.." && pwd) || exit 2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-completion.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+make_tmp completion
 # shellcheck source=../tools/completion/choreo
 . "$here/tools/completion/choreo" || exit 2
 cd "$tmp" || exit 2

@@ -9,6 +9,7 @@
 #
 # Another choreography and folder may be given (tests/render.sh runs it on a
 # tiny one). A second run renders only what changed: choreo-render resumes.
+. "$(dirname "$0")/lib.sh"
 set -e
 choreo=${1:?usage: demo.sh CHOREO [CHOREOGRAPHY.yaml [OUT]]}
 yaml=${2:-choreos/walk.yaml}

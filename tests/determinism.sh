@@ -11,20 +11,11 @@
 # the two locales with localedef (installing Debian's `locales` first when
 # localedef is missing, as root) and skips a locale, saying why, only when it
 # cannot be made. Run from anywhere; works in the repository root.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/determinism.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-if [ ! -x "$choreo" ]; then
-	echo "determinism: $choreo is not an executable" >&2
-	exit 2
-fi
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo determinism
 cd "$root" || exit 2
 # Builds outside build/ find their shapes here, as `make asan` does.
-export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-determinism.XXXXXX") || exit 2
 trap 'rm -rf "$tmp" "$root/build/det-fast" "$root/build/det-ofast"' EXIT
 trap 'exit 130' INT TERM

@@ -16,11 +16,9 @@
 # wave entry (but the first of a blended one); when wave is a script's last
 # entry, also after it, where the figure keeps its last pose (SPEC 3). The
 # frames come from `choreo --info`, not from this script.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/diff.sh CHOREO}
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-diff.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+make_tmp diff
 failed=0
 fail() {
 	echo "diff: FAIL: $*" >&2

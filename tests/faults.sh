@@ -18,17 +18,9 @@
 #
 # Needs root for (b), (c) as root and the mounts; skips those cases, saying
 # why, otherwise. Messages are compared under LC_ALL=C.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/faults.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-if [ ! -x "$choreo" ]; then
-	echo "faults: $choreo is not an executable" >&2
-	exit 2
-fi
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo faults
 export LC_ALL=C
 shapes=${CHOREO_SHAPES:-$root/shapes}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-faults.XXXXXX") || exit 2

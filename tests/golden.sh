@@ -5,10 +5,9 @@
 #   tests/golden.sh --update CHOREO   rewrite golden/ (read the diff afterwards)
 update=0
 if [ "$1" = "--update" ]; then update=1; shift; fi
+. "$(dirname "$0")/lib.sh" # CHOREO_SHAPES: this tree's, wherever choreo was built
 choreo=${1:?usage: golden.sh [--update] CHOREO}
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
+make_tmp golden
 while read -r name args; do
 	case "$name" in ''|'#'*) continue ;; esac
 	# shellcheck disable=SC2086 # the arguments are words on purpose

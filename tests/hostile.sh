@@ -22,22 +22,12 @@
 #       before it, then status 1 naming the frame
 #
 # Messages are compared under LC_ALL=C.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/hostile.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-if [ ! -x "$choreo" ]; then
-	echo "hostile: $choreo is not an executable" >&2
-	exit 2
-fi
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo hostile
 export LC_ALL=C
 export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-hostile.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+make_tmp hostile
 passed=0 failed=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 10"; else guard=; fi
 

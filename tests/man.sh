@@ -15,18 +15,11 @@
 # the marker of a place that maps to its section: choreo must not call it
 # unknown there. A key is documented as the tag of a .TP paragraph written
 # `.B KEY:` or `.BR KEY: "..."`, under the nearest .SH or .SS heading.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/man.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-[ -x "$choreo" ] || { echo "man: $choreo is not an executable" >&2; exit 2; }
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo man
 manual=$root/docs/man/choreo.5
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-man.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+make_tmp man
 passed=0 failed=0
 fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 

@@ -1,10 +1,9 @@
 #!/bin/sh
 # Every frame of every example parsed (and traced, tiny) by the real POV-Ray,
 # and one frame checked to show the figure, not only the stage.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: povray.sh CHOREO}
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
+make_tmp povray
 fail() { echo "povray: FAIL $*"; failed=$((failed + 1)); }
 
 # POV-Ray's animation loop parses frame after frame in one process: a master

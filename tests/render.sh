@@ -11,6 +11,7 @@
 # Installs openssh-server and rsync when missing (as root, or through sudo);
 # the farm tests skip, saying why, only where sshd cannot be installed or
 # started. Ends with the line `render: N passed, M failed[, K skipped]`.
+. "$(dirname "$0")/lib.sh"
 set -u
 choreo=${1:?usage: render.sh CHOREO}
 case $choreo in /*) ;; *) choreo=$PWD/$choreo ;; esac

@@ -17,17 +17,9 @@
 # the same way and counted as finished. Then: SIGHUP dies the same way, and a
 # signal the caller ignores (nohup, a background job) stays ignored.
 # The frames go to a private tmpfs when it can be mounted (root), else TMPDIR.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/signals.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-if [ ! -x "$choreo" ]; then
-	echo "signals: $choreo is not an executable" >&2
-	exit 2
-fi
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo signals
 export LC_ALL=C
 export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
 trials=${SIGNAL_TRIALS:-100}

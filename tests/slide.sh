@@ -10,6 +10,7 @@
 # text's rounding, the one that moves least). Its world x, z from frame f to
 # f + 1 must not move by more than 2e-6, on any frame; the total and the
 # largest step per character are printed.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/slide.sh CHOREO [CHOREOGRAPHY]}
 choreography=${2:-choreos/walk.yaml}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-slide.XXXXXX") || exit 2

@@ -8,17 +8,9 @@
 #   tests/valgrind.sh CHOREO      (a plain build: not the ASan one)
 #
 # Installs Debian's valgrind when it is missing and this runs as root.
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/valgrind.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-if [ ! -x "$choreo" ]; then
-	echo "valgrind: $choreo is not an executable" >&2
-	exit 2
-fi
-root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo valgrind
 cd "$root" || exit 2
 export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
 export LC_ALL=C
@@ -31,9 +23,7 @@ if ! command -v valgrind >/dev/null 2>&1; then
 	echo "valgrind: 0 passed, 1 failed"
 	exit 1
 fi
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-valgrind.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-trap 'exit 130' INT TERM
+make_tmp valgrind
 passed=0 failed=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 120"; else guard=; fi
 
