@@ -8,20 +8,13 @@
 #   tests/completion.sh CHOREO
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/completion.sh CHOREO}
-case $choreo in
-/*) ;;
-*/*) choreo=$(pwd)/$choreo ;;
-*) choreo=$(command -v "$choreo") ;;
-esac
-[ -x "$choreo" ] || { echo "completion: $choreo is not an executable" >&2; exit 2; }
-here=$(cd "$(dirname "$0")/.." && pwd) || exit 2
+use_choreo completion
 make_tmp completion
 # shellcheck source=../tools/completion/choreo
-. "$here/tools/completion/choreo" || exit 2
+. "$root/tools/completion/choreo" || exit 2
 cd "$tmp" || exit 2
 mkdir lib 'my shots'
 touch walk.yaml run.yml jump.bvh walk_0001.pov walk_0002.pov notes.txt
-passed=0 failed=0
 
 # expect FUNCTION "EXPECTED WORDS" WORD... : the line is the words, the cursor
 # at the end of the last one; COMPREPLY, sorted, must be EXPECTED.
@@ -79,7 +72,7 @@ help_options()
 expect _choreo "$(help_options "$choreo")" choreo -
 expect _choreo "$(help_options "$choreo" import)" choreo import -
 expect _choreo "$(help_options "$choreo" diff)" choreo diff -
-expect _choreo_render "$(help_options "$here/tools/choreo-render")" choreo-render -
+expect _choreo_render "$(help_options "$root/tools/choreo-render")" choreo-render -
 
 # Both commands are registered.
 for command in choreo choreo-render; do
@@ -90,5 +83,4 @@ for command in choreo choreo-render; do
 		echo "completion: FAIL: no completion registered for $command" >&2
 	fi
 done
-echo "completion: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary completion

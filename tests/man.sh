@@ -20,7 +20,6 @@ choreo=${1:?usage: tests/man.sh CHOREO}
 use_choreo man
 manual=$root/docs/man/choreo.5
 make_tmp man
-passed=0 failed=0
 fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 
 # PLACE and the manual's sections that document its keys.
@@ -179,5 +178,4 @@ if command -v groff >/dev/null 2>&1; then
 	done
 fi
 
-echo "man: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+summary man
