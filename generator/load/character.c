@@ -209,6 +209,49 @@ static bool would_substitute(builder *b, const char *figure_name)
 	return !b->substitute && would_join(b, b->root, figure_name, 0);
 }
 
+/* A bone of the character that plays the class role `role` under another
+ * name, or NULL. */
+static const character_bone *playing(const builder *b, const char *role)
+{
+	for (size_t i = 0; i < b->bone_count; i++) {
+		const character_bone *cb = &b->bones[i];
+		const klass *k = b->parts[cb->part].figure->klass;
+		if (strcmp(k->roles[cb->bone->role], role) == 0 &&
+		    strcmp(cb->bone->name, role) != 0)
+			return cb;
+	}
+	return NULL;
+}
+
+/*
+ * A script for a figure the character does not have. Beside a close name,
+ * the message teaches how substitution picks bones (by the bone's own name)
+ * when the name is a role that a bone plays or a figure of the library.
+ */
+static void no_figure(builder *b, const ynode *key, const char *name,
+		      const char *const *names)
+{
+	loader *l = b->l;
+	char hint[DIAG_HINT_MAX];
+	const character_bone *cb = NULL;
+	if (!diag_hint(hint, name, names, b->part_count)[0] && (cb = playing(b, name))) {
+		diag_error(l->d, ynode_pos(key),
+			   "the character has no figure '%s': its bone '%s' plays the role "
+			   "'%s', but a library figure replaces a bone by the bone's own "
+			   "name (a figure '%s' would replace it)",
+			   name, cb->bone->name, name, cb->bone->name);
+	} else if (!hint[0] && library_has(l->lib, LIB_FIGURE, name)) {
+		diag_error(l->d, ynode_pos(key),
+			   "the character has no figure '%s': the library's figure '%s' "
+			   "replaces only a bone named '%s', and the character has none "
+			   "(name the bone so, and give its class role with 'as')",
+			   name, name, name);
+	} else {
+		diag_error(l->d, ynode_pos(key), "the character has no figure '%s'%s",
+			   name, hint);
+	}
+}
+
 static bool read_scripts(builder *b, const ynode *scripts)
 {
 	loader *l = b->l;
@@ -261,10 +304,7 @@ static bool read_scripts(builder *b, const ynode *scripts)
 			first = first ? first : &part->script;
 		}
 		if (!first && !would_substitute(b, name)) {
-			char hint[DIAG_HINT_MAX];
-			diag_error(l->d, ynode_pos(key),
-				   "the character has no figure '%s'%s", name,
-				   diag_hint(hint, name, names, b->part_count));
+			no_figure(b, key, name, names);
 			return false;
 		}
 	}

@@ -17,6 +17,25 @@ static size_t count_known(const char *const *known)
 	return n;
 }
 
+enum { KEYS_TEXT_MAX = 1024 };
+
+/* "; the keys here are 'a', 'b' and 'c'": what an unknown key with no close
+ * match is told instead (cut short with "..." past KEYS_TEXT_MAX). */
+static void allowed_keys(char *out, const char *const *known, size_t n)
+{
+	size_t at = (size_t)snprintf(out, KEYS_TEXT_MAX, "; the %s here %s ",
+				     n == 1 ? "key" : "keys", n == 1 ? "is" : "are");
+	for (size_t i = 0; i < n; i++) {
+		const char *join = i == 0 ? "" : i + 1 == n ? " and " : ", ";
+		size_t need = strlen(join) + strlen(known[i]) + 2;
+		if (at + need + 4 >= KEYS_TEXT_MAX) {
+			snprintf(out + at, KEYS_TEXT_MAX - at, "...");
+			return;
+		}
+		at += (size_t)snprintf(out + at, KEYS_TEXT_MAX - at, "%s'%s'", join, known[i]);
+	}
+}
+
 static bool check_key(const ynode *map, size_t i, const char *what,
 		      const char *const *known, diag_list *d)
 {
@@ -31,9 +50,11 @@ static bool check_key(const ynode *map, size_t i, const char *what,
 	for (size_t j = 0; j < n && !listed; j++)
 		listed = strcmp(k->text, known[j]) == 0;
 	if (!listed) {
-		char hint[DIAG_HINT_MAX];
+		char hint[DIAG_HINT_MAX], keys[KEYS_TEXT_MAX];
+		if (!diag_hint(hint, k->text, known, n)[0])
+			allowed_keys(keys, known, n);
 		diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s%s", k->text,
-			   what, diag_hint(hint, k->text, known, n));
+			   what, hint[0] ? hint : keys);
 		return false;
 	}
 	return ymap_key_is_new(map, i, what, d);
