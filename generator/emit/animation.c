@@ -7,6 +7,10 @@
 #include "output.h"
 #include "textbuf.h"
 
+#ifndef CHOREO_VERSION
+#define CHOREO_VERSION "unknown"
+#endif
+
 bool frame_set_make(frame_set *s, const frame_list *asked, long total)
 {
 	memset(s, 0, sizeof(*s));
