@@ -75,8 +75,8 @@ void action_motion(const action *a, int role, double time, motion *out)
 		return;
 	}
 	interpolate(e, u, done, out->ch);
-	/* at u' = 1 the target exactly, from its angles */
-	out->slerped = a->slerp && !done && u != 1;
+	/* at u' = 0 and 1 the angles themselves: the entry before's target, this one's */
+	out->slerped = a->slerp && !done && u != 0 && u != 1;
 	if (out->slerped)
 		out->rotation = quat_slerp(e->from_q, e->to_q, u);
 }

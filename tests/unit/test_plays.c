@@ -21,6 +21,7 @@
 #include "near.h"
 
 #include "../../generator/diag.h"
+#include "../../generator/eval/action.h"
 #include "../../generator/eval/ease.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/eval/script.h"
@@ -449,6 +450,45 @@ static void subaction_ease_pair(void **state)
 	assert_near(tilt_at("eased_pair", L_ARM, 10), 90, 0);
 }
 
+/*
+ * A slerp action caught at the very start of its between frames (u' = 0)
+ * gives its angles, not a rotation: an euler entry blending from there mixes
+ * channel by channel, as SPEC 8.2 says of a blend into an euler action. One
+ * role, tilt 170 (a jump) then tilt -170 over 10 frames: at time 0 the second
+ * SubAction has begun and its eased u is 0; at time 5 it is half way.
+ */
+static void slerp_at_its_start_gives_angles(void **state)
+{
+	(void)state;
+	static const char *const roles[] = {"leg"};
+	static const int parents[] = {-1};
+	klass one = {.name = "one", .role_count = 1, .roles = roles,
+		     .role_parent = parents};
+	subaction e[2];
+	memset(e, 0, sizeof(e));
+	memcpy(e[0].from, channel_rest, sizeof(e[0].from));
+	memcpy(e[0].to, channel_rest, sizeof(e[0].to));
+	e[0].to[CH_TILT] = 170;
+	memcpy(e[1].from, e[0].to, sizeof(e[1].from));
+	memcpy(e[1].to, e[0].to, sizeof(e[1].to));
+	e[1].to[CH_TILT] = -170;
+	e[1].frames = 10;
+	e[0].to_q = e[1].from_q = quat_roll_tilt_swivel(0, 170, 0);
+	e[1].to_q = quat_negate(quat_roll_tilt_swivel(0, -170, 0));
+	subaction_list list = {e, 2};
+	action a = {.name = "turn", .klass = &one, .length = 10, .slerp = true,
+		    .by_role = &list};
+	motion got;
+	action_motion(&a, 0, 0, &got);
+	assert_false(got.slerped);
+	assert_near(got.ch[CH_TILT], 170, 0);
+	action_motion(&a, 0, 5, &got);
+	assert_true(got.slerped);
+	action_motion(&a, 0, 10, &got);
+	assert_false(got.slerped);
+	assert_near(got.ch[CH_TILT], -170, 0);
+}
+
 int main(void)
 {
 	const struct CMUnitTest timing[] = {
@@ -472,6 +512,7 @@ int main(void)
 		cmocka_unit_test(blend_by_slerp_takes_the_shorter_arc),
 		cmocka_unit_test(key_ease_pair),
 		cmocka_unit_test(subaction_ease_pair),
+		cmocka_unit_test(slerp_at_its_start_gives_angles),
 	};
 	return cmocka_run_group_tests(timing, NULL, NULL) |
 	       cmocka_run_group_tests(posed, setup, teardown);
