@@ -253,7 +253,7 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 	import_plan *p = import_plan_make(o->file, take, o->scale, d);
 	if (!p) {
 		diag_print(d, stderr);
-		return EXIT_INPUT;
+		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
 	}
 	char name[IMPORT_NAME_MAX + 1];
 	if (o->name)
@@ -286,12 +286,12 @@ int import_command(int argc, char **argv)
 	diag_list *d = diag_new();
 	if (!d) {
 		fprintf(stderr, "choreo: error: out of memory\n");
-		return EXIT_INPUT;
+		return EXIT_OUTPUT;
 	}
 	bvh *take = bvh_read(o.file, o.scale, d);
 	if (!take) {
 		diag_print(d, stderr);
-		status = EXIT_INPUT;
+		status = diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
 	} else {
 		status = import_take(&o, take, d);
 	}

@@ -321,7 +321,7 @@ static bool read_bone(reader *r, cursor *c)
 {
 	pov_scene *s = r->scene;
 	if (!grow((void **)&s->bones, s->bone_count, &r->bone_cap, sizeof(*s->bones))) {
-		diag_error(r->d, position(c, 0), "out of memory");
+		diag_out_of_memory(r->d);
 		return false;
 	}
 	pov_bone *b = &s->bones[s->bone_count];
@@ -346,7 +346,7 @@ static bool read_light_line(reader *r, cursor *c)
 	pov_scene *s = r->scene;
 	if (!grow((void **)&s->lights, s->light_count, &r->light_cap,
 		  sizeof(*s->lights))) {
-		diag_error(r->d, position(c, 0), "out of memory");
+		diag_out_of_memory(r->d);
 		return false;
 	}
 	if (!read_light(c, &s->lights[s->light_count]))
@@ -404,7 +404,7 @@ pov_scene *pov_scene_read(const char *file, const char *text, size_t length,
 		s->arena = arena_new();
 	}
 	if (!s || !s->arena) {
-		diag_error(d, (diag_pos){file, 0, 0}, "out of memory");
+		diag_out_of_memory(d);
 		pov_scene_free(s);
 		return NULL;
 	}

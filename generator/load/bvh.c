@@ -50,6 +50,12 @@ static bool fail_at(reader *r, int line, int column, const char *fmt, ...)
 	return false;
 }
 
+static bool out_of_memory(reader *r)
+{
+	diag_out_of_memory(r->d);
+	return false;
+}
+
 /* A token as a message shows it: at most 40 characters. */
 #define TOKEN_FMT "%.*s%s"
 #define TOKEN_ARG(t) (int)((t).length > 40 ? 40 : (t).length), (t).text, \
@@ -391,7 +397,7 @@ static bool read_node(reader *r, int parent, token word)
 	char *copy = n && !end_site ? xmalloc(name.length + 1) : NULL;
 	if (!n || (!end_site && !copy)) {
 		free(copy);
-		return fail_at(r, word.line, word.column, "out of memory");
+		return out_of_memory(r);
 	}
 	if (copy) {
 		memcpy(copy, name.text, name.length);
@@ -512,7 +518,7 @@ static bool read_rows(reader *r)
 	size_t cap = 0;
 	r->column_is_angle = xmalloc(b->column_count * sizeof(bool));
 	if (!r->column_is_angle)
-		return fail_at(r, r->line, r->column, "out of memory");
+		return out_of_memory(r);
 	for (size_t i = 0; i < b->node_count; i++)
 		for (int k = 0; k < b->nodes[i].channel_count; k++)
 			r->column_is_angle[b->nodes[i].first_column + (size_t)k] =
@@ -534,7 +540,7 @@ static bool read_rows(reader *r)
 			size_t grown_cap = cap ? 2 * cap : 64 * b->column_count;
 			double *grown = xrealloc(b->motion, grown_cap * sizeof(*grown));
 			if (!grown)
-				return fail_at(r, first.line, first.column, "out of memory");
+				return out_of_memory(r);
 			b->motion = grown;
 			cap = grown_cap;
 		}
@@ -580,8 +586,7 @@ bvh *bvh_parse(const char *path, const char *text, size_t length,
 	reader r = {path, text, text + length, 1, 1, d, NULL, 0, 0, length_scale, NULL};
 	r.take = xmalloc(sizeof(bvh));
 	if (!r.take) {
-		diag_pos at = {path, 0, 0};
-		diag_error(d, at, "out of memory");
+		diag_out_of_memory(d);
 		return NULL;
 	}
 	memset(r.take, 0, sizeof(bvh));
@@ -638,8 +643,10 @@ bvh *bvh_read(const char *path, double length_scale, diag_list *d)
 	int failed = ferror(f);
 	fclose(f);
 	if (!text || failed) {
-		diag_error(d, whole, text ? "cannot read: input/output error"
-					  : "out of memory");
+		if (text)
+			diag_error(d, whole, "cannot read: input/output error");
+		else
+			diag_out_of_memory(d);
 		free(text);
 		return NULL;
 	}
