@@ -162,3 +162,9 @@ fuzz: deps
 	head -c 60000 choreos/mocap/131_01.bvh >build/fuzz/bvh_corpus/131_01_head.bvh
 	build/fuzz/fuzz_bvh -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
 		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/bvh- build/fuzz/bvh_corpus
+	@mkdir -p build/fuzz/pov_corpus
+	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \
+		-o build/fuzz/fuzz_povread tests/fuzz/fuzz_povread.c $(LIB_SRC) -lyaml -lm
+	cp golden/*.pov build/fuzz/pov_corpus/
+	build/fuzz/fuzz_povread -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
+		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus
