@@ -2,7 +2,6 @@
  * reader of the hierarchy, and the motion's rows. */
 #include "bvh.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdbool.h>
@@ -10,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 
 #include "../arena.h"
+#include "infile.h"
 #include "ynode.h"
 
 typedef struct {
@@ -610,46 +609,12 @@ void bvh_free(bvh *b)
 	free(b);
 }
 
-static const char *file_kind(mode_t mode)
-{
-	return S_ISDIR(mode) ? "a folder" : S_ISFIFO(mode) ? "a FIFO"
-		: S_ISSOCK(mode) ? "a socket" : "a device";
-}
-
 bvh *bvh_read(const char *path, double length_scale, diag_list *d)
 {
-	diag_pos whole = {path, 0, 0};
-	struct stat st;
-	if (stat(path, &st) != 0) {
-		diag_error(d, whole, "cannot read: %s", strerror(errno));
+	size_t n;
+	char *text = infile_text(path, (size_t)YNODE_MAX_FILE, &n, d);
+	if (!text)
 		return NULL;
-	}
-	if (!S_ISREG(st.st_mode)) {
-		diag_error(d, whole, "cannot read: %s, not a regular file",
-			   file_kind(st.st_mode));
-		return NULL;
-	}
-	if (st.st_size > YNODE_MAX_FILE) {
-		diag_error(d, whole, "file is larger than 64 MiB");
-		return NULL;
-	}
-	FILE *f = fopen(path, "rb");
-	if (!f) {
-		diag_error(d, whole, "cannot read: %s", strerror(errno));
-		return NULL;
-	}
-	char *text = xmalloc((size_t)st.st_size + 1);
-	size_t n = text ? fread(text, 1, (size_t)st.st_size, f) : 0;
-	int failed = ferror(f);
-	fclose(f);
-	if (!text || failed) {
-		if (text)
-			diag_error(d, whole, "cannot read: input/output error");
-		else
-			diag_out_of_memory(d);
-		free(text);
-		return NULL;
-	}
 	bvh *b = bvh_parse(path, text, n, length_scale, d);
 	free(text);
 	return b;

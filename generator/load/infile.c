@@ -101,3 +101,28 @@ infile_status infile_read(const char *path, size_t max, infile *out,
 	errno = saved;
 	return status;
 }
+
+char *infile_text(const char *path, size_t max, size_t *length, diag_list *d)
+{
+	diag_pos whole = {path, 0, 0};
+	infile in;
+	const char *why;
+	switch (infile_read(path, max, &in, &why)) {
+	case INFILE_OK:
+		*length = in.length;
+		return in.text;
+	case INFILE_NOT_REGULAR:
+		diag_error(d, whole, "cannot read: %s, not a regular file", why);
+		return NULL;
+	case INFILE_TOO_LARGE:
+		diag_error(d, whole, "file is larger than %zu MiB", max >> 20);
+		return NULL;
+	case INFILE_ERROR:
+		diag_error(d, whole, "cannot read: %s", why);
+		return NULL;
+	case INFILE_NO_MEMORY:
+		break;
+	}
+	diag_out_of_memory(d);
+	return NULL;
+}

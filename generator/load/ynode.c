@@ -19,27 +19,7 @@ static diag_pos file_pos(const char *path)
 
 static unsigned char *read_file(const char *path, size_t *size, diag_list *d)
 {
-	infile in;
-	const char *why;
-	switch (infile_read(path, (size_t)YNODE_MAX_FILE, &in, &why)) {
-	case INFILE_OK:
-		*size = in.length;
-		return (unsigned char *)in.text;
-	case INFILE_NOT_REGULAR:
-		diag_error(d, file_pos(path), "cannot read: %s, not a regular file",
-			   why);
-		return NULL;
-	case INFILE_TOO_LARGE:
-		diag_error(d, file_pos(path), "file is larger than 64 MiB");
-		return NULL;
-	case INFILE_ERROR:
-		diag_error(d, file_pos(path), "cannot read: %s", why);
-		return NULL;
-	case INFILE_NO_MEMORY:
-		break;
-	}
-	diag_out_of_memory(d);
-	return NULL;
+	return (unsigned char *)infile_text(path, (size_t)YNODE_MAX_FILE, size, d);
 }
 
 /* ---- building the tree from libyaml's events ------------------------------ */
