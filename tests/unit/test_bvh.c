@@ -505,6 +505,74 @@ static void take_131_01(void **state)
 	check_import(TAKE_131, "scaled_131_01", "--fps 120", 1, false);
 }
 
+/*
+ * --in-place: the ROOT's x and z travel is left to a path that follows the
+ * default contacts (the lowest End Site on each side of the ROOT: the toes).
+ * At frame 0 the two imports agree; at every frame the root's height and
+ * every joint relative to the root agree, and the followed root is the
+ * captured one less the slide of the planted toe (the lower one, SPEC 8.1)
+ * summed over the frames before: the capture's own foot slip, printed here.
+ */
+static void in_place_follows_the_feet(void **state)
+{
+	(void)state;
+	import(TAKE_131, "--fps 120");
+	model *captured = load_import("scaled_131_01");
+	import(TAKE_131, "--fps 120 --in-place");
+	model *followed = load_import("scaled_131_01");
+	assert_int_equal(captured->frames, followed->frames);
+	pose *a = pose_new(captured), *b = pose_new(followed);
+	const character *ch = &captured->characters[0];
+	size_t bones = ch->bone_count, toe[2] = {0, 0};
+	for (size_t i = 0; i < bones; i++) {
+		if (strcmp(ch->bones[i].bone->name, "RightToe") == 0)
+			toe[0] = i;
+		if (strcmp(ch->bones[i].bone->name, "LeftToe") == 0)
+			toe[1] = i;
+	}
+	assert_true(toe[0] && toe[1]);
+	double largest = 0, at_end = 0;
+	long largest_frame = 0;
+	vec3 slip = vec3_make(0, 0, 0), planted_end = vec3_make(0, 0, 0);
+	int planted = 0;
+	for (long f = 0; f < captured->frames; f++) {
+		pose_frame(a, (double)f);
+		pose_frame(b, (double)f);
+		vec3 ends[2];
+		for (int k = 0; k < 2; k++)
+			ends[k] = affine_apply(a->world[toe[k]], ch->bones[toe[k]].bone->extent);
+		if (f > 0)
+			slip = vec3_add(slip, vec3_sub(ends[planted], planted_end));
+		planted = ends[1].y < ends[0].y ? 1 : 0;
+		planted_end = ends[planted];
+		vec3 ra = affine_apply(a->world[0], vec3_make(0, 0, 0));
+		vec3 rb = affine_apply(b->world[0], vec3_make(0, 0, 0));
+		assert_near(rb.y, ra.y, 1e-9);
+		for (size_t i = 1; i < bones; i++) {
+			vec3 pa = vec3_sub(affine_apply(a->world[i], vec3_make(0, 0, 0)), ra);
+			vec3 pb = vec3_sub(affine_apply(b->world[i], vec3_make(0, 0, 0)), rb);
+			check_near(pb, pa, 1e-9, f, ch->bones[i].bone->name,
+				   "pivot from the root");
+		}
+		assert_near(rb.x, ra.x - slip.x, 1e-9);
+		assert_near(rb.z, ra.z - slip.z, 1e-9);
+		double d = hypot(rb.x - ra.x, rb.z - ra.z);
+		if (f == 0)
+			assert_near(d, 0, 1e-9);
+		if (d > largest)
+			largest = d, largest_frame = f;
+		at_end = d;
+	}
+	print_message("131_01 --in-place: the followed root ends %.3f m from the "
+		      "captured root (at most %.3f m, at frame %ld of %ld)\n",
+		      at_end, largest, largest_frame, captured->frames - 1);
+	assert_true(largest > 0.01 && largest < 1);
+	pose_free(a);
+	pose_free(b);
+	model_free(captured);
+	model_free(followed);
+}
+
 /* ---- the reader and the plan ------------------------------------------------------ */
 
 static const char small[] =
@@ -769,6 +837,7 @@ int main(int argc, char **argv)
 		cmocka_unit_test(six_channels_below_the_root),
 		cmocka_unit_test(angles_that_wrap),
 		cmocka_unit_test(take_131_01),
+		cmocka_unit_test(in_place_follows_the_feet),
 	};
 	return cmocka_run_group_tests_name("bvh", tests, make_work, remove_work);
 }
