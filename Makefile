@@ -3,6 +3,7 @@
 #   make            build build/choreo
 #   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
 #   make demo       the demo vignette choreos/walk.yaml, rendered
+#   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
 #   make bench      the performance ratios, written to BENCH.md
 #   make golden     rewrite golden/ on purpose (read the diff before committing)
@@ -48,7 +49,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard gen
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
-.PHONY: all check check-unit check-golden check-bad test valgrind golden demo render check-render bench asan fuzz install clean deps
+.PHONY: all check check-unit check-golden check-bad test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
 
 all: $(BUILD)/choreo
 
@@ -86,6 +87,7 @@ test: deps all $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/slide.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
+	@tests/import.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
 	@tests/completion.sh $(BUILD)/choreo
 	@tests/povray.sh $(BUILD)/choreo
@@ -104,6 +106,9 @@ golden: all
 
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
+
+mocap: deps all
+	@tests/mocap.sh $(BUILD)/choreo
 
 # Every frame of CHOREOGRAPHY (default the demo) to PNG; RENDER_OPTS=... adds
 # choreo-render options (-f 0-95/4, -s 320x240, --hosts farm.txt ...).

@@ -212,11 +212,11 @@ static bool write_class(const import_plan *p, const import_settings *s, textbuf 
 	return ywriter_end(&w);
 }
 
-/* A bone's radius: a fiftieth of the rest pose's diagonal. */
+/* A bone's radius: 3% of the rest pose's diagonal. */
 static double bone_radius(const import_plan *p)
 {
 	double diagonal = vec3_length(vec3_sub(p->rest_hi, p->rest_lo));
-	double r = round(diagonal * 0.02 * 1e6) / 1e6;
+	double r = round(diagonal * 0.03 * 1e6) / 1e6;
 	return r < 1e-6 ? 0.05 : r;
 }
 
