@@ -4,7 +4,8 @@
  * import_command() takes the arguments after `choreo` (argv[0] is "import"),
  * prints its own messages to standard error and returns the exit status:
  * 0 written; 1 the BVH file is wrong; 2 the command line is wrong; 3 a file
- * could not be written or is there already (without --force). Nothing is
+ * could not be written or is there already (without --force), or memory ran
+ * out. Nothing is
  * written unless the whole file read and the four texts were made.
  */
 #ifndef CHOREO_CMD_IMPORT_H

@@ -341,13 +341,11 @@ import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 	affine *world = xmalloc(sizeof(affine) * MAX_BONES);
 	bool ok = bone_of_node && p->bones && p->values && world && make_tree(take, &t);
 	if (!ok) {
-		diag_pos at = {path, 0, 0};
-		diag_error(d, at, "out of memory");
+		diag_out_of_memory(d);
 	}
 	ok = ok && build_bones(p, &t, d, bone_of_node);
 	if (ok && !name_bones(p)) {
-		diag_pos at = {path, 0, 0};
-		diag_error(d, at, "out of memory");
+		diag_out_of_memory(d);
 		ok = false;
 	}
 	if (ok) {

@@ -305,6 +305,12 @@ for round in $(seq 1 "$rounds"); do
 	add seek_action_fend_s "$(div "$s2"e-6 3)"
 
 	phase seek
+	# 8. import: choreo import of CMU 131_01 against a plain read of its numbers
+	read -r t_import t_read <<<"$("$repo/tests/bench/import.sh" --once "$choreo" "$work/import")"
+	add import "$(div "$t_import" "$t_read")"
+	add import_s "$t_import"
+	add import_read_s "$t_read"
+	phase import
 	# 4. scaling: the cost of a frame inside a run, per drawn bone: (time of
 	# M frames - time of 1 frame) / (M - 1) / bones. Again written to a tmpfs
 	# (informative): choreo's own cost, without the file system's.
@@ -465,6 +471,8 @@ counting=0 # the 6' rows show what is reachable; the target is the project's
 row "6' parallel -j $nproc, one povray a frame" render_frames_j1x ">=" 3 "$(fps fps_frames_j1x)"
 row "6' parallel -j $((2 * nproc)), one povray a frame" render_frames_j2x ">=" 3 "$(fps fps_frames_j2x)"
 row "6' parallel -j $((2 * nproc)), animation slices" render_slices_j2x ">=" 3 "$(fps fps_slices_j2x) ($((2 * nproc)) slices, +KFI/+KFF)"
+row "8 import of 131_01 (choreo import / plain read)" import "<=" 10 \
+	"$(ms import_s) / $(ms import_read_s): 995 frames of 31 joints to four YAML files (informative)"
 naive_cpu=$(median naive_cpu_s)
 naive_wall=$(awk -v f="$(median fps_naive)" -v n="$r_count" 'BEGIN { if (f + 0 <= 0) print 0; else print n / f }')
 bound=$(awk -v w="$naive_wall" -v c="$naive_cpu" -v p="$nproc" 'BEGIN { if (c > 0) printf "%.2f", w / (c / p); else printf "-" }')
@@ -477,7 +485,7 @@ elapsed=$(((${EPOCHREALTIME/./} - t_start) / 1000000))
 printf '\n%s\n\n' "$table"
 printf 'render: ceiling on %s cores from the naive loop'"'"'s CPU (%.3g s CPU, %.3g s wall for %d frames): %sx\n' \
 	"$nproc" "$naive_cpu" "$naive_wall" "$r_count" "$bound"
-phases=$(for k in floor parse seek scaling memory complexity render callgrind; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
+phases=$(for k in floor parse seek import scaling memory complexity render callgrind; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
 printf 'bench: %d rounds in %d s (%s); written to BENCH.md\n' "$rounds" "$elapsed" "${phases%, }"
 
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
@@ -542,6 +550,11 @@ none pays for another's write-back.
    Row 3' is the same measure in one long action: \`tests/bench/subactions.sh\` (a figure of two
    bones whose action has 100,000 SubActions a bone, each one frame: two rotation triples and a
    translation, or a swivel with an ease pair), its frame 99,999 ÷ its frame 1.
+8. **import**: \`choreo import -o DIR --fps 120 choreos/mocap/scaled_131_01.bvh\` (CMU 131_01 in
+   metres, 995 frames of 31 joints, into a fresh folder: the class, figure, action and
+   choreography written through libyaml's emitter) ÷ a plain read of the same numbers
+   (\`tests/bench/bvhread.c\`: the file into memory, every number through strtod), one of each a
+   round. \`tests/bench/import.sh CHOREO\` measures this row alone.
 4. **scaling**: the cost of one frame inside a run, (time of \`-f 0-M\` − time of \`-f 0\`) ÷ M,
    per drawn bone, at 100,000 bones (\`synth.sh 2000 50 2000 20\`, M = $((scale_m_b100k - 1))) ÷ at 1,000 bones (M = $((scale_m_b1k - 1))),
    written to files (the same ~245 MB both ways). Wall time, file writing included. Beside it,
