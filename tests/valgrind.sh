@@ -93,6 +93,12 @@ for b in library_syntax_error unknown_key_colour unknown_figure_junk class_misma
 		failed=$((failed + 1))
 	fi
 done
+# choreo import: CMU 131_01 as published and in place, and bad BVH files.
+vg "import 131_01" 0 "$root" /dev/null import -o "$tmp/mocap" --scale 0.0564444 choreos/mocap/131_01.bvh
+vg "import 131_01 --in-place" 0 "$root" /dev/null import -o "$tmp/mocap" --force --in-place choreos/mocap/131_01.bvh
+for b in bvh_truncated_row bvh_unknown_word bvh_too_many_bones bvh_binary bvh_empty bvh_nan; do
+	vg "bad/$b" 1 "$root/tests/bad" /dev/null import -o "$tmp/never" "$b.bvh"
+done
 # A bad command line, after loading and before it: status 2.
 vg "frame past the end" 2 "$root" /dev/null -f 999 --poses choreos/arm.yaml
 vg "bad frame list" 2 "$root" /dev/null -f 5-1 --poses choreos/arm.yaml
