@@ -10,15 +10,14 @@
 # imports and loads. Then POV-Ray parses frames of the scaled take imported at
 # 120 fps: every 25th (40 of its 995) by default, every one with `all`
 # (make mocap).
+. "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/import.sh CHOREO [all]}
-case $choreo in /*) ;; *) choreo=$(pwd)/$choreo ;; esac
+use_choreo import
+make_tmp import
 every=${2:+1}
 every=${every:-25}
-here=$(cd "$(dirname "$0")/.." && pwd)
+here=$root
 fixture=$here/tests/unit/fixtures/bvh/three_children.bvh
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-import.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
 check() { # WHAT COMMAND...: passes when the command succeeds
 	what=$1
 	shift
@@ -103,5 +102,5 @@ else
 	failed=$((failed + 1))
 fi
 
-echo "import: $passed passed, $failed failed ($frames frames of 131_01 parsed by POV-Ray)"
-[ "$failed" = 0 ]
+echo "import: $frames frames of 131_01 parsed by POV-Ray"
+summary import
