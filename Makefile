@@ -93,6 +93,7 @@ test: deps all $(UNIT_BIN)
 	@tests/import.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
 	@tests/completion.sh $(BUILD)/choreo
+	@tests/man.sh $(BUILD)/choreo
 	@tests/povray.sh $(BUILD)/choreo
 	@tests/faults.sh $(BUILD)/choreo
 	@tests/hostile.sh $(BUILD)/choreo
