@@ -1,7 +1,8 @@
 #!/bin/bash
 # The manuals: choreo(5) lists exactly the keys choreo accepts, place by
-# place; its examples of a figure, an action and a choreography load; groff
-# reads every page in docs/man without a warning.
+# place; its examples of a figure, an action and a choreography load; its
+# sign conventions hold in --poses; groff reads every page in docs/man
+# without a warning.
 #
 #   tests/man.sh CHOREO
 #
@@ -165,6 +166,38 @@ if message=$(cd "$tmp/example" && "$choreo" --check example.yaml 2>&1); then
 else
 	fail "the examples of choreo(5) do not load: $message"
 fi
+
+# The sign conventions of choreo(5), sentence by sentence, on
+# tests/man/signs: 30 degrees of each angle on a hanging, an upright and a
+# forward bone and on arms held out to each side, and a heading of 30. Each
+# check is a bone, a row of its --poses matrix (x, y, z: the images of the
+# shape's side, length and front axes), a component of it and its sign.
+poses=$(cd "$root/tests/man/signs" && "$choreo" --poses -f 0 -L library signs.yaml) ||
+	fail "tests/man/signs does not load"
+while read -r bone row axis sign words; do
+	value=$(printf '%s\n' "$poses" | awk -v path="$bone" -v row="$row" -v axis="$axis" '
+		$2 == path { print $(3 * index("xyz", row) + index("xyz", axis) - 1) }')
+	case $sign:$value in
+	+:0 | -:-0 | *:) fail "$words: $bone's $row.$axis is '$value'" ;;
+	+:[0-9]* | -:-[0-9]*) passed=$((passed + 1)) ;;
+	*) fail "$words: $bone's $row.$axis is '$value'" ;;
+	esac
+done <<'EOF'
+tilt/signs/leg y z - positive tilt swings a hanging bone backward
+tilt/signs/spine y z + positive tilt leans an upright bone forward
+tilt/signs/nose y y - positive tilt tips a forward-pointing bone down
+swivel/signs/leg y x + positive swivel swings a hanging bone toward the figure's right
+swivel/signs/spine y x - positive swivel leans an upright bone toward the figure's left
+swivel/signs/rarm y y + positive swivel raises an arm held out to the right
+swivel/signs/larm y y - positive swivel drops an arm held out to the left
+swivel/signs/nose x y + positive swivel turns a forward bone about its length, its right side rising
+roll/signs/leg z x + positive roll turns a hanging bone's front toward the figure's right
+roll/signs/spine z x + positive roll turns an upright bone's front toward the figure's right
+roll/signs/nose y x + positive roll swings a forward-pointing bone toward the figure's right
+roll/signs/larm y z + positive roll swings an arm held out to the left forward
+roll/signs/rarm y z - positive roll swings an arm held out to the right backward
+heading/signs/nose y x + a positive heading turns the figure's front toward +x
+EOF
 
 # groff's own warnings (-ww), where groff is installed.
 if command -v groff >/dev/null 2>&1; then
