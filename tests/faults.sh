@@ -170,9 +170,9 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 			fits=1
 			[ -s "$tmp/err" ] && { bad "status 0 but a message:"; show "$tmp/err"; }
 		elif [ $st = 3 ]; then
-			failed_at=$(sed -n "s/^choreo: error: cannot write \(frame\|include file\) '\([^'/]*\)': No space left on device$/\2/p" "$tmp/err")
+			failed_at=$(sed -n "s/^choreo: error: cannot write \(frame\|include file\|file\) '\([^'/]*\)': No space left on device$/\2/p" "$tmp/err")
 			if [ -z "$failed_at" ] || [ "$(wc -l <"$tmp/err")" != 1 ]; then
-				bad "expected one line 'choreo: error: cannot write frame|include file 'NAME': No space left on device', got:"
+				bad "expected one line 'choreo: error: cannot write frame|include file|file 'NAME': No space left on device', got:"
 				show "$tmp/err"
 			elif [ ! -e "$ref/$failed_at" ]; then
 				bad "the message names '$failed_at', not a file of the run"
@@ -183,10 +183,11 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 		fi
 		[ -s "$tmp/out" ] && bad "wrote to standard output"
 		no_temp "$mnt/out"
-		# In the order choreo writes: the include file, then frames 0..15.
+		# In the order choreo writes: the include file, frames 0..23, then
+		# POV-Ray's animation files run.ini and run.pov.
 		state=new
 		[ "$failed_at" = choreo_shapes.inc ] && state=old
-		for f in choreo_shapes.inc $(cd "$ref" && ls run_*.pov); do
+		for f in choreo_shapes.inc $(cd "$ref" && ls run_*.pov) run.ini run.pov; do
 			[ -n "$failed_at" ] && [ "$f" = "$failed_at" ] && state=old
 			file=$mnt/out/$f
 			if [ $state = new ]; then
@@ -201,10 +202,10 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 			elif [ -e "$file" ]; then
 				bad "$f was written after the failure"
 			fi
-			case $f in *.pov) [ ! -e "$file" ] || complete "$file" ||
+			case $f in run_*.pov) [ ! -e "$file" ] || complete "$file" ||
 				bad "$f is not a whole frame (its last lines are not '$last_bone' and its object)" ;; esac
 		done
-		extra=$(cd "$mnt/out" && ls -A | grep -v '^run_[0-9]*\.pov$' | grep -vx choreo_shapes.inc)
+		extra=$(cd "$mnt/out" && ls -A | grep -v '^run_[0-9]*\.pov$' | grep -vx -e choreo_shapes.inc -e run.ini -e run.pov)
 		[ -z "$extra" ] || bad "unexpected files in the folder: $(echo $extra)"
 		end
 		[ $fits = 1 ] && break
