@@ -128,15 +128,17 @@ check "a choreography that does not exist is status 1 (choreo's)" test $? = 1
 
 # ---- resume -----------------------------------------------------------------
 
-# A render killed (SIGKILL, the whole process group: POV-Ray too) after a few
-# frames: what is there is complete, and the rerun renders only the rest.
+# A render killed (SIGKILL, the whole process group) after its first frame:
+# what is there is complete, and the rerun renders only the rest. With one
+# job slot the 8 frames are one batch, one POV-Ray run: its job, in a process
+# group of its own, sees GNU parallel gone within a second and stops POV-Ray.
 out=$tmp/killed
 set -m
-"$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null &
+"$render" -q -j 1 -s 480x360 -o "$out" "$tiny" 2>/dev/null &
 pid=$!
 set +m
 for _ in $(seq 1 300); do
-	[ "$(count_pngs "$out/png")" -ge 3 ] && break
+	[ "$(count_pngs "$out/png")" -ge 1 ] && break
 	sleep 0.1
 done
 # (bash reports the killed job on its standard error: not a failure here)
@@ -148,14 +150,14 @@ done_before=$(count_pngs "$out/png")
 check "the killed render had rendered some frames but not all ($done_before)" \
 	test "$done_before" -ge 1 -a "$done_before" -lt 8
 complete=yes
-for png in "$out"/png/tiny_*.png; do png_ok "$png" 320 240 || complete=no; done
+for png in "$out"/png/tiny_*.png; do png_ok "$png" 480 360 || complete=no; done
 check "every PNG left by a killed render is complete" test $complete = yes
 # A half-written PNG under a frame's name, as another program could leave it.
 victim=$(for f in 7 6 5 4; do [ -e "$out/png/tiny_000$f.png" ] || { echo $f; break; }; done)
 head -c 200 "$out/png/tiny_0000.png" >"$out/png/tiny_000$victim.png"
 left=$((8 - done_before))
 before=$(mtimes "$out/png" | grep -v "tiny_000$victim")
-"$render" -j 1 -s 320x240 -o "$out" "$tiny" >"$tmp/resume.log" 2>&1
+"$render" -j 1 -s 480x360 -o "$out" "$tiny" >"$tmp/resume.log" 2>&1
 check "the resumed render exits 0" test $? = 0
 check "the resumed render renders only the $left missing frames" \
 	grep -q "rendering $left frames of tiny.*$done_before already rendered" "$tmp/resume.log"
@@ -165,8 +167,8 @@ while read -r line; do
 	printf '%s\n' "$after" | grep -qxF "$line" || kept=no
 done <<<"$before"
 check "the resumed render leaves the finished frames alone" test $kept = yes
-check "after the resume every frame is complete" all_pngs "$out/png" tiny 8 320 240
-check "the half-written PNG was rendered again" png_ok "$out/png/tiny_000$victim.png" 320 240
+check "after the resume every frame is complete" all_pngs "$out/png" tiny 8 480 360
+check "the half-written PNG was rendered again" png_ok "$out/png/tiny_000$victim.png" 480 360
 
 # SIGTERM: choreo-render stops its jobs, says so, and exits 143.
 out=$tmp/stopped
@@ -218,6 +220,19 @@ check "the other frames rendered" eval '[ "$(count_pngs "$out/png")" = 7 ] && [ 
 # it printed the parse error: a run is tried again only without one.)
 check "a frame that fails with a message about the scene is not tried again ($(calls broken_0003.pov) runs)" \
 	test "$(calls broken_0003.pov)" -lt 3
+
+# One job slot: the frames go in batches of 4, each one POV-Ray run over a
+# master scene; frame 3 fails inside the first, and the frames after it
+# still render.
+"$render" -j 1 -o "$tmp/batched" "$broken" >"$tmp/batched.log" 2>&1
+status=$?
+check "in batches, the failing frame is named with POV-Ray's message (status $status)" eval \
+	'[ $status = 1 ] && grep -q "^choreo-render: frame 3 (broken_0003.pov) failed on .*frame 3 is broken on purpose" "$tmp/batched.log"'
+check "in batches, every other frame rendered, with the pixels of a frame rendered alone" eval \
+	'[ "$(count_pngs "$tmp/batched/png")" = 7 ] && same_pixels "$tmp/batched/png/broken_0002.png" "$out/png/broken_0002.png" &&
+	 same_pixels "$tmp/batched/png/broken_0007.png" "$out/png/broken_0007.png"'
+check "a batch leaves no file of its own beside the frames or the PNGs" eval \
+	'[ -z "$(ls -A "$tmp/batched" | grep "^\.")" ] && [ -z "$(leftovers_in "$tmp/batched/png")" ]'
 
 # A frame whose POV-Ray fails three times without a word about the scene.
 FLAKY_FAILS="tiny_0001.pov=3,timeout" flaky "$render" -f 1 -o "$tmp/flaky/out" "$tiny" >"$tmp/flaky3.log" 2>&1
