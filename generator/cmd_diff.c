@@ -5,13 +5,13 @@
 #include <getopt.h>
 #include <math.h>
 #include <stdbool.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "arena.h"
+#include "cli.h"
 #include "diag.h"
 #include "emit/povcompare.h"
 #include "emit/povread.h"
@@ -31,28 +31,19 @@ static const char diff_usage[] =
 	"  -h, --help            this text\n"
 	"Exit status: 0 nothing moved, 1 something did, 2 trouble.\n";
 
-static int diff_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int diff_usage_error(const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	fprintf(stderr, "choreo diff: error: ");
-	vfprintf(stderr, fmt, ap);
-	fprintf(stderr, "\ntry 'choreo diff --help'\n");
-	va_end(ap);
-	return DIFF_TROUBLE;
-}
+#define diff_usage_error(...) \
+	cli_usage_error("choreo diff", "choreo diff", DIFF_TROUBLE, __VA_ARGS__)
 
 static int trouble(const char *what, const char *path)
 {
-	fprintf(stderr, "choreo diff: error: %s '%s'%s%s\n", what, path,
-		errno ? ": " : "", errno ? strerror(errno) : "");
+	cli_error("choreo diff", "%s '%s'%s%s", what, path, errno ? ": " : "",
+		  errno ? strerror(errno) : "");
 	return DIFF_TROUBLE;
 }
 
 static int out_of_memory(void)
 {
-	fprintf(stderr, "choreo diff: error: out of memory\n");
+	cli_error("choreo diff", "out of memory");
 	return DIFF_TROUBLE;
 }
 

@@ -3,18 +3,17 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cli.h"
 #include "emit/output.h"
 #include "names.h"
 #include "import/plan.h"
 #include "import/write.h"
 
-enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
 enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
 
 static const char usage_text[] =
@@ -39,17 +38,8 @@ typedef struct {
 	bool in_place, force, verbose;
 } import_options;
 
-static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int usage_error(const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	fputs("choreo: error: ", stderr);
-	vfprintf(stderr, fmt, ap);
-	fputs("\ntry 'choreo import --help'\n", stderr);
-	va_end(ap);
-	return EXIT_USAGE;
-}
+#define usage_error(...) \
+	cli_usage_error("choreo", "choreo import", EXIT_USAGE, __VA_ARGS__)
 
 /* A whole-string number in [lo, hi]. */
 static bool number_option(const char *text, double lo, double hi, double *out)
@@ -146,9 +136,8 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 	if (!o->contacts) {
 		if (import_default_contacts(p, &out[0], &out[1]))
 			return 0;
-		fprintf(stderr, "%s: error: --in-place finds no bone ending in an End Site "
-				"on each side of the ROOT; name two with --contacts\n",
-			o->file);
+		cli_error(o->file, "--in-place finds no bone ending in an End Site on each "
+				   "side of the ROOT; name two with --contacts");
 		return EXIT_INPUT;
 	}
 	const char *comma = strchr(o->contacts, ',');
@@ -162,8 +151,8 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 	for (int i = 0; i < 2; i++) {
 		out[i] = import_bone_named(p, names[i]);
 		if (out[i] < 0) {
-			fprintf(stderr, "choreo: error: --contacts: no bone '%s' in '%s'\n",
-				names[i], o->file);
+			cli_error("choreo", "--contacts: no bone '%s' in '%s'", names[i],
+				  o->file);
 			return EXIT_USAGE;
 		}
 	}
@@ -203,21 +192,21 @@ static int write_files(const import_options *o, const planned_file *files, size_
 		snprintf(path, sizeof(path), "%s/%s", files[i].folder, files[i].name);
 		struct stat st;
 		if (lstat(path, &st) == 0) {
-			fprintf(stderr, "choreo: error: '%s' is there already; --force "
-					"writes over it\n", path);
+			cli_error("choreo", "'%s' is there already; --force writes over it",
+				  path);
 			return EXIT_OUTPUT;
 		}
 	}
 	for (size_t i = 0; i < n; i++) {
 		if (!output_make_folder(files[i].folder)) {
-			fprintf(stderr, "choreo: error: cannot write folder '%s': %s\n",
-				files[i].folder, strerror(errno));
+			cli_error("choreo", "cannot write folder '%s': %s", files[i].folder,
+				  strerror(errno));
 			return EXIT_OUTPUT;
 		}
 		if (!output_write(files[i].folder, files[i].name, files[i].text->data,
 				  files[i].text->length)) {
-			fprintf(stderr, "choreo: error: cannot write '%s/%s': %s\n",
-				files[i].folder, files[i].name, strerror(errno));
+			cli_error("choreo", "cannot write '%s/%s': %s", files[i].folder,
+				  files[i].name, strerror(errno));
 			return EXIT_OUTPUT;
 		}
 		if (o->verbose)
@@ -267,7 +256,7 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 	import_texts t;
 	memset(&t, 0, sizeof(t));
 	if (status == 0 && !import_texts_make(p, &s, &t)) {
-		fprintf(stderr, "choreo: error: out of memory\n");
+		cli_error("choreo", "out of memory");
 		status = EXIT_OUTPUT;
 	}
 	if (status == 0)
@@ -285,7 +274,7 @@ int import_command(int argc, char **argv)
 		return status < 0 ? 0 : status;
 	diag_list *d = diag_new();
 	if (!d) {
-		fprintf(stderr, "choreo: error: out of memory\n");
+		cli_error("choreo", "out of memory");
 		return EXIT_OUTPUT;
 	}
 	bvh *take = bvh_read(o.file, o.scale, d);

@@ -14,6 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli.h"
 #include "cmd_diff.h"
 #include "emit/animation.h"
 #include "emit/info.h"
@@ -33,7 +34,6 @@
 #define CHOREO_SHAPES_DIR "/usr/local/share/choreo/shapes"
 #endif
 
-enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
 enum { MAX_LIBRARIES = 64 };
 
 typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST } mode;
@@ -77,34 +77,17 @@ static const char usage_text[] =
 
 /* `choreo: error: MESSAGE` on standard error: every error that is not the
  * input's (those come from diag, with their position). */
-static void verror(const char *fmt, va_list ap) __attribute__((format(printf, 1, 0)));
-static void verror(const char *fmt, va_list ap)
-{
-	fputs("choreo: error: ", stderr);
-	vfprintf(stderr, fmt, ap);
-	fputs("\n", stderr);
-}
-
 static void error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void error(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	verror(fmt, ap);
+	cli_verror("choreo", fmt, ap);
 	va_end(ap);
 }
 
 /* A command-line mistake: the error, a pointer to --help, status 2. */
-static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int usage_error(const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	verror(fmt, ap);
-	va_end(ap);
-	fputs("try 'choreo --help'\n", stderr);
-	return EXIT_USAGE;
-}
+#define usage_error(...) cli_usage_error("choreo", "choreo", EXIT_USAGE, __VA_ARGS__)
 
 /* Out of memory, wherever it happens: one message, one status. */
 static int out_of_memory(void)
