@@ -28,6 +28,8 @@
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
+#include "fixture.h"
+
 #define TOL 1e-12
 
 static const double pi = 3.14159265358979323846;
@@ -193,21 +195,13 @@ static pose *p;
 static int setup(void **state)
 {
 	(void)state;
-	diag_list *d = diag_new();
-	load_options lo = {NULL, 0, "shapes", false};
-	m = choreo_load("tests/unit/fixtures/plays.yaml", &lo, d);
-	if (!m || diag_count(d) != 0)
-		diag_print(d, stderr);
-	diag_free(d);
-	p = m ? pose_new(m) : NULL;
-	return p ? 0 : -1;
+	return fixture_load("tests/unit/fixtures/plays.yaml", &m, &p);
 }
 
 static int teardown(void **state)
 {
 	(void)state;
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 	return 0;
 }
 

@@ -26,6 +26,8 @@
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
+#include "fixture.h"
+
 #define TOL 1e-12
 
 static const double r2 = 0.70710678118654752440; /* sin 45 = cos 45 */
@@ -37,21 +39,13 @@ static pose *p;
 static int setup(void **state)
 {
 	(void)state;
-	diag_list *d = diag_new();
-	load_options o = {NULL, 0, "shapes", false};
-	m = choreo_load("tests/unit/fixtures/rotations.yaml", &o, d);
-	if (!m || diag_count(d) != 0)
-		diag_print(d, stderr);
-	diag_free(d);
-	p = m ? pose_new(m) : NULL;
-	return p ? 0 : -1;
+	return fixture_load("tests/unit/fixtures/rotations.yaml", &m, &p);
 }
 
 static int teardown(void **state)
 {
 	(void)state;
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 	return 0;
 }
 
