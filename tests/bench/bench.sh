@@ -129,19 +129,28 @@ povray_parse() { # FILE: POV-Ray's own "Parse Time" in seconds
 scale_m_b1k=1000 scale_m_b100k=11
 
 # Render: the demo with a reduced image, the same for every way of rendering.
-render_size=${BENCH_RENDER_SIZE:-320x240}
-render_w=${render_size%x*} render_h=${render_size#*x}
+# At two sizes: the first (a preview) runs every way, the second (the demo's
+# own) the naive loop and the project, for the ratio against the ceiling.
+render_sizes=${BENCH_RENDER_SIZES:-320x240 640x480}
 render_frames=${BENCH_RENDER_FRAMES:-40-51}
 r_first=${render_frames%-*} r_last=${render_frames#*-}
 r_count=$((r_last - r_first + 1))
-povray_opts="+W$render_w +H$render_h +A0.3 +AM2 -D -V -GA" # as tests/demo.sh
-rdir=$work/render
-mkdir -p "$rdir/src"
-sed "s/^image: .*/image: {width: $render_w, height: $render_h}/" "$repo/choreos/walk.yaml" >"$rdir/src/walk.yaml"
-ln -s "$repo/choreos/library" "$rdir/src/library"
-grep -q "^image: {width: $render_w, height: $render_h}" "$rdir/src/walk.yaml" || fail "cannot resize the demo"
-run_choreo -o "$rdir/scenes" -f "$render_frames" "$rdir/src/walk.yaml"
-printf '#include concat("walk_", str(frame_number, -4, 0), ".pov")\n' >"$rdir/scenes/master.pov"
+render_use() { # SIZE: the size the render_* functions below render at
+	render_size=$1
+	render_w=${render_size%x*} render_h=${render_size#*x}
+	povray_opts="+W$render_w +H$render_h +A0.3 +AM2 -D -V -GA" # as tests/demo.sh
+	rdir=$work/render_$render_size
+}
+for size in $render_sizes; do
+	render_use "$size"
+	mkdir -p "$rdir/src"
+	sed "s/^image: .*/image: {width: $render_w, height: $render_h}/" "$repo/choreos/walk.yaml" >"$rdir/src/walk.yaml"
+	ln -s "$repo/choreos/library" "$rdir/src/library"
+	grep -q "^image: {width: $render_w, height: $render_h}" "$rdir/src/walk.yaml" || fail "cannot resize the demo"
+	run_choreo -o "$rdir/scenes" -f "$render_frames" "$rdir/src/walk.yaml"
+	printf '#include concat("walk_", str(frame_number, -4, 0), ".pov")\n' >"$rdir/scenes/master.pov"
+done
+render_use "${render_sizes%% *}"
 render_frame_list() { seq -f '%04g' "$r_first" "$r_last"; }
 # Contiguous slices of the frames for POV-Ray's animation mode: "FIRST LAST".
 render_slices() { # COUNT
@@ -202,9 +211,11 @@ render_way() {
 	first=$(find "$out" -name '*.png' | head -n 1)
 	size=$(png_size "$first")
 	[ "$size" = "$render_size" ] || { say "render $key: PNGs are $size, not $render_size (not counted)"; return 1; }
-	add "fps_$key" "$(div "$r_count" "$((us))e-6")"
+	add "fps_${key}$(size_key)" "$(div "$r_count" "$((us))e-6")"
 	rm -rf "$out" "$out.log"
 }
+# Keys of the first size as they always were; of another, with _WxH.
+size_key() { [ "$render_size" = "${render_sizes%% *}" ] || printf '_%s' "$render_size"; }
 export -f render_frame_list render_slices
 export r_first r_last r_count
 
@@ -359,15 +370,27 @@ for round in $(seq 1 "$rounds"); do
 	done <"$work/complexity.round"
 
 	phase complexity
-	# 6. render throughput: frames per second, each way, vs the naive loop.
-	render_way naive || continue
-	add naive_cpu_s "$(awk '{ print $1 + $2 }' "$rdir/naive.cpu")"
-	naive=$(awk '$1 == "fps_naive" { v = $2 } END { print v }' "$work/samples")
-	for way in $render_ways; do
-		render_way "$way" || continue
-		last=$(awk -v k="fps_$way" '$1 == k { v = $2 } END { print v }' "$work/samples")
-		add "render_$way" "$(div "$last" "$naive")"
+	# 6. render throughput: frames per second, each way, vs the naive loop,
+	# and the project's against the ceiling: all cores busy at the naive
+	# loop's CPU per frame, fps x CPU per frame / cores.
+	for size in $render_sizes; do
+		render_use "$size"
+		sk=$(size_key)
+		render_way naive || continue
+		cpu=$(awk '{ print $1 + $2 }' "$rdir/naive.cpu")
+		add "naive_cpu_s$sk" "$cpu"
+		naive=$(awk -v k="fps_naive$sk" '$1 == k { v = $2 } END { print v }' "$work/samples")
+		ways=$render_ways
+		[ -z "$sk" ] || ways=project
+		for way in $ways; do
+			render_way "$way" || continue
+			last=$(awk -v k="fps_$way$sk" '$1 == k { v = $2 } END { print v }' "$work/samples")
+			add "render_$way$sk" "$(div "$last" "$naive")"
+			[ "$way" = project ] && add "ceiling_project$sk" \
+				"$(awk -v f="$last" -v c="$cpu" -v n="$r_count" -v p="$nproc" 'BEGIN { printf "%.6g", f * c / n / p }')"
+		done
 	done
+	render_use "${render_sizes%% *}"
 	phase render
 done
 
@@ -465,9 +488,16 @@ for kind in lights characters anchors bones declares; do
 	row "7 complexity, $kind (10x / 1x)" "complexity_$kind" "<=" 12 \
 		"--check CPU time $(sec "complexity_${kind}_10x_s") / $(sec "complexity_${kind}_1x_s"): $what"
 done
-row "6 render (project / naive loop)" render_project ">=" 3 \
-	"$(fps fps_project) vs $(fps fps_naive)"
+for size in $render_sizes; do
+	render_use "$size"
+	sk=$(size_key)
+	row "6 render at $size (project / ceiling)" "ceiling_project$sk" ">=" 0.9 \
+		"$(fps "fps_project$sk") vs $(fps "fps_naive$sk") for the naive loop, $(sec "naive_cpu_s$sk") of its CPU for $r_count frames on $nproc cores"
+done
+render_use "${render_sizes%% *}"
 counting=0 # the 6' rows show what is reachable; the target is the project's
+row "6' render (project / naive loop)" render_project ">=" 3 \
+	"$(fps fps_project) vs $(fps fps_naive) (informative: the ceiling differs by size)"
 row "6' parallel -j $nproc, one povray a frame" render_frames_j1x ">=" 3 "$(fps fps_frames_j1x)"
 row "6' parallel -j $((2 * nproc)), one povray a frame" render_frames_j2x ">=" 3 "$(fps fps_frames_j2x)"
 row "6' parallel -j $((2 * nproc)), animation slices" render_slices_j2x ">=" 3 "$(fps fps_slices_j2x) ($((2 * nproc)) slices, +KFI/+KFF)"
