@@ -27,6 +27,9 @@ void diag_free(diag_list *d)
 }
 
 static char *vformat(const char *fmt, va_list ap)
+	__attribute__((format(printf, 1, 0)));
+
+static char *vformat(const char *fmt, va_list ap)
 {
 	va_list again;
 	va_copy(again, ap);

@@ -116,7 +116,7 @@ static vec3 contact_at(const character *ch, affine *chain, int r, double frame)
 
 /*
  * For key i: the first whole frame past the keys from i on whose headings all
- * equal key i's (INFINITY when they run to the end).
+ * equal key i's (HUGE_VAL when they run to the end).
  */
 static bool still_spans(path_runs *r)
 {
@@ -124,7 +124,7 @@ static bool still_spans(path_runs *r)
 	r->still_until = xmalloc(sizeof(*r->still_until) * h->count);
 	if (!r->still_until)
 		return false;
-	double until = INFINITY;
+	double until = HUGE_VAL;
 	for (size_t i = h->count; i-- > 0;) {
 		if (i + 1 < h->count && h->keys[i + 1].value.x != h->keys[i].value.x)
 			until = h->keys[i].frame + 1;
