@@ -162,18 +162,19 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 }
 
 /* The frame rate and F (SPEC 10), or an error at the Frame Time. */
-static int timing(const import_options *o, const bvh *take, import_settings *s)
+static int timing(const import_options *o, const bvh *take, import_settings *s,
+		  diag_list *d)
 {
 	double fps = o->fps;
 	if (fps == 0)
 		fps = fmin(10000, fmax(1, round(1 / take->frame_time)));
 	double f = round((double)(take->frame_count - 1) * fps * take->frame_time);
 	if (f + 1 > MAX_FRAMES) {
-		fprintf(stderr, "%s:%d:%d: error: the take is more than %d frames long at "
-				"%g fps\n",
-			o->file, take->frame_time_line, take->frame_time_column, MAX_FRAMES,
-			fps);
-		return EXIT_INPUT;
+		diag_pos at = {o->file, take->frame_time_line, take->frame_time_column};
+		diag_error(d, at, "the take is more than %d frames long at %g fps", MAX_FRAMES,
+			   fps);
+		diag_print(d, stderr);
+		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
 	}
 	s->fps = fps;
 	s->entry_frames = f < 1 ? 1 : (long)f;
@@ -250,7 +251,7 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 	else
 		default_name(o->file, name);
 	import_settings s = {name, o->klass ? o->klass : name, 0, 0, o->in_place, {0, 0}};
-	int status = timing(o, take, &s);
+	int status = timing(o, take, &s, d);
 	if (status == 0 && o->in_place)
 		status = find_contacts(o, p, s.contacts);
 	import_texts t;

@@ -78,6 +78,15 @@ mistake "--contacts without --in-place" --contacts l_arm,r_arm
 mistake "--contacts of an unknown bone" --in-place --contacts l_arm,l_leg
 mistake "--contacts of one bone" --in-place --contacts l_arm
 mistake "an unknown option" --frobnicate
+
+# A take too long for a choreography at its frame rate: the Frame Time's
+# position, status 1, nothing written.
+sed 's/^Frame Time: 0.04$/Frame Time: 1000000/' "$fixture" >"$tmp/long.bvh"
+"$choreo" import -o "$tmp/never" --fps 24 "$tmp/long.bvh" 2>"$tmp/err"
+check "a take too long: status 1" [ $? = 1 ]
+check "a take too long: the Frame Time named" grep -qx \
+	"$tmp/long.bvh:36:13: error: the take is more than 10000000 frames long at 24 fps" "$tmp/err"
+check "a take too long: nothing written" [ ! -e "$tmp/never" ]
 check "--in-place with --contacts" "$choreo" import -o "$tmp/inplace" --in-place --contacts l_arm,r_arm "$fixture"
 check "--in-place follows them" grep -q 'follow: \[l_arm, r_arm\]' "$tmp/inplace/three_children.yaml"
 
