@@ -142,7 +142,7 @@ $(echo "$diffs" | sed 's/^/      /')"
 }
 
 signo() { kill -l "$1"; }
-finished=0
+finished=0 early=0 early_finished=0
 out=
 for ((i = 1; i <= trials; i++)); do
 	if ((RANDOM % 2)); then sig=INT; else sig=TERM; fi
@@ -155,11 +155,13 @@ for ((i = 1; i <= trials; i++)); do
 	trial_name="trial $i: SIG$sig after $delay ms (seed $seed)"
 	trial_ok=1
 	how=$(launch "$delay" "$sig" "$out")
+	[ $((delay * 4)) -lt "$dur_ms" ] && early=$((early + 1))
 	case $how in
 	"signal $(signo $sig)") ;;
 	"exit 0 late" | "exit 0")
 		# Ended before the signal (or as it was sent, to a zombie).
 		finished=$((finished + 1))
+		[ $((delay * 4)) -lt "$dur_ms" ] && early_finished=$((early_finished + 1))
 		[ "$(ls "$out" | grep -c '^run_[0-9]*\.pov$')" = 10000 ] ||
 			fail "ended with status 0 before its signal but did not write every frame"
 		;;
@@ -171,16 +173,17 @@ for ((i = 1; i <= trials; i++)); do
 done
 [ -n "$out" ] && rm -rf "$out"
 [ $finished -gt 0 ] && echo "signals: $finished of $trials runs finished before their signal (checked whole)"
-# Delays are drawn below the fastest full run: most runs must be cut short
-# (half at least, leaving room for a loaded machine),
-# else choreo is not dying of the signals at all.
-if [ $trials -ge 8 ] && [ $((finished * 2)) -gt $trials ]; then
-	echo "signals: FAIL $finished of $trials runs ended with status 0 despite their signal"
+# Delays are drawn below the fastest full run, which a machine less loaded
+# than when it was measured may beat: the runs whose signal came in the first
+# quarter of that time must be cut short (half of them at least), else choreo
+# is not dying of the signals at all.
+if [ $early -ge 8 ] && [ $((early_finished * 2)) -gt $early ]; then
+	echo "signals: FAIL $early_finished of the $early runs signalled in the first quarter of a run ended with status 0 despite their signal"
 	failed=$((failed + 1))
 fi
 
 # SIGHUP, which choreo catches too, ends it the same way.
-for delay in $((dur_ms / 5)) $((dur_ms / 2)); do
+for delay in $((dur_ms / 10)) $((dur_ms / 4)); do
 	trial_name="SIGHUP after $delay ms"
 	trial_ok=1
 	out=$fs/hup
