@@ -66,6 +66,20 @@ leftovers_in() { find "$1" -mindepth 1 -maxdepth 1 -name '.*' ! -name '.*.stamp'
 check "a local render leaves no temporary file beside the PNGs" test -z "$(leftovers_in "$out/png")"
 check "a local render shows progress (frames done of total)" grep -q '8/8 frames' "$tmp/local.log"
 
+# --joblog here: GNU parallel's format, one line a batch, every status 0, and
+# the batches' frames are every frame once.
+"$render" -q -j 2 --force --joblog "$tmp/local.joblog" -o "$out" "$tiny" 2>/dev/null
+check "a local --joblog has GNU parallel's header" \
+	test "$(head -n 1 "$tmp/local.joblog")" = "$(printf 'Seq\tHost\tStarttime\tJobRuntime\tSend\tReceive\tExitval\tSignal\tCommand')"
+check "a local --joblog has a line a batch, each on ':' with status 0 (-j 2: two)" \
+	test "$(sed 1d "$tmp/local.joblog" | awk -F '\t' '$2 == ":" && $7 == 0 && $8 == 0' | wc -l)" = 2
+check "the batches of the job log are every frame once" \
+	test "$(sed 1d "$tmp/local.joblog" | cut -f 9 | sed 's/^choreo-render-job //' | tr '/' '\n' | sort | tr '\n' ' ')" = \
+	"tiny_0000 tiny_0001 tiny_0002 tiny_0003 tiny_0004 tiny_0005 tiny_0006 tiny_0007 "
+check "a forced render makes every frame again, complete" all_pngs "$out/png" tiny 8 64 48
+check "no POV-Ray is left once choreo-render is done (the last frame's run is ended early)" \
+	test -z "$(pgrep -f "povray .*tiny" 2>/dev/null)"
+
 before=$(mtimes "$out/png")
 "$render" -o "$out" "$tiny" >"$tmp/again.log" 2>&1
 check "a second render exits 0" test $? = 0
@@ -131,7 +145,7 @@ check "a choreography that does not exist is status 1 (choreo's)" test $? = 1
 # A render killed (SIGKILL, the whole process group) after its first frame:
 # what is there is complete, and the rerun renders only the rest. With one
 # job slot the 8 frames are one batch, one POV-Ray run: its job, in a process
-# group of its own, sees GNU parallel gone within a second and stops POV-Ray.
+# group of its own, sees the process that started it gone and stops POV-Ray.
 out=$tmp/killed
 set -m
 "$render" -q -j 1 -s 480x360 -o "$out" "$tiny" 2>/dev/null &
