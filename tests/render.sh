@@ -258,6 +258,20 @@ check "each retry is said on standard error" \
 check "the failure gives POV-Ray's last words" \
 	grep -q '^choreo-render: frame 1 (tiny_0001.pov) failed on .*: POV-Ray exited with status 1: Timed out waiting for worker thread startup$' "$tmp/flaky3.log"
 
+# A batch whose POV-Ray crashes after two frames, its log empty: the first
+# frame is kept (POV-Ray began the next one), the second, not known to be
+# done, is tried again with the rest, and the batch's first frame is not
+# rendered again.
+rm -f "$FLAKY_DIR"/*
+FLAKY_FAILS="tiny_0000.pov=1,crash" flaky "$render" -j 1 -f 0-3 -o "$tmp/crash" "$tiny" >"$tmp/crash.log" 2>&1
+status=$?
+check "a batch whose POV-Ray crashed ends with every frame (status $status)" \
+	eval 'test $status = 0 && all_pngs "$tmp/crash/png" tiny 4 64 48'
+check "the retry starts at the frame after the one POV-Ray went past" \
+	grep -q "^choreo-render: frame 1 (tiny_0001.pov) on .*: POV-Ray was killed by signal 11; trying again (1 of 2)$" "$tmp/crash.log"
+check "the crashed batch's first frame was rendered once ($(calls tiny_0000.pov) runs began with it)" \
+	test "$(calls tiny_0000.pov) $(calls tiny_0001.pov)" = "1 1"
+
 # ---- the demo's video, GIF and contact sheet --------------------------------
 
 out=$tmp/demo
