@@ -80,6 +80,14 @@ check "a forced render makes every frame again, complete" all_pngs "$out/png" ti
 check "no POV-Ray is left once choreo-render is done (the last frame's run is ended early)" \
 	test -z "$(pgrep -f "povray .*tiny" 2>/dev/null)"
 
+# Here GNU parallel is not used: a parallel that fails, first on the PATH.
+mkdir -p "$tmp/noparallel"
+printf '#!/bin/sh\ntouch "%s/noparallel/called"\nexit 1\n' "$tmp" >"$tmp/noparallel/parallel"
+chmod +x "$tmp/noparallel/parallel"
+PATH=$tmp/noparallel:$PATH "$render" -q -f 0-2 -o "$tmp/noparallel/out" "$tiny" 2>/dev/null
+check "a local render needs no GNU parallel (status $?)" \
+	eval '[ ! -e "$tmp/noparallel/called" ] && [ "$(count_pngs "$tmp/noparallel/out/png")" = 3 ]'
+
 before=$(mtimes "$out/png")
 "$render" -o "$out" "$tiny" >"$tmp/again.log" 2>&1
 check "a second render exits 0" test $? = 0
