@@ -128,6 +128,12 @@ check "--size renders at that size" png_ok "$tmp/slice/png/tiny_0004.png" 32 24
 
 "$render" -q -o "$tmp/slice" -f 4 -s 48x36 "$tiny" 2>/dev/null
 check "a frame rendered at another size is rendered again" png_ok "$tmp/slice/png/tiny_0004.png" 48 36
+# A whole PNG of another size under the frame's name, its stamp left as it
+# was: its header says it is not this render's, and the frame renders again.
+cp "$tmp/slice/png/tiny_0001.png" "$tmp/slice/png/tiny_0004.png"
+"$render" -q -o "$tmp/slice" -f 4 -s 48x36 "$tiny" 2>/dev/null
+check "a PNG of another size beside a matching stamp is rendered again" png_ok "$tmp/slice/png/tiny_0004.png" 48 36
+check "a resume leaves no file of its own beside the PNGs" test -z "$(leftovers_in "$tmp/slice/png")"
 
 "$render" -q -o "$tmp/with space/out" -f 2 -s 016x012 "$tiny" 2>"$tmp/space.log"
 check "an output folder with a space, a size with leading zeros (status $?)" \
