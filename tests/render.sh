@@ -171,8 +171,8 @@ for _ in $(seq 1 300); do
 done
 # (bash reports the killed job on its standard error: not a failure here)
 { kill -KILL -- -"$pid"; wait "$pid"; } 2>/dev/null
-# The job's POV-Ray, in a process group of its own, is stopped by its
-# watcher; it holds the folder's lock until then.
+# The job's POV-Ray, in a process group of its own, is stopped by the
+# job; it holds the folder's lock until then.
 flock -w 60 "$out/png/.lock" true
 done_before=$(count_pngs "$out/png")
 check "the killed render had rendered some frames but not all ($done_before)" \

@@ -12,8 +12,10 @@
 #
 # Knobs (environment): BENCH_ROUNDS, BENCH_DIR (scratch folder, default
 # build/bench; the floor runs there), BENCH_FLOOR_FRAMES (default: as many of
-# the 20,000 frames as fit in ~1.2 GB), BENCH_RENDER_SIZE (default 320x240),
-# BENCH_RENDER_FRAMES (default 40-51 of the demo), BENCH_CALLGRIND (1: also
+# the 20,000 frames as fit in ~1.2 GB), BENCH_RENDER_SIZES (default
+# "320x240 640x480"), BENCH_RENDER_FRAMES (default 40-51 of the demo),
+# BENCH_RENDER_LONG (the longer preview at the first size, default 40-87;
+# empty for none), BENCH_CALLGRIND (1: also
 # count instructions for the scaling figure; default 1 when valgrind exists),
 # BENCH_RENDER_CMD (how to call the project's render command, see
 # render_project below), BENCH_KEEP=1 (keep the scratch folder),
@@ -129,20 +131,25 @@ povray_parse() { # FILE: POV-Ray's own "Parse Time" in seconds
 scale_m_b1k=1000 scale_m_b100k=11
 
 # Render: the demo with a reduced image, the same for every way of rendering.
-# At two sizes: the first (a preview) runs every way, the second (the demo's
-# own) the naive loop and the project, for the ratio against the ceiling.
-render_sizes=${BENCH_RENDER_SIZES:-320x240 640x480}
+# Cases SIZE@FRAMES: the first (a preview) runs every way; the others (the
+# demo's own size, and a longer preview, where POV-Ray's start-up weighs
+# less) the naive loop and the project, for the ratio against the ceiling.
 render_frames=${BENCH_RENDER_FRAMES:-40-51}
-r_first=${render_frames%-*} r_last=${render_frames#*-}
-r_count=$((r_last - r_first + 1))
-render_use() { # SIZE: the size the render_* functions below render at
-	render_size=$1
+render_long=${BENCH_RENDER_LONG-40-87}
+render_cases=""
+for size in ${BENCH_RENDER_SIZES:-320x240 640x480}; do render_cases+="$size@$render_frames "; done
+first_case=${render_cases%% *}
+[ -z "$render_long" ] || render_cases+="${first_case%@*}@$render_long"
+render_use() { # SIZE@FIRST-LAST: the case the render_* functions below render
+	render_case=$1 render_size=${1%@*} render_frames=${1#*@}
 	render_w=${render_size%x*} render_h=${render_size#*x}
+	r_first=${render_frames%-*} r_last=${render_frames#*-}
+	r_count=$((r_last - r_first + 1))
 	povray_opts="+W$render_w +H$render_h +A0.3 +AM2 -D -V -GA" # as tests/demo.sh
-	rdir=$work/render_$render_size
+	rdir=$work/render_${render_size}_$render_frames
 }
-for size in $render_sizes; do
-	render_use "$size"
+for c in $render_cases; do
+	render_use "$c"
 	mkdir -p "$rdir/src"
 	sed "s/^image: .*/image: {width: $render_w, height: $render_h}/" "$repo/choreos/walk.yaml" >"$rdir/src/walk.yaml"
 	ln -s "$repo/choreos/library" "$rdir/src/library"
@@ -150,7 +157,7 @@ for size in $render_sizes; do
 	run_choreo -o "$rdir/scenes" -f "$render_frames" "$rdir/src/walk.yaml"
 	printf '#include concat("walk_", str(frame_number, -4, 0), ".pov")\n' >"$rdir/scenes/master.pov"
 done
-render_use "${render_sizes%% *}"
+render_use "$first_case"
 render_frame_list() { seq -f '%04g' "$r_first" "$r_last"; }
 # Contiguous slices of the frames for POV-Ray's animation mode: "FIRST LAST".
 render_slices() { # COUNT
@@ -211,11 +218,16 @@ render_way() {
 	first=$(find "$out" -name '*.png' | head -n 1)
 	size=$(png_size "$first")
 	[ "$size" = "$render_size" ] || { say "render $key: PNGs are $size, not $render_size (not counted)"; return 1; }
-	add "fps_${key}$(size_key)" "$(div "$r_count" "$((us))e-6")"
+	add "fps_${key}$(case_key)" "$(div "$r_count" "$((us))e-6")"
 	rm -rf "$out" "$out.log"
 }
-# Keys of the first size as they always were; of another, with _WxH.
-size_key() { [ "$render_size" = "${render_sizes%% *}" ] || printf '_%s' "$render_size"; }
+# Keys of the first case as they always were; of another, with _WxH, and
+# _Nf when it has other frames.
+case_key() {
+	[ "$render_case" != "$first_case" ] || return 0
+	printf '_%s' "$render_size"
+	[ "$render_frames" = "${first_case#*@}" ] || printf '_%df' "$r_count"
+}
 export -f render_frame_list render_slices
 export r_first r_last r_count
 
@@ -373,9 +385,9 @@ for round in $(seq 1 "$rounds"); do
 	# 6. render throughput: frames per second, each way, vs the naive loop,
 	# and the project's against the ceiling: all cores busy at the naive
 	# loop's CPU per frame, fps x CPU per frame / cores.
-	for size in $render_sizes; do
-		render_use "$size"
-		sk=$(size_key)
+	for c in $render_cases; do
+		render_use "$c"
+		sk=$(case_key)
 		render_way naive || continue
 		cpu=$(awk '{ print $1 + $2 }' "$rdir/naive.cpu")
 		add "naive_cpu_s$sk" "$cpu"
@@ -390,7 +402,7 @@ for round in $(seq 1 "$rounds"); do
 				"$(awk -v f="$last" -v c="$cpu" -v n="$r_count" -v p="$nproc" 'BEGIN { printf "%.6g", f * c / n / p }')"
 		done
 	done
-	render_use "${render_sizes%% *}"
+	render_use "$first_case"
 	phase render
 done
 
@@ -488,13 +500,14 @@ for kind in lights characters anchors bones declares; do
 	row "7 complexity, $kind (10x / 1x)" "complexity_$kind" "<=" 12 \
 		"--check CPU time $(sec "complexity_${kind}_10x_s") / $(sec "complexity_${kind}_1x_s"): $what"
 done
-for size in $render_sizes; do
-	render_use "$size"
-	sk=$(size_key)
-	row "6 render at $size (project / ceiling)" "ceiling_project$sk" ">=" 0.9 \
+for c in $render_cases; do
+	render_use "$c"
+	sk=$(case_key) what="6 render at $render_size"
+	[ "$render_frames" = "${first_case#*@}" ] || what="$what, $r_count frames"
+	row "$what (project / ceiling)" "ceiling_project$sk" ">=" 0.9 \
 		"$(fps "fps_project$sk") vs $(fps "fps_naive$sk") for the naive loop, $(sec "naive_cpu_s$sk") of its CPU for $r_count frames on $nproc cores"
 done
-render_use "${render_sizes%% *}"
+render_use "$first_case"
 counting=0 # the 6' rows show what is reachable; the target is the project's
 row "6' render (project / naive loop)" render_project ">=" 3 \
 	"$(fps fps_project) vs $(fps fps_naive) (informative: the ceiling differs by size)"
@@ -595,10 +608,11 @@ none pays for another's write-back.
 5. **memory**: \`/usr/bin/time -f %M\` (peak RSS) of \`choreo -o DIR -f 0-9999\` ÷ \`-f 0-9\` on
    \`synth.sh 2 60 10000 1000\` (120 bones a frame, 10,000 frames).
 6. **render**: the demo \`choreos/walk.yaml\` with its image reduced to $render_size, frames
-   $render_frames ($r_count frames), POV-Ray options \`$povray_opts\` (those of tests/demo.sh); frames per
+   $render_frames ($r_count frames); the same at each size and frames of the other 6 rows
+   (${render_cases% }), naive loop and project only; POV-Ray options \`$povray_opts\` (those of tests/demo.sh); frames per
    second, ÷ the naive loop's in the same round. The naive loop is a shell \`for\` of one
    \`povray +Iwalk_NNNN.pov\` per frame over scenes written before the rounds. The project's render
-   command is \`tools/choreo-render -q --frames $render_frames walk.yaml\` (its default job count) in a
+   command is \`tools/choreo-render -q --frames FRAMES walk.yaml\` (its default job count) in a
    fresh copy of the demo folder (or \`BENCH_RENDER_CMD\`), timed from its start (it runs choreo
    itself) to its exit, counted only when it leaves $r_count PNGs of $render_size. The 6' rows show what is
    reachable with GNU parallel alone: one povray per frame with as many jobs as cores and twice as
