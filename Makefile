@@ -37,11 +37,12 @@ ifneq (,$(strip $(foreach f,$(UNSAFE_MATH),$(findstring $(f),$(CC) $(CFLAGS) $(O
 $(error choreo refuses -ffast-math and its parts: its output must be the same bytes everywhere)
 endif
 
-# The ground floor (every generator/*.c but main.c and the subcommands), then
-# the floors above it.
-LIB_SRC := $(filter-out generator/main.c generator/cmd_%.c,$(wildcard generator/*.c)) \
+# Every floor below the commands (base/, the model, load/, eval/, emit/,
+# import/, diff/), then main.c and the commands it dispatches to.
+LIB_SRC := $(wildcard generator/base/*.c) generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
-	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c)
+	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c) \
+	$(wildcard generator/diff/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 # main.c and the subcommands it dispatches to (generator/cmd_*.c)
 MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))

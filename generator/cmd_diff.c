@@ -10,11 +10,11 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "arena.h"
-#include "cli.h"
-#include "diag.h"
-#include "emit/povcompare.h"
-#include "emit/povread.h"
+#include "base/arena.h"
+#include "base/cli.h"
+#include "base/diag.h"
+#include "diff/povcompare.h"
+#include "diff/povread.h"
 
 enum { DIFF_SAME = 0, DIFF_CHANGED = 1, DIFF_TROUBLE = 2 };
 

@@ -8,9 +8,9 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "cli.h"
-#include "emit/output.h"
-#include "names.h"
+#include "base/cli.h"
+#include "base/names.h"
+#include "base/output.h"
 #include "import/plan.h"
 #include "import/write.h"
 

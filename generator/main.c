@@ -14,17 +14,18 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cli.h"
+#include "base/cli.h"
+#include "base/frames.h"
+#include "base/output.h"
 #include "cmd_diff.h"
+#include "cmd_import.h"
 #include "emit/animation.h"
 #include "emit/info.h"
-#include "emit/output.h"
 #include "emit/povtext.h"
 #include "emit/runlist.h"
+#include "emit/staging.h"
 #include "eval/pose.h"
 #include "eval/view.h"
-#include "frames.h"
-#include "cmd_import.h"
 #include "load/choreo.h"
 
 #ifndef CHOREO_VERSION
@@ -411,7 +412,7 @@ static check_style check_rendering(const options *o, pose *p, ortho_camera *view
 static int write_animation(const options *o, const model *m, const char *folder)
 {
 	frame_set set;
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	char name[512];
 	int status = 0;
 	if (!frame_set_make(&set, &o->frames, m->frames))
@@ -433,7 +434,7 @@ static int write_animation(const options *o, const model *m, const char *folder)
 
 static int write_frames(const options *o, const model *m)
 {
-	run r = {o, m, pose_new(m), {NULL, 0, 0}, o->output, frame_digits(m->frames - 1),
+	run r = {o, m, pose_new(m), {0}, o->output, frame_digits(m->frames - 1),
 		 0, o->frames.count ? frame_list_count(&o->frames) : m->frames, NULL,
 		 {0, false, false}};
 	char *folder = NULL;
@@ -458,7 +459,7 @@ static int write_frames(const options *o, const model *m)
 	} else if (o->mode == MODE_WRITE && !output_make_folder(r.folder)) {
 		status = write_error("folder", r.folder);
 	} else if (o->mode == MODE_WRITE &&
-		   !output_stage_includes(r.folder, m, &failed)) {
+		   !stage_includes(r.folder, m, &failed)) {
 		status = write_error("include file", failed);
 	} else {
 		status = all_frames(&r);
@@ -478,7 +479,7 @@ static int write_frames(const options *o, const model *m)
 static int print_list(const options *o, const model *m)
 {
 	frame_set set;
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	char *folder = o->output ? NULL : default_output(m);
 	int status = (o->output || folder) && frame_set_make(&set, &o->frames, m->frames)
 			     ? 0 : out_of_memory();
@@ -496,7 +497,7 @@ static int print_list(const options *o, const model *m)
 
 static int print_info(const model *m)
 {
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	int status = info_json(&b, m) ? emit_stdout(&b) : out_of_memory();
 	textbuf_free(&b);
 	return status;

@@ -15,8 +15,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "arena.h"
-#include "xform.h"
+#include "base/arena.h"
+#include "base/xform.h"
 
 /*
  * The animated channels of a bone, in the order of this enum. A bone's action

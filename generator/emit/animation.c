@@ -4,8 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "output.h"
-#include "textbuf.h"
+#include "../base/output.h"
+#include "../base/textbuf.h"
 
 #ifndef CHOREO_VERSION
 #define CHOREO_VERSION "unknown"

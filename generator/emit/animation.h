@@ -21,7 +21,7 @@
 
 #include <stdbool.h>
 
-#include "../frames.h"
+#include "../base/frames.h"
 #include "povtext.h"
 
 typedef struct {

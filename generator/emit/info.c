@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "numfmt.h"
+#include "../base/numfmt.h"
 
 /* A small appender that remembers a failure instead of checking each call. */
 typedef struct {

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "numfmt.h"
+#include "../base/numfmt.h"
 
 #ifndef CHOREO_VERSION
 #define CHOREO_VERSION "unknown"

@@ -12,9 +12,9 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "../base/textbuf.h"
 #include "../eval/pose.h"
 #include "../eval/view.h"
-#include "textbuf.h"
 
 
 /*

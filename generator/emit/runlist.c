@@ -3,9 +3,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "numfmt.h"
-#include "output.h"
-#include "textbuf.h"
+#include "../base/numfmt.h"
+#include "../base/output.h"
+#include "../base/textbuf.h"
 
 /* One line: "WORD VALUE". */
 static bool line(textbuf *b, const char *word, const char *value)

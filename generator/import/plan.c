@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../arena.h"
+#include "../base/arena.h"
 
 enum { MAX_BONES = 256 }; /* a figure's bones (SPEC 7) */
 

@@ -15,9 +15,9 @@
 
 #include <stdbool.h>
 
-#include "../diag.h"
-#include "../load/bvh.h"
-#include "../xform.h"
+#include "../base/diag.h"
+#include "../base/xform.h"
+#include "bvh.h"
 
 enum { IMPORT_NAME_MAX = 63 };
 

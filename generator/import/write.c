@@ -6,7 +6,7 @@
 #include <string.h>
 #include <yaml.h>
 
-#include "../arena.h"
+#include "../base/arena.h"
 
 size_t import_number(char *out, double v)
 {

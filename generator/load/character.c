@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../strmap.h"
+#include "../base/strmap.h"
 
 #include "script.h"
 #include "tracks.h"

@@ -6,7 +6,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "../strmap.h"
+#include "../base/strmap.h"
 #include "character.h"
 #include "includes.h"
 #include "loader.h"

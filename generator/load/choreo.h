@@ -12,7 +12,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "../diag.h"
+#include "../base/diag.h"
 #include "../model.h"
 
 typedef struct {

@@ -4,9 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../strmap.h"
+#include "../base/infile.h"
+#include "../base/strmap.h"
 #include "includes.h"
-#include "infile.h"
 
 /* A plain file name that cannot name a folder ('.', '..'). */
 static bool is_include_name(const char *s)

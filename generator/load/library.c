@@ -1,6 +1,6 @@
 #include "library.h"
 
-#include "../strmap.h"
+#include "../base/strmap.h"
 
 #include <dirent.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
 
 #include <string.h>
 
-#include "../strmap.h"
+#include "../base/strmap.h"
 
 /* Names to loaded objects (NULL for a failure), in a table whose cost does
  * not depend on the names. */

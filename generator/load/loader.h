@@ -11,8 +11,8 @@
 #ifndef CHOREO_LOADER_H
 #define CHOREO_LOADER_H
 
+#include "../base/names.h"
 #include "../model.h"
-#include "../names.h"
 #include "library.h"
 #include "yread.h"
 

@@ -6,8 +6,8 @@
 #include <string.h>
 #include <yaml.h>
 
-#include "../strmap.h"
-#include "infile.h"
+#include "../base/infile.h"
+#include "../base/strmap.h"
 
 /* ---- reading the file ---------------------------------------------------- */
 

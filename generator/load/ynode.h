@@ -15,8 +15,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "../arena.h"
-#include "../diag.h"
+#include "../base/arena.h"
+#include "../base/diag.h"
 
 enum {
 	YNODE_MAX_DEPTH = 512,

@@ -12,8 +12,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "../diag.h"
-#include "../xform.h"
+#include "../base/diag.h"
+#include "../base/xform.h"
 #include "ynode.h"
 
 /* Absolute value bound for every number read: keeps scenes in POV-Ray's range. */

@@ -6,9 +6,9 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "../../generator/import/bvh.h"
 #include "../../generator/import/plan.h"
 #include "../../generator/import/write.h"
-#include "../../generator/load/bvh.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

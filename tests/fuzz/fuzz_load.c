@@ -20,7 +20,7 @@ static void exercise(const model *m)
 {
 	pose *p = pose_new(m);
 	povtext *w = povtext_new(m, NULL);
-	textbuf text = {NULL, 0, 0};
+	textbuf text = {0};
 	long frames[2] = {0, m->frames - 1};
 	for (int i = 0; p && w && i < 2; i++) {
 		pose_frame(p, (double)frames[i]);

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../generator/emit/povcompare.h"
-#include "../../generator/emit/povread.h"
+#include "../../generator/diff/povcompare.h"
+#include "../../generator/diff/povread.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -96,7 +96,7 @@ static void ini_of_a_stepped_slice(void **state)
 	(void)state;
 	model m = walk();
 	frame_set s = set_of("0-95/4", 96);
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	assert_true(animation_ini(&b, &m, &s));
 	const char *want =
 		"; walk.ini: POV-Ray's own animation of frames 0 to 92 by 4 of the choreography walk-and-talk,\n"
@@ -126,7 +126,7 @@ static void scene_of_an_even_set(void **state)
 	(void)state;
 	model m = walk();
 	frame_set s = set_of("10-20", 96);
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	assert_true(animation_scene(&b, &m, &s));
 	b.data[b.length - 1] = '\0';
 	assert_non_null(strstr(b.data, "\n#declare choreo_frame = frame_number;\n"));
@@ -143,7 +143,7 @@ static void uneven_frames_are_numbered_from_1(void **state)
 	model m = walk();
 	m.frames = 12345; /* frame names of 5 digits */
 	frame_set s = set_of("0,12,37", 12345);
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	assert_true(animation_ini(&b, &m, &s));
 	b.data[b.length - 1] = '\0';
 	assert_non_null(strstr(b.data, "renders them: walk1.png ... walk3.png\n"));
@@ -164,7 +164,7 @@ static void quotes_in_a_base_name_are_escaped(void **state)
 	model m = walk();
 	m.basename = "a\"b\\c";
 	frame_set s = set_of("1", 96);
-	textbuf b = {NULL, 0, 0};
+	textbuf b = {0};
 	assert_true(animation_scene(&b, &m, &s));
 	b.data[b.length - 1] = '\0';
 	assert_non_null(strstr(b.data, "concat(\"a\\\"b\\\\c_\", "));

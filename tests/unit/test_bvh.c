@@ -34,8 +34,8 @@
 
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
+#include "../../generator/import/bvh.h"
 #include "../../generator/import/plan.h"
-#include "../../generator/load/bvh.h"
 #include "../../generator/load/choreo.h"
 
 #define FIX "tests/unit/fixtures/bvh/"
@@ -435,7 +435,7 @@ static void check_import(const char *file, const char *name, const char *options
 	assert_int_equal(m->frames, (t->frames - 1) * step + 1);
 	pose *p = pose_new(m);
 	povtext *w = povtext_new(m, NULL);
-	textbuf text = {NULL, 0, 0};
+	textbuf text = {0};
 	vec3 *fk = malloc(sizeof(vec3) * MAX_NODES);
 	vec3 *fk_end = malloc(sizeof(vec3) * MAX_NODES);
 	size_t drawn = 0;

@@ -10,7 +10,7 @@
 
 #include <cmocka.h>
 
-#include "../../generator/diag.h"
+#include "../../generator/base/diag.h"
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 

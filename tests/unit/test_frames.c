@@ -8,7 +8,7 @@
 
 #include <cmocka.h>
 
-#include "../../generator/frames.h"
+#include "../../generator/base/frames.h"
 
 static frame_list list;
 

@@ -19,7 +19,7 @@
 
 #include "near.h"
 
-#include "../../generator/diag.h"
+#include "../../generator/base/diag.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"

@@ -17,7 +17,7 @@
 
 #include <cmocka.h>
 
-#include "../../generator/emit/numfmt.h"
+#include "../../generator/base/numfmt.h"
 
 enum { GUARD = 16 };
 

@@ -51,7 +51,7 @@ static bool run_failing_at(const char *path, unsigned long n)
 	if (m) {
 		pose *p = pose_new(m);
 		povtext *w = povtext_new(m, NULL);
-		textbuf text = {NULL, 0, 0};
+		textbuf text = {0};
 		if (p && w) {
 			pose_frame(p, 3);
 			finished = povtext_frame(w, &text, p, 3);

@@ -20,7 +20,7 @@
 
 #include "near.h"
 
-#include "../../generator/diag.h"
+#include "../../generator/base/diag.h"
 #include "../../generator/eval/path.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/eval/track.h"

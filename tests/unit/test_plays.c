@@ -20,7 +20,7 @@
 
 #include "near.h"
 
-#include "../../generator/diag.h"
+#include "../../generator/base/diag.h"
 #include "../../generator/eval/action.h"
 #include "../../generator/eval/ease.h"
 #include "../../generator/eval/pose.h"

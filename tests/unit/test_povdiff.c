@@ -21,11 +21,11 @@
 
 #include <cmocka.h>
 
+#include "../../generator/base/diag.h"
+#include "../../generator/base/numfmt.h"
+#include "../../generator/diff/povcompare.h"
+#include "../../generator/diff/povread.h"
 #include "near.h"
-#include "../../generator/diag.h"
-#include "../../generator/emit/numfmt.h"
-#include "../../generator/emit/povcompare.h"
-#include "../../generator/emit/povread.h"
 
 static const char scene_text[] =
 	"// choreo 0.1.0\n"

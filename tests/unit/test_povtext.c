@@ -28,7 +28,7 @@
 
 #include <cmocka.h>
 
-#include "../../generator/diag.h"
+#include "../../generator/base/diag.h"
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"

@@ -11,7 +11,7 @@
 
 #include <cmocka.h>
 
-#include "../../generator/strmap.h"
+#include "../../generator/base/strmap.h"
 
 static void keys_find_their_values(void **state)
 {

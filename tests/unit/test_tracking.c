@@ -29,10 +29,10 @@
 
 #include <cmocka.h>
 
-#include "near.h"
-#include "../../generator/diag.h"
+#include "../../generator/base/diag.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
+#include "near.h"
 
 #define TOL 1e-12
 

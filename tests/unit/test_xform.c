@@ -16,7 +16,7 @@
 
 #include "near.h"
 
-#include "../../generator/xform.h"
+#include "../../generator/base/xform.h"
 
 #define TOL 1e-12
 

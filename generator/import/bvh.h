@@ -19,7 +19,7 @@
 
 #include <stddef.h>
 
-#include "../diag.h"
+#include "../base/diag.h"
 
 enum {
 	BVH_MAX_JOINTS = 256,    /* joints are bones (SPEC 7) */

@@ -13,8 +13,6 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "../model.h"
-
 /* Digits of a frame number: at least 4, as many as the last frame needs. */
 int frame_digits(long last_frame);
 /* "BASE_0037.pov" into out (size n). */
@@ -30,11 +28,6 @@ bool output_write(const char *folder, const char *name, const char *data,
 /* The same with the given permission bits (less the umask). */
 bool output_write_as(const char *folder, const char *name, const char *data,
 		     size_t length, unsigned mode);
-/* Copies the model's include files into the folder, each with its source's
- * permissions and no more than 0644. On failure *failed_name tells which. */
-bool output_stage_includes(const char *folder, const model *m,
-			   const char **failed_name);
-
 void output_catch_signals(void);
 
 #endif

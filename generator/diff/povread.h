@@ -20,8 +20,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-#include "../diag.h"
-#include "../xform.h"
+#include "../base/diag.h"
+#include "../base/xform.h"
 
 /* The camera as written: perspective (angle) or a check rendering's
  * orthographic view (width and height). A field the line leaves out is 0,

@@ -13,7 +13,7 @@
 #include <stddef.h>
 #include <sys/types.h>
 
-#include "../diag.h"
+#include "diag.h"
 
 typedef enum {
 	INFILE_OK,

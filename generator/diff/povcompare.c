@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../arena.h"
+#include "../base/arena.h"
 
 static double larger(double a, double b)
 {

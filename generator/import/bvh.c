@@ -10,9 +10,9 @@
 #include <string.h>
 #include <strings.h>
 
-#include "../arena.h"
-#include "infile.h"
-#include "ynode.h"
+#include "../base/arena.h"
+#include "../base/infile.h"
+#include "../load/ynode.h"
 
 typedef struct {
 	const char *text;

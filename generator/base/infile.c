@@ -7,7 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "../arena.h"
+#include "arena.h"
 
 const char *infile_kind(mode_t mode)
 {

@@ -4,9 +4,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../arena.h"
-#include "../names.h"
-#include "numfmt.h"
+#include "../base/arena.h"
+#include "../base/names.h"
+#include "../base/numfmt.h"
 
 /* One line being read: where it is and how far the reader got. */
 typedef struct {
