@@ -11,7 +11,7 @@
 #include "track.h"
 
 /* Contacts within this of the lowest are tied (SPEC 8.1). */
-#define TIE 1e-9
+#define TIE 1e-6
 
 /* Where the planted contact changes: at a frame (or a play's u), to `to`. */
 typedef struct {

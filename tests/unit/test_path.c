@@ -135,6 +135,24 @@ static void test_tie_rule(void **state)
 	model_free(m);
 }
 
+/* The tie is a micron (SPEC 8.1): 5e-7 apart ties, 2e-6 apart does not. */
+static void test_tie_is_a_micron(void **state)
+{
+	(void)state;
+	model *m = load_ok(FIX "follow_micron.yaml");
+	path_runs *near = path_runs_new(&m->characters[0]);
+	path_runs *far = path_runs_new(&m->characters[1]);
+	assert_non_null(near);
+	assert_non_null(far);
+	for (int f = 0; f <= 1; f++) {
+		assert_int_equal(path_planted(near, f), 0); /* a, first of the tied */
+		assert_int_equal(path_planted(far, f), 1);  /* b, lowest alone */
+	}
+	path_runs_free(near);
+	path_runs_free(far);
+	model_free(m);
+}
+
 /* Contact r's end in the character frame at frame f, from pose_chain. */
 static vec3 contact(const character *ch, double f, int r)
 {
@@ -150,7 +168,7 @@ static vec3 turn(double h, vec3 v)
 	return affine_apply(affine_rotate_y(h), v);
 }
 
-/* SPEC 8.1's p(f), given p(f - 1) (-1 at frame 0). */
+/* SPEC 8.1's p(f), given p(f - 1) (-1 at frame 0): contacts within a micron tie. */
 static int planted(const character *ch, double f, int before)
 {
 	int n = (int)ch->follow.count, low = 0;
@@ -158,10 +176,10 @@ static int planted(const character *ch, double f, int before)
 		if (contact(ch, f, r).y < contact(ch, f, low).y)
 			low = r;
 	double y = contact(ch, f, low).y;
-	if (before >= 0 && contact(ch, f, before).y - y <= 1e-9)
+	if (before >= 0 && contact(ch, f, before).y - y <= 1e-6)
 		return before;
 	for (int r = 0; r < n; r++)
-		if (contact(ch, f, r).y - y <= 1e-9)
+		if (contact(ch, f, r).y - y <= 1e-6)
 			return r;
 	return low;
 }
@@ -262,6 +280,7 @@ int main(void)
 		cmocka_unit_test(test_step_and_turn),
 		cmocka_unit_test(test_heading_change_while_planted),
 		cmocka_unit_test(test_tie_rule),
+		cmocka_unit_test(test_tie_is_a_micron),
 		cmocka_unit_test(test_random_access_matches_recurrence),
 		cmocka_unit_test(test_demo_matches_recurrence),
 		cmocka_unit_test(test_sub_frame),
