@@ -270,6 +270,28 @@ static void substitute_runs_its_own_script(void **state)
 	model_free(m);
 }
 
+/*
+ * A radius [0.2, 0.05] scales shape space by <0.2, |extent|, 0.05> (SPEC 4):
+ * with the extent along +y the shape's x and z stay the bone's, and heading
+ * 90 turns the bone's x to world -z and its z to world +x.
+ */
+static void radius_pair_scales_x_and_z(void **state)
+{
+	(void)state;
+	model *m = load_ok(FIX "plate.yaml", false);
+	pose *p = pose_new(m);
+	assert_non_null(p);
+	pose_frame(p, 0);
+	const affine *s = &p->shapes[0];
+	vec3 pivot = affine_apply(*s, vec3_make(0, 0, 0));
+	assert_vec_near(pivot, 1, 1, 2, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(1, 0, 0)), pivot), 0, 0, -0.2, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 1, 0)), pivot), 0, 0.5, 0, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 0, 1)), pivot), 0.05, 0, 0, TOL);
+	pose_free(p);
+	model_free(m);
+}
+
 static void substitute_false_keeps_the_bone(void **state)
 {
 	(void)state;
@@ -514,6 +536,7 @@ int main(void)
 		cmocka_unit_test(class_mismatch_names_the_bone),
 		cmocka_unit_test(substitute_joins_where_the_bone_stands),
 		cmocka_unit_test(substitute_runs_its_own_script),
+		cmocka_unit_test(radius_pair_scales_x_and_z),
 		cmocka_unit_test(substitute_false_keeps_the_bone),
 		cmocka_unit_test(substitute_false_ignores_the_substitute_script),
 		cmocka_unit_test(substitute_false_then_no_such_figure),
