@@ -143,7 +143,7 @@ install: all
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
-	install -m 644 docs/man/choreo.5 $(DESTDIR)$(MAN_DIR)/man5
+	install -m 644 docs/man/choreo.5 docs/man/choreo-stage.5 $(DESTDIR)$(MAN_DIR)/man5
 	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo
 	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo-render
 
