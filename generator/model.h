@@ -229,9 +229,16 @@ typedef struct {
 	follow_list follow;
 } character;
 
+/* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area
+ * light (area given), or a spotlight with an area. */
 typedef struct {
 	const char *name; /* may be NULL */
 	track location, color;
+	bool spot;                 /* some key gives point_at */
+	track point_at, radius, falloff, tightness; /* degrees for the angles */
+	bool area;                 /* some key gives area */
+	track area_size;           /* width in .x, height in .y, metres */
+	int samples[2];            /* the panel's lights along width and height */
 } light;
 
 typedef struct {

@@ -39,7 +39,15 @@ double pov_camera_change(const pov_camera *a, const pov_camera *b)
 
 double pov_light_change(const pov_light *a, const pov_light *b)
 {
-	return larger(distance(a->location, b->location), distance(a->color, b->color));
+	double most = larger(distance(a->location, b->location), distance(a->color, b->color));
+	most = larger(most, distance(a->point_at, b->point_at));
+	most = larger(most, fabs(a->radius - b->radius));
+	most = larger(most, fabs(a->falloff - b->falloff));
+	most = larger(most, fabs(a->tightness - b->tightness));
+	most = larger(most, fabs(a->width - b->width));
+	most = larger(most, fabs(a->height - b->height));
+	most = larger(most, fabs(a->samples[0] - b->samples[0]));
+	return larger(most, fabs(a->samples[1] - b->samples[1]));
 }
 
 static bool add(pov_changes *c, pov_change_kind kind, pov_subject subject,

@@ -59,7 +59,8 @@ static bool fail_expected(cursor *c, const char *what)
 }
 
 /* The literal `word` next (after spaces); a word must end there. */
-static bool expect(cursor *c, const char *word)
+/* Whether `word` comes next (a whole word when it ends in a word character). */
+static bool comes_next(cursor *c, const char *word)
 {
 	skip_spaces(c);
 	size_t n = strlen(word);
@@ -67,7 +68,13 @@ static bool expect(cursor *c, const char *word)
 	if (fits && is_word_char(word[n - 1]) && c->at + n < c->length &&
 	    is_word_char(c->text[c->at + n]))
 		fits = false;
-	if (!fits) {
+	return fits;
+}
+
+static bool expect(cursor *c, const char *word)
+{
+	size_t n = strlen(word);
+	if (!comes_next(c, word)) {
 		char what[64];
 		snprintf(what, sizeof(what), "'%s'", word);
 		return fail_expected(c, what);
@@ -195,13 +202,42 @@ static bool read_camera(cursor *c, pov_camera *cam)
 	return expect(c, "}") && expect_end(c);
 }
 
-/* light_source { <..> color rgb <..> } */
+/* spotlight radius R falloff F tightness T point_at <..> */
+static bool read_spotlight(cursor *c, pov_light *l)
+{
+	return expect(c, "spotlight") && expect(c, "radius") &&
+	       read_number(c, &l->radius) && expect(c, "falloff") &&
+	       read_number(c, &l->falloff) && expect(c, "tightness") &&
+	       read_number(c, &l->tightness) && expect(c, "point_at") &&
+	       read_vector(c, &l->point_at);
+}
+
+/* area_light <W, 0, 0>, <0, 0, H>, N, M adaptive 1 jitter */
+static bool read_area_light(cursor *c, pov_light *l)
+{
+	vec3 across, deep;
+	double adaptive;
+	if (!expect(c, "area_light") || !read_vector(c, &across) || !expect(c, ",") ||
+	    !read_vector(c, &deep) || !expect(c, ",") ||
+	    !read_number(c, &l->samples[0]) || !expect(c, ",") ||
+	    !read_number(c, &l->samples[1]) || !expect(c, "adaptive") ||
+	    !read_number(c, &adaptive) || !expect(c, "jitter"))
+		return false;
+	l->width = across.x;
+	l->height = deep.z;
+	return true;
+}
+
+/* light_source { <..> color rgb <..> [spotlight ..] [area_light ..] } */
 static bool read_light(cursor *c, pov_light *l)
 {
+	memset(l, 0, sizeof(*l));
 	return expect(c, "light_source") && expect(c, "{") &&
 	       read_vector(c, &l->location) && expect(c, "color") &&
-	       expect(c, "rgb") && read_vector(c, &l->color) && expect(c, "}") &&
-	       expect_end(c);
+	       expect(c, "rgb") && read_vector(c, &l->color) &&
+	       (!comes_next(c, "spotlight") || read_spotlight(c, l)) &&
+	       (!comes_next(c, "area_light") || read_area_light(c, l)) &&
+	       expect(c, "}") && expect_end(c);
 }
 
 /* Cuts a figure's instance number (`#2`, `#3` ...: a figure that stands in a

@@ -32,8 +32,13 @@ typedef struct {
 	double angle, width, height;
 } pov_camera;
 
+/* A light as written; a spotlight's and an area light's parts are 0 when
+ * the line has none. */
 typedef struct {
-	vec3 location, color;
+	vec3 location, color, point_at;
+	double radius, falloff, tightness; /* a spotlight's */
+	double width, height;              /* an area light's panel */
+	double samples[2];
 } pov_light;
 
 typedef struct {

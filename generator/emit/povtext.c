@@ -245,12 +245,43 @@ static void put_view(textbuf *b, const ortho_camera *v)
 	put(b, " color rgb <0.6, 0.6, 0.6> }\n");
 }
 
+/* SPEC 6: a spotlight's words, then an area light's, before the brace. */
+static void put_light(textbuf *b, const light *l, const light_pose *lp)
+{
+	put(b, "light_source { ");
+	put_vector(b, lp->location);
+	put(b, " color rgb ");
+	put_vector(b, lp->color);
+	if (l->spot) {
+		put(b, " spotlight radius ");
+		put_number(b, lp->radius);
+		put(b, " falloff ");
+		put_number(b, lp->falloff);
+		put(b, " tightness ");
+		put_number(b, lp->tightness);
+		put(b, " point_at ");
+		put_vector(b, lp->point_at);
+	}
+	if (l->area) {
+		put(b, " area_light <");
+		put_number(b, lp->width);
+		put(b, ", 0, 0>, <0, 0, ");
+		put_number(b, lp->height);
+		put(b, ">, ");
+		put_long(b, l->samples[0]);
+		put(b, ", ");
+		put_long(b, l->samples[1]);
+		put(b, " adaptive 1 jitter");
+	}
+	put(b, " }\n");
+}
+
 static bool put_camera_and_lights(textbuf *b, const pose *p,
 				  const check_style *style)
 {
 	const model *m = p->model;
 	const camera_pose *c = &p->camera;
-	if (!textbuf_reserve(b, 256 + 16 * NUMFMT_MAX + m->light_count * (64 + 6 * NUMFMT_MAX)))
+	if (!textbuf_reserve(b, 256 + 16 * NUMFMT_MAX + m->light_count * (160 + 12 * NUMFMT_MAX)))
 		return false;
 	if (style && style->view) {
 		put_view(b, style->view);
@@ -265,13 +296,8 @@ static bool put_camera_and_lights(textbuf *b, const pose *p,
 		put_vector(b, c->look_at);
 		put(b, " }\n");
 	}
-	for (size_t i = 0; i < m->light_count; i++) {
-		put(b, "light_source { ");
-		put_vector(b, p->lights[i].location);
-		put(b, " color rgb ");
-		put_vector(b, p->lights[i].color);
-		put(b, " }\n");
-	}
+	for (size_t i = 0; i < m->light_count; i++)
+		put_light(b, &m->lights[i], &p->lights[i]);
 	return true;
 }
 

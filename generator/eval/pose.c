@@ -1,6 +1,7 @@
 #include "pose.h"
 
 #include <assert.h>
+#include <math.h>
 #include <stdlib.h>
 
 #include "action.h"
@@ -209,13 +210,31 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 	return drawn;
 }
 
+/* Between keys that each keep radius <= falloff (checked at load), the two
+ * may cross where they are keyed apart: the cone's radius is then the
+ * falloff's. */
+static void pose_light(const light *l, double frame, light_pose *out)
+{
+	out->location = track_at(&l->location, frame);
+	out->color = track_at(&l->color, frame);
+	if (l->spot) {
+		out->point_at = track_at(&l->point_at, frame);
+		out->falloff = track_at(&l->falloff, frame).x;
+		out->radius = fmin(track_at(&l->radius, frame).x, out->falloff);
+		out->tightness = track_at(&l->tightness, frame).x;
+	}
+	if (l->area) {
+		vec3 size = track_at(&l->area_size, frame);
+		out->width = size.x;
+		out->height = size.y;
+	}
+}
+
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;
-	for (size_t i = 0; i < m->light_count; i++) {
-		p->lights[i].location = track_at(&m->lights[i].location, frame);
-		p->lights[i].color = track_at(&m->lights[i].color, frame);
-	}
+	for (size_t i = 0; i < m->light_count; i++)
+		pose_light(&m->lights[i], frame, &p->lights[i]);
 	size_t bones = 0, drawn = 0;
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];

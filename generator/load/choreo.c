@@ -242,13 +242,154 @@ static bool first_of_its_name(loader *l, strmap **seen, const char *name,
 	return true;
 }
 
+/* A light's fields (SPEC 2.4), in the order read_light stores them. */
+enum { L_LOCATION, L_COLOR, L_POINT_AT, L_RADIUS, L_FALLOFF, L_TIGHTNESS, L_AREA, L_FIELDS };
+
+/* The first key of a light that gives `field` (the light itself when static). */
+static const ynode *first_giving(const ynode *n, const char *field)
+{
+	const ynode *keys = ymap_get(n, "keys");
+	if (!keys)
+		return ymap_get(n, field);
+	for (size_t i = 0; i < keys->count; i++) {
+		const ynode *v = ymap_get(keys->items[i], field);
+		if (v)
+			return v;
+	}
+	return NULL;
+}
+
+/* The value node of the k-th key of a light that gives `field`. */
+static const ynode *key_value_node(const ynode *n, const char *field, size_t k)
+{
+	const ynode *keys = ymap_get(n, "keys");
+	if (!keys)
+		return ymap_get(n, field);
+	for (size_t i = 0; i < keys->count; i++) {
+		const ynode *v = ymap_get(keys->items[i], field);
+		if (v && k-- == 0)
+			return v;
+	}
+	return NULL;
+}
+
+/* A track's value at `frame` where its keys fix it exactly: one key, before
+ * the first, after the last, or at a key. Keys are walked from *at on, so a
+ * merge over two tracks stays linear. */
+static bool fixed_at(const track *t, double frame, size_t *at, double *out)
+{
+	while (*at + 1 < t->count && t->keys[*at + 1].frame <= frame)
+		(*at)++;
+	const track_key *k = &t->keys[*at];
+	bool fixed = t->count == 1 || k->frame == frame ||
+		     frame <= t->keys[0].frame || frame >= t->keys[t->count - 1].frame;
+	if (fixed)
+		*out = frame <= t->keys[0].frame ? t->keys[0].value.x : k->value.x;
+	return fixed;
+}
+
+/* radius <= falloff < 90 (SPEC 2.4) at every key of either where both are
+ * fixed; the message points at the radius or falloff key that breaks it. */
+static bool check_spot_angles(loader *l, const ynode *n, const light *li)
+{
+	const track *r = &li->radius, *f = &li->falloff;
+	for (size_t k = 0; k < f->count; k++)
+		if (f->keys[k].value.x >= 90) {
+			diag_error(l->d, ynode_pos(key_value_node(n, "falloff", k)),
+				   "falloff must be less than 90 degrees, not %g",
+				   f->keys[k].value.x);
+			return false;
+		}
+	size_t ri = 0, fi = 0, at_r = 0, at_f = 0;
+	while (ri < r->count || fi < f->count) {
+		bool radius_next = fi == f->count ||
+				   (ri < r->count && r->keys[ri].frame <= f->keys[fi].frame);
+		double frame = radius_next ? r->keys[ri].frame : f->keys[fi].frame;
+		double rv, fv;
+		if (fixed_at(r, frame, &at_r, &rv) && fixed_at(f, frame, &at_f, &fv) &&
+		    rv > fv) {
+			const char *field = radius_next ? "radius" : "falloff";
+			size_t k = radius_next ? ri : fi;
+			const ynode *at = key_value_node(n, field, k);
+			diag_error(l->d, ynode_pos(at ? at : n),
+				   "a spotlight's radius (%g) must not exceed its falloff (%g)",
+				   rv, fv);
+			return false;
+		}
+		if (radius_next)
+			ri++;
+		else
+			fi++;
+	}
+	return true;
+}
+
+/* samples: [N, M], whole numbers 2..16, beside the keys (never keyed). */
+static bool read_samples(loader *l, const ynode *n, int *out)
+{
+	if (n->kind != YNODE_SEQUENCE || n->count != 2) {
+		diag_error(l->d, ynode_pos(n),
+			   "samples must be a list of 2 whole numbers [N, M]");
+		return false;
+	}
+	for (int i = 0; i < 2; i++) {
+		long v;
+		if (!yread_count(n->items[i], "samples", 16, &v, l->d))
+			return false;
+		if (v < 2) {
+			diag_error(l->d, ynode_pos(n->items[i]),
+				   "samples must be at least 2, not %ld", v);
+			return false;
+		}
+		out[i] = (int)v;
+	}
+	return true;
+}
+
+/* The spotlight and area fields beside location and color: each needs what
+ * makes it mean something (point_at, area). */
+static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
+			     const bool *given, light *li)
+{
+	static const char *const spot_only[] = {"radius", "falloff", "tightness"};
+	li->spot = given[L_POINT_AT];
+	li->area = given[L_AREA];
+	for (int j = 0; j < 3 && !li->spot; j++)
+		if (given[L_RADIUS + j]) {
+			diag_error(l->d, ynode_pos(first_giving(n, spot_only[j])),
+				   "'%s' is a spotlight's: the light needs 'point_at'",
+				   spot_only[j]);
+			return false;
+		}
+	li->point_at = tracks[L_POINT_AT];
+	li->radius = tracks[L_RADIUS];
+	li->falloff = tracks[L_FALLOFF];
+	li->tightness = tracks[L_TIGHTNESS];
+	li->area_size = tracks[L_AREA];
+	li->samples[0] = li->samples[1] = 5;
+	const ynode *samples = ymap_get(n, "samples");
+	if (samples && !li->area) {
+		diag_error(l->d, ynode_pos(samples),
+			   "'samples' is an area light's: the light needs 'area'");
+		return false;
+	}
+	if (samples && !read_samples(l, samples, li->samples))
+		return false;
+	return !li->spot || check_spot_angles(l, n, li);
+}
+
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
-	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, false},
-		{"color", 3, false, {1, 1, 1}, 0, 1000, false},
+	static const field_spec fields[L_FIELDS] = {
+		[L_LOCATION] = {"location", 3, true, {0, 0, 0}, -1e9, 1e9, false},
+		[L_COLOR] = {"color", 3, false, {1, 1, 1}, 0, 1000, false},
+		[L_POINT_AT] = {"point_at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
+		[L_RADIUS] = {"radius", 1, false, {30, 0, 0}, 0, 90, false},
+		[L_FALLOFF] = {"falloff", 1, false, {45, 0, 0}, 0, 90, false},
+		[L_TIGHTNESS] = {"tightness", 1, false, {0, 0, 0}, 0, 100, false},
+		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, 1e9, false},
 	};
-	static const char *const other[] = {"name", NULL};
+	static const char *const other[] = {"name", "samples", NULL};
 	if (!yread_sequence(list, "lights", l->d))
 		return false;
 	light *lights = arena_array(l->out, list->count + 1, sizeof(*lights));
@@ -257,8 +398,9 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 		return loader_out_of_memory(l);
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *n = list->items[i];
-		track tracks[2];
-		if (!read_tracks(l, n, "a light", fields, 2, other, tracks, NULL))
+		track tracks[L_FIELDS];
+		bool given[L_FIELDS];
+		if (!read_tracks(l, n, "a light", fields, L_FIELDS, other, tracks, given))
 			return false;
 		const ynode *name = ymap_get(n, "name");
 		if (name && !yread_name(name, "light name", &lights[i].name, l->d))
@@ -273,8 +415,10 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 				   lights[i].name);
 			return false;
 		}
-		lights[i].location = tracks[0];
-		lights[i].color = tracks[1];
+		lights[i].location = tracks[L_LOCATION];
+		lights[i].color = tracks[L_COLOR];
+		if (!read_light_kinds(l, n, tracks, given, &lights[i]))
+			return false;
 	}
 	m->lights = lights;
 	m->light_count = list->count;
@@ -352,8 +496,11 @@ static long natural_frames(const model *m)
 	last = max_d(last, track_last_frame(&m->camera.sky));
 	last = max_d(last, track_last_frame(&m->camera.fov));
 	for (size_t i = 0; i < m->light_count; i++) {
-		last = max_d(last, track_last_frame(&m->lights[i].location));
-		last = max_d(last, track_last_frame(&m->lights[i].color));
+		const light *li = &m->lights[i];
+		const track *t[] = {&li->location, &li->color, &li->point_at, &li->radius,
+				    &li->falloff, &li->tightness, &li->area_size};
+		for (size_t j = 0; j < sizeof(t) / sizeof(*t); j++)
+			last = max_d(last, track_last_frame(t[j]));
 	}
 	double frames = last + 1;
 	for (size_t i = 0; i < m->character_count; i++) {

@@ -5,9 +5,30 @@
 
 #include "easing.h"
 
+/* A pair [a, b] of positive numbers, into .x and .y. */
+static bool read_pair(loader *l, const ynode *n, const field_spec *f,
+		      vec3 *out)
+{
+	if (n->kind != YNODE_SEQUENCE) {
+		diag_error(l->d, ynode_pos(n), "%s must be a list of 2 numbers, not %s",
+			   f->name, ynode_kind_name(n));
+		return false;
+	}
+	if (n->count != 2) {
+		diag_error(l->d, ynode_pos(n), "%s must be a list of 2 numbers, not %zu",
+			   f->name, n->count);
+		return false;
+	}
+	out->z = 0;
+	return yread_positive(n->items[0], f->name, &out->x, l->d) &&
+	       yread_positive(n->items[1], f->name, &out->y, l->d);
+}
+
 static bool read_value(loader *l, const ynode *n, const field_spec *f,
 		       vec3 *out)
 {
+	if (f->dims == 2)
+		return read_pair(l, n, f, out);
 	if (f->dims == 1) {
 		out->y = out->z = 0;
 		return yread_number_in(n, f->name, f->lo, f->hi, &out->x, l->d);

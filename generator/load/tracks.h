@@ -13,7 +13,7 @@
 
 typedef struct {
 	const char *name;
-	int dims;      /* 1 (stored in .x) or 3 */
+	int dims;      /* 1 (stored in .x), 2 (.x, .y: positive) or 3 */
 	bool required; /* some key must give it */
 	vec3 fallback; /* when no key gives it */
 	double lo, hi; /* every component's range */
