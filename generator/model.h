@@ -265,6 +265,8 @@ typedef struct {
 	long frames;
 	int width, height;
 	vec3 background;
+	int blur_samples;    /* motion blur's samples a frame (SPEC 15); 0: none */
+	double blur_shutter; /* the open shutter, a fraction of a frame */
 	const include_file *includes; /* choreo_shapes.inc first */
 	size_t include_count;
 	camera camera;

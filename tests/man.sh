@@ -33,6 +33,7 @@ subaction|A SubAction
 rotation|A rotation
 choreography|CHOREOGRAPHY FILES
 image|image
+motion_blur|motion_blur
 camera|The camera|Animated values
 camera_key|The camera|A key
 target|A tracking target

@@ -16,7 +16,8 @@
 
 static const char *const top_keys[] = {
 	"choreography", "library", "fps",    "frames",	   "image",
-	"background",	"include", "camera", "lights", "characters", NULL};
+	"background",	"include", "camera", "lights", "characters", "motion_blur",
+	NULL};
 
 /* The folder part of a path ("." for a bare file name), in the arena. */
 static char *folder_of(arena *a, const char *path)
@@ -64,6 +65,35 @@ static bool add_library_folders(loader *l, const ynode *list, const char *beside
 	return true;
 }
 
+/* motion_blur: {samples: N, shutter: S} (SPEC 15); shutter defaults to 0.5,
+ * film's half-open shutter. */
+static bool read_motion_blur(loader *l, const ynode *n, model *m)
+{
+	static const char *const keys[] = {"samples", "shutter", NULL};
+	if (!ymap_check(n, "motion_blur", keys, l->d))
+		return false;
+	const ynode *samples = ymap_require(n, "samples", "motion_blur", l->d);
+	const ynode *shutter = ymap_get(n, "shutter");
+	long count;
+	if (!samples || !yread_count(samples, "samples", 64, &count, l->d))
+		return false;
+	if (count < 2) {
+		diag_error(l->d, ynode_pos(samples),
+			   "motion blur needs at least 2 samples, not %ld", count);
+		return false;
+	}
+	m->blur_samples = (int)count;
+	m->blur_shutter = 0.5;
+	if (shutter && !yread_number_in(shutter, "shutter", 0, 1, &m->blur_shutter, l->d))
+		return false;
+	if (m->blur_shutter == 0) {
+		diag_error(l->d, ynode_pos(shutter),
+			   "the shutter must be open: more than 0, at most 1");
+		return false;
+	}
+	return true;
+}
+
 static bool read_settings(loader *l, const ynode *root, model *m)
 {
 	static const char *const image_keys[] = {"width", "height", NULL};
@@ -99,7 +129,8 @@ static bool read_settings(loader *l, const ynode *root, model *m)
 				   l->d))
 			return false;
 	}
-	return true;
+	const ynode *blur = ymap_get(root, "motion_blur");
+	return !blur || read_motion_blur(l, blur, m);
 }
 
 static bool read_includes(loader *l, const ynode *root, const char *beside,
@@ -536,9 +567,11 @@ static bool read_frames(loader *l, const ynode *root, model *m)
 }
 
 /* The frame that file `name` would be (BASE_0037.pov, with as many digits as
- * the frames' names have), or -1. */
-static long frame_named(const model *m, const char *name)
+ * the frames' names have; with motion blur also a sample BASE_0037_s3.pov,
+ * *sample then 3, else -1), or -1. */
+static long frame_named(const model *m, const char *name, long *sample)
 {
+	*sample = -1;
 	size_t base = strlen(m->basename);
 	if (strncmp(name, m->basename, base) != 0 || name[base] != '_')
 		return -1;
@@ -547,7 +580,17 @@ static long frame_named(const model *m, const char *name)
 	size_t wanted = 4;
 	for (long last = m->frames - 1; last >= 10000; last /= 10)
 		wanted++;
-	if (count != wanted || strcmp(digits + count, ".pov") != 0)
+	const char *rest = digits + count;
+	if (m->blur_samples && rest[0] == '_' && rest[1] == 's') {
+		size_t sample_digits = strspn(rest + 2, "0123456789");
+		bool plain = sample_digits == 1 || (sample_digits > 1 && rest[2] != '0');
+		long j = plain ? strtol(rest + 2, NULL, 10) : m->blur_samples;
+		if (j < m->blur_samples) {
+			*sample = j;
+			rest += 2 + sample_digits;
+		}
+	}
+	if (count != wanted || strcmp(rest, ".pov") != 0)
 		return -1;
 	long frame = strtol(digits, NULL, 10);
 	return frame < m->frames ? frame : -1;
@@ -569,7 +612,14 @@ static bool check_include_names(loader *l, const ynode *root, const model *m)
 				   name);
 			return false;
 		}
-		long frame = frame_named(m, name);
+		long sample, frame = frame_named(m, name, &sample);
+		if (frame >= 0 && sample >= 0) {
+			diag_error(l->d, ynode_pos(list->items[i - 1]),
+				   "include file '%s' has the name of sample %ld of frame %ld "
+				   "of this choreography, which is written beside it; rename it",
+				   m->includes[i].name, sample, frame);
+			return false;
+		}
 		if (frame >= 0) {
 			diag_error(l->d, ynode_pos(list->items[i - 1]),
 				   "include file '%s' has the name of frame %ld of this "

@@ -3,6 +3,9 @@ choreography: probe
 image:
   width: 64
   #@image
+motion_blur:
+  samples: 2
+  #@motion_blur
 camera:
   keys:
     - frame: 0

@@ -1,0 +1,1 @@
+// a stray include
