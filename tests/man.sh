@@ -200,6 +200,18 @@ roll/signs/rarm y z - positive roll swings an arm held out to the right backward
 heading/signs/nose y x + a positive heading turns the figure's front toward +x
 EOF
 
+# The fuzzer's dictionary knows every documented key, so that make fuzz
+# reaches the mappings a new key opens.
+dictionary=$root/tests/fuzz/choreo.dict
+while read -r entry; do
+	key=${entry#*|}
+	if grep -qxF "\"$key\"" "$dictionary"; then
+		passed=$((passed + 1))
+	else
+		fail "the key '$key' is not in ${dictionary#"$root"/}"
+	fi
+done < <(sed 's/^[^|]*|//' <<<"$documented" | sort -u)
+
 # groff's own warnings (-ww), where groff is installed.
 if command -v groff >/dev/null 2>&1; then
 	for page in "$root"/docs/man/*.[1-9]; do
