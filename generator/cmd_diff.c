@@ -2,7 +2,6 @@
 
 #include <dirent.h>
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -31,19 +30,26 @@ static const char diff_usage[] =
 	"  -h, --help            this text\n"
 	"Exit status: 0 nothing moved, 1 something did, 2 trouble.\n";
 
-#define diff_usage_error(...) \
-	cli_usage_error("choreo diff", "choreo diff", DIFF_TROUBLE, __VA_ARGS__)
+static const struct option long_options[] = {
+	{"tolerance", required_argument, NULL, 't'},
+	{"help", no_argument, NULL, 'h'},
+	{NULL, 0, NULL, 0},
+};
+
+/* A command-line mistake is status 2, DIFF_TROUBLE, as in cli. */
+static const cli_command command = {
+	.who = "choreo diff",
+	.command = "choreo diff",
+	.help = diff_usage,
+	.shorts = "h",
+	.longs = long_options,
+	.output_status = DIFF_TROUBLE,
+};
 
 static int trouble(const char *what, const char *path)
 {
 	cli_error("choreo diff", "%s '%s'%s%s", what, path, errno ? ": " : "",
 		  errno ? strerror(errno) : "");
-	return DIFF_TROUBLE;
-}
-
-static int out_of_memory(void)
-{
-	cli_error("choreo diff", "out of memory");
 	return DIFF_TROUBLE;
 }
 
@@ -81,7 +87,7 @@ static char *read_scene_file(const char *path, size_t *length)
 	bool failed = text && ferror(f);
 	fclose(f);
 	if (!text) {
-		out_of_memory();
+		cli_out_of_memory(&command);
 	} else if (failed) {
 		free(text);
 		text = NULL;
@@ -106,7 +112,7 @@ static pov_scene *read_scene(const char *path, int *status)
 		if (d)
 			diag_print(d, stderr);
 		else
-			out_of_memory();
+			cli_out_of_memory(&command);
 		*status = DIFF_TROUBLE;
 	}
 	diag_free(d);
@@ -157,7 +163,7 @@ static int diff_frame(const char *frame, const char *path_a, const char *path_b,
 		if (pov_compare(a, b, t->tolerance, &changes))
 			print_changes(frame, a, b, &changes, t);
 		else
-			status = out_of_memory();
+			status = cli_out_of_memory(&command);
 	}
 	pov_changes_free(&changes);
 	pov_scene_free(a);
@@ -224,7 +230,7 @@ static int list_frames(const char *folder, name_list *l)
 	struct dirent *e;
 	while (status == 0 && (errno = 0, e = readdir(dir)) != NULL)
 		if (is_frame_name(e->d_name) && !names_add(l, e->d_name))
-			status = out_of_memory();
+			status = cli_out_of_memory(&command);
 	if (status == 0 && errno)
 		status = trouble("cannot read folder", folder);
 	closedir(dir);
@@ -246,7 +252,7 @@ static int diff_named_frame(const char *folder_a, const char *folder_b,
 			    const char *name, tally *t)
 {
 	char *a = join(folder_a, name), *b = join(folder_b, name);
-	int status = a && b ? diff_frame(name, a, b, t) : out_of_memory();
+	int status = a && b ? diff_frame(name, a, b, t) : cli_out_of_memory(&command);
 	free(a);
 	free(b);
 	return status;
@@ -284,48 +290,23 @@ static int diff_folders(const char *folder_a, const char *folder_b, tally *t)
 	return status;
 }
 
-static const char *base_name(const char *path)
+static int on_option(void *ctx, int option, const char *value)
 {
-	const char *slash = strrchr(path, '/');
-	return slash ? slash + 1 : path;
-}
-
-static bool parse_tolerance(const char *text, double *out)
-{
-	char *end;
-	errno = 0;
-	double v = strtod(text, &end);
-	if (end == text || *end || errno || !isfinite(v) || v < 0)
-		return false;
-	*out = v;
-	return true;
+	double *tolerance = ctx;
+	if (option == 't' && !cli_number(value, 0, HUGE_VAL, tolerance))
+		return cli_usage_error(&command, "bad tolerance '%s': a number, 0 or more",
+				       value);
+	return 0;
 }
 
 static int parse_diff_options(int argc, char **argv, double *tolerance)
 {
-	static const struct option longs[] = {
-		{"tolerance", required_argument, NULL, 't'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0},
-	};
-	opterr = 0;
-	int c;
-	while ((c = getopt_long(argc, argv, ":h", longs, NULL)) != -1) {
-		switch (c) {
-		case 't':
-			if (!parse_tolerance(optarg, tolerance))
-				return diff_usage_error("bad tolerance '%s': a number, 0 "
-							"or more", optarg);
-			break;
-		case 'h': fputs(diff_usage, stdout); return -1;
-		case ':': return diff_usage_error("option '%s' needs a value",
-						  argv[optind - 1]);
-		default: return diff_usage_error("unknown option '%s'", argv[optind - 1]);
-		}
-	}
+	int status = cli_parse(&command, argc, argv, on_option, tolerance);
+	if (status)
+		return status;
 	if (argc - optind != 2)
-		return diff_usage_error("two scenes to compare, A and B, not %s",
-					argc - optind < 2 ? "fewer" : "more");
+		return cli_usage_error(&command, "two scenes to compare, A and B, not %s",
+				       argc - optind < 2 ? "fewer" : "more");
 	return 0;
 }
 
@@ -337,24 +318,18 @@ static void print_summary(const tally *t)
 	       t->only_one, t->frames_only_one);
 }
 
-static bool is_folder(const char *path)
-{
-	struct stat st;
-	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
 int diff_command(int argc, char **argv)
 {
-	tally t = {1e-6, 0, 0, 0, 0, 0, 0};
+	tally t = {.tolerance = 1e-6};
 	int status = parse_diff_options(argc, argv, &t.tolerance);
 	if (status)
-		return status < 0 ? 0 : status;
+		return status == CLI_DONE ? DIFF_SAME : status;
 	const char *a = argv[optind], *b = argv[optind + 1];
-	bool folder_a = is_folder(a), folder_b = is_folder(b);
+	bool folder_a = cli_is_folder(a), folder_b = cli_is_folder(b);
 	if (folder_a != folder_b)
-		return diff_usage_error("'%s' and the other are not both folders or "
-					"both files", folder_a ? a : b);
-	status = folder_a ? diff_folders(a, b, &t) : diff_frame(base_name(a), a, b, &t);
+		return cli_usage_error(&command, "'%s' and the other are not both folders or "
+				       "both files", folder_a ? a : b);
+	status = folder_a ? diff_folders(a, b, &t) : diff_frame(cli_base_name(a), a, b, &t);
 	if (status)
 		return status;
 	print_summary(&t);

@@ -1,7 +1,6 @@
 #include "cmd_import.h"
 
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,81 +37,78 @@ typedef struct {
 	bool in_place, force, verbose;
 } import_options;
 
-#define usage_error(...) \
-	cli_usage_error("choreo", "choreo import", EXIT_USAGE, __VA_ARGS__)
+enum { OPT_NAME = 256, OPT_CLASS, OPT_SCALE, OPT_FPS, OPT_IN_PLACE, OPT_CONTACTS,
+       OPT_FORCE };
 
-/* A whole-string number in [lo, hi]. */
-static bool number_option(const char *text, double lo, double hi, double *out)
+static const struct option long_options[] = {
+	{"output", required_argument, NULL, 'o'},
+	{"name", required_argument, NULL, OPT_NAME},
+	{"class", required_argument, NULL, OPT_CLASS},
+	{"scale", required_argument, NULL, OPT_SCALE},
+	{"fps", required_argument, NULL, OPT_FPS},
+	{"in-place", no_argument, NULL, OPT_IN_PLACE},
+	{"contacts", required_argument, NULL, OPT_CONTACTS},
+	{"force", no_argument, NULL, OPT_FORCE},
+	{"verbose", no_argument, NULL, 'v'},
+	{"help", no_argument, NULL, 'h'},
+	{NULL, 0, NULL, 0},
+};
+
+static const cli_command command = {
+	.who = "choreo",
+	.command = "choreo import",
+	.help = usage_text,
+	.shorts = "o:vh",
+	.longs = long_options,
+	.output_status = EXIT_OUTPUT,
+};
+
+static int on_option(void *ctx, int option, const char *value)
 {
-	char *end;
-	errno = 0;
-	double v = strtod(text, &end);
-	if (end == text || *end || errno || !isfinite(v) || v < lo || v > hi)
-		return false;
-	*out = v;
-	return true;
+	import_options *o = ctx;
+	switch (option) {
+	case 'o': o->libdir = value; break;
+	case OPT_NAME:
+		if (!is_name(value))
+			return cli_usage_error(&command, "--name '%s' is not a name "
+					       "([A-Za-z_][A-Za-z0-9_-], at most 63)", value);
+		o->name = value;
+		break;
+	case OPT_CLASS:
+		if (!is_name(value))
+			return cli_usage_error(&command, "--class '%s' is not a name "
+					       "([A-Za-z_][A-Za-z0-9_-], at most 63)", value);
+		o->klass = value;
+		break;
+	case OPT_SCALE:
+		if (!cli_number(value, 1e-9, 1e9, &o->scale))
+			return cli_usage_error(&command, "--scale must be a positive number up "
+					       "to 1e9, not '%s'", value);
+		break;
+	case OPT_FPS:
+		if (!cli_number(value, 0.001, 10000, &o->fps))
+			return cli_usage_error(&command, "--fps must be a number from 0.001 to "
+					       "10000, not '%s'", value);
+		break;
+	case OPT_IN_PLACE: o->in_place = true; break;
+	case OPT_CONTACTS: o->contacts = value; break;
+	case OPT_FORCE: o->force = true; break;
+	case 'v': o->verbose = true; break;
+	}
+	return 0;
 }
 
 static int parse_options(int argc, char **argv, import_options *o)
 {
-	enum { OPT_NAME = 256, OPT_CLASS, OPT_SCALE, OPT_FPS, OPT_IN_PLACE,
-	       OPT_CONTACTS, OPT_FORCE };
-	static const struct option longs[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"name", required_argument, NULL, OPT_NAME},
-		{"class", required_argument, NULL, OPT_CLASS},
-		{"scale", required_argument, NULL, OPT_SCALE},
-		{"fps", required_argument, NULL, OPT_FPS},
-		{"in-place", no_argument, NULL, OPT_IN_PLACE},
-		{"contacts", required_argument, NULL, OPT_CONTACTS},
-		{"force", no_argument, NULL, OPT_FORCE},
-		{"verbose", no_argument, NULL, 'v'},
-		{"help", no_argument, NULL, 'h'},
-		{NULL, 0, NULL, 0},
-	};
-	opterr = 0;
-	optind = 1;
-	int c;
-	while ((c = getopt_long(argc, argv, ":o:vh", longs, NULL)) != -1) {
-		switch (c) {
-		case 'o': o->libdir = optarg; break;
-		case OPT_NAME:
-			if (!is_name(optarg))
-				return usage_error("--name '%s' is not a name "
-						   "([A-Za-z_][A-Za-z0-9_-], at most 63)", optarg);
-			o->name = optarg;
-			break;
-		case OPT_CLASS:
-			if (!is_name(optarg))
-				return usage_error("--class '%s' is not a name "
-						   "([A-Za-z_][A-Za-z0-9_-], at most 63)", optarg);
-			o->klass = optarg;
-			break;
-		case OPT_SCALE:
-			if (!number_option(optarg, 1e-9, 1e9, &o->scale))
-				return usage_error("--scale must be a positive number up to 1e9, "
-						   "not '%s'", optarg);
-			break;
-		case OPT_FPS:
-			if (!number_option(optarg, 0.001, 10000, &o->fps))
-				return usage_error("--fps must be a number from 0.001 to 10000, "
-						   "not '%s'", optarg);
-			break;
-		case OPT_IN_PLACE: o->in_place = true; break;
-		case OPT_CONTACTS: o->contacts = optarg; break;
-		case OPT_FORCE: o->force = true; break;
-		case 'v': o->verbose = true; break;
-		case 'h': fputs(usage_text, stdout); return -1;
-		case ':': return usage_error("option '%s' needs a value", argv[optind - 1]);
-		default: return usage_error("unknown option '%s'", argv[optind - 1]);
-		}
-	}
+	int status = cli_parse(&command, argc, argv, on_option, o);
+	if (status)
+		return status;
 	if (o->contacts && !o->in_place)
-		return usage_error("--contacts '%s' needs --in-place", o->contacts);
+		return cli_usage_error(&command, "--contacts '%s' needs --in-place", o->contacts);
 	if (optind != argc - 1)
-		return optind == argc ? usage_error("no BVH file given")
-				      : usage_error("one BVH file at a time, not '%s'",
-						    argv[optind + 1]);
+		return optind == argc ? cli_usage_error(&command, "no BVH file given")
+				      : cli_usage_error(&command, "one BVH file at a time, not '%s'",
+							argv[optind + 1]);
 	o->file = argv[optind];
 	return 0;
 }
@@ -120,10 +116,8 @@ static int parse_options(int argc, char **argv, import_options *o)
 /* The file's base name without its extension, made a name. */
 static void default_name(const char *file, char out[IMPORT_NAME_MAX + 1])
 {
-	const char *slash = strrchr(file, '/');
-	const char *base = slash ? slash + 1 : file;
 	char stem[4096];
-	snprintf(stem, sizeof(stem), "%s", base);
+	snprintf(stem, sizeof(stem), "%s", cli_base_name(file));
 	char *dot = strrchr(stem, '.');
 	if (dot && dot != stem)
 		*dot = '\0';
@@ -146,8 +140,8 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 	    snprintf(names[0], sizeof(names[0]), "%.*s", (int)(comma - o->contacts),
 		     o->contacts) >= (int)sizeof(names[0]) ||
 	    snprintf(names[1], sizeof(names[1]), "%s", comma + 1) >= (int)sizeof(names[1]))
-		return usage_error("--contacts takes two bone names, A,B, not '%s'",
-				   o->contacts);
+		return cli_usage_error(&command, "--contacts takes two bone names, A,B, not '%s'",
+				       o->contacts);
 	for (int i = 0; i < 2; i++) {
 		out[i] = import_bone_named(p, names[i]);
 		if (out[i] < 0) {
@@ -157,7 +151,7 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 		}
 	}
 	if (out[0] == out[1])
-		return usage_error("--contacts names '%s' twice", names[0]);
+		return cli_usage_error(&command, "--contacts names '%s' twice", names[0]);
 	return 0;
 }
 
@@ -173,8 +167,7 @@ static int timing(const import_options *o, const bvh *take, import_settings *s,
 		diag_pos at = {o->file, take->frame_time_line, take->frame_time_column};
 		diag_error(d, at, "the take is more than %d frames long at %g fps", MAX_FRAMES,
 			   fps);
-		diag_print(d, stderr);
-		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
+		return cli_diagnostics(d);
 	}
 	s->fps = fps;
 	s->entry_frames = f < 1 ? 1 : (long)f;
@@ -225,7 +218,7 @@ static int write_library(const import_options *o, const import_settings *s,
 	for (int i = 0; i < 3; i++)
 		if (snprintf(folders[i], sizeof(folders[i]), "%s/%s", o->libdir,
 			     kinds[i]) >= (int)sizeof(folders[i]))
-			return usage_error("library folder '%s' is too long", o->libdir);
+			return cli_usage_error(&command, "library folder '%s' is too long", o->libdir);
 	snprintf(names[0], sizeof(names[0]), "%s.yaml", s->klass);
 	for (int i = 1; i < 4; i++)
 		snprintf(names[i], sizeof(names[i]), "%s.yaml", s->name);
@@ -241,10 +234,8 @@ static int write_library(const import_options *o, const import_settings *s,
 static int import_take(const import_options *o, const bvh *take, diag_list *d)
 {
 	import_plan *p = import_plan_make(o->file, take, o->scale, d);
-	if (!p) {
-		diag_print(d, stderr);
-		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
-	}
+	if (!p)
+		return cli_diagnostics(d);
 	char name[IMPORT_NAME_MAX + 1];
 	if (o->name)
 		snprintf(name, sizeof(name), "%s", o->name);
@@ -256,10 +247,8 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 		status = find_contacts(o, p, s.contacts);
 	import_texts t;
 	memset(&t, 0, sizeof(t));
-	if (status == 0 && !import_texts_make(p, &s, &t)) {
-		cli_error("choreo", "out of memory");
-		status = EXIT_OUTPUT;
-	}
+	if (status == 0 && !import_texts_make(p, &s, &t))
+		status = cli_out_of_memory(&command);
 	if (status == 0)
 		status = write_library(o, &s, &t);
 	import_texts_free(&t);
@@ -269,22 +258,15 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 
 int import_command(int argc, char **argv)
 {
-	import_options o = {NULL, ".", NULL, NULL, NULL, 1, 0, false, false, false};
+	import_options o = {.libdir = ".", .scale = 1};
 	int status = parse_options(argc, argv, &o);
 	if (status)
-		return status < 0 ? 0 : status;
+		return status == CLI_DONE ? 0 : status;
 	diag_list *d = diag_new();
-	if (!d) {
-		cli_error("choreo", "out of memory");
-		return EXIT_OUTPUT;
-	}
+	if (!d)
+		return cli_out_of_memory(&command);
 	bvh *take = bvh_read(o.file, o.scale, d);
-	if (!take) {
-		diag_print(d, stderr);
-		status = diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
-	} else {
-		status = import_take(&o, take, d);
-	}
+	status = take ? import_take(&o, take, d) : cli_diagnostics(d);
 	bvh_free(take);
 	diag_free(d);
 	return status;

@@ -1,6 +1,12 @@
 #include "cli.h"
 
+#include <assert.h>
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 
 void cli_verror(const char *who, const char *fmt, va_list ap)
 {
@@ -17,12 +23,79 @@ void cli_error(const char *who, const char *fmt, ...)
 	va_end(ap);
 }
 
-int cli_usage_error(const char *who, const char *command, int status, const char *fmt, ...)
+int cli_usage_error(const cli_command *c, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	cli_verror(who, fmt, ap);
+	cli_verror(c->who, fmt, ap);
 	va_end(ap);
-	fprintf(stderr, "try '%s --help'\n", command);
+	fprintf(stderr, "try '%s --help'\n", c->command);
+	return EXIT_USAGE;
+}
+
+int cli_out_of_memory(const cli_command *c)
+{
+	cli_error(c->who, "out of memory");
+	return c->output_status;
+}
+
+int cli_print(const cli_command *c, const char *text)
+{
+	if (fputs(text, stdout) == EOF || fflush(stdout) != 0 || ferror(stdout)) {
+		cli_error(c->who, "cannot write to 'standard output': %s", strerror(errno));
+		return c->output_status;
+	}
+	return CLI_DONE;
+}
+
+int cli_parse(const cli_command *c, int argc, char **argv,
+	      int (*on_option)(void *ctx, int option, const char *value), void *ctx)
+{
+	char shorts[64];
+	int n = snprintf(shorts, sizeof(shorts), ":%s", c->shorts);
+	assert(n > 0 && n < (int)sizeof(shorts)); /* a command's own table */
+	(void)n;
+	opterr = 0;
+	optind = 1;
+	int option, status = 0;
+	while (status == 0 && (option = getopt_long(argc, argv, shorts, c->longs, NULL)) != -1) {
+		if (option == 'h')
+			status = cli_print(c, c->help);
+		else if (option == ':')
+			status = cli_usage_error(c, "option '%s' needs a value", argv[optind - 1]);
+		else if (option == '?')
+			status = cli_usage_error(c, "unknown option '%s'", argv[optind - 1]);
+		else
+			status = on_option(ctx, option, optarg);
+	}
 	return status;
+}
+
+int cli_diagnostics(const diag_list *d)
+{
+	diag_print(d, stderr);
+	return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
+}
+
+bool cli_is_folder(const char *path)
+{
+	struct stat st;
+	return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool cli_number(const char *text, double lo, double hi, double *out)
+{
+	char *end;
+	errno = 0;
+	double v = strtod(text, &end);
+	if (end == text || *end || errno || !isfinite(v) || v < lo || v > hi)
+		return false;
+	*out = v;
+	return true;
+}
+
+const char *cli_base_name(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	return slash ? slash + 1 : path;
 }
