@@ -11,7 +11,8 @@
 #   (b) include copies no wider than their source (0600, 0640, 0755, 0444)
 #   (c) the default output folder stays inside out/ (base names '.' and '..')
 #   (d) a base name whose frame names are too long: refused before any folder
-#   (e) --help and --version into a full disk or a closed standard output
+#   (e) --help and --version into a full disk or a closed standard output,
+#       also of choreo import (status 3) and choreo diff (its trouble, 2)
 #   (f) --stdout without -f on a one-frame choreography
 #   (g) one figure substituted for two bones: distinct `// bone` paths
 #   (h) C1 control characters in a message
@@ -215,6 +216,27 @@ for option in --help --version; do
 	(cd "$run" && "$choreo" $option >"$tmp/out" 2>"$tmp/err")
 	st=$?
 	[ $st = 0 ] && [ -s "$tmp/out" ] && [ ! -s "$tmp/err" ] || bad "$option itself fails ($st)"
+	end
+done
+for sub in "import 3 choreo" "diff 2 choreo diff"; do
+	set -- $sub
+	word=$1 want=$2
+	shift 2
+	who="$*"
+	begin "(e) choreo $word --help into a full disk and a closed standard output"
+	if [ -c /dev/full ]; then
+		(cd "$run" && "$choreo" $word --help >/dev/full 2>"$tmp/err")
+		st=$?
+		[ $st = $want ] || bad "exit status $st into /dev/full, expected $want"
+		[ "$(cat "$tmp/err")" = "$who: error: cannot write to 'standard output': No space left on device" ] ||
+			bad "standard error: $(cat "$tmp/err")"
+	fi
+	(cd "$run" && "$choreo" $word --help >&- 2>"$tmp/err")
+	st=$?
+	[ $st = $want ] || bad "exit status $st with standard output closed, expected $want"
+	(cd "$run" && "$choreo" $word --help >"$tmp/out" 2>"$tmp/err")
+	st=$?
+	[ $st = 0 ] && [ -s "$tmp/out" ] && [ ! -s "$tmp/err" ] || bad "$word --help itself fails ($st)"
 	end
 done
 
