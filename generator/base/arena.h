@@ -6,8 +6,10 @@
  * arena_free takes NULL.
  *
  * The test hook: arena_fail_after(n) makes the n-th allocation from now fail
- * (every arena_alloc and every xmalloc/xcalloc/xrealloc call counts), so tests can walk
- * every out-of-memory path; arena_fail_after(0) turns it off.
+ * (every arena_alloc and every xmalloc/xcalloc/xrealloc call counts);
+ * arena_fail_after(0) turns it off. tests/unit/test_oom.c walks it over every
+ * n of a small load, its pose and one frame's text. Memory taken with malloc
+ * itself is outside the hook, and so are the commands' own paths (cmd_*.c).
  */
 #ifndef CHOREO_ARENA_H
 #define CHOREO_ARENA_H

@@ -1,5 +1,7 @@
 /*
- * diag: positioned diagnostics, collected in order and printed by main.c only.
+ * diag: positioned diagnostics, collected in order. The floors below the
+ * commands only record them; the commands (cmd_*.c) print them, once the load
+ * or the read has failed (cli_diagnostics, or diag_print).
  *
  * A diag_list owns copies of every message and file name it is given; callers
  * keep ownership of what they pass. Positions are 1-based (libyaml's marks are
