@@ -21,6 +21,9 @@
 #       and one past each
 #   (k) a camera that passes through its look_at between keys: the frames
 #       before it, then status 1 naming the frame
+#   (l) names that begin with '-' after `--`: a choreography `-dash.yaml`
+#       written to `-o -out`, listed, compared by choreo diff, and a BVH
+#       file `-take.bvh` imported into `-o -lib`
 #
 # Messages are compared under LC_ALL=C.
 . "$(dirname "$0")/lib.sh"
@@ -345,6 +348,24 @@ expect 1 "choreo: error: frame 5: the camera cannot aim: its location is its loo
 	bad "frames written: $(ls "$tmp/through" | tr '\n' ' ') (expected 0 to 4)"
 ls -a "$tmp/through" | grep -q '^\.choreo-' && bad "a temporary file was left"
 expect 0 "" --check through.yaml # the keys themselves are sound
+end
+
+# ------------------------------------------------------------------ (l)
+begin "(l) names that begin with '-', after --"
+cp "$run/good.yaml" "$run/-dash.yaml"
+expect 0 "" -o -out -- -dash.yaml
+[ -f "$run/-out/-dash_0000.pov" ] && [ -f "$run/-out/-dash.ini" ] ||
+	bad "-out/ holds: $(ls -A -- "$run/-out" 2>&1 | tr '\n' ' ')"
+expect 0 "" --list -o -out -- -dash.yaml
+grep -qx 'folder -out' "$tmp/out" && grep -qx 'frame 0 -dash_0000.pov' "$tmp/out" ||
+	bad "--list: $(tr '\n' ' ' <"$tmp/out")"
+expect 0 "" diff -- -out/-dash_0000.pov -out/-dash_0000.pov
+expect 0 "" diff -- -out -out
+printf 'HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1 0\n\tCHANNELS 3 Xposition Yposition Zposition\n\tEnd Site\n\t{\n\t\tOFFSET 0 -1 0\n\t}\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0\n' >"$run/-take.bvh"
+expect 0 "" import --name take -o -lib -- -take.bvh
+expect 0 "" --check -- -lib/take.yaml
+expect 2 "choreo: error: unknown option '-d'
+try 'choreo --help'" -dash.yaml
 end
 
 echo "hostile: $passed passed, $failed failed"

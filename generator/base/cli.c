@@ -48,6 +48,19 @@ int cli_print(const cli_command *c, const char *text)
 	return CLI_DONE;
 }
 
+/* An unknown short option is named by its letter: inside a cluster
+ * (`-arm.yaml`, `-qx`) getopt has not moved on from the word, and the word
+ * before it may be another option or the program. An unknown long option, or
+ * a long one given a value it does not take, is its whole word. */
+static int unknown_option(const cli_command *c, char **argv)
+{
+	bool short_option = optopt > 0 && optopt < 256 &&
+			    (optopt == ':' || !strchr(c->shorts, optopt));
+	if (short_option)
+		return cli_usage_error(c, "unknown option '-%c'", optopt);
+	return cli_usage_error(c, "unknown option '%s'", argv[optind - 1]);
+}
+
 int cli_parse(const cli_command *c, int argc, char **argv,
 	      int (*on_option)(void *ctx, int option, const char *value), void *ctx)
 {
@@ -64,7 +77,7 @@ int cli_parse(const cli_command *c, int argc, char **argv,
 		else if (option == ':')
 			status = cli_usage_error(c, "option '%s' needs a value", argv[optind - 1]);
 		else if (option == '?')
-			status = cli_usage_error(c, "unknown option '%s'", argv[optind - 1]);
+			status = unknown_option(c, argv);
 		else
 			status = on_option(ctx, option, optarg);
 	}
