@@ -38,13 +38,8 @@ static const struct option long_options[] = {
 
 /* A command-line mistake is status 2, DIFF_TROUBLE, as in cli. */
 static const cli_command command = {
-	.who = "choreo diff",
-	.command = "choreo diff",
-	.help = diff_usage,
-	.shorts = "h",
-	.longs = long_options,
-	.output_status = DIFF_TROUBLE,
-};
+	.who = "choreo diff", .command = "choreo diff", .help = diff_usage,
+	.shorts = "h", .longs = long_options, .output_status = DIFF_TROUBLE};
 
 static int trouble(const char *what, const char *path)
 {

@@ -55,31 +55,26 @@ static const struct option long_options[] = {
 };
 
 static const cli_command command = {
-	.who = "choreo",
-	.command = "choreo import",
-	.help = usage_text,
-	.shorts = "o:vh",
-	.longs = long_options,
-	.output_status = EXIT_OUTPUT,
-};
+	.who = "choreo", .command = "choreo import", .help = usage_text,
+	.shorts = "o:vh", .longs = long_options, .output_status = EXIT_OUTPUT};
+
+/* --name and --class take a name as it is (SPEC 7), never one made from it. */
+static int name_option(const char *option, const char *value, const char **out)
+{
+	if (!is_name(value))
+		return cli_usage_error(&command, "%s '%s' is not a name "
+				       "([A-Za-z_][A-Za-z0-9_-], at most 63)", option, value);
+	*out = value;
+	return 0;
+}
 
 static int on_option(void *ctx, int option, const char *value)
 {
 	import_options *o = ctx;
 	switch (option) {
 	case 'o': o->libdir = value; break;
-	case OPT_NAME:
-		if (!is_name(value))
-			return cli_usage_error(&command, "--name '%s' is not a name "
-					       "([A-Za-z_][A-Za-z0-9_-], at most 63)", value);
-		o->name = value;
-		break;
-	case OPT_CLASS:
-		if (!is_name(value))
-			return cli_usage_error(&command, "--class '%s' is not a name "
-					       "([A-Za-z_][A-Za-z0-9_-], at most 63)", value);
-		o->klass = value;
-		break;
+	case OPT_NAME: return name_option("--name", value, &o->name);
+	case OPT_CLASS: return name_option("--class", value, &o->klass);
 	case OPT_SCALE:
 		if (!cli_number(value, 1e-9, 1e9, &o->scale))
 			return cli_usage_error(&command, "--scale must be a positive number up "

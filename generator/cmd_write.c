@@ -94,13 +94,8 @@ static const struct option long_options[] = {
 };
 
 static const cli_command command = {
-	.who = "choreo",
-	.command = "choreo",
-	.help = usage_text,
-	.shorts = "o:L:f:qvh",
-	.longs = long_options,
-	.output_status = EXIT_OUTPUT,
-};
+	.who = "choreo", .command = "choreo", .help = usage_text,
+	.shorts = "o:L:f:qvh", .longs = long_options, .output_status = EXIT_OUTPUT};
 
 static int add_library(options *o, const char *folder)
 {
