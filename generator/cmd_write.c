@@ -19,6 +19,7 @@
 #include "emit/runlist.h"
 #include "emit/staging.h"
 #include "eval/pose.h"
+#include "eval/shutter.h"
 #include "eval/view.h"
 #include "load/choreo.h"
 
@@ -43,6 +44,8 @@ typedef struct {
 	bool no_substitute, quiet, verbose;
 	bool stick, has_view, inline_includes;
 	view_side view;
+	int blur_samples; /* --motion-blur: load_options' */
+	double blur_shutter;
 } options;
 
 static const char usage_text[] =
@@ -61,6 +64,9 @@ static const char usage_text[] =
 	"                        animation file and frame (number and file name)\n"
 	"      --inline          write each frame with its include files in it\n"
 	"      --no-substitute   turn figure substitution off\n"
+	"      --motion-blur N[,S]  N samples a frame (2..64), shutter S (0..1,\n"
+	"                        default 0.5), in place of the file's motion_blur;\n"
+	"                        --motion-blur off: none\n"
 	"      --view VIEW       check rendering from front, back, left, right, top\n"
 	"                        or bottom: an orthographic camera framing every bone\n"
 	"                        over the whole choreography\n"
@@ -71,7 +77,7 @@ static const char usage_text[] =
 	"      --version         choreo's version\n";
 
 enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
-       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE };
+       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE, OPT_BLUR };
 
 static const struct option long_options[] = {
 	{"output", required_argument, NULL, 'o'},
@@ -86,6 +92,7 @@ static const struct option long_options[] = {
 	{"stick", no_argument, NULL, OPT_STICK},
 	{"list", no_argument, NULL, OPT_LIST},
 	{"inline", no_argument, NULL, OPT_INLINE},
+	{"motion-blur", required_argument, NULL, OPT_BLUR},
 	{"quiet", no_argument, NULL, 'q'},
 	{"verbose", no_argument, NULL, 'v'},
 	{"help", no_argument, NULL, 'h'},
@@ -104,6 +111,34 @@ static int add_library(options *o, const char *folder)
 	if (!cli_is_folder(folder))
 		return cli_usage_error(&command, "library folder '%s' does not exist", folder);
 	o->libraries[o->library_count++] = folder;
+	return 0;
+}
+
+/* --motion-blur SAMPLES[,SHUTTER] (SPEC 15's ranges), or off. */
+static int blur_option(options *o, const char *value)
+{
+	if (strcmp(value, "off") == 0) {
+		o->blur_samples = -1;
+		return 0;
+	}
+	char samples[32];
+	const char *comma = strchr(value, ',');
+	size_t n = comma ? (size_t)(comma - value) : strlen(value);
+	double count = 0, shutter = 0.5;
+	bool ok = n < sizeof(samples);
+	if (ok) {
+		memcpy(samples, value, n);
+		samples[n] = '\0';
+		ok = strspn(samples, "0123456789") == n && cli_number(samples, 2, 64, &count);
+	}
+	if (ok && comma)
+		ok = cli_number(comma + 1, 0, 1, &shutter) && shutter > 0;
+	if (!ok)
+		return cli_usage_error(&command, "bad motion blur '%s': write SAMPLES[,SHUTTER], "
+				       "2 to 64 samples and a shutter above 0, at most 1 "
+				       "(like 8,0.5), or off", value);
+	o->blur_samples = (int)count;
+	o->blur_shutter = shutter;
 	return 0;
 }
 
@@ -132,6 +167,7 @@ static int on_option(void *ctx, int option, const char *value)
 	case OPT_STICK: o->stick = true; break;
 	case OPT_LIST: o->mode = MODE_LIST; break;
 	case OPT_INLINE: o->inline_includes = true; break;
+	case OPT_BLUR: return blur_option(o, value);
 	case 'q': o->quiet = true; break;
 	case 'v': o->verbose = true; break;
 	case OPT_VERSION: return cli_print(&command, "choreo " CHOREO_VERSION "\n");
@@ -264,44 +300,55 @@ typedef struct {
 	progress progress;
 } run;
 
-/* The scene (or the --poses lines) of frame `frame` posed at `time`, into
- * r->text. The time is the frame itself, or for a sample of a frame between
- * frames (motion blur) a fractional one. */
-static int scene_text(run *r, long frame, double time)
+/* The scene (or the --poses lines) of frame `frame` into r->text: the frame
+ * itself (sample < 0), or under motion blur its sample `sample`, posed at
+ * the sample's fractional time. */
+static int scene_text(run *r, long frame, int sample)
 {
+	double time = sample < 0 ? (double)frame : shutter_sample_time(r->m, frame, sample);
 	pose_frame(r->pose, time);
 	bool ok = r->o->mode == MODE_POSES
 			  ? povtext_poses(r->writer, &r->text, r->pose, frame)
-			  : povtext_frame(r->writer, &r->text, r->pose, frame);
+		  : sample < 0 ? povtext_frame(r->writer, &r->text, r->pose, frame)
+			       : povtext_sample(r->writer, &r->text, r->pose, frame, sample, time);
 	const unwritable *bad = ok ? NULL : povtext_unwritable(r->writer);
 	if (bad) {
-		cli_error("choreo", "frame %ld: %s %s; nothing written from this frame on", frame,
-			  bad->what, bad->why);
+		char which[64] = "";
+		if (sample >= 0)
+			snprintf(which, sizeof(which), " (sample %d)", sample);
+		cli_error("choreo", "frame %ld%s: %s %s; nothing written from this frame on",
+			  frame, which, bad->what, bad->why);
 		return EXIT_INPUT;
 	}
 	return ok ? 0 : cli_out_of_memory(&command);
 }
 
-/* One scene file in the run's folder: frame `frame` posed at `time`, written
- * as `name` (a frame's NAME_0037.pov, or a sample's). */
-static int write_scene(run *r, long frame, double time, const char *name)
+/* One scene file in the run's folder, written as `name`: a frame's
+ * NAME_0037.pov (sample < 0), or a sample's NAME_0037_s3.pov. */
+static int write_scene(run *r, long frame, int sample, const char *name)
 {
-	int status = scene_text(r, frame, time);
+	int status = scene_text(r, frame, sample);
 	if (status == 0 && !output_write(r->folder, name, r->text.data, r->text.length))
 		status = write_error("frame", name);
 	return status;
 }
 
-/* A frame of the run: to standard output (--stdout, --poses) or its file. */
+/* A frame of the run: to standard output (--stdout, --poses: the frame
+ * alone, never its samples) or its file, then under motion blur the files of
+ * its samples (SPEC 15). */
 static int write_frame(run *r, long frame)
 {
 	if (r->o->mode != MODE_WRITE) {
-		int status = scene_text(r, frame, (double)frame);
+		int status = scene_text(r, frame, -1);
 		return status ? status : emit_stdout(&r->text);
 	}
 	char name[512];
 	frame_file_name(name, sizeof(name), r->m->basename, frame, r->digits);
-	int status = write_scene(r, frame, (double)frame, name);
+	int status = write_scene(r, frame, -1, name);
+	for (int j = 0; status == 0 && j < r->m->blur_samples; j++) {
+		sample_file_name(name, sizeof(name), r->m->basename, frame, r->digits, j);
+		status = write_scene(r, frame, j, name);
+	}
 	if (status)
 		return status;
 	r->written++;
@@ -363,9 +410,17 @@ static int check_output(const run *r)
 		return EXIT_USAGE;
 	}
 	size_t length = strlen(base) + 1 + (size_t)r->digits + 4;
+	if (r->m->blur_samples) /* _s63 */
+		length += r->m->blur_samples > 10 ? 4 : 3;
 	if ((long)length > name_max(r->folder)) {
-		cli_error("choreo", "cannot write frame '%s_%0*d.pov' in '%s': %s", base,
-			  r->digits, 0, r->folder, strerror(ENAMETOOLONG));
+		char name[512];
+		if (r->m->blur_samples)
+			sample_file_name(name, sizeof(name), base, 0, r->digits,
+					 r->m->blur_samples - 1);
+		else
+			frame_file_name(name, sizeof(name), base, 0, r->digits);
+		cli_error("choreo", "cannot write frame '%s' in '%s': %s", name, r->folder,
+			  strerror(ENAMETOOLONG));
 		return EXIT_OUTPUT;
 	}
 	return 0;
@@ -463,7 +518,10 @@ static int write_frames(const options *o, const model *m)
 	else
 		status = o->mode == MODE_WRITE ? write_folder(&r) : all_frames(&r);
 	progress_end(&r.progress);
-	if (status == 0 && o->verbose && o->mode == MODE_WRITE)
+	if (status == 0 && o->verbose && o->mode == MODE_WRITE && m->blur_samples)
+		fprintf(stderr, "choreo: wrote %ld frames and their %ld samples to %s\n",
+			r.written, r.written * m->blur_samples, r.folder);
+	else if (status == 0 && o->verbose && o->mode == MODE_WRITE)
 		fprintf(stderr, "choreo: wrote %ld frames to %s\n", r.written, r.folder);
 	textbuf_free(&r.text);
 	povtext_free(r.writer);
@@ -530,6 +588,8 @@ int write_command(int argc, char **argv)
 		.library_count = o.library_count,
 		.shapes_folder = shapes_folder(shapes, sizeof(shapes)),
 		.no_substitute = o.no_substitute,
+		.blur_samples = o.blur_samples,
+		.blur_shutter = o.blur_shutter,
 	};
 	diag_list *d = diag_new();
 	if (!d)

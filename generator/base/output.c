@@ -22,6 +22,12 @@ void frame_file_name(char *out, size_t n, const char *base, long frame,
 	snprintf(out, n, "%s_%0*ld.pov", base, digits, frame);
 }
 
+void sample_file_name(char *out, size_t n, const char *base, long frame,
+		      int digits, int sample)
+{
+	snprintf(out, n, "%s_%0*ld_s%d.pov", base, digits, frame, sample);
+}
+
 bool output_make_folder(const char *folder)
 {
 	char path[4096];

@@ -18,6 +18,10 @@ int frame_digits(long last_frame);
 /* "BASE_0037.pov" into out (size n). */
 void frame_file_name(char *out, size_t n, const char *base, long frame,
 		     int digits);
+/* "BASE_0037_s3.pov": sample 3 of frame 37 under motion blur (SPEC 15), the
+ * sample's number unpadded. */
+void sample_file_name(char *out, size_t n, const char *base, long frame,
+		      int digits, int sample);
 
 /* Creates the folder and its missing parents. */
 bool output_make_folder(const char *folder);

@@ -148,6 +148,25 @@ static void add_png_name(text *t, const char *base, long k, long final_frame)
 	add(t, ".png");
 }
 
+/* Under motion blur (SPEC 15): what POV-Ray's loop renders, and what not. */
+static void add_blur_said(text *t, const model *m, long first)
+{
+	char name[512];
+	int digits = frame_digits(m->frames - 1);
+	add(t, "; Motion blur: this renders each frame at its own time, without blur.\n"
+	       "; POV-Ray's animation loop cannot average images: the ");
+	add_long(t, m->blur_samples);
+	add(t, " samples of each\n; frame (");
+	sample_file_name(name, sizeof(name), m->basename, first, digits, 0);
+	add(t, name);
+	add(t, " .. ");
+	sample_file_name(name, sizeof(name), m->basename, first, digits, m->blur_samples - 1);
+	add(t, name);
+	add(t, " for frame ");
+	add_long(t, first);
+	add(t, ")\n; are averaged by choreo-render into the frame's PNG.\n");
+}
+
 bool animation_ini(textbuf *b, const model *m, const frame_set *s)
 {
 	text t = {b, true};
@@ -186,6 +205,8 @@ bool animation_ini(textbuf *b, const model *m, const frame_set *s)
 				: "\n; The frames written are not evenly spaced: POV-Ray's frame k is the\n"
 				  "; k-th of them, in the order of the list in the master scene.\n");
 	}
+	if (m->blur_samples)
+		add_blur_said(&t, m, s->first);
 	add(&t, "Input_File_Name=");
 	add(&t, base);
 	add(&t, ".pov\nOutput_File_Type=N\nWidth=");

@@ -160,7 +160,15 @@ bool info_json(textbuf *b, const model *m)
 	add_number(&j, m->width);
 	add(&j, ", \"height\": ");
 	add_number(&j, m->height);
-	add(&j, "},\n  \"includes\": [");
+	add(&j, "},\n");
+	if (m->blur_samples) {
+		add(&j, "  \"motion_blur\": {\"samples\": ");
+		add_number(&j, m->blur_samples);
+		add(&j, ", \"shutter\": ");
+		add_number(&j, m->blur_shutter);
+		add(&j, "},\n");
+	}
+	add(&j, "  \"includes\": [");
 	for (size_t i = 0; i < m->include_count; i++) {
 		add(&j, i ? ", " : "");
 		add_string(&j, m->includes[i].name);

@@ -189,11 +189,19 @@ static bool put_inlined(textbuf *b, const model *m, const include_file *f, int d
 	return true;
 }
 
-static bool put_header(textbuf *b, const pose *p, long frame,
+/* Which picture of its frame a scene is: the frame itself (sample < 0) or a
+ * sample of it under motion blur, posed at `time` (in frames). */
+typedef struct {
+	long frame;
+	int sample;
+	double time;
+} stamp;
+
+static bool put_header(textbuf *b, const pose *p, const stamp *at,
 		       const check_style *style, bool inline_includes)
 {
 	const model *m = p->model;
-	size_t room = 1024 + 4 * NUMFMT_MAX + strlen(m->name);
+	size_t room = 1024 + 6 * NUMFMT_MAX + strlen(m->name);
 	for (size_t i = 0; i < m->include_count; i++)
 		room += strlen(m->includes[i].name) + 16;
 	if (!textbuf_reserve(b, room))
@@ -201,9 +209,17 @@ static bool put_header(textbuf *b, const pose *p, long frame,
 	put(b, "// choreo " CHOREO_VERSION "\n// choreography ");
 	put(b, m->name);
 	put(b, "\n// frame ");
-	put_long(b, frame);
+	put_long(b, at->frame);
+	if (at->sample >= 0) {
+		put(b, "\n// sample ");
+		put_long(b, at->sample);
+		put(b, " of ");
+		put_long(b, m->blur_samples);
+		put(b, ", at frame ");
+		put_number(b, at->time);
+	}
 	put(b, "\n// time ");
-	put_number(b, (double)frame / m->fps);
+	put_number(b, at->time / m->fps);
 	put(b, "\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
 	for (size_t i = 0; i < m->include_count; i++) {
 		if (!wanted(&m->includes[i], style))
@@ -541,14 +557,14 @@ const unwritable *povtext_unwritable(const povtext *w)
 	return w->bad.what ? &w->bad : NULL;
 }
 
-bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
+static bool scene_text(povtext *w, textbuf *b, const pose *p, const stamp *at)
 {
 	const check_style *style = w->checking ? &w->style : NULL;
 	b->length = 0;
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, true))
 		return false;
-	if (!put_header(b, p, frame, style, w->inline_includes) ||
+	if (!put_header(b, p, at, style, w->inline_includes) ||
 	    !put_camera_and_lights(b, p, style))
 		return false;
 	for (size_t i = 0; i < w->model->drawn_count; i++) {
@@ -563,6 +579,19 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 		put_fixed(b, w, t->suffix, t->suffix_length);
 	}
 	return true;
+}
+
+bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
+{
+	stamp at = {frame, -1, (double)frame};
+	return scene_text(w, b, p, &at);
+}
+
+bool povtext_sample(povtext *w, textbuf *b, const pose *p, long frame, int sample,
+		    double time)
+{
+	stamp at = {frame, sample, time};
+	return scene_text(w, b, p, &at);
 }
 
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)

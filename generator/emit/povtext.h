@@ -60,6 +60,16 @@ vec3 povtext_stick_color(int figure_ordinal);
  * past POVTEXT_MAX_MAGNITUDE, or when the camera is degenerate: then
  * povtext_unwritable() says which, and the buffer holds nothing to write. */
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame);
+/* Sample `sample` of `frame` under motion blur (SPEC 15), posed in p at
+ * `time` (in frames, shutter_sample_time's): the frame's text but for its
+ * header, which says the sample, the fractional frame it is posed at, and
+ * the time in seconds of that frame:
+ *   // frame 37
+ *   // sample 0 of 5, at frame 36.75
+ *   // time 1.53125
+ * Fails as povtext_frame does. */
+bool povtext_sample(povtext *w, textbuf *b, const pose *p, long frame, int sample,
+		    double time);
 /* --poses: one line per drawn bone, `FRAME CHARACTER/FIGURE/BONE` and the 12
  * numbers of its matrix, in the scene text's order and number format. Fails
  * as povtext_frame does. */

@@ -72,8 +72,13 @@ bool runlist_text(textbuf *b, const model *m, const frame_set *s,
 		  line(b, "fps", number) &&
 		  line(b, "image", size);
 	snprintf(size, sizeof(size), "%ld", m->frames);
-	ok = ok && line(b, "frames", size) &&
-	     line(b, "folder", folder);
+	ok = ok && line(b, "frames", size);
+	if (ok && m->blur_samples) {
+		number[numfmt(number, m->blur_shutter)] = '\0';
+		snprintf(name, sizeof(name), "%d %s", m->blur_samples, number);
+		ok = line(b, "motion_blur", name);
+	}
+	ok = ok && line(b, "folder", folder);
 	for (size_t i = 0; ok && i < m->include_count; i++)
 		ok = line(b, "include", m->includes[i].name);
 	animation_ini_name(name, sizeof(name), m->basename);
@@ -94,6 +99,11 @@ bool runlist_text(textbuf *b, const model *m, const frame_set *s,
 		frame_file_name(name, sizeof(name), m->basename, f, digits);
 		snprintf(size, sizeof(size), "frame %ld", f);
 		ok = line(b, size, name);
+		for (int j = 0; ok && j < m->blur_samples; j++) {
+			sample_file_name(name, sizeof(name), m->basename, f, digits, j);
+			snprintf(size, sizeof(size), "sample %ld %d", f, j);
+			ok = line(b, size, name);
+		}
 	}
 	return ok;
 }

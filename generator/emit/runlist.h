@@ -9,10 +9,14 @@
  *   fps 24                 frames per second (numfmt's format)
  *   image 640 480          the image's width and height
  *   frames 96              the choreography's frames (not only those written)
+ *   motion_blur 5 0.5      with motion blur (SPEC 15) only: its samples a
+ *                          frame and its shutter (numfmt's format)
  *   folder out/walk        where the files go
  *   include NAME           each include file copied there
  *   animation NAME         NAME.ini and the master scene NAME.pov
  *   frame 37 NAME          each frame written, once, in increasing order
+ *   sample 37 0 NAME       with motion blur, after each frame line: each of
+ *                          its samples, 0 to N-1 (NAME_0037_s0.pov ...)
  * and for a check rendering (`check` not NULL):
  *   view front from -z, looking along +z    with --view: the way it looks
  *   stick 0.9 0.2 0.15 FIGURE               with --stick: each figure drawn

@@ -631,6 +631,18 @@ static bool check_include_names(loader *l, const ynode *root, const model *m)
 	return true;
 }
 
+/* --motion-blur over the file's motion_blur. */
+static void blur_option(const load_options *o, model *m)
+{
+	if (o->blur_samples < 0) {
+		m->blur_samples = 0;
+		m->blur_shutter = 0;
+	} else if (o->blur_samples > 0) {
+		m->blur_samples = o->blur_samples;
+		m->blur_shutter = o->blur_shutter;
+	}
+}
+
 static bool read_choreography(loader *l, const ynode *root, const char *beside,
 			      const load_options *o, model *m)
 {
@@ -648,7 +660,7 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	if (!(m->name = arena_strdup(l->out, name ? m->name : m->basename)))
 		return loader_out_of_memory(l);
 	return (!folders || add_library_folders(l, folders, beside)) &&
-	       read_settings(l, root, m) &&
+	       read_settings(l, root, m) && (blur_option(o, m), true) &&
 	       read_includes(l, root, beside, o->shapes_folder, m) &&
 	       read_camera(l, cam, &m->camera) &&
 	       (!lights || read_lights(l, lights, m)) &&

@@ -20,6 +20,11 @@ typedef struct {
 	size_t library_count;
 	const char *shapes_folder; /* choreo's own include files; may be NULL */
 	bool no_substitute;        /* --no-substitute */
+	/* --motion-blur: samples (2..64) and shutter (0, 1] in place of the
+	 * file's motion_blur; samples -1 turns motion blur off, 0 keeps the
+	 * file's. The caller checks the ranges. */
+	int blur_samples;
+	double blur_shutter;
 } load_options;
 
 model *choreo_load(const char *path, const load_options *options,
