@@ -10,11 +10,22 @@ choreo=${1:?usage: golden.sh [--update] CHOREO}
 make_tmp golden
 while read -r name args; do
 	case "$name" in ''|'#'*) continue ;; esac
+	# @FILE first: choreo writes into a folder of its own, and FILE of it is
+	# the output (a sample of a frame under motion blur, which no option
+	# prints).
+	file=""
+	case $args in @*) file=${args%% *} file=${file#@} args=${args#* } ;; esac
+	rm -rf "$tmp/folder"
 	# shellcheck disable=SC2086 # the arguments are words on purpose
-	if ! "$choreo" $args >"$tmp/out" 2>"$tmp/err"; then
+	if [ -n "$file" ]; then
+		"$choreo" -q -o "$tmp/folder" $args >"$tmp/out" 2>"$tmp/err" &&
+			cp "$tmp/folder/$file" "$tmp/out" 2>>"$tmp/err"
+	else
+		"$choreo" $args >"$tmp/out" 2>"$tmp/err"
+	fi || {
 		echo "golden: FAIL $name: choreo $args failed:"; cat "$tmp/err"
 		failed=$((failed + 1)); continue
-	fi
+	}
 	if [ $update = 1 ]; then
 		cp "$tmp/out" "golden/$name"; continue
 	fi

@@ -6,22 +6,38 @@ choreo=${1:?usage: povray.sh CHOREO}
 make_tmp povray
 fail() { echo "povray: FAIL $*"; failed=$((failed + 1)); }
 
-# POV-Ray's animation loop parses frame after frame in one process: a master
-# scene includes the frame file named by frame_number.
-parse_all() { # CHOREOGRAPHY
-	name=$(basename "$1" .yaml)
-	dir="$tmp/$name"
-	"$choreo" -q -o "$dir" "$1" || { fail "choreo could not write $1"; return; }
-	frames=$(ls "$dir" | grep -c "^${name}_[0-9]*\.pov$")
-	digits=$(ls "$dir" | grep "^${name}_[0-9]*\.pov$" | head -n 1 | sed "s/^${name}_\([0-9]*\)\.pov$/\1/" | tr -d '\n' | wc -c)
-	printf '#include concat("%s_", str(frame_number, -%d, 0), ".pov")\n' "$name" "$digits" >"$dir/all_frames.pov"
-	if (cd "$dir" && povray +Iall_frames.pov +W32 +H24 -D -F +KFI0 +KFF$((frames - 1)) +KI0 +KF$((frames - 1)) >povray.log 2>&1); then
+# POV-Ray's animation loop parses scene after scene in one process: a master
+# scene includes the K-th file of the run that choreo --list names, every
+# frame and, under motion blur, every sample of it.
+parse_all() { # CHOREOGRAPHY [CHOREO OPTIONS...]
+	yaml=$1
+	shift
+	name=$(basename "$yaml" .yaml)
+	dir="$tmp/$name$(printf '%s' "$*" | tr -c 'A-Za-z0-9' _)"
+	"$choreo" -q -o "$dir" "$@" "$yaml" || { fail "choreo could not write $yaml $*"; return; }
+	"$choreo" -o "$dir" --list "$@" "$yaml" | sed -n 's/^\(frame [0-9]*\|sample [0-9]* [0-9]*\) //p' >"$dir/files"
+	scenes=$(wc -l <"$dir/files")
+	samples=$("$choreo" -o "$dir" --list "$@" "$yaml" | grep -c '^sample ')
+	[ "$(ls "$dir" | grep -c "^${name}_[0-9]*\(_s[0-9]*\)\{0,1\}\.pov$")" = "$scenes" ] ||
+		{ fail "$yaml $*: --list does not name the $scenes scenes written"; return; }
+	{ printf '#declare files = array[%d] {\n' "$scenes"
+	  sed 's/.*/"&",/; $s/,$//' "$dir/files"
+	  printf '}\n#include files[frame_number]\n'; } >"$dir/all_frames.pov"
+	if (cd "$dir" && povray +Iall_frames.pov +W32 +H24 -D -F +KFI0 +KFF$((scenes - 1)) +KI0 +KF$((scenes - 1)) >povray.log 2>&1); then
 		passed=$((passed + 1))
 	else
-		fail "POV-Ray could not parse every frame of $1:"; tail -n 15 "$dir/povray.log"
+		fail "POV-Ray could not parse every frame of $yaml $*:"; tail -n 15 "$dir/povray.log"
 	fi
 }
 for c in choreos/*.yaml; do parse_all "$c"; done
+# Motion blur's samples: the render tests' choreography with its own
+# motion_blur, and a quarter of the demo's frames with three samples each.
+for blurred in tests/render/blur.yaml "choreos/walk.yaml --motion-blur 3,0.5 -f 0-95/4"; do
+	samples=0
+	# shellcheck disable=SC2086 # the choreography and its options, as words
+	parse_all $blurred
+	[ "$samples" -gt 0 ] || fail "$blurred: no samples parsed"
+done
 
 # A frame written to standard output renders with +L to the include folders.
 if "$choreo" --stdout -f 40 choreos/walk.yaml >"$tmp/piped.pov" &&
