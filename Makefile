@@ -52,10 +52,16 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
 .PHONY: all check check-unit check-golden check-bad test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
 
-all: $(BUILD)/choreo
+all: $(BUILD)/choreo $(BUILD)/choreo-mean
 
 $(BUILD)/choreo: $(MAIN_OBJ) $(BUILD)/libchoreo.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+# Motion blur's averaging of a frame's samples (choreo-render runs it): PNGs
+# through libpng.
+MEAN_OBJ := $(BUILD)/tools/mean/choreo-mean.o $(BUILD)/tools/mean/mean.o
+$(BUILD)/choreo-mean: $(MEAN_OBJ) $(BUILD)/libchoreo.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lpng -lz
 
 $(BUILD)/libchoreo.a: $(LIB_OBJ)
 	@rm -f $@
@@ -67,6 +73,9 @@ $(BUILD)/%.o: %.c
 
 # test_bvh runs `choreo import` itself: the binary beside it.
 $(BUILD)/tests/test_bvh: | $(BUILD)/choreo
+
+$(BUILD)/tests/test_mean: $(BUILD)/tests/unit/test_mean.o $(BUILD)/tools/mean/mean.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
@@ -140,6 +149,7 @@ install: all
 	install -m 755 $(BUILD)/choreo $(DESTDIR)$(PREFIX)/bin/choreo
 	install -m 755 tools/choreo-render $(DESTDIR)$(PREFIX)/bin/choreo-render
 	install -m 755 tools/choreo-render-job $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-job
+	install -m 755 $(BUILD)/choreo-mean $(DESTDIR)$(PREFIX)/lib/choreo/choreo-mean
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
