@@ -20,6 +20,7 @@
 #include "cmd_diff.h"
 #include "cmd_import.h"
 #include "emit/animation.h"
+#include "emit/batches.h"
 #include "emit/info.h"
 #include "emit/povtext.h"
 #include "emit/runlist.h"
@@ -37,11 +38,12 @@
 
 enum { MAX_LIBRARIES = 64 };
 
-typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST } mode;
+typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST, MODE_BATCHES } mode;
 
 typedef struct {
 	const char *choreography;
 	const char *output;
+	const char *batches; /* --batches FILE ("-": standard input) */
 	const char *libraries[MAX_LIBRARIES];
 	size_t library_count;
 	frame_list frames; /* count 0: every frame */
@@ -66,6 +68,8 @@ static const char usage_text[] =
 	"                        fps, image, frames, folder, then each include file,\n"
 	"                        animation file and frame (number and file name)\n"
 	"      --inline          write each frame with its include files in it\n"
+	"      --batches FILE    write only the master scene of each batch of FILE\n"
+	"                        (a frame list a line, as -f) and print `batch N NAME`\n"
 	"      --no-substitute   turn figure substitution off\n"
 	"      --view VIEW       check rendering from front, back, left, right, top\n"
 	"                        or bottom: an orthographic camera framing every bone\n"
@@ -117,7 +121,7 @@ static int print_and_leave(const char *text)
 static int parse_options(int argc, char **argv, options *o)
 {
 	enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
-	       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE };
+	       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE, OPT_BATCHES };
 	static const struct option longs[] = {
 		{"output", required_argument, NULL, 'o'},
 		{"library", required_argument, NULL, 'L'},
@@ -131,6 +135,7 @@ static int parse_options(int argc, char **argv, options *o)
 		{"stick", no_argument, NULL, OPT_STICK},
 		{"list", no_argument, NULL, OPT_LIST},
 		{"inline", no_argument, NULL, OPT_INLINE},
+		{"batches", required_argument, NULL, OPT_BATCHES},
 		{"quiet", no_argument, NULL, 'q'},
 		{"verbose", no_argument, NULL, 'v'},
 		{"help", no_argument, NULL, 'h'},
@@ -169,6 +174,7 @@ static int parse_options(int argc, char **argv, options *o)
 		case OPT_STICK: o->stick = true; break;
 		case OPT_LIST: o->mode = MODE_LIST; break;
 		case OPT_INLINE: o->inline_includes = true; break;
+		case OPT_BATCHES: o->mode = MODE_BATCHES; o->batches = optarg; break;
 		case 'q': o->quiet = true; break;
 		case 'v': o->verbose = true; break;
 		case 'h': return print_and_leave(usage_text);
@@ -495,6 +501,40 @@ static int print_list(const options *o, const model *m)
 	return status;
 }
 
+/* --batches: each batch's master scene into the folder, a line said for each. */
+static int write_batches(const options *o, const model *m)
+{
+	const char *path = strcmp(o->batches, "-") == 0 ? "standard input" : o->batches;
+	FILE *in = strcmp(o->batches, "-") == 0 ? stdin : fopen(o->batches, "r");
+	if (!in) {
+		error("cannot read '%s': %s", path, strerror(errno));
+		return EXIT_USAGE;
+	}
+	char *folder = o->output ? NULL : default_output(m);
+	const char *where = o->output ? o->output : folder;
+	textbuf said = {0};
+	batches_failure why = {0};
+	int status = 0;
+	batches_result r = !where ? BATCHES_OUT_OF_MEMORY
+			 : !output_make_folder(where) ? BATCHES_CANNOT_WRITE
+			 : batches_write(in, m, where, &said, &why);
+	if (r == BATCHES_DONE)
+		status = emit_stdout(&said);
+	else if (r == BATCHES_BAD_LINE)
+		status = usage_error("%s:%ld: bad batch '%s': %s", path, why.line, why.text, why.why);
+	else if (r == BATCHES_CANNOT_READ)
+		status = usage_error("cannot read '%s': %s", path, strerror(errno));
+	else if (r == BATCHES_CANNOT_WRITE)
+		status = write_error(why.name[0] ? "batch scene" : "folder", why.name[0] ? why.name : where);
+	else
+		status = out_of_memory();
+	if (in != stdin)
+		fclose(in);
+	textbuf_free(&said);
+	free(folder);
+	return status;
+}
+
 static int print_info(const model *m)
 {
 	textbuf b = {0};
@@ -535,6 +575,8 @@ int main(int argc, char **argv)
 			status = print_info(m);
 		else if (o.mode == MODE_LIST)
 			status = print_list(&o, m);
+		else if (o.mode == MODE_BATCHES)
+			status = write_batches(&o, m);
 		else if (o.mode != MODE_CHECK)
 			status = write_frames(&o, m);
 	}

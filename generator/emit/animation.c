@@ -203,6 +203,39 @@ bool animation_ini(textbuf *b, const model *m, const frame_set *s)
 	return t.ok;
 }
 
+/* The master scene's body: choreo_frame from POV-Ray's frame_number (itself,
+ * or with `indexed` or an uneven set the k-th frame of the set), then the
+ * frame file of that number, included. */
+static void add_master_body(text *t, const model *m, const frame_set *s, bool indexed)
+{
+	const char *base = m->basename;
+	add(t, "#version 3.7;\n");
+	if (s->even && !indexed) {
+		add(t, "#declare choreo_frame = frame_number;\n");
+	} else {
+		add(t, "#declare choreo_frames = array[");
+		add_long(t, s->count);
+		add(t, "] {");
+		long written = 0;
+		for (long f = s->first; f <= s->last; f++) {
+			if (!frame_set_has(s, f))
+				continue;
+			add(t, written % 16 ? ", " : written ? ",\n  " : "\n  ");
+			add_long(t, f);
+			written++;
+		}
+		add(t, "\n}\n#declare choreo_frame = choreo_frames[frame_number - 1];\n");
+	}
+	add(t, "#declare choreo_frame_file = concat(\"");
+	add_escaped(t, base);
+	add(t, "_\", str(choreo_frame, -");
+	add_long(t, frame_digits(m->frames - 1));
+	add(t, ", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
+		"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
+	add_frames_said(t, s);
+	add(t, "\")\n#end\n#include choreo_frame_file\n");
+}
+
 bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 {
 	text t = {b, true};
@@ -216,30 +249,37 @@ bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 	add(&t, m->name);
 	add(&t, "): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
 	add_frames_said(&t, s);
-	add(&t, ".\n#version 3.7;\n");
-	if (s->even) {
-		add(&t, "#declare choreo_frame = frame_number;\n");
-	} else {
-		add(&t, "#declare choreo_frames = array[");
-		add_long(&t, s->count);
-		add(&t, "] {");
-		long written = 0;
-		for (long f = s->first; f <= s->last; f++) {
-			if (!frame_set_has(s, f))
-				continue;
-			add(&t, written % 16 ? ", " : written ? ",\n  " : "\n  ");
-			add_long(&t, f);
-			written++;
-		}
-		add(&t, "\n}\n#declare choreo_frame = choreo_frames[frame_number - 1];\n");
-	}
-	add(&t, "#declare choreo_frame_file = concat(\"");
-	add_escaped(&t, base);
-	add(&t, "_\", str(choreo_frame, -");
-	add_long(&t, frame_digits(m->frames - 1));
-	add(&t, ", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
-		"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
+	add(&t, ".\n");
+	add_master_body(&t, m, s, false);
+	return t.ok;
+}
+
+void animation_batch_scene_name(char *out, size_t n, const char *base, long first, int digits)
+{
+	snprintf(out, n, "%s_%0*ld_batch.pov", base, digits, first);
+}
+
+bool animation_batch_scene(textbuf *b, const model *m, const frame_set *s)
+{
+	text t = {b, true};
+	b->length = 0;
+	char name[512];
+	animation_batch_scene_name(name, sizeof(name), m->basename, s->first,
+				   frame_digits(m->frames - 1));
+	add(&t, "// ");
+	add(&t, name);
+	add(&t, ": one POV-Ray run over a batch of frames (choreo " CHOREO_VERSION
+		", choreography ");
+	add(&t, m->name);
+	add(&t, "):\n// POV-Ray's frame k, 1 to ");
+	add_long(&t, s->count);
+	add(&t, ", is the k-th of ");
 	add_frames_said(&t, s);
-	add(&t, "\")\n#end\n#include choreo_frame_file\n");
+	add(&t, ": povray +I");
+	add(&t, name);
+	add(&t, " +KFI1 +KFF");
+	add_long(&t, s->count);
+	add(&t, "\n");
+	add_master_body(&t, m, s, true);
 	return t.ok;
 }
