@@ -140,6 +140,7 @@ install: all
 	install -m 755 $(BUILD)/choreo $(DESTDIR)$(PREFIX)/bin/choreo
 	install -m 755 tools/choreo-render $(DESTDIR)$(PREFIX)/bin/choreo-render
 	install -m 755 tools/choreo-render-job $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-job
+	install -m 644 tools/choreo-render-png.sh $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-png.sh
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1

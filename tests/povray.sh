@@ -6,16 +6,15 @@ choreo=${1:?usage: povray.sh CHOREO}
 make_tmp povray
 fail() { echo "povray: FAIL $*"; failed=$((failed + 1)); }
 
-# POV-Ray's animation loop parses frame after frame in one process: a master
-# scene includes the frame file named by frame_number.
+# POV-Ray's animation loop parses frame after frame in one process, through
+# the master scene choreo writes beside the frames (NAME.pov: frame_number
+# picks the frame file).
 parse_all() { # CHOREOGRAPHY
 	name=$(basename "$1" .yaml)
 	dir="$tmp/$name"
 	"$choreo" -q -o "$dir" "$1" || { fail "choreo could not write $1"; return; }
 	frames=$(ls "$dir" | grep -c "^${name}_[0-9]*\.pov$")
-	digits=$(ls "$dir" | grep "^${name}_[0-9]*\.pov$" | head -n 1 | sed "s/^${name}_\([0-9]*\)\.pov$/\1/" | tr -d '\n' | wc -c)
-	printf '#include concat("%s_", str(frame_number, -%d, 0), ".pov")\n' "$name" "$digits" >"$dir/all_frames.pov"
-	if (cd "$dir" && povray +Iall_frames.pov +W32 +H24 -D -F +KFI0 +KFF$((frames - 1)) +KI0 +KF$((frames - 1)) >povray.log 2>&1); then
+	if (cd "$dir" && povray +I"$name.pov" +W32 +H24 -D -F +KFI0 +KFF$((frames - 1)) +KI0 +KF$((frames - 1)) >povray.log 2>&1); then
 		passed=$((passed + 1))
 	else
 		fail "POV-Ray could not parse every frame of $1:"; tail -n 15 "$dir/povray.log"

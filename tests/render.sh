@@ -286,6 +286,105 @@ check "the retry starts at the frame after the one POV-Ray went past" \
 check "the crashed batch's first frame was rendered once ($(calls tiny_0000.pov) runs began with it)" \
 	test "$(calls tiny_0000.pov) $(calls tiny_0001.pov)" = "1 1"
 
+# ---- what choreo-render refuses, deletes and takes --------------------------
+
+# A copy of the tiny choreography under another name, its library found.
+tiny_as() { # FOLDER NAME.yaml
+	mkdir -p "$1" && cp "$root/tests/render/tiny_floor.inc" "$1/" &&
+		sed "s|^library: .*|library: [$root/choreos/library]|" "$tiny" >"$1/$2"
+}
+
+# Only what the run made is deleted: a user's hidden files beside the PNGs
+# and the scenes stay, and a choreography whose PNGs are hidden resumes.
+tiny_as "$tmp/hidden" .take.yaml
+mkdir -p "$tmp/hidden/out/png"
+echo mine >"$tmp/hidden/out/png/.notes" && : >"$tmp/hidden/out/png/.gitkeep" && echo mine >"$tmp/hidden/out/.backup.part1"
+"$render" -q -o "$tmp/hidden/out" "$tmp/hidden/.take.yaml" 2>"$tmp/hidden.log"
+check "a user's .notes, .gitkeep and .backup.part1 survive a render (status $?)" eval \
+	'[ -s "$tmp/hidden/out/png/.notes" ] && [ -e "$tmp/hidden/out/png/.gitkeep" ] && [ -s "$tmp/hidden/out/.backup.part1" ]'
+"$render" -o "$tmp/hidden/out" "$tmp/hidden/.take.yaml" >"$tmp/hidden2.log" 2>&1
+check "a choreography named .take.yaml is not rendered again" grep -q 'all 8 frames already rendered' "$tmp/hidden2.log"
+
+# A newline in a name is refused before anything is written.
+mkdir -p "$tmp/nl/film" && echo mine >"$tmp/nl/film/tiny_0000.pov"
+(cd "$tmp/nl" && "$render" -q -o $'film\nnew' "$tiny" 2>"$tmp/nl.log")
+status=$?
+check "-o with a newline is status 2 and writes nothing (status $status)" eval \
+	'[ $status = 2 ] && [ "$(cat "$tmp/nl/film/tiny_0000.pov")" = mine ] && [ "$(ls "$tmp/nl")" = film ]'
+
+# Names that begin with '-': the choreography, its frames and the folder.
+tiny_as "$tmp/dash" -tiny.yaml
+(cd "$tmp/dash" && "$render" -q -j 2 -o -out -- -tiny.yaml 2>"$tmp/dash.log")
+status=$?
+check "a choreography -tiny.yaml into -o -out renders every frame (status $status)" \
+	all_pngs "$tmp/dash/-out/png" -tiny 8 64 48
+
+# Every spelling of a size in --povray-opts is refused (POV-Ray's options are
+# not case-sensitive).
+for o in 'WIDTH=16 HEIGHT=12' 'width=16' '+w16' '-H12' 'Height=12' '+W'; do
+	"$render" -q --povray-opts "$o" -o "$tmp/size-opts" "$tiny" 2>/dev/null
+	status=$?
+	check "--povray-opts '$o' is status 2 (got $status)" eval '[ $status = 2 ] && [ ! -e "$tmp/size-opts" ]'
+done
+
+# A POV-Ray that exits 0 with junk ending in IEND: not taken, tried again,
+# then named.
+rm -f "$FLAKY_DIR"/*
+FLAKY_FAILS="tiny_0002.pov=3,junk" flaky "$render" -q -f 2 -o "$tmp/junk" "$tiny" >"$tmp/junk.log" 2>&1
+status=$?
+check "junk ending in IEND is not taken as frame 2 (status $status)" eval \
+	'[ $status = 1 ] && [ ! -e "$tmp/junk/png/tiny_0002.png" ] &&
+	 grep -q "^choreo-render: frame 2 (tiny_0002.pov) failed on .*: POV-Ray wrote no whole PNG$" "$tmp/junk.log"'
+
+# POV-Ray's state files go with the crashed batch's other files.
+check "a crashed batch leaves no POV-Ray state file ($(ls -a "$tmp/crash" | grep -c 'pov-state'))" \
+	test -z "$(ls -a "$tmp/crash" "$tmp/crash/png" | grep 'pov-state')"
+
+# The job runner reaps by pid, with a bound, jobs that bash has already
+# reported and forgotten (a `wait` took them): each is logged once, its
+# status unknown (127), and the runner goes on.
+reaped=$(timeout 20 bash -c '. "$1"
+	declare -A jobs=()
+	true & jobs[$!]="1 ${EPOCHREALTIME/./} a"
+	(exit 3) & jobs[$!]="2 ${EPOCHREALTIME/./} b"
+	wait
+	reap jobs "$2" && reap jobs "$2"; echo "${#jobs[@]}"' reap "$render" "$tmp/reap.joblog" 2>&1)
+check "reap takes two jobs bash had already reported (left: '$reaped'; log: $(cut -f 7,9 "$tmp/reap.joblog" 2>/dev/null | tr '\t\n' ' '))" eval \
+	'[ "$reaped" = 0 ] && [ "$(cut -f 7,9 "$tmp/reap.joblog" | sort | tr "\t\n" "  ")" = "127 choreo-render-job a 127 choreo-render-job b " ]'
+
+# The hosts file is checked, line by line, before anything starts.
+printf '2/farm-a\n   deadhost.invalid\n' >"$tmp/hosts-blank"
+"$render" -q --hosts "$tmp/hosts-blank" -o "$tmp/hosts-bad" "$tiny" 2>"$tmp/hosts-blank.log"
+status=$?
+check "a hosts line that begins with blanks is status 2, named by its number (status $status)" eval \
+	'[ $status = 2 ] && grep -q "line 2: it begins with a blank" "$tmp/hosts-blank.log" && [ ! -e "$tmp/hosts-bad" ]'
+printf '2/farm-a\n1/farm-b\tfarm-c\n' >"$tmp/hosts-tab"
+"$render" -q --hosts "$tmp/hosts-tab" -o "$tmp/hosts-bad" "$tiny" 2>"$tmp/hosts-tab.log"
+status=$?
+check "a hosts line with a tab is status 2, named by its number (status $status)" eval \
+	'[ $status = 2 ] && grep -q "line 2: it holds a tab" "$tmp/hosts-tab.log" && [ ! -e "$tmp/hosts-bad" ]'
+
+# Start-up is linear in the frames: 50,000 frames of 4x4, the first PNG
+# within 60 s of the start (the list walked from its start for each batch
+# took 44 s before the first POV-Ray), then SIGTERM.
+tiny_as "$tmp/long" long.yaml
+sed -i 's/^frames: 8$/frames: 50000/; s/{frame: 7, at/{frame: 49999, at/' "$tmp/long/long.yaml"
+sed -i 's/short_man: \[\[walkstart, 8\]\]/short_man: [[walkstart, 50000]]/' "$tmp/long/long.yaml"
+started=$SECONDS
+"$render" -q -s 4x4 -Q draft -o "$tmp/long/out" "$tmp/long/long.yaml" 2>"$tmp/long.log" &
+pid=$!
+for _ in $(seq 1 1200); do
+	[ -z "$(find "$tmp/long/out/png" -maxdepth 1 -name 'long_*.png' 2>/dev/null | head -n 1)" ] || break
+	kill -0 $pid 2>/dev/null || break
+	sleep 0.1
+done
+took=$((SECONDS - started))
+kill -TERM $pid 2>/dev/null
+wait $pid
+check "50,000 frames: the first PNG within 60 s of the start (${took} s)" eval \
+	'[ "$took" -le 60 ] && [ -n "$(find "$tmp/long/out/png" -maxdepth 1 -name "long_*.png" | head -n 1)" ]'
+rm -rf "$tmp/long"
+
 # ---- the demo's video, GIF and contact sheet --------------------------------
 
 out=$tmp/demo
@@ -311,7 +410,7 @@ check "the MP4 is H.264 with every frame ($(frames_of "$out/tiny.mp4") of 8)" ev
 	'[ "$(frames_of "$out/tiny.mp4")" = 8 ] && [ "$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$out/tiny.mp4")" = h264 ]'
 check "the MP4 plays at the choreography's 8 fps" \
 	test "$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$out/tiny.mp4")" = 8/1
-check "the GIF has every frame" test "$(frames_of "$out/tiny.gif")" = 8
+check "the GIF has every frame ($(identify "$out/tiny.gif" 2>/dev/null | wc -l))" test "$(identify "$out/tiny.gif" 2>/dev/null | wc -l)" = 8
 check "the contact sheet is a PNG bigger than two tiles" \
 	eval '[ "$(identify -format %m "$out/tiny_contact.png" 2>/dev/null)" = PNG ] && [ "$(identify -format %w "$out/tiny_contact.png")" -gt 128 ]'
 check "the demo ends by saying where the files are" grep -q "contact sheet  $out/tiny_contact.png" "$tmp/demo.log"
@@ -427,6 +526,7 @@ else
 	leftovers() { ls -a "$home" 2>/dev/null | grep '^\.choreo-render-' ; }
 	printf '# two hosts of two cores each\n2/farm-a   # a comment after a host\n\n2/farm-b\n' >"$tmp/hosts"
 	out=$tmp/farm
+	log_lines=$(wc -l <"$ssh_dir/sshd.log")
 	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" --joblog "$tmp/farm.joblog" -o "$out" "$tiny" \
 		>"$tmp/farm.log" 2>&1
 	status=$?
@@ -435,6 +535,12 @@ else
 	check "every frame came back from the hosts, complete" all_pngs "$out/png" tiny 8 64 48
 	check "both hosts rendered frames ($(cut -f2 "$tmp/farm.joblog" | sed 1d | sort | uniq -c | tr '\n' ' '))" \
 		eval '[ "$(cut -f2 "$tmp/farm.joblog" | sed 1d | sort -u | tr "\n" " ")" = "farm-a farm-b " ]'
+	# ssh shares one connection a host: at most 3 logins each, whatever the
+	# number of frames (sshd logs each connection, and the address it came to).
+	logins() { sed -n "$((log_lines + 1)),\$p" "$ssh_dir/sshd.log" | grep -c "^Connection from .* on $1 port $port"; }
+	check "the farm logs into each host at most 3 times ($(logins 127.0.0.1) and $(logins 127.0.0.2) for 8 frames)" \
+		eval '[ "$(logins 127.0.0.1)" -ge 1 ] && [ "$(logins 127.0.0.1)" -le 3 ] && [ "$(logins 127.0.0.2)" -ge 1 ] && [ "$(logins 127.0.0.2)" -le 3 ]'
+	check "the shared ssh connections are closed at the end" test -z "$(pgrep -f 'choreo-render-ssh' 2>/dev/null)"
 	check "the frames reached the hosts over ssh (sshd saw both addresses)" \
 		eval 'grep -q "on 127.0.0.1 port $port" "$ssh_dir/sshd.log" && grep -q "on 127.0.0.2 port $port" "$ssh_dir/sshd.log"'
 	check "the farm leaves no work files on the hosts ($(leftovers | tr '\n' ' '))" test -z "$(leftovers)"
