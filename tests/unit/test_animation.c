@@ -172,6 +172,29 @@ static void quotes_in_a_base_name_are_escaped(void **state)
 	frame_set_free(&s);
 }
 
+/* A batch of consecutive frames, even as it is, numbers POV-Ray's frames 1
+ * to 4 (a run is +KFI1 +KFF4), and its name is after its first frame. */
+static void a_batch_is_numbered_from_1(void **state)
+{
+	(void)state;
+	model m = walk();
+	frame_set s = set_of("40-43", 96);
+	textbuf b = {0};
+	char name[64];
+	animation_batch_scene_name(name, sizeof(name), m.basename, s.first, 4);
+	assert_string_equal(name, "walk_0040_batch.pov");
+	assert_true(animation_batch_scene(&b, &m, &s));
+	b.data[b.length - 1] = '\0';
+	assert_non_null(strstr(b.data, "// walk_0040_batch.pov: one POV-Ray run over a batch"));
+	assert_non_null(strstr(b.data, "povray +Iwalk_0040_batch.pov +KFI1 +KFF4\n#version 3.7;\n"));
+	assert_non_null(strstr(b.data, "#declare choreo_frames = array[4] {\n  40, 41, 42, 43\n}\n"
+				       "#declare choreo_frame = choreo_frames[frame_number - 1];\n"));
+	assert_null(strstr(b.data, "choreo_frame = frame_number;"));
+	assert_non_null(strstr(b.data, "\n#include choreo_frame_file"));
+	textbuf_free(&b);
+	frame_set_free(&s);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -181,6 +204,7 @@ int main(void)
 		cmocka_unit_test(scene_of_an_even_set),
 		cmocka_unit_test(uneven_frames_are_numbered_from_1),
 		cmocka_unit_test(quotes_in_a_base_name_are_escaped),
+		cmocka_unit_test(a_batch_is_numbered_from_1),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
