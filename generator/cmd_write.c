@@ -14,6 +14,7 @@
 #include "base/frames.h"
 #include "base/output.h"
 #include "emit/animation.h"
+#include "emit/batches.h"
 #include "emit/info.h"
 #include "emit/povtext.h"
 #include "emit/runlist.h"
@@ -32,11 +33,12 @@
 
 enum { MAX_LIBRARIES = 64 };
 
-typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST } mode;
+typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST, MODE_BATCHES } mode;
 
 typedef struct {
 	const char *choreography;
 	const char *output;
+	const char *batches; /* --batches FILE ("-": standard input) */
 	const char *libraries[MAX_LIBRARIES];
 	size_t library_count;
 	frame_list frames; /* count 0: every frame */
@@ -63,6 +65,8 @@ static const char usage_text[] =
 	"                        fps, image, frames, folder, then each include file,\n"
 	"                        animation file and frame (number and file name)\n"
 	"      --inline          write each frame with its include files in it\n"
+	"      --batches FILE    write only the master scene of each batch of FILE\n"
+	"                        (a frame list a line, as -f) and print `batch N NAME`\n"
 	"      --no-substitute   turn figure substitution off\n"
 	"      --motion-blur N[,S]  N samples a frame (2..64), shutter S (0..1,\n"
 	"                        default 0.5), in place of the file's motion_blur;\n"
@@ -77,7 +81,7 @@ static const char usage_text[] =
 	"      --version         choreo's version\n";
 
 enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
-       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE, OPT_BLUR };
+       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE, OPT_BATCHES, OPT_BLUR };
 
 static const struct option long_options[] = {
 	{"output", required_argument, NULL, 'o'},
@@ -92,6 +96,7 @@ static const struct option long_options[] = {
 	{"stick", no_argument, NULL, OPT_STICK},
 	{"list", no_argument, NULL, OPT_LIST},
 	{"inline", no_argument, NULL, OPT_INLINE},
+	{"batches", required_argument, NULL, OPT_BATCHES},
 	{"motion-blur", required_argument, NULL, OPT_BLUR},
 	{"quiet", no_argument, NULL, 'q'},
 	{"verbose", no_argument, NULL, 'v'},
@@ -167,6 +172,7 @@ static int on_option(void *ctx, int option, const char *value)
 	case OPT_STICK: o->stick = true; break;
 	case OPT_LIST: o->mode = MODE_LIST; break;
 	case OPT_INLINE: o->inline_includes = true; break;
+	case OPT_BATCHES: o->mode = MODE_BATCHES; o->batches = value; break;
 	case OPT_BLUR: return blur_option(o, value);
 	case 'q': o->quiet = true; break;
 	case 'v': o->verbose = true; break;
@@ -550,6 +556,40 @@ static int print_list(const options *o, const model *m)
 	return status;
 }
 
+/* --batches: each batch's master scene into the folder, a line said for each. */
+static int write_batches(const options *o, const model *m)
+{
+	bool from_stdin = strcmp(o->batches, "-") == 0;
+	const char *path = from_stdin ? "standard input" : o->batches;
+	FILE *in = from_stdin ? stdin : fopen(o->batches, "r");
+	if (!in)
+		return cli_usage_error(&command, "cannot read '%s': %s", path, strerror(errno));
+	char *folder = o->output ? NULL : default_output(m);
+	const char *where = o->output ? o->output : folder;
+	textbuf said = {0};
+	batches_failure why = {0};
+	int status = 0;
+	batches_result r = !where ? BATCHES_OUT_OF_MEMORY
+			 : !output_make_folder(where) ? BATCHES_CANNOT_WRITE
+			 : batches_write(in, m, where, &said, &why);
+	if (r == BATCHES_DONE)
+		status = emit_stdout(&said);
+	else if (r == BATCHES_BAD_LINE)
+		status = cli_usage_error(&command, "%s:%ld: bad batch '%s': %s", path, why.line,
+					 why.text, why.why);
+	else if (r == BATCHES_CANNOT_READ)
+		status = cli_usage_error(&command, "cannot read '%s': %s", path, strerror(errno));
+	else if (r == BATCHES_CANNOT_WRITE)
+		status = write_error(why.name[0] ? "batch scene" : "folder", why.name[0] ? why.name : where);
+	else
+		status = cli_out_of_memory(&command);
+	if (!from_stdin)
+		fclose(in);
+	textbuf_free(&said);
+	free(folder);
+	return status;
+}
+
 static int print_info(const model *m)
 {
 	textbuf b = {0};
@@ -568,6 +608,7 @@ static int run_mode(const options *o, const model *m)
 	switch (o->mode) {
 	case MODE_INFO: return print_info(m);
 	case MODE_LIST: return print_list(o, m);
+	case MODE_BATCHES: return write_batches(o, m);
 	case MODE_CHECK: return 0;
 	case MODE_WRITE:
 	case MODE_STDOUT:
