@@ -3,6 +3,7 @@
 #   make            build build/choreo
 #   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
 #   make demo       the demo vignette choreos/walk.yaml, rendered
+#   make demo-blur  12 of its frames with motion blur (8 samples a frame)
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
 #   make bench      the performance ratios, written to BENCH.md
@@ -50,6 +51,7 @@ MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard gen
 UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
+.PHONY: demo-blur
 .PHONY: all check check-unit check-golden check-bad test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
 
 all: $(BUILD)/choreo $(BUILD)/choreo-mean
@@ -110,6 +112,7 @@ test: deps all $(UNIT_BIN)
 	@tests/signals.sh $(BUILD)/choreo
 	@tests/determinism.sh $(BUILD)/choreo
 	@tests/render.sh $(BUILD)/choreo
+	@tests/blur.sh $(BUILD)/choreo
 
 # No leak and no memory error on the examples and on bad input.
 valgrind: deps all
@@ -120,6 +123,13 @@ golden: all
 
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
+
+# The demo's walkers in motion: frames 36 to 47 of the demo with 8 samples a
+# frame over a half-open shutter (choreo --motion-blur), into out/walk_blur,
+# with a contact sheet.
+demo-blur: deps all
+	@tools/choreo-render --choreo $(BUILD)/choreo --motion-blur 8,0.5 -f 36-47 \
+		-o out/walk_blur --sheet choreos/walk.yaml
 
 mocap: deps all
 	@tests/mocap.sh $(BUILD)/choreo

@@ -226,11 +226,19 @@ bool animation_ini(textbuf *b, const model *m, const frame_set *s)
 
 /* The master scene's body: choreo_frame from POV-Ray's frame_number (itself,
  * or with `indexed` or an uneven set the k-th frame of the set), then the
- * frame file of that number, included. */
-static void add_master_body(text *t, const model *m, const frame_set *s, bool indexed)
+ * frame file of that number, included. `samples` (a batch under motion blur,
+ * indexed): POV-Ray's frame k is sample mod(k - 1, samples) of the
+ * (div(k - 1, samples) + 1)-th frame of the set, its file included. */
+static void add_master_body(text *t, const model *m, const frame_set *s, bool indexed,
+			    int samples)
 {
 	const char *base = m->basename;
 	add(t, "#version 3.7;\n");
+	if (samples) {
+		add(t, "#declare choreo_sample = mod(frame_number - 1, ");
+		add_long(t, samples);
+		add(t, ");\n");
+	}
 	if (s->even && !indexed) {
 		add(t, "#declare choreo_frame = frame_number;\n");
 	} else {
@@ -245,13 +253,22 @@ static void add_master_body(text *t, const model *m, const frame_set *s, bool in
 			add_long(t, f);
 			written++;
 		}
-		add(t, "\n}\n#declare choreo_frame = choreo_frames[frame_number - 1];\n");
+		add(t, "\n}\n#declare choreo_frame = choreo_frames[");
+		if (samples) {
+			add(t, "div(frame_number - 1, ");
+			add_long(t, samples);
+			add(t, ")];\n");
+		} else {
+			add(t, "frame_number - 1];\n");
+		}
 	}
 	add(t, "#declare choreo_frame_file = concat(\"");
 	add_escaped(t, base);
 	add(t, "_\", str(choreo_frame, -");
 	add_long(t, frame_digits(m->frames - 1));
-	add(t, ", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
+	add(t, samples ? ", 0), \"_s\", str(choreo_sample, 0, 0), \".pov\");\n"
+		       : ", 0), \".pov\");\n");
+	add(t, "#if (!file_exists(choreo_frame_file))\n"
 		"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
 	add_frames_said(t, s);
 	add(t, "\")\n#end\n#include choreo_frame_file\n");
@@ -271,7 +288,7 @@ bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 	add(&t, "): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
 	add_frames_said(&t, s);
 	add(&t, ".\n");
-	add_master_body(&t, m, s, false);
+	add_master_body(&t, m, s, false, 0);
 	return t.ok;
 }
 
@@ -293,14 +310,23 @@ bool animation_batch_scene(textbuf *b, const model *m, const frame_set *s)
 		", choreography ");
 	add(&t, m->name);
 	add(&t, "):\n// POV-Ray's frame k, 1 to ");
-	add_long(&t, s->count);
-	add(&t, ", is the k-th of ");
+	int samples = m->blur_samples;
+	add_long(&t, s->count * (samples ? samples : 1));
+	if (samples) {
+		add(&t, ", is sample mod(k - 1, ");
+		add_long(&t, samples);
+		add(&t, ") of the (div(k - 1, ");
+		add_long(&t, samples);
+		add(&t, ") + 1)-th of ");
+	} else {
+		add(&t, ", is the k-th of ");
+	}
 	add_frames_said(&t, s);
 	add(&t, ": povray +I");
 	add(&t, name);
 	add(&t, " +KFI1 +KFF");
-	add_long(&t, s->count);
+	add_long(&t, s->count * (samples ? samples : 1));
 	add(&t, "\n");
-	add_master_body(&t, m, s, true);
+	add_master_body(&t, m, s, true, samples);
 	return t.ok;
 }
