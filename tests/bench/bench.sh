@@ -19,7 +19,8 @@
 # count instructions for the scaling figure; default 1 when valgrind exists),
 # BENCH_RENDER_CMD (how to call the project's render command, see
 # render_project below), BENCH_KEEP=1 (keep the scratch folder),
-# BENCH_STRICT=1 (exit 1 when a target is missed).
+# BENCH_STRICT=1 (exit 1 when a target is missed), BENCH_BLUR=0 (leave out row
+# 9, motion blur; tests/bench/blur.sh runs that case alone).
 set -u
 export LC_ALL=C
 
@@ -426,6 +427,20 @@ else
 	ir_b1k=- ir_b100k=- ir_ratio=-
 fi
 
+# 9. motion blur: a frame of N samples against a frame, both rendered by
+# choreo-render (tests/bench/blur.sh, its own interleaved rounds; runs alone
+# too). BENCH_BLUR=0 leaves it out.
+blur_samples=4
+if [ "${BENCH_BLUR:-1}" != 0 ]; then
+	say "motion blur, $rounds rounds"
+	"$repo/tests/bench/blur.sh" "$choreo" "$rounds" "$blur_samples" >"$work/blur.out" ||
+		fail "tests/bench/blur.sh failed"
+	while read -r _ _ ratio plain blurred mean; do
+		add blur "$ratio"; add blur_plain_s "$plain"; add blur_s "$blurred"; add blur_mean_s "$mean"
+	done <"$work/blur.out"
+	phase blur
+fi
+
 # --- the report -------------------------------------------------------------
 
 misses=0 counting=1
@@ -514,6 +529,10 @@ row "6' render (project / naive loop)" render_project ">=" 3 \
 row "6' parallel -j $nproc, one povray a frame" render_frames_j1x ">=" 3 "$(fps fps_frames_j1x)"
 row "6' parallel -j $((2 * nproc)), one povray a frame" render_frames_j2x ">=" 3 "$(fps fps_frames_j2x)"
 row "6' parallel -j $((2 * nproc)), animation slices" render_slices_j2x ">=" 3 "$(fps fps_slices_j2x) ($((2 * nproc)) slices, +KFI/+KFF)"
+counting=1
+row "9 motion blur, $blur_samples samples a frame (blurred / plain render)" blur "<=" "$blur_samples.5" \
+	"choreo-render, frames 40-47 at 320x240: $(sec blur_s) against $(sec blur_plain_s) without blur; choreo-mean $(ms blur_mean_s) a frame"
+counting=0
 row "8 import of 131_01 (choreo import / plain read)" import "<=" 10 \
 	"$(ms import_s) / $(ms import_read_s): 995 frames of 31 joints to four YAML files (informative)"
 naive_cpu=$(median naive_cpu_s)
@@ -528,7 +547,7 @@ elapsed=$(((${EPOCHREALTIME/./} - t_start) / 1000000))
 printf '\n%s\n\n' "$table"
 printf 'render: ceiling on %s cores from the naive loop'"'"'s CPU (%.3g s CPU, %.3g s wall for %d frames): %sx\n' \
 	"$nproc" "$naive_cpu" "$naive_wall" "$r_count" "$bound"
-phases=$(for k in floor parse seek import scaling memory complexity render callgrind; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
+phases=$(for k in floor parse seek import scaling memory complexity render callgrind blur; do [ -n "${phase_s[$k]:-}" ] && printf '%s %ss, ' "$k" "$((phase_s[$k] / 1000000))"; done)
 printf 'bench: %d rounds in %d s (%s); written to BENCH.md\n' "$rounds" "$elapsed" "${phases%, }"
 
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
