@@ -7,7 +7,8 @@
 # one level of the frame rendered without blur; where the walker moves (frame
 # 4) it is not the unblurred frame. png/ holds the frames only; a resume after
 # one PNG is deleted renders that frame's samples only; --motion-blur off
-# renders the frames themselves. choreo-mean's and --motion-blur's refusals.
+# renders the frames themselves; the farm's way (--hosts, here ':') gives the
+# same pixels. choreo-mean's and --motion-blur's refusals.
 #
 #   tests/blur.sh CHOREO     (choreo-mean beside it, as make builds it)
 . "$(dirname "$0")/lib.sh"
@@ -90,6 +91,7 @@ shown=$(cd "$out/png" && ls)
 check "png/ holds the frames only after the resume" [ "$shown" = "$want" ]
 
 # ---- --motion-blur off ------------------------------------------------------------
+cp "$out/png/blur_0004.png" "$tmp/alone_local_0004.png"
 check "--motion-blur off renders" \
 	"$render" --choreo "$choreo" -q -o "$out" -f 4 --motion-blur off "$yaml"
 check "--motion-blur off: frame 4 is the frame itself" \
@@ -112,7 +114,13 @@ for bad in 1 65 8,0 8,1.5 8, ,0.5 x 8x; do
 	check "... that names it" grep -q "^choreo: error: bad motion blur '$bad'" "$tmp/err"
 done
 check "... and nothing is written" [ ! -e "$tmp/bad" ]
+
+# ---- the farm's way, on this machine (':'): samples back, averaged here ------
 printf ':\n' >"$tmp/hosts"
-"$render" --choreo "$choreo" -q -o "$tmp/farm" --hosts "$tmp/hosts" "$yaml" 2>"$tmp/err"
-check "choreo-render --hosts with blur is refused (status 2)" [ $? = 2 ]
+check "choreo-render --hosts renders a blurred frame" \
+	"$render" --choreo "$choreo" -q -o "$tmp/farm" -f 4 --hosts "$tmp/hosts" "$yaml" 2>"$tmp/farm.err"
+check "the farm's frame 4 is the local one, pixel for pixel" \
+	[ "$(compare -metric AE "$tmp/farm/png/blur_0004.png" "$tmp/alone_local_0004.png" null: 2>&1)" = 0 ]
+shown=$(cd "$tmp/farm/png" && ls -A | grep -v '^\.lock$\|^\.blur_0004\.stamp$')
+check "the farm's png/ holds the frame only (${shown//$'\n'/ })" [ "$shown" = blur_0004.png ]
 summary blur
