@@ -204,6 +204,29 @@ static void ini_says_it_renders_unblurred(void **state)
 			       "Input_File_Name=arm.pov\n"));
 }
 
+/* A batch's master scene under blur: POV-Ray's frames are the samples of
+ * each frame in turn, 2 frames of 3 samples: k = 1..6. */
+static void batch_scene_walks_the_samples(void **state)
+{
+	fixture *f = *state;
+	frame_list l;
+	frame_set s;
+	assert_null(frame_list_parse(&l, "5,7"));
+	assert_true(frame_set_make(&s, &l, f->m->frames));
+	assert_true(animation_batch_scene(&f->b, f->m, &s));
+	frame_set_free(&s);
+	const char *t = text_from(f, 1);
+	assert_non_null(strstr(t, "// POV-Ray's frame k, 1 to 6, is sample mod(k - 1, 3) of the "
+			       "(div(k - 1, 3) + 1)-th of "));
+	assert_non_null(strstr(t, " +KFI1 +KFF6\n#version 3.7;\n"
+			       "#declare choreo_sample = mod(frame_number - 1, 3);\n"
+			       "#declare choreo_frames = array[2] {\n  5, 7\n}\n"
+			       "#declare choreo_frame = choreo_frames[div(frame_number - 1, 3)];\n"
+			       "#declare choreo_frame_file = concat(\"arm_\", str(choreo_frame, -4, 0), "
+			       "\"_s\", str(choreo_sample, 0, 0), \".pov\");\n"
+			       "#if (!file_exists(choreo_frame_file))\n"));
+}
+
 /* Without blur, none of it. */
 static void no_blur_no_samples(void **state)
 {
@@ -250,6 +273,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(middle_sample_is_the_frame, setup, teardown),
 		cmocka_unit_test_setup_teardown(list_names_the_samples, setup, teardown),
 		cmocka_unit_test_setup_teardown(ini_says_it_renders_unblurred, setup, teardown),
+		cmocka_unit_test_setup_teardown(batch_scene_walks_the_samples, setup, teardown),
 		cmocka_unit_test(no_blur_no_samples),
 		cmocka_unit_test(option_over_the_file),
 	};
