@@ -4,7 +4,7 @@
 # render, a failing frame, the demo's video, GIF and contact sheet, and the
 # farm for real: an ssh server on loopback (its own config, host key and a key
 # made for the test) and two "hosts" (127.0.0.1 and 127.0.0.2) that render the
-# frames and send them back.
+# frames and send them back, also the samples of blurred frames (motion blur).
 #
 #   tests/render.sh CHOREO
 #
@@ -578,6 +578,23 @@ else
 	status=$?
 	check "with one host down, the other renders every frame (status $status)" \
 		eval '[ $status = 0 ] && all_pngs "$tmp/down/png" tiny 8 64 48'
+
+	# Motion blur over the farm: each host renders a frame's samples and
+	# sends them back; their mean is taken here, pixel for pixel a local
+	# render's, and only the frames stay.
+	blurred=$root/tests/render/blur.yaml
+	"$render" -q -f 3-5 -o "$tmp/blur-local" "$blurred" 2>"$tmp/blur-local.log" &&
+		"$render" -q -f 3-5 --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/blur-farm" "$blurred" \
+			2>"$tmp/blur-farm.log"
+	status=$?
+	check "motion blur renders over the farm (status $status)" test $status = 0
+	for f in 0003 0004 0005; do
+		check "the farm's blurred frame $f has the local render's pixels" eval \
+			'[ "$(compare -metric AE "$tmp/blur-farm/png/blur_$f.png" "$tmp/blur-local/png/blur_$f.png" null: 2>&1)" = 0 ]'
+	done
+	check "the farm's png/ holds the blurred frames only ($(ls -A "$tmp/blur-farm/png" | tr '\n' ' '))" eval \
+		'[ "$(ls -A "$tmp/blur-farm/png" | grep -v "^\.lock$\|^\.blur_000[345]\.stamp$" | tr "\n" " ")" = "blur_0003.png blur_0004.png blur_0005.png " ]'
+	check "motion blur leaves no work files on the hosts" test -z "$(leftovers)"
 fi
 
 if [ $skipped -gt 0 ]; then
