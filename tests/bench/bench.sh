@@ -435,8 +435,9 @@ if [ "${BENCH_BLUR:-1}" != 0 ]; then
 	say "motion blur, $rounds rounds"
 	"$repo/tests/bench/blur.sh" "$choreo" "$rounds" "$blur_samples" >"$work/blur.out" ||
 		fail "tests/bench/blur.sh failed"
-	while read -r _ _ ratio plain blurred mean; do
+	while read -r _ _ ratio plain blurred mean wall wall_plain wall_blurred; do
 		add blur "$ratio"; add blur_plain_s "$plain"; add blur_s "$blurred"; add blur_mean_s "$mean"
+		add blur_wall "$wall"; add blur_wall_plain_s "$wall_plain"; add blur_wall_s "$wall_blurred"
 	done <"$work/blur.out"
 	phase blur
 fi
@@ -530,8 +531,8 @@ row "6' parallel -j $nproc, one povray a frame" render_frames_j1x ">=" 3 "$(fps 
 row "6' parallel -j $((2 * nproc)), one povray a frame" render_frames_j2x ">=" 3 "$(fps fps_frames_j2x)"
 row "6' parallel -j $((2 * nproc)), animation slices" render_slices_j2x ">=" 3 "$(fps fps_slices_j2x) ($((2 * nproc)) slices, +KFI/+KFF)"
 counting=1
-row "9 motion blur, $blur_samples samples a frame (blurred / plain render)" blur "<=" "$blur_samples.5" \
-	"choreo-render, frames 40-47 at 320x240: $(sec blur_s) against $(sec blur_plain_s) without blur; choreo-mean $(ms blur_mean_s) a frame"
+row "9 motion blur, $blur_samples samples a frame (blurred / plain render, CPU)" blur "<=" "$blur_samples.5" \
+	"choreo-render, frames 40-47 at 320x240: $(sec blur_s) of CPU against $(sec blur_plain_s) without blur; wall $(sec blur_wall_s) against $(sec blur_wall_plain_s), a ratio of $(median blur_wall); choreo-mean $(ms blur_mean_s) a frame"
 counting=0
 row "8 import of 131_01 (choreo import / plain read)" import "<=" 10 \
 	"$(ms import_s) / $(ms import_read_s): 995 frames of 31 joints to four YAML files (informative)"

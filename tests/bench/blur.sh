@@ -3,10 +3,12 @@
 # frames 40-47 of the demo at 320x240, once without blur and once with N
 # samples a frame (--motion-blur N,0.5), interleaved over ROUNDS rounds, in
 # fresh folders. Prints one line a round:
-#   blur N RATIO PLAIN_S BLUR_S MEAN_S
-# RATIO is the blurred render's time over the plain one's: what a blurred
-# frame costs in frames (target: at most N + 0.5); MEAN_S is choreo-mean's
-# time for one frame's N samples, at this size, alone.
+#   blur N RATIO PLAIN_S BLUR_S MEAN_S WALL_RATIO PLAIN_WALL_S BLUR_WALL_S
+# RATIO is the blurred render's CPU time (choreo-render and every process it
+# ran, user and system) over the plain one's: what a blurred frame costs in
+# frames of render time (target: at most N + 0.5), the figure that a machine
+# shared with other work leaves alone; WALL_RATIO the same of the wall times.
+# MEAN_S is choreo-mean's wall time for one frame's N samples, alone.
 #
 #   tests/bench/blur.sh CHOREO [ROUNDS [N]]     (choreo-mean beside CHOREO)
 set -u
@@ -22,10 +24,11 @@ mkdir -p "$work/src"
 sed 's/^image: .*/image: {width: 320, height: 240}/' "$repo/choreos/walk.yaml" >"$work/src/walk.yaml"
 ln -s "$repo/choreos/library" "$work/src/library"
 grep -q '^image: {width: 320, height: 240}' "$work/src/walk.yaml" || { echo "bench blur: cannot resize the demo" >&2; exit 3; }
-seconds() { # COMMAND...: its wall time in seconds into $s
+seconds() { # COMMAND...: its wall time in seconds into $s, its CPU time into $cpu
 	local t0=${EPOCHREALTIME/./}
-	"$@" || { echo "bench blur: $* failed" >&2; exit 3; }
+	/usr/bin/time -f '%U %S' -o "$work/cpu" "$@" || { echo "bench blur: $* failed" >&2; exit 3; }
 	s=$(awk -v t=$((${EPOCHREALTIME/./} - t0)) 'BEGIN { printf "%.3f", t / 1e6 }')
+	cpu=$(awk '{ printf "%.3f", $1 + $2 }' "$work/cpu")
 }
 render() { # FOLDER [OPTIONS...]
 	local out=$1
@@ -35,11 +38,11 @@ render() { # FOLDER [OPTIONS...]
 }
 for round in $(seq 1 "$rounds"); do
 	if [ $((round % 2)) = 1 ]; then
-		seconds render "$work/plain"; plain=$s
-		seconds render "$work/blur" --motion-blur "$n,0.5"; blur=$s
+		seconds render "$work/plain"; plain=$s plain_cpu=$cpu
+		seconds render "$work/blur" --motion-blur "$n,0.5"; blur=$s blur_cpu=$cpu
 	else
-		seconds render "$work/blur" --motion-blur "$n,0.5"; blur=$s
-		seconds render "$work/plain"; plain=$s
+		seconds render "$work/blur" --motion-blur "$n,0.5"; blur=$s blur_cpu=$cpu
+		seconds render "$work/plain"; plain=$s plain_cpu=$cpu
 	fi
 	# choreo-mean alone on frame 40's samples, rendered once at 16 bits
 	if [ "$round" = 1 ]; then
@@ -51,5 +54,6 @@ for round in $(seq 1 "$rounds"); do
 	samples=()
 	for ((j = 0; j < n; j++)); do samples+=("$work/s$j.png"); done
 	seconds "${choreo%/*}/choreo-mean" "$work/mean.png" "${samples[@]}"; mean=$s
-	echo "blur $n $(awk -v b="$blur" -v p="$plain" 'BEGIN { printf "%.4f", b / p }') $plain $blur $mean"
+	ratio() { awk -v b="$1" -v p="$2" 'BEGIN { printf "%.4f", b / p }'; }
+	echo "blur $n $(ratio "$blur_cpu" "$plain_cpu") $plain_cpu $blur_cpu $mean $(ratio "$blur" "$plain") $plain $blur"
 done
