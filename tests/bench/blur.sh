@@ -30,19 +30,19 @@ seconds() { # COMMAND...: its wall time in seconds into $s, its CPU time into $c
 	s=$(awk -v t=$((${EPOCHREALTIME/./} - t0)) 'BEGIN { printf "%.3f", t / 1e6 }')
 	cpu=$(awk '{ printf "%.3f", $1 + $2 }' "$work/cpu")
 }
-render() { # FOLDER [OPTIONS...]
+render() { # FOLDER [OPTIONS...]: timed by seconds
 	local out=$1
 	shift
 	rm -rf "$out"
-	"$repo/tools/choreo-render" --choreo "$choreo" -q -f "$frames" -o "$out" "$@" "$work/src/walk.yaml"
+	seconds "$repo/tools/choreo-render" --choreo "$choreo" -q -f "$frames" -o "$out" "$@" "$work/src/walk.yaml"
 }
 for round in $(seq 1 "$rounds"); do
 	if [ $((round % 2)) = 1 ]; then
-		seconds render "$work/plain"; plain=$s plain_cpu=$cpu
-		seconds render "$work/blur" --motion-blur "$n,0.5"; blur=$s blur_cpu=$cpu
+		render "$work/plain"; plain=$s plain_cpu=$cpu
+		render "$work/blur" --motion-blur "$n,0.5"; blur=$s blur_cpu=$cpu
 	else
-		seconds render "$work/blur" --motion-blur "$n,0.5"; blur=$s blur_cpu=$cpu
-		seconds render "$work/plain"; plain=$s plain_cpu=$cpu
+		render "$work/blur" --motion-blur "$n,0.5"; blur=$s blur_cpu=$cpu
+		render "$work/plain"; plain=$s plain_cpu=$cpu
 	fi
 	# choreo-mean alone on frame 40's samples, rendered once at 16 bits
 	if [ "$round" = 1 ]; then
