@@ -209,6 +209,24 @@ typedef struct {
 	const int *chain_parent; /* index into chain; -1: the character frame */
 } follow_list;
 
+/*
+ * A pin (SPEC 13), resolved: bones are indices into the character's bones,
+ * each with the end of its subtree (one past its last descendant: the bones
+ * are depth-first, so a bone's descendants follow it). Two-bone: `bone` is B,
+ * `parent` A. Aim: `bone` turns so that `aim` (in its own space) points at
+ * the target. Tracks: target and pole points (their keys may track a bone,
+ * as a camera's), weight in .x.
+ */
+typedef struct {
+	bool aims;
+	vec3 aim;
+	size_t bone, bone_end;
+	size_t parent, parent_end; /* two-bone only */
+	bool keep;                 /* two-bone only */
+	bool has_pole;
+	track target, pole, weight;
+} pin;
+
 typedef struct {
 	const char *bone;   /* the replaced bone */
 	const char *figure; /* the substitute */
@@ -227,6 +245,8 @@ typedef struct {
 	bool substitute; /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
+	const pin *pins; /* applied in order after the pose */
+	size_t pin_count;
 } character;
 
 typedef struct {
@@ -239,6 +259,36 @@ typedef struct {
 	track fov;        /* angle in degrees, or focal length in mm */
 	bool focal;       /* fov holds focal lengths */
 } camera;
+
+/* How a bone or a prop is drawn: its shape and its texture or colour. */
+typedef struct {
+	const char *shape;   /* POV-Ray identifier */
+	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
+	vec3 color;
+	double diffuse, specular;
+	bool finish_given; /* with texture: diffuse or specular written */
+} surface;
+
+/*
+ * An attach entry of a prop (SPEC 14): from `frame` on, the prop rides the
+ * target's bone (bone -1: the character's path frame), or, without `rides`,
+ * stays where it is.
+ */
+typedef struct {
+	double frame;
+	bool rides;
+	track_target target;
+} attach_entry;
+
+/* A prop (SPEC 14): a shape with its own keyed place (scale, the rotation
+ * triples, at) and attach entries, frames strictly increasing. */
+typedef struct {
+	const char *name;
+	surface look;
+	track at, scale, rotate[ROTATIONS_MAX]; /* a triple: roll, tilt, swivel */
+	const attach_entry *attach;
+	size_t attach_count;
+} prop;
 
 /* An include file: read from `path` at load, copied into the output folder. */
 typedef struct {
@@ -267,6 +317,8 @@ typedef struct {
 	size_t character_count;
 	size_t drawn_count; /* over all characters */
 	size_t bone_count;  /* over all characters */
+	const prop *props;
+	size_t prop_count;
 } model;
 
 void model_free(model *m);

@@ -5,6 +5,7 @@
 
 #include "action.h"
 #include "path.h"
+#include "pin.h"
 #include "track.h"
 
 pose *pose_new(const model *m)
@@ -61,27 +62,12 @@ double focal_to_angle(double focal_length)
 	return 2 * atan_degrees(18 / focal_length);
 }
 
-/* A camera key's point at the frame posed in p: its value, or its target's
- * point plus the value as an offset. */
-static vec3 camera_key_point(const track_key *key, const void *context)
-{
-	const pose *p = context;
-	const track_target *t = key->target;
-	if (!t)
-		return key->value;
-	vec3 at = p->positions[t->character];
-	if (t->bone >= 0) {
-		const character *ch = &p->model->characters[t->character];
-		at = affine_apply(p->world[t->world], ch->bones[t->bone].bone->extent);
-	}
-	return vec3_add(at, key->value);
-}
-
 static void pose_camera(pose *p, const camera *c, double frame)
 {
 	camera_pose *out = &p->camera;
-	out->location = track_points_at(&c->location, frame, camera_key_point, p);
-	out->look_at = track_points_at(&c->look_at, frame, camera_key_point, p);
+	tracked_world posed = {p->model, p->world, p->positions};
+	out->location = track_points_at(&c->location, frame, tracked_point, &posed);
+	out->look_at = track_points_at(&c->look_at, frame, tracked_point, &posed);
 	out->sky = track_at(&c->sky, frame);
 	double fov = track_at(&c->fov, frame).x;
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
@@ -209,6 +195,21 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 	return drawn;
 }
 
+/* SPEC 13: characters pinned in order, once every one is posed. */
+static void pin_characters(pose *p, double frame)
+{
+	const model *m = p->model;
+	tracked_world posed = {m, p->world, p->positions};
+	size_t bones = 0, drawn = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		if (ch->pin_count)
+			pin_character(ch, frame, p->world + bones, p->shapes + drawn, &posed);
+		bones += ch->bone_count;
+		drawn += ch->drawn_count;
+	}
+}
+
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;
@@ -223,5 +224,6 @@ void pose_frame(pose *p, double frame)
 					p->shapes + drawn, p->points, &p->positions[c]);
 		bones += ch->bone_count;
 	}
+	pin_characters(p, frame);
 	pose_camera(p, &m->camera, frame);
 }

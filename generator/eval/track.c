@@ -33,3 +33,17 @@ vec3 track_points_at(const track *t, double frame, key_point point,
 	return vec3_lerp(point(&keys[lo], context), point(&keys[hi], context),
 			 ease_apply(keys[hi].ease, u));
 }
+
+vec3 tracked_point(const track_key *key, const void *context)
+{
+	const tracked_world *tw = context;
+	const track_target *t = key->target;
+	if (!t)
+		return key->value;
+	vec3 at = tw->positions[t->character];
+	if (t->bone >= 0) {
+		const character *ch = &tw->model->characters[t->character];
+		at = affine_apply(tw->world[t->world], ch->bones[t->bone].bone->extent);
+	}
+	return vec3_add(at, key->value);
+}

@@ -19,4 +19,19 @@ typedef vec3 (*key_point)(const track_key *key, const void *context);
 vec3 track_points_at(const track *t, double frame, key_point point,
 		     const void *context);
 
+/*
+ * A tracked key's point (SPEC 11) read from posed bones: the world frames of
+ * every character's bones in order and each character's path position. The
+ * target's bone end (its path position for bone -1) plus the key's offset;
+ * the key's value itself when it tracks nothing. A key_point for
+ * track_points_at, with a tracked_world as its context.
+ */
+typedef struct {
+	const model *model;
+	const affine *world;
+	const vec3 *positions;
+} tracked_world;
+
+vec3 tracked_point(const track_key *key, const void *tracked_world);
+
 #endif
