@@ -7,6 +7,7 @@
 
 #include "../base/strmap.h"
 
+#include "pins.h"
 #include "script.h"
 #include "tracks.h"
 
@@ -366,7 +367,7 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		    character *out)
 {
 	static const char *const keys[] = {"name", "figure", "substitute",
-					   "path", "scripts", NULL};
+					   "path", "scripts", "pins", NULL};
 	if (!ymap_check(n, "a character", keys, l->d))
 		return false;
 	const ynode *name = ymap_require(n, "name", "a character", l->d);
@@ -396,5 +397,7 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return false;
 	if (path ? !read_path(l, path, out) : !still_path(l, out))
 		return false;
-	return finish(b, out) && load_follow(l, path, out);
+	const ynode *pins = ymap_get(n, "pins");
+	return finish(b, out) && load_follow(l, path, out) &&
+	       (!pins || load_pins(l, pins, out));
 }

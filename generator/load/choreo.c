@@ -10,13 +10,15 @@
 #include "character.h"
 #include "includes.h"
 #include "loader.h"
+#include "pins.h"
+#include "props.h"
 #include "reach.h"
 #include "tracking.h"
 #include "tracks.h"
 
 static const char *const top_keys[] = {
 	"choreography", "library", "fps",    "frames",	   "image",
-	"background",	"include", "camera", "lights", "characters", NULL};
+	"background",	"include", "camera", "lights", "characters", "props", NULL};
 
 /* The folder part of a path ("." for a bare file name), in the arena. */
 static char *folder_of(arena *a, const char *path)
@@ -355,6 +357,14 @@ static long natural_frames(const model *m)
 		last = max_d(last, track_last_frame(&m->lights[i].location));
 		last = max_d(last, track_last_frame(&m->lights[i].color));
 	}
+	for (size_t i = 0; i < m->prop_count; i++) {
+		const prop *pr = &m->props[i];
+		last = max_d(last, track_last_frame(&pr->at));
+		last = max_d(last, track_last_frame(&pr->scale));
+		last = max_d(last, track_last_frame(&pr->rotate[0]));
+		if (pr->attach_count)
+			last = max_d(last, pr->attach[pr->attach_count - 1].frame);
+	}
 	double frames = last + 1;
 	for (size_t i = 0; i < m->character_count; i++) {
 		const character *c = &m->characters[i];
@@ -362,6 +372,11 @@ static long natural_frames(const model *m)
 		frames = max_d(frames, track_last_frame(&c->heading) + 1);
 		for (size_t p = 0; p < c->part_count; p++)
 			frames = max_d(frames, c->parts[p].script.total);
+		for (size_t p = 0; p < c->pin_count; p++) {
+			frames = max_d(frames, track_last_frame(&c->pins[p].target) + 1);
+			frames = max_d(frames, track_last_frame(&c->pins[p].pole) + 1);
+			frames = max_d(frames, track_last_frame(&c->pins[p].weight) + 1);
+		}
 	}
 	return (long)frames;
 }
@@ -434,6 +449,18 @@ static bool check_include_names(loader *l, const ynode *root, const model *m)
 	return true;
 }
 
+/* Every name a tracking key, a pin or a prop gives, once the characters are
+ * loaded. */
+static bool resolve_names(loader *l, const ynode *root, const ynode *cam, model *m)
+{
+	resolver *r = resolver_new(l, m);
+	const ynode *characters = ymap_get(root, "characters");
+	const ynode *props = ymap_get(root, "props");
+	return r && resolve_camera_tracking(r, cam, m) &&
+	       (!characters || resolve_pins(l, r, characters, m)) &&
+	       (!props || resolve_props(l, r, props, m));
+}
+
 static bool read_choreography(loader *l, const ynode *root, const char *beside,
 			      const load_options *o, model *m)
 {
@@ -444,6 +471,7 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	const ynode *cam = ymap_require(root, "camera", "a choreography", l->d);
 	const ynode *lights = ymap_get(root, "lights");
 	const ynode *characters = ymap_get(root, "characters");
+	const ynode *props = ymap_get(root, "props");
 	if (!cam)
 		return false;
 	if (name && !yread_name(name, "choreography", &m->name, l->d))
@@ -457,7 +485,8 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	       (!lights || read_lights(l, lights, m)) &&
 	       (!characters ||
 		read_characters(l, characters, !o->no_substitute, m)) &&
-	       resolve_camera_tracking(l, cam, m) && read_frames(l, root, m) &&
+	       (!props || load_props(l, props, m)) &&
+	       resolve_names(l, root, cam, m) && read_frames(l, root, m) &&
 	       check_include_names(l, root, m);
 }
 

@@ -77,22 +77,20 @@ static bool read_declared(loader *l, const ynode *n, const char *what, const cha
 	return yread_ident(n, what, out, l->d);
 }
 
-static bool read_look(loader *l, const ynode *n, bone *b)
+bool read_surface(loader *l, const ynode *n, const char *what, surface *out)
 {
 	const ynode *shape = ymap_get(n, "shape");
 	const ynode *texture = ymap_get(n, "texture");
 	const ynode *color = ymap_get(n, "color");
 	const ynode *diffuse = ymap_get(n, "diffuse");
 	const ynode *specular = ymap_get(n, "specular");
-	b->shape = "Limb";
-	b->color = vec3_make(0.8, 0.8, 0.8);
-	b->diffuse = 0.6;
-	b->specular = 0;
+	surface *b = out;
+	*b = (surface){"Limb", NULL, {0.8, 0.8, 0.8}, 0.6, 0, false};
 	if (shape && !read_declared(l, shape, "shape", &b->shape))
 		return false;
 	if (texture && color) {
-		diag_error(l->d, ynode_pos(color),
-			   "a bone takes color or texture, not both");
+		diag_error(l->d, ynode_pos(color), "%s takes color or texture, not both",
+			   what);
 		return false;
 	}
 	if (texture && !read_declared(l, texture, "texture", &b->texture))
@@ -121,6 +119,20 @@ static bool read_look(loader *l, const ynode *n, bone *b)
 			   diag_hint(hint, b->texture, l->declared, l->declared_count));
 		return false;
 	}
+	return true;
+}
+
+static bool read_look(loader *l, const ynode *n, bone *b)
+{
+	surface s;
+	if (!read_surface(l, n, "a bone", &s))
+		return false;
+	b->shape = s.shape;
+	b->texture = s.texture;
+	b->color = s.color;
+	b->diffuse = s.diffuse;
+	b->specular = s.specular;
+	b->finish_given = s.finish_given;
 	return true;
 }
 

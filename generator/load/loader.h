@@ -72,6 +72,11 @@ typedef struct {
 	const ynode *const *bone_names; /* per bone: its `name` node */
 } figure_source;
 
+/* A bone's or a prop's look (SPEC 2.2): shape (default Limb), color or
+ * texture, diffuse, specular, each checked; `what` ("a bone") names the
+ * owner in messages. */
+bool read_surface(loader *l, const ynode *n, const char *what, surface *out);
+
 const figure_source *load_figure(loader *l, const char *name, const ynode *ref);
 const action *load_action(loader *l, const char *name, const klass *k,
 			  const ynode *ref);

@@ -40,13 +40,13 @@ static const entry *find(const entry *table, size_t count, const char *name, int
 	return &table[lo];
 }
 
-typedef struct {
+struct resolver {
 	loader *l;
 	const model *m;
 	entry *characters;
 	entry **bones; /* per character, built when first needed */
 	size_t *first_world; /* per character: its first bone's world index */
-} resolver;
+};
 
 static bool make_tables(resolver *r)
 {
@@ -212,22 +212,37 @@ static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 	return false;
 }
 
-/* One tracking mapping (already checked by read_tracks) into its target. */
-static bool resolve(resolver *r, const ynode *n, bool look_at, track_target *t)
+bool resolve_target(resolver *r, const ynode *n, bool to_patriarch, track_target *t)
 {
 	const ynode *bone_node = ymap_get(n, "bone");
 	if (!find_character(r, ymap_get(n, "character"), &t->character))
 		return false;
-	t->bone = look_at ? 0 : -1; /* the patriarch's end, the path position */
+	t->bone = to_patriarch ? 0 : -1; /* the patriarch's end, the path position */
 	if (bone_node && !find_bone(r, t->character, bone_node, &t->bone))
 		return false;
 	t->world = r->first_world[t->character] + (size_t)(t->bone < 0 ? 0 : t->bone);
 	return true;
 }
 
-/* The keys of one field in file order: the j-th key giving it is keys[j]. */
-static bool resolve_field(resolver *r, const ynode *camera_node, const char *field,
-			  const track *t)
+bool resolve_bone(resolver *r, size_t c, const ynode *n, long *out)
+{
+	return find_bone(r, c, n, out);
+}
+
+resolver *resolver_new(loader *l, const model *m)
+{
+	resolver *r = arena_alloc(l->scratch, sizeof(*r));
+	if (!r) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	r->l = l;
+	r->m = m;
+	return make_tables(r) ? r : NULL;
+}
+
+bool resolve_field(resolver *r, const ynode *camera_node, const char *field,
+		   const track *t, bool to_patriarch)
 {
 	const ynode *keys = ymap_get(camera_node, "keys");
 	const ynode *const *items = keys ? (const ynode *const *)keys->items : &camera_node;
@@ -239,16 +254,14 @@ static bool resolve_field(resolver *r, const ynode *camera_node, const char *fie
 		const track_key *key = &t->keys[j++];
 		/* the loader's own key, still being filled */
 		track_target *target = (track_target *)key->target;
-		if (target && !resolve(r, v, strcmp(field, "look_at") == 0, target))
+		if (target && !resolve_target(r, v, to_patriarch, target))
 			return false;
 	}
 	return true;
 }
 
-bool resolve_camera_tracking(loader *l, const ynode *camera_node, model *m)
+bool resolve_camera_tracking(resolver *r, const ynode *camera_node, model *m)
 {
-	resolver r = {l, m, NULL, NULL, NULL};
-	return make_tables(&r) &&
-	       resolve_field(&r, camera_node, "location", &m->camera.location) &&
-	       resolve_field(&r, camera_node, "look_at", &m->camera.look_at);
+	return resolve_field(r, camera_node, "location", &m->camera.location, false) &&
+	       resolve_field(r, camera_node, "look_at", &m->camera.look_at, true);
 }

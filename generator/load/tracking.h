@@ -19,6 +19,22 @@
 
 #include "loader.h"
 
-bool resolve_camera_tracking(loader *l, const ynode *camera_node, model *m);
+/* The sorted tables of one model's characters, from l->scratch; NULL when
+ * out of memory (reported). */
+typedef struct resolver resolver;
+resolver *resolver_new(loader *l, const model *m);
+
+bool resolve_camera_tracking(resolver *r, const ynode *camera_node, model *m);
+
+/* The keys of `field` of a keyed thing (owner: the mapping with `keys:` or the
+ * fields themselves), as read_tracks read them: each tracking key's target
+ * filled. Without `bone`, to_patriarch aims at the patriarch's end; else the
+ * target is the path position. */
+bool resolve_field(resolver *r, const ynode *owner, const char *field,
+		   const track *t, bool to_patriarch);
+/* One mapping with `character` and an optional `bone` into t, as above. */
+bool resolve_target(resolver *r, const ynode *n, bool to_patriarch, track_target *t);
+/* A bone `FIGURE/BONE` or `BONE` (of its own figure) of character c. */
+bool resolve_bone(resolver *r, size_t c, const ynode *n, long *out);
 
 #endif

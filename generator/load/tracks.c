@@ -6,8 +6,10 @@
 #include "easing.h"
 
 static bool read_value(loader *l, const ynode *n, const field_spec *f,
-		       vec3 *out)
+		       field_reader reader, vec3 *out)
 {
+	if (reader)
+		return reader(l, n, out);
 	if (f->dims == 1) {
 		out->y = out->z = 0;
 		return yread_number_in(n, f->name, f->lo, f->hi, &out->x, l->d);
@@ -39,7 +41,7 @@ static bool read_tracked(loader *l, const ynode *n, const field_spec *f,
 	if (!t)
 		return loader_out_of_memory(l);
 	key->target = t;
-	return !offset || read_value(l, offset, &plain, &key->value);
+	return !offset || read_value(l, offset, &plain, NULL, &key->value);
 }
 
 /* Allowed keys: the fields, the caller's, and `extra` (keys or frame+ease). */
@@ -56,7 +58,8 @@ static const char **key_list(loader *l, const field_spec *fields, size_t count,
 		return NULL;
 	size_t k = 0;
 	for (size_t i = 0; i < count; i++)
-		keys[k++] = fields[i].name;
+		if (i == 0 || strcmp(fields[i].name, fields[i - 1].name) != 0)
+			keys[k++] = fields[i].name;
 	for (size_t i = 0; other && other[i]; i++)
 		keys[k++] = other[i];
 	for (size_t i = 0; extra[i]; i++)
@@ -68,8 +71,8 @@ static const char **key_list(loader *l, const field_spec *fields, size_t count,
 /* One field over the key mappings: every key that gives it, in order. */
 static bool field_track(loader *l, const ynode *const *key_nodes,
 			const double *frames, const easing *eases, size_t keys,
-			const field_spec *f, const ynode *owner, const char *what,
-			track *out, bool *given)
+			const field_spec *f, field_reader reader, const ynode *owner,
+			const char *what, track *out, bool *given)
 {
 	size_t n = 0;
 	for (size_t i = 0; i < keys; i++)
@@ -96,7 +99,7 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 		tk->frame = frames[i];
 		tk->ease = eases[i];
 		if (f->trackable && is_tracked(v) ? !read_tracked(l, v, f, tk)
-						  : !read_value(l, v, f, &tk->value))
+						  : !read_value(l, v, f, reader, &tk->value))
 			return false;
 		tk++;
 	}
@@ -129,6 +132,14 @@ static bool read_key_times(loader *l, const ynode *key, const char *what,
 bool read_tracks(loader *l, const ynode *n, const char *what,
 		 const field_spec *fields, size_t count,
 		 const char *const *other_keys, track *out, bool *given)
+{
+	return read_tracks_by(l, n, what, fields, NULL, count, other_keys, out, given);
+}
+
+bool read_tracks_by(loader *l, const ynode *n, const char *what,
+		    const field_spec *fields, const field_reader *readers,
+		    size_t count, const char *const *other_keys, track *out,
+		    bool *given)
 {
 	static const char *const keys_only[] = {"keys", NULL};
 	static const char *const timing[] = {"frame", "ease", NULL};
@@ -180,7 +191,7 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 	for (size_t i = 0; i < count; i++) {
 		bool gave;
 		if (!field_track(l, key_nodes, frames, eases, key_count, &fields[i],
-				 n, what, &out[i], &gave))
+				 readers ? readers[i] : NULL, n, what, &out[i], &gave))
 			return false;
 		if (given)
 			given[i] = gave;

@@ -31,6 +31,18 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 		 const char *const *other_keys, track *out, bool *given);
 
 /*
+ * read_tracks with some fields read otherwise: readers[i] (NULL: the
+ * field's dims numbers in [lo, hi]) reads field i's value from its node.
+ * Fields of one name, next to each other, read the same node, each reader
+ * its own part of it (a prop's rotate: three triples).
+ */
+typedef bool (*field_reader)(loader *l, const ynode *n, vec3 *out);
+bool read_tracks_by(loader *l, const ynode *n, const char *what,
+		    const field_spec *fields, const field_reader *readers,
+		    size_t count, const char *const *other_keys, track *out,
+		    bool *given);
+
+/*
  * A trackable field's value given as a mapping `{character: C, bone: B,
  * offset: [x, y, z]}` (SPEC 11) is checked here (`character` required,
  * `offset` default [0, 0, 0] stored as the key's value) and its key gets a
