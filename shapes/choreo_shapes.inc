@@ -23,6 +23,11 @@
 // end), Capsule (the same, not tapered), Box, Ball, Cone, Disc, Head, Skull,
 // Hair, Jaw, Eye, Pupil, Lid, Brow, Nose, Ear, Mouth, Torso, Pelvis, Hand,
 // Foot.
+//
+// Props (SPEC 14: things characters hold, placed by their own matrix, not on
+// a bone): Newspaper, Cup, Play_Ball, in metres at their natural size, each
+// resting on the plane y = 0 with its origin at the middle of its underside,
+// so that a prop `at` a point of a seat or the floor lies on it.
 
 #ifndef(Choreo_Shapes_Inc_Temp)
 #declare Choreo_Shapes_Inc_Temp = version;
@@ -169,6 +174,29 @@
   }
   plane { z, 1 }
 }
+
+// ---- props ------------------------------------------------------------------
+
+// A folded newspaper lying flat: 0.3 m across x, 0.4 m along z, a few sheets
+// thick, the fold along its -x edge rounded, a darker band of headline
+// across its top page near +z.
+#declare Newspaper = union {
+  box { <-0.15, 0, -0.2>, <0.15, 0.008, 0.2> }
+  cylinder { <-0.15, 0.004, -0.2>, <-0.15, 0.004, 0.2>, 0.004 }
+  box { <-0.13, 0.0081, 0.12>, <0.13, 0.0085, 0.17> pigment { color rgb 0.15 } }
+}
+
+// A cup: 0.09 m tall, 0.08 m across, hollow with a bottom, a handle toward +x.
+#declare Cup = union {
+  difference {
+    cylinder { <0, 0, 0>, <0, 0.09, 0>, 0.04 }
+    cylinder { <0, 0.006, 0>, <0, 0.1, 0>, 0.035 }
+  }
+  torus { 0.022, 0.005 rotate x * 90 translate <0.045, 0.05, 0> }
+}
+
+// A ball 0.22 m across (a football), resting on its underside.
+#declare Play_Ball = sphere { <0, 0.11, 0>, 0.11 }
 
 #version Choreo_Shapes_Inc_Temp;
 #end

@@ -270,3 +270,32 @@ quat quat_slerp(quat a, quat b, double u)
 		  wa * a.z + wb * b.z};
 	return quat_normalize(q);
 }
+
+bool affine_invert(affine a, affine *out)
+{
+	const double(*m)[3] = a.m;
+	double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+	double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+	double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+	double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+	double rows = 1;
+	for (int r = 0; r < 3; r++)
+		rows *= sqrt(m[r][0] * m[r][0] + m[r][1] * m[r][1] + m[r][2] * m[r][2]);
+	if (!isfinite(det) || !(fabs(det) >= 1e-12 * rows) || rows == 0)
+		return false;
+	affine inv;
+	inv.m[0][0] = c00 / det;
+	inv.m[1][0] = c01 / det;
+	inv.m[2][0] = c02 / det;
+	inv.m[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det;
+	inv.m[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) / det;
+	inv.m[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) / det;
+	inv.m[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det;
+	inv.m[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det;
+	inv.m[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) / det;
+	for (int c = 0; c < 3; c++)
+		inv.m[3][c] = -(m[3][0] * inv.m[0][c] + m[3][1] * inv.m[1][c] +
+				m[3][2] * inv.m[2][c]);
+	*out = inv;
+	return true;
+}

@@ -16,6 +16,8 @@
 #ifndef CHOREO_XFORM_H
 #define CHOREO_XFORM_H
 
+#include <stdbool.h>
+
 typedef struct {
 	double x, y, z;
 } vec3;
@@ -54,6 +56,10 @@ affine affine_rotate_xyz(vec3 degrees);
 /* A bone's rotation triple: roll about y, then tilt about x, then swivel about z.
  * All three 0 give the identity exactly. */
 affine affine_roll_tilt_swivel(double roll, double tilt, double swivel);
+/* The inverse of an affine map: false, *out untouched, when its linear part
+ * is singular (a determinant below 1e-12 of the product of its rows'
+ * lengths, or not finite). */
+bool affine_invert(affine a, affine *out);
 /* The smallest rotation that carries +y onto the direction of d (d nonzero);
  * 180 degrees about z when d points along -y. */
 affine affine_align_y(vec3 d);

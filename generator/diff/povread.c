@@ -341,6 +341,45 @@ static bool read_bone(reader *r, cursor *c)
 	return true;
 }
 
+/* `// prop NAME` (SPEC 14), then its object: kept among the bones as
+ * "prop/NAME", the path --poses prints, so that it is compared as one. */
+static bool read_prop(reader *r, cursor *c)
+{
+	pov_scene *s = r->scene;
+	size_t at = strlen("// prop ");
+	char name[72];
+	size_t len = c->length - at;
+	snprintf(name, sizeof(name), "%.*s", (int)(len < 70 ? len : 70), c->text + at);
+	if (len > 63 || memchr(c->text + at, '\0', len) || !is_name(name)) {
+		diag_error(r->d, position(c, at),
+			   "a prop line names the prop, a name ([A-Za-z_][A-Za-z0-9_-], "
+			   "at most 63)");
+		return false;
+	}
+	if (!grow((void **)&s->bones, s->bone_count, &r->bone_cap, sizeof(*s->bones))) {
+		diag_out_of_memory(r->d);
+		return false;
+	}
+	pov_bone *b = &s->bones[s->bone_count];
+	b->line = c->number;
+	char path[80];
+	snprintf(path, sizeof(path), "prop/%s", name);
+	if (!(b->path = arena_strdup(s->arena, path))) {
+		diag_out_of_memory(r->d);
+		return false;
+	}
+	cursor object;
+	if (!next_line(r, &object)) {
+		diag_error(r->d, position(c, c->length),
+			   "a prop line is followed by its 'object { SHAPE matrix <...> ... }'");
+		return false;
+	}
+	if (!read_object(&object, &b->matrix))
+		return false;
+	s->bone_count++;
+	return true;
+}
+
 static bool read_light_line(reader *r, cursor *c)
 {
 	pov_scene *s = r->scene;
@@ -381,6 +420,8 @@ static bool read_line(reader *r, cursor *c)
 {
 	if (c->length >= 8 && memcmp(c->text, "// bone ", 8) == 0)
 		return read_bone(r, c);
+	if (c->length >= 8 && memcmp(c->text, "// prop ", 8) == 0)
+		return read_prop(r, c);
 	if (is_passed_over(c))
 		return true;
 	if (starts_with(c, "camera"))
@@ -388,7 +429,8 @@ static bool read_line(reader *r, cursor *c)
 	if (starts_with(c, "light_source"))
 		return read_light_line(r, c);
 	if (starts_with(c, "object")) {
-		diag_error(r->d, position(c, 0), "an object without a '// bone' line before it");
+		diag_error(r->d, position(c, 0),
+			   "an object without a '// bone' or '// prop' line before it");
 		return false;
 	}
 	diag_error(r->d, position(c, 0), "not a line of choreo's scene text");

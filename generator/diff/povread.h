@@ -1,10 +1,12 @@
 /*
  * povread: choreo's own scene text (SPEC section 6) read back, for `choreo
- * diff`: the camera, the lights and every `// bone` line with its matrix.
+ * diff`: the camera, the lights and every `// bone` and `// prop` line with
+ * its matrix (a prop kept among the bones, its path `prop/NAME`).
  *
  * The reader knows exactly the lines povtext writes, with numfmt's numbers
  * and the name rules of the loader (bone paths CHARACTER/FIGURE/BONE of
- * names, shapes POV-Ray identifiers). Comment lines other than `// bone`,
+ * names, shapes POV-Ray identifiers). Comment lines other than `// bone`
+ * and `// prop`,
  * `#version`, `#include`, `global_settings` and `background` lines are passed
  * over. Any other line, or a line that breaks its own form, is an error
  * recorded in d at FILE:LINE:COLUMN (`file` is borrowed for the diagnostics).
@@ -37,7 +39,7 @@ typedef struct {
 } pov_light;
 
 typedef struct {
-	const char *path; /* CHARACTER/FIGURE/BONE */
+	const char *path; /* CHARACTER/FIGURE/BONE, or prop/NAME */
 	affine matrix;    /* shape space to world space */
 	int line;         /* of its `// bone` line */
 } pov_bone;

@@ -326,6 +326,7 @@ struct povtext {
 	bool checking, inline_includes;
 	textbuf fixed;
 	bone_text *bones; /* model->drawn_count */
+	bone_text *props; /* model->prop_count; `path` is "prop/NAME" */
 	unwritable bad;   /* after a frame refused for its numbers */
 	char bad_what[256], bad_why[128];
 };
@@ -359,6 +360,79 @@ static bool prepare_bone(povtext *w, const character *ch,
 	return true;
 }
 
+static void add_vector(textbuf *b, vec3 v)
+{
+	textbuf_add_char(b, '<');
+	textbuf_add_number(b, v.x);
+	textbuf_add(b, ", ");
+	textbuf_add_number(b, v.y);
+	textbuf_add(b, ", ");
+	textbuf_add_number(b, v.z);
+	textbuf_add_char(b, '>');
+}
+
+static void add_matrix(textbuf *b, const affine *a, const char *separator)
+{
+	for (int r = 0; r < 4; r++) {
+		for (int c = 0; c < 3; c++) {
+			if (r || c)
+				textbuf_add(b, separator);
+			textbuf_add_number(b, a->m[r][c]);
+		}
+	}
+}
+
+/* A prop's texture as a bone's (put_texture), through the appenders. */
+static void add_surface_texture(textbuf *b, const surface *s, bool plain)
+{
+	textbuf_add(b, " texture { ");
+	if (s->texture && !plain) {
+		textbuf_add(b, s->texture);
+		textbuf_add(b, " ");
+	} else {
+		textbuf_add(b, "pigment { color rgb ");
+		add_vector(b, s->color);
+		textbuf_add(b, " } ");
+	}
+	if (!s->texture || s->finish_given || plain) {
+		textbuf_add(b, "finish { diffuse ");
+		textbuf_add_number(b, s->diffuse);
+		textbuf_add(b, " specular ");
+		textbuf_add_number(b, s->specular);
+		textbuf_add(b, " } ");
+	}
+	textbuf_add(b, "}");
+}
+
+/* SPEC 14: "// prop NAME" and "object { SHAPE matrix <", then "> TEXTURE }";
+ * the path --poses prints, "prop/NAME", after them. */
+static void prepare_prop(povtext *w, const prop *pr, bone_text *t)
+{
+	textbuf *f = &w->fixed;
+	t->figure = 0;
+	t->prefix = f->length;
+	textbuf_add(f, "// prop ");
+	textbuf_add(f, pr->name);
+	textbuf_add(f, "\n");
+	if (!w->style.stick) {
+		textbuf_add(f, "object { ");
+		textbuf_add(f, pr->look.shape);
+		textbuf_add(f, " matrix <");
+	}
+	t->prefix_length = f->length - t->prefix;
+	t->suffix = f->length;
+	if (!w->style.stick) {
+		textbuf_add(f, ">");
+		add_surface_texture(f, &pr->look, w->checking);
+		textbuf_add(f, " }\n");
+	}
+	t->suffix_length = f->length - t->suffix;
+	t->path = f->length;
+	textbuf_add(f, "prop/");
+	textbuf_add(f, pr->name);
+	t->path_length = f->length - t->path;
+}
+
 povtext *povtext_new(const model *m, const check_style *style)
 {
 	povtext *w = xmalloc(sizeof(*w));
@@ -382,7 +456,11 @@ povtext *povtext_new(const model *m, const check_style *style)
 						  &w->bones[drawn++]);
 		free(instance);
 	}
-	if (!ok) {
+	w->props = ok ? xmalloc(sizeof(*w->props) * (m->prop_count + 1)) : NULL;
+	ok = ok && w->props;
+	for (size_t i = 0; ok && i < m->prop_count; i++)
+		prepare_prop(w, &m->props[i], &w->props[i]);
+	if (!ok || !textbuf_ok(&w->fixed)) {
 		povtext_free(w);
 		return NULL;
 	}
@@ -400,6 +478,7 @@ void povtext_free(povtext *w)
 		return;
 	textbuf_free(&w->fixed);
 	free(w->bones);
+	free(w->props);
 	free(w);
 }
 
@@ -470,6 +549,12 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 				      "bone", w->fixed.data + t->path, t->path_length);
 		}
 	}
+	for (size_t i = 0; i < m->prop_count; i++) {
+		const affine *a = &p->props[i];
+		if (!writable_matrix(a))
+			return refuse(w, first_unwritable(&a->m[0][0], 12), "prop",
+				      m->props[i].name, strlen(m->props[i].name));
+	}
 	if (!everything)
 		return true;
 	const camera_pose *c = &p->camera;
@@ -515,10 +600,36 @@ const unwritable *povtext_unwritable(const povtext *w)
 	return w->bad.what ? &w->bad : NULL;
 }
 
+/* A stick rendering's prop: a small box of flat colour at its origin. */
+static void add_stick_prop(textbuf *b, const affine *a, double radius)
+{
+	vec3 at = vec3_make(a->m[3][0], a->m[3][1], a->m[3][2]);
+	vec3 half = vec3_make(3 * radius, 3 * radius, 3 * radius);
+	textbuf_add(b, "box { ");
+	add_vector(b, vec3_sub(at, half));
+	textbuf_add(b, ", ");
+	add_vector(b, vec3_add(at, half));
+	textbuf_add(b, " pigment { color rgb <0.95, 0.95, 0.95> } finish { ambient 1 diffuse 0 } }\n");
+}
+
+/* SPEC 14: the props after the characters, in file order. */
+static void add_props(textbuf *b, const povtext *w, const pose *p)
+{
+	for (size_t i = 0; i < w->model->prop_count; i++) {
+		const bone_text *t = &w->props[i];
+		textbuf_add_bytes(b, w->fixed.data + t->prefix, t->prefix_length);
+		if (w->style.stick)
+			add_stick_prop(b, &p->props[i], w->style.stick_radius);
+		else
+			add_matrix(b, &p->props[i], ", ");
+		textbuf_add_bytes(b, w->fixed.data + t->suffix, t->suffix_length);
+	}
+}
+
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 {
 	const check_style *style = w->checking ? &w->style : NULL;
-	b->length = 0;
+	textbuf_clear(b);
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, true))
 		return false;
@@ -536,12 +647,13 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 			put_matrix(b, &p->shapes[i], ", ");
 		put_fixed(b, w, t->suffix, t->suffix_length);
 	}
-	return true;
+	add_props(b, w, p);
+	return textbuf_ok(b);
 }
 
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 {
-	b->length = 0;
+	textbuf_clear(b);
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, false))
 		return false;
@@ -556,5 +668,14 @@ bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 		put_matrix(b, &p->shapes[i], " ");
 		put(b, "\n");
 	}
-	return true;
+	for (size_t i = 0; i < w->model->prop_count; i++) {
+		const bone_text *t = &w->props[i];
+		textbuf_add_long(b, frame);
+		textbuf_add_char(b, ' ');
+		textbuf_add_bytes(b, w->fixed.data + t->path, t->path_length);
+		textbuf_add_char(b, ' ');
+		add_matrix(b, &p->props[i], " ");
+		textbuf_add_char(b, '\n');
+	}
+	return textbuf_ok(b);
 }

@@ -8,6 +8,8 @@
 #include "pin.h"
 #include "track.h"
 
+static void pose_bodies(void *context, double frame);
+
 pose *pose_new(const model *m)
 {
 	pose *p = xmalloc(sizeof(*p));
@@ -26,8 +28,10 @@ pose *pose_new(const model *m)
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
+	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
+	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions) {
+	    !p->positions || !p->props || !p->prop_runs) {
 		pose_free(p);
 		return NULL;
 	}
@@ -35,6 +39,13 @@ pose *pose_new(const model *m)
 		if (!m->characters[c].follow.count)
 			continue;
 		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
+			pose_free(p);
+			return NULL;
+		}
+	}
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++) {
+		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p, &posed))) {
 			pose_free(p);
 			return NULL;
 		}
@@ -53,6 +64,10 @@ void pose_free(pose *p)
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
+	for (size_t i = 0; p->prop_runs && i < p->model->prop_count; i++)
+		prop_runs_free(p->prop_runs[i]);
+	free(p->prop_runs);
+	free(p->props);
 	free(p->positions);
 	free(p);
 }
@@ -210,13 +225,12 @@ static void pin_characters(pose *p, double frame)
 	}
 }
 
-void pose_frame(pose *p, double frame)
+/* Every character posed and pinned at `frame`: what the camera and the
+ * props read. A pose_bodies_fn for the props' attach entries. */
+static void pose_bodies(void *context, double frame)
 {
+	pose *p = context;
 	const model *m = p->model;
-	for (size_t i = 0; i < m->light_count; i++) {
-		p->lights[i].location = track_at(&m->lights[i].location, frame);
-		p->lights[i].color = track_at(&m->lights[i].color, frame);
-	}
 	size_t bones = 0, drawn = 0;
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
@@ -225,5 +239,24 @@ void pose_frame(pose *p, double frame)
 		bones += ch->bone_count;
 	}
 	pin_characters(p, frame);
+}
+
+static void pose_props(pose *p, double frame)
+{
+	const model *m = p->model;
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++)
+		p->props[i] = prop_at(&m->props[i], p->prop_runs[i], &posed, frame);
+}
+
+void pose_frame(pose *p, double frame)
+{
+	const model *m = p->model;
+	for (size_t i = 0; i < m->light_count; i++) {
+		p->lights[i].location = track_at(&m->lights[i].location, frame);
+		p->lights[i].color = track_at(&m->lights[i].color, frame);
+	}
+	pose_bodies(p, frame);
 	pose_camera(p, &m->camera, frame);
+	pose_props(p, frame);
 }

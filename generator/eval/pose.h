@@ -7,8 +7,9 @@
  * so frames can be asked for in any order. The pose borrows the model.
  * pose_new() also builds what each followed path needs (path_runs_new(), a
  * pure function of the model) before any frame is asked for.
- * The camera is posed last: a key that tracks a character (SPEC 11) takes
- * its point from the posed bones.
+ * The characters are posed, then pinned in order (SPEC 13); the camera
+ * (a key that tracks a character takes its point from the posed bones, SPEC
+ * 11) and the props (SPEC 14) read the final poses.
  */
 #ifndef CHOREO_EVAL_POSE_H
 #define CHOREO_EVAL_POSE_H
@@ -16,6 +17,7 @@
 #include "../model.h"
 #include "action.h"
 #include "path.h"
+#include "prop.h"
 #include "script.h"
 
 typedef struct {
@@ -39,6 +41,10 @@ typedef struct {
 	vec3 *positions;
 	script_point *points; /* scratch: one per figure part of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
+	/* Per prop: shape space to world (SPEC 14), and what its attach
+	 * entries need, worked out once by pose_new(). */
+	affine *props;
+	prop_runs **prop_runs;
 } pose;
 
 pose *pose_new(const model *m);

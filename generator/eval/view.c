@@ -44,6 +44,16 @@ static void grow_by_shape(box *b, const affine *s)
 	grow(b, end, r);
 }
 
+/* A prop's origin, widened by the longest image of its unit axes (its
+ * shape's own size is not known here). */
+static void grow_by_prop(box *b, const affine *a)
+{
+	double r = 0;
+	for (int row = 0; row < 3; row++)
+		r = fmax(r, vec3_length(vec3_make(a->m[row][0], a->m[row][1], a->m[row][2])));
+	grow(b, vec3_make(a->m[3][0], a->m[3][1], a->m[3][2]), r);
+}
+
 box view_bounds(pose *p)
 {
 	box b = {{0, 0, 0}, {0, 0, 0}, true};
@@ -51,6 +61,8 @@ box view_bounds(pose *p)
 		pose_frame(p, (double)f);
 		for (size_t i = 0; i < p->model->drawn_count; i++)
 			grow_by_shape(&b, &p->shapes[i]);
+		for (size_t i = 0; i < p->model->prop_count; i++)
+			grow_by_prop(&b, &p->props[i]);
 	}
 	return b;
 }

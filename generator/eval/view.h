@@ -3,7 +3,8 @@
  *
  * view_bounds() poses every frame of the model and returns the box around
  * every drawn bone over the whole choreography (pivots and ends, widened by
- * each bone's radius), so that every slice of a render farm frames the same
+ * each bone's radius) and every prop's origin (widened by its scale), so
+ * that every slice of a render farm frames the same
  * box. view_camera() places an orthographic camera on one of the six ordinal
  * sides of that box: it gives the sides of the box as seen from there, with a
  * tenth of margin, and the scene text fits them to whatever image the view is

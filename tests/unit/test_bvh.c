@@ -444,6 +444,7 @@ static void check_import(const char *file, const char *name, const char *options
 		pose_frame(p, (double)frame);
 		check_pose(m, p, frame, fk, fk_end, t);
 		assert_true(povtext_frame(w, &text, p, frame));
+		textbuf_add_char(&text, '\0'); /* the text is not terminated */
 		drawn += check_text(text.data, frame, fk, fk_end, t);
 	}
 	assert_true(drawn >= (size_t)m->frames);

@@ -173,7 +173,7 @@ static void mistakes_are_placed(void **state)
 		{"camera { angle 5 } x\n",
 		 "t.pov:1:20: error: expected the end of the line, found 'x'\n"},
 		{"object { Limb matrix <1> }\n",
-		 "t.pov:1:1: error: an object without a '// bone' line before it\n"},
+		 "t.pov:1:1: error: an object without a '// bone' or '// prop' line before it\n"},
 	};
 	for (size_t i = 0; i < sizeof(cases) / sizeof(*cases); i++) {
 		diag_free(f->d);

@@ -1,0 +1,256 @@
+/*
+ * Pins and props in a loaded choreography (SPEC 13 and 14).
+ *
+ * choreos/handover.yaml: Bobby's left forearm is pinned (weight 1 from frame
+ * 16 to 26) to the point (0, 1.05, -0.15); the short man's right forearm
+ * (weight 1 from frame 22 on) to Bobby's left hand's end plus (0.005, 0,
+ * 0.05) until frame 26 and to (-0.2, 1, -0.25) from frame 42. There the
+ * effector (B's end) must be at its target within 1e-9, and within the
+ * scene text's rounding in --poses' text. The cup rides Bobby's left hand
+ * from frame 0 and the short man's right hand from frame 24: its offset to
+ * the bone it rides is the same at every frame of the ride.
+ *
+ * tests/unit/fixtures/props.yaml: a keyed prop that rides a forearm, is let
+ * go, rides a path frame and then an upper arm, and never jumps.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "../../generator/base/diag.h"
+#include "../../generator/emit/povtext.h"
+#include "../../generator/eval/pose.h"
+#include "../../generator/load/choreo.h"
+#include "fixture.h"
+#include "near.h"
+
+static const double pi = 3.14159265358979323846;
+
+/* The world index of CHARACTER's bone NAME of its part `part`. */
+static size_t bone_index(const model *m, const char *character_name, const char *name)
+{
+	size_t world = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		for (size_t i = 0; i < ch->bone_count; i++)
+			if (strcmp(ch->name, character_name) == 0 &&
+			    strcmp(ch->bones[i].bone->name, name) == 0)
+				return world + i;
+		world += ch->bone_count;
+	}
+	fail_msg("no bone %s/%s", character_name, name);
+	return 0;
+}
+
+static const bone *bone_at(const model *m, size_t world)
+{
+	for (size_t c = 0; c < m->character_count; c++) {
+		if (world < m->characters[c].bone_count)
+			return m->characters[c].bones[world].bone;
+		world -= m->characters[c].bone_count;
+	}
+	return NULL;
+}
+
+static vec3 end_of(const pose *p, size_t world)
+{
+	return affine_apply(p->world[world], bone_at(p->model, world)->extent);
+}
+
+static double distance(vec3 a, vec3 b)
+{
+	return vec3_length(vec3_sub(a, b));
+}
+
+static void effectors_reach_their_targets(void **state)
+{
+	(void)state;
+	model *m;
+	pose *p;
+	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
+	size_t bobby_fore = bone_index(m, "bobby", "l_forearm");
+	size_t bobby_hand = bone_index(m, "bobby", "l_hand");
+	size_t short_fore = bone_index(m, "short", "r_forearm");
+	for (int f = 16; f <= 26; f++) {
+		pose_frame(p, f);
+		assert_true(distance(end_of(p, bobby_fore), vec3_make(0, 1.05, -0.15)) < 1e-9);
+	}
+	for (int f = 22; f <= 47; f++) {
+		pose_frame(p, f);
+		vec3 target = vec3_add(end_of(p, bobby_hand), vec3_make(0.005, 0, 0.05));
+		if (f >= 42)
+			target = vec3_make(-0.2, 1, -0.25);
+		if (f <= 26 || f >= 42)
+			assert_true(distance(end_of(p, short_fore), target) < 1e-9);
+	}
+	fixture_free(m, p);
+}
+
+/* The end of the bone on the --poses line of `path`: its pivot (numbers
+ * 10-12) plus its shape's y row (4-6), each rounded to 6 decimals. */
+static vec3 end_in_text(const char *text, const char *path)
+{
+	const char *line = strstr(text, path);
+	assert_non_null(line);
+	double v[12];
+	line += strlen(path);
+	for (int i = 0; i < 12; i++)
+		v[i] = strtod(line, (char **)&line);
+	return vec3_make(v[9] + v[3], v[10] + v[4], v[11] + v[5]);
+}
+
+static void effectors_in_the_text(void **state)
+{
+	(void)state;
+	model *m;
+	pose *p;
+	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
+	povtext *w = povtext_new(m, NULL);
+	textbuf b = {0};
+	assert_non_null(w);
+	for (int f = 16; f <= 26; f++) {
+		pose_frame(p, f);
+		assert_true(povtext_poses(w, &b, p, f));
+		textbuf_add_char(&b, '\0');
+		vec3 e = end_in_text(b.data, " bobby/bobby/l_forearm ");
+		assert_true(distance(e, vec3_make(0, 1.05, -0.15)) < 2e-6);
+	}
+	for (int f = 42; f <= 47; f++) {
+		pose_frame(p, f);
+		assert_true(povtext_poses(w, &b, p, f));
+		textbuf_add_char(&b, '\0');
+		vec3 e = end_in_text(b.data, " short/short_man/r_forearm ");
+		assert_true(distance(e, vec3_make(-0.2, 1, -0.25)) < 2e-6);
+	}
+	textbuf_free(&b);
+	povtext_free(w);
+	fixture_free(m, p);
+}
+
+static size_t prop_index(const model *m, const char *name)
+{
+	for (size_t i = 0; i < m->prop_count; i++)
+		if (strcmp(m->props[i].name, name) == 0)
+			return i;
+	fail_msg("no prop %s", name);
+	return 0;
+}
+
+/* The prop's frame in the bone's: W(f) then the inverse bone frame at f. */
+static affine offset_to(const pose *p, size_t which, const affine *bone_frame)
+{
+	affine inverse;
+	assert_true(affine_invert(*bone_frame, &inverse));
+	return affine_then(p->props[which], inverse);
+}
+
+static void assert_affine_near(affine a, affine b, double tol)
+{
+	for (int r = 0; r < 4; r++)
+		for (int c = 0; c < 3; c++)
+			assert_near(a.m[r][c], b.m[r][c], tol);
+}
+
+static void a_riding_prop_keeps_its_offset(void **state)
+{
+	(void)state;
+	model *m;
+	pose *p;
+	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
+	size_t cup = prop_index(m, "cup");
+	size_t bobby_hand = bone_index(m, "bobby", "l_hand");
+	size_t short_hand = bone_index(m, "short", "r_hand");
+	pose_frame(p, 0);
+	affine first = offset_to(p, cup, &p->world[bobby_hand]);
+	/* at frame 0 the cup is where its own fields put it */
+	assert_near(p->props[cup].m[3][0], 0.35, 1e-12);
+	assert_near(p->props[cup].m[3][1], 0.7, 1e-12);
+	assert_near(p->props[cup].m[3][2], -0.19, 1e-12);
+	for (int f = 1; f < 24; f++) {
+		pose_frame(p, f);
+		assert_affine_near(offset_to(p, cup, &p->world[bobby_hand]), first, 1e-12);
+	}
+	/* handed over at 24: where Bobby's hand had it, then the short man's */
+	pose_frame(p, 24);
+	affine second = offset_to(p, cup, &p->world[short_hand]);
+	affine carried = affine_then(first, p->world[bobby_hand]);
+	assert_affine_near(p->props[cup], carried, 1e-12);
+	for (int f = 25; f < 48; f++) {
+		pose_frame(p, f);
+		assert_affine_near(offset_to(p, cup, &p->world[short_hand]), second, 1e-12);
+	}
+	fixture_free(m, p);
+}
+
+static void attach_let_go_and_ride_again(void **state)
+{
+	(void)state;
+	model *m;
+	pose *p;
+	assert_int_equal(fixture_load("tests/unit/fixtures/props.yaml", &m, &p), 0);
+	size_t box_prop = prop_index(m, "box");
+	size_t fore = bone_index(m, "arm", "fore");
+	size_t upper = bone_index(m, "arm", "upper");
+	/* keyed, frame 2: half way, at (1.5, 0.75, 0.6), scale (0.1, 0.15, 0.1),
+	 * tilt 20 then roll 10: the x row is (0.1 cos 10, 0, -0.1 sin 10) */
+	pose_frame(p, 2);
+	assert_near(p->props[box_prop].m[3][0], 1.5, 1e-12);
+	assert_near(p->props[box_prop].m[3][1], 0.75, 1e-12);
+	assert_near(p->props[box_prop].m[3][2], 0.6, 1e-12);
+	assert_near(p->props[box_prop].m[0][0], 0.1 * cos(10 * pi / 180), 1e-12);
+	assert_near(p->props[box_prop].m[0][2], -0.1 * sin(10 * pi / 180), 1e-12);
+	/* frame 4 on: the last key's place, until the ride begins at 5 */
+	pose_frame(p, 4);
+	affine at4 = p->props[box_prop];
+	pose_frame(p, 5);
+	assert_affine_near(p->props[box_prop], at4, 1e-12);
+	affine on_fore = offset_to(p, box_prop, &p->world[fore]);
+	pose_frame(p, 9);
+	assert_affine_near(offset_to(p, box_prop, &p->world[fore]), on_fore, 1e-12);
+	/* let go at 10: where the forearm had it at 10, until 15 */
+	pose_frame(p, 10);
+	affine let_go = p->props[box_prop];
+	assert_affine_near(offset_to(p, box_prop, &p->world[fore]), on_fore, 1e-12);
+	for (int f = 11; f < 25; f++) {
+		pose_frame(p, f);
+		/* from 15 it rides other's path frame, which turns: not before */
+		if (f < 15)
+			assert_affine_near(p->props[box_prop], let_go, 0);
+	}
+	/* other's path frame turns by 90 / 40 a frame about y at the origin */
+	pose_frame(p, 15);
+	assert_affine_near(p->props[box_prop], let_go, 1e-12);
+	pose_frame(p, 19);
+	affine turned = affine_then(let_go, affine_rotate_y(4 * 90.0 / 40));
+	assert_affine_near(p->props[box_prop], turned, 1e-12);
+	/* from 25 on the upper arm, without a jump */
+	pose_frame(p, 25);
+	affine on_upper = offset_to(p, box_prop, &p->world[upper]);
+	assert_affine_near(p->props[box_prop], affine_then(let_go, affine_rotate_y(10 * 90.0 / 40)),
+			   1e-12);
+	pose_frame(p, 40);
+	assert_affine_near(offset_to(p, box_prop, &p->world[upper]), on_upper, 1e-12);
+	/* a prop that never rides */
+	size_t plate = prop_index(m, "plate");
+	assert_near(p->props[plate].m[1][1], 0.01, 0);
+	assert_near(p->props[plate].m[3][1], 0.01, 0);
+	fixture_free(m, p);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(effectors_reach_their_targets),
+		cmocka_unit_test(effectors_in_the_text),
+		cmocka_unit_test(a_riding_prop_keeps_its_offset),
+		cmocka_unit_test(attach_let_go_and_ride_again),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
