@@ -41,7 +41,12 @@ light_key|A light|A key
 character|A character
 path|A path|Animated values
 path_key|A path|A key
-entry|A script entry'
+entry|A script entry
+pin|A pin|Animated values
+pin_key|A pin|A key
+prop|A prop|Animated values
+prop_key|A prop|A key
+attach|An attach entry'
 
 # "SECTION|KEY" for every key the manual documents.
 documented=$(awk '

@@ -34,3 +34,23 @@ characters:
       probe:
         - action: probe
           #@entry
+    pins:
+      - bone: leg
+        target: [0, 0, 1]
+        #@pin
+      - bone: leg
+        keys:
+          - frame: 0
+            target: [0, 0, 1]
+            #@pin_key
+props:
+  - name: q
+    #@prop
+    attach:
+      - frame: 0
+        character: p
+        #@attach
+  - name: r
+    keys:
+      - frame: 0
+        #@prop_key
