@@ -164,7 +164,7 @@ fuzz: deps
 	cp choreos/*.yaml build/fuzz/corpus/
 	-cp tests/bad/*.yaml build/fuzz/corpus/ 2>/dev/null
 	build/fuzz/fuzz_load -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
-		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
+		-dict=tests/fuzz/choreo.dict -rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
 	@mkdir -p build/fuzz/bvh_corpus
 	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \
 		-o build/fuzz/fuzz_bvh tests/fuzz/fuzz_bvh.c $(LIB_SRC) -lyaml -lm
@@ -177,4 +177,4 @@ fuzz: deps
 		-o build/fuzz/fuzz_povread tests/fuzz/fuzz_povread.c $(LIB_SRC) -lyaml -lm
 	cp golden/*.pov build/fuzz/pov_corpus/
 	build/fuzz/fuzz_povread -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
-		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus
+		-dict=tests/fuzz/povread.dict -rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus

@@ -109,7 +109,11 @@ static bool read_prop(loader *l, const ynode *n, prop *out)
 	if (!name || !yread_name(name, "prop name", &out->name, l->d) ||
 	    !read_surface(l, n, "a prop", &out->look))
 		return false;
-	if (!(out->name = arena_strdup(l->out, out->name)))
+	/* the strings read are the file's (scratch): the model keeps copies */
+	if (!(out->name = arena_strdup(l->out, out->name)) ||
+	    !(out->look.shape = arena_strdup(l->out, out->look.shape)) ||
+	    (out->look.texture &&
+	     !(out->look.texture = arena_strdup(l->out, out->look.texture))))
 		return loader_out_of_memory(l);
 	out->at = tracks[0];
 	out->scale = tracks[1];
