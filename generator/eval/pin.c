@@ -159,6 +159,45 @@ static void aim(const character *ch, affine *world, const pin *pn,
 	turn_bones(world, pn->bone, pn->bone_end, arc_part(r, w), pivot_of(b));
 }
 
+/* The bones a pin turns: A's subtree, or the aimed bone's. */
+static size_t turned_first(const pin *pn)
+{
+	return pn->aims ? pn->bone : pn->parent;
+}
+
+static size_t turned_end(const pin *pn)
+{
+	return pn->aims ? pn->bone_end : pn->parent_end;
+}
+
+static bool turned_by_some_pin(const character *ch, size_t i)
+{
+	for (size_t k = 0; k < ch->pin_count; k++)
+		if (i >= turned_first(&ch->pins[k]) && i < turned_end(&ch->pins[k]))
+			return true;
+	return false;
+}
+
+/* The shape matrices of the bones the pins may have turned, written again. */
+static void reshape(const character *ch, const affine *world, affine *shapes)
+{
+	size_t first = ch->bone_count, end = 0;
+	for (size_t k = 0; k < ch->pin_count; k++) {
+		first = turned_first(&ch->pins[k]) < first ? turned_first(&ch->pins[k]) : first;
+		end = turned_end(&ch->pins[k]) > end ? turned_end(&ch->pins[k]) : end;
+	}
+	size_t drawn = 0;
+	for (size_t i = 0; i < first; i++)
+		drawn += ch->bones[i].drawn;
+	for (size_t i = first; i < end; i++) {
+		if (!ch->bones[i].drawn)
+			continue;
+		if (turned_by_some_pin(ch, i))
+			shapes[drawn] = affine_then(ch->bones[i].bone->to_bone, world[i]);
+		drawn++;
+	}
+}
+
 void pin_character(const character *ch, double frame, affine *world,
 		   affine *shapes, const tracked_world *tracked)
 {
@@ -175,8 +214,5 @@ void pin_character(const character *ch, double frame, affine *world,
 			pole = track_points_at(&pn->pole, frame, tracked_point, tracked);
 		two_bone(ch, world, pn, target, pn->has_pole ? &pole : NULL, w);
 	}
-	size_t drawn = 0;
-	for (size_t i = 0; i < ch->bone_count; i++)
-		if (ch->bones[i].drawn)
-			shapes[drawn++] = affine_then(ch->bones[i].bone->to_bone, world[i]);
+	reshape(ch, world, shapes);
 }

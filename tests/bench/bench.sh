@@ -100,6 +100,7 @@ synth b100k 2000 50 2000 20    # 100,000 bones
 synth long 1 60 1100000 100000 b6,b12 # one character, 100,000 entries, 1,100,000 frames, a followed path
 synth mem 2 60 10000 1000      # 10,000 frames of 120 bones (~30 KB a frame)
 "$repo/tests/bench/subactions.sh" "$work/subactions" 100000 || fail "subactions.sh" # an action of 100,000 SubActions a bone
+"$repo/tests/bench/pins.sh" --gen "$work/pins" || fail "pins.sh --gen" # four pins; a prop attached 10,000 times
 floor_yaml=$work/floor/synth.yaml
 # Complexity: inputs at 1x and 10x of each kind (tests/bench/complexity.sh).
 "$repo/tests/bench/complexity.sh" gen "$work/complexity" || fail "complexity.sh gen"
@@ -327,6 +328,17 @@ for round in $(seq 1 "$rounds"); do
 	add seek_action_f1_s "$(div "$s1"e-6 3)"
 	add seek_action_fend_s "$(div "$s2"e-6 3)"
 
+	# 9. pins and props: a frame with four pins / without, and seek with
+	# them and a prop attached 10,000 times (CPU time: tests/bench/pins.sh).
+	read -r r_pins r_seek t_bare t_pinned t_p1 t_p1m <<<"$("$repo/tests/bench/pins.sh" --once "$choreo" "$work/pins")"
+	[ -n "$t_p1m" ] || fail "pins.sh --once"
+	add pins "$r_pins"
+	add pins_bare_s "$t_bare"
+	add pins_pinned_s "$t_pinned"
+	add seek_props "$r_seek"
+	add seek_props_f1_s "$t_p1"
+	add seek_props_f1m_s "$t_p1m"
+
 	phase seek
 	# 8. import: choreo import of CMU 131_01 against a plain read of its numbers
 	read -r t_import t_read <<<"$("$repo/tests/bench/import.sh" --once "$choreo" "$work/import")"
@@ -479,6 +491,11 @@ row "3 seek (frame 1,000,000 / frame 1)" seek "<=" 1.2 \
 	"$(ms seek_f1m_s) / $(ms seek_f1_s), --stdout, one process each"
 row "3' seek in an action (frame 99,999 / frame 1)" seek_action "<=" 1.2 \
 	"$(ms seek_action_fend_s) / $(ms seek_action_f1_s), one action of 100,000 SubActions a bone"
+us() { awk -v v="$(median "$1")" 'BEGIN { if (v == "-") print "-"; else printf "%.3g us\n", v * 1e6 }'; }
+row "9 pins (a frame with four pins / without)" pins "<=" 1.2 \
+	"$(us pins_pinned_s) / $(us pins_bare_s) of CPU a frame of --poses, one character of 60 bones, 20,000 frames"
+row "3'' seek with pins and props (frame 1,000,000 / frame 1)" seek_props "<=" 1.2 \
+	"$(ms seek_props_f1m_s) / $(ms seek_props_f1_s) of CPU, --stdout: the long script, four pins, a prop attached 10,000 times"
 row "4 scaling (per bone, 100,000 / 1,000)" scaling "<=" 1.3 \
 	"$(median bone_b100k_disk_ns) / $(median bone_b1k_disk_ns) ns a bone; instructions: $ir_b100k / $ir_b1k a bone = $ir_ratio"
 if [ -n "$shm" ]; then
