@@ -109,7 +109,7 @@ typedef struct {
 	int role;   /* index into the figure's class roles */
 	int parent; /* index into the figure's bones; -1 for the patriarch */
 	vec3 position, extent;
-	double radius;
+	double radius, radius_z; /* half-widths along the bone's x and z */
 	vec3 rest[ROTATIONS_MAX]; /* roll, tilt, swivel triples in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
 	affine rest_matrix;  /* the rest orientation as a rotation */

@@ -141,8 +141,26 @@ static affine shape_to_bone(const bone *b)
 	double length = vec3_length(b->extent);
 	if (length == 0)
 		return affine_identity();
-	return affine_then(affine_scale(vec3_make(b->radius, length, b->radius)),
+	return affine_then(affine_scale(vec3_make(b->radius, length, b->radius_z)),
 			   affine_align_y(b->extent));
+}
+
+/* One positive number, or [x, z]: the half-widths along x and z (a plate). */
+static bool read_radius(loader *l, const ynode *n, bone *b)
+{
+	if (n->kind != YNODE_SEQUENCE) {
+		if (!yread_positive(n, "radius", &b->radius, l->d))
+			return false;
+		b->radius_z = b->radius;
+		return true;
+	}
+	if (n->count != 2) {
+		diag_error(l->d, ynode_pos(n),
+			   "radius must be a number or [x, z], not a list of %zu", n->count);
+		return false;
+	}
+	return yread_positive(n->items[0], "radius x", &b->radius, l->d) &&
+	       yread_positive(n->items[1], "radius z", &b->radius_z, l->d);
 }
 
 static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent)
@@ -153,14 +171,13 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 	const ynode *rotate = ymap_get(n, "rotate");
 	const ynode *visible = ymap_get(n, "visible");
 	b->position = parent ? parent->extent : vec3_make(0, 0, 0);
-	b->radius = 0.05;
+	b->radius = b->radius_z = 0.05;
 	b->visible = true;
 	if (position && !yread_vec3(position, "position", &b->position, l->d))
 		return false;
 	if (extent && !yread_vec3(extent, "extent", &b->extent, l->d))
 		return false;
-	if (radius &&
-	    !yread_positive(radius, "radius", &b->radius, l->d))
+	if (radius && !read_radius(l, radius, b))
 		return false;
 	if (rotate && !read_rotate(l, rotate, b))
 		return false;

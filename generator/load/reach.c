@@ -85,7 +85,8 @@ reach character_reach(const character *c)
 		if (!cb->drawn)
 			continue;
 		double size = max_d(times(linear[i],
-					  max_d(b->radius, vec3_length(b->extent))),
+					  max_d(max_d(b->radius, b->radius_z),
+						vec3_length(b->extent))),
 				    plus(at, pivot[i]));
 		if (size > r.bound || !r.where) {
 			r.bound = max_d(size, r.bound);

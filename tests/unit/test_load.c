@@ -506,9 +506,23 @@ static void worked_example_frame_20_and_after(void **state)
 	model_free(m);
 }
 
+/* SPEC 2.2 and 4: radius [x, z] scales the shape by <x, |extent|, z>. */
+static void radius_of_a_plate(void **state)
+{
+	(void)state;
+	model *m = load_ok("tests/unit/fixtures/plate.yaml", false);
+	const bone *b = m->characters[0].bones[0].bone;
+	assert_near(b->to_bone.m[0][0], 0.1, 0);
+	assert_near(b->to_bone.m[1][1], 0.3, 0);
+	assert_near(b->to_bone.m[2][2], 0.02, 0);
+	assert_near(b->to_bone.m[0][1] + b->to_bone.m[0][2] + b->to_bone.m[2][0], 0, 0);
+	model_free(m);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(radius_of_a_plate),
 		cmocka_unit_test(role_mapping_with_as),
 		cmocka_unit_test(classless_figure_is_its_own_class),
 		cmocka_unit_test(class_mismatch_names_the_bone),
