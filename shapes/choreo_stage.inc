@@ -12,7 +12,8 @@
 // T_Denim, T_Leather, T_Eye_White, T_Iris, T_Hair.
 //
 // Include it with `include: [choreo_stage.inc]` in a choreography. It uses
-// no other include file.
+// no other include file. choreo(5), THE STAGE, says where each thing stands
+// (the benches' seats: y = 0.45, z 3.72 to 4.09, facing -z).
 
 #ifndef(Choreo_Stage_Inc_Temp)
 #declare Choreo_Stage_Inc_Temp = version;
