@@ -84,11 +84,22 @@ static void every_allocation_of_walk_fails_cleanly(void **state)
 	assert_true(n > 100);
 }
 
+/* Pins and props: their tracks, resolution, attach runs and text. */
+static void every_allocation_of_handover_fails_cleanly(void **state)
+{
+	(void)state;
+	unsigned long n = 1;
+	while (!run_failing_at("choreos/handover.yaml", n))
+		assert_true(++n < 1000000);
+	assert_true(n > 100);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(every_allocation_of_arm_fails_cleanly),
 		cmocka_unit_test(every_allocation_of_walk_fails_cleanly),
+		cmocka_unit_test(every_allocation_of_handover_fails_cleanly),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
