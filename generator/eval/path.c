@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "pose.h"
 #include "search.h"
+#include "skeleton.h"
 #include "track.h"
 
 /* Contacts within this of the lowest are tied (SPEC 8.1). */
@@ -108,7 +108,7 @@ static vec3 contact(const character *ch, const affine *chain, int r)
 
 static vec3 contact_at(const character *ch, affine *chain, int r, double frame)
 {
-	pose_chain(ch, frame, chain);
+	skeleton_chain(ch, frame, chain);
 	return contact(ch, chain, r);
 }
 
@@ -176,7 +176,7 @@ static play *play_new(path_runs *r, double start, long span)
 	size_t pool_count = 0, pool_cap = 0;
 	bool ok = p->first && p->ties && p->walks && c;
 	for (long u = 0; ok && u < span; u++) {
-		pose_chain(ch, start + (double)u, r->chain);
+		skeleton_chain(ch, start + (double)u, r->chain);
 		int low = 0;
 		for (size_t i = 0; i < n; i++) {
 			c[i] = contact(ch, r->chain, (int)i);
@@ -228,7 +228,7 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 		int next = is_tied(p, u, q) ? q : p->first[u];
 		if (next != q) {
 			double frame = p->start + (double)u;
-			pose_chain(r->ch, frame, r->chain);
+			skeleton_chain(r->ch, frame, r->chain);
 			vec3 jump = vec3_sub(contact(r->ch, r->chain, next),
 					     contact(r->ch, r->chain, q));
 			change *c = grow(w->changes, &cap, w->count, sizeof(*c));
@@ -453,7 +453,7 @@ static int lowest(const character *ch, const affine *chain)
 static bool walk_script(path_runs *r)
 {
 	const script *s = &r->ch->parts[0].script;
-	pose_chain(r->ch, 0, r->chain);
+	skeleton_chain(r->ch, 0, r->chain);
 	walker w = {r, lowest(r->ch, r->chain), {0, 0, 0}, false};
 	play_cache pc = {s, 1, NULL, NULL, -1, NULL};
 	while (pc.size < 2 * s->count)
@@ -515,7 +515,7 @@ path_runs *path_runs_new(const character *ch)
 		return NULL;
 	}
 	vec3 at = track_at(&ch->at, 0);
-	pose_chain(ch, 0, r->chain);
+	skeleton_chain(ch, 0, r->chain);
 	vec3 c0 = contact(ch, r->chain, r->blocks[0].state);
 	r->origin = vec3_add(at, turned(track_at(&ch->heading, 0).x, c0));
 	r->y = at.y;

@@ -3,8 +3,8 @@
 #include <assert.h>
 #include <stdlib.h>
 
-#include "action.h"
 #include "path.h"
+#include "skeleton.h"
 #include "track.h"
 
 pose *pose_new(const model *m)
@@ -87,103 +87,18 @@ static void pose_camera(pose *p, const camera *c, double frame)
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
 }
 
-/* ACTION: the slerped quaternion, or the triples in order; a zero triple
- * past the first is left out, so that one triple gives today's matrix. */
-static affine action_rotation(const motion *mo)
+/* The shape frames of ch's drawn bones from its posed world frames; returns
+ * how many it wrote. */
+static size_t shape_frames(const character *ch, const affine *world,
+			   affine *shapes)
 {
-	if (mo->slerped)
-		return quat_to_affine(mo->rotation);
-	const double *ch = mo->ch;
-	affine m = affine_roll_tilt_swivel(ch[CH_ROLL], ch[CH_TILT], ch[CH_SWIVEL]);
-	for (int t = 1; t < ROTATIONS_MAX; t++) {
-		double r = ch[channel_angle(t, 0)], i = ch[channel_angle(t, 1)],
-		       w = ch[channel_angle(t, 2)];
-		if (r != 0 || i != 0 || w != 0)
-			m = affine_then(m, affine_roll_tilt_swivel(r, i, w));
-	}
-	return m;
-}
-
-/*
- * A bone's frame: scale S, rotate ACTION, rotate REST, translate position + kT
- * (the motion's translation is kT already). Written out: scaling rows and
- * adding a translation to a rotation give the same numbers as the general
- * products with their zeros and ones.
- */
-static affine bone_local(const bone *b, const motion *mo)
-{
-	const double *ch = mo->ch;
-	affine m = action_rotation(mo);
-	for (int c = 0; c < 3; c++) {
-		m.m[0][c] *= ch[CH_SX];
-		m.m[1][c] *= ch[CH_SY];
-		m.m[2][c] *= ch[CH_SZ];
-	}
-	if (!b->rest_is_identity)
-		m = affine_then(m, b->rest_matrix);
-	m.m[3][0] = b->position.x + ch[CH_TX];
-	m.m[3][1] = b->position.y + ch[CH_TY];
-	m.m[3][2] = b->position.z + ch[CH_TZ];
-	return m;
-}
-
-/* A role's motion in one play: mirrored, the partner's reflected; its
- * translation scaled by the play's k. */
-static void play_motion(const play_point *pp, int role, motion *out)
-{
-	if (!pp->action) {
-		motion_rest(out);
-		return;
-	}
-	const action *a = pp->action;
-	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
-		      out);
-	if (pp->mirror)
-		motion_mirror(out);
-	out->ch[CH_TX] *= pp->k;
-	out->ch[CH_TY] *= pp->k;
-	out->ch[CH_TZ] *= pp->k;
-}
-
-static void bone_motion(const character_bone *cb, const script_point *sp,
-			motion *out)
-{
-	play_point now = script_play(sp);
-	play_motion(&now, cb->bone->role, out);
-	if (sp->weight < 1) {
-		motion before;
-		play_motion(&sp->before, cb->bone->role, &before);
-		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
-	}
-}
-
-void pose_bone_motion(const character *ch, size_t i, double frame, motion *out)
-{
-	const character_bone *cb = &ch->bones[i];
-	script_point sp = script_at(&ch->parts[cb->part].script, frame);
-	bone_motion(cb, &sp, out);
-}
-
-/* A bone's frame in its parent's space at its figure's script point. */
-static affine bone_frame(const character_bone *cb, const script_point *sp)
-{
-	motion mo;
-	bone_motion(cb, sp, &mo);
-	return bone_local(cb->bone, &mo);
-}
-
-void pose_chain(const character *ch, double frame, affine *out)
-{
-	const follow_list *f = &ch->follow;
-	script_point sp = script_at(&ch->parts[0].script, frame);
-	for (size_t i = 0; i < f->chain_count; i++) {
-		const character_bone *cb = &ch->bones[f->chain[i]];
-		assert(cb->part == 0);
-		affine local = bone_frame(cb, &sp);
-		out[i] = f->chain_parent[i] < 0
-				 ? local
-				 : affine_then(local, out[f->chain_parent[i]]);
-	}
+	size_t drawn = 0;
+	for (size_t i = 0; i < ch->bone_count; i++)
+		if (ch->bones[i].drawn)
+			shapes[drawn++] = affine_then(ch->bones[i].bone->to_bone,
+						      world[i]);
+	assert(drawn == ch->drawn_count);
+	return drawn;
 }
 
 /* Poses one character; returns how many drawn bones it wrote. */
@@ -194,19 +109,10 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 	*position = path_at(ch, runs, frame);
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
 				  affine_translate(*position));
-	for (size_t i = 0; i < ch->part_count; i++)
-		points[i] = script_at(&ch->parts[i].script, frame);
-	size_t drawn = 0;
-	for (size_t i = 0; i < ch->bone_count; i++) {
-		const character_bone *cb = &ch->bones[i];
-		affine local = bone_frame(cb, &points[cb->part]);
-		assert(cb->parent < (int)i); /* parents first (model.h) */
-		world[i] = affine_then(local, cb->parent < 0 ? root
-							     : world[cb->parent]);
-		if (cb->drawn)
-			shapes[drawn++] = affine_then(cb->bone->to_bone, world[i]);
-	}
-	return drawn;
+	skeleton_time t;
+	skeleton_at(&t, ch, frame, points);
+	skeleton_world(&t, root, world);
+	return shape_frames(ch, world, shapes);
 }
 
 void pose_frame(pose *p, double frame)

@@ -7,14 +7,15 @@
  * so frames can be asked for in any order. The pose borrows the model.
  * pose_new() also builds what each followed path needs (path_runs_new(), a
  * pure function of the model) before any frame is asked for.
- * The camera is posed last: a key that tracks a character (SPEC 11) takes
- * its point from the posed bones.
+ * A character is posed in three steps, each over the one before: its
+ * position (path.h), its bones' world frames (skeleton.h), then its drawn
+ * bones' shape frames from those world frames. The camera is posed last: a
+ * key that tracks a character (SPEC 11) takes its point from the posed bones.
  */
 #ifndef CHOREO_EVAL_POSE_H
 #define CHOREO_EVAL_POSE_H
 
 #include "../model.h"
-#include "action.h"
 #include "path.h"
 #include "script.h"
 
@@ -44,21 +45,6 @@ typedef struct {
 pose *pose_new(const model *m);
 void pose_free(pose *p);
 void pose_frame(pose *p, double frame);
-
-/*
- * The character-frame matrices (bone to character frame, before the path's
- * heading and position) of ch->follow's chain at `frame`: out[i] for chain[i],
- * chain_count of them. Pure; the seam the followed path measures its contacts
- * through, with the same numbers pose_frame() uses for the bones.
- */
-void pose_chain(const character *ch, double frame, affine *out);
-
-/*
- * The motion that poses bone i of character ch at `frame`: its part's script
- * played (mirrored, phased, reversed as the entry says) and blended, the
- * translation already times k. What pose_frame() builds the bone's frame from.
- */
-void pose_bone_motion(const character *ch, size_t i, double frame, motion *out);
 
 /* 2 atan(18 / focal_length), in degrees: the horizontal angle on 36 mm film. */
 double focal_to_angle(double focal_length);

@@ -23,6 +23,7 @@
 #include "../../generator/base/diag.h"
 #include "../../generator/eval/path.h"
 #include "../../generator/eval/pose.h"
+#include "../../generator/eval/skeleton.h"
 #include "../../generator/eval/track.h"
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
@@ -135,12 +136,12 @@ static void test_tie_rule(void **state)
 	model_free(m);
 }
 
-/* Contact r's end in the character frame at frame f, from pose_chain. */
+/* Contact r's end in the character frame at frame f, from skeleton_chain. */
 static vec3 contact(const character *ch, double f, int r)
 {
 	affine chain[32];
 	assert_true(ch->follow.chain_count <= 32);
-	pose_chain(ch, f, chain);
+	skeleton_chain(ch, f, chain);
 	int i = ch->follow.contacts[r];
 	return affine_apply(chain[i], ch->bones[ch->follow.chain[i]].bone->extent);
 }

@@ -25,6 +25,7 @@
 #include "../../generator/eval/ease.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/eval/script.h"
+#include "../../generator/eval/skeleton.h"
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
@@ -224,12 +225,22 @@ static size_t offset_of(const character *c)
 	return offset;
 }
 
+/* The motion that poses bone i of ch at `frame` (skeleton_motion). */
+static void bone_motion(const character *ch, size_t i, double frame, motion *out)
+{
+	script_point parts[8];
+	assert_true(ch->part_count <= 8);
+	skeleton_time t;
+	skeleton_at(&t, ch, frame, parts);
+	skeleton_motion(&t, i, out);
+}
+
 /* Every channel of a bone at a frame against 15 values (enum channel). */
 static void expect_channels(const char *name, int index, double frame,
 			    const double want[CH_COUNT])
 {
 	motion mo;
-	pose_bone_motion(named(name), (size_t)index, frame, &mo);
+	bone_motion(named(name), (size_t)index, frame, &mo);
 	assert_false(mo.slerped);
 	for (int c = 0; c < CH_COUNT; c++) {
 		if (!(fabs(mo.ch[c] - want[c]) <= TOL)) {
@@ -243,7 +254,7 @@ static void expect_channels(const char *name, int index, double frame,
 static double tilt_at(const char *name, int index, double frame)
 {
 	motion mo;
-	pose_bone_motion(named(name), (size_t)index, frame, &mo);
+	bone_motion(named(name), (size_t)index, frame, &mo);
 	return mo.ch[CH_TILT];
 }
 
@@ -408,7 +419,7 @@ static void slerped_and_mirrored_slerp(void **state)
 	assert_near(r1.m[0][1], -c175 * s, 1e-12);
 	assert_near(r1.m[0][2], s175, 1e-12);
 	motion mo;
-	pose_bone_motion(named("slerped_mirror"), R_ARM, 1, &mo);
+	bone_motion(named("slerped_mirror"), R_ARM, 1, &mo);
 	assert_true(mo.slerped);
 }
 
