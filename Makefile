@@ -68,7 +68,14 @@ $(BUILD)/%.o: %.c
 # test_bvh runs `choreo import` itself: the binary beside it.
 $(BUILD)/tests/test_bvh: | $(BUILD)/choreo
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
+# The unit tests link their own arena.c, built with the failing-allocator hook
+# (CHOREO_TEST_HOOKS), ahead of the library: choreo itself has no hook.
+$(BUILD)/tests/unit/%.o: CPPFLAGS += -DCHOREO_TEST_HOOKS
+$(BUILD)/tests/arena_hook.o: generator/base/arena.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -DCHOREO_TEST_HOOKS $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/arena_hook.o $(BUILD)/libchoreo.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
 
 # Installs the packages the build and the tests need, when they are missing.

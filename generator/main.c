@@ -387,7 +387,7 @@ static int check_output(const options *o, const model *m, const char *folder,
 static char *default_output(const model *m)
 {
 	size_t n = strlen(m->basename) + 8;
-	char *s = malloc(n);
+	char *s = xmalloc(n);
 	if (s)
 		snprintf(s, n, "out/%s", m->basename);
 	return s;

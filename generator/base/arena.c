@@ -39,6 +39,9 @@ struct arena {
 	struct chunk *head;
 };
 
+/* The failing-allocator hook exists in the unit tests' build alone
+ * (CHOREO_TEST_HOOKS); in choreo itself nothing is refused but by the system. */
+#ifdef CHOREO_TEST_HOOKS
 static unsigned long fail_countdown;
 
 void arena_fail_after(unsigned long n)
@@ -52,6 +55,12 @@ static int refused(void)
 		return 0;
 	return --fail_countdown == 0;
 }
+#else
+static int refused(void)
+{
+	return 0;
+}
+#endif
 
 void *xmalloc(size_t size)
 {

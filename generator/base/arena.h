@@ -5,9 +5,12 @@
  * system (or the test hook) refuses; nothing inside is freed on its own.
  * arena_free takes NULL.
  *
- * The test hook: arena_fail_after(n) makes the n-th allocation from now fail
- * (every arena_alloc and every xmalloc/xcalloc/xrealloc call counts), so tests can walk
- * every out-of-memory path; arena_fail_after(0) turns it off.
+ * Every allocation of choreo goes through these (arena_alloc, xmalloc,
+ * xcalloc, xrealloc), so that one test hook reaches every out-of-memory
+ * path: arena_fail_after(n) makes the n-th allocation from now fail (each
+ * call counts), and arena_fail_after(0) turns it off. The hook is built only
+ * with CHOREO_TEST_HOOKS defined (the unit tests' copy of arena.c, see the
+ * Makefile): choreo itself has none.
  */
 #ifndef CHOREO_ARENA_H
 #define CHOREO_ARENA_H
@@ -30,6 +33,8 @@ void *xmalloc(size_t size);
 void *xcalloc(size_t count, size_t size);
 void *xrealloc(void *p, size_t size);
 
+#ifdef CHOREO_TEST_HOOKS
 void arena_fail_after(unsigned long n);
+#endif
 
 #endif

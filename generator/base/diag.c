@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "arena.h"
+
 struct diag_list {
 	char **lines;
 	size_t count, cap;
@@ -13,7 +15,7 @@ struct diag_list {
 
 diag_list *diag_new(void)
 {
-	return calloc(1, sizeof(diag_list));
+	return xcalloc(1, sizeof(diag_list));
 }
 
 void diag_free(diag_list *d)
@@ -37,7 +39,7 @@ static char *vformat(const char *fmt, va_list ap)
 	va_end(again);
 	if (n < 0)
 		return NULL;
-	char *s = malloc((size_t)n + 1);
+	char *s = xmalloc((size_t)n + 1);
 	if (s)
 		vsnprintf(s, (size_t)n + 1, fmt, ap);
 	return s;
@@ -46,7 +48,7 @@ static char *vformat(const char *fmt, va_list ap)
 static char *join_position(diag_pos at, const char *message)
 {
 	size_t n = strlen(at.file) + strlen(message) + 48;
-	char *s = malloc(n);
+	char *s = xmalloc(n);
 	if (!s)
 		return NULL;
 	if (at.line > 0)
@@ -109,7 +111,7 @@ void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 		make_printable(line);
 	if (d->count == d->cap) {
 		size_t cap = d->cap ? d->cap * 2 : 8;
-		char **grown = realloc(d->lines, cap * sizeof(*grown));
+		char **grown = xrealloc(d->lines, cap * sizeof(*grown));
 		if (!grown) {
 			free(line);
 			line = NULL;

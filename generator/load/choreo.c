@@ -284,7 +284,9 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 /* SPEC 7: no number in the scene text past 1e9, whatever the frame. */
 static bool check_reach(loader *l, const ynode *n, const character *c)
 {
-	reach r = character_reach(c);
+	reach r;
+	if (!character_reach(c, &r))
+		return loader_out_of_memory(l);
 	if (r.bound <= YNODE_MAX_MAGNITUDE)
 		return true;
 	char size[48];

@@ -57,19 +57,17 @@ static double largest_coordinate(const track *t)
 	return m;
 }
 
-reach character_reach(const character *c)
+bool character_reach(const character *c, reach *out)
 {
 	reach r = {0, NULL};
 	/* per bone: the size of its world matrix's linear part and of its pivot,
 	 * both in the character's frame (the path's rotation keeps sizes) */
-	double *linear = malloc(sizeof(*linear) * (c->bone_count + 1));
-	double *pivot = malloc(sizeof(*pivot) * (c->bone_count + 1));
+	double *linear = xmalloc(sizeof(*linear) * (c->bone_count + 1));
+	double *pivot = xmalloc(sizeof(*pivot) * (c->bone_count + 1));
 	if (!linear || !pivot) {
 		free(linear);
 		free(pivot);
-		r.bound = huge_bound; /* cannot tell: refuse rather than guess */
-		r.where = c->bone_count ? &c->bones[0] : NULL;
-		return r;
+		return false;
 	}
 	double at = largest_coordinate(&c->at);
 	for (size_t i = 0; i < c->bone_count; i++) {
@@ -94,5 +92,6 @@ reach character_reach(const character *c)
 	}
 	free(linear);
 	free(pivot);
-	return r;
+	*out = r;
+	return true;
 }

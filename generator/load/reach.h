@@ -22,6 +22,7 @@ typedef struct {
 	const character_bone *where; /* the drawn bone that reaches it; NULL: none */
 } reach;
 
-reach character_reach(const character *c);
+/* The character's reach into *out; false when out of memory (*out unset). */
+bool character_reach(const character *c, reach *out);
 
 #endif
