@@ -14,7 +14,6 @@
 #include "import/plan.h"
 #include "import/write.h"
 
-enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
 
 static const char usage_text[] =
 	"usage: choreo import [options] FILE.bvh\n"
@@ -79,18 +78,18 @@ static int parse_options(int argc, char **argv, import_options *o)
 		case OPT_NAME:
 			if (!is_name(optarg))
 				return usage_error("--name '%s' is not a name "
-						   "([A-Za-z_][A-Za-z0-9_-], at most 63)", optarg);
+						   "(" NAME_RULE ")", optarg);
 			o->name = optarg;
 			break;
 		case OPT_CLASS:
 			if (!is_name(optarg))
 				return usage_error("--class '%s' is not a name "
-						   "([A-Za-z_][A-Za-z0-9_-], at most 63)", optarg);
+						   "(" NAME_RULE ")", optarg);
 			o->klass = optarg;
 			break;
 		case OPT_SCALE:
-			if (!number_option(optarg, 1e-9, 1e9, &o->scale))
-				return usage_error("--scale must be a positive number up to 1e9, "
+			if (!number_option(optarg, 1 / MAX_MAGNITUDE, MAX_MAGNITUDE, &o->scale))
+				return usage_error("--scale must be a positive number up to " LIMIT_TEXT(MAX_MAGNITUDE) ", "
 						   "not '%s'", optarg);
 			break;
 		case OPT_FPS:
@@ -118,7 +117,7 @@ static int parse_options(int argc, char **argv, import_options *o)
 }
 
 /* The file's base name without its extension, made a name. */
-static void default_name(const char *file, char out[IMPORT_NAME_MAX + 1])
+static void default_name(const char *file, char out[MAX_NAME_LENGTH + 1])
 {
 	const char *slash = strrchr(file, '/');
 	const char *base = slash ? slash + 1 : file;
@@ -245,7 +244,7 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 		diag_print(d, stderr);
 		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
 	}
-	char name[IMPORT_NAME_MAX + 1];
+	char name[MAX_NAME_LENGTH + 1];
 	if (o->name)
 		snprintf(name, sizeof(name), "%s", o->name);
 	else

@@ -35,7 +35,7 @@ infile_status infile_read(const char *path, size_t max, infile *out,
 /* The whole text of an input file the user named (a choreography, a library
  * file, a BVH take), or NULL after recording the one message each failure
  * gets at `path` ("cannot read: ...", "file is larger than 64 MiB" for
- * max = YNODE_MAX_FILE, or out of memory). The caller frees the text. */
+ * max = MAX_FILE_SIZE (base/limits.h), or out of memory). The caller frees the text. */
 char *infile_text(const char *path, size_t max, size_t *length, diag_list *d);
 
 /* What a file of this st_mode is, for messages: "a folder", "a FIFO",

@@ -15,7 +15,7 @@ bool is_name(const char *s)
 		return false;
 	size_t i = 1;
 	for (; s[i]; i++)
-		if (i > 62 || !(name_char(s[i]) || s[i] == '-'))
+		if (i >= MAX_NAME_LENGTH || !(name_char(s[i]) || s[i] == '-'))
 			return false;
 	return true;
 }

@@ -235,10 +235,10 @@ static bool read_bone_path(cursor *c, arena *a, const char **out)
 			 c->text + from);
 		bool last = part == 2;
 		bool instance_ok = part != 1 || cut_instance(name);
-		if (!instance_ok || len > 73 || (part != 1 && len > 63) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
+		if (!instance_ok || len > 73 || (part != 1 && len > MAX_NAME_LENGTH) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
 			diag_error(c->d, position(c, start),
 				   "a bone line names CHARACTER/FIGURE/BONE, each a "
-				   "name ([A-Za-z_][A-Za-z0-9_-], at most 63)");
+				   "name (" NAME_RULE ")");
 			return false;
 		}
 		if (!last)

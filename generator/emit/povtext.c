@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/limits.h"
 #include "../base/numfmt.h"
 
 #ifndef CHOREO_VERSION
@@ -409,10 +410,10 @@ static void put_fixed(textbuf *b, const povtext *w, size_t at, size_t length)
 	b->length += length;
 }
 
-/* A number the scene text can hold: finite and at most 1e9 in size. */
+/* A number the scene text can hold: finite and at most MAX_MAGNITUDE in size. */
 static bool writable(double v)
 {
-	return fabs(v) <= POVTEXT_MAX_MAGNITUDE;
+	return fabs(v) <= MAX_MAGNITUDE;
 }
 
 static bool writable_vector(vec3 v)
@@ -446,7 +447,7 @@ static bool refuse(povtext *w, double value, const char *kind, const char *name,
 	w->bad.what = w->bad_what;
 	w->bad.why = w->bad_why;
 	snprintf(w->bad_why, sizeof(w->bad_why),
-		 "reaches %g, past the 1e9 that scene text can hold", value);
+		 "reaches %g, past the " LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", value);
 	if (name)
 		snprintf(w->bad_what, sizeof(w->bad_what), "%s '%.*s'", kind,
 			 (int)name_length, name);

@@ -49,7 +49,6 @@ void povtext_inline_includes(povtext *w);
 void povtext_free(povtext *w);
 
 /* The largest size of a number in the scene text (SPEC 7). */
-#define POVTEXT_MAX_MAGNITUDE 1e9
 
 /* A stick figure's flat colour (linear rgb), by its figure's ordinal: eight
  * colours, in turn. */
@@ -57,7 +56,7 @@ vec3 povtext_stick_color(int figure_ordinal);
 
 /* The scene text of `frame`, posed in p (a pose of the writer's model).
  * False when memory runs out, when a number of the frame is not finite or is
- * past POVTEXT_MAX_MAGNITUDE, or when the camera is degenerate: then
+ * past MAX_MAGNITUDE (base/limits.h), or when the camera is degenerate: then
  * povtext_unwritable() says which, and the buffer holds nothing to write. */
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame);
 /* --poses: one line per drawn bone, `FRAME CHARACTER/FIGURE/BONE` and the 12

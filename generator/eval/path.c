@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/limits.h"
 #include "search.h"
 #include "skeleton.h"
 #include "track.h"
@@ -580,8 +581,8 @@ vec3 path_at(const character *ch, const path_runs *r, double frame)
 		return track_at(&ch->at, frame);
 	int planted;
 	vec3 sum = changes_until(r, frame < 0 ? 0 : floor(frame), &planted);
-	affine chain[256]; /* a chain is bones of one figure: at most 256 */
-	assert(ch->follow.chain_count <= 256);
+	affine chain[MAX_FIGURE_BONES]; /* a chain is bones of one figure */
+	assert(ch->follow.chain_count <= MAX_FIGURE_BONES);
 	vec3 c = contact_at(ch, chain, planted, frame);
 	vec3 p = vec3_sub(vec3_add(r->origin, sum),
 			  turned(track_at(&ch->heading, frame).x, c));

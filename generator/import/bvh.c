@@ -385,12 +385,12 @@ static bool read_node(reader *r, int parent, token word)
 	if (!end_site && (name.length == 0 || is_char(name, '{') || is_char(name, '}')))
 		return fail_token(r, name, "expected a joint name");
 	int depth = parent < 0 ? 0 : r->take->nodes[parent].depth + 1;
-	if (!end_site && depth >= BVH_MAX_DEPTH)
+	if (!end_site && depth >= MAX_CHAIN_DEPTH)
 		return fail_at(r, word.line, word.column,
-			       "joints are nested more than %d deep", BVH_MAX_DEPTH);
-	if (!end_site && r->joints++ == BVH_MAX_JOINTS)
+			       "joints are nested more than %d deep", MAX_CHAIN_DEPTH);
+	if (!end_site && r->joints++ == MAX_FIGURE_BONES)
 		return fail_at(r, word.line, word.column, "more than %d joints",
-			       BVH_MAX_JOINTS);
+			       MAX_FIGURE_BONES);
 	size_t index = r->take->node_count;
 	bvh_node *n = add_node(r);
 	char *copy = n && !end_site ? xmalloc(name.length + 1) : NULL;
@@ -454,9 +454,9 @@ static bool read_frame_count(reader *r)
 		return fail_at(r, t.line, t.column,
 			       "Frames must be a whole number of at least 1, not '" TOKEN_FMT
 			       "'", TOKEN_ARG(t));
-	if (v > BVH_MAX_FRAMES)
+	if (v > MAX_LIST_ITEMS)
 		return fail_at(r, t.line, t.column, "Frames must be at most %d, not '"
-			       TOKEN_FMT "'", BVH_MAX_FRAMES, TOKEN_ARG(t));
+			       TOKEN_FMT "'", MAX_LIST_ITEMS, TOKEN_ARG(t));
 	r->take->frame_count = (long)v;
 	return true;
 }
@@ -612,7 +612,7 @@ void bvh_free(bvh *b)
 bvh *bvh_read(const char *path, double length_scale, diag_list *d)
 {
 	size_t n;
-	char *text = infile_text(path, (size_t)YNODE_MAX_FILE, &n, d);
+	char *text = infile_text(path, (size_t)MAX_FILE_SIZE, &n, d);
 	if (!text)
 		return NULL;
 	bvh *b = bvh_parse(path, text, n, length_scale, d);

@@ -20,12 +20,10 @@
 #include <stddef.h>
 
 #include "../base/diag.h"
+#include "../base/limits.h"
 
-enum {
-	BVH_MAX_JOINTS = 256,    /* joints are bones (SPEC 7) */
-	BVH_MAX_DEPTH = 64,      /* bone chains */
-	BVH_MAX_FRAMES = 100000, /* a bone's SubActions are a list */
-};
+/* Joints are bones (MAX_FIGURE_BONES, chains MAX_CHAIN_DEPTH deep), and a
+ * bone's SubActions are a list (MAX_LIST_ITEMS frames): base/limits.h. */
 
 /* A channel: position or rotation about an axis (0 x, 1 y, 2 z). */
 typedef struct {
@@ -57,8 +55,8 @@ typedef struct {
 /* Every number is at most BVH_MAX_MAGNITUDE in size, a length once multiplied
  * by length_scale (the import's --scale), so that whatever the import writes
  * (an angle unwrapped over every frame, a position channel minus its OFFSET)
- * stays within the 1e9 that choreo reads. */
-#define BVH_MAX_MAGNITUDE 5e8
+ * stays within the MAX_MAGNITUDE that choreo reads. */
+#define BVH_MAX_MAGNITUDE (MAX_MAGNITUDE / 2)
 
 bvh *bvh_read(const char *path, double length_scale, diag_list *d);
 bvh *bvh_parse(const char *path, const char *text, size_t length,

@@ -6,7 +6,6 @@
 
 #include "../base/arena.h"
 
-enum { MAX_BONES = 256 }; /* a figure's bones (SPEC 7) */
 
 static bool name_char(unsigned char c)
 {
@@ -14,13 +13,13 @@ static bool name_char(unsigned char c)
 	       (c >= '0' && c <= '9') || c == '_' || c == '-';
 }
 
-void import_make_name(const char *raw, char out[IMPORT_NAME_MAX + 1])
+void import_make_name(const char *raw, char out[MAX_NAME_LENGTH + 1])
 {
 	size_t n = 0;
 	const unsigned char *s = (const unsigned char *)raw;
 	if ((*s >= '0' && *s <= '9') || *s == '-')
 		out[n++] = '_';
-	while (*s && n < IMPORT_NAME_MAX) {
+	while (*s && n < MAX_NAME_LENGTH) {
 		out[n++] = name_char(*s) ? (char)*s : '_';
 		if (*s++ >= 0xc0) /* the rest of a UTF-8 sequence */
 			while ((*s & 0xc0) == 0x80)
@@ -41,7 +40,7 @@ typedef struct {
  * one of the bones named before (the `named` first ones of `order`). */
 static void name_bone(import_plan *p, const int *order, int named, const char *raw)
 {
-	char base[IMPORT_NAME_MAX + 1];
+	char base[MAX_NAME_LENGTH + 1];
 	import_make_name(raw, base);
 	import_bone *b = &p->bones[order[named]];
 	memcpy(b->name, base, sizeof(base));
@@ -54,8 +53,8 @@ static void name_bone(import_plan *p, const int *order, int named, const char *r
 		char suffix[24];
 		int len = snprintf(suffix, sizeof(suffix), "_%ld", k);
 		size_t keep = strlen(base);
-		if (keep > (size_t)(IMPORT_NAME_MAX - len))
-			keep = (size_t)(IMPORT_NAME_MAX - len);
+		if (keep > (size_t)(MAX_NAME_LENGTH - len))
+			keep = (size_t)(MAX_NAME_LENGTH - len);
 		memcpy(b->name, base, keep);
 		memcpy(b->name + keep, suffix, (size_t)len + 1);
 	}
@@ -106,7 +105,7 @@ static bool too_many_bones(const import_plan *p, const bvh_node *n, diag_list *d
 {
 	diag_pos at = {p->path, n->line, n->column};
 	diag_error(d, at, "more than %d bones: the joints and the links to their "
-		   "further children", MAX_BONES);
+		   "further children", MAX_FIGURE_BONES);
 	return false;
 }
 
@@ -119,7 +118,7 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 		bone_of_node[i] = -1;
 		if (!n->name)
 			continue;
-		if (p->bone_count == MAX_BONES)
+		if (p->bone_count == MAX_FIGURE_BONES)
 			return too_many_bones(p, n, d);
 		import_bone *b = new_bone(p, n->parent < 0 ? -1 : bone_of_node[n->parent],
 					  (int)i);
@@ -139,7 +138,7 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 			if ((o.x == 0 && o.y == 0 && o.z == 0) ||
 			    (o.x == e.x && o.y == e.y && o.z == e.z))
 				continue;
-			if (p->bone_count == MAX_BONES)
+			if (p->bone_count == MAX_FIGURE_BONES)
 				return too_many_bones(p, &take->nodes[c], d);
 			import_bone *link = new_bone(p, self, -1);
 			link->link_to = c;
@@ -170,7 +169,7 @@ static bool name_bones(import_plan *p)
 			for (int j = 0; j < p->bone_count; j++)
 				if (p->bones[j].node == b->link_to)
 					child_name = p->bones[j].name;
-			char raw[3 * IMPORT_NAME_MAX];
+			char raw[3 * MAX_NAME_LENGTH];
 			snprintf(raw, sizeof(raw), "%s_to_%s", p->bones[b->parent].name,
 				 child_name);
 			name_bone(p, order, named++, raw);
@@ -335,10 +334,10 @@ import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 	p->scale = scale;
 	tree t = {NULL, NULL};
 	int *bone_of_node = xmalloc(sizeof(int) * (take->node_count + 1));
-	p->bones = xmalloc(sizeof(import_bone) * MAX_BONES);
+	p->bones = xmalloc(sizeof(import_bone) * MAX_FIGURE_BONES);
 	p->values = xmalloc(sizeof(double) *
 			    ((size_t)take->frame_count * take->column_count + 1));
-	affine *world = xmalloc(sizeof(affine) * MAX_BONES);
+	affine *world = xmalloc(sizeof(affine) * MAX_FIGURE_BONES);
 	bool ok = bone_of_node && p->bones && p->values && world && make_tree(take, &t);
 	if (!ok) {
 		diag_out_of_memory(d);

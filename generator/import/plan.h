@@ -16,17 +16,17 @@
 #include <stdbool.h>
 
 #include "../base/diag.h"
+#include "../base/limits.h"
 #include "../base/xform.h"
 #include "bvh.h"
 
-enum { IMPORT_NAME_MAX = 63 };
 
 /*
  * A name made from `raw` (SPEC 10): each character outside the name rule
  * becomes `_` (a UTF-8 sequence is one character), `_` goes before a leading
  * digit or `-`, and the whole is cut to 63 characters. out holds 64 bytes.
  */
-void import_make_name(const char *raw, char out[IMPORT_NAME_MAX + 1]);
+void import_make_name(const char *raw, char out[MAX_NAME_LENGTH + 1]);
 
 /* One rotation triple of a bone (SPEC 9): per slot roll (y), tilt (x),
  * swivel (z), the row column that drives it, or -1 when it has none. */
@@ -35,7 +35,7 @@ typedef struct {
 } import_triple;
 
 typedef struct {
-	char name[IMPORT_NAME_MAX + 1];
+	char name[MAX_NAME_LENGTH + 1];
 	int parent; /* bone index, -1 for the ROOT */
 	int node;   /* the take's node; -1 for a link bone */
 	int link_to; /* a link bone's child node in the take; -1 for a joint */

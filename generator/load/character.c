@@ -314,8 +314,8 @@ static bool read_scripts(builder *b, const ynode *scripts)
 static bool read_path(loader *l, const ynode *n, character *c)
 {
 	static const field_spec fields[] = {
-		{"at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
-		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9, false},
+		{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		{"heading", 1, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 	};
 	static const char *const follow[] = {"follow", NULL};
 	track tracks[2];

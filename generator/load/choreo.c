@@ -81,10 +81,10 @@ static bool read_settings(loader *l, const ynode *root, model *m)
 		if (!ymap_check(image, "image", image_keys, l->d))
 			return false;
 		if ((wn = ymap_get(image, "width")) &&
-		    !yread_count(wn, "width", 65536, &w, l->d))
+		    !yread_count(wn, "width", MAX_IMAGE_SIZE, &w, l->d))
 			return false;
 		if ((hn = ymap_get(image, "height")) &&
-		    !yread_count(hn, "height", 65536, &h, l->d))
+		    !yread_count(hn, "height", MAX_IMAGE_SIZE, &h, l->d))
 			return false;
 		if (w < 1 || h < 1) {
 			diag_error(l->d, ynode_pos(w < 1 ? wn : hn),
@@ -204,9 +204,9 @@ static bool check_camera_aim(loader *l, const ynode *n, const camera *c)
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-		{"look_at", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-		{"sky", 3, false, {0, 1, 0}, -1e9, 1e9, false},
+		{"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+		{"look_at", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+		{"sky", 3, false, {0, 1, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9, false},
 		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6, false},
 	};
@@ -245,7 +245,7 @@ static bool first_of_its_name(loader *l, strmap **seen, const char *name,
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, false},
+		{"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		{"color", 3, false, {1, 1, 1}, 0, 1000, false},
 	};
 	static const char *const other[] = {"name", NULL};
@@ -281,13 +281,13 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 	return true;
 }
 
-/* SPEC 7: no number in the scene text past 1e9, whatever the frame. */
+/* SPEC 7: no number in the scene text past MAX_MAGNITUDE, whatever the frame. */
 static bool check_reach(loader *l, const ynode *n, const character *c)
 {
 	reach r;
 	if (!character_reach(c, &r))
 		return loader_out_of_memory(l);
-	if (r.bound <= YNODE_MAX_MAGNITUDE)
+	if (r.bound <= MAX_MAGNITUDE)
 		return true;
 	char size[48];
 	if (r.bound < 1e15)
@@ -299,7 +299,7 @@ static bool check_reach(loader *l, const ynode *n, const character *c)
 	const character_bone *cb = r.where;
 	diag_error(l->d, ynode_pos(n),
 		   "bone '%s/%s' of character '%s' can reach %s in the scene text, "
-		   "past 1e9: scales multiply and translations add up down its "
+		   "past " LIMIT_TEXT(MAX_MAGNITUDE) ": scales multiply and translations add up down its "
 		   "bone chain and path",
 		   c->parts[cb->part].figure->name, cb->bone->name, c->name, size);
 	return false;

@@ -121,7 +121,7 @@ static bool read_text(loader *l, const char *path, const ynode *ref,
 {
 	infile in;
 	const char *why;
-	switch (infile_read(path, (size_t)YNODE_MAX_FILE, &in, &why)) {
+	switch (infile_read(path, (size_t)MAX_FILE_SIZE, &in, &why)) {
 	case INFILE_OK:
 		break;
 	case INFILE_NOT_REGULAR:
@@ -131,8 +131,8 @@ static bool read_text(loader *l, const char *path, const ynode *ref,
 			   out->name, path, why);
 		return false;
 	case INFILE_TOO_LARGE:
-		diag_error(l->d, ynode_pos(ref), "include file '%s' is larger than 64 MiB",
-			   out->name);
+		diag_error(l->d, ynode_pos(ref), "include file '%s' is larger than %ld MiB",
+			   out->name, MAX_FILE_MIB);
 		return false;
 	case INFILE_ERROR:
 		diag_error(l->d, ynode_pos(ref), "cannot read include file '%s': %s",

@@ -11,18 +11,11 @@
 #ifndef CHOREO_LOADER_H
 #define CHOREO_LOADER_H
 
+#include "../base/limits.h"
 #include "../base/names.h"
 #include "../model.h"
 #include "library.h"
 #include "yread.h"
-
-enum {
-	MAX_FIGURE_BONES = 256,
-	MAX_CHAIN_DEPTH = 64,
-	MAX_CHARACTER_BONES = 65536, /* after substitution */
-	MAX_DRAWN_BONES = 1000000,   /* in one frame, over every character */
-	MAX_FRAMES = 10000000,
-};
 
 typedef struct loaded loaded;
 typedef struct declaration declaration;

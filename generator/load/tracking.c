@@ -138,7 +138,7 @@ static bool split_bone(resolver *r, const ynode *n, char *figure_name, char *bon
 	const char *slash = strchr(text, '/');
 	size_t figure_length = slash ? (size_t)(slash - text) : 0;
 	const char *rest = slash ? slash + 1 : text;
-	bool ok = figure_length < 64 && strlen(rest) < 64;
+	bool ok = figure_length <= MAX_NAME_LENGTH && strlen(rest) <= MAX_NAME_LENGTH;
 	if (ok) {
 		memcpy(figure_name, text, figure_length);
 		figure_name[figure_length] = '\0';
@@ -148,7 +148,7 @@ static bool split_bone(resolver *r, const ynode *n, char *figure_name, char *bon
 	if (!ok)
 		diag_error(r->l->d, ynode_pos(n),
 			   "bone must be FIGURE/BONE or BONE, each a name "
-			   "([A-Za-z_][A-Za-z0-9_-], at most 63), not '%s'", text);
+			   "(" NAME_RULE "), not '%s'", text);
 	return ok;
 }
 
@@ -183,7 +183,7 @@ static int find_part(resolver *r, size_t c, const ynode *n, const char *figure_n
 
 static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 {
-	char figure_name[64], bone_name[64];
+	char figure_name[MAX_NAME_LENGTH + 1], bone_name[MAX_NAME_LENGTH + 1];
 	if (!split_bone(r, n, figure_name, bone_name))
 		return false;
 	int part = 0;

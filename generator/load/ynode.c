@@ -19,7 +19,7 @@ static diag_pos file_pos(const char *path)
 
 static unsigned char *read_file(const char *path, size_t *size, diag_list *d)
 {
-	return (unsigned char *)infile_text(path, (size_t)YNODE_MAX_FILE, size, d);
+	return (unsigned char *)infile_text(path, (size_t)MAX_FILE_SIZE, size, d);
 }
 
 /* ---- building the tree from libyaml's events ------------------------------ */
@@ -41,7 +41,7 @@ typedef struct {
 	arena *arena;
 	const char *path;
 	diag_list *d;
-	open_node stack[YNODE_MAX_DEPTH + 1];
+	open_node stack[MAX_YAML_DEPTH + 1];
 	int depth;
 	ynode *root;
 	size_t root_weight;
@@ -100,10 +100,10 @@ static bool attach(builder *b, ynode *n, size_t weight, yaml_mark_t mark)
 		parent->cap = cap;
 	}
 	size_t per_entry = parent->node->kind == YNODE_MAPPING ? 2 : 1;
-	if (parent->count >= per_entry * (size_t)YNODE_MAX_ITEMS) {
+	if (parent->count >= per_entry * (size_t)MAX_LIST_ITEMS) {
 		diag_error(b->d, mark_pos(b, mark),
 			   "more than %d entries in one list or mapping",
-			   YNODE_MAX_ITEMS);
+			   MAX_LIST_ITEMS);
 		return false;
 	}
 	parent->items[parent->count++] = n;
@@ -209,9 +209,9 @@ static bool on_scalar(builder *b, const yaml_event_t *ev)
 static bool on_start(builder *b, const yaml_event_t *ev, ynode_kind kind,
 		     yaml_char_t *anchor, yaml_char_t *tag)
 {
-	if (b->depth == YNODE_MAX_DEPTH) {
+	if (b->depth == MAX_YAML_DEPTH) {
 		diag_error(b->d, mark_pos(b, ev->start_mark),
-			   "nesting deeper than %d levels", YNODE_MAX_DEPTH);
+			   "nesting deeper than %d levels", MAX_YAML_DEPTH);
 		return false;
 	}
 	ynode *n = new_node(b, kind, ev->start_mark);

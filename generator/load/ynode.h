@@ -4,8 +4,8 @@
  * ydoc_read() parses one file with libyaml into nodes allocated from the
  * caller's arena (the caller frees the arena; nothing else to free). Aliases
  * are kept as shared nodes, never copied; a document whose alias expansion
- * passes YNODE_MAX_EXPANDED nodes, nesting deeper than YNODE_MAX_DEPTH, or a
- * file larger than YNODE_MAX_FILE is refused. Every node knows its file and its
+ * passes YNODE_MAX_EXPANDED nodes, nesting deeper than MAX_YAML_DEPTH, or a
+ * file larger than MAX_FILE_SIZE is refused. Every node knows its file and its
  * 1-based line and column, so that every reader (yread.h) can report where.
  * The queries below only look: they check nothing and record nothing.
  */
@@ -17,13 +17,9 @@
 
 #include "../base/arena.h"
 #include "../base/diag.h"
+#include "../base/limits.h"
 
-enum {
-	YNODE_MAX_DEPTH = 512,
-	YNODE_MAX_ITEMS = 100000,
-	YNODE_MAX_EXPANDED = 1 << 24,
-};
-#define YNODE_MAX_FILE (64L * 1024 * 1024)
+enum { YNODE_MAX_EXPANDED = 1 << 24 };
 
 typedef enum { YNODE_SCALAR, YNODE_SEQUENCE, YNODE_MAPPING } ynode_kind;
 

@@ -231,9 +231,9 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 		return false;
 	}
 	double v = strtod(n->text, NULL);
-	if (!isfinite(v) || fabs(v) > YNODE_MAX_MAGNITUDE) {
+	if (!isfinite(v) || fabs(v) > MAX_MAGNITUDE) {
 		diag_error(d, ynode_pos(n),
-			   "%s is out of range: '%.64s' (at most 1e9 in size)", what,
+			   "%s is out of range: '%.64s' (at most " LIMIT_TEXT(MAX_MAGNITUDE) " in size)", what,
 			   n->text);
 		return false;
 	}
@@ -408,7 +408,7 @@ bool yread_name(const ynode *n, const char *what, const char **out,
 		diag_list *d)
 {
 	return read_checked(n, what, out, is_name,
-			    "name ([A-Za-z_][A-Za-z0-9_-], at most 63)", d);
+			    "name (" NAME_RULE ")", d);
 }
 
 bool yread_ident(const ynode *n, const char *what, const char **out,

@@ -16,9 +16,6 @@
 #include "../base/xform.h"
 #include "ynode.h"
 
-/* Absolute value bound for every number read: keeps scenes in POV-Ray's range. */
-#define YNODE_MAX_MAGNITUDE 1e9
-
 /*
  * Checks that `map` is a mapping (`what` names it in the message), and that
  * its keys are plain scalars, unique, and among `known` (NULL-terminated);

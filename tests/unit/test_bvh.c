@@ -681,7 +681,7 @@ static void line_ends_and_numbers(void **state)
 static void names_made(void **state)
 {
 	(void)state;
-	char out[IMPORT_NAME_MAX + 1];
+	char out[MAX_NAME_LENGTH + 1];
 	import_make_name("Left Arm", out);
 	assert_string_equal(out, "Left_Arm");
 	import_make_name("131_01", out);
