@@ -1,5 +1,6 @@
 #include "arena.h"
 
+#include <assert.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -122,6 +123,7 @@ void *arena_alloc(arena *a, size_t size)
 		poison(c->data, want);
 	}
 	void *p = c->data + c->used;
+	assert(((uintptr_t)p & (align - 1)) == 0 && c->used + size <= c->size);
 	c->used += size;
 	unpoison(p, asked);
 	memset(p, 0, asked);
@@ -137,6 +139,7 @@ void *arena_array(arena *a, size_t count, size_t size)
 
 char *arena_strndup(arena *a, const char *s, size_t n)
 {
+	assert(s);
 	char *d = arena_alloc(a, n + 1);
 	if (d)
 		memcpy(d, s, n);

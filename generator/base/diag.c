@@ -1,5 +1,6 @@
 #include "diag.h"
 
+#include <assert.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -101,6 +102,8 @@ static void make_printable(char *line)
 
 void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 {
+	assert(d && fmt && at.file);
+	assert(at.line >= 0 && at.column >= 0); /* 1-based, or 0: the whole file */
 	va_list ap;
 	va_start(ap, fmt);
 	char *message = vformat(fmt, ap);

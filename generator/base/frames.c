@@ -1,5 +1,6 @@
 #include "frames.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <limits.h>
 #include <stdbool.h>
@@ -60,12 +61,14 @@ const char *frame_list_parse(frame_list *out, const char *text)
 
 long frame_range_count(const frame_range *r)
 {
+	assert(r->step > 0 && r->first >= 0 && r->first <= r->last); /* parsed so */
 	long spans = (r->last - r->first) / r->step; /* first <= last: no overflow */
 	return spans == LONG_MAX ? LONG_MAX : spans + 1;
 }
 
 long frame_range_at(const frame_range *r, long k)
 {
+	assert(k >= 0 && k < frame_range_count(r));
 	return r->first + k * r->step; /* at most last */
 }
 

@@ -1,5 +1,6 @@
 #include "output.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -19,6 +20,8 @@ int frame_digits(long last_frame)
 void frame_file_name(char *out, size_t n, const char *base, long frame,
 		     int digits)
 {
+	assert(out && n > 0 && base && frame >= 0);
+	assert(digits >= 4 && digits <= 19); /* frame_digits() of a long */
 	snprintf(out, n, "%s_%0*ld.pov", base, digits, frame);
 }
 

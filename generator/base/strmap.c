@@ -1,5 +1,6 @@
 #include "strmap.h"
 
+#include <assert.h>
 #include <stdint.h>
 #include <string.h>
 #include <time.h>
@@ -94,6 +95,7 @@ strmap *strmap_new(arena *a)
 
 static entry *find(entry *entries, size_t cap, const char *key, uint64_t hash)
 {
+	assert(cap > 0 && (cap & (cap - 1)) == 0); /* a power of two, half empty */
 	for (size_t i = (size_t)hash & (cap - 1);; i = (i + 1) & (cap - 1)) {
 		entry *e = &entries[i];
 		if (!e->key || (e->hash == hash && strcmp(e->key, key) == 0))
@@ -111,6 +113,7 @@ static bool grow(strmap *m)
 		if (m->entries[i].key)
 			*find(entries, cap, m->entries[i].key, m->entries[i].hash) =
 				m->entries[i];
+	assert(m->count <= cap / 4);
 	m->entries = entries; /* the old table stays in the arena */
 	m->cap = cap;
 	return true;
@@ -118,12 +121,14 @@ static bool grow(strmap *m)
 
 void *strmap_get(const strmap *m, const char *key)
 {
+	assert(m && key);
 	uint64_t hash = siphash13(hash_key(), (const unsigned char *)key, strlen(key));
 	return find(m->entries, m->cap, key, hash)->value;
 }
 
 void **strmap_slot(strmap *m, const char *key, bool *added)
 {
+	assert(m && key && added);
 	uint64_t hash = siphash13(hash_key(), (const unsigned char *)key, strlen(key));
 	entry *e = find(m->entries, m->cap, key, hash);
 	*added = !e->key;

@@ -284,6 +284,7 @@ static const vec3 stick_colors[] = {
 
 vec3 povtext_stick_color(int figure_ordinal)
 {
+	assert(figure_ordinal >= 0); /* a negative ordinal's % is negative */
 	return stick_colors[figure_ordinal % (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
 }
 

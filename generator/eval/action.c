@@ -74,6 +74,7 @@ void action_motion(const action *a, int role, double time, motion *out)
 		motion_rest(out);
 		return;
 	}
+	assert(done || (u >= 0 && u <= 1));
 	interpolate(e, u, done, out->ch);
 	/* at u' = 0 and 1 the angles themselves: the entry before's target, this one's */
 	out->slerped = a->slerp && !done && u != 0 && u != 1;
@@ -100,6 +101,7 @@ void motion_mirror(motion *m)
 void motion_blend(const motion *before, const motion *now, double w,
 		  bool slerp, motion *out)
 {
+	assert(w >= 0 && w <= 1); /* a blend's smoothstep weight */
 	bool by_slerp = slerp || before->slerped || now->slerped;
 	quat rotation = quat_identity();
 	if (by_slerp) {

@@ -82,6 +82,7 @@ struct path_runs {
  */
 static void *grow(void *items, size_t *cap, size_t count, size_t size)
 {
+	assert(size > 0 && (items || *cap == 0));
 	if (count < *cap)
 		return items;
 	size_t n = *cap ? *cap * 2 : 16;
@@ -103,7 +104,9 @@ static vec3 turned(double heading, vec3 v)
 /* Contact r's point in the character frame, from a posed chain. */
 static vec3 contact(const character *ch, const affine *chain, int r)
 {
+	assert(r >= 0 && (size_t)r < ch->follow.count);
 	int i = ch->follow.contacts[r];
+	assert(i >= 0 && (size_t)i < ch->follow.chain_count);
 	return affine_apply(chain[i], ch->bones[ch->follow.chain[i]].bone->extent);
 }
 
@@ -211,6 +214,7 @@ static play *play_new(path_runs *r, double start, long span)
 
 static bool is_tied(const play *p, long u, int contact_index)
 {
+	assert(u >= 0 && u < p->span);
 	if (p->ties[u] < 0)
 		return contact_index == p->first[u];
 	return p->tie_pool[p->ties[u] + contact_index];
@@ -219,6 +223,7 @@ static bool is_tied(const play *p, long u, int contact_index)
 /* The play entered with `in` planted at the frame before (at frame 0: p(0)). */
 static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 {
+	assert(in >= 0 && (size_t)in < r->ch->follow.count);
 	play_walk *w = &p->walks[in];
 	if (w->done)
 		return w;
@@ -317,6 +322,7 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 		}
 		return pc->later;
 	}
+	assert(pc->size > 0 && (pc->size & (pc->size - 1)) == 0);
 	size_t i = (size_t)entry_hash(s, k) & (pc->size - 1);
 	while (pc->entry[i] >= 0) {
 		if (!entry_blends(s, (size_t)pc->entry[i]) &&
@@ -526,6 +532,7 @@ path_runs *path_runs_new(const character *ch)
 /* The block that holds frame f (f >= 0): the last that starts at or before it. */
 static const block *block_at(const path_runs *r, double f)
 {
+	assert(r->block_count > 0 && r->blocks[0].start <= f);
 	size_t n = search_at_or_before(&r->blocks[0].start, r->block_count,
 				       sizeof(*r->blocks), f);
 	return &r->blocks[n ? n - 1 : 0];
@@ -558,6 +565,7 @@ static vec3 changes_until(const path_runs *r, double f, int *planted)
 	double n = floor((f - b->start) / span);
 	if (n > b->plays - 1)
 		n = b->plays - 1;
+	assert(b->p->walks[b->state].done); /* walked when the block was made */
 	const play_walk *w = &b->p->walks[b->state];
 	vec3 within = vec3_scale(w->total, n);
 	const change *c = change_at(w->changes, w->count, f - b->start - n * span);

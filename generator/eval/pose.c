@@ -3,6 +3,7 @@
 #include <assert.h>
 #include <stdlib.h>
 
+#include "../base/limits.h"
 #include "path.h"
 #include "skeleton.h"
 #include "track.h"
@@ -33,6 +34,7 @@ pose *pose_new(const model *m)
 	for (size_t c = 0; c < m->character_count; c++) {
 		if (!m->characters[c].follow.count)
 			continue;
+		assert(m->characters[c].follow.chain_count <= MAX_FIGURE_BONES);
 		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
 			pose_free(p);
 			return NULL;
@@ -69,9 +71,11 @@ static vec3 camera_key_point(const track_key *key, const void *context)
 	const track_target *t = key->target;
 	if (!t)
 		return key->value;
+	assert(t->character < p->model->character_count);
 	vec3 at = p->positions[t->character];
 	if (t->bone >= 0) {
 		const character *ch = &p->model->characters[t->character];
+		assert((size_t)t->bone < ch->bone_count && t->world < p->model->bone_count);
 		at = affine_apply(p->world[t->world], ch->bones[t->bone].bone->extent);
 	}
 	return vec3_add(at, key->value);
@@ -129,5 +133,6 @@ void pose_frame(pose *p, double frame)
 					p->shapes + drawn, p->points, &p->positions[c]);
 		bones += ch->bone_count;
 	}
+	assert(bones == m->bone_count && drawn == m->drawn_count);
 	pose_camera(p, &m->camera, frame);
 }

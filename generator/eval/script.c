@@ -10,6 +10,7 @@ static const play_options no_options = {false, false, 0, 0};
 /* The last entry whose start is at or before `frame`; 0 before the first. */
 static size_t entry_at(const script *s, double frame)
 {
+	assert(s->count > 0 && s->start[0] == 0); /* prefix sums from 0 */
 	size_t n = search_at_or_before(s->start, s->count, sizeof(*s->start), frame);
 	return n ? n - 1 : 0;
 }
@@ -25,6 +26,7 @@ static const play_options *options_of(const script *s, size_t k)
  */
 static play_point entry_play(const script *s, size_t k, double u)
 {
+	assert(k < s->count && s->actions[k] && s->frames[k] >= 0);
 	const action *a = s->actions[k];
 	const play_options *o = options_of(s, k);
 	double length = a->length;
@@ -55,6 +57,7 @@ script_point script_at(const script *s, double frame)
 		return p;
 	size_t k = entry_at(s, frame);
 	assert(k < s->count);
+	assert(s->span[k] >= 1 && s->repeat[k] >= 1);
 	double u = frame - s->start[k];
 	double play = floor(u / s->span[k]);
 	if (play > s->repeat[k] - 1)

@@ -14,12 +14,16 @@
 #ifndef CHOREO_EVAL_SEARCH_H
 #define CHOREO_EVAL_SEARCH_H
 
+#include <assert.h>
 #include <stddef.h>
 
 static inline size_t search_at_or_before(const double *first, size_t count,
 					 size_t stride, double x)
 {
 	const char *base = (const char *)first;
+#define SEARCH_KEY(i) (*(const double *)(base + (i) * stride))
+	assert(count == 0 || (first && stride >= sizeof(double)));
+	assert(count < 2 || SEARCH_KEY(0) <= SEARCH_KEY(count - 1));
 	size_t lo = 0, hi = count; /* keys before lo are <= x, from hi on > x */
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
@@ -28,6 +32,11 @@ static inline size_t search_at_or_before(const double *first, size_t count,
 		else
 			hi = mid;
 	}
+	/* sorted: every key before lo is at least the first, every key from lo
+	 * on at most the last */
+	assert(lo == 0 || SEARCH_KEY(0) <= x);
+	assert(lo == count || SEARCH_KEY(count - 1) > x);
+#undef SEARCH_KEY
 	return lo;
 }
 

@@ -28,7 +28,9 @@ vec3 track_points_at(const track *t, double frame, key_point point,
 	/* strictly inside: keys[lo].frame <= frame < keys[hi].frame */
 	size_t hi = search_at_or_before(&keys[0].frame, t->count, sizeof(keys[0]),
 					frame);
+	assert(hi > 0 && hi < t->count); /* strictly inside the keys */
 	size_t lo = hi - 1;
+	assert(keys[lo].frame < keys[hi].frame);
 	double u = (frame - keys[lo].frame) / (keys[hi].frame - keys[lo].frame);
 	return vec3_lerp(point(&keys[lo], context), point(&keys[hi], context),
 			 ease_apply(keys[hi].ease, u));

@@ -1,5 +1,6 @@
 #include "view.h"
 
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -11,6 +12,7 @@ bool view_side_named(const char *name, view_side *out)
 	for (int i = 0; i < 6; i++) {
 		if (strcmp(name, names[i]) == 0) {
 			*out = (view_side)i;
+			assert(*out <= VIEW_BOTTOM);
 			return true;
 		}
 	}
@@ -57,6 +59,7 @@ box view_bounds(pose *p)
 
 const char *view_side_name(view_side side)
 {
+	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
 	return names[side];
 }
 
@@ -66,6 +69,7 @@ const char *view_looks_along(view_side side)
 		"from -z, looking along +z", "from +z, looking along -z",
 		"from -x, looking along +x", "from +x, looking along -x",
 		"from +y, looking down -y",  "from -y, looking up +y"};
+	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
 	return along[side];
 }
 
@@ -74,6 +78,8 @@ ortho_camera view_camera(view_side side, box b)
 {
 	static const vec3 from[6] = {{0, 0, -1}, {0, 0, 1},  {-1, 0, 0},
 				     {1, 0, 0},	 {0, 1, 0},  {0, -1, 0}};
+	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
+	assert(b.empty || (b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z));
 	vec3 size = b.empty ? vec3_make(1, 1, 1) : vec3_sub(b.hi, b.lo);
 	vec3 center = b.empty ? vec3_make(0, 0, 0) : vec3_lerp(b.lo, b.hi, 0.5);
 	double across, upward;

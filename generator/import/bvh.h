@@ -17,6 +17,7 @@
 #ifndef CHOREO_LOAD_BVH_H
 #define CHOREO_LOAD_BVH_H
 
+#include <assert.h>
 #include <stddef.h>
 
 #include "../base/diag.h"
@@ -66,6 +67,7 @@ void bvh_free(bvh *b);
 /* The value of frame f's column c. */
 static inline double bvh_value(const bvh *b, long f, size_t c)
 {
+	assert(f >= 0 && f < b->frame_count && c < b->column_count);
 	return b->motion[(size_t)f * b->column_count + c];
 }
 

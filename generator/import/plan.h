@@ -13,6 +13,7 @@
 #ifndef CHOREO_IMPORT_PLAN_H
 #define CHOREO_IMPORT_PLAN_H
 
+#include <assert.h>
 #include <stdbool.h>
 
 #include "../base/diag.h"
@@ -67,6 +68,8 @@ void import_plan_free(import_plan *p);
 /* A converted value of frame f's column c. */
 static inline double import_value(const import_plan *p, long f, int c)
 {
+	assert(f >= 0 && f < p->take->frame_count);
+	assert(c >= 0 && (size_t)c < p->take->column_count);
 	return p->values[(size_t)f * p->take->column_count + (size_t)c];
 }
 

@@ -1,6 +1,7 @@
 #include "character.h"
 #include "follow.h"
 
+#include <assert.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -69,6 +70,8 @@ static bool add_bone(builder *b, const bone *bn, int parent, int part,
 	    !grow(l, (void **)&b->depth, &b->bone_cap, b->bone_count,
 		  sizeof(*b->depth)))
 		return false;
+	assert(parent < (int)b->bone_count); /* parents first */
+	assert(part >= 0 && (size_t)part < b->part_count);
 	int depth = parent < 0 ? 1 : b->depth[parent] + 1;
 	if (depth > MAX_CHAIN_DEPTH) {
 		diag_error(l->d, ynode_pos(name_node),

@@ -1,4 +1,5 @@
 /* Figure files (SPEC 2.2): a tree of bones, mapped onto its class by role. */
+#include <assert.h>
 #include <string.h>
 
 #include "loader.h"
@@ -187,6 +188,7 @@ static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
 							: MAX_CHAIN_DEPTH);
 		return false;
 	}
+	assert(parent < (int)w->count); /* parents first */
 	bone *b = &w->bones[w->count];
 	if (!yread_name(name, "bone name", &b->name, l->d))
 		return false;
@@ -222,6 +224,7 @@ static bool walk_bone(bone_walk *w, const ynode *n, int parent, int depth)
 
 static const char *role_of(const klass *k, int role)
 {
+	assert(role < 0 || (size_t)role < k->role_count);
 	return role < 0 ? "(none)" : k->roles[role];
 }
 

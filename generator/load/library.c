@@ -2,6 +2,7 @@
 
 #include "../base/strmap.h"
 
+#include <assert.h>
 #include <dirent.h>
 #include <stdio.h>
 #include <string.h>
@@ -38,6 +39,7 @@ static const char *const kind_folder[] = {"classes", "figures", "actions"};
 const char *lib_kind_name(lib_kind kind)
 {
 	static const char *const names[] = {"class", "figure", "action"};
+	assert(kind >= LIB_CLASS && kind <= LIB_ACTION);
 	return names[kind];
 }
 
@@ -84,6 +86,8 @@ char *path_join(arena *a, const char *dir, const char *name)
 
 static cached *lookup(library *lib, lib_kind kind, const char *name)
 {
+	assert(kind >= LIB_CLASS && kind <= LIB_ACTION);
+	assert(lib && name);
 	if (!lib->cache[kind] && !(lib->cache[kind] = strmap_new(lib->arena)))
 		return NULL;
 	cached *c = strmap_get(lib->cache[kind], name);
@@ -180,6 +184,7 @@ static bool add_name(library *lib, name_list *list, const char *file)
 bool library_names(library *lib, lib_kind kind, const char *const **names,
 		   size_t *count)
 {
+	assert(kind >= LIB_CLASS && kind <= LIB_ACTION);
 	name_list *list = &lib->listed[kind];
 	for (folder *f = lib->folders; f && !list->listed; f = f->next) {
 		char *path = path_join(lib->arena, f->path, kind_folder[kind]);

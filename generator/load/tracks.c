@@ -1,5 +1,6 @@
 #include "tracks.h"
 
+#include <assert.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -190,5 +191,6 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 
 double track_last_frame(const track *t)
 {
+	assert(t->count >= 1); /* a track has a key (model.h) */
 	return t->keys[t->count - 1].frame;
 }
