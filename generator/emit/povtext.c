@@ -8,6 +8,7 @@
 
 #include "../base/limits.h"
 #include "../base/numfmt.h"
+#include "../base/povscan.h"
 
 #ifndef CHOREO_VERSION
 #define CHOREO_VERSION "unknown"
@@ -163,17 +164,31 @@ static const char *included_name(const char *line, const char *end, size_t *n)
 	return name;
 }
 
-/* An include file's text, with each of its own #include lines that names
- * another of the model's include files replaced by that file's text, the
- * line kept as a comment (8 levels deep at most). */
+/* Whether the line at s starts with the directive at `hash` (blanks before). */
+static bool starts_with(const char *s, const char *hash)
+{
+	while (s < hash && (*s == ' ' || *s == '\t'))
+		s++;
+	return s == hash;
+}
+
+/* An include file's text, with each of its own #include lines (outside
+ * comments and strings, base/povscan.h) that names another of the model's
+ * include files replaced by that file's text, the line kept as a comment
+ * (8 levels deep at most). */
 static bool put_inlined(textbuf *b, const model *m, const include_file *f, int depth)
 {
 	const char *s = f->text, *end = f->text + f->length;
+	const char *hash = povscan_directive(s, end);
 	while (s < end) {
 		const char *eol = memchr(s, '\n', (size_t)(end - s));
 		const char *next = eol ? eol + 1 : end;
+		while (hash < s)
+			hash = povscan_directive(hash + 1, end);
 		size_t n = 0;
-		const char *name = depth < 8 ? included_name(s, eol ? eol : end, &n) : NULL;
+		const char *name = depth < 8 && hash < next && starts_with(s, hash)
+					   ? included_name(s, eol ? eol : end, &n)
+					   : NULL;
 		const include_file *inner = name ? include_named(m, name, n) : NULL;
 		if (!textbuf_reserve(b, (size_t)(next - s) + 4))
 			return false;

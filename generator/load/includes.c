@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "../base/infile.h"
+#include "../base/povscan.h"
 #include "../base/strmap.h"
 #include "includes.h"
 
@@ -45,58 +46,15 @@ static bool add_declaration(loader *l, declarations *ds, const char *start,
 	return true;
 }
 
-/*
- * Where POV-Ray's tokenizer resumes after what starts at p: a comment or a
- * string is skipped whole (to the end of the text when it is not closed, as
- * POV-Ray would stop there). A `// ...` comment runs to the end of its line;
- * a block comment nests, each `/ *` inside opening one more level; a string
- * ends at a quote that no backslash escapes.
- */
-static const char *skip_comment_or_string(const char *p, const char *end)
-{
-	if (*p == '"') {
-		for (p++; p < end; p++) {
-			if (*p == '\\' && p + 1 < end)
-				p++;
-			else if (*p == '"')
-				return p + 1;
-		}
-		return end;
-	}
-	if (p + 1 < end && p[1] == '/') {
-		const char *nl = memchr(p, '\n', (size_t)(end - p));
-		return nl ? nl + 1 : end;
-	}
-	if (p + 1 < end && p[1] == '*') {
-		size_t depth = 1;
-		for (p += 2; p < end && depth > 0; p++) {
-			if (*p == '*' && p + 1 < end && p[1] == '/') {
-				depth--;
-				p++;
-			} else if (*p == '/' && p + 1 < end && p[1] == '*') {
-				depth++;
-				p++;
-			}
-		}
-		return p;
-	}
-	return p + 1; /* a plain slash */
-}
-
 /* Records every `#declare NAME` of an include file's text, outside comments
  * and strings. */
 static bool scan_declares(loader *l, const char *text, size_t length,
 			  size_t file, declarations *ds)
 {
 	const char *end = text + length;
-	for (const char *p = text; p < end;) {
-		if (*p == '"' || *p == '/') {
-			p = skip_comment_or_string(p, end);
-			continue;
-		}
-		if (*p++ != '#')
-			continue;
-		const char *q = p;
+	for (const char *p = povscan_directive(text, end); p < end;
+	     p = povscan_directive(p, end)) {
+		const char *q = ++p;
 		while (q < end && (*q == ' ' || *q == '\t'))
 			q++;
 		if ((size_t)(end - q) < 8 || memcmp(q, "declare", 7) != 0 ||
