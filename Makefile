@@ -38,11 +38,11 @@ $(error choreo refuses -ffast-math and its parts: its output must be the same by
 endif
 
 # Every floor below the commands (base/, the model, load/, eval/, emit/,
-# import/, diff/), then main.c and the commands it dispatches to.
+# import/, diff/, check/), then main.c and the commands it dispatches to.
 LIB_SRC := $(wildcard generator/base/*.c) generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c) \
-	$(wildcard generator/diff/*.c)
+	$(wildcard generator/diff/*.c) $(wildcard generator/check/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 # main.c and the subcommands it dispatches to (generator/cmd_*.c)
 MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))

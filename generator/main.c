@@ -17,6 +17,7 @@
 #include "base/cli.h"
 #include "base/frames.h"
 #include "base/output.h"
+#include "check/check.h"
 #include "cmd_diff.h"
 #include "cmd_import.h"
 #include "emit/animation.h"
@@ -520,7 +521,7 @@ int main(int argc, char **argv)
 	diag_list *d = diag_new();
 	if (!d)
 		return out_of_memory();
-	model *m = choreo_load(o.choreography, &lo, d);
+	model *m = check_load(o.choreography, &lo, d);
 	if (!m) {
 		diag_print(d, stderr);
 		status = diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;

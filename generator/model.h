@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "base/arena.h"
+#include "base/diag.h"
 #include "base/xform.h"
 
 /*
@@ -234,10 +235,19 @@ typedef struct {
 	track location, color;
 } light;
 
+/* Where a key (or a static field) was written: its frame and the position of
+ * its mapping, for the checks made on the loaded model (check/check.h). */
+typedef struct {
+	double frame;
+	diag_pos at;
+} key_place;
+
 typedef struct {
 	track location, look_at, sky;
 	track fov;        /* angle in degrees, or focal length in mm */
 	bool focal;       /* fov holds focal lengths */
+	const key_place *places; /* every key as written, or the static camera */
+	size_t place_count;
 } camera;
 
 /* An include file: read from `path` at load, copied into the output folder. */

@@ -35,3 +35,16 @@ vec3 track_points_at(const track *t, double frame, key_point point,
 	return vec3_lerp(point(&keys[lo], context), point(&keys[hi], context),
 			 ease_apply(keys[hi].ease, u));
 }
+
+bool track_exact_at(const track *t, double frame, vec3 *out)
+{
+	assert(t->count >= 1);
+	const track_key *keys = t->keys;
+	size_t n = search_at_or_before(&keys[0].frame, t->count, sizeof(keys[0]),
+				       frame);
+	const track_key *k = &keys[n ? n - 1 : 0]; /* the key in force */
+	if (k->target || (n > 0 && n < t->count && k->frame != frame))
+		return false;
+	*out = k->value;
+	return true;
+}

@@ -19,4 +19,8 @@ typedef vec3 (*key_point)(const track_key *key, const void *context);
 vec3 track_points_at(const track *t, double frame, key_point point,
 		     const void *context);
 
+/* Whether the keys give t's value at `frame` exactly (at a key, before the
+ * first, after the last) and it tracks nothing there; then *out is it. */
+bool track_exact_at(const track *t, double frame, vec3 *out);
+
 #endif

@@ -150,54 +150,29 @@ static const ynode *second_lens(const ynode *camera_node)
 	return camera_node;
 }
 
-/* A track's value at `frame` when the keys give it there exactly (at a key,
- * before the first, after the last) and it tracks nothing; false otherwise. */
-static bool exact_value(const track *t, double frame, vec3 *out)
-{
-	size_t lo = 0, hi = t->count - 1;
-	if (frame <= t->keys[0].frame)
-		hi = 0;
-	else if (frame >= t->keys[hi].frame)
-		lo = hi;
-	while (lo < hi) { /* keys strictly increase */
-		size_t mid = lo + (hi - lo) / 2;
-		if (t->keys[mid].frame < frame)
-			lo = mid + 1;
-		else
-			hi = mid;
-	}
-	const track_key *k = &t->keys[lo];
-	if (k->target || (frame > t->keys[0].frame && frame < t->keys[t->count - 1].frame &&
-			  k->frame != frame))
-		return false;
-	*out = k->value;
-	return true;
-}
-
-/* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
- * camera) where its location, look_at and sky are all given exactly; frames
- * in between are checked as they are written. */
-static bool check_camera_aim(loader *l, const ynode *n, const camera *c)
+/* Where each camera key was written (or the static camera), for the checks
+ * that evaluate the loaded model: SPEC 7's camera POV-Ray cannot aim is
+ * refused at each key where location, look_at and sky are given exactly
+ * (check/check.c); frames in between are checked as they are written. */
+static bool keep_camera_places(loader *l, const ynode *n, camera *c)
 {
 	const ynode *keys = ymap_get(n, "keys");
 	size_t count = keys ? keys->count : 1;
+	key_place *places = arena_array(l->out, count, sizeof(*places));
+	const char *file = arena_strdup(l->out, ynode_pos(n).file);
+	if (!places || !file)
+		return loader_out_of_memory(l);
 	for (size_t i = 0; i < count; i++) {
 		const ynode *at = keys ? keys->items[i] : n;
-		double frame = 0;
 		const ynode *f = keys ? ymap_get(at, "frame") : NULL;
-		if (f && !yread_number(f, "frame", &frame, l->d))
+		places[i].frame = 0;
+		if (f && !yread_number(f, "frame", &places[i].frame, l->d))
 			return false;
-		vec3 location, look_at, sky;
-		if (!exact_value(&c->location, frame, &location) ||
-		    !exact_value(&c->look_at, frame, &look_at) ||
-		    !exact_value(&c->sky, frame, &sky))
-			continue;
-		const char *why = camera_degeneracy(location, look_at, sky);
-		if (why) {
-			diag_error(l->d, ynode_pos(at), "the camera cannot aim: %s", why);
-			return false;
-		}
+		places[i].at = ynode_pos(at);
+		places[i].at.file = file;
 	}
+	c->places = places;
+	c->place_count = count;
 	return true;
 }
 
@@ -225,7 +200,7 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	c->sky = tracks[2];
 	c->focal = !given[3];
 	c->fov = given[3] ? tracks[3] : tracks[4];
-	return check_camera_aim(l, n, c);
+	return keep_camera_places(l, n, c);
 }
 
 /* Whether `name` (kept alive by the caller) is seen for the first time in

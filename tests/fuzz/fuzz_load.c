@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include "../../generator/check/check.h"
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
@@ -41,7 +42,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	fclose(f);
 	load_options o = {NULL, 0, "shapes", false};
 	diag_list *d = diag_new();
-	model *m = choreo_load(input_path, &o, d);
+	model *m = check_load(input_path, &o, d);
 	if (m)
 		exercise(m);
 	model_free(m);
