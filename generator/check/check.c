@@ -2,7 +2,31 @@
 
 #include <assert.h>
 
+#include "../base/numfmt.h"
 #include "../eval/track.h"
+
+/* v as the scene text writes it: each coordinate rounded to 6 decimals. */
+static vec3 as_written(vec3 v)
+{
+	double c[3] = {v.x, v.y, v.z};
+	for (int i = 0; i < 3; i++) {
+		char text[NUMFMT_MAX];
+		size_t n = numfmt(text, c[i]);
+		size_t read = numread(text, n, &c[i]);
+		assert(read == n); /* numread reads what numfmt writes */
+		(void)read;
+	}
+	return vec3_make(c[0], c[1], c[2]);
+}
+
+/* Why a camera cannot aim, in doubles or as its text is written; NULL: it can. */
+static const char *aim_degeneracy(vec3 location, vec3 look_at, vec3 sky)
+{
+	const char *why = camera_degeneracy(location, look_at, sky);
+	return why ? why
+		   : camera_degeneracy(as_written(location), as_written(look_at),
+				       as_written(sky));
+}
 
 bool check_camera_aim(const model *m, diag_list *d)
 {
@@ -15,7 +39,7 @@ bool check_camera_aim(const model *m, diag_list *d)
 		    !track_exact_at(&c->look_at, frame, &look_at) ||
 		    !track_exact_at(&c->sky, frame, &sky))
 			continue;
-		const char *why = camera_degeneracy(location, look_at, sky);
+		const char *why = aim_degeneracy(location, look_at, sky);
 		if (why) {
 			diag_error(d, c->places[i].at, "the camera cannot aim: %s", why);
 			return false;

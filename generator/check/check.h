@@ -19,7 +19,8 @@
 model *check_load(const char *path, const load_options *options, diag_list *d);
 
 /* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
- * camera) where its location, look_at and sky are all given exactly. */
+ * camera) where its location, look_at and sky are all given exactly: in
+ * doubles, or once rounded to the 6 decimals the scene text writes. */
 bool check_camera_aim(const model *m, diag_list *d);
 
 #endif
