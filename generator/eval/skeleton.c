@@ -51,8 +51,7 @@ static void play_motion(const play_point *pp, int role, motion *out)
 		return;
 	}
 	const action *a = pp->action;
-	assert(role >= 0 && (size_t)role < a->klass->role_count);
-	assert(!pp->mirror || a->klass->mirror_of);
+	assert(!pp->mirror || a->klass->mirror_of); /* mirrored plays were checked */
 	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
 		      out);
 	if (pp->mirror)
@@ -73,11 +72,10 @@ void skeleton_at(skeleton_time *t, const character *ch, double frame,
 		parts[i] = script_at(&ch->parts[i].script, frame);
 }
 
-void skeleton_motion(const skeleton_time *t, size_t i, motion *out)
+/* Bone cb's motion at t: its part's script point played and blended. */
+static inline void bone_motion(const skeleton_time *t, const character_bone *cb,
+			       motion *out)
 {
-	assert(i < t->ch->bone_count);
-	const character_bone *cb = &t->ch->bones[i];
-	assert(cb->part >= 0 && (size_t)cb->part < t->ch->part_count);
 	const script_point *sp = &t->parts[cb->part];
 	play_point now = script_play(sp);
 	play_motion(&now, cb->bone->role, out);
@@ -88,11 +86,25 @@ void skeleton_motion(const skeleton_time *t, size_t i, motion *out)
 	}
 }
 
-affine skeleton_local(const skeleton_time *t, size_t i)
+static inline affine bone_frame(const skeleton_time *t, const character_bone *cb)
 {
 	motion mo;
-	skeleton_motion(t, i, &mo);
-	return bone_local(t->ch->bones[i].bone, &mo);
+	bone_motion(t, cb, &mo);
+	return bone_local(cb->bone, &mo);
+}
+
+void skeleton_motion(const skeleton_time *t, size_t i, motion *out)
+{
+	assert(i < t->ch->bone_count);
+	const character_bone *cb = &t->ch->bones[i];
+	assert(cb->part >= 0 && (size_t)cb->part < t->ch->part_count);
+	bone_motion(t, cb, out);
+}
+
+affine skeleton_local(const skeleton_time *t, size_t i)
+{
+	assert(i < t->ch->bone_count);
+	return bone_frame(t, &t->ch->bones[i]);
 }
 
 void skeleton_world(const skeleton_time *t, affine root, affine *world)
@@ -100,7 +112,7 @@ void skeleton_world(const skeleton_time *t, affine root, affine *world)
 	const character *ch = t->ch;
 	for (size_t i = 0; i < ch->bone_count; i++) {
 		const character_bone *cb = &ch->bones[i];
-		affine local = skeleton_local(t, i);
+		affine local = bone_frame(t, cb);
 		assert(cb->parent < (int)i); /* parents first (model.h) */
 		world[i] = affine_then(local, cb->parent < 0 ? root
 							     : world[cb->parent]);
@@ -114,10 +126,10 @@ void skeleton_chain(const character *ch, double frame, affine *out)
 	script_point own = script_at(&ch->parts[0].script, frame);
 	skeleton_time t = {ch, frame, &own};
 	for (size_t i = 0; i < f->chain_count; i++) {
-		size_t b = (size_t)f->chain[i];
-		assert(ch->bones[b].part == 0);
+		const character_bone *cb = &ch->bones[f->chain[i]];
+		assert(cb->part == 0);
 		assert(f->chain_parent[i] < (int)i);
-		affine local = skeleton_local(&t, b);
+		affine local = bone_frame(&t, cb);
 		out[i] = f->chain_parent[i] < 0
 				 ? local
 				 : affine_then(local, out[f->chain_parent[i]]);

@@ -7,8 +7,9 @@
  * frame) that write into the caller's arrays: nothing is allocated, so the
  * per-frame path stays allocation-free.
  *
- * Every bone's motion comes through one seam, skeleton_motion(): the script
- * point of the bone's figure part, played and blended. A per-bone mix that
+ * Every bone's motion comes through one seam, the motion skeleton_motion()
+ * returns (skeleton_world() and skeleton_chain() pose with the same): the
+ * script point of the bone's figure part, played and blended. A per-bone mix that
  * comes after the script (a layer) belongs there, so that the bones posed for
  * a frame and the chain a followed path measures (skeleton_chain) agree.
  * skeleton_world() poses the bones only; what reads or corrects a
