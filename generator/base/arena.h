@@ -8,9 +8,10 @@
  * Every allocation of choreo goes through these (arena_alloc, xmalloc,
  * xcalloc, xrealloc), so that one test hook reaches every out-of-memory
  * path: arena_fail_after(n) makes the n-th allocation from now fail (each
- * call counts), and arena_fail_after(0) turns it off. The hook is built only
- * with CHOREO_TEST_HOOKS defined (the unit tests' copy of arena.c, see the
- * Makefile): choreo itself has none.
+ * call counts), and arena_fail_after(0) turns it off. tests/unit/test_oom.c
+ * walks it over every n of a small load, its pose and one frame's text. The
+ * hook is built only with CHOREO_TEST_HOOKS defined (the unit tests' copy of
+ * arena.c, see the Makefile): choreo itself has none.
  */
 #ifndef CHOREO_ARENA_H
 #define CHOREO_ARENA_H
