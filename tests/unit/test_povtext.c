@@ -389,6 +389,42 @@ static void unwritable_numbers_refuse_the_frame(void **state)
 	assert_non_null(strstr(f->b.data, ", -1000000000>"));
 }
 
+/* --inline: the #include lines POV-Ray would read, not those inside a
+ * comment or a string (base/povscan.h). */
+static void inline_skips_comments_and_strings(void **state)
+{
+	(void)state;
+	diag_list *d = diag_new();
+	load_options o = {NULL, 0, "shapes", false};
+	model *m = choreo_load("tests/unit/fixtures/inline.yaml", &o, d);
+	assert_non_null(m);
+	pose *p = pose_new(m);
+	povtext *w = povtext_new(m, NULL);
+	assert_non_null(p);
+	assert_non_null(w);
+	povtext_inline_includes(w);
+	pose_frame(p, 0);
+	textbuf b = {0};
+	assert_true(povtext_frame(w, &b, p, 0));
+	const char *want =
+		"// #include \"inline_b.inc\"\n"
+		"/* an old line, kept:\n#include \"inline_a.inc\"\n*/\n"
+		"#declare S = \"#include \\\"inline_a.inc\\\"\";\n"
+		"// #include \"inline_a.inc\"\n"
+		"// test_povtext.c: inlined where its #include stands outside comments\n"
+		"#declare InlineA = 1;\n";
+	size_t n = strlen(want);
+	bool found = false;
+	for (size_t i = 0; !found && i + n <= b.length; i++)
+		found = memcmp(b.data + i, want, n) == 0;
+	assert_true(found);
+	textbuf_free(&b);
+	povtext_free(w);
+	pose_free(p);
+	model_free(m);
+	diag_free(d);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -396,6 +432,7 @@ int main(void)
 		cmocka_unit_test_setup_teardown(frame_textures, setup, teardown),
 		cmocka_unit_test_setup_teardown(camera_angle_from_focal_length, setup, teardown),
 		cmocka_unit_test_setup_teardown(numbers_are_plain, setup, teardown),
+		cmocka_unit_test(inline_skips_comments_and_strings),
 		cmocka_unit_test_setup_teardown(poses_lines, setup, teardown),
 		cmocka_unit_test_setup_teardown(poses_follow_the_scene_text, setup, teardown),
 		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup, teardown),
