@@ -38,11 +38,11 @@ $(error choreo refuses -ffast-math and its parts: its output must be the same by
 endif
 
 # Every floor below the commands (base/, the model, load/, eval/, emit/,
-# import/, diff/), then main.c and the commands it dispatches to.
+# import/, diff/, check/), then main.c and the commands it dispatches to.
 LIB_SRC := $(wildcard generator/base/*.c) generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c) \
-	$(wildcard generator/diff/*.c)
+	$(wildcard generator/diff/*.c) $(wildcard generator/check/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 # main.c and the subcommands it dispatches to (generator/cmd_*.c)
 MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))
@@ -68,7 +68,14 @@ $(BUILD)/%.o: %.c
 # test_bvh runs `choreo import` itself: the binary beside it.
 $(BUILD)/tests/test_bvh: | $(BUILD)/choreo
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
+# The unit tests link their own arena.c, built with the failing-allocator hook
+# (CHOREO_TEST_HOOKS), ahead of the library: choreo itself has no hook.
+$(BUILD)/tests/unit/%.o: CPPFLAGS += -DCHOREO_TEST_HOOKS
+$(BUILD)/tests/arena_hook.o: generator/base/arena.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -DCHOREO_TEST_HOOKS $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/arena_hook.o $(BUILD)/libchoreo.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
 
 # Installs the packages the build and the tests need, when they are missing.
@@ -143,7 +150,7 @@ install: all
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
-	install -m 644 docs/man/choreo.5 $(DESTDIR)$(MAN_DIR)/man5
+	install -m 644 docs/man/choreo.5 docs/man/choreo-stage.5 $(DESTDIR)$(MAN_DIR)/man5
 	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo
 	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo-render
 
@@ -163,8 +170,8 @@ fuzz: deps
 		-o build/fuzz/fuzz_load tests/fuzz/fuzz_load.c $(LIB_SRC) -lyaml -lm
 	cp choreos/*.yaml build/fuzz/corpus/
 	-cp tests/bad/*.yaml build/fuzz/corpus/ 2>/dev/null
-	build/fuzz/fuzz_load -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
-		-dict=tests/fuzz/choreo.dict -rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
+	build/fuzz/fuzz_load -dict=tests/fuzz/choreo.dict -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
+		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
 	@mkdir -p build/fuzz/bvh_corpus
 	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \
 		-o build/fuzz/fuzz_bvh tests/fuzz/fuzz_bvh.c $(LIB_SRC) -lyaml -lm

@@ -5,9 +5,9 @@
  * the pinned bones turn (an arc: a unit axis and an angle) or that the pin
  * does nothing at this frame, and need no model, so the unit tests check them
  * against numbers worked out by hand. pin_character() applies a character's
- * pins, in order, to its world frames as pose_frame() left them, each on the
- * pose the ones before it left, and writes the character's shape matrices
- * again; a target reads the bones of the world array as they stand (track.h's
+ * pins, in order, to its world frames as the skeleton left them, each on the
+ * pose the ones before it left (the pose makes the shape frames after); a
+ * target reads the bones of the world array as they stand (track.h's
  * tracked points, as the camera's keys do).
  *
  * Thresholds are SPEC 13's: lengths below 1e-9 make a pin do nothing; two
@@ -60,11 +60,10 @@ void turn_bones(affine *world, size_t first, size_t end, quat q, vec3 center);
 
 /*
  * Applies character ch's pins at `frame` to its world frames (world, the
- * character's part of the pose's array) and rewrites its shape matrices
- * (shapes, its part). `tracked` reads the targets' points from the pose's
- * whole world array.
+ * character's part of the pose's array). `tracked` reads the targets' points
+ * from the pose's whole world array.
  */
 void pin_character(const character *ch, double frame, affine *world,
-		   affine *shapes, const tracked_world *tracked);
+		   const tracked_world *tracked);
 
 #endif

@@ -34,4 +34,8 @@ typedef struct {
 
 vec3 tracked_point(const track_key *key, const void *tracked_world);
 
+/* Whether the keys give t's value at `frame` exactly (at a key, before the
+ * first, after the last) and it tracks nothing there; then *out is it. */
+bool track_exact_at(const track *t, double frame, vec3 *out);
+
 #endif

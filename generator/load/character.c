@@ -1,6 +1,7 @@
 #include "character.h"
 #include "follow.h"
 
+#include <assert.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,6 +71,8 @@ static bool add_bone(builder *b, const bone *bn, int parent, int part,
 	    !grow(l, (void **)&b->depth, &b->bone_cap, b->bone_count,
 		  sizeof(*b->depth)))
 		return false;
+	assert(parent < (int)b->bone_count); /* parents first */
+	assert(part >= 0 && (size_t)part < b->part_count);
 	int depth = parent < 0 ? 1 : b->depth[parent] + 1;
 	if (depth > MAX_CHAIN_DEPTH) {
 		diag_error(l->d, ynode_pos(name_node),
@@ -315,8 +318,8 @@ static bool read_scripts(builder *b, const ynode *scripts)
 static bool read_path(loader *l, const ynode *n, character *c)
 {
 	static const field_spec fields[] = {
-		{"at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
-		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9, false},
+		{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		{"heading", 1, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 	};
 	static const char *const follow[] = {"follow", NULL};
 	track tracks[2];

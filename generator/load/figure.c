@@ -1,4 +1,5 @@
 /* Figure files (SPEC 2.2): a tree of bones, mapped onto its class by role. */
+#include <assert.h>
 #include <string.h>
 
 #include "loader.h"
@@ -141,26 +142,28 @@ static affine shape_to_bone(const bone *b)
 	double length = vec3_length(b->extent);
 	if (length == 0)
 		return affine_identity();
-	return affine_then(affine_scale(vec3_make(b->radius, length, b->radius_z)),
+	return affine_then(affine_scale(vec3_make(b->radius_x, length, b->radius_z)),
 			   affine_align_y(b->extent));
 }
 
-/* One positive number, or [x, z]: the half-widths along x and z (a plate). */
+/* `radius`: one positive number, or [x, z], the half-widths along the bone's
+ * own x and z (a plate, a visor). */
 static bool read_radius(loader *l, const ynode *n, bone *b)
 {
 	if (n->kind != YNODE_SEQUENCE) {
-		if (!yread_positive(n, "radius", &b->radius, l->d))
+		if (!yread_positive(n, "radius", &b->radius_x, l->d))
 			return false;
-		b->radius_z = b->radius;
+		b->radius_z = b->radius_x;
 		return true;
 	}
 	if (n->count != 2) {
 		diag_error(l->d, ynode_pos(n),
-			   "radius must be a number or [x, z], not a list of %zu", n->count);
+			   "radius must be a number or a list of 2 numbers [x, z], not %zu",
+			   n->count);
 		return false;
 	}
-	return yread_positive(n->items[0], "radius x", &b->radius, l->d) &&
-	       yread_positive(n->items[1], "radius z", &b->radius_z, l->d);
+	return yread_positive(n->items[0], "radius", &b->radius_x, l->d) &&
+	       yread_positive(n->items[1], "radius", &b->radius_z, l->d);
 }
 
 static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent)
@@ -171,7 +174,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 	const ynode *rotate = ymap_get(n, "rotate");
 	const ynode *visible = ymap_get(n, "visible");
 	b->position = parent ? parent->extent : vec3_make(0, 0, 0);
-	b->radius = b->radius_z = 0.05;
+	b->radius_x = b->radius_z = 0.05;
 	b->visible = true;
 	if (position && !yread_vec3(position, "position", &b->position, l->d))
 		return false;
@@ -216,6 +219,7 @@ static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
 							: MAX_CHAIN_DEPTH);
 		return false;
 	}
+	assert(parent < (int)w->count); /* parents first */
 	bone *b = &w->bones[w->count];
 	if (!yread_name(name, "bone name", &b->name, l->d))
 		return false;
@@ -251,6 +255,7 @@ static bool walk_bone(bone_walk *w, const ynode *n, int parent, int depth)
 
 static const char *role_of(const klass *k, int role)
 {
+	assert(role < 0 || (size_t)role < k->role_count);
 	return role < 0 ? "(none)" : k->roles[role];
 }
 

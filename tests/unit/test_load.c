@@ -270,6 +270,28 @@ static void substitute_runs_its_own_script(void **state)
 	model_free(m);
 }
 
+/*
+ * A radius [0.2, 0.05] scales shape space by <0.2, |extent|, 0.05> (SPEC 4):
+ * with the extent along +y the shape's x and z stay the bone's, and heading
+ * 90 turns the bone's x to world -z and its z to world +x.
+ */
+static void radius_pair_scales_x_and_z(void **state)
+{
+	(void)state;
+	model *m = load_ok(FIX "plate.yaml", false);
+	pose *p = pose_new(m);
+	assert_non_null(p);
+	pose_frame(p, 0);
+	const affine *s = &p->shapes[0];
+	vec3 pivot = affine_apply(*s, vec3_make(0, 0, 0));
+	assert_vec_near(pivot, 1, 1, 2, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(1, 0, 0)), pivot), 0, 0, -0.2, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 1, 0)), pivot), 0, 0.5, 0, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 0, 1)), pivot), 0.05, 0, 0, TOL);
+	pose_free(p);
+	model_free(m);
+}
+
 static void substitute_false_keeps_the_bone(void **state)
 {
 	(void)state;
@@ -506,28 +528,15 @@ static void worked_example_frame_20_and_after(void **state)
 	model_free(m);
 }
 
-/* SPEC 2.2 and 4: radius [x, z] scales the shape by <x, |extent|, z>. */
-static void radius_of_a_plate(void **state)
-{
-	(void)state;
-	model *m = load_ok("tests/unit/fixtures/plate.yaml", false);
-	const bone *b = m->characters[0].bones[0].bone;
-	assert_near(b->to_bone.m[0][0], 0.1, 0);
-	assert_near(b->to_bone.m[1][1], 0.3, 0);
-	assert_near(b->to_bone.m[2][2], 0.02, 0);
-	assert_near(b->to_bone.m[0][1] + b->to_bone.m[0][2] + b->to_bone.m[2][0], 0, 0);
-	model_free(m);
-}
-
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(radius_of_a_plate),
 		cmocka_unit_test(role_mapping_with_as),
 		cmocka_unit_test(classless_figure_is_its_own_class),
 		cmocka_unit_test(class_mismatch_names_the_bone),
 		cmocka_unit_test(substitute_joins_where_the_bone_stands),
 		cmocka_unit_test(substitute_runs_its_own_script),
+		cmocka_unit_test(radius_pair_scales_x_and_z),
 		cmocka_unit_test(substitute_false_keeps_the_bone),
 		cmocka_unit_test(substitute_false_ignores_the_substitute_script),
 		cmocka_unit_test(substitute_false_then_no_such_figure),

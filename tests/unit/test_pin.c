@@ -160,7 +160,7 @@ static character_bone arm_character_bones[3];
 static track_key target_key, weight_key, pole_key;
 static pin arm_pin;
 static character arm;
-static affine world[3], shapes[3];
+static affine world[3];
 
 static void arm_at_rest(vec3 target, double weight, bool keep)
 {
@@ -194,15 +194,13 @@ static void pin_applied_to_world_frames(void **state)
 	(void)state;
 	arm_at_rest(v3(0, 1, 0), 1, false);
 	tracked_world tw = {NULL, world, NULL};
-	pin_character(&arm, 0, world, shapes, &tw);
+	pin_character(&arm, 0, world, &tw);
 	vec3 hand = end_of(1), elbow = end_of(0);
 	assert_vec_near(elbow, root3 / 2, 0.5, 0, TOL);
 	assert_vec_near(hand, 0, 1, 0, TOL);
 	/* C rides along: its +x turned 60 degrees, its end 0.2 along (1/2, √3/2) */
 	vec3 c_end = end_of(2);
 	assert_vec_near(c_end, 0.1, 1 + 0.1 * root3, 0, TOL);
-	/* the shapes are the world frames again (to_bone the identity) */
-	assert_near(shapes[2].m[3][1], world[2].m[3][1], 0);
 }
 
 static void keep_gives_the_children_their_rotation_back(void **state)
@@ -210,7 +208,7 @@ static void keep_gives_the_children_their_rotation_back(void **state)
 	(void)state;
 	arm_at_rest(v3(0, 1, 0), 1, true);
 	tracked_world tw = {NULL, world, NULL};
-	pin_character(&arm, 0, world, shapes, &tw);
+	pin_character(&arm, 0, world, &tw);
 	/* C's pivot at B's new end, its frame as before: +x still +x */
 	assert_vec_near(end_of(1), 0, 1, 0, TOL);
 	assert_near(world[2].m[3][0], 0, TOL);
@@ -225,13 +223,13 @@ static void weight_zero_and_half(void **state)
 	(void)state;
 	arm_at_rest(v3(0, 1, 0), 0, true);
 	tracked_world tw = {NULL, world, NULL};
-	pin_character(&arm, 0, world, shapes, &tw);
+	pin_character(&arm, 0, world, &tw);
 	assert_vec_near(end_of(1), 1, 1, 0, 0);
 	assert_vec_near(end_of(0), 1, 0, 0, 0);
 	/* w = 1/2: A by 15 degrees, then B by 15 degrees about its new pivot:
 	 * B's direction +y turned 30 degrees, (-1/2, √3/2) */
 	arm_at_rest(v3(0, 1, 0), 0.5, false);
-	pin_character(&arm, 0, world, shapes, &tw);
+	pin_character(&arm, 0, world, &tw);
 	double c = cos(15 * 3.14159265358979323846 / 180);
 	double s = sin(15 * 3.14159265358979323846 / 180);
 	assert_vec_near(end_of(0), c, s, 0, TOL);
@@ -247,7 +245,7 @@ static void aim_pin_turns_the_bone_about_its_pivot(void **state)
 	arm_pin.aims = true;
 	arm_pin.aim = v3(1, 0, 0);
 	tracked_world tw = {NULL, world, NULL};
-	pin_character(&arm, 0, world, shapes, &tw);
+	pin_character(&arm, 0, world, &tw);
 	assert_vec_near(end_of(0), 1, 0, 0, 0); /* A untouched */
 	assert_near(world[1].m[3][0], 1, TOL);  /* the pivot stays */
 	vec3 x_axis = vec3_sub(affine_apply(world[1], v3(1, 0, 0)), v3(1, 0, 0));
