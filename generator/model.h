@@ -138,6 +138,8 @@ typedef struct {
 	bool reverse;
 	double phase; /* [0, 1), cyclic actions only */
 	double blend; /* frames, at most the entry's span */
+	bool clipped; /* clip: [clip_from, clip_to], 0 <= from < to <= L */
+	double clip_from, clip_to;
 } play_options;
 
 /*

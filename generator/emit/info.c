@@ -55,6 +55,13 @@ static void add_options(json *j, const play_options *o)
 		add(j, ", \"blend\": ");
 		add_number(j, o->blend);
 	}
+	if (o->clipped) {
+		add(j, ", \"clip\": [");
+		add_number(j, o->clip_from);
+		add(j, ", ");
+		add_number(j, o->clip_to);
+		add(j, "]");
+	}
 }
 
 static void add_script(json *j, const script *s)

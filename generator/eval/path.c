@@ -246,7 +246,7 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 	return w;
 }
 
-static const play_options no_options = {false, false, 0, 0};
+static const play_options no_options = {false, false, 0, 0, false, 0, 0};
 
 static const play_options *options_of(const script *s, size_t k)
 {
@@ -270,7 +270,8 @@ static bool entries_alike(const script *s, size_t a, size_t b)
 	return s->actions[a] == s->actions[b] && s->frames[a] == s->frames[b] &&
 	       s->span[a] == s->span[b] && s->k[a] == s->k[b] &&
 	       oa->mirror == ob->mirror && oa->reverse == ob->reverse &&
-	       oa->phase == ob->phase;
+	       oa->phase == ob->phase && oa->clipped == ob->clipped &&
+	       oa->clip_from == ob->clip_from && oa->clip_to == ob->clip_to;
 }
 
 /*
@@ -291,9 +292,10 @@ static uint64_t entry_hash(const script *s, size_t k)
 {
 	const play_options *o = options_of(s, k);
 	uint64_t h = (uint64_t)(uintptr_t)s->actions[k] * 0x9e3779b97f4a7c15u;
-	double v[4] = {s->frames[k], s->span[k], s->k[k],
-		       o->phase + 2 * o->mirror + 4 * o->reverse};
-	for (int i = 0; i < 4; i++) {
+	double v[5] = {s->frames[k], s->span[k], s->k[k],
+		       o->phase + 2 * o->mirror + 4 * o->reverse,
+		       o->clip_from + 3 * o->clip_to};
+	for (int i = 0; i < 5; i++) {
 		uint64_t bits;
 		memcpy(&bits, &v[i], sizeof(bits));
 		h = (h ^ bits) * 0x100000001b3u;

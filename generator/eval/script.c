@@ -5,7 +5,7 @@
 
 #include "search.h"
 
-static const play_options no_options = {false, false, 0, 0};
+static const play_options no_options = {false, false, 0, 0, false, 0, 0};
 
 /* The last entry whose start is at or before `frame`; 0 before the first. */
 static size_t entry_at(const script *s, double frame)
@@ -21,7 +21,8 @@ static const play_options *options_of(const script *s, size_t k)
 
 /*
  * Entry k's play at u frames into one of its plays: a = u L / F while u < F
- * and L after; phase P > 0 makes it (that + P L) mod L, reverse L minus it.
+ * and L after; phase P > 0 makes it (that + P L) mod L, reverse L minus it;
+ * a clip [A, B] takes that over the whole action into A + a (B - A) / L.
  */
 static play_point entry_play(const script *s, size_t k, double u)
 {
@@ -33,6 +34,8 @@ static play_point entry_play(const script *s, size_t k, double u)
 		time = length > 0 ? fmod(time + o->phase * length, length) : 0;
 	if (o->reverse)
 		time = length - time;
+	if (o->clipped)
+		time = o->clip_from + time * (o->clip_to - o->clip_from) / length;
 	play_point p = {a, time, s->k[k], o->mirror};
 	return p;
 }

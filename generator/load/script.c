@@ -1,20 +1,21 @@
 /* Scripts (SPEC 3): a figure's entries as prefix sums, for eval/script.c. */
 #include "script.h"
 
+#include <math.h>
 #include <string.h>
 
 /* One script entry as written: NAME, [NAME, F], [NAME, F, H] or a mapping. */
 typedef struct {
 	const ynode *name;
 	const ynode *frames, *hold, *repeat;
-	const ynode *mirror, *phase, *reverse, *blend;
+	const ynode *mirror, *phase, *reverse, *blend, *clip;
 } entry_nodes;
 
 static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 {
 	static const char *const keys[] = {"action", "frames",	"hold",
 					   "repeat", "mirror",	"phase",
-					   "reverse", "blend", NULL};
+					   "reverse", "blend",	"clip",	 NULL};
 	memset(e, 0, sizeof(*e));
 	if (n->kind == YNODE_SCALAR) {
 		e->name = n;
@@ -43,6 +44,7 @@ static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 	e->phase = ymap_get(n, "phase");
 	e->reverse = ymap_get(n, "reverse");
 	e->blend = ymap_get(n, "blend");
+	e->clip = ymap_get(n, "clip");
 	return e->name != NULL;
 }
 
@@ -95,6 +97,56 @@ static bool entry_options(loader *l, const entry_nodes *e, const action *a,
 }
 
 
+/*
+ * clip: [A, B], 0 <= A < B <= L (SPEC 8.2), into o; *frames becomes the
+ * default F = B - A (a whole number of frames, else `frames` must be given).
+ */
+static bool entry_clip(loader *l, const entry_nodes *e, const action *a,
+		       play_options *o, long *frames)
+{
+	const ynode *c = e->clip;
+	if (c->kind != YNODE_SEQUENCE || c->count != 2) {
+		diag_error(l->d, ynode_pos(c),
+			   "clip is a list [A, B] of 2 action frames");
+		return false;
+	}
+	double from, to;
+	if (!yread_number(c->items[0], "clip start", &from, l->d) ||
+	    !yread_number(c->items[1], "clip end", &to, l->d))
+		return false;
+	if (from < 0) {
+		diag_error(l->d, ynode_pos(c->items[0]),
+			   "clip start must be at least 0, not %s", c->items[0]->text);
+		return false;
+	}
+	if (to <= from) {
+		diag_error(l->d, ynode_pos(c->items[1]),
+			   "clip end must be greater than its start %s, not %s",
+			   c->items[0]->text, c->items[1]->text);
+		return false;
+	}
+	if (to > a->length) {
+		diag_error(l->d, ynode_pos(c->items[1]),
+			   "clip end %s is past the end of action '%s', which lasts "
+			   "%g frames",
+			   c->items[1]->text, a->name, a->length);
+		return false;
+	}
+	if (!e->frames && to - from != floor(to - from)) {
+		diag_error(l->d, ynode_pos(c),
+			   "clip [%s, %s] lasts %g action frames, not a whole number: "
+			   "give the entry's 'frames'",
+			   c->items[0]->text, c->items[1]->text, to - from);
+		return false;
+	}
+	o->clipped = true;
+	o->clip_from = from;
+	o->clip_to = to;
+	if (!e->frames)
+		*frames = (long)(to - from);
+	return true;
+}
+
 typedef struct {
 	const action **actions;
 	double *frames, *span, *repeat, *start, *k;
@@ -112,6 +164,8 @@ static bool script_entry(loader *l, const ynode *n, const figure *f,
 	if (!a)
 		return false;
 	long frames = (long)a->length, hold = 0, repeat = 1;
+	if (e.clip && !entry_clip(l, &e, a, &s->options[i], &frames))
+		return false;
 	if ((e.frames && !yread_count(e.frames, "frames", MAX_FRAMES, &frames, l->d)) ||
 	    (e.hold && !yread_count(e.hold, "hold", MAX_FRAMES, &hold, l->d)) ||
 	    (e.repeat && !yread_count(e.repeat, "repeat", MAX_FRAMES, &repeat, l->d)))

@@ -3,7 +3,8 @@
  *
  * Internal to load/. load_script() reads a script list, each entry NAME,
  * [NAME, FRAMES], [NAME, FRAMES, HOLD] or a mapping with `action`, `frames`,
- * `hold`, `repeat`, `mirror`, `phase`, `reverse` and `blend` (SPEC 8.2);
+ * `hold`, `repeat`, `mirror`, `phase`, `reverse`, `blend` and `clip`
+ * (SPEC 8.2);
  * loads each action for the figure's class; and fills `out` (model.h's
  * script: per entry its action, F, F + H, repeat, start C_k, translation
  * factor k and play options) with arrays from l->out. Repeats are not
