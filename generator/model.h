@@ -193,9 +193,12 @@ typedef struct {
 	const track_target *target; /* NULL: the value itself */
 } track_key;
 
+/* Between keys: straight lines, or with `spline` the curve of SPEC 3
+ * through the keys' values (eval/track.h). */
 typedef struct {
 	const track_key *keys;
 	size_t count; /* at least 1 */
+	bool spline;
 } track;
 
 /*

@@ -115,8 +115,8 @@ static vec3 contact_at(const character *ch, affine *chain, int r, double frame)
 /* --- heading spans ------------------------------------------------------- */
 
 /*
- * For key i: the first whole frame past the keys from i on whose headings all
- * equal key i's (HUGE_VAL when they run to the end).
+ * For key i: the first whole frame past the keys from i on over which the
+ * heading stays key i's (HUGE_VAL when it does to the end).
  */
 static bool still_spans(path_runs *r)
 {
@@ -126,7 +126,7 @@ static bool still_spans(path_runs *r)
 		return false;
 	double until = HUGE_VAL;
 	for (size_t i = h->count; i-- > 0;) {
-		if (i + 1 < h->count && h->keys[i + 1].value.x != h->keys[i].value.x)
+		if (i + 1 < h->count && !track_segment_still(h, i))
 			until = h->keys[i].frame + 1;
 		r->still_until[i] = until;
 	}
@@ -142,8 +142,7 @@ static double heading_still_until(const path_runs *r, double f)
 	if (n == 0)
 		return r->still_until[0];
 	size_t lo = n - 1;
-	if (f == k[lo].frame || lo + 1 == h->count ||
-	    k[lo + 1].value.x == k[lo].value.x)
+	if (f == k[lo].frame || lo + 1 == h->count || track_segment_still(h, lo))
 		return r->still_until[lo];
 	return floor(f) + 1;
 }

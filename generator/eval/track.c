@@ -16,6 +16,34 @@ vec3 track_at(const track *t, double frame)
 	return track_points_at(t, frame, key_value, NULL);
 }
 
+/* The tangent at key i from the points of its neighbours (SPEC 3). */
+static vec3 tangent(const track_key *keys, size_t count, size_t i,
+		    vec3 before, vec3 here, vec3 after)
+{
+	size_t a = i > 0 ? i - 1 : i, b = i + 1 < count ? i + 1 : i;
+	vec3 from = i > 0 ? before : here, to = i + 1 < count ? after : here;
+	return vec3_scale(vec3_sub(to, from), 1 / (keys[b].frame - keys[a].frame));
+}
+
+/* The Hermite curve on [keys[lo], keys[lo + 1]] at the eased s. */
+static vec3 spline_at(const track *t, size_t lo, double s, key_point point,
+		      const void *context)
+{
+	const track_key *keys = t->keys;
+	size_t hi = lo + 1;
+	vec3 v0 = point(&keys[lo], context), v1 = point(&keys[hi], context);
+	vec3 before = lo > 0 ? point(&keys[lo - 1], context) : v0;
+	vec3 after = hi + 1 < t->count ? point(&keys[hi + 1], context) : v1;
+	double h = keys[hi].frame - keys[lo].frame;
+	vec3 m0 = tangent(keys, t->count, lo, before, v0, v1);
+	vec3 m1 = tangent(keys, t->count, hi, v0, v1, after);
+	double s2 = s * s, s3 = s2 * s;
+	vec3 out = vec3_scale(v0, 2 * s3 - 3 * s2 + 1);
+	out = vec3_add(out, vec3_scale(m0, (s3 - 2 * s2 + s) * h));
+	out = vec3_add(out, vec3_scale(v1, -2 * s3 + 3 * s2));
+	return vec3_add(out, vec3_scale(m1, (s3 - s2) * h));
+}
+
 vec3 track_points_at(const track *t, double frame, key_point point,
 		     const void *context)
 {
@@ -30,6 +58,27 @@ vec3 track_points_at(const track *t, double frame, key_point point,
 					frame);
 	size_t lo = hi - 1;
 	double u = (frame - keys[lo].frame) / (keys[hi].frame - keys[lo].frame);
-	return vec3_lerp(point(&keys[lo], context), point(&keys[hi], context),
-			 ease_apply(keys[hi].ease, u));
+	double s = ease_apply(keys[hi].ease, u);
+	if (t->spline)
+		return spline_at(t, lo, s, point, context);
+	return vec3_lerp(point(&keys[lo], context), point(&keys[hi], context), s);
+}
+
+static bool same(vec3 a, vec3 b)
+{
+	return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+bool track_segment_still(const track *t, size_t i)
+{
+	const track_key *k = t->keys;
+	assert(i + 1 < t->count);
+	if (!same(k[i].value, k[i + 1].value))
+		return false;
+	if (!t->spline)
+		return true;
+	/* the tangents at i and i + 1 are zero: their neighbours agree */
+	bool before = i == 0 || same(k[i - 1].value, k[i + 1].value);
+	bool after = i + 2 >= t->count || same(k[i + 2].value, k[i].value);
+	return before && after;
 }

@@ -2,11 +2,20 @@
  * track evaluation: a keyed field at a frame (SPEC section 3, "Keys").
  *
  * Before the first key the first value, after the last the last; in between
- * linear, eased by the arriving key's ease. Pure, O(log keys).
+ * linear, eased by the arriving key's ease, or with t->spline the cubic
+ * Hermite curve of SPEC 3 through the keys' values: on [f_i, f_{i+1}], with
+ * h = f_{i+1} - f_i and s the arriving key's eased u,
+ *
+ *     (2s^3 - 3s^2 + 1) v_i + (s^3 - 2s^2 + s) h m_i
+ *         + (-2s^3 + 3s^2) v_{i+1} + (s^3 - s^2) h m_{i+1},
+ *
+ * the tangent m_i = (v_{i+1} - v_{i-1}) / (f_{i+1} - f_{i-1}), one-sided at
+ * the first and last key. Pure, O(log keys).
  *
  * track_points_at is the same rule over each key's point at the frame being
  * made (SPEC 11: a key may track a character): `point` gives it, for the key
- * and `context`, and is asked only for the keys the frame needs.
+ * and `context`, and is asked only for the keys the frame needs (with a
+ * spline, the neighbours' too: up to four).
  */
 #ifndef CHOREO_EVAL_TRACK_H
 #define CHOREO_EVAL_TRACK_H
@@ -18,5 +27,12 @@ vec3 track_at(const track *t, double frame);
 typedef vec3 (*key_point)(const track_key *key, const void *context);
 vec3 track_points_at(const track *t, double frame, key_point point,
 		     const void *context);
+
+/*
+ * Whether a track of plain values (no tracked key) keeps one value over the
+ * segment from key i to key i + 1: equal values and, with a spline, zero
+ * tangents at both ends (i + 1 < t->count).
+ */
+bool track_segment_still(const track *t, size_t i);
 
 #endif

@@ -47,6 +47,9 @@ static void channel_bounds(const script *s, int role, double *scale,
 	}
 }
 
+/* The largest coordinate a track reaches: its keys' linearly; a spline
+ * stays within twice them (the Hermite weights on the values sum to 1, each
+ * tangent term is at most 4/27 of a change of at most twice the largest). */
 static double largest_coordinate(const track *t)
 {
 	double m = 0;
@@ -54,7 +57,7 @@ static double largest_coordinate(const track *t)
 		vec3 v = t->keys[i].value;
 		m = max_d(m, max_d(fabs(v.x), max_d(fabs(v.y), fabs(v.z))));
 	}
-	return m;
+	return t->spline ? 2 * m : m;
 }
 
 reach character_reach(const character *c)

@@ -126,16 +126,38 @@ static bool read_key_times(loader *l, const ynode *key, const char *what,
 	return true;
 }
 
-bool read_tracks(loader *l, const ynode *n, const char *what,
-		 const field_spec *fields, size_t count,
-		 const char *const *other_keys, track *out, bool *given)
+/* interpolate: linear or spline, into *spline. */
+static bool read_interpolate(loader *l, const ynode *n, bool *spline)
+{
+	const char *how;
+	if (!yread_name(n, "interpolate", &how, l->d))
+		return false;
+	*spline = strcmp(how, "spline") == 0;
+	if (!*spline && strcmp(how, "linear") != 0) {
+		diag_error(l->d, ynode_pos(n),
+			   "interpolate must be 'linear' or 'spline', not '%.64s'", how);
+		return false;
+	}
+	return true;
+}
+
+static bool tracks(loader *l, const ynode *n, const char *what,
+		   const field_spec *fields, size_t count,
+		   const char *const *other_keys, track *out, bool *given,
+		   bool curves)
 {
 	static const char *const keys_only[] = {"keys", NULL};
+	static const char *const keys_curve[] = {"keys", "interpolate", NULL};
 	static const char *const timing[] = {"frame", "ease", NULL};
-	const char **direct = key_list(l, fields, count, other_keys, keys_only);
+	const char **direct = key_list(l, fields, count, other_keys,
+				       curves ? keys_curve : keys_only);
 	if (!direct)
 		return loader_out_of_memory(l);
 	if (!ymap_check(n, what, direct, l->d))
+		return false;
+	bool spline = false;
+	const ynode *how = curves ? ymap_get(n, "interpolate") : NULL;
+	if (how && !read_interpolate(l, how, &spline))
 		return false;
 	const ynode *keys = ymap_get(n, "keys");
 	const ynode *single[1] = {n};
@@ -182,10 +204,25 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 		if (!field_track(l, key_nodes, frames, eases, key_count, &fields[i],
 				 n, what, &out[i], &gave))
 			return false;
+		out[i].spline = spline;
 		if (given)
 			given[i] = gave;
 	}
 	return true;
+}
+
+bool read_tracks(loader *l, const ynode *n, const char *what,
+		 const field_spec *fields, size_t count,
+		 const char *const *other_keys, track *out, bool *given)
+{
+	return tracks(l, n, what, fields, count, other_keys, out, given, true);
+}
+
+bool read_linear_tracks(loader *l, const ynode *n, const char *what,
+			const field_spec *fields, size_t count,
+			const char *const *other_keys, track *out, bool *given)
+{
+	return tracks(l, n, what, fields, count, other_keys, out, given, false);
 }
 
 double track_last_frame(const track *t)

@@ -3,8 +3,10 @@
  *
  * Internal to load/. A thing is either static (its fields directly) or has
  * `keys:`, a list of mappings each with `frame`, `ease` and any of the fields.
- * Each field becomes its own track from the keys that give it. Tracks are
- * allocated from l->out.
+ * Each field becomes its own track from the keys that give it. Beside the
+ * fields or `keys:`, `interpolate: linear` (the default) or `spline` (SPEC 3)
+ * sets every field's track (a weight stays linear: its caller clears its
+ * track's `spline`). Tracks are allocated from l->out.
  */
 #ifndef CHOREO_TRACKS_H
 #define CHOREO_TRACKS_H
@@ -29,6 +31,12 @@ typedef struct {
 bool read_tracks(loader *l, const ynode *n, const char *what,
 		 const field_spec *fields, size_t count,
 		 const char *const *other_keys, track *out, bool *given);
+
+/* The same for a thing that is always linear (a layer's weight): no
+ * `interpolate` key. */
+bool read_linear_tracks(loader *l, const ynode *n, const char *what,
+			const field_spec *fields, size_t count,
+			const char *const *other_keys, track *out, bool *given);
 
 /*
  * A trackable field's value given as a mapping `{character: C, bone: B,
