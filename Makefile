@@ -164,6 +164,7 @@ fuzz: deps
 	cp choreos/*.yaml build/fuzz/corpus/
 	-cp tests/bad/*.yaml build/fuzz/corpus/ 2>/dev/null
 	build/fuzz/fuzz_load -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
+		-dict=tests/fuzz/choreo.dict \
 		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
 	@mkdir -p build/fuzz/bvh_corpus
 	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \

@@ -214,6 +214,28 @@ typedef struct {
 	const int *chain_parent; /* index into chain; -1: the character frame */
 } follow_list;
 
+/*
+ * A layer (SPEC 12): a script played over some bones of one figure, mixed
+ * into their motion after the figure's own script and the layers listed
+ * before it. Its script's frame 0 is the choreography's frame `start`.
+ */
+typedef enum { LAYER_REPLACE, LAYER_ADD } layer_mode;
+
+typedef struct {
+	layer_mode mode;
+	double start;
+	script script;      /* for the layer's figure */
+	track weight;       /* .x, each in [0, 1]; never a spline */
+	const bool *drives; /* per character bone: in the mask (roles with their
+			     * descendants, bones of the layer's figure only) */
+	bool on_follow;     /* drives a bone of the follow chain */
+} layer;
+
+typedef struct {
+	const layer *items;
+	size_t count;
+} layer_list;
+
 typedef struct {
 	const char *bone;   /* the replaced bone */
 	const char *figure; /* the substitute */
@@ -232,6 +254,7 @@ typedef struct {
 	bool substitute; /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
+	layer_list layers;
 } character;
 
 typedef struct {

@@ -41,6 +41,8 @@ light_key|A light|A key
 character|A character
 path|A path|Animated values
 path_key|A path|A key
+layer_map|A layer
+layer_key|A layer|A key
 entry|A script entry'
 
 # "SECTION|KEY" for every key the manual documents.

@@ -113,3 +113,24 @@ void motion_blend(const motion *before, const motion *now, double w,
 	out->slerped = by_slerp;
 	out->rotation = rotation;
 }
+
+void motion_add(const motion *base, const motion *over, double w,
+		motion *out)
+{
+	quat added = motion_rotation(over);
+	if (added.w < 0)
+		added = quat_negate(added); /* the shorter arc from none */
+	quat rotation = quat_then(motion_rotation(base),
+				  quat_slerp(quat_identity(), added, w));
+	for (int c = CH_TX; c <= CH_TZ; c++)
+		out->ch[c] = base->ch[c] + w * over->ch[c];
+	for (int c = CH_SX; c <= CH_SZ; c++)
+		out->ch[c] = base->ch[c] * (1 + w * (over->ch[c] - 1));
+	if (out != base)
+		for (int t = 0; t < ROTATIONS_MAX; t++)
+			for (int a = 0; a < 3; a++)
+				out->ch[channel_angle(t, a)] =
+					base->ch[channel_angle(t, a)];
+	out->slerped = true;
+	out->rotation = rotation;
+}

@@ -47,4 +47,14 @@ void motion_mirror(motion *m);
 void motion_blend(const motion *before, const motion *now, double w,
 		  bool slerp, motion *out);
 
+/*
+ * `over` (a layer's motion) added onto `base` by the fraction w (SPEC 12's
+ * add): the rotation base's, then slerp(1, over's, w) along the shorter arc
+ * (a quaternion, so the result is slerped); the translation base + w over
+ * (over's already times its k); each scale base times 1 + w (over - 1).
+ * `out` may be `base`.
+ */
+void motion_add(const motion *base, const motion *over, double w,
+		motion *out);
+
 #endif

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "layer.h"
 #include "pose.h"
 #include "search.h"
 #include "track.h"
@@ -303,16 +304,24 @@ static uint64_t entry_hash(const script *s, size_t k)
 	return h;
 }
 
-/* The play that plays j of entry k sample. */
+/* Whether a layer over the follow chain plays in [start, start + span). */
+static bool layered(const path_runs *r, double start, double span)
+{
+	return layer_follow_from(r->ch, start) < start + span;
+}
+
+/* The play that plays j of entry k sample; sampled where it plays, and its
+ * own when a layer moves the chain during it (layer.h). */
 static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 {
 	const script *s = pc->s;
+	long span = (long)s->span[k];
+	double start = s->start[k] + j * s->span[k];
+	if (layered(r, start, s->span[k]) || (entry_blends(s, k) && j == 0))
+		return play_new(r, start, span);
 	if (entry_blends(s, k)) {
-		if (j == 0)
-			return play_new(r, s->start[k], (long)s->span[k]);
 		if (pc->later_of != (long)k) {
-			pc->later = play_new(r, s->start[k] + s->span[k],
-					     (long)s->span[k]);
+			pc->later = play_new(r, start, span);
 			pc->later_of = (long)k;
 		}
 		return pc->later;
@@ -324,7 +333,7 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 			return pc->made[i];
 		i = (i + 1) & (pc->size - 1);
 	}
-	play *p = play_new(r, s->start[k], (long)s->span[k]);
+	play *p = play_new(r, start, span);
 	if (p) {
 		pc->entry[i] = (long)k;
 		pc->made[i] = p;
@@ -421,7 +430,8 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 	const play_walk *pw = play_walk_from(w->r, p, w->state);
 	if (!pw)
 		return 0;
-	double still = heading_still_until(w->r, start);
+	double still = fmin(heading_still_until(w->r, start),
+			    layer_follow_from(w->r->ch, start));
 	double plays = fmin(s->repeat[k] - j, floor((still - start) / span));
 	if (j == 0 && entry_blends(s, k))
 		plays = 1; /* the later plays are another play */
@@ -430,10 +440,14 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 	return walk_explicit(w, p, start) ? 1 : 0;
 }
 
-/* After the script the pose stays: the frame it ends at may change p, no other. */
+/* After the script the pose stays: the frame it ends at may change p, no
+ * other, but for the frames of the layers over the chain that play on, and
+ * the frame after the last of them. */
 static bool walk_tail(walker *w, double end)
 {
-	play *p = play_new(w->r, end, 1);
+	double layers_end = layer_follow_end(w->r->ch);
+	long span = layers_end > end ? (long)(layers_end - end) + 1 : 1;
+	play *p = play_new(w->r, end, span);
 	return p && walk_explicit(w, p, end);
 }
 

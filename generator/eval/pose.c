@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include "action.h"
+#include "layer.h"
 #include "path.h"
 #include "track.h"
 
@@ -21,12 +22,17 @@ pose *pose_new(const model *m)
 		if (m->characters[c].part_count > parts)
 			parts = m->characters[c].part_count;
 	p->points = xmalloc(sizeof(*p->points) * parts);
+	size_t layers = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].layers.count > layers)
+			layers = m->characters[c].layers.count;
+	p->layers = xmalloc(sizeof(*p->layers) * layers);
 	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions) {
+	    !p->positions || !p->layers) {
 		pose_free(p);
 		return NULL;
 	}
@@ -49,6 +55,7 @@ void pose_free(pose *p)
 	free(p->world);
 	free(p->shapes);
 	free(p->points);
+	free(p->layers);
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
@@ -127,49 +134,27 @@ static affine bone_local(const bone *b, const motion *mo)
 	return m;
 }
 
-/* A role's motion in one play: mirrored, the partner's reflected; its
- * translation scaled by the play's k. */
-static void play_motion(const play_point *pp, int role, motion *out)
-{
-	if (!pp->action) {
-		motion_rest(out);
-		return;
-	}
-	const action *a = pp->action;
-	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
-		      out);
-	if (pp->mirror)
-		motion_mirror(out);
-	out->ch[CH_TX] *= pp->k;
-	out->ch[CH_TY] *= pp->k;
-	out->ch[CH_TZ] *= pp->k;
-}
-
-static void bone_motion(const character_bone *cb, const script_point *sp,
-			motion *out)
-{
-	play_point now = script_play(sp);
-	play_motion(&now, cb->bone->role, out);
-	if (sp->weight < 1) {
-		motion before;
-		play_motion(&sp->before, cb->bone->role, &before);
-		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
-	}
-}
-
 void pose_bone_motion(const character *ch, size_t i, double frame, motion *out)
 {
 	const character_bone *cb = &ch->bones[i];
 	script_point sp = script_at(&ch->parts[cb->part].script, frame);
-	bone_motion(cb, &sp, out);
+	script_point_motion(&sp, cb->bone->role, out);
+	layer_mix_at(ch, i, frame, out);
 }
 
-/* A bone's frame in its parent's space at its figure's script point. */
-static affine bone_frame(const character_bone *cb, const script_point *sp)
+/* Bone i's frame in its parent's space at its figure's script point, with
+ * the layers at that frame: `lp` from layer_points(), or NULL to evaluate
+ * them here. */
+static affine bone_frame(const character *ch, size_t i, const script_point *sp,
+			 const layer_point *lp, double frame)
 {
 	motion mo;
-	bone_motion(cb, sp, &mo);
-	return bone_local(cb->bone, &mo);
+	script_point_motion(sp, ch->bones[i].bone->role, &mo);
+	if (lp)
+		layer_mix(ch, i, lp, &mo);
+	else
+		layer_mix_at(ch, i, frame, &mo);
+	return bone_local(ch->bones[i].bone, &mo);
 }
 
 void pose_chain(const character *ch, double frame, affine *out)
@@ -177,9 +162,8 @@ void pose_chain(const character *ch, double frame, affine *out)
 	const follow_list *f = &ch->follow;
 	script_point sp = script_at(&ch->parts[0].script, frame);
 	for (size_t i = 0; i < f->chain_count; i++) {
-		const character_bone *cb = &ch->bones[f->chain[i]];
-		assert(cb->part == 0);
-		affine local = bone_frame(cb, &sp);
+		assert(ch->bones[f->chain[i]].part == 0);
+		affine local = bone_frame(ch, (size_t)f->chain[i], &sp, NULL, frame);
 		out[i] = f->chain_parent[i] < 0
 				 ? local
 				 : affine_then(local, out[f->chain_parent[i]]);
@@ -189,17 +173,19 @@ void pose_chain(const character *ch, double frame, affine *out)
 /* Poses one character; returns how many drawn bones it wrote. */
 static size_t pose_character(const character *ch, const path_runs *runs,
 			     double frame, affine *world, affine *shapes,
-			     script_point *points, vec3 *position)
+			     script_point *points, layer_point *layers,
+			     vec3 *position)
 {
 	*position = path_at(ch, runs, frame);
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
 				  affine_translate(*position));
 	for (size_t i = 0; i < ch->part_count; i++)
 		points[i] = script_at(&ch->parts[i].script, frame);
+	layer_points(ch, frame, layers);
 	size_t drawn = 0;
 	for (size_t i = 0; i < ch->bone_count; i++) {
 		const character_bone *cb = &ch->bones[i];
-		affine local = bone_frame(cb, &points[cb->part]);
+		affine local = bone_frame(ch, i, &points[cb->part], layers, frame);
 		assert(cb->parent < (int)i); /* parents first (model.h) */
 		world[i] = affine_then(local, cb->parent < 0 ? root
 							     : world[cb->parent]);
@@ -220,7 +206,8 @@ void pose_frame(pose *p, double frame)
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
 		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
-					p->shapes + drawn, p->points, &p->positions[c]);
+					p->shapes + drawn, p->points, p->layers,
+					&p->positions[c]);
 		bones += ch->bone_count;
 	}
 	pose_camera(p, &m->camera, frame);

@@ -15,6 +15,7 @@
 
 #include "../model.h"
 #include "action.h"
+#include "layer.h"
 #include "path.h"
 #include "script.h"
 
@@ -38,6 +39,7 @@ typedef struct {
 	/* Per character: its path position (the character frame's origin). */
 	vec3 *positions;
 	script_point *points; /* scratch: one per figure part of a character */
+	layer_point *layers;  /* scratch: one per layer of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
 } pose;
 
@@ -47,8 +49,8 @@ void pose_frame(pose *p, double frame);
 
 /*
  * The character-frame matrices (bone to character frame, before the path's
- * heading and position) of ch->follow's chain at `frame`: out[i] for chain[i],
- * chain_count of them. Pure; the seam the followed path measures its contacts
+ * heading and position) of ch->follow's chain at `frame`, layers applied:
+ * out[i] for chain[i], chain_count of them. Pure; the seam the followed path measures its contacts
  * through, with the same numbers pose_frame() uses for the bones.
  */
 void pose_chain(const character *ch, double frame, affine *out);
@@ -56,7 +58,8 @@ void pose_chain(const character *ch, double frame, affine *out);
 /*
  * The motion that poses bone i of character ch at `frame`: its part's script
  * played (mirrored, phased, reversed as the entry says) and blended, the
- * translation already times k. What pose_frame() builds the bone's frame from.
+ * translation already times k, then its layers mixed in (layer.h). What
+ * pose_frame() builds the bone's frame from.
  */
 void pose_bone_motion(const character *ch, size_t i, double frame, motion *out);
 

@@ -7,6 +7,7 @@
 
 #include "../base/strmap.h"
 
+#include "layers.h"
 #include "script.h"
 #include "tracks.h"
 
@@ -362,11 +363,18 @@ static bool finish(builder *b, character *c)
 	return true;
 }
 
+/* A layer's figure that substitution, turned off, left out (layers.h). */
+static bool layer_figure_left_out(void *context, const char *figure_name)
+{
+	return would_substitute(context, figure_name);
+}
+
 bool load_character(loader *l, const ynode *n, bool substitute_all,
 		    character *out)
 {
-	static const char *const keys[] = {"name", "figure", "substitute",
-					   "path", "scripts", NULL};
+	static const char *const keys[] = {"name",    "figure", "substitute",
+					   "path",    "scripts", "layers",
+					   NULL};
 	if (!ymap_check(n, "a character", keys, l->d))
 		return false;
 	const ynode *name = ymap_require(n, "name", "a character", l->d);
@@ -396,5 +404,6 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return false;
 	if (path ? !read_path(l, path, out) : !still_path(l, out))
 		return false;
-	return finish(b, out) && load_follow(l, path, out);
+	return finish(b, out) && load_follow(l, path, out) &&
+	       load_layers(l, ymap_get(n, "layers"), out, layer_figure_left_out, b);
 }

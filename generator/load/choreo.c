@@ -344,7 +344,7 @@ static double max_d(double a, double b)
 	return a > b ? a : b;
 }
 
-/* Default length: the longest script, or the last key frame + 1. */
+/* Default length: the longest script or layer end, or the last key frame + 1. */
 static long natural_frames(const model *m)
 {
 	double last = track_last_frame(&m->camera.location);
@@ -362,6 +362,11 @@ static long natural_frames(const model *m)
 		frames = max_d(frames, track_last_frame(&c->heading) + 1);
 		for (size_t p = 0; p < c->part_count; p++)
 			frames = max_d(frames, c->parts[p].script.total);
+		for (size_t j = 0; j < c->layers.count; j++) {
+			const layer *ly = &c->layers.items[j];
+			frames = max_d(frames, ly->start + ly->script.total);
+			frames = max_d(frames, track_last_frame(&ly->weight) + 1);
+		}
 	}
 	return (long)frames;
 }

@@ -47,6 +47,23 @@ static void channel_bounds(const script *s, int role, double *scale,
 	}
 }
 
+/* The layers that drive bone i widen its bounds (SPEC 12): a replace stays
+ * within the larger of the two, an add within the product of the scales and
+ * the sum of the shifts, both within these. */
+static void layer_bounds(const character *c, size_t i, double *scale,
+			 double *shift)
+{
+	for (size_t k = 0; k < c->layers.count; k++) {
+		const layer *ly = &c->layers.items[k];
+		if (!ly->drives[i])
+			continue;
+		double s, t;
+		channel_bounds(&ly->script, c->bones[i].bone->role, &s, &t);
+		*scale = times(*scale, s);
+		*shift = plus(*shift, t);
+	}
+}
+
 /* The largest coordinate a track reaches: its keys' linearly; a spline
  * stays within twice them (the Hermite weights on the values sum to 1, each
  * tangent term is at most 4/27 of a change of at most twice the largest). */
@@ -80,6 +97,7 @@ reach character_reach(const character *c)
 		const bone *b = cb->bone;
 		double scale, shift;
 		channel_bounds(&c->parts[cb->part].script, b->role, &scale, &shift);
+		layer_bounds(c, i, &scale, &shift);
 		double parent_linear = cb->parent < 0 ? 1 : linear[cb->parent];
 		double parent_pivot = cb->parent < 0 ? 0 : pivot[cb->parent];
 		linear[i] = times(parent_linear, scale);

@@ -30,6 +30,13 @@ characters:
         - frame: 0
           at: [0, 0, 0]
           #@path_key
+    layers:
+      - script: [probe]
+        #@layer_map
+        keys:
+          - frame: 0
+            weight: 1
+            #@layer_key
     scripts:
       probe:
         - action: probe
