@@ -19,13 +19,21 @@
 # quarter into its cycle) and waves; each entry after walkend blends from
 # where the one before ended, so nothing pops.
 #
+# Layers (SPEC 12) play actions on top of the scripts: the tall man waves
+# with his right hand while he still walks (a replace layer over the right
+# arm, its weight keyed from 0 to 1 and back, so the wave fades in over the
+# arm's walking swing and out again), and everyone breathes (an add layer
+# over the spine playing the cyclic breathe, each at his own phase; it lists
+# only spine and neck, so it adds to whatever the scripts do there).
+#
 # Bobby's head is the library figure bobby_head, substituted for his head
 # bone: it blinks, says "hello", blinks, and says "bye" on a script of its
 # own while his body walks, stops and waves.
 #
 # The camera tracks Bobby (SPEC 11): it rides with his path, each key with an
-# offset of its own, turns from a fixed point to his pelvis as he stops, and
-# zooms from 28 mm to 45 mm.
+# offset of its own, rising and falling on a curve through its keys
+# (interpolate: spline, SPEC 3: no kink at a key), turns from a fixed point
+# to his pelvis as he stops, and zooms from 28 mm to 45 mm.
 choreography: walk
 library: [library]
 fps: 24
@@ -34,11 +42,15 @@ image: {width: 640, height: 480}
 background: [0.62, 0.75, 0.9]
 include: [choreo_stage.inc]
 camera:                     # rides with Bobby, then aims past him at the group
+  interpolate: spline
   keys:
     - frame: 0
       location: {character: bobby, offset: [3.48, 1.4, -5.0]}
       look_at: [-2.0, 1.2, 0.1]
       focal_length: 28
+    - frame: 36                  # a little higher and closer mid-way
+      location: {character: bobby, offset: [2.9, 1.65, -4.6]}
+      look_at: [-1.2, 1.1, 0.2]
     - frame: 72                  # Bobby has stopped: so does the camera
       location: {character: bobby, offset: [2.1, 1.4, -4.114]}
       look_at: {character: bobby, offset: [0.35, -0.035, 0.786]}
@@ -63,6 +75,18 @@ characters:
         - {action: walk, frames: 27, repeat: 2, phase: 0.5}
         - {action: walkend, mirror: true}
         - {action: wave, mirror: true, blend: 6}
+    layers:
+      # wave layer: begins (tests/diff.sh leaves it out)
+      - roles: [r_upperarm]      # the right arm, forearm and hand
+        start: 24
+        script: [wave]
+        keys:                    # faded in and out over the walk's arm swing
+          - {frame: 24, weight: 0}
+          - {frame: 30, weight: 1, ease: 1}
+          - {frame: 56, weight: 1}
+          - {frame: 64, weight: 0, ease: 1}
+      # wave layer: ends
+      - {roles: [spine], mode: add, script: [{action: breathe, repeat: 3, phase: 0.5}]}
   - name: bobby
     figure: bobby
     path:
@@ -79,6 +103,8 @@ characters:
         - {action: stand, frames: 12, phase: 0.25, blend: 4}
         - {action: wave, blend: 6}
       bobby_head: [[blink, 8, 4], hello, [blink, 8, 16], bye]
+    layers:
+      - {roles: [spine], mode: add, script: [{action: breathe, repeat: 3}]}
   - name: short
     figure: short_man
     path:
@@ -91,3 +117,5 @@ characters:
         - {frame: 70, heading: 150, ease: 1}
     scripts:
       short_man: [walkstart, {action: walk, frames: 21, repeat: 2}, [walkend, 18], stand]
+    layers:
+      - {roles: [spine], mode: add, script: [{action: breathe, frames: 28, repeat: 4, phase: 0.25}]}

@@ -14,27 +14,27 @@ light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
 object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -2.35, 1.06, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <0, 0, -0.148, 0, 0.42, 0, 0.148, 0, 0, -2.35, 1.23, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <0, 0, -0.148, -0.010994, 0.419856, 0, 0.147949, 0.003874, 0, -2.35, 1.23, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <0, 0, -0.04, 0, 0.1, 0, 0.04, 0, 0, -2.35, 1.65, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, -0.04, -0.001309, 0.099991, 0, 0.039997, 0.000524, 0, -2.360994, 1.649856, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <0, 0, -0.082, 0, 0.25, 0, 0.082, 0, 0, -2.35, 1.75, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0, 0, -0.082, -0.003272, 0.249979, 0, 0.081993, 0.001073, 0, -2.362303, 1.749848, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <0, 0, -0.012, 0.012, 0, 0, 0, -0.012, 0, -2.279, 1.878, 1.229> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.012, 0.011999, 0.000157, 0, 0.000157, -0.011999, 0, -2.292985, 1.878766, 1.229> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <0, 0, -0.012, 0.012, 0, 0, 0, -0.012, 0, -2.279, 1.878, 1.171> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.012, 0.011999, 0.000157, 0, 0.000157, -0.011999, 0, -2.292985, 1.878766, 1.171> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <0, 0.003139, 0.04489, 0, -0.339172, 0.023717, 0.045, 0, 0, -2.35, 1.605, 1.378> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.000082, 0.003138, 0.04489, 0.008878, -0.339056, 0.023717, 0.044985, 0.001178, 0, -2.359816, 1.604871, 1.378> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <0, 0.002511, 0.035912, 0.052094, -0.294723, 0.020609, 0.035453, 0.006236, -0.000436, -2.35, 1.265828, 1.401717> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.000066, 0.00251, 0.035912, 0.059792, -0.293258, 0.020609, 0.035278, 0.007162, -0.000436, -2.350938, 1.265816, 1.401717> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <0, 0.00293, 0.041898, 0.019101, -0.108065, 0.007557, 0.041362, 0.007275, -0.000509, -2.297906, 0.971106, 1.422326> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.000077, 0.002929, 0.041898, 0.021924, -0.107528, 0.007557, 0.041157, 0.008356, -0.000509, -2.291146, 0.972558, 1.422326> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0, -0.003139, 0.04489, 0, -0.339172, -0.023717, 0.045, 0, 0, -2.35, 1.605, 1.022> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.000082, -0.003138, 0.04489, 0.008878, -0.339056, -0.023717, 0.044985, 0.001178, 0, -2.359816, 1.604871, 1.022> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0, -0.002511, 0.035912, 0.052094, -0.294723, -0.020609, 0.035453, 0.006236, 0.000436, -2.35, 1.265828, 0.998283> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.000066, -0.00251, 0.035912, 0.059792, -0.293258, -0.020609, 0.035278, 0.007162, 0.000436, -2.350938, 1.265816, 0.998283> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0, -0.00293, 0.041898, 0.019101, -0.108065, -0.007557, 0.041362, 0.007275, 0.000509, -2.297906, 0.971106, 0.977674> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.000077, -0.002929, 0.041898, 0.021924, -0.107528, -0.007557, 0.041157, 0.008356, 0.000509, -2.291146, 0.972558, 0.977674> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
 object { Limb matrix <0, 0, 0.07, 0, -0.5, 0, 0.07, 0, 0, -2.35, 1.06, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
@@ -126,27 +126,27 @@ object { Limb matrix <0, 0, -0.005, 0.13, -0.075, 0, -0.002499, -0.004331, 0, -2
 // bone short/short_man/pelvis
 object { Pelvis matrix <0, 0, -0.15, 0, 0.13, 0, 0.15, 0, 0, -0.42, 0.81, 0> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <0, 0, -0.185, 0, 0.32, 0, 0.185, 0, 0, -0.42, 0.94, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <0, 0, -0.185, -0.004189, 0.319973, 0, 0.184984, 0.002422, 0, -0.42, 0.94, 0> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <0, 0, -0.055, 0, 0.06, 0, 0.055, 0, 0, -0.42, 1.26, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, -0.055, -0.000393, 0.059999, 0, 0.054999, 0.00036, 0, -0.424189, 1.259973, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <0, 0, -0.095, 0, 0.235, 0, 0.095, 0, 0, -0.42, 1.32, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0, 0, -0.095, -0.001538, 0.234995, 0, 0.094998, 0.000622, 0, -0.424581, 1.319971, 0> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <0, 0, -0.014, 0.014, 0, 0, 0, -0.014, 0, -0.338, 1.441, 0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.014, 0.014, 0.000092, 0, 0.000092, -0.014, 0, -0.343375, 1.441505, 0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <0, 0, -0.014, 0.014, 0, 0, 0, -0.014, 0, -0.338, 1.441, -0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0, 0, -0.014, 0.014, 0.000092, 0, 0.000092, -0.014, 0, -0.343375, 1.441505, -0.034> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <0, 0.006272, 0.059671, 0, -0.258576, 0.027177, 0.06, 0, 0, -0.42, 1.225, 0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.000082, 0.006271, 0.059671, 0.003385, -0.258554, 0.027177, 0.059995, 0.000785, 0, -0.423731, 1.224976, 0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <0, 0.005226, 0.049726, 0.039939, -0.225265, 0.023676, 0.04924, 0.008635, -0.000908, -0.42, 0.966424, 0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.000068, 0.005226, 0.049726, 0.042884, -0.224723, 0.023676, 0.049123, 0.009279, -0.000908, -0.420346, 0.966422, 0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <0, 0.005226, 0.049726, 0.015628, -0.088147, 0.009265, 0.04924, 0.008635, -0.000908, -0.380061, 0.741159, 0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.000068, 0.005226, 0.049726, 0.016781, -0.087935, 0.009265, 0.049123, 0.009279, -0.000908, -0.377462, 0.741699, 0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <0, -0.006272, 0.059671, 0, -0.258576, -0.027177, 0.06, 0, 0, -0.42, 1.225, -0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.000082, -0.006271, 0.059671, 0.003385, -0.258554, -0.027177, 0.059995, 0.000785, 0, -0.423731, 1.224976, -0.215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <0, -0.005226, 0.049726, 0.039939, -0.225265, -0.023676, 0.04924, 0.008635, 0.000908, -0.42, 0.966424, -0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.000068, -0.005226, 0.049726, 0.042884, -0.224723, -0.023676, 0.049123, 0.009279, 0.000908, -0.420346, 0.966422, -0.242177> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <0, -0.005226, 0.049726, 0.015628, -0.088147, -0.009265, 0.04924, 0.008635, 0.000908, -0.380061, 0.741159, -0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.000068, -0.005226, 0.049726, 0.016781, -0.087935, -0.009265, 0.049123, 0.009279, 0.000908, -0.377462, 0.741699, -0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
 object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.42, 0.81, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf

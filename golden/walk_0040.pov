@@ -7,34 +7,34 @@ global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 #include "choreo_stage.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { perspective location <1.951531, 1.4, -5.283471> sky <0, 1, 0> right x*image_width/image_height angle 55.249436 look_at <-1.052024, 1.102932, 0.033539> }
+camera { perspective location <2.152141, 1.649422, -5.384709> sky <0, 1, 0> right x*image_width/image_height angle 55.249436 look_at <-1.172088, 1.097184, 0.197682> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
 object { Pelvis matrix <0, 0, -0.13, 0, 0.17, 0, 0.13, 0, 0, -0.542389, 1.008431, 1.2> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <-0.009977, 0.000698, -0.147662, 0.029298, 0.418977, 0, 0.147302, -0.0103, -0.010001, -0.542389, 1.178431, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.009985, 0.000567, -0.147662, 0.023811, 0.419325, 0, 0.147424, -0.008371, -0.010001, -0.542389, 1.178431, 1.2> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <0.000007, 0.000189, -0.04, 0.000016, 0.099999, 0.000471, 0.04, -0.000006, 0.000007, -0.513091, 1.597408, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.000004, 0.000171, -0.04, -0.00064, 0.099997, 0.000427, 0.039999, 0.000256, 0.000005, -0.518578, 1.597755, 1.2> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <0.000014, 0.000387, -0.081999, 0.00004, 0.249997, 0.001178, 0.082, -0.000013, 0.000013, -0.513075, 1.697407, 1.200471> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0.000009, 0.00035, -0.081999, -0.0016, 0.249993, 0.001068, 0.081998, 0.000525, 0.000011, -0.519218, 1.697752, 1.200427> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <0.000002, 0.000057, -0.012, 0.012, -0.000002, 0.000002, -0.000002, -0.012, -0.000057, -0.44206, 1.825257, 1.230086> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.000001, 0.000051, -0.012, 0.012, 0.000077, 0.000002, 0.000077, -0.012, -0.000051, -0.449042, 1.826079, 1.229983> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <0.000002, 0.000057, -0.012, 0.012, -0.000002, 0.000002, -0.000002, -0.012, -0.000057, -0.44205, 1.825531, 1.172087> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.000001, 0.000051, -0.012, 0.012, 0.000077, 0.000002, 0.000077, -0.012, -0.000051, -0.449036, 1.826327, 1.171984> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <0.003245, 0.00292, 0.044788, 0.090554, -0.327386, 0.014782, 0.043253, 0.011788, -0.003902, -0.504231, 1.551678, 1.377593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.003207, 0.002962, 0.044788, 0.094832, -0.326172, 0.014782, 0.043095, 0.012353, -0.003902, -0.50912, 1.552146, 1.377593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <0.002596, 0.002336, 0.03583, 0.246008, -0.171569, -0.00664, 0.020439, 0.029439, -0.0034, -0.413677, 1.224292, 1.392375> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.002565, 0.00237, 0.03583, 0.248233, -0.168334, -0.00664, 0.020052, 0.029704, -0.0034, -0.414288, 1.225973, 1.392375> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <0.003029, 0.002725, 0.041802, 0.090203, -0.062908, -0.002435, 0.023846, 0.034346, -0.003967, -0.167668, 1.052724, 1.385735> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.002993, 0.002765, 0.041802, 0.091019, -0.061722, -0.002435, 0.023394, 0.034655, -0.003967, -0.166055, 1.05764, 1.385735> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0.002807, -0.003343, 0.044788, -0.187225, -0.28365, -0.009437, 0.037458, -0.024585, -0.004183, -0.52823, 1.553356, 1.022407> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.001327, -0.043674, -0.010761, 0.063087, 0.07812, -0.324834, 0.044199, -0.003264, 0.007799, -0.533138, 1.55351, 1.022407> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0.002246, -0.002674, 0.03583, -0.119326, -0.274939, -0.013043, 0.032953, -0.014154, -0.003122, -0.715455, 1.269706, 1.01297> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.008243, -0.019267, -0.029272, 0.081199, 0.25121, -0.142479, 0.033662, -0.004008, 0.012117, -0.470052, 1.631629, 0.697572> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0.00262, -0.00312, 0.041802, -0.043753, -0.100811, -0.004782, 0.038446, -0.016513, -0.003642, -0.834781, 0.994767, 0.999927> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.006346, -0.030814, -0.027825, 0.035277, 0.073735, -0.073612, 0.039272, -0.004676, 0.014136, -0.388853, 1.882839, 0.555093> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
 object { Limb matrix <0, 0, 0.07, -0.018448, -0.49966, 0, 0.069952, -0.002583, 0, -0.542389, 1.008431, 1.295> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
@@ -58,51 +58,51 @@ object { Limb matrix <0, 0, -0.005, 0.157151, -0.064324, 0, -0.001894, -0.004627
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <0, 0, -0.14, 0, 0.15, 0, 0.14, 0, 0, -0.723942, 0.9185, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
-object { Torso matrix <0.005196, -0.000363, -0.154912, 0.025112, 0.359123, 0, 0.154535, -0.010806, 0.005209, -0.723942, 1.0685, -0.8> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <0.005201, -0.000295, -0.154912, 0.020409, 0.359421, 0, 0.154663, -0.008782, 0.005209, -0.723942, 1.0685, -0.8> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/neck
-object { Limb matrix <-0.000004, -0.000105, -0.045, 0.000003, 0.08, -0.000188, 0.045, -0.000002, -0.000004, -0.69883, 1.427623, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.000002, -0.000096, -0.045, -0.000521, 0.079998, -0.00017, 0.044999, 0.000293, -0.000003, -0.703533, 1.427921, -0.8> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/skull
-object { Skull matrix <-0.005866, -0.000201, -0.085799, 0.000009, 0.229999, -0.000539, 0.0858, -0.000017, -0.005866, -0.698827, 1.507623, -0.800188> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Skull matrix <-0.005863, -0.00022, -0.0858, -0.001497, 0.229995, -0.000489, 0.085798, 0.000546, -0.005864, -0.704054, 1.507919, -0.80017> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/hair
-object { Hair matrix <-0.005866, -0.000201, -0.085799, 0.000009, 0.229999, -0.000539, 0.0858, -0.000017, -0.005866, -0.698827, 1.507623, -0.800188> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
+object { Hair matrix <-0.005863, -0.00022, -0.0858, -0.001497, 0.229995, -0.000489, 0.085798, 0.000546, -0.005864, -0.704054, 1.507919, -0.80017> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby_head/jaw
-object { Jaw matrix <-0.004365, -0.00015, -0.063851, 0.07183, -0.068014, -0.004751, -0.043843, -0.04652, 0.003106, -0.7088, 1.592625, -0.799705> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Jaw matrix <-0.004363, -0.000164, -0.063851, 0.072274, -0.067541, -0.004765, -0.043538, -0.046807, 0.003095, -0.714583, 1.592854, -0.799669> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/mouth
-object { Mouth matrix <-0.002046, -0.00007, -0.02993, 0.000001, 0.035, -0.000082, 0.02993, -0.000006, -0.002046, -0.658918, 1.547615, -0.80301> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
+object { Mouth matrix <-0.002045, -0.000077, -0.02993, -0.000228, 0.034999, -0.000074, 0.02993, 0.00019, -0.002046, -0.664408, 1.548172, -0.802983> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
 // bone bobby/bobby_head/nose
-object { Nose matrix <-0.001159, -0.00004, -0.01696, 0.025939, -0.012005, -0.001745, -0.007108, -0.015434, 0.000522, -0.617014, 1.612606, -0.806027> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
+object { Nose matrix <-0.001159, -0.000044, -0.01696, 0.026017, -0.011835, -0.001747, -0.007007, -0.01548, 0.000519, -0.62293, 1.613437, -0.805985> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_eye
-object { Eye matrix <-0.001091, -0.000037, -0.015963, 0.015963, -0.000003, -0.001091, -0.000001, -0.016, 0.000038, -0.623877, 1.63568, -0.774539> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <-0.001091, -0.000041, -0.015963, 0.015962, 0.000102, -0.001091, 0.000104, -0.016, 0.000034, -0.629945, 1.636459, -0.774492> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/l_pupil
-object { Pupil matrix <-0.000614, -0.000021, -0.008979, 0.002993, -0.000001, -0.000205, 0, -0.009, 0.000021, -0.607915, 1.635677, -0.77563> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <-0.000614, -0.000023, -0.008979, 0.002993, 0.000019, -0.000205, 0.000059, -0.009, 0.000019, -0.613982, 1.636561, -0.775583> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/r_eye
-object { Eye matrix <-0.001091, -0.000037, -0.015963, 0.015963, -0.000003, -0.001091, -0.000001, -0.016, 0.000038, -0.628106, 1.635536, -0.836394> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <-0.001091, -0.000041, -0.015963, 0.015962, 0.000102, -0.001091, 0.000104, -0.016, 0.000034, -0.634172, 1.6363, -0.836348> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/r_pupil
-object { Pupil matrix <-0.000614, -0.000021, -0.008979, 0.002993, -0.000001, -0.000205, 0, -0.009, 0.000021, -0.612143, 1.635532, -0.837486> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <-0.000614, -0.000023, -0.008979, 0.002993, 0.000019, -0.000205, 0.000059, -0.009, 0.000019, -0.618209, 1.636402, -0.837439> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/l_lid
-object { Lid matrix <-0.001262, -0.000043, -0.018457, 0.015985, 0.009247, -0.001114, 0.009228, -0.016023, -0.000593, -0.623877, 1.63568, -0.774539> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <-0.001261, -0.000047, -0.018457, 0.015924, 0.009352, -0.001112, 0.009333, -0.015962, -0.000597, -0.629945, 1.636459, -0.774492> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_lid
-object { Lid matrix <-0.001262, -0.000043, -0.018457, 0.015985, 0.009247, -0.001114, 0.009228, -0.016023, -0.000593, -0.628106, 1.635536, -0.836394> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <-0.001261, -0.000047, -0.018457, 0.015924, 0.009352, -0.001112, 0.009333, -0.015962, -0.000597, -0.634172, 1.6363, -0.836348> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_brow
-object { Brow matrix <-0.001381, 0.006302, -0.00079, -0.005662, 0.003081, 0.034459, 0.006264, 0.001485, 0.000897, -0.616057, 1.665639, -0.792183> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <-0.001422, 0.006293, -0.000789, -0.005683, 0.003036, 0.03446, 0.006254, 0.001526, 0.000897, -0.62232, 1.666472, -0.79213> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/r_brow
-object { Brow matrix <0.001263, -0.006306, -0.000942, -0.0103, 0.002922, -0.033382, 0.006083, 0.001479, -0.001748, -0.617966, 1.665573, -0.820118> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <0.001304, -0.006298, -0.000943, -0.010319, 0.002862, -0.033382, 0.006074, 0.001519, -0.001747, -0.624229, 1.6664, -0.820065> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/l_ear
-object { Ear matrix <-0.001486, 0.003011, -0.021742, 0.000477, 0.04953, 0.006826, 0.021949, -0.000004, -0.001501, -0.703071, 1.597821, -0.715912> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <-0.001505, 0.003006, -0.021742, 0.000152, 0.04953, 0.006837, 0.021948, 0.00014, -0.0015, -0.708889, 1.598069, -0.715875> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_ear
-object { Ear matrix <-0.001486, -0.003113, -0.021728, -0.000473, 0.049497, -0.007059, 0.021949, -0.000004, -0.001501, -0.714529, 1.597428, -0.883521> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <-0.001465, -0.003118, -0.021729, -0.000797, 0.049494, -0.007048, 0.021948, 0.00014, -0.0015, -0.720343, 1.597638, -0.883484> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_upperarm
-object { Limb matrix <-0.001366, 0.004464, 0.049782, -0.10479, -0.269565, 0.021297, 0.046602, -0.017888, 0.002883, -0.707822, 1.388154, -0.615105> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.001424, 0.004446, 0.049782, -0.101253, -0.270914, 0.021297, 0.046832, -0.017277, 0.002883, -0.712008, 1.388338, -0.615105> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/l_forearm
-object { Limb matrix <-0.001093, 0.003571, 0.039825, -0.050443, -0.25416, 0.021407, 0.039225, -0.007637, 0.001761, -0.812613, 1.118589, -0.593808> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.001139, 0.003557, 0.039825, -0.047112, -0.254798, 0.021407, 0.039321, -0.007122, 0.001761, -0.813261, 1.117424, -0.593808> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_hand
-object { Hand matrix <-0.001229, 0.004018, 0.044803, -0.019401, -0.097754, 0.008233, 0.044128, -0.008591, 0.001981, -0.863056, 0.864429, -0.572401> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.001282, 0.004001, 0.044803, -0.01812, -0.097999, 0.008233, 0.044237, -0.008013, 0.001981, -0.860372, 0.862626, -0.572401> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <-0.001974, -0.00423, 0.049782, 0.016262, -0.288558, -0.023877, 0.049882, 0.002629, 0.002201, -0.695418, 1.387287, -0.984895> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.001918, -0.004256, 0.049782, 0.020038, -0.28832, -0.023877, 0.049844, 0.003282, 0.002201, -0.699593, 1.387633, -0.984895> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <-0.001579, -0.003384, 0.039825, 0.109317, -0.235381, -0.015668, 0.036258, 0.016649, 0.002853, -0.679156, 1.098729, -1.008772> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.001535, -0.003405, 0.039825, 0.112389, -0.23393, -0.015668, 0.036037, 0.017123, 0.002853, -0.679555, 1.099313, -1.008772> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <-0.001776, -0.003807, 0.044803, 0.042045, -0.090531, -0.006026, 0.040791, 0.018731, 0.003209, -0.569839, 0.863348, -1.02444> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.001727, -0.00383, 0.044803, 0.043227, -0.089973, -0.006026, 0.040542, 0.019263, 0.003209, -0.567167, 0.865383, -1.02444> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
 object { Limb matrix <0, 0, 0.075, 0.118401, -0.42377, 0, 0.072234, 0.020182, 0, -0.723942, 0.9185, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf
@@ -126,27 +126,27 @@ object { Limb matrix <0, 0, -0.005, 0.072287, -0.131528, 0, -0.004382, -0.002408
 // bone short/short_man/pelvis
 object { Pelvis matrix <0.040911, 0, -0.144313, 0, 0.13, 0, 0.144313, 0, 0.040911, 1.261855, 0.7957, 0.122466> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <0.044461, 0.000434, -0.179577, 0.021476, 0.31922, 0.006088, 0.179148, -0.012898, 0.044324, 1.261855, 0.9257, 0.122466> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <0.044455, 0.000319, -0.179579, 0.015776, 0.31958, 0.004472, 0.179348, -0.009475, 0.044381, 1.261855, 0.9257, 0.122466> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <0.015005, 0.000129, -0.052913, -0.000036, 0.06, 0.000136, 0.052914, -0.000002, 0.015005, 1.283331, 1.24492, 0.128554> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.015003, 0.000112, -0.052914, -0.000567, 0.059997, -0.000034, 0.052912, 0.000508, 0.015003, 1.277631, 1.24528, 0.126938> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <0.025918, 0.000223, -0.091396, -0.000141, 0.234999, 0.000533, 0.091396, -0.000004, 0.025918, 1.283295, 1.30492, 0.12869> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0.025914, 0.000193, -0.091397, -0.002219, 0.234989, -0.000132, 0.091393, 0.000878, 0.025915, 1.277065, 1.305277, 0.126904> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <0.003819, 0.000033, -0.013469, 0.013469, -0.000001, 0.003819, 0.000008, -0.014, -0.000032, 1.352836, 1.425837, 0.184045> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.003819, 0.000028, -0.013469, 0.013468, 0.000129, 0.003819, 0.000132, -0.013999, 0.000008, 1.345534, 1.42696, 0.181915> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <0.003819, 0.000033, -0.013469, 0.013469, -0.000001, 0.003819, 0.000008, -0.014, -0.000032, 1.371387, 1.425996, 0.118625> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.003819, 0.000028, -0.013469, 0.013468, 0.000129, 0.003819, 0.000132, -0.013999, 0.000008, 1.364083, 1.427098, 0.116494> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <-0.01392, 0.006117, 0.058042, 0.00714, -0.258287, 0.028931, 0.05834, 0.003143, 0.01366, 1.229311, 1.209502, 0.336586> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.01403, 0.006161, 0.05801, 0.011746, -0.257969, 0.030237, 0.058274, 0.004252, 0.013642, 1.224242, 1.209955, 0.335149> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <-0.0116, 0.005097, 0.048368, 0.088438, -0.207893, 0.043118, 0.044675, 0.020773, 0.008525, 1.236451, 0.951215, 0.365517> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.011691, 0.005134, 0.048342, 0.092131, -0.206061, 0.044165, 0.044296, 0.021609, 0.008418, 1.235989, 0.951987, 0.365386> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <-0.0116, 0.005097, 0.048368, 0.034606, -0.08135, 0.016872, 0.044675, 0.020773, 0.008525, 1.324888, 0.743322, 0.408635> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.011691, 0.005134, 0.048342, 0.036051, -0.080633, 0.017282, 0.044296, 0.021609, 0.008418, 1.32812, 0.745925, 0.409551> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <-0.014762, -0.006396, 0.057803, -0.084115, -0.241254, -0.048178, 0.054821, -0.021436, 0.011628, 1.332653, 1.21051, -0.08081> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.014648, -0.006366, 0.057835, -0.079794, -0.242957, -0.046953, 0.055194, -0.020395, 0.011734, 1.327569, 1.210696, -0.082251> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <-0.012302, -0.00533, 0.048169, -0.036787, -0.224444, -0.034231, 0.047799, -0.009535, 0.011152, 1.248539, 0.969256, -0.128988> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.012207, -0.005305, 0.048196, -0.032775, -0.225235, -0.033094, 0.047961, -0.008624, 0.011198, 1.247775, 0.967739, -0.129204> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <-0.012302, -0.00533, 0.048169, -0.014395, -0.087826, -0.013395, 0.047799, -0.009535, 0.011152, 1.211751, 0.744812, -0.163219> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.012207, -0.005305, 0.048196, -0.012825, -0.088135, -0.01295, 0.047961, -0.008624, 0.011198, 1.215, 0.742504, -0.162298> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
 object { Limb matrix <-0.024547, 0, 0.086588, 0.010612, -0.384842, 0.003008, 0.086552, 0.002579, 0.024537, 1.240036, 0.7957, 0.199433> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf

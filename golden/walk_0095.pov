@@ -14,27 +14,27 @@ light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
 // bone tall/tall_man/pelvis
 object { Pelvis matrix <-0.091924, 0, -0.091924, 0, 0.17, 0, 0.091924, 0, -0.091924, 1.271299, 1.06, 1.260071> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine
-object { Torso matrix <-0.104508, -0.007746, -0.104508, -0.015543, 0.419424, -0.015543, 0.104652, 0, -0.104652, 1.271299, 1.23, 1.260071> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.104367, -0.007743, -0.10465, -0.023219, 0.419284, -0.007867, 0.104617, 0.003831, -0.104617, 1.271299, 1.23, 1.260071> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/neck
-object { Limb matrix <-0.025156, 0.001388, -0.031069, 0.002468, 0.099939, 0.002468, 0.031084, -0.000146, -0.025175, 1.255756, 1.649424, 1.244528> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.025148, 0.001443, -0.031073, 0.001551, 0.099931, 0.003386, 0.0311, 0.00037, -0.025153, 1.24808, 1.649284, 1.252204> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/head
-object { Head matrix <-0.051569, 0.002846, -0.063691, 0.006169, 0.249848, 0.006169, 0.063722, -0.000299, -0.051608, 1.258224, 1.749363, 1.246995> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.051553, 0.002958, -0.063699, 0.003876, 0.249827, 0.008464, 0.063755, 0.000758, -0.051563, 1.249631, 1.749215, 1.25559> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_eye
-object { Eye matrix <-0.007547, 0.000416, -0.009321, 0.009325, -0.000044, -0.007552, -0.000296, -0.011993, -0.000296, 1.334795, 1.87602, 1.227994> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.007544, 0.000433, -0.009322, 0.00933, 0.000111, -0.007546, -0.000186, -0.011992, -0.000406, 1.32505, 1.876736, 1.237805> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_eye
-object { Eye matrix <-0.007547, 0.000416, -0.009321, 0.009325, -0.000044, -0.007552, -0.000296, -0.011993, -0.000296, 1.298319, 1.878033, 1.182944> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.007544, 0.000433, -0.009322, 0.00933, 0.000111, -0.007546, -0.000186, -0.011992, -0.000406, 1.288586, 1.878828, 1.19275> texture { pigment { color rgb <0.1, 0.12, 0.22> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/l_upperarm
-object { Limb matrix <-0.010358, 0.043056, -0.007995, 0.275093, 0.098463, 0.173864, 0.024333, -0.001172, -0.037836, 1.383114, 1.613802, 1.371886> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.011145, 0.042998, -0.007208, 0.273274, 0.100283, 0.175683, 0.024344, -0.000034, -0.037847, 1.37609, 1.613673, 1.37891> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_forearm
-object { Limb matrix <-0.030194, 0.01368, -0.014043, 0.113402, 0.276561, 0.025579, 0.014112, -0.002734, -0.033006, 1.658207, 1.712265, 1.54575> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.030441, 0.013379, -0.013796, 0.108325, 0.278075, 0.030655, 0.014155, -0.001871, -0.033048, 1.649364, 1.713956, 1.554593> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/l_hand
-object { Hand matrix <-0.031815, 0.022633, -0.015478, 0.057425, 0.092285, 0.016909, 0.016464, -0.00319, -0.038506, 1.771609, 1.988826, 1.571329> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.032226, 0.022326, -0.015067, 0.055729, 0.092995, 0.018605, 0.016514, -0.002183, -0.038556, 1.757689, 1.992031, 1.585248> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_upperarm
-object { Limb matrix <0.031815, -0.000785, 0.031815, -0.004196, -0.339948, -0.004196, 0.03182, 0, -0.03182, 1.131729, 1.59517, 1.1205> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.031829, -0.000785, 0.031801, 0.002026, -0.339834, -0.010418, 0.031809, 0.001165, -0.031809, 1.125046, 1.595048, 1.127184> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_forearm
-object { Limb matrix <0.025452, -0.000628, 0.025452, 0.03319, -0.295397, -0.040482, 0.025146, 0.00625, -0.024992, 1.127533, 1.255222, 1.116305> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.025463, -0.000628, 0.02544, 0.038584, -0.29395, -0.045876, 0.025023, 0.007166, -0.024869, 1.127072, 1.255214, 1.116766> texture { pigment { color rgb <0.2, 0.52, 0.32> } finish { diffuse 0.6 specular 0.15 } } }
 // bone tall/tall_man/r_hand
-object { Hand matrix <0.029694, -0.000733, 0.029694, 0.01217, -0.108312, -0.014844, 0.029337, 0.007292, -0.029157, 1.160724, 0.959825, 1.075822> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.029707, -0.000733, 0.029681, 0.014148, -0.107782, -0.016821, 0.029194, 0.00836, -0.029014, 1.165656, 0.961264, 1.07089> texture { pigment { color rgb <0.96, 0.8, 0.68> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_thigh
 object { Limb matrix <0.049497, 0, 0.049497, 0, -0.5, 0, 0.049497, 0, -0.049497, 1.338474, 1.06, 1.327246> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/l_calf
@@ -58,51 +58,51 @@ object { Limb matrix <-0.003536, 0, -0.003536, 0.103945, -0.085, -0.103945, -0.0
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <-0.107246, 0, -0.08999, 0, 0.15, 0, 0.08999, 0, -0.107246, 0.599342, 0.935, -0.685802> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
-object { Torso matrix <-0.118574, 0.008112, -0.099496, 0.014433, 0.359507, 0.012111, 0.099632, 0, -0.118737, 0.599342, 1.085, -0.685802> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Torso matrix <-0.118576, 0.008112, -0.099494, 0.014365, 0.359507, 0.012192, 0.099632, 0.000046, -0.118737, 0.599342, 1.085, -0.685802> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/neck
-object { Limb matrix <-0.037286, -0.001562, -0.025146, -0.002139, 0.079951, -0.001795, 0.025166, -0.000164, -0.037305, 0.613775, 1.444507, -0.673691> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.037286, -0.001563, -0.025146, -0.002146, 0.079951, -0.001786, 0.025166, -0.000158, -0.037305, 0.613707, 1.444507, -0.67361> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/skull
-object { Skull matrix <-0.072133, -0.00343, -0.046701, -0.007149, 0.229815, -0.005834, 0.046751, -0.000378, -0.072182, 0.611637, 1.524458, -0.675486> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Skull matrix <-0.072133, -0.003431, -0.046701, -0.007171, 0.229815, -0.005808, 0.04675, -0.000366, -0.072182, 0.611561, 1.524458, -0.675396> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/hair
-object { Hair matrix <-0.072133, -0.00343, -0.046701, -0.007149, 0.229815, -0.005834, 0.046751, -0.000378, -0.072182, 0.611637, 1.524458, -0.675486> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
+object { Hair matrix <-0.072133, -0.003431, -0.046701, -0.007171, 0.229815, -0.005808, 0.04675, -0.000366, -0.072182, 0.611561, 1.524458, -0.675396> texture { pigment { color rgb <0.32, 0.19, 0.09> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby_head/jaw
-object { Jaw matrix <-0.053681, -0.002552, -0.034754, 0.041254, -0.068262, -0.058706, -0.022442, -0.046298, 0.038063, 0.603558, 1.609433, -0.669249> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Jaw matrix <-0.053681, -0.002553, -0.034754, 0.04126, -0.068251, -0.058715, -0.022437, -0.046305, 0.038058, 0.603475, 1.609432, -0.669149> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/mouth
-object { Mouth matrix <-0.025163, -0.001196, -0.016291, -0.001088, 0.034972, -0.000888, 0.016308, -0.000132, -0.02518, 0.632138, 1.56425, -0.710074> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
+object { Mouth matrix <-0.025163, -0.001197, -0.016291, -0.001091, 0.034972, -0.000884, 0.016308, -0.000128, -0.02518, 0.632058, 1.564256, -0.709979> texture { pigment { color rgb <0.35, 0.06, 0.08> } finish { diffuse 0.5 specular 0 } } }
 // bone bobby/bobby_head/nose
-object { Nose matrix <-0.014259, -0.000678, -0.009232, 0.014507, -0.012105, -0.021518, -0.003393, -0.015392, 0.006371, 0.652949, 1.629013, -0.746974> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
+object { Nose matrix <-0.014259, -0.000678, -0.009232, 0.014508, -0.012101, -0.02152, -0.003391, -0.015393, 0.006369, 0.652863, 1.629025, -0.746873> texture { pigment { color rgb <0.92, 0.64, 0.52> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_eye
-object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.00007, -0.013429, 0.000497, -0.015987, 0.000406, 0.673343, 1.65327, -0.723169> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.000068, -0.013429, 0.000499, -0.015987, 0.000404, 0.673255, 1.653281, -0.723065> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/l_pupil
-object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.00028, -0.008993, 0.000228, 0.682041, 1.6532, -0.736599> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.000281, -0.008993, 0.000227, 0.681953, 1.653213, -0.736495> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/r_eye
-object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.00007, -0.013429, 0.000497, -0.015987, 0.000406, 0.62134, 1.650798, -0.756838> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
+object { Eye matrix <-0.01342, -0.000638, -0.008689, 0.008698, -0.000068, -0.013429, 0.000499, -0.015987, 0.000404, 0.621252, 1.650808, -0.756734> texture { pigment { color rgb <0.97, 0.97, 0.95> } finish { diffuse 0.6 specular 0.6 } } }
 // bone bobby/bobby_head/r_pupil
-object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.00028, -0.008993, 0.000228, 0.630038, 1.650727, -0.770267> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
+object { Pupil matrix <-0.007549, -0.000359, -0.004887, 0.001631, -0.000013, -0.002518, 0.000281, -0.008993, 0.000227, 0.62995, 1.65074, -0.770163> texture { pigment { color rgb <0.1, 0.15, 0.3> } finish { diffuse 0.6 specular 0.8 } } }
 // bone bobby/bobby_head/l_lid
-object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008422, 0.009172, -0.013682, 0.005526, -0.016049, -0.007357, 0.673343, 1.65327, -0.723169> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008421, 0.009174, -0.013681, 0.005528, -0.016048, -0.007359, 0.673255, 1.653281, -0.723065> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_lid
-object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008422, 0.009172, -0.013682, 0.005526, -0.016049, -0.007357, 0.62134, 1.650798, -0.756838> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
+object { Lid matrix <-0.015517, -0.000738, -0.010046, 0.008421, 0.009174, -0.013681, 0.005528, -0.016048, -0.007359, 0.621252, 1.650808, -0.756734> texture { pigment { color rgb <0.9, 0.68, 0.55> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/l_brow
-object { Brow matrix <-0.001644, 0.00627, 0.000481, 0.024076, 0.004389, 0.025102, 0.004429, 0.001508, -0.004512, 0.663044, 1.682528, -0.740716> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <-0.001645, 0.00627, 0.000482, 0.024075, 0.004388, 0.025102, 0.004429, 0.001509, -0.004512, 0.662953, 1.682541, -0.740609> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/r_brow
-object { Brow matrix <0.000188, -0.006339, -0.001424, -0.03296, 0.001677, -0.011825, 0.002206, 0.001402, -0.005951, 0.639559, 1.681412, -0.755921> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Brow matrix <0.000189, -0.006339, -0.001424, -0.03296, 0.001675, -0.011824, 0.002206, 0.001403, -0.005951, 0.639468, 1.681424, -0.755814> texture { pigment { color rgb <0.3, 0.18, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby_head/l_ear
-object { Ear matrix <-0.018368, 0.002191, -0.011908, 0.004298, 0.049751, 0.002523, 0.011959, -0.000097, -0.018465, 0.673859, 1.617779, -0.62376> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <-0.018369, 0.00219, -0.011908, 0.004293, 0.049751, 0.002528, 0.011959, -0.000094, -0.018465, 0.673775, 1.617779, -0.62366> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby_head/r_ear
-object { Ear matrix <-0.018178, -0.003928, -0.011753, -0.007376, 0.049196, -0.005035, 0.011959, -0.000097, -0.018465, 0.532947, 1.61108, -0.714991> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
+object { Ear matrix <-0.018178, -0.003929, -0.011753, -0.00738, 0.049196, -0.005029, 0.011959, -0.000094, -0.018465, 0.532863, 1.611077, -0.714891> texture { pigment { color rgb <0.9, 0.66, 0.54> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_upperarm
-object { Limb matrix <0.038279, 0.001745, 0.03212, 0.007753, -0.289823, 0.006506, 0.032139, 0, -0.038302, 0.753696, 1.394879, -0.556284> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <0.038279, 0.001745, 0.03212, 0.007808, -0.289823, 0.00644, 0.032139, 0.000015, -0.038302, 0.753637, 1.394879, -0.556214> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/l_forearm
-object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035866, -0.255894, -0.028842, 0.025135, 0.006942, -0.030332, 0.761449, 1.105056, -0.549779> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.030623, 0.001396, 0.025696, 0.035915, -0.255881, -0.028899, 0.025134, 0.006953, -0.030331, 0.761445, 1.105056, -0.549774> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_hand
-object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013795, -0.098421, -0.011093, 0.028277, 0.007809, -0.034124, 0.797315, 0.849162, -0.578621> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.034451, 0.00157, 0.028908, 0.013813, -0.098416, -0.011115, 0.028276, 0.007822, -0.034122, 0.79736, 0.849175, -0.578674> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_upperarm
-object { Limb matrix <-0.009178, -0.047646, -0.012067, -0.123848, 0.086548, -0.24753, 0.04427, -0.00268, -0.023087, 0.470648, 1.414244, -0.79379> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
+object { Limb matrix <-0.009169, -0.047645, -0.012078, -0.123864, 0.08658, -0.247511, 0.04427, -0.002667, -0.023087, 0.470585, 1.414244, -0.793716> texture { pigment { color rgb <0.78, 0.16, 0.12> } finish { diffuse 0.6 specular 0.15 } } }
 // bone bobby/bobby/r_forearm
-object { Limb matrix <-0.011756, 0.004807, -0.03793, 0.035371, 0.256678, 0.02157, 0.037844, -0.004185, -0.01226, 0.3468, 1.500791, -1.04132> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.011757, 0.004814, -0.037929, 0.035323, 0.25668, 0.021628, 0.037845, -0.004175, -0.012261, 0.346721, 1.500824, -1.041226> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_hand
-object { Hand matrix <-0.011563, 0.015011, -0.040816, 0.019713, 0.09369, 0.028871, 0.042575, -0.004708, -0.013793, 0.382171, 1.757469, -1.01975> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.011566, 0.015018, -0.040813, 0.019696, 0.093688, 0.028892, 0.042575, -0.004697, -0.013794, 0.382044, 1.757504, -1.019599> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
 object { Limb matrix <0.057453, 0, 0.048209, 0, -0.44, 0, 0.048209, 0, -0.057453, 0.664456, 0.935, -0.631165> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf
@@ -126,27 +126,27 @@ object { Limb matrix <-0.00383, 0, -0.003214, 0.083562, -0.075, -0.099586, -0.00
 // bone short/short_man/pelvis
 object { Pelvis matrix <-0.129904, 0, -0.075, 0, 0.13, 0, 0.075, 0, -0.129904, 2.143386, 0.81, 0.612344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <-0.160215, 0, -0.0925, -0.000082, 0.32, 0.000143, 0.0925, 0.000095, -0.160215, 2.143386, 0.94, 0.612344> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <-0.160215, 0, -0.0925, -0.003441, 0.319926, 0.005959, 0.092479, 0.003978, -0.160178, 2.143386, 0.94, 0.612344> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <-0.042503, -0.000373, -0.034905, 0.001246, 0.059948, -0.002158, 0.034889, -0.002253, -0.042458, 2.143304, 1.26, 0.612487> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.042501, -0.000279, -0.034908, 0.000931, 0.059971, -0.001613, 0.034899, -0.001684, -0.042476, 2.139946, 1.259926, 0.618303> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <-0.073414, -0.000645, -0.060291, 0.00488, 0.234797, -0.008452, 0.060262, -0.003892, -0.073337, 2.14455, 1.319948, 0.610329> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <-0.073411, -0.000482, -0.060296, 0.003647, 0.234887, -0.006317, 0.06028, -0.002909, -0.073368, 2.140877, 1.319897, 0.61669> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.225352, 1.437715, 0.564253> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.010818, -0.000071, -0.008886, 0.008883, -0.000429, -0.010812, -0.000217, -0.013993, 0.000376, 2.221059, 1.4385, 0.571689> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <-0.010819, -0.000095, -0.008885, 0.008881, -0.000574, -0.010808, -0.000291, -0.013988, 0.000504, 2.172803, 1.437254, 0.521098> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <-0.010818, -0.000071, -0.008886, 0.008883, -0.000429, -0.010812, -0.000217, -0.013993, 0.000376, 2.168512, 1.438155, 0.528529> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <0.051672, 0.006313, 0.029836, 0.023757, -0.258557, 0.013562, 0.03, 0.000031, -0.051962, 2.329508, 1.225, 0.719971> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.051605, 0.006311, 0.029951, 0.02647, -0.258497, 0.008863, 0.029993, 0.00129, -0.05195, 2.326517, 1.224934, 0.725151> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <0.04306, 0.005261, 0.024864, 0.040666, -0.225228, -0.022773, 0.023827, 0.00866, -0.043096, 2.353265, 0.966443, 0.733533> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.043004, 0.005259, 0.024959, 0.043025, -0.224338, -0.026859, 0.023731, 0.009691, -0.04293, 2.352987, 0.966437, 0.734014> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <0.04306, 0.005261, 0.024864, 0.015913, -0.088133, -0.008911, 0.023827, 0.00866, -0.043096, 2.393931, 0.741215, 0.71076> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.043004, 0.005259, 0.024959, 0.016836, -0.087784, -0.01051, 0.023731, 0.009691, -0.04293, 2.396012, 0.742099, 0.707154> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <0.051675, -0.006313, 0.029831, -0.023624, -0.258557, -0.013793, 0.03, 0.000031, -0.051962, 1.957117, 1.225, 0.504971> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.051741, -0.006311, 0.029716, -0.02091, -0.258497, -0.018492, 0.029993, 0.00129, -0.05195, 1.954126, 1.224934, 0.510151> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <0.043062, -0.005261, 0.024859, -0.000611, -0.225228, -0.046604, 0.025409, 0.00866, -0.042183, 1.933494, 0.966443, 0.491178> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.043118, -0.005259, 0.024763, 0.001748, -0.224338, -0.05069, 0.025313, 0.009691, -0.042016, 1.933216, 0.966437, 0.491659> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <0.043062, -0.005261, 0.024859, -0.000239, -0.088133, -0.018236, 0.025409, 0.00866, -0.042183, 1.932883, 0.741215, 0.444574> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <0.043118, -0.005259, 0.024763, 0.000684, -0.087784, -0.019835, 0.025313, 0.009691, -0.042016, 1.934965, 0.742099, 0.440968> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
 object { Limb matrix <0.077942, 0, 0.045, 0, -0.385, 0, 0.045, 0, -0.077942, 2.212668, 0.81, 0.652344> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf

@@ -15,7 +15,15 @@
 # a mirrored wave), in every figure that plays wave, at every frame of each
 # wave entry (but the first of a blended one); when wave is a script's last
 # entry, also after it, where the figure keeps its last pose (SPEC 3). The
-# frames come from `choreo --info`, not from this script.
+# frames come from `choreo --info`, not from this script. This runs on the
+# demo without its wave layer (below), whose wave the info does not list.
+#
+# Then the layer itself (SPEC 12): the demo against the demo without the
+# tall man's wave layer (the lines between its `wave layer: begins` and
+# `ends` comments left out) moves exactly the bones of the arm chain the
+# layer's roles name (r_upperarm and below: r_upperarm, r_forearm, r_hand),
+# in exactly the frames where the layer's weight is above 0: strictly
+# between its first and its last key, both of weight 0 (read from the demo).
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/diff.sh CHOREO}
 make_tmp diff
@@ -25,7 +33,13 @@ fail() {
 	failed=1
 }
 
-demo=$root/choreos/walk.yaml
+mkdir -p "$tmp/plain" || exit 2
+awk '/# wave layer: begins/, /# wave layer: ends/ { next } { print }' \
+	"$root/choreos/walk.yaml" >"$tmp/plain/walk.yaml"
+cmp -s "$root/choreos/walk.yaml" "$tmp/plain/walk.yaml" &&
+	{ echo "diff: the demo has no wave layer to leave out" >&2; exit 2; }
+cp -R "$root/choreos/library" "$tmp/plain/library" || exit 2
+demo=$tmp/plain/walk.yaml
 cp -R "$root/choreos/library" "$tmp/library" || exit 2
 awk '{ print } /^  r_forearm:/ { print "    - {roll: 7}" }' \
 	"$root/choreos/library/actions/wave.yaml" >"$tmp/library/actions/wave.yaml"
@@ -132,7 +146,32 @@ expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"
 grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp/err" ||
 	fail "malformed: $(cat "$tmp/err")"
 
+# The wave layer: the demo with it against the demo without it.
+"$choreo" -q -o "$tmp/layered" "$root/choreos/walk.yaml" || exit 2
+key_frames=$(awk '/# wave layer: begins/, /# wave layer: ends/' "$root/choreos/walk.yaml" |
+	sed -n 's/.*{frame: \([0-9]*\), weight: \([0-9.]*\).*/\1 \2/p')
+first=$(echo "$key_frames" | head -n 1) last=$(echo "$key_frames" | tail -n 1)
+[ "${first#* }" = 0 ] && [ "${last#* }" = 0 ] ||
+	fail "the wave layer's first and last keys are not of weight 0: $key_frames"
+for role in r_upperarm r_forearm r_hand; do
+	grep -q " tall/tall_man/$role " "$tmp/poses" || fail "the demo has no tall/tall_man/$role"
+	f=$((${first% *} + 1))
+	while [ "$f" -lt "${last% *}" ]; do
+		printf 'walk_%04d.pov tall/tall_man/%s\n' "$f" "$role"
+		f=$((f + 1))
+	done
+done | sort >"$tmp/expected_layer"
+"$choreo" diff "$tmp/a" "$tmp/layered" >"$tmp/out" 2>"$tmp/err"
+status=$?
+[ $status -eq 1 ] || fail "diff with and without the wave layer: status $status, not 1"
+sed '$d' "$tmp/out" | awk '{ print $1, $2 }' | sort >"$tmp/reported_layer"
+if ! cmp -s "$tmp/expected_layer" "$tmp/reported_layer"; then
+	fail "the wave layer's moves differ from the expected (< expected, > reported):"
+	diff "$tmp/expected_layer" "$tmp/reported_layer" | head -20 >&2
+fi
+layer_moves=$(wc -l <"$tmp/expected_layer")
+
 if [ $failed -eq 0 ]; then
-	echo "diff: passed ($moves moves of the forearm and hand found where wave plays)"
+	echo "diff: passed ($moves moves of the forearm and hand found where wave plays, $layer_moves of the arm where the wave layer weighs)"
 fi
 exit $failed
