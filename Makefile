@@ -143,7 +143,7 @@ install: all
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
-	install -m 644 docs/man/choreo.5 $(DESTDIR)$(MAN_DIR)/man5
+	install -m 644 docs/man/choreo.5 docs/man/choreo-stage.5 $(DESTDIR)$(MAN_DIR)/man5
 	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo
 	install -m 644 tools/completion/choreo $(DESTDIR)$(COMPLETION_DIR)/choreo-render
 
@@ -163,8 +163,7 @@ fuzz: deps
 		-o build/fuzz/fuzz_load tests/fuzz/fuzz_load.c $(LIB_SRC) -lyaml -lm
 	cp choreos/*.yaml build/fuzz/corpus/
 	-cp tests/bad/*.yaml build/fuzz/corpus/ 2>/dev/null
-	build/fuzz/fuzz_load -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
-		-dict=tests/fuzz/choreo.dict \
+	build/fuzz/fuzz_load -dict=tests/fuzz/choreo.dict -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
 		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/regressions
 	@mkdir -p build/fuzz/bvh_corpus
 	clang -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(FUZZ_FLAGS) \

@@ -109,7 +109,7 @@ typedef struct {
 	int role;   /* index into the figure's class roles */
 	int parent; /* index into the figure's bones; -1 for the patriarch */
 	vec3 position, extent;
-	double radius;
+	double radius_x, radius_z; /* half-widths along the bone's own x and z */
 	vec3 rest[ROTATIONS_MAX]; /* roll, tilt, swivel triples in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
 	affine rest_matrix;  /* the rest orientation as a rotation */
@@ -194,11 +194,13 @@ typedef struct {
 } track_key;
 
 /* Between keys: straight lines, or with `spline` the curve of SPEC 3
- * through the keys' values (eval/track.h). */
+ * through the keys' values (eval/track.h), held inside [lo, hi] (the field's
+ * range), which the curve could leave. */
 typedef struct {
 	const track_key *keys;
 	size_t count; /* at least 1 */
 	bool spline;
+	double lo, hi;
 } track;
 
 /*
@@ -257,9 +259,16 @@ typedef struct {
 	layer_list layers;
 } character;
 
+/* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area
+ * light (area given), or a spotlight with an area. */
 typedef struct {
 	const char *name; /* may be NULL */
 	track location, color;
+	bool spot;                 /* some key gives point_at */
+	track point_at, radius, falloff, tightness; /* degrees for the angles */
+	bool area;                 /* some key gives area */
+	track area_size;           /* width in .x, height in .y, metres */
+	int samples[2];            /* the panel's lights along width and height */
 } light;
 
 typedef struct {
@@ -286,6 +295,8 @@ typedef struct {
 	long frames;
 	int width, height;
 	vec3 background;
+	int blur_samples;    /* motion blur's samples a frame (SPEC 15); 0: none */
+	double blur_shutter; /* the open shutter, a fraction of a frame */
 	const include_file *includes; /* choreo_shapes.inc first */
 	size_t include_count;
 	camera camera;

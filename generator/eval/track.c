@@ -44,6 +44,17 @@ static vec3 spline_at(const track *t, size_t lo, double s, key_point point,
 	return vec3_add(out, vec3_scale(m1, (s3 - s2) * h));
 }
 
+static double within(double v, double lo, double hi)
+{
+	return v < lo ? lo : v > hi ? hi : v;
+}
+
+/* The curve held inside the field's range. */
+static vec3 held(vec3 v, double lo, double hi)
+{
+	return vec3_make(within(v.x, lo, hi), within(v.y, lo, hi), within(v.z, lo, hi));
+}
+
 vec3 track_points_at(const track *t, double frame, key_point point,
 		     const void *context)
 {
@@ -60,7 +71,7 @@ vec3 track_points_at(const track *t, double frame, key_point point,
 	double u = (frame - keys[lo].frame) / (keys[hi].frame - keys[lo].frame);
 	double s = ease_apply(keys[hi].ease, u);
 	if (t->spline)
-		return spline_at(t, lo, s, point, context);
+		return held(spline_at(t, lo, s, point, context), t->lo, t->hi);
 	return vec3_lerp(point(&keys[lo], context), point(&keys[hi], context), s);
 }
 

@@ -10,7 +10,9 @@
  *         + (-2s^3 + 3s^2) v_{i+1} + (s^3 - s^2) h m_{i+1},
  *
  * the tangent m_i = (v_{i+1} - v_{i-1}) / (f_{i+1} - f_{i-1}), one-sided at
- * the first and last key. Pure, O(log keys).
+ * the first and last key, each component held inside [t->lo, t->hi] (a
+ * curve can swing past its keys: a light's falloff past 90, a colour below
+ * 0). Pure, O(log keys).
  *
  * track_points_at is the same rule over each key's point at the frame being
  * made (SPEC 11: a key may track a character): `point` gives it, for the key

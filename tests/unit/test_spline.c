@@ -40,7 +40,7 @@ static const track_key three_keys[] = {
 	{10, {0, 0}, {10, 20, -10}, NULL},
 	{20, {0, 0}, {0, 0, 0}, NULL},
 };
-static const track three = {three_keys, 3, true};
+static const track three = {three_keys, 3, true, -1e9, 1e9};
 
 /*
  * Frame 5, s = 1/2: h10 = 1/8, h01 = 1/2, h11 = -1/8; v = 1/8 10 1 + 1/2 10
@@ -82,7 +82,7 @@ static void unequal_spacing(void **state)
 		{4, {0, 0}, {8, 0, 0}, NULL},
 		{12, {0, 0}, {0, 0, 0}, NULL},
 	};
-	const track t = {keys, 3, true};
+	const track t = {keys, 3, true, -1e9, 1e9};
 	assert_near(track_at(&t, 8).x, 5, TOL);
 	assert_near(track_at(&t, 2).x, 5, TOL);
 }
@@ -99,7 +99,7 @@ static void ends_tangents(void **state)
 		{0, {0, 0}, {0, 0, 0}, NULL},
 		{10, {0, 0}, {10, 0, 0}, NULL},
 	};
-	const track t = {keys, 2, true};
+	const track t = {keys, 2, true, -1e9, 1e9};
 	for (double f = 0; f <= 10; f += 0.5)
 		assert_near(track_at(&t, f).x, f, TOL);
 }
@@ -118,7 +118,7 @@ static void ease_applies_to_s(void **state)
 		{10, {1, 1}, {10, 0, 0}, NULL},
 		{20, {0, 0}, {0, 0, 0}, NULL},
 	};
-	const track t = {keys, 3, true};
+	const track t = {keys, 3, true, -1e9, 1e9};
 	assert_near(track_at(&t, 2.5).x, 1.76849365234375, TOL);
 	assert_near(track_at(&t, 5).x, 6.25, TOL); /* s(1/2) = 1/2 */
 }
@@ -138,7 +138,7 @@ static void tracked_neighbour(void **state)
 	(void)state;
 	assert_near(track_points_at(&three, 5, moved_point, &three_keys[2]).x,
 		    5.625, TOL);
-	const track straight = {three_keys, 3, false};
+	const track straight = {three_keys, 3, false, -1e9, 1e9};
 	assert_near(track_points_at(&straight, 5, moved_point, &three_keys[2]).x,
 		    5, TOL);
 }
@@ -154,7 +154,7 @@ static void still_segments(void **state)
 		{30, {0, 0}, {140, 0, 0}, NULL},
 		{40, {0, 0}, {140, 0, 0}, NULL},
 	};
-	const track lines = {keys, 5, false}, curve = {keys, 5, true};
+	const track lines = {keys, 5, false, -1e9, 1e9}, curve = {keys, 5, true, -1e9, 1e9};
 	assert_true(track_segment_still(&lines, 0));
 	assert_false(track_segment_still(&lines, 1));
 	assert_true(track_segment_still(&lines, 2));
