@@ -100,6 +100,7 @@ synth b100k 2000 50 2000 20    # 100,000 bones
 synth long 1 60 1100000 100000 b6,b12 # one character, 100,000 entries, 1,100,000 frames, a followed path
 synth mem 2 60 10000 1000      # 10,000 frames of 120 bones (~30 KB a frame)
 "$repo/tests/bench/subactions.sh" "$work/subactions" 100000 || fail "subactions.sh" # an action of 100,000 SubActions a bone
+"$repo/tests/bench/layers.sh" --gen "$work/layers" >/dev/null || fail "layers.sh --gen" # two layers on every character
 floor_yaml=$work/floor/synth.yaml
 # Complexity: inputs at 1x and 10x of each kind (tests/bench/complexity.sh).
 "$repo/tests/bench/complexity.sh" gen "$work/complexity" || fail "complexity.sh gen"
@@ -327,6 +328,16 @@ for round in $(seq 1 "$rounds"); do
 	add seek_action_f1_s "$(div "$s1"e-6 3)"
 	add seek_action_fend_s "$(div "$s2"e-6 3)"
 
+	# 3'' and 9. layers: a frame with two layers on every character vs none
+	# (in one process), and seek with layers (tests/bench/layers.sh).
+	read -r l_plain l_layered l_f1 l_f1m <<<"$("$repo/tests/bench/layers.sh" --once "$choreo" "$work/layers")"
+	add layers_frame "$(div "$l_layered" "$l_plain")"
+	add layers_plain_s "$l_plain"
+	add layers_layered_s "$l_layered"
+	add seek_layers "$(div "$l_f1m" "$l_f1")"
+	add seek_layers_f1_s "$l_f1"
+	add seek_layers_f1m_s "$l_f1m"
+
 	phase seek
 	# 8. import: choreo import of CMU 131_01 against a plain read of its numbers
 	read -r t_import t_read <<<"$("$repo/tests/bench/import.sh" --once "$choreo" "$work/import")"
@@ -479,6 +490,10 @@ row "3 seek (frame 1,000,000 / frame 1)" seek "<=" 1.2 \
 	"$(ms seek_f1m_s) / $(ms seek_f1_s), --stdout, one process each"
 row "3' seek in an action (frame 99,999 / frame 1)" seek_action "<=" 1.2 \
 	"$(ms seek_action_fend_s) / $(ms seek_action_f1_s), one action of 100,000 SubActions a bone"
+row "3'' seek with layers (frame 1,000,000 / frame 1)" seek_layers "<=" 1.2 \
+	"$(ms seek_layers_f1m_s) / $(ms seek_layers_f1_s), the script of 100,000 entries with two layers, one of 100,000 entries"
+row "9 layers, per frame (two on every character / none)" layers_frame "<=" 1.3 \
+	"$(ms layers_layered_s) / $(ms layers_plain_s) of CPU a frame (pose and scene text, one process), 20 characters of 50 bones"
 row "4 scaling (per bone, 100,000 / 1,000)" scaling "<=" 1.3 \
 	"$(median bone_b100k_disk_ns) / $(median bone_b1k_disk_ns) ns a bone; instructions: $ir_b100k / $ir_b1k a bone = $ir_ratio"
 if [ -n "$shm" ]; then
@@ -593,6 +608,13 @@ none pays for another's write-back.
    Row 3' is the same measure in one long action: \`tests/bench/subactions.sh\` (a figure of two
    bones whose action has 100,000 SubActions a bone, each one frame: two rotation triples and a
    translation, or a swivel with an ease pair), its frame 99,999 ÷ its frame 1.
+   Row 3'' is the same as 3 with two layers (\`synth.sh ... b6,b12 2\`): a replace over a chain
+   the path does not follow, its weight keyed over all the frames and its script of 100,000
+   entries, and an add of sway repeated over all the frames.
+9. **layers**: the CPU time of a frame, its pose and its scene text in one process
+   (\`tests/bench/layers.c\`, frames 0-199, so that loading does not count), of \`synth.sh 20 50 2000
+   200 "" 2\` (20 characters of 50 bones, each with the two layers of 3'') ÷ the same without
+   layers, one pass of each a round. \`tests/bench/layers.sh CHOREO\` measures rows 3'' and 9 alone.
 8. **import**: \`choreo import -o DIR --fps 120 choreos/mocap/scaled_131_01.bvh\` (CMU 131_01 in
    metres, 995 frames of 31 joints, into a fresh folder: the class, figure, action and
    choreography written through libyaml's emitter) ÷ a plain read of the same numbers

@@ -1,16 +1,21 @@
 #!/bin/sh
 # Writes a synthetic choreography for benchmarks into DIR:
-#   synth.sh DIR CHARACTERS BONES FRAMES ENTRIES [FOLLOW]
+#   synth.sh DIR CHARACTERS BONES FRAMES ENTRIES [FOLLOW] [LAYERS]
 # CHARACTERS characters of one figure of BONES bones (a tree of chains of 6),
 # each with a script of ENTRIES entries that spans FRAMES frames. With FOLLOW
 # (roles, comma-separated: say b6,b12, the ends of the first two chains) each
 # path follows those contacts from its start instead of keying `at` at the
-# end; the heading is keyed at both ends either way.
+# end; the heading is keyed at both ends either way. With LAYERS = 2 (BONES
+# at least 25) each character also plays two layers (SPEC 12) over chains
+# the path does not follow: a replace over b13's chain with a script of
+# ENTRIES entries like its own and a weight keyed from 0 to 1 over the
+# frames, and an add over b19's chain at weight 0.5, sway repeated in 24
+# frames a play over all the frames.
 set -e
-dir=$1 characters=$2 bones=$3 frames=$4 entries=$5 follow=${6:-}
+dir=$1 characters=$2 bones=$3 frames=$4 entries=$5 follow=${6:-} layers=${7:-0}
 mkdir -p "$dir/library/classes" "$dir/library/figures" "$dir/library/actions"
 awk -v dir="$dir" -v chars="$characters" -v bones="$bones" -v frames="$frames" \
-    -v entries="$entries" -v follow="$follow" '
+    -v entries="$entries" -v follow="$follow" -v layers="$layers" '
 function parent(i) { return i % 6 == 1 || i == 1 ? 0 : i - 1 }
 function indent(n,  s) { s = ""; while (n-- > 0) s = s "  "; return s }
 BEGIN {
@@ -47,5 +52,10 @@ BEGIN {
 		printf "    scripts:\n      synth: [" > ch
 		for (e = 0; e < entries; e++) printf "%s[sway, %d, %d]", e ? ", " : "", per - (e % 3 == 0 && per > 1), (e % 3 == 0 && per > 1) > ch
 		print "]" > ch
+		if (layers == 2) {
+			printf "    layers:\n      - roles: [b13]\n        keys: [{frame: 0, weight: 0}, {frame: %d, weight: 1}]\n        script: [", frames - 1 > ch
+			for (e = 0; e < entries; e++) printf "%s[sway, %d]", e ? ", " : "", per > ch
+			printf "]\n      - {roles: [b19], mode: add, weight: 0.5, script: [{action: sway, frames: 24, repeat: %d}]}\n", int(frames / 24) + 1 > ch
+		}
 	}
 }'
