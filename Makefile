@@ -38,11 +38,11 @@ $(error choreo refuses -ffast-math and its parts: its output must be the same by
 endif
 
 # Every floor below the commands (base/, the model, load/, eval/, emit/,
-# import/, diff/), then main.c and the commands it dispatches to.
+# import/, diff/, check/), then main.c and the commands it dispatches to.
 LIB_SRC := $(wildcard generator/base/*.c) generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c) \
-	$(wildcard generator/diff/*.c)
+	$(wildcard generator/diff/*.c) $(wildcard generator/check/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 # main.c and the subcommands it dispatches to (generator/cmd_*.c)
 MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))
@@ -68,7 +68,14 @@ $(BUILD)/%.o: %.c
 # test_bvh runs `choreo import` itself: the binary beside it.
 $(BUILD)/tests/test_bvh: | $(BUILD)/choreo
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
+# The unit tests link their own arena.c, built with the failing-allocator hook
+# (CHOREO_TEST_HOOKS), ahead of the library: choreo itself has no hook.
+$(BUILD)/tests/unit/%.o: CPPFLAGS += -DCHOREO_TEST_HOOKS
+$(BUILD)/tests/arena_hook.o: generator/base/arena.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -DCHOREO_TEST_HOOKS $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/arena_hook.o $(BUILD)/libchoreo.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
 
 # Installs the packages the build and the tests need, when they are missing.

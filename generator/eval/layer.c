@@ -4,35 +4,6 @@
 
 #include "track.h"
 
-/* A role's motion in one play: mirrored, the partner's reflected; its
- * translation scaled by the play's k. */
-static void play_motion(const play_point *pp, int role, motion *out)
-{
-	if (!pp->action) {
-		motion_rest(out);
-		return;
-	}
-	const action *a = pp->action;
-	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
-		      out);
-	if (pp->mirror)
-		motion_mirror(out);
-	out->ch[CH_TX] *= pp->k;
-	out->ch[CH_TY] *= pp->k;
-	out->ch[CH_TZ] *= pp->k;
-}
-
-void script_point_motion(const script_point *sp, int role, motion *out)
-{
-	play_point now = script_play(sp);
-	play_motion(&now, role, out);
-	if (sp->weight < 1) {
-		motion before;
-		play_motion(&sp->before, role, &before);
-		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
-	}
-}
-
 static bool plays_at(const layer *ly, double frame)
 {
 	double u = frame - ly->start;

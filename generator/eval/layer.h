@@ -46,8 +46,4 @@ void layer_mix_at(const character *ch, size_t i, double frame, motion *mo);
 double layer_follow_from(const character *ch, double frame);
 double layer_follow_end(const character *ch);
 
-/* A role's motion at a script point: its play (mirrored, k times its
- * translation) and, inside a blend, blended from the play before. */
-void script_point_motion(const script_point *sp, int role, motion *out);
-
 #endif

@@ -10,6 +10,7 @@ static const play_options no_options = {false, false, 0, 0, false, 0, 0};
 /* The last entry whose start is at or before `frame`; 0 before the first. */
 static size_t entry_at(const script *s, double frame)
 {
+	assert(s->count > 0 && s->start[0] == 0); /* prefix sums from 0 */
 	size_t n = search_at_or_before(s->start, s->count, sizeof(*s->start), frame);
 	return n ? n - 1 : 0;
 }
@@ -26,6 +27,7 @@ static const play_options *options_of(const script *s, size_t k)
  */
 static play_point entry_play(const script *s, size_t k, double u)
 {
+	assert(k < s->count && s->actions[k] && s->frames[k] >= 0);
 	const action *a = s->actions[k];
 	const play_options *o = options_of(s, k);
 	double length = a->length;
@@ -58,6 +60,7 @@ script_point script_at(const script *s, double frame)
 		return p;
 	size_t k = entry_at(s, frame);
 	assert(k < s->count);
+	assert(s->span[k] >= 1 && s->repeat[k] >= 1);
 	double u = frame - s->start[k];
 	double play = floor(u / s->span[k]);
 	if (play > s->repeat[k] - 1)
@@ -85,4 +88,34 @@ play_point script_play(const script_point *p)
 {
 	play_point now = {p->action, p->time, p->k, p->mirror};
 	return now;
+}
+
+/* A role's motion in one play: mirrored, the partner's reflected; its
+ * translation scaled by the play's k. */
+static void play_motion(const play_point *pp, int role, motion *out)
+{
+	if (!pp->action) {
+		motion_rest(out);
+		return;
+	}
+	const action *a = pp->action;
+	assert(!pp->mirror || a->klass->mirror_of); /* mirrored plays were checked */
+	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
+		      out);
+	if (pp->mirror)
+		motion_mirror(out);
+	out->ch[CH_TX] *= pp->k;
+	out->ch[CH_TY] *= pp->k;
+	out->ch[CH_TZ] *= pp->k;
+}
+
+void script_point_motion(const script_point *sp, int role, motion *out)
+{
+	play_point now = script_play(sp);
+	play_motion(&now, role, out);
+	if (sp->weight < 1) {
+		motion before;
+		play_motion(&sp->before, role, &before);
+		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
+	}
 }

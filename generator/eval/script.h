@@ -1,6 +1,6 @@
 /*
  * script evaluation: a frame to (action, action time), SPEC sections 3 and
- * 8.2 (mirror, phase, reverse, blend).
+ * 8.2 (mirror, phase, reverse, blend, clip), and a role's motion there.
  *
  * Pure and O(log entries): a binary search over the script's prefix sums, so
  * any frame of any script costs the same; the pose a blend starts from is the
@@ -10,6 +10,7 @@
 #define CHOREO_EVAL_SCRIPT_H
 
 #include "../model.h"
+#include "action.h"
 
 /* One play of an action at one moment. */
 typedef struct {
@@ -36,5 +37,12 @@ script_point script_at(const script *s, double frame);
 
 /* The play of script_point p itself, without its blend. */
 play_point script_play(const script_point *p);
+
+/*
+ * A role's motion at a script point: its play (mirrored, the partner's values
+ * reflected; its translation times the play's k) and, inside a blend, blended
+ * from the play before (action.h's motion_blend).
+ */
+void script_point_motion(const script_point *sp, int role, motion *out);
 
 #endif

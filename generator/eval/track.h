@@ -37,4 +37,8 @@ vec3 track_points_at(const track *t, double frame, key_point point,
  */
 bool track_segment_still(const track *t, size_t i);
 
+/* Whether the keys give t's value at `frame` exactly (at a key, before the
+ * first, after the last) and it tracks nothing there; then *out is it. */
+bool track_exact_at(const track *t, double frame, vec3 *out);
+
 #endif

@@ -13,20 +13,21 @@
 #ifndef CHOREO_IMPORT_PLAN_H
 #define CHOREO_IMPORT_PLAN_H
 
+#include <assert.h>
 #include <stdbool.h>
 
 #include "../base/diag.h"
+#include "../base/limits.h"
 #include "../base/xform.h"
 #include "bvh.h"
 
-enum { IMPORT_NAME_MAX = 63 };
 
 /*
  * A name made from `raw` (SPEC 10): each character outside the name rule
  * becomes `_` (a UTF-8 sequence is one character), `_` goes before a leading
  * digit or `-`, and the whole is cut to 63 characters. out holds 64 bytes.
  */
-void import_make_name(const char *raw, char out[IMPORT_NAME_MAX + 1]);
+void import_make_name(const char *raw, char out[MAX_NAME_LENGTH + 1]);
 
 /* One rotation triple of a bone (SPEC 9): per slot roll (y), tilt (x),
  * swivel (z), the row column that drives it, or -1 when it has none. */
@@ -35,7 +36,7 @@ typedef struct {
 } import_triple;
 
 typedef struct {
-	char name[IMPORT_NAME_MAX + 1];
+	char name[MAX_NAME_LENGTH + 1];
 	int parent; /* bone index, -1 for the ROOT */
 	int node;   /* the take's node; -1 for a link bone */
 	int link_to; /* a link bone's child node in the take; -1 for a joint */
@@ -67,6 +68,8 @@ void import_plan_free(import_plan *p);
 /* A converted value of frame f's column c. */
 static inline double import_value(const import_plan *p, long f, int c)
 {
+	assert(f >= 0 && f < p->take->frame_count);
+	assert(c >= 0 && (size_t)c < p->take->column_count);
 	return p->values[(size_t)f * p->take->column_count + (size_t)c];
 }
 

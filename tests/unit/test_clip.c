@@ -20,6 +20,7 @@
 #include "../../generator/eval/action.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/eval/script.h"
+#include "../../generator/eval/skeleton.h"
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
@@ -100,8 +101,11 @@ static const character *named(const char *name)
 
 static double tilt_at(const char *name, double frame)
 {
+	script_point parts[1];
+	skeleton_time t;
+	skeleton_at(&t, named(name), frame, parts, NULL);
 	motion mo;
-	pose_bone_motion(named(name), L_ARM, frame, &mo);
+	skeleton_motion(&t, L_ARM, &mo);
 	return mo.ch[CH_TILT];
 }
 

@@ -22,6 +22,7 @@
 #include "../../generator/base/diag.h"
 #include "../../generator/eval/action.h"
 #include "../../generator/eval/pose.h"
+#include "../../generator/eval/skeleton.h"
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
@@ -64,10 +65,23 @@ static size_t offset_of(const character *c)
 	return offset;
 }
 
+/* Bone `index` of a character at a frame, with the layers' points made once
+ * for the frame (as a frame is posed); the same as each bone evaluating its
+ * layers itself (as the followed path's chain does), bit for bit. */
 static motion motion_of(const char *name, int index, double frame)
 {
-	motion mo;
-	pose_bone_motion(named(name), (size_t)index, frame, &mo);
+	const character *c = named(name);
+	script_point parts[1];
+	layer_point layers[4];
+	assert_true(c->part_count == 1 && c->layers.count <= 4);
+	skeleton_time t;
+	skeleton_at(&t, c, frame, parts, layers);
+	motion mo, alone;
+	skeleton_motion(&t, (size_t)index, &mo);
+	skeleton_at(&t, c, frame, parts, NULL);
+	skeleton_motion(&t, (size_t)index, &alone);
+	assert_memory_equal(mo.ch, alone.ch, sizeof(mo.ch));
+	assert_int_equal(mo.slerped, alone.slerped);
 	return mo;
 }
 
