@@ -26,6 +26,11 @@ pose *pose_new(const model *m)
 		if (m->characters[c].part_count > parts)
 			parts = m->characters[c].part_count;
 	p->points = xmalloc(sizeof(*p->points) * parts);
+	size_t layers = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].layers.count > layers)
+			layers = m->characters[c].layers.count;
+	p->layers = xmalloc(sizeof(*p->layers) * layers);
 	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
@@ -33,7 +38,7 @@ pose *pose_new(const model *m)
 	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
 	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions || !p->props || !p->prop_runs) {
+	    !p->positions || !p->props || !p->prop_runs || !p->layers) {
 		pose_free(p);
 		return NULL;
 	}
@@ -64,6 +69,7 @@ void pose_free(pose *p)
 	free(p->world);
 	free(p->shapes);
 	free(p->points);
+	free(p->layers);
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
@@ -108,13 +114,13 @@ static size_t shape_frames(const character *ch, const affine *world,
 /* Poses one character's position and world frames. */
 static void pose_character(const character *ch, const path_runs *runs,
 			   double frame, affine *world, script_point *points,
-			   vec3 *position)
+			   layer_point *layers, vec3 *position)
 {
 	*position = path_at(ch, runs, frame);
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
 				  affine_translate(*position));
 	skeleton_time t;
-	skeleton_at(&t, ch, frame, points);
+	skeleton_at(&t, ch, frame, points, layers);
 	skeleton_world(&t, root, world);
 }
 
@@ -152,7 +158,7 @@ static void pose_bodies(void *context, double frame)
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
 		pose_character(ch, p->paths[c], frame, p->world + bones, p->points,
-			       &p->positions[c]);
+			       p->layers, &p->positions[c]);
 		bones += ch->bone_count;
 	}
 	tracked_world posed = {m, p->world, p->positions};

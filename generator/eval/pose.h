@@ -20,6 +20,7 @@
 #define CHOREO_EVAL_POSE_H
 
 #include "../model.h"
+#include "layer.h"
 #include "path.h"
 #include "prop.h"
 #include "script.h"
@@ -47,6 +48,7 @@ typedef struct {
 	/* Per character: its path position (the character frame's origin). */
 	vec3 *positions;
 	script_point *points; /* scratch: one per figure part of a character */
+	layer_point *layers;  /* scratch: one per layer of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
 	/* Per prop: shape space to world (SPEC 14), and what its attach
 	 * entries need. */

@@ -5,7 +5,7 @@
 
 #include "search.h"
 
-static const play_options no_options = {false, false, 0, 0};
+static const play_options no_options = {false, false, 0, 0, false, 0, 0};
 
 /* The last entry whose start is at or before `frame`; 0 before the first. */
 static size_t entry_at(const script *s, double frame)
@@ -22,7 +22,8 @@ static const play_options *options_of(const script *s, size_t k)
 
 /*
  * Entry k's play at u frames into one of its plays: a = u L / F while u < F
- * and L after; phase P > 0 makes it (that + P L) mod L, reverse L minus it.
+ * and L after; phase P > 0 makes it (that + P L) mod L, reverse L minus it;
+ * a clip [A, B] takes that over the whole action into A + a (B - A) / L.
  */
 static play_point entry_play(const script *s, size_t k, double u)
 {
@@ -35,6 +36,8 @@ static play_point entry_play(const script *s, size_t k, double u)
 		time = length > 0 ? fmod(time + o->phase * length, length) : 0;
 	if (o->reverse)
 		time = length - time;
+	if (o->clipped)
+		time = o->clip_from + time * (o->clip_to - o->clip_from) / length;
 	play_point p = {a, time, s->k[k], o->mirror};
 	return p;
 }
@@ -85,4 +88,34 @@ play_point script_play(const script_point *p)
 {
 	play_point now = {p->action, p->time, p->k, p->mirror};
 	return now;
+}
+
+/* A role's motion in one play: mirrored, the partner's reflected; its
+ * translation scaled by the play's k. */
+static void play_motion(const play_point *pp, int role, motion *out)
+{
+	if (!pp->action) {
+		motion_rest(out);
+		return;
+	}
+	const action *a = pp->action;
+	assert(!pp->mirror || a->klass->mirror_of); /* mirrored plays were checked */
+	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
+		      out);
+	if (pp->mirror)
+		motion_mirror(out);
+	out->ch[CH_TX] *= pp->k;
+	out->ch[CH_TY] *= pp->k;
+	out->ch[CH_TZ] *= pp->k;
+}
+
+void script_point_motion(const script_point *sp, int role, motion *out)
+{
+	play_point now = script_play(sp);
+	play_motion(&now, role, out);
+	if (sp->weight < 1) {
+		motion before;
+		play_motion(&sp->before, role, &before);
+		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
+	}
 }

@@ -9,9 +9,9 @@
  *
  * Every bone's motion comes through one seam, the motion skeleton_motion()
  * returns (skeleton_world() and skeleton_chain() pose with the same): the
- * script point of the bone's figure part, played and blended. A per-bone mix that
- * comes after the script (a layer) belongs there, so that the bones posed for
- * a frame and the chain a followed path measures (skeleton_chain) agree.
+ * script point of the bone's figure part, played and blended, then the
+ * character's layers mixed in (layer.h), so that the bones posed for a frame
+ * and the chain a followed path measures (skeleton_chain) agree.
  * skeleton_world() poses the bones only; what reads or corrects a
  * character's world frames after posing runs over its output.
  */
@@ -20,26 +20,31 @@
 
 #include "../model.h"
 #include "action.h"
+#include "layer.h"
 #include "script.h"
 
 /*
- * A character at one frame: the frame, and per figure part its script's
- * point there (parts[i] for ch->parts[i], filled by skeleton_at()).
+ * A character at one frame: the frame, per figure part its script's point
+ * there (parts[i] for ch->parts[i], filled by skeleton_at()), and per layer
+ * its point (layers[i] for ch->layers.items[i]; NULL: each bone evaluates the
+ * layers that drive it).
  */
 typedef struct {
 	const character *ch;
 	double frame;
 	script_point *parts; /* borrowed: ch->part_count of them */
+	const layer_point *layers;
 } skeleton_time;
 
-/* Fills t for ch at `frame`, with `parts` (ch->part_count, the caller's). */
+/* Fills t for ch at `frame`, with `parts` (ch->part_count, the caller's) and
+ * `layers` (ch->layers.count, the caller's; may be NULL). */
 void skeleton_at(skeleton_time *t, const character *ch, double frame,
-		 script_point *parts);
+		 script_point *parts, layer_point *layers);
 
 /*
  * The motion that poses bone i at t: its part's script played (mirrored,
  * phased, reversed as the entry says) and blended, the translation already
- * times k.
+ * times k, with the layers that drive it mixed in.
  */
 void skeleton_motion(const skeleton_time *t, size_t i, motion *out);
 
