@@ -113,15 +113,15 @@ object { Limb matrix <-0.005, 0, 0, 0, -0.078792, 0.017799, 0, 0.001102, 0.00487
 // bone righty/bobby/l_toe
 object { Limb matrix <-0.005, 0, 0, 0, -0.053564, -0.140199, 0, -0.004671, 0.001784, 0.085, 0.066319, -0.191033> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone righty/bobby/r_thigh
-object { Limb matrix <0.075, 0, 0, 0, -0.439963, -0.005689, 0, 0.00097, -0.074994, -0.085, 0.903896, 0> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.075, 0, 0, 0, -0.439961, -0.005822, 0, 0.000992, -0.074993, -0.085, 0.903896, 0> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone righty/bobby/r_calf
-object { Limb matrix <0.058, 0, 0, 0, -0.377532, 0.184037, 0, -0.025415, -0.052135, -0.085, 0.463933, -0.005689> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.058, 0, 0, 0, -0.3775, 0.184103, 0, -0.025424, -0.052131, -0.085, 0.463935, -0.005822> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone righty/bobby/r_foot
-object { Foot matrix <-0.075, 0, 0, 0, -0.054115, -0.171673, 0, -0.07153, 0.022548, -0.085, 0.086401, 0.178348> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <-0.075, 0, 0, 0, -0.05422, -0.17164, 0, -0.071517, 0.022592, -0.085, 0.086435, 0.178281> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
 // bone righty/bobby/r_heel
-object { Limb matrix <-0.005, 0, 0, 0, -0.062511, 0.05116, 0, 0.003167, 0.003869, -0.085, 0.086401, 0.178348> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.005, 0, 0, 0, -0.06248, 0.051198, 0, 0.003169, 0.003867, -0.085, 0.086435, 0.178281> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone righty/bobby/r_toe
-object { Limb matrix <-0.005, 0, 0, 0, -0.110613, -0.101438, 0, -0.003379, 0.003685, -0.085, 0.086401, 0.178348> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <-0.005, 0, 0, 0, -0.110676, -0.10137, 0, -0.003377, 0.003687, -0.085, 0.086435, 0.178281> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/pelvis
 object { Pelvis matrix <-0.112583, 0, -0.065, 0, 0.17, 0, 0.065, 0, -0.112583, -1.5, 1.0413, 0.6> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/spine

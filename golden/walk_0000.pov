@@ -46,15 +46,15 @@ object { Limb matrix <0, 0, -0.005, -0.034, -0.085, 0, -0.004642, 0.001857, 0, -
 // bone tall/tall_man/l_toe
 object { Limb matrix <0, 0, -0.005, 0.147, -0.085, 0, -0.002503, -0.004328, 0, -2.35, 0.085, 1.295> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_thigh
-object { Limb matrix <0, 0, 0.07, 0, -0.5, 0, 0.07, 0, 0, -2.35, 1.06, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.07, 0.001652, -0.499997, 0, 0.07, 0.000231, 0, -2.35, 1.06, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_calf
-object { Limb matrix <0, 0, 0.052, 0, -0.475, 0, 0.052, 0, 0, -2.35, 0.56, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.052, -0.001641, -0.474997, 0, 0.052, -0.00018, 0, -2.348348, 0.560003, 1.105> texture { pigment { color rgb <0.33, 0.34, 0.38> } finish { diffuse 0.6 specular 0.1 } } }
 // bone tall/tall_man/r_foot
-object { Foot matrix <0, 0, -0.085, 0.204, 0, 0, 0, -0.085, 0, -2.35, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.085, 0.204, -0.000008, 0, -0.000003, -0.085, 0, -2.349989, 0.085006, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0.5 } } }
 // bone tall/tall_man/r_heel
-object { Limb matrix <0, 0, -0.005, -0.034, -0.085, 0, -0.004642, 0.001857, 0, -2.35, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.034003, -0.084999, 0, -0.004642, 0.001857, 0, -2.349989, 0.085006, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone tall/tall_man/r_toe
-object { Limb matrix <0, 0, -0.005, 0.147, -0.085, 0, -0.002503, -0.004328, 0, -2.35, 0.085, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.146997, -0.085006, 0, -0.002503, -0.004328, 0, -2.349989, 0.085006, 1.105> texture { pigment { color rgb <0.1, 0.1, 0.12> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/pelvis
 object { Pelvis matrix <0, 0, -0.14, 0, 0.15, 0, 0.14, 0, 0, -2.48, 0.935, -0.8> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/spine
@@ -104,15 +104,15 @@ object { Limb matrix <0, -0.003486, 0.039848, 0.045149, -0.255076, -0.022316, 0.
 // bone bobby/bobby/r_hand
 object { Hand matrix <0, -0.003922, 0.044829, 0.017365, -0.098106, -0.008583, 0.044316, 0.007784, 0.000681, -2.434851, 0.861028, -1.032591> texture { pigment { color rgb <0.93, 0.72, 0.58> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_thigh
-object { Limb matrix <0, 0, 0.075, 0, -0.44, 0, 0.075, 0, 0, -2.48, 0.935, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.075, 0.001454, -0.439998, 0, 0.075, 0.000248, 0, -2.48, 0.935, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_calf
-object { Limb matrix <0, 0, 0.058, 0, -0.42, 0, 0.058, 0, 0, -2.48, 0.495, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0, 0, 0.058, -0.001451, -0.419997, 0, 0.058, -0.0002, 0, -2.478546, 0.495002, -0.715> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/l_foot
-object { Foot matrix <0, 0, -0.075, 0.18, 0, 0, 0, -0.075, 0, -2.48, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
+object { Foot matrix <0, 0, -0.075, 0.18, -0.000007, 0, -0.000003, -0.075, 0, -2.479997, 0.075005, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0.3 } } }
 // bone bobby/bobby/l_heel
-object { Limb matrix <0, 0, -0.005, -0.03, -0.075, 0, -0.004642, 0.001857, 0, -2.48, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.030003, -0.074999, 0, -0.004642, 0.001857, 0, -2.479997, 0.075005, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/l_toe
-object { Limb matrix <0, 0, -0.005, 0.13, -0.075, 0, -0.002499, -0.004331, 0, -2.48, 0.075, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.129997, -0.075005, 0, -0.002499, -0.004331, 0, -2.479997, 0.075005, -0.715> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone bobby/bobby/r_thigh
 object { Limb matrix <0, 0, 0.075, 0, -0.44, 0, 0.075, 0, 0, -2.48, 0.935, -0.885> texture { pigment { color rgb <0.16, 0.24, 0.5> } finish { diffuse 0.6 specular 0.1 } } }
 // bone bobby/bobby/r_calf
@@ -148,15 +148,15 @@ object { Limb matrix <0.000068, -0.005226, 0.049726, 0.042884, -0.224723, -0.023
 // bone short/short_man/r_hand
 object { Hand matrix <0.000068, -0.005226, 0.049726, 0.016781, -0.087935, -0.009265, 0.049123, 0.009279, 0.000908, -0.377462, 0.741699, -0.265854> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.42, 0.81, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.09, 0.001272, -0.384998, 0, 0.09, 0.000297, 0, -0.42, 0.81, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <0, 0, 0.068, 0, -0.36, 0, 0.068, 0, 0, -0.42, 0.425, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.068, -0.001244, -0.359998, 0, 0.068, -0.000235, 0, -0.418728, 0.425002, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <0, 0, -0.065, 0.156, 0, 0, 0, -0.065, 0, -0.42, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.065, 0.156, -0.000006, 0, -0.000002, -0.065, 0, -0.419972, 0.065004, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_heel
-object { Limb matrix <0, 0, -0.005, -0.026, -0.065, 0, -0.004642, 0.001857, 0, -0.42, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.026002, -0.064999, 0, -0.004642, 0.001857, 0, -0.419972, 0.065004, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/l_toe
-object { Limb matrix <0, 0, -0.005, 0.113, -0.065, 0, -0.002493, -0.004334, 0, -0.42, 0.065, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.112998, -0.065004, 0, -0.002493, -0.004334, 0, -0.419972, 0.065004, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
 object { Limb matrix <0, 0, 0.09, 0, -0.385, 0, 0.09, 0, 0, -0.42, 0.81, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf

@@ -56,12 +56,12 @@ bones:
     - {tilt: -10.744808, frames: 1}
     - {tilt: -6.615570, frames: 1}
     - {tilt: -3.797672, frames: 1}
-    - {tilt: -1.641764, frames: 1}
-    - {tilt: -1.273460, frames: 1}
-    - {tilt: -2.240081, frames: 1}
-    - {tilt: -2.540613, frames: 1}
-    - {tilt: -1.143187, frames: 1}
-    - {tilt: 2.521675, frames: 1}
+    - {tilt: -1.642833, frames: 1}
+    - {tilt: -1.338765, frames: 1}
+    - {tilt: -2.308457, frames: 1}
+    - {tilt: -2.590645, frames: 1}
+    - {tilt: -1.169995, frames: 1}
+    - {tilt: 2.513837, frames: 1}
     - {tilt: 9.944965, frames: 1}
     - {tilt: 5.796279, frames: 1}
     - {tilt: -1.036675, frames: 1}
@@ -82,12 +82,12 @@ bones:
     - {tilt: 14.890737, frames: 1}
     - {tilt: 13.547678, frames: 1}
     - {tilt: 14.890737, frames: 1}
-    - {tilt: 17.666141, frames: 1}
-    - {tilt: 23.888789, frames: 1}
-    - {tilt: 32.323882, frames: 1}
-    - {tilt: 38.781895, frames: 1}
-    - {tilt: 41.248199, frames: 1}
-    - {tilt: 39.126013, frames: 1}
+    - {tilt: 17.668193, frames: 1}
+    - {tilt: 24.011826, frames: 1}
+    - {tilt: 32.446723, frames: 1}
+    - {tilt: 38.865917, frames: 1}
+    - {tilt: 41.290489, frames: 1}
+    - {tilt: 39.138134, frames: 1}
     - {tilt: 29.781674, frames: 1}
     - {tilt: 36.831227, frames: 1}
     - {tilt: 45.027533, frames: 1}
@@ -108,12 +108,12 @@ bones:
     - {tilt: -4.145929, frames: 1}
     - {tilt: -6.932108, frames: 1}
     - {tilt: -11.093065, frames: 1}
-    - {tilt: -16.024377, frames: 1}
-    - {tilt: -20.203786, frames: 1}
-    - {tilt: -21.083801, frames: 1}
-    - {tilt: -18.241283, frames: 1}
-    - {tilt: -13.105012, frames: 1}
-    - {tilt: -8.059230, frames: 1}
+    - {tilt: -16.024380, frames: 1}
+    - {tilt: -20.182651, frames: 1}
+    - {tilt: -21.029583, frames: 1}
+    - {tilt: -18.181337, frames: 1}
+    - {tilt: -13.066315, frames: 1}
+    - {tilt: -8.047881, frames: 1}
     - {tilt: -3.726639, frames: 1}
     - {tilt: -7.851093, frames: 1}
     - {tilt: -12.765433, frames: 1}
@@ -126,8 +126,8 @@ bones:
     - {tilt: -8.090157, frames: 1}
     - {tilt: 1.654306, frames: 1}
   r_thigh:
-    - {tilt: -1.143187}
-    - {tilt: 2.521675, frames: 1}
+    - {tilt: -1.169995}
+    - {tilt: 2.513837, frames: 1}
     - {tilt: 9.944965, frames: 1}
     - {tilt: 5.796279, frames: 1}
     - {tilt: -1.036675, frames: 1}
@@ -146,14 +146,14 @@ bones:
     - {tilt: -10.744808, frames: 1}
     - {tilt: -6.615570, frames: 1}
     - {tilt: -3.797672, frames: 1}
-    - {tilt: -1.641764, frames: 1}
-    - {tilt: -1.273460, frames: 1}
-    - {tilt: -2.240081, frames: 1}
-    - {tilt: -2.540613, frames: 1}
-    - {tilt: -1.143187, frames: 1}
+    - {tilt: -1.642833, frames: 1}
+    - {tilt: -1.338765, frames: 1}
+    - {tilt: -2.308457, frames: 1}
+    - {tilt: -2.590645, frames: 1}
+    - {tilt: -1.169995, frames: 1}
   r_calf:
-    - {tilt: 41.248199}
-    - {tilt: 39.126013, frames: 1}
+    - {tilt: 41.290489}
+    - {tilt: 39.138134, frames: 1}
     - {tilt: 29.781674, frames: 1}
     - {tilt: 36.831227, frames: 1}
     - {tilt: 45.027533, frames: 1}
@@ -172,14 +172,14 @@ bones:
     - {tilt: 14.890737, frames: 1}
     - {tilt: 13.547678, frames: 1}
     - {tilt: 14.890737, frames: 1}
-    - {tilt: 17.666141, frames: 1}
-    - {tilt: 23.888789, frames: 1}
-    - {tilt: 32.323882, frames: 1}
-    - {tilt: 38.781895, frames: 1}
-    - {tilt: 41.248199, frames: 1}
+    - {tilt: 17.668193, frames: 1}
+    - {tilt: 24.011826, frames: 1}
+    - {tilt: 32.446723, frames: 1}
+    - {tilt: 38.865917, frames: 1}
+    - {tilt: 41.290489, frames: 1}
   r_foot:
-    - {tilt: -13.105012}
-    - {tilt: -8.059230, frames: 1}
+    - {tilt: -13.066315}
+    - {tilt: -8.047881, frames: 1}
     - {tilt: -3.726639, frames: 1}
     - {tilt: -7.851093, frames: 1}
     - {tilt: -12.765433, frames: 1}
@@ -198,11 +198,11 @@ bones:
     - {tilt: -4.145929, frames: 1}
     - {tilt: -6.932108, frames: 1}
     - {tilt: -11.093065, frames: 1}
-    - {tilt: -16.024377, frames: 1}
-    - {tilt: -20.203786, frames: 1}
-    - {tilt: -21.083801, frames: 1}
-    - {tilt: -18.241283, frames: 1}
-    - {tilt: -13.105012, frames: 1}
+    - {tilt: -16.024380, frames: 1}
+    - {tilt: -20.182651, frames: 1}
+    - {tilt: -21.029583, frames: 1}
+    - {tilt: -18.181337, frames: 1}
+    - {tilt: -13.066315, frames: 1}
   spine:   # leans forward, shoulders counter-roll
     - {roll: -4, tilt: 4}
     - {roll: 4, frames: 12, ease: 1}

@@ -25,9 +25,9 @@ bones:
     - {translate: [0, -0.04718, 0], frames: 1}
     - {translate: [0, -0.04800, 0], frames: 1}
   l_thigh:
-    - {tilt: 0}
-    - {tilt: -9.630467, frames: 1}
-    - {tilt: -17.339816, frames: 1}
+    - {tilt: -0.189355}
+    - {tilt: -9.743563, frames: 1}
+    - {tilt: -17.372318, frames: 1}
     - {tilt: -20.325996, frames: 1}
     - {tilt: -25.151059, frames: 1}
     - {tilt: -29.895447, frames: 1}
@@ -37,11 +37,11 @@ bones:
     - {tilt: -40.049040, frames: 1}
     - {tilt: -37.893269, frames: 1}
     - {tilt: -33.202443, frames: 1}
-    - {tilt: -23.810689, frames: 1}
+    - {tilt: -23.819518, frames: 1}
   l_calf:
-    - {tilt: 0.000000}
-    - {tilt: 19.048919, frames: 1}
-    - {tilt: 33.359571, frames: 1}
+    - {tilt: 0.387341}
+    - {tilt: 19.255334, frames: 1}
+    - {tilt: 33.410126, frames: 1}
     - {tilt: 39.612466, frames: 1}
     - {tilt: 48.214980, frames: 1}
     - {tilt: 54.190462, frames: 1}
@@ -51,11 +51,11 @@ bones:
     - {tilt: 48.450061, frames: 1}
     - {tilt: 39.484804, frames: 1}
     - {tilt: 27.508074, frames: 1}
-    - {tilt: 8.156383, frames: 1}
+    - {tilt: 8.173999, frames: 1}
   l_foot:
-    - {tilt: 0.000000}
-    - {tilt: -4.418452, frames: 1}
-    - {tilt: -1.019755, frames: 1}
+    - {tilt: -0.195822}
+    - {tilt: -4.391174, frames: 1}
+    - {tilt: -0.977869, frames: 1}
     - {tilt: 0.713530, frames: 1}
     - {tilt: -4.089146, frames: 1}
     - {tilt: -8.272260, frames: 1}
@@ -65,7 +65,7 @@ bones:
     - {tilt: -13.901021, frames: 1}
     - {tilt: -11.614291, frames: 1}
     - {tilt: -7.280406, frames: 1}
-    - {tilt: 1.654306, frames: 1}
+    - {tilt: 1.645519, frames: 1}
   r_thigh:
     - {tilt: 0}
     - {tilt: -2.293776, frames: 1}
@@ -75,11 +75,11 @@ bones:
     - {tilt: -7.179159, frames: 1}
     - {tilt: -6.920590, frames: 1}
     - {tilt: -5.875213, frames: 1}
-    - {tilt: -3.911984, frames: 1}
-    - {tilt: -2.587359, frames: 1}
-    - {tilt: -2.665754, frames: 1}
-    - {tilt: -2.607877, frames: 1}
-    - {tilt: -1.143187, frames: 1}
+    - {tilt: -3.912705, frames: 1}
+    - {tilt: -2.641447, frames: 1}
+    - {tilt: -2.730387, frames: 1}
+    - {tilt: -2.657435, frames: 1}
+    - {tilt: -1.169995, frames: 1}
   r_calf:
     - {tilt: 0.000000}
     - {tilt: 4.990812, frames: 1}
@@ -89,11 +89,11 @@ bones:
     - {tilt: 22.193747, frames: 1}
     - {tilt: 25.025338, frames: 1}
     - {tilt: 26.876812, frames: 1}
-    - {tilt: 27.459850, frames: 1}
-    - {tilt: 29.631895, frames: 1}
-    - {tilt: 34.640458, frames: 1}
-    - {tilt: 39.301883, frames: 1}
-    - {tilt: 41.248199, frames: 1}
+    - {tilt: 27.461201, frames: 1}
+    - {tilt: 29.732577, frames: 1}
+    - {tilt: 34.756003, frames: 1}
+    - {tilt: 39.385003, frames: 1}
+    - {tilt: 41.290489, frames: 1}
   r_foot:
     - {tilt: 0.000000}
     - {tilt: -2.697036, frames: 1}
@@ -103,11 +103,11 @@ bones:
     - {tilt: -15.014587, frames: 1}
     - {tilt: -18.104748, frames: 1}
     - {tilt: -21.001599, frames: 1}
-    - {tilt: -23.547866, frames: 1}
-    - {tilt: -24.632993, frames: 1}
-    - {tilt: -22.974704, frames: 1}
-    - {tilt: -18.694005, frames: 1}
-    - {tilt: -13.105012, frames: 1}
+    - {tilt: -23.547516, frames: 1}
+    - {tilt: -24.600719, frames: 1}
+    - {tilt: -22.916932, frames: 1}
+    - {tilt: -18.633634, frames: 1}
+    - {tilt: -13.066315, frames: 1}
   spine:   # to the walk's lean and counter-roll
     - {roll: -4, tilt: 4, frames: 12, ease: 1}
   neck:
