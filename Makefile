@@ -2,7 +2,7 @@
 #
 #   make            build build/choreo
 #   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
-#   make demo       the demo vignette choreos/walk.yaml, rendered
+#   make demo       the demo vignettes choreos/walk.yaml and bench.yaml, rendered
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
 #   make bench      the performance ratios, written to BENCH.md
@@ -97,6 +97,7 @@ test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/slide.sh $(BUILD)/choreo
+	@tests/walk_legs.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/import.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
@@ -118,6 +119,7 @@ golden: all
 
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
+	@tests/demo.sh $(BUILD)/choreo choreos/bench.yaml
 
 mocap: deps all
 	@tests/mocap.sh $(BUILD)/choreo

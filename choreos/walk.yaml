@@ -11,8 +11,11 @@
 # 8.1), so whatever foot is on the floor stays put and the body goes as far
 # as his own legs carry it, at any size and timing. Only the start is given.
 # The short man walks a curve (his heading turns while he walks); all three
-# turn to the camera as they stop, pivoting on the foot that stands while
-# the other swings. The tall man leads with his right foot: walkstart and
+# turn to the camera as they stop. Each turns on the ball of his foot as it
+# pushes off (or on a heel as it strikes): his heading is keyed to change
+# only over frames where one toe or one heel alone touches the floor, so a
+# flat foot never turns on the floor (tests/slide.sh: no contact on the
+# floor moves along it by more than 1e-5 a frame). The tall man leads with his right foot: walkstart and
 # walkend mirrored (the biped's mirror pairs), the walk a half cycle on
 # (phase 0.5, the same cycle started at the right heel); he waves with his
 # left hand, the wave mirrored. Bobby stands a moment (stand, started a
@@ -67,8 +70,10 @@ characters:
       follow: [l_heel, l_toe, r_heel, r_toe]
       keys:
         - {frame: 0, at: [-2.35, 0, 1.2], heading: 90}
-        - {frame: 68, heading: 90}
-        - {frame: 76, heading: 135, ease: 1}
+        - {frame: 48, heading: 90}     # turns only while one toe or heel touches:
+        - {frame: 55, heading: 114}    # at two push-offs of his last walk
+        - {frame: 62, heading: 114}
+        - {frame: 68, heading: 135}
     scripts:
       tall_man:                  # leads with his right foot, waves with his left hand
         - {action: walkstart, mirror: true}
@@ -93,8 +98,14 @@ characters:
       follow: [l_heel, l_toe, r_heel, r_toe]
       keys:
         - {frame: 0, at: [-2.48, 0, -0.8], heading: 90}
-        - {frame: 62, heading: 90}
-        - {frame: 70, heading: 140, ease: 1}
+        - {frame: 44, heading: 90}     # turns at his last two push-offs and heel strikes
+        - {frame: 48, heading: 110}
+        - {frame: 49, heading: 110}
+        - {frame: 50, heading: 115}
+        - {frame: 56, heading: 115}
+        - {frame: 60, heading: 135}
+        - {frame: 61, heading: 135}
+        - {frame: 62, heading: 140}
     scripts:
       bobby:                     # stops, looks about, waves
         - walkstart
@@ -111,10 +122,14 @@ characters:
       follow: [l_heel, l_toe, r_heel, r_toe]
       keys:
         - {frame: 0, at: [-0.42, 0, 0], heading: 90}
-        - {frame: 16, heading: 90}
-        - {frame: 50, heading: 70, ease: 1}
-        - {frame: 56, heading: 70}
-        - {frame: 70, heading: 150, ease: 1}
+        - {frame: 19, heading: 90}     # a curve, turned at two push-offs
+        - {frame: 25, heading: 80}
+        - {frame: 29, heading: 80}
+        - {frame: 35, heading: 70}
+        - {frame: 40, heading: 70}     # to the camera, at the next two
+        - {frame: 46, heading: 107}
+        - {frame: 50, heading: 107}
+        - {frame: 57, heading: 150}
     scripts:
       short_man: [walkstart, {action: walk, frames: 21, repeat: 2}, [walkend, 18], stand]
     layers:

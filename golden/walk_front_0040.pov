@@ -6,8 +6,8 @@
 global_settings { assumed_gamma 1.0 }
 #include "choreo_shapes.inc"
 background { color rgb <0.62, 0.75, 0.9> }
-camera { orthographic location <-0.075182, 1.057686, -13.691118> sky <0, 1, 0> right x*max(5.6316, 2.427282*image_width/image_height) up y*max(2.427282, 5.6316*image_height/image_width) look_at <-0.075182, 1.057686, 0.060194> }
-light_source { <-0.075182, 1.057686, -13.691118> color rgb <0.6, 0.6, 0.6> }
+camera { orthographic location <-0.108719, 1.057686, -14.419416> sky <0, 1, 0> right x*max(5.557819, 2.427282*image_width/image_height) up y*max(2.427282, 5.557819*image_height/image_width) look_at <-0.108719, 1.057686, -0.298465> }
+light_source { <-0.108719, 1.057686, -14.419416> color rgb <0.6, 0.6, 0.6> }
 light_source { <-6, 10, -8> color rgb <1, 0.96, 0.88> }
 light_source { <7, 4, -6> color rgb <0.32, 0.36, 0.44> }
 light_source { <0, 14, 12> color rgb <0.22, 0.24, 0.28> }
@@ -124,46 +124,46 @@ object { Limb matrix <0, 0, -0.005, -0.064535, -0.048583, 0, -0.003007, 0.003995
 // bone bobby/bobby/r_toe
 object { Limb matrix <0, 0, -0.005, 0.072287, -0.131528, 0, -0.004382, -0.002408, 0, -1.007081, 0.176403, -0.885> texture { pigment { color rgb <0.25, 0.15, 0.08> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/pelvis
-object { Pelvis matrix <0.040911, 0, -0.144313, 0, 0.13, 0, 0.144313, 0, 0.040911, 1.25984, 0.7957, 0.138502> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Pelvis matrix <0.051303, 0, -0.140954, 0, 0.13, 0, 0.140954, 0, 0.051303, 1.238535, 0.7957, 0.231995> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/spine
-object { Torso matrix <0.044455, 0.000319, -0.179579, 0.015776, 0.31958, 0.004472, 0.179348, -0.009475, 0.044381, 1.25984, 0.9257, 0.138502> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Torso matrix <0.057403, 0.000319, -0.175869, 0.015409, 0.31958, 0.005608, 0.175643, -0.009475, 0.057312, 1.238535, 0.9257, 0.231995> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/neck
-object { Limb matrix <0.015003, 0.000112, -0.052914, -0.000567, 0.059997, -0.000034, 0.052912, 0.000508, 0.015003, 1.275616, 1.24528, 0.142974> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <0.018813, 0.000112, -0.051682, -0.000563, 0.059997, -0.000075, 0.05168, 0.000508, 0.018813, 1.253944, 1.24528, 0.237604> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/head
-object { Head matrix <0.025914, 0.000193, -0.091397, -0.002219, 0.234989, -0.000132, 0.091393, 0.000878, 0.025915, 1.27505, 1.305277, 0.142941> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Head matrix <0.032496, 0.000193, -0.089269, -0.002204, 0.234989, -0.000294, 0.089265, 0.000878, 0.032496, 1.253382, 1.305277, 0.237529> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_eye
-object { Eye matrix <0.003819, 0.000028, -0.013469, 0.013468, 0.000129, 0.003819, 0.000132, -0.013999, 0.000008, 1.343519, 1.42696, 0.197951> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.004789, 0.000028, -0.013155, 0.013155, 0.000129, 0.004789, 0.000131, -0.013999, 0.000017, 1.317667, 1.42696, 0.297376> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_eye
-object { Eye matrix <0.003819, 0.000028, -0.013469, 0.013468, 0.000129, 0.003819, 0.000132, -0.013999, 0.000008, 1.362068, 1.427098, 0.13253> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
+object { Eye matrix <0.004789, 0.000028, -0.013155, 0.013155, 0.000129, 0.004789, 0.000131, -0.013999, 0.000017, 1.340927, 1.427098, 0.233478> texture { pigment { color rgb <0.06, 0.05, 0.04> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_upperarm
-object { Limb matrix <-0.01403, 0.006161, 0.05801, 0.011746, -0.257969, 0.030237, 0.058274, 0.004252, 0.013642, 1.222227, 1.209955, 0.351185> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.018213, 0.006161, 0.056836, 0.009515, -0.257969, 0.031012, 0.057127, 0.004252, 0.017846, 1.185547, 1.209955, 0.441378> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_forearm
-object { Limb matrix <-0.011691, 0.005134, 0.048342, 0.092131, -0.206061, 0.044165, 0.044296, 0.021609, 0.008418, 1.233973, 0.951987, 0.381422> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.015178, 0.005134, 0.047363, 0.088673, -0.206061, 0.050752, 0.043567, 0.021609, 0.011619, 1.195062, 0.951987, 0.47239> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_hand
-object { Hand matrix <-0.011691, 0.005134, 0.048342, 0.036051, -0.080633, 0.017282, 0.044296, 0.021609, 0.008418, 1.326104, 0.745925, 0.425587> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.015178, 0.005134, 0.047363, 0.034698, -0.080633, 0.019859, 0.043567, 0.021609, 0.011619, 1.283735, 0.745925, 0.523141> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_upperarm
-object { Limb matrix <-0.014648, -0.006366, 0.057835, -0.079794, -0.242957, -0.046953, 0.055194, -0.020395, 0.011734, 1.325554, 1.210696, -0.066215> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.018817, -0.006366, 0.056616, -0.076167, -0.242957, -0.052635, 0.054194, -0.020395, 0.015719, 1.318971, 1.210696, 0.032602> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_forearm
-object { Limb matrix <-0.012207, -0.005305, 0.048196, -0.032775, -0.225235, -0.033094, 0.047961, -0.008624, 0.011198, 1.24576, 0.967739, -0.113168> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
+object { Limb matrix <-0.015681, -0.005305, 0.04718, -0.03028, -0.225235, -0.035391, 0.047019, -0.008624, 0.014658, 1.242804, 0.967739, -0.020032> texture { pigment { color rgb <0.92, 0.56, 0.12> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/r_hand
-object { Hand matrix <-0.012207, -0.005305, 0.048196, -0.012825, -0.088135, -0.01295, 0.047961, -0.008624, 0.011198, 1.212985, 0.742504, -0.146262> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
+object { Hand matrix <-0.015681, -0.005305, 0.04718, -0.011849, -0.088135, -0.013849, 0.047019, -0.008624, 0.014658, 1.212524, 0.742504, -0.055423> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <-0.024547, 0, 0.086588, 0.010619, -0.384842, 0.00301, 0.086552, 0.00258, 0.024537, 1.238021, 0.7957, 0.215469> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.030782, 0, 0.084572, 0.010372, -0.384842, 0.003775, 0.084538, 0.00258, 0.030769, 1.211174, 0.7957, 0.307171> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <-0.018546, 0, 0.065422, -0.095615, -0.34601, -0.027106, 0.06288, -0.018772, 0.017826, 1.24864, 0.410858, 0.218479> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.023257, 0, 0.063899, -0.093389, -0.34601, -0.033991, 0.061416, -0.018772, 0.022354, 1.221546, 0.410858, 0.310946> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <0.017728, 0, -0.062536, 0.150086, -0.000003, 0.042547, -0.000001, -0.065, 0, 1.153025, 0.064848, 0.191374> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0.022231, 0, -0.06108, 0.146592, -0.000003, 0.053355, -0.000001, -0.065, 0, 1.128156, 0.064848, 0.276955> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_heel
-object { Limb matrix <0.001364, 0, -0.00481, -0.025015, -0.065, -0.007092, -0.004466, 0.001857, -0.001266, 1.153025, 0.064848, 0.191374> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.00171, 0, -0.004698, -0.024433, -0.065, -0.008893, -0.004362, 0.001857, -0.001588, 1.128156, 0.064848, 0.276955> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/l_toe
-object { Limb matrix <0.001364, 0, -0.00481, 0.108715, -0.065002, 0.030819, -0.002399, -0.004334, -0.00068, 1.153025, 0.064848, 0.191374> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.00171, 0, -0.004698, 0.106184, -0.065002, 0.038648, -0.002343, -0.004334, -0.000853, 1.128156, 0.064848, 0.276955> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
-object { Limb matrix <-0.024547, 0, 0.086588, 0.20409, -0.321286, 0.057857, 0.072258, 0.049589, 0.020484, 1.281659, 0.7957, 0.061535> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.030782, 0, 0.084572, 0.199339, -0.321286, 0.072553, 0.070576, 0.049589, 0.025688, 1.265897, 0.7957, 0.15682> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf
-object { Limb matrix <-0.018546, 0, 0.065422, -0.141008, -0.328814, -0.039974, 0.059755, -0.027684, 0.01694, 1.485749, 0.474414, 0.119392> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <-0.023257, 0, 0.063899, -0.137726, -0.328814, -0.050128, 0.058364, -0.027684, 0.021243, 1.465236, 0.474414, 0.229373> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_foot
-object { Foot matrix <0.017728, 0, -0.062536, 0.149841, -0.008911, 0.042478, -0.003572, -0.064894, -0.001013, 1.34474, 0.145599, 0.079418> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0.022231, 0, -0.06108, 0.146353, -0.008911, 0.053268, -0.003489, -0.064894, -0.00127, 1.32751, 0.145599, 0.179245> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_heel
-object { Limb matrix <0.001364, 0, -0.00481, -0.028546, -0.063409, -0.008092, -0.004357, 0.002119, -0.001235, 1.34474, 0.145599, 0.079418> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.00171, 0, -0.004698, -0.027881, -0.063409, -0.010148, -0.004256, 0.002119, -0.001549, 1.32751, 0.145599, 0.179245> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_toe
-object { Limb matrix <0.001364, 0, -0.00481, 0.104966, -0.071349, 0.029757, -0.002633, -0.004185, -0.000746, 1.34474, 0.145599, 0.079418> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0.00171, 0, -0.004698, 0.102523, -0.071349, 0.037315, -0.002572, -0.004185, -0.000936, 1.32751, 0.145599, 0.179245> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
