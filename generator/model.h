@@ -229,10 +229,18 @@ typedef struct {
 	double start;
 	script script;      /* for the layer's figure */
 	track weight;       /* .x, each in [0, 1]; never a spline */
-	const bool *drives; /* per character bone: in the mask (roles with their
-			     * descendants, bones of the layer's figure only) */
+	const figure *figure; /* the parts it drives: those of this figure */
+	const bool *roles;  /* per role of its class: in the mask (the roles
+			     * named, with their descendants) */
 	bool on_follow;     /* drives a bone of the follow chain */
 } layer;
+
+/* Whether layer ly drives bone cb of the character whose parts are `parts`. */
+static inline bool layer_drives(const layer *ly, const character_bone *cb,
+				const figure_part *parts)
+{
+	return parts[cb->part].figure == ly->figure && ly->roles[cb->bone->role];
+}
 
 typedef struct {
 	const layer *items;

@@ -57,22 +57,23 @@ static void mix_one(const layer *ly, const layer_point *lp, int role,
 void layer_mix(const character *ch, size_t i, const layer_point *points,
 	       motion *mo)
 {
-	int role = ch->bones[i].bone->role;
+	const character_bone *cb = &ch->bones[i];
 	for (size_t k = 0; k < ch->layers.count; k++)
-		if (points[k].playing && ch->layers.items[k].drives[i])
-			mix_one(&ch->layers.items[k], &points[k], role, mo);
+		if (points[k].playing &&
+		    layer_drives(&ch->layers.items[k], cb, ch->parts))
+			mix_one(&ch->layers.items[k], &points[k], cb->bone->role, mo);
 }
 
 void layer_mix_at(const character *ch, size_t i, double frame, motion *mo)
 {
-	int role = ch->bones[i].bone->role;
+	const character_bone *cb = &ch->bones[i];
 	for (size_t k = 0; k < ch->layers.count; k++) {
 		const layer *ly = &ch->layers.items[k];
-		if (!ly->drives[i])
+		if (!layer_drives(ly, cb, ch->parts))
 			continue;
 		layer_point lp = point_at(ly, frame);
 		if (lp.playing)
-			mix_one(ly, &lp, role, mo);
+			mix_one(ly, &lp, cb->bone->role, mo);
 	}
 }
 

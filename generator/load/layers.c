@@ -103,24 +103,16 @@ static bool read_start(loader *l, const ynode *n, double *out)
 	return true;
 }
 
-/* The mask over the character's bones: the bones of every part of the
- * layer's figure whose role the mask holds. */
-static bool drive_bones(loader *l, character *c, layer *ly, const char *fig_name,
-			const bool *in)
+/* The mask: the parts of the layer's figure, the roles `in` holds; whether it
+ * drives a bone of the follow chain. */
+static void set_mask(const character *c, layer *ly, const figure *f,
+		     const bool *in)
 {
-	bool *drives = arena_array(l->out, c->bone_count + 1, sizeof(*drives));
-	if (!drives)
-		return loader_out_of_memory(l);
-	for (size_t i = 0; i < c->bone_count; i++) {
-		const character_bone *cb = &c->bones[i];
-		drives[i] = strcmp(c->parts[cb->part].figure->name, fig_name) == 0 &&
-			    in[cb->bone->role];
-	}
-	ly->drives = drives;
+	ly->figure = f;
+	ly->roles = in;
 	ly->on_follow = false;
 	for (size_t i = 0; i < c->follow.chain_count; i++)
-		ly->on_follow |= drives[c->follow.chain[i]];
-	return true;
+		ly->on_follow |= layer_drives(ly, &c->bones[c->follow.chain[i]], c->parts);
 }
 
 /* One layer; *used false when it is over a figure substitution left out. */
@@ -147,16 +139,18 @@ static bool read_layer(loader *l, const ynode *n, character *c, layer *ly,
 	if (part < 0)
 		return unused(context, name) || no_figure(l, fig, c, name);
 	const figure *f = c->parts[part].figure;
-	bool *in = arena_array(l->scratch, f->klass->role_count + 1, sizeof(*in));
+	bool *in = arena_array(l->out, f->klass->role_count + 1, sizeof(*in));
 	if (!in)
 		return loader_out_of_memory(l);
 	ly->mode = LAYER_REPLACE;
 	ly->start = 0;
-	return read_mask(l, ymap_get(n, "roles"), f->klass, in) &&
-	       (!mode || read_mode(l, mode, &ly->mode)) &&
-	       (!start || read_start(l, start, &ly->start)) &&
-	       load_script(l, list, f, &ly->script) &&
-	       drive_bones(l, c, ly, name, in);
+	if (!read_mask(l, ymap_get(n, "roles"), f->klass, in) ||
+	    (mode && !read_mode(l, mode, &ly->mode)) ||
+	    (start && !read_start(l, start, &ly->start)) ||
+	    !load_script(l, list, f, &ly->script))
+		return false;
+	set_mask(c, ly, f, in);
+	return true;
 }
 
 bool load_layers(loader *l, const ynode *list, character *c,

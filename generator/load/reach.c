@@ -55,7 +55,7 @@ static void layer_bounds(const character *c, size_t i, double *scale,
 {
 	for (size_t k = 0; k < c->layers.count; k++) {
 		const layer *ly = &c->layers.items[k];
-		if (!ly->drives[i])
+		if (!layer_drives(ly, &c->bones[i], c->parts))
 			continue;
 		double s, t;
 		channel_bounds(&ly->script, c->bones[i].bone->role, &s, &t);

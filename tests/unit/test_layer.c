@@ -272,8 +272,10 @@ static void loaded_layers(void **state)
 	assert_int_equal(l->count, 1);
 	assert_int_equal(l->items[0].mode, LAYER_REPLACE);
 	const bool want[BONES] = {false, false, true, true, false, false, false, true};
+	const character *c = named("masked");
 	for (int b = 0; b < BONES; b++)
-		assert_int_equal(l->items[0].drives[b], want[b]);
+		assert_int_equal(layer_drives(&l->items[0], &c->bones[b], c->parts),
+				 want[b]);
 	assert_int_equal(named("swivelled")->layers.items[0].mode, LAYER_ADD);
 	assert_near(named("early")->layers.items[0].start, -5, 0);
 	assert_near(named("full")->layers.items[0].weight.keys[0].value.x, 1, 0);
