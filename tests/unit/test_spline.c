@@ -5,7 +5,8 @@
  * segment's frames and s the arriving key's eased u:
  *   h00 = 2s^3 - 3s^2 + 1, h10 = s^3 - 2s^2 + s, h01 = -2s^3 + 3s^2,
  *   h11 = s^3 - s^2;  v = h00 v_i + h10 h m_i + h01 v_{i+1} + h11 h m_{i+1}.
- * Tracked keys: each key's point at the frame being made, neighbours too.
+ * Tracked keys: each key's point at the frame being made, neighbours too;
+ * the curve held inside its field's range.
  * Through the loader: `interpolate` on a camera, a light and a path; a
  * layer's weight stays linear. Every number is worked out in the comments.
  */
@@ -165,6 +166,26 @@ static void still_segments(void **state)
 	assert_true(track_at(&curve, 5).x < 90); /* swings back before it turns */
 }
 
+/*
+ * A curve is held inside its field's range: (0, 0), (10, 10), (20, 10) on
+ * [0, 10]: m1 = (10 - 0) / 20 = 1/2, m2 = 0 (one-sided), so on [10, 20] the
+ * curve is 10 + h10 10 1/2 = 10.625 at s = 1/2 (h10 = 1/8): held at 10. The
+ * same track on a wider range gives the curve itself.
+ */
+static void held_inside_the_range(void **state)
+{
+	(void)state;
+	static const track_key keys[] = {
+		{0, {0, 0}, {0, 0, 0}, NULL},
+		{10, {0, 0}, {10, 0, 0}, NULL},
+		{20, {0, 0}, {10, 0, 0}, NULL},
+	};
+	const track held = {keys, 3, true, 0, 10}, wide = {keys, 3, true, -1e9, 1e9};
+	assert_near(track_at(&wide, 15).x, 10.625, TOL);
+	assert_near(track_at(&held, 15).x, 10, 0);
+	assert_near(track_at(&held, 5).x, track_at(&wide, 5).x, 0); /* inside: untouched */
+}
+
 /* ---- through the loader ---- */
 
 static model *m;
@@ -211,6 +232,7 @@ int main(void)
 		cmocka_unit_test(ease_applies_to_s),
 		cmocka_unit_test(tracked_neighbour),
 		cmocka_unit_test(still_segments),
+		cmocka_unit_test(held_inside_the_range),
 		cmocka_unit_test(loaded_splines),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
