@@ -84,6 +84,27 @@ static void add_script(json *j, const script *s)
 	add(j, "]");
 }
 
+/* A character's layers (SPEC 12), when it has any: each one's figure, mode,
+ * start and script (its entries' starts counted from the layer's start). */
+static void add_layers(json *j, const character *c)
+{
+	if (!c->layers.count)
+		return;
+	add(j, ",\n     \"layers\": [");
+	for (size_t i = 0; i < c->layers.count; i++) {
+		const layer *ly = &c->layers.items[i];
+		add(j, i ? ",\n       {\"figure\": " : "\n       {\"figure\": ");
+		add_string(j, ly->figure->name);
+		add(j, ly->mode == LAYER_ADD ? ", \"mode\": \"add\"" : ", \"mode\": \"replace\"");
+		add(j, ", \"start\": ");
+		add_number(j, ly->start);
+		add(j, ", \"script\": ");
+		add_script(j, &ly->script);
+		add(j, "}");
+	}
+	add(j, "]");
+}
+
 static void add_character(json *j, const character *c)
 {
 	add(j, "    {\"name\": ");
@@ -114,7 +135,9 @@ static void add_character(json *j, const character *c)
 		add_string(j, sub->figure);
 		add(j, "}");
 	}
-	add(j, "]}");
+	add(j, "]");
+	add_layers(j, c);
+	add(j, "}");
 }
 
 /* Appends a to the distinct actions seen so far, unless it is there. */
@@ -140,6 +163,11 @@ static void add_actions(json *j, const model *m)
 		const character *ch = &m->characters[c];
 		for (size_t p = 0; p < ch->part_count; p++) {
 			const script *s = &ch->parts[p].script;
+			for (size_t k = 0; k < s->count && j->ok; k++)
+				j->ok = note_action(&seen, &count, s->actions[k]);
+		}
+		for (size_t i = 0; i < ch->layers.count; i++) {
+			const script *s = &ch->layers.items[i].script;
 			for (size_t k = 0; k < s->count && j->ok; k++)
 				j->ok = note_action(&seen, &count, s->actions[k]);
 		}
