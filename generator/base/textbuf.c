@@ -87,3 +87,32 @@ void textbuf_add_long(textbuf *b, long v)
 		digits[sizeof digits - ++n] = '-';
 	textbuf_add_bytes(b, digits + sizeof digits - n, n);
 }
+
+void textbuf_add_vector(textbuf *b, vec3 v)
+{
+	const double xyz[] = {v.x, v.y, v.z};
+	textbuf_add_char(b, '<');
+	textbuf_add_numbers(b, xyz, 3, ", ");
+	textbuf_add_char(b, '>');
+}
+
+void textbuf_add_numbers(textbuf *b, const double *v, size_t n,
+			 const char *separator)
+{
+	size_t gap = strlen(separator);
+	if (n > SIZE_MAX / (NUMFMT_MAX + gap)) {
+		b->failed = true;
+		return;
+	}
+	if (!textbuf_reserve(b, n * (NUMFMT_MAX + gap)))
+		return;
+	char *at = b->data + b->length;
+	for (size_t i = 0; i < n; i++) {
+		if (i) {
+			memcpy(at, separator, gap);
+			at += gap;
+		}
+		at += numfmt(at, v[i]);
+	}
+	b->length = (size_t)(at - b->data);
+}

@@ -76,170 +76,109 @@ void animation_scene_name(char *out, size_t n, const char *base)
 	snprintf(out, n, "%s.pov", base);
 }
 
-/* A small appender that remembers a failure instead of checking each call. */
-typedef struct {
-	textbuf *b;
-	bool ok;
-} text;
-
-static void add_bytes(text *t, const char *s, size_t n)
-{
-	if (!t->ok || !(t->ok = textbuf_reserve(t->b, n)))
-		return;
-	memcpy(t->b->data + t->b->length, s, n);
-	t->b->length += n;
-}
-
-static void add(text *t, const char *s)
-{
-	add_bytes(t, s, strlen(s));
-}
-
-static void add_long(text *t, long v)
-{
-	char s[32];
-	snprintf(s, sizeof(s), "%ld", v);
-	add(t, s);
-}
-
 /* A POV-Ray string's content: quotes and backslashes escaped. */
-static void add_escaped(text *t, const char *s)
+static void add_escaped(textbuf *b, const char *s)
 {
 	for (; *s; s++) {
 		if (*s == '"' || *s == '\\')
-			add(t, "\\");
-		add_bytes(t, s, 1);
+			textbuf_add_char(b, '\\');
+		textbuf_add_char(b, *s);
 	}
 }
 
 /* "frames 0 to 95", "frames 0 to 95 by 4", "frame 12", "3 frames from 0 to 37" */
-static void add_frames_said(text *t, const frame_set *s)
+static void add_frames_said(textbuf *b, const frame_set *s)
 {
 	if (s->count == 1) {
-		add(t, "frame ");
-		add_long(t, s->first);
+		textbuf_add_all(b, "frame ", s->first);
 	} else if (s->even) {
-		add(t, "frames ");
-		add_long(t, s->first);
-		add(t, " to ");
-		add_long(t, s->last);
-		if (s->step > 1) {
-			add(t, " by ");
-			add_long(t, s->step);
-		}
+		textbuf_add_all(b, "frames ", s->first, " to ", s->last);
+		if (s->step > 1)
+			textbuf_add_all(b, " by ", s->step);
 	} else {
-		add_long(t, s->count);
-		add(t, " frames from ");
-		add_long(t, s->first);
-		add(t, " to ");
-		add_long(t, s->last);
+		textbuf_add_all(b, s->count, " frames from ", s->first, " to ", s->last);
 	}
 }
 
 /* The name POV-Ray gives the PNG of its frame k: the base, then k with as
  * many digits as Final_Frame has. */
-static void add_png_name(text *t, const char *base, long k, long final_frame)
+static void add_png_name(textbuf *b, const char *base, long k, long final_frame)
 {
 	char s[64];
 	int digits = snprintf(s, sizeof(s), "%ld", final_frame);
 	snprintf(s, sizeof(s), "%0*ld", digits, k);
-	add(t, base);
-	add(t, s);
-	add(t, ".png");
+	textbuf_add_all(b, base, s, ".png");
 }
 
 bool animation_ini(textbuf *b, const model *m, const frame_set *s)
 {
-	text t = {b, true};
-	b->length = 0;
+	textbuf_clear(b);
 	const char *base = m->basename;
 	long initial = s->even ? s->first : 1;
 	long final = s->even ? s->last : s->count;
-	add(&t, "; ");
-	add(&t, base);
-	add(&t, ".ini: POV-Ray's own animation of ");
-	add_frames_said(&t, s);
-	add(&t, " of the choreography ");
-	add(&t, m->name);
-	add(&t, ",\n; written by choreo " CHOREO_VERSION " beside the frames.\n; In this folder:\n;   povray ");
-	add(&t, base);
-	add(&t, ".ini    renders them: ");
-	add_png_name(&t, base, initial, final);
+	textbuf_add_all(b, "; ", base, ".ini: POV-Ray's own animation of ");
+	add_frames_said(b, s);
+	textbuf_add_all(b, " of the choreography ", m->name,
+			",\n; written by choreo " CHOREO_VERSION
+			" beside the frames.\n; In this folder:\n;   povray ",
+			base, ".ini    renders them: ");
+	add_png_name(b, base, initial, final);
 	if (s->count > 1) {
-		add(&t, " ... ");
-		add_png_name(&t, base, final, final);
+		textbuf_add(b, " ... ");
+		add_png_name(b, base, final, final);
 	}
-	add(&t, "\n");
+	textbuf_add_char(b, '\n');
 	long half = initial + (s->even ? s->step : 1) * ((s->count - 1) / 2);
-	if (s->count > 1) {
-		add(&t, ";   povray ");
-		add(&t, base);
-		add(&t, ".ini +SF");
-		add_long(&t, initial);
-		add(&t, " +EF");
-		add_long(&t, half);
-		add(&t, s->even ? "    renders frames " : "    renders POV-Ray's frames ");
-		add_long(&t, initial);
-		add(&t, " to ");
-		add_long(&t, half);
-		add(&t, s->even ? " (POV-Ray's frame number is choreo's)\n"
-				: "\n; The frames written are not evenly spaced: POV-Ray's frame k is the\n"
-				  "; k-th of them, in the order of the list in the master scene.\n");
+	if (s->count > 1)
+		textbuf_add_all(b, ";   povray ", base, ".ini +SF", initial, " +EF", half,
+				s->even ? "    renders frames " : "    renders POV-Ray's frames ",
+				initial, " to ", half,
+				s->even ? " (POV-Ray's frame number is choreo's)\n"
+					: "\n; The frames written are not evenly spaced: POV-Ray's frame k is the\n"
+					  "; k-th of them, in the order of the list in the master scene.\n");
+	textbuf_add_all(b, "Input_File_Name=", base,
+			".pov\nOutput_File_Type=N\nWidth=", m->width,
+			"\nHeight=", m->height,
+			"\nAntialias=on\nAntialias_Threshold=0.3\nSampling_Method=2\n"
+			"Display=off\nInitial_Frame=", initial,
+			"\nFinal_Frame=", final,
+			"\nFrame_Step=", s->even ? s->step : 1, "\n");
+	return textbuf_ok(b);
+}
+
+/* The list of frames written, for POV-Ray's frame_number to index. */
+static void add_frame_array(textbuf *b, const frame_set *s)
+{
+	textbuf_add_all(b, "#declare choreo_frames = array[", s->count, "] {");
+	long written = 0;
+	for (long f = s->first; f <= s->last; f++) {
+		if (!frame_set_has(s, f))
+			continue;
+		textbuf_add_all(b, written % 16 ? ", " : written ? ",\n  " : "\n  ", f);
+		written++;
 	}
-	add(&t, "Input_File_Name=");
-	add(&t, base);
-	add(&t, ".pov\nOutput_File_Type=N\nWidth=");
-	add_long(&t, m->width);
-	add(&t, "\nHeight=");
-	add_long(&t, m->height);
-	add(&t, "\nAntialias=on\nAntialias_Threshold=0.3\nSampling_Method=2\n"
-		"Display=off\nInitial_Frame=");
-	add_long(&t, initial);
-	add(&t, "\nFinal_Frame=");
-	add_long(&t, final);
-	add(&t, "\nFrame_Step=");
-	add_long(&t, s->even ? s->step : 1);
-	add(&t, "\n");
-	return t.ok;
+	textbuf_add(b, "\n}\n#declare choreo_frame = choreo_frames[frame_number - 1];\n");
 }
 
 bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 {
-	text t = {b, true};
-	b->length = 0;
+	textbuf_clear(b);
 	const char *base = m->basename;
-	add(&t, "// ");
-	add(&t, base);
-	add(&t, ".pov: the master scene of ");
-	add(&t, base);
-	add(&t, ".ini (choreo " CHOREO_VERSION ", choreography ");
-	add(&t, m->name);
-	add(&t, "): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
-	add_frames_said(&t, s);
-	add(&t, ".\n#version 3.7;\n");
-	if (s->even) {
-		add(&t, "#declare choreo_frame = frame_number;\n");
-	} else {
-		add(&t, "#declare choreo_frames = array[");
-		add_long(&t, s->count);
-		add(&t, "] {");
-		long written = 0;
-		for (long f = s->first; f <= s->last; f++) {
-			if (!frame_set_has(s, f))
-				continue;
-			add(&t, written % 16 ? ", " : written ? ",\n  " : "\n  ");
-			add_long(&t, f);
-			written++;
-		}
-		add(&t, "\n}\n#declare choreo_frame = choreo_frames[frame_number - 1];\n");
-	}
-	add(&t, "#declare choreo_frame_file = concat(\"");
-	add_escaped(&t, base);
-	add(&t, "_\", str(choreo_frame, -");
-	add_long(&t, frame_digits(m->frames - 1));
-	add(&t, ", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
-		"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
-	add_frames_said(&t, s);
-	add(&t, "\")\n#end\n#include choreo_frame_file\n");
-	return t.ok;
+	textbuf_add_all(b, "// ", base, ".pov: the master scene of ", base,
+			".ini (choreo " CHOREO_VERSION ", choreography ", m->name,
+			"): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
+	add_frames_said(b, s);
+	textbuf_add(b, ".\n#version 3.7;\n");
+	if (s->even)
+		textbuf_add(b, "#declare choreo_frame = frame_number;\n");
+	else
+		add_frame_array(b, s);
+	textbuf_add(b, "#declare choreo_frame_file = concat(\"");
+	add_escaped(b, base);
+	textbuf_add_all(b, "_\", str(choreo_frame, -", frame_digits(m->frames - 1),
+			", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
+			"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
+	add_frames_said(b, s);
+	textbuf_add(b, "\")\n#end\n#include choreo_frame_file\n");
+	return textbuf_ok(b);
 }

@@ -1,113 +1,73 @@
 #include "info.h"
 
 #include <stdlib.h>
-#include <string.h>
 
-#include "../base/numfmt.h"
-
-/* A small appender that remembers a failure instead of checking each call. */
-typedef struct {
-	textbuf *b;
-	bool ok;
-} json;
-
-static void add(json *j, const char *s)
+/* A name in quotes. */
+static void add_string(textbuf *b, const char *s)
 {
-	size_t n = strlen(s);
-	if (!j->ok)
-		return;
-	if (!textbuf_reserve(j->b, n + NUMFMT_MAX)) {
-		j->ok = false;
-		return;
-	}
-	memcpy(j->b->data + j->b->length, s, n);
-	j->b->length += n;
-}
-
-static void add_string(json *j, const char *s)
-{
-	add(j, "\"");
-	add(j, s);
-	add(j, "\"");
-}
-
-static void add_number(json *j, double v)
-{
-	add(j, "");
-	if (j->ok)
-		j->b->length += numfmt(j->b->data + j->b->length, v);
+	textbuf_add_all(b, "\"", s, "\"");
 }
 
 /* An entry's play options (SPEC 8.2), those it gives only. */
-static void add_options(json *j, const play_options *o)
+static void add_options(textbuf *b, const play_options *o)
 {
 	if (!o)
 		return;
 	if (o->mirror)
-		add(j, ", \"mirror\": true");
-	if (o->phase > 0) {
-		add(j, ", \"phase\": ");
-		add_number(j, o->phase);
-	}
+		textbuf_add(b, ", \"mirror\": true");
+	if (o->phase > 0)
+		textbuf_add_all(b, ", \"phase\": ", o->phase);
 	if (o->reverse)
-		add(j, ", \"reverse\": true");
-	if (o->blend > 0) {
-		add(j, ", \"blend\": ");
-		add_number(j, o->blend);
-	}
+		textbuf_add(b, ", \"reverse\": true");
+	if (o->blend > 0)
+		textbuf_add_all(b, ", \"blend\": ", o->blend);
 }
 
-static void add_script(json *j, const script *s)
+static void add_script(textbuf *b, const script *s)
 {
-	add(j, "[");
+	textbuf_add_char(b, '[');
 	for (size_t k = 0; k < s->count; k++) {
-		add(j, k ? ", {\"action\": " : "{\"action\": ");
-		add_string(j, s->actions[k]->name);
-		add(j, ", \"frames\": ");
-		add_number(j, s->frames[k]);
-		add(j, ", \"hold\": ");
-		add_number(j, s->span[k] - s->frames[k]);
-		add(j, ", \"repeat\": ");
-		add_number(j, s->repeat[k]);
-		add(j, ", \"start\": ");
-		add_number(j, s->start[k]);
-		add_options(j, s->options ? &s->options[k] : NULL);
-		add(j, "}");
+		textbuf_add(b, k ? ", {\"action\": " : "{\"action\": ");
+		add_string(b, s->actions[k]->name);
+		textbuf_add_all(b, ", \"frames\": ", s->frames[k],
+				", \"hold\": ", s->span[k] - s->frames[k],
+				", \"repeat\": ", s->repeat[k],
+				", \"start\": ", s->start[k]);
+		add_options(b, s->options ? &s->options[k] : NULL);
+		textbuf_add_char(b, '}');
 	}
-	add(j, "]");
+	textbuf_add_char(b, ']');
 }
 
-static void add_character(json *j, const character *c)
+static void add_character(textbuf *b, const character *c)
 {
-	add(j, "    {\"name\": ");
-	add_string(j, c->name);
-	add(j, ", \"bones\": ");
-	add_number(j, (double)c->bone_count);
-	add(j, ", \"drawn\": ");
-	add_number(j, (double)c->drawn_count);
-	add(j, ",\n     \"figures\": [");
+	textbuf_add(b, "    {\"name\": ");
+	add_string(b, c->name);
+	textbuf_add_all(b, ", \"bones\": ", (long)c->bone_count,
+			", \"drawn\": ", (long)c->drawn_count,
+			",\n     \"figures\": [");
 	for (size_t p = 0; p < c->part_count; p++) {
 		const figure *f = c->parts[p].figure;
-		add(j, p ? ",\n       {\"figure\": " : "\n       {\"figure\": ");
-		add_string(j, f->name);
-		add(j, ", \"class\": ");
-		add_string(j, f->klass->name);
-		add(j, ", \"script\": ");
-		add_script(j, &c->parts[p].script);
-		add(j, "}");
+		textbuf_add(b, p ? ",\n       {\"figure\": " : "\n       {\"figure\": ");
+		add_string(b, f->name);
+		textbuf_add(b, ", \"class\": ");
+		add_string(b, f->klass->name);
+		textbuf_add(b, ", \"script\": ");
+		add_script(b, &c->parts[p].script);
+		textbuf_add_char(b, '}');
 	}
-	add(j, "],\n     \"substitutions\": [");
+	textbuf_add(b, "],\n     \"substitutions\": [");
 	for (size_t s = 0; s < c->substitution_count; s++) {
 		const substitution *sub = &c->substitutions[s];
-		add(j, s ? ", {\"bone\": " : "{\"bone\": ");
-		add_string(j, sub->bone);
-		add(j, ", \"of\": ");
-		add_string(j, sub->parent_figure);
-		add(j, ", \"figure\": ");
-		add_string(j, sub->figure);
-		add(j, "}");
+		textbuf_add(b, s ? ", {\"bone\": " : "{\"bone\": ");
+		add_string(b, sub->bone);
+		textbuf_add(b, ", \"of\": ");
+		add_string(b, sub->parent_figure);
+		textbuf_add(b, ", \"figure\": ");
+		add_string(b, sub->figure);
+		textbuf_add_char(b, '}');
 	}
-	add(j, "]}");
+	textbuf_add(b, "]}");
 }
 
 /* Appends a to the distinct actions seen so far, unless it is there. */
@@ -124,56 +84,51 @@ static bool note_action(const action ***seen, size_t *count, const action *a)
 	return true;
 }
 
-/* Every action used, once, in order of first use. */
-static void add_actions(json *j, const model *m)
+/* Every action used, once, in order of first use; false when memory runs
+ * out for the list. */
+static bool add_actions(textbuf *b, const model *m)
 {
 	const action **seen = NULL;
 	size_t count = 0;
+	bool ok = true;
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
 		for (size_t p = 0; p < ch->part_count; p++) {
 			const script *s = &ch->parts[p].script;
-			for (size_t k = 0; k < s->count && j->ok; k++)
-				j->ok = note_action(&seen, &count, s->actions[k]);
+			for (size_t k = 0; k < s->count && ok; k++)
+				ok = note_action(&seen, &count, s->actions[k]);
 		}
 	}
-	add(j, "  \"actions\": [");
+	textbuf_add(b, "  \"actions\": [");
 	for (size_t i = 0; i < count; i++) {
-		add(j, i ? ", " : "");
-		add_string(j, seen[i]->name);
+		textbuf_add(b, i ? ", " : "");
+		add_string(b, seen[i]->name);
 	}
-	add(j, "]\n");
+	textbuf_add(b, "]\n");
 	free(seen);
+	return ok;
 }
 
 bool info_json(textbuf *b, const model *m)
 {
-	json j = {b, true};
-	b->length = 0;
-	add(&j, "{\n  \"choreography\": ");
-	add_string(&j, m->name);
-	add(&j, ",\n  \"frames\": ");
-	add_number(&j, (double)m->frames);
-	add(&j, ",\n  \"fps\": ");
-	add_number(&j, m->fps);
-	add(&j, ",\n  \"image\": {\"width\": ");
-	add_number(&j, m->width);
-	add(&j, ", \"height\": ");
-	add_number(&j, m->height);
-	add(&j, "},\n  \"includes\": [");
+	textbuf_clear(b);
+	textbuf_add(b, "{\n  \"choreography\": ");
+	add_string(b, m->name);
+	textbuf_add_all(b, ",\n  \"frames\": ", m->frames, ",\n  \"fps\": ", m->fps,
+			",\n  \"image\": {\"width\": ", m->width,
+			", \"height\": ", m->height, "},\n  \"includes\": [");
 	for (size_t i = 0; i < m->include_count; i++) {
-		add(&j, i ? ", " : "");
-		add_string(&j, m->includes[i].name);
+		textbuf_add(b, i ? ", " : "");
+		add_string(b, m->includes[i].name);
 	}
-	add(&j, "],\n  \"lights\": ");
-	add_number(&j, (double)m->light_count);
-	add(&j, ",\n  \"characters\": [");
+	textbuf_add_all(b, "],\n  \"lights\": ", (long)m->light_count,
+			",\n  \"characters\": [");
 	for (size_t c = 0; c < m->character_count; c++) {
-		add(&j, c ? ",\n" : "\n");
-		add_character(&j, &m->characters[c]);
+		textbuf_add(b, c ? ",\n" : "\n");
+		add_character(b, &m->characters[c]);
 	}
-	add(&j, "\n  ],\n");
-	add_actions(&j, m);
-	add(&j, "}\n");
-	return j.ok;
+	textbuf_add(b, "\n  ],\n");
+	bool listed = add_actions(b, m);
+	textbuf_add(b, "}\n");
+	return listed && textbuf_ok(b);
 }

@@ -1,61 +1,20 @@
 #include "povtext.h"
 
-#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "../base/numfmt.h"
 
 #ifndef CHOREO_VERSION
 #define CHOREO_VERSION "unknown"
 #endif
 
-/* The puts append within what the caller reserved (textbuf_reserve). */
-static void put(textbuf *b, const char *s)
-{
-	size_t n = strlen(s);
-	assert(b->cap - b->length >= n);
-	memcpy(b->data + b->length, s, n);
-	b->length += n;
-}
-
-static void put_number(textbuf *b, double v)
-{
-	assert(b->cap - b->length >= NUMFMT_MAX);
-	b->length += numfmt(b->data + b->length, v);
-}
-
-static void put_long(textbuf *b, long v)
-{
-	put_number(b, (double)v);
-}
-
-static void put_vector(textbuf *b, vec3 v)
-{
-	put(b, "<");
-	put_number(b, v.x);
-	put(b, ", ");
-	put_number(b, v.y);
-	put(b, ", ");
-	put_number(b, v.z);
-	put(b, ">");
-}
-
+/* The 12 numbers of a matrix, row by row, `separator` between each two. */
 static void put_matrix(textbuf *b, const affine *a, const char *separator)
 {
-	for (int r = 0; r < 4; r++) {
-		for (int c = 0; c < 3; c++) {
-			if (r || c)
-				put(b, separator);
-			put_number(b, a->m[r][c]);
-		}
-	}
+	textbuf_add_numbers(b, &a->m[0][0], 12, separator);
 }
-
-/* Worst case of one bone's lines: names, 17 numbers and the fixed words. */
-enum { bone_room = 3 * 64 + 17 * NUMFMT_MAX + 3 * 40 + 256 };
 
 /* CHARACTER/FIGURE/BONE; a figure that stands in a character more than once
  * (substituted for two bones) is FIGURE#2, FIGURE#3 ... from its second
@@ -63,15 +22,10 @@ enum { bone_room = 3 * 64 + 17 * NUMFMT_MAX + 3 * 40 + 256 };
 static void put_bone_path(textbuf *b, const character *c, const character_bone *cb,
 			  int instance)
 {
-	put(b, c->name);
-	put(b, "/");
-	put(b, c->parts[cb->part].figure->name);
-	if (instance > 1) {
-		put(b, "#");
-		put_long(b, instance);
-	}
-	put(b, "/");
-	put(b, cb->bone->name);
+	textbuf_add_all(b, c->name, "/", c->parts[cb->part].figure->name);
+	if (instance > 1)
+		textbuf_add_all(b, "#", instance);
+	textbuf_add_all(b, "/", cb->bone->name);
 }
 
 /* Per bone of the character, which instance of its figure it belongs to
@@ -104,23 +58,15 @@ static int *figure_instances(const character *c)
 
 static void put_texture(textbuf *b, const bone *bn, bool plain)
 {
-	put(b, " texture { ");
-	if (bn->texture && !plain) {
-		put(b, bn->texture);
-		put(b, " ");
-	} else {
-		put(b, "pigment { color rgb ");
-		put_vector(b, bn->color);
-		put(b, " } ");
-	}
-	if (!bn->texture || bn->finish_given || plain) {
-		put(b, "finish { diffuse ");
-		put_number(b, bn->diffuse);
-		put(b, " specular ");
-		put_number(b, bn->specular);
-		put(b, " } ");
-	}
-	put(b, "}");
+	textbuf_add(b, " texture { ");
+	if (bn->texture && !plain)
+		textbuf_add_all(b, bn->texture, " ");
+	else
+		textbuf_add_all(b, "pigment { color rgb ", bn->color, " } ");
+	if (!bn->texture || bn->finish_given || plain)
+		textbuf_add_all(b, "finish { diffuse ", bn->diffuse, " specular ",
+				bn->specular, " } ");
+	textbuf_add(b, "}");
 }
 
 /* Check renderings include only what the bones' shapes need; sticks nothing. */
@@ -165,7 +111,7 @@ static const char *included_name(const char *line, const char *end, size_t *n)
 /* An include file's text, with each of its own #include lines that names
  * another of the model's include files replaced by that file's text, the
  * line kept as a comment (8 levels deep at most). */
-static bool put_inlined(textbuf *b, const model *m, const include_file *f, int depth)
+static void put_inlined(textbuf *b, const model *m, const include_file *f, int depth)
 {
 	const char *s = f->text, *end = f->text + f->length;
 	while (s < end) {
@@ -174,105 +120,62 @@ static bool put_inlined(textbuf *b, const model *m, const include_file *f, int d
 		size_t n = 0;
 		const char *name = depth < 8 ? included_name(s, eol ? eol : end, &n) : NULL;
 		const include_file *inner = name ? include_named(m, name, n) : NULL;
-		if (!textbuf_reserve(b, (size_t)(next - s) + 4))
-			return false;
 		if (inner)
-			put(b, "// ");
-		memcpy(b->data + b->length, s, (size_t)(next - s));
-		b->length += (size_t)(next - s);
+			textbuf_add(b, "// ");
+		textbuf_add_bytes(b, s, (size_t)(next - s));
 		if (!eol)
-			put(b, "\n");
-		if (inner && !put_inlined(b, m, inner, depth + 1))
-			return false;
+			textbuf_add_char(b, '\n');
+		if (inner)
+			put_inlined(b, m, inner, depth + 1);
 		s = next;
 	}
-	return true;
 }
 
-static bool put_header(textbuf *b, const pose *p, long frame,
+static void put_header(textbuf *b, const pose *p, long frame,
 		       const check_style *style, bool inline_includes)
 {
 	const model *m = p->model;
-	size_t room = 1024 + 4 * NUMFMT_MAX + strlen(m->name);
-	for (size_t i = 0; i < m->include_count; i++)
-		room += strlen(m->includes[i].name) + 16;
-	if (!textbuf_reserve(b, room))
-		return false;
-	put(b, "// choreo " CHOREO_VERSION "\n// choreography ");
-	put(b, m->name);
-	put(b, "\n// frame ");
-	put_long(b, frame);
-	put(b, "\n// time ");
-	put_number(b, (double)frame / m->fps);
-	put(b, "\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+	textbuf_add_all(b, "// choreo " CHOREO_VERSION "\n// choreography ", m->name,
+			"\n// frame ", frame, "\n// time ", (double)frame / m->fps,
+			"\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
 	for (size_t i = 0; i < m->include_count; i++) {
 		if (!wanted(&m->includes[i], style))
 			continue;
 		if (inline_includes)
-			put(b, "// ");
-		put(b, "#include \"");
-		put(b, m->includes[i].name);
-		put(b, "\"\n");
-		if (inline_includes && (!put_inlined(b, m, &m->includes[i], 1) ||
-					!textbuf_reserve(b, 512 + 3 * NUMFMT_MAX)))
-			return false;
+			textbuf_add(b, "// ");
+		textbuf_add_all(b, "#include \"", m->includes[i].name, "\"\n");
+		if (inline_includes)
+			put_inlined(b, m, &m->includes[i], 1);
 	}
-	put(b, "background { color rgb ");
-	put_vector(b, m->background);
-	put(b, " }\n");
-	return true;
+	textbuf_add_all(b, "background { color rgb ", m->background, " }\n");
 }
 
 static void put_view(textbuf *b, const ortho_camera *v)
 {
-	put(b, "camera { orthographic location ");
-	put_vector(b, v->location);
-	put(b, " sky ");
-	put_vector(b, v->sky);
+	textbuf_add_all(b, "camera { orthographic location ", v->location, " sky ",
+			v->sky);
 	/* at least `across` wide and `upward` high, at the image's aspect */
-	put(b, " right x*max(");
-	put_number(b, v->across);
-	put(b, ", ");
-	put_number(b, v->upward);
-	put(b, "*image_width/image_height) up y*max(");
-	put_number(b, v->upward);
-	put(b, ", ");
-	put_number(b, v->across);
-	put(b, "*image_height/image_width) look_at ");
-	put_vector(b, v->look_at);
-	put(b, " }\nlight_source { ");
-	put_vector(b, v->location);
-	put(b, " color rgb <0.6, 0.6, 0.6> }\n");
+	textbuf_add_all(b, " right x*max(", v->across, ", ", v->upward,
+			"*image_width/image_height) up y*max(", v->upward, ", ",
+			v->across, "*image_height/image_width) look_at ", v->look_at,
+			" }\nlight_source { ", v->location,
+			" color rgb <0.6, 0.6, 0.6> }\n");
 }
 
-static bool put_camera_and_lights(textbuf *b, const pose *p,
+static void put_camera_and_lights(textbuf *b, const pose *p,
 				  const check_style *style)
 {
-	const model *m = p->model;
 	const camera_pose *c = &p->camera;
-	if (!textbuf_reserve(b, 256 + 16 * NUMFMT_MAX + m->light_count * (64 + 6 * NUMFMT_MAX)))
-		return false;
-	if (style && style->view) {
+	if (style && style->view)
 		put_view(b, style->view);
-	} else {
-		put(b, "camera { perspective location ");
-	put_vector(b, c->location);
-	put(b, " sky ");
-	put_vector(b, c->sky);
-		put(b, " right x*image_width/image_height angle ");
-		put_number(b, c->angle);
-		put(b, " look_at ");
-		put_vector(b, c->look_at);
-		put(b, " }\n");
-	}
-	for (size_t i = 0; i < m->light_count; i++) {
-		put(b, "light_source { ");
-		put_vector(b, p->lights[i].location);
-		put(b, " color rgb ");
-		put_vector(b, p->lights[i].color);
-		put(b, " }\n");
-	}
-	return true;
+	else
+		textbuf_add_all(b, "camera { perspective location ", c->location,
+				" sky ", c->sky,
+				" right x*image_width/image_height angle ", c->angle,
+				" look_at ", c->look_at, " }\n");
+	for (size_t i = 0; i < p->model->light_count; i++)
+		textbuf_add_all(b, "light_source { ", p->lights[i].location,
+				" color rgb ", p->lights[i].color, " }\n");
 }
 
 /* Flat colours for stick figures, one per figure part of a character. */
@@ -292,24 +195,10 @@ static void put_stick(textbuf *b, const affine *s, int part, double radius)
 	vec3 end = affine_apply(*s, vec3_make(0, 1, 0));
 	const char *flat = " finish { ambient 1 diffuse 0 } }\n";
 	vec3 color = povtext_stick_color(part);
-	put(b, "cylinder { ");
-	put_vector(b, pivot);
-	put(b, ", ");
-	put_vector(b, end);
-	put(b, ", ");
-	put_number(b, radius);
-	put(b, " pigment { color rgb ");
-	put_vector(b, color);
-	put(b, " }");
-	put(b, flat);
-	put(b, "sphere { ");
-	put_vector(b, pivot);
-	put(b, ", ");
-	put_number(b, radius * 2);
-	put(b, " pigment { color rgb ");
-	put_vector(b, color);
-	put(b, " }");
-	put(b, flat);
+	textbuf_add_all(b, "cylinder { ", pivot, ", ", end, ", ", radius,
+			" pigment { color rgb ", color, " }", flat);
+	textbuf_add_all(b, "sphere { ", pivot, ", ", radius * 2,
+			" pigment { color rgb ", color, " }", flat);
 }
 
 /* Per drawn bone, where its unchanging text sits in `fixed`. */
@@ -330,33 +219,27 @@ struct povtext {
 	char bad_what[256], bad_why[128];
 };
 
-static bool prepare_bone(povtext *w, const character *ch,
+static void prepare_bone(povtext *w, const character *ch,
 			 const character_bone *cb, int instance, bone_text *t)
 {
 	textbuf *f = &w->fixed;
-	if (!textbuf_reserve(f, bone_room))
-		return false;
 	t->figure = ch->parts[cb->part].figure->ordinal;
 	t->prefix = f->length;
-	put(f, "// bone ");
+	textbuf_add(f, "// bone ");
 	t->path = f->length;
 	put_bone_path(f, ch, cb, instance);
 	t->path_length = f->length - t->path;
-	put(f, "\n");
-	if (!w->style.stick) {
-		put(f, "object { ");
-		put(f, cb->bone->shape);
-		put(f, " matrix <");
-	}
+	textbuf_add_char(f, '\n');
+	if (!w->style.stick)
+		textbuf_add_all(f, "object { ", cb->bone->shape, " matrix <");
 	t->prefix_length = f->length - t->prefix;
 	t->suffix = f->length;
 	if (!w->style.stick) {
-		put(f, ">");
+		textbuf_add_char(f, '>');
 		put_texture(f, cb->bone, w->checking);
-		put(f, " }\n");
+		textbuf_add(f, " }\n");
 	}
 	t->suffix_length = f->length - t->suffix;
-	return true;
 }
 
 povtext *povtext_new(const model *m, const check_style *style)
@@ -378,11 +261,11 @@ povtext *povtext_new(const model *m, const check_style *style)
 		ok = instance != NULL;
 		for (size_t i = 0; ok && i < ch->bone_count; i++)
 			if (ch->bones[i].drawn)
-				ok = prepare_bone(w, ch, &ch->bones[i], instance[i],
-						  &w->bones[drawn++]);
+				prepare_bone(w, ch, &ch->bones[i], instance[i],
+					     &w->bones[drawn++]);
 		free(instance);
 	}
-	if (!ok) {
+	if (!ok || !textbuf_ok(&w->fixed)) {
 		povtext_free(w);
 		return NULL;
 	}
@@ -405,8 +288,7 @@ void povtext_free(povtext *w)
 
 static void put_fixed(textbuf *b, const povtext *w, size_t at, size_t length)
 {
-	memcpy(b->data + b->length, w->fixed.data + at, length);
-	b->length += length;
+	textbuf_add_bytes(b, w->fixed.data + at, length);
 }
 
 /* A number the scene text can hold: finite and at most 1e9 in size. */
@@ -518,17 +400,14 @@ const unwritable *povtext_unwritable(const povtext *w)
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 {
 	const check_style *style = w->checking ? &w->style : NULL;
-	b->length = 0;
+	textbuf_clear(b);
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, true))
 		return false;
-	if (!put_header(b, p, frame, style, w->inline_includes) ||
-	    !put_camera_and_lights(b, p, style))
-		return false;
+	put_header(b, p, frame, style, w->inline_includes);
+	put_camera_and_lights(b, p, style);
 	for (size_t i = 0; i < w->model->drawn_count; i++) {
 		const bone_text *t = &w->bones[i];
-		if (!textbuf_reserve(b, t->prefix_length + t->suffix_length + bone_room))
-			return false;
 		put_fixed(b, w, t->prefix, t->prefix_length);
 		if (w->style.stick)
 			put_stick(b, &p->shapes[i], t->figure, w->style.stick_radius);
@@ -536,25 +415,22 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 			put_matrix(b, &p->shapes[i], ", ");
 		put_fixed(b, w, t->suffix, t->suffix_length);
 	}
-	return true;
+	return textbuf_ok(b);
 }
 
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 {
-	b->length = 0;
+	textbuf_clear(b);
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, false))
 		return false;
 	for (size_t i = 0; i < w->model->drawn_count; i++) {
 		const bone_text *t = &w->bones[i];
-		if (!textbuf_reserve(b, t->path_length + bone_room))
-			return false;
-		put_long(b, frame);
-		put(b, " ");
+		textbuf_add_all(b, frame, " ");
 		put_fixed(b, w, t->path, t->path_length);
-		put(b, " ");
+		textbuf_add_char(b, ' ');
 		put_matrix(b, &p->shapes[i], " ");
-		put(b, "\n");
+		textbuf_add_char(b, '\n');
 	}
-	return true;
+	return textbuf_ok(b);
 }

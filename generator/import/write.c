@@ -6,8 +6,6 @@
 #include <string.h>
 #include <yaml.h>
 
-#include "../base/arena.h"
-
 size_t import_number(char *out, double v)
 {
 	if (v == 0 || !isfinite(v)) {
@@ -39,29 +37,26 @@ typedef struct {
 	bool ok, initialized;
 } ywriter;
 
+/* libyaml's output handler: its bytes onto the textbuf; 0 (failure to
+ * libyaml) once memory has run out. */
 static int append(void *data, unsigned char *bytes, size_t size)
 {
 	textbuf *b = data;
-	if (b->length + size + 1 > b->cap) {
-		size_t cap = b->cap ? b->cap : 4096;
-		while (cap < b->length + size + 1)
-			cap *= 2;
-		char *grown = xrealloc(b->data, cap);
-		if (!grown)
-			return 0;
-		b->data = grown;
-		b->cap = cap;
-	}
-	memcpy(b->data + b->length, bytes, size);
-	b->length += size;
-	b->data[b->length] = '\0';
-	return 1;
+	textbuf_add_bytes(b, (const char *)bytes, size);
+	return textbuf_ok(b);
 }
 
 static void emit(ywriter *w, yaml_event_t *event, int made)
 {
 	if (!made || !w->ok || !yaml_emitter_emit(&w->emitter, event))
 		w->ok = false;
+}
+
+/* An event made from nothing but itself: a collection's end, the stream's. */
+static void emit_bare(ywriter *w, int (*make)(yaml_event_t *))
+{
+	yaml_event_t e;
+	emit(w, &e, make(&e));
 }
 
 /* Starts a document into out; on failure every later call does nothing and
@@ -84,7 +79,7 @@ static bool ywriter_end(ywriter *w)
 {
 	yaml_event_t e;
 	emit(w, &e, yaml_document_end_event_initialize(&e, 1));
-	emit(w, &e, yaml_stream_end_event_initialize(&e));
+	emit_bare(w, yaml_stream_end_event_initialize);
 	if (w->ok && !yaml_emitter_flush(&w->emitter))
 		w->ok = false;
 	if (w->initialized)
@@ -92,32 +87,37 @@ static bool ywriter_end(ywriter *w)
 	return w->ok;
 }
 
-static void map_start(ywriter *w, bool flow)
+/* Opens a mapping or a sequence, in block or flow style. */
+static void open_collection(ywriter *w, bool mapping, bool flow)
 {
 	yaml_event_t e;
-	emit(w, &e, yaml_mapping_start_event_initialize(
-			    &e, NULL, NULL, 1,
-			    flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE));
+	int made = mapping ? yaml_mapping_start_event_initialize(
+				     &e, NULL, NULL, 1,
+				     flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE)
+			   : yaml_sequence_start_event_initialize(
+				     &e, NULL, NULL, 1,
+				     flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE);
+	emit(w, &e, made);
+}
+
+static void map_start(ywriter *w, bool flow)
+{
+	open_collection(w, true, flow);
 }
 
 static void map_end(ywriter *w)
 {
-	yaml_event_t e;
-	emit(w, &e, yaml_mapping_end_event_initialize(&e));
+	emit_bare(w, yaml_mapping_end_event_initialize);
 }
 
 static void seq_start(ywriter *w, bool flow)
 {
-	yaml_event_t e;
-	emit(w, &e, yaml_sequence_start_event_initialize(
-			    &e, NULL, NULL, 1,
-			    flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE));
+	open_collection(w, false, flow);
 }
 
 static void seq_end(ywriter *w)
 {
-	yaml_event_t e;
-	emit(w, &e, yaml_sequence_end_event_initialize(&e));
+	emit_bare(w, yaml_sequence_end_event_initialize);
 }
 
 /* The value that YAML reads as nothing: a leaf of the class's tree. */

@@ -13,6 +13,7 @@
 
 #include <cmocka.h>
 
+#include "../../generator/emit/info.h"
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
@@ -32,8 +33,9 @@ static void assert_only_out_of_memory(const diag_list *d)
 	free(text);
 }
 
-/* Loads, poses and writes one frame with allocation n failing; true once the
- * whole run needed fewer than n allocations. */
+/* Loads, poses and writes one frame (its scene text, its --poses lines and
+ * the --info summary) with allocation n failing; true once the whole run
+ * needed fewer than n allocations. */
 static bool run_failing_at(const char *path, unsigned long n)
 {
 	arena_fail_after(n);
@@ -51,12 +53,15 @@ static bool run_failing_at(const char *path, unsigned long n)
 	if (m) {
 		pose *p = pose_new(m);
 		povtext *w = povtext_new(m, NULL);
-		textbuf text = {0};
+		textbuf text = {0}, poses = {0}, info = {0};
 		if (p && w) {
 			pose_frame(p, 3);
-			finished = povtext_frame(w, &text, p, 3);
+			finished = povtext_frame(w, &text, p, 3) &&
+				   povtext_poses(w, &poses, p, 3) && info_json(&info, m);
 		}
 		textbuf_free(&text);
+		textbuf_free(&poses);
+		textbuf_free(&info);
 		povtext_free(w);
 		pose_free(p);
 	}
