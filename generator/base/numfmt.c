@@ -45,20 +45,40 @@ static size_t write_u64(char *out, uint64_t n)
 	return sizeof(digits) - at;
 }
 
-/* Appends ".dddddd" without its trailing zeros; nothing for 0. */
+/*
+ * The 8 decimal digits of n < 10^8 as ASCII, the first digit in the lowest
+ * byte: two 4-digit halves, then 2-digit quarters, then digits, each split by
+ * a multiplication and a shift on all lanes at once (no division, no table).
+ * The multipliers are exact in their ranges: 10486 / 2^20 for x / 100 when
+ * x < 10^4, 103 / 2^10 for x / 10 when x < 100.
+ */
+static uint64_t eight_digits(uint32_t n)
+{
+	uint64_t halves = (uint64_t)(n / 10000) | (uint64_t)(n % 10000) << 32;
+	uint64_t hundreds = ((halves * 10486) >> 20) & 0x0000007f0000007fu;
+	uint64_t quarters = (halves - 100 * hundreds) << 16 | hundreds;
+	uint64_t tens = ((quarters * 103) >> 10) & 0x000f000f000f000fu;
+	uint64_t digits = (quarters - 10 * tens) << 8 | tens;
+	return digits + 0x3030303030303030u;
+}
+
+/* Appends ".dddddd" without its trailing zeros; nothing for 0. Writes 9
+ * bytes whatever the length: the caller's room allows it. */
 static size_t write_fraction(char *out, uint32_t micros)
 {
 	if (micros == 0)
 		return 0;
-	char digits[6];
-	memcpy(digits, pairs + 2 * (micros / 10000), 2);
-	memcpy(digits + 2, pairs + 2 * (micros / 100 % 100), 2);
-	memcpy(digits + 4, pairs + 2 * (micros % 100), 2);
-	size_t len = 6;
-	while (digits[len - 1] == '0')
-		len--;
+	uint64_t digits = eight_digits(micros * 100);
+	/* the last nonzero digit: the highest byte that is not '0' */
+	uint64_t nonzero = digits ^ 0x3030303030303030u;
+	size_t len = (size_t)(63 - __builtin_clzll(nonzero)) / 8 + 1;
 	out[0] = '.';
-	memcpy(out + 1, digits, 6); /* all six: the caller's room allows it */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	memcpy(out + 1, &digits, 8);
+#else
+	for (int i = 0; i < 8; i++)
+		out[1 + i] = (char)(digits >> 8 * i);
+#endif
 	return len + 1;
 }
 
@@ -87,11 +107,11 @@ static bool round_micros_fast(double magnitude, uint64_t *out)
 	double p = magnitude * 1e6;
 	if (!(p < 0x1p52))
 		return false;
-	double whole = floor(p);
-	double fraction = p - whole; /* exact */
+	uint64_t whole = (uint64_t)(int64_t)p; /* floor: 0 <= p < 2^52 */
+	double fraction = p - (double)whole; /* exact */
 	if (fabs(fraction - 0.5) <= p * 0x1p-50 + 0x1p-60)
 		return false;
-	*out = (uint64_t)whole + (fraction > 0.5);
+	*out = whole + (fraction > 0.5);
 	return true;
 }
 

@@ -251,6 +251,25 @@ static void random_doubles_match_printf(void **state)
 	}
 }
 
+/* Every fraction of six decimals, after integer parts of 1 to 10 digits
+ * and both signs: the digits and the trailing zeros dropped. */
+static void every_fraction_of_six_decimals(void **state)
+{
+	(void)state;
+	unsigned long mismatches = 0;
+	const double whole[] = {0, 7, 42, 123456789};
+	for (uint32_t k = 0; k < 1000000; k++) {
+		double w = whole[k % 4];
+		/* k + 0.25 millionths: never near a midpoint, always rounds to k */
+		double v = w + ((double)k + 0.25) / 1e6;
+		compare(k & 1 ? -v : v, &mismatches);
+	}
+	if (mismatches) {
+		print_error("%lu of 1000000 fractions differ from %%.6f\n", mismatches);
+		fail();
+	}
+}
+
 /* A locale with a decimal comma must not leak into the text. */
 static void independent_of_locale(void **state)
 {
@@ -282,6 +301,7 @@ int main(void)
 		cmocka_unit_test(ties_to_even),
 		cmocka_unit_test(just_below_half_micro),
 		cmocka_unit_test(large_values_in_full),
+		cmocka_unit_test(every_fraction_of_six_decimals),
 		cmocka_unit_test(random_doubles_match_printf),
 		cmocka_unit_test(independent_of_locale),
 	};
