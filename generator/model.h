@@ -109,7 +109,7 @@ typedef struct {
 	int role;   /* index into the figure's class roles */
 	int parent; /* index into the figure's bones; -1 for the patriarch */
 	vec3 position, extent;
-	double radius;
+	double radius_x, radius_z; /* half-widths along the bone's own x and z */
 	vec3 rest[ROTATIONS_MAX]; /* roll, tilt, swivel triples in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
 	affine rest_matrix;  /* the rest orientation as a rotation */
@@ -229,9 +229,16 @@ typedef struct {
 	follow_list follow;
 } character;
 
+/* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area
+ * light (area given), or a spotlight with an area. */
 typedef struct {
 	const char *name; /* may be NULL */
 	track location, color;
+	bool spot;                 /* some key gives point_at */
+	track point_at, radius, falloff, tightness; /* degrees for the angles */
+	bool area;                 /* some key gives area */
+	track area_size;           /* width in .x, height in .y, metres */
+	int samples[2];            /* the panel's lights along width and height */
 } light;
 
 typedef struct {

@@ -162,6 +162,21 @@ static void put_view(textbuf *b, const ortho_camera *v)
 			" color rgb <0.6, 0.6, 0.6> }\n");
 }
 
+/* SPEC 6: a spotlight's words, then an area light's, before the brace. */
+static void put_light(textbuf *b, const light *l, const light_pose *lp)
+{
+	textbuf_add_all(b, "light_source { ", lp->location, " color rgb ", lp->color);
+	if (l->spot)
+		textbuf_add_all(b, " spotlight radius ", lp->radius, " falloff ",
+				lp->falloff, " tightness ", lp->tightness, " point_at ",
+				lp->point_at);
+	if (l->area)
+		textbuf_add_all(b, " area_light <", lp->width, ", 0, 0>, <0, 0, ",
+				lp->height, ">, ", (long)l->samples[0], ", ",
+				(long)l->samples[1], " adaptive 1 jitter");
+	textbuf_add(b, " }\n");
+}
+
 static void put_camera_and_lights(textbuf *b, const pose *p,
 				  const check_style *style)
 {
@@ -174,8 +189,7 @@ static void put_camera_and_lights(textbuf *b, const pose *p,
 				" right x*image_width/image_height angle ", c->angle,
 				" look_at ", c->look_at, " }\n");
 	for (size_t i = 0; i < p->model->light_count; i++)
-		textbuf_add_all(b, "light_source { ", p->lights[i].location,
-				" color rgb ", p->lights[i].color, " }\n");
+		put_light(b, &p->model->lights[i], &p->lights[i]);
 }
 
 /* Flat colours for stick figures, one per figure part of a character. */
