@@ -45,31 +45,33 @@ static size_t write_u64(char *out, uint64_t n)
 	return sizeof(digits) - at;
 }
 
-/*
- * The 8 decimal digits of n < 10^8 as ASCII, the first digit in the lowest
- * byte: two 4-digit halves, then 2-digit quarters, then digits, each split by
- * a multiplication and a shift on all lanes at once (no division, no table).
- * The multipliers are exact in their ranges: 10486 / 2^20 for x / 100 when
- * x < 10^4, 103 / 2^10 for x / 10 when x < 100.
- */
-static uint64_t eight_digits(uint32_t n)
+/* Two digits of the table as the low 16 bits of a word, the first digit in
+ * the lowest byte. */
+static uint64_t pair_at(uint32_t n)
 {
-	uint64_t halves = (uint64_t)(n / 10000) | (uint64_t)(n % 10000) << 32;
-	uint64_t hundreds = ((halves * 10486) >> 20) & 0x0000007f0000007fu;
-	uint64_t quarters = (halves - 100 * hundreds) << 16 | hundreds;
-	uint64_t tens = ((quarters * 103) >> 10) & 0x000f000f000f000fu;
-	uint64_t digits = (quarters - 10 * tens) << 8 | tens;
-	return digits + 0x3030303030303030u;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	uint16_t two;
+	memcpy(&two, pairs + 2 * n, 2);
+	return two;
+#else
+	return (uint64_t)(unsigned char)pairs[2 * n] |
+	       (uint64_t)(unsigned char)pairs[2 * n + 1] << 8;
+#endif
 }
 
-/* Appends ".dddddd" without its trailing zeros; nothing for 0. Writes 9
- * bytes whatever the length: the caller's room allows it. */
+/*
+ * Appends ".dddddd" without its trailing zeros; nothing for 0. The six
+ * digits are three independent look-ups gathered in one word (the first
+ * digit in its lowest byte, then "00"); the last digit kept is the word's
+ * highest byte that is not '0'. Writes 9 bytes whatever the length: the
+ * caller's room allows it.
+ */
 static size_t write_fraction(char *out, uint32_t micros)
 {
 	if (micros == 0)
 		return 0;
-	uint64_t digits = eight_digits(micros * 100);
-	/* the last nonzero digit: the highest byte that is not '0' */
+	uint64_t digits = pair_at(micros / 10000) | pair_at(micros / 100 % 100) << 16 |
+			  pair_at(micros % 100) << 32 | (uint64_t)0x3030 << 48;
 	uint64_t nonzero = digits ^ 0x3030303030303030u;
 	size_t len = (size_t)(63 - __builtin_clzll(nonzero)) / 8 + 1;
 	out[0] = '.';
