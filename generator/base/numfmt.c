@@ -45,20 +45,42 @@ static size_t write_u64(char *out, uint64_t n)
 	return sizeof(digits) - at;
 }
 
-/* Appends ".dddddd" without its trailing zeros; nothing for 0. */
+/* Two digits of the table as the low 16 bits of a word, the first digit in
+ * the lowest byte. */
+static uint64_t pair_at(uint32_t n)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	uint16_t two;
+	memcpy(&two, pairs + 2 * n, 2);
+	return two;
+#else
+	return (uint64_t)(unsigned char)pairs[2 * n] |
+	       (uint64_t)(unsigned char)pairs[2 * n + 1] << 8;
+#endif
+}
+
+/*
+ * Appends ".dddddd" without its trailing zeros; nothing for 0. The six
+ * digits are three independent look-ups gathered in one word (the first
+ * digit in its lowest byte, then "00"); the last digit kept is the word's
+ * highest byte that is not '0'. Writes 9 bytes whatever the length: the
+ * caller's room allows it.
+ */
 static size_t write_fraction(char *out, uint32_t micros)
 {
 	if (micros == 0)
 		return 0;
-	char digits[6];
-	memcpy(digits, pairs + 2 * (micros / 10000), 2);
-	memcpy(digits + 2, pairs + 2 * (micros / 100 % 100), 2);
-	memcpy(digits + 4, pairs + 2 * (micros % 100), 2);
-	size_t len = 6;
-	while (digits[len - 1] == '0')
-		len--;
+	uint64_t digits = pair_at(micros / 10000) | pair_at(micros / 100 % 100) << 16 |
+			  pair_at(micros % 100) << 32 | (uint64_t)0x3030 << 48;
+	uint64_t nonzero = digits ^ 0x3030303030303030u;
+	size_t len = (size_t)(63 - __builtin_clzll(nonzero)) / 8 + 1;
 	out[0] = '.';
-	memcpy(out + 1, digits, 6); /* all six: the caller's room allows it */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	memcpy(out + 1, &digits, 8);
+#else
+	for (int i = 0; i < 8; i++)
+		out[1 + i] = (char)(digits >> 8 * i);
+#endif
 	return len + 1;
 }
 
@@ -87,11 +109,11 @@ static bool round_micros_fast(double magnitude, uint64_t *out)
 	double p = magnitude * 1e6;
 	if (!(p < 0x1p52))
 		return false;
-	double whole = floor(p);
-	double fraction = p - whole; /* exact */
+	uint64_t whole = (uint64_t)(int64_t)p; /* floor: 0 <= p < 2^52 */
+	double fraction = p - (double)whole; /* exact */
 	if (fabs(fraction - 0.5) <= p * 0x1p-50 + 0x1p-60)
 		return false;
-	*out = (uint64_t)whole + (fraction > 0.5);
+	*out = whole + (fraction > 0.5);
 	return true;
 }
 
