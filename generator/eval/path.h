@@ -14,8 +14,12 @@
  * finds the frames where p changes once, walking the script's entries: each
  * distinct play of an entry is sampled once and its changes kept per incoming
  * contact; the changes are kept as prefix sums, those of a repeated play under
- * a heading that stays the same as one periodic block. path_at() is then
- * O(log) in the script's length, whatever the frame.
+ * a heading that stays the same as one periodic block. A layer over a bone
+ * of the chain (layer.h) moves the contacts too: the plays it overlaps are
+ * sampled where they play, each on its own, and the frames it plays past the
+ * script's end are walked after it, so building costs work in proportion to
+ * those layers' spans. path_at() is then O(log) in the script's length,
+ * whatever the frame.
  *
  * path_runs_new() returns an owned table (NULL when out of memory) that
  * borrows the character; path_runs_free() takes NULL. path_at() is pure.
