@@ -71,9 +71,9 @@ static size_t offset_of(const character *c)
 static motion motion_of(const char *name, int index, double frame)
 {
 	const character *c = named(name);
-	script_point parts[1];
+	script_point parts[2];
 	layer_point layers[4];
-	assert_true(c->part_count == 1 && c->layers.count <= 4);
+	assert_true(c->part_count <= 2 && c->layers.count <= 4);
 	skeleton_time t;
 	skeleton_at(&t, c, frame, parts, layers);
 	motion mo, alone;
@@ -264,6 +264,35 @@ static void mirrored_layer_roles(void **state)
 		expect_same_motion("mirrored_wrong_side", "plain", b, 5);
 }
 
+static size_t bone_named(const character *c, const char *name)
+{
+	for (size_t i = 0; i < c->bone_count; i++)
+		if (strcmp(c->bones[i].bone->name, name) == 0)
+			return i;
+	fail_msg("no bone %s", name);
+	return 0;
+}
+
+/*
+ * A layer over a substitute (host's bone gadget is the figure gadget) drives
+ * the substitute's bones only: g_base swivels 90 (spin), the host's own body
+ * and the replaced bone stay at rest. A layer over a figure without a class
+ * names its roles (lone's bone pin plays peg): pin rolls half of nod's 90.
+ */
+static void layers_over_a_substitute_and_a_classless_figure(void **state)
+{
+	(void)state;
+	const character *hosted = named("hosted");
+	const double swivel90[9] = {0, 0, 90, 0, 0, 0, 1, 1, 1};
+	const double rest[9] = {0, 0, 0, 0, 0, 0, 1, 1, 1};
+	expect("hosted", (int)bone_named(hosted, "g_base"), 1, swivel90);
+	expect("hosted", (int)bone_named(hosted, "g_top"), 1, rest);
+	expect("hosted", (int)bone_named(hosted, "body"), 1, rest);
+	expect("hosted", (int)bone_named(hosted, "gadget"), 1, rest);
+	expect_rotation("loner", (int)bone_named(named("loner"), "pin"), 1,
+			affine_roll_tilt_swivel(45, 0, 0));
+}
+
 /* The layers as loaded: modes, starts, masks; the choreography's frames. */
 static void loaded_layers(void **state)
 {
@@ -294,6 +323,7 @@ int main(void)
 		cmocka_unit_test(mask_stops_at_its_roles_subtrees),
 		cmocka_unit_test(start_and_the_span),
 		cmocka_unit_test(mirrored_layer_roles),
+		cmocka_unit_test(layers_over_a_substitute_and_a_classless_figure),
 		cmocka_unit_test(loaded_layers),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
