@@ -2,6 +2,7 @@
 #
 #   make            build build/choreo
 #   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
+#   make check T=NAME   only the cases named NAME (a glob) of make check
 #   make demo       the demo vignette choreos/walk.yaml, rendered
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
@@ -74,6 +75,13 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
 # Installs the packages the build and the tests need, when they are missing.
 deps:
 	@tests/deps.sh
+
+# One case at a time: T=PATTERN (a glob of case names: a unit test's function,
+# a golden file, a bad input's NAME) runs only the cases it matches, in every
+# suite (tests/README.md).
+ifdef T
+export CHOREO_TEST := $(T)
+endif
 
 # The edit-compile-test loop: unit, golden and bad input, side by side (under
 # a minute on 2 cores). `make test` runs these and every slower suite.

@@ -14,8 +14,13 @@
 # `CHOREO -o OUTDIR ARGS...` and checked against tests/bad/cmdline/NAME.err
 # with its own status (TMP in ARGS is this run's temporary folder, and the
 # temporary folder in standard error is compared as TMP). A case that takes
-# longer than BAD_SLOW_MS milliseconds (default 1000) fails too: bad input
-# must be refused at once, never after a long parse.
+# more than BAD_SLOW_MS milliseconds of CPU time (user and system, default
+# 1000) fails too: bad input must be refused at once, never after a long
+# parse. CPU time, not wall time, so that a loaded machine does not fail it;
+# a hang is caught by a wall-clock guard of 10 s.
+#
+# CHOREO_TEST=PATTERN runs the cases whose NAME matches (`control` is the
+# corpus's good choreography).
 #
 # To make a missing .err: run the case as above, then READ the message and
 # check it (the file and the line:column of the mistake, plain words) before
@@ -24,23 +29,23 @@
 # many_bones and deep_chain) are written by tests/bad/generate.sh.
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/bad.sh CHOREO}
-use_choreo bad
+use_choreo
 here=$(cd "$(dirname "$0")/bad" && pwd) || exit 2
 slow_ms=${BAD_SLOW_MS:-1000}
-make_tmp bad
-passed=0 failed=0
+make_tmp
 
 # A guard against a hang, where timeout(1) exists.
 if command -v timeout >/dev/null 2>&1; then guard="timeout 10"; else guard=; fi
-# Milliseconds since the epoch, where date(1) has %N; else no timing.
-now_ms() {
-	t=$(date +%s%N 2>/dev/null)
-	case $t in *N | '') echo 0 ;; *) echo $((t / 1000000)) ;; esac
-}
-
-fail() {
-	echo "bad: FAIL $case_name: $1"
-	case_ok=0
+# children_ms: $cpu_ms, the CPU time (user and system) of this shell's
+# finished children in milliseconds: the second line of the shell's `times`
+# ("0m1.250000s 0m0.5s"), run in this shell (in a pipe or $(...), `times`
+# would count the children of a child).
+children_ms() {
+	times >"$tmp/times"
+	cpu_ms=$(awk 'NR == 2 {
+		t = 0
+		for (i = 1; i <= 2; i++) { split($i, p, "m"); t += p[1] * 60 + p[2] }
+		printf "%d\n", t * 1000 }' "$tmp/times")
 }
 
 # What is in tests/bad, to see that a case leaves no file behind.
@@ -51,61 +56,64 @@ snapshot "$tmp/before"
 
 # run NAME EXPECTED_STATUS EXPECTED_ERR ARGS...: one case, from tests/bad.
 run() {
-	case_name=$1 want=$2 err=$3
+	want=$2 err=$3
+	selected "$1" || return 0
+	begin "$1"
 	shift 3
-	case_ok=1
 	out=$tmp/out.$case_name
-	start=$(now_ms)
+	children_ms
+	start=$cpu_ms
 	(cd "$here" && exec $guard "$choreo" $subcommand -o "$out" "$@") \
 		</dev/null >"$tmp/stdout" 2>"$tmp/stderr.raw"
 	status=$?
-	end=$(now_ms)
+	children_ms
+	cpu=$((cpu_ms - start))
 	sed "s#$tmp#TMP#g" "$tmp/stderr.raw" >"$tmp/stderr"
 	if [ "$status" = 124 ] && [ -n "$guard" ]; then
-		fail "did not finish in 10 s (a hang)"
+		bad "did not finish in 10 s (a hang)"
 	elif [ "$status" != "$want" ]; then
-		fail "exit status $status, expected $want"
+		bad "exit status $status, expected $want"
 	fi
-	if [ "$status" != 124 ] && [ $((end - start)) -gt "$slow_ms" ]; then
-		fail "took $((end - start)) ms, more than $slow_ms"
+	if [ "$status" != 124 ] && [ "$cpu" -gt "$slow_ms" ]; then
+		bad "took $cpu ms of CPU time, more than $slow_ms"
 	fi
 	if [ ! -f "$err" ]; then
-		fail "${err#"$here"/} is missing: run the case, read its message, and save it:"
+		bad "${err#"$here"/} is missing: run the case, read its message, and save it:"
 		echo "    cd tests/bad && CHOREO -o /tmp/x $* 2>${err#"$here"/}"
 		sed 's/^/    | /' "$tmp/stderr"
 	elif ! cmp -s "$err" "$tmp/stderr"; then
-		fail "standard error differs from ${err#"$here"/}:"
+		bad "standard error differs from ${err#"$here"/}:"
 		diff -u "$err" "$tmp/stderr" | sed 's/^/    /'
 	fi
 	if [ -s "$tmp/stdout" ]; then
-		fail "wrote to standard output:"
+		bad "wrote to standard output:"
 		head -c 400 "$tmp/stdout" | sed 's/^/    | /'
 		echo
 	fi
 	if [ -e "$out" ] || [ -L "$out" ]; then
-		fail "created the output folder; nothing may be written from bad input:"
+		bad "created the output folder; nothing may be written from bad input:"
 		(cd "$out" 2>/dev/null && find . -print | head -n 10 | sed 's/^/    /')
 		rm -rf "$out"
 	fi
 	snapshot "$tmp/after"
 	if ! cmp -s "$tmp/before" "$tmp/after"; then
-		fail "left files behind in tests/bad:"
+		bad "left files behind in tests/bad:"
 		diff "$tmp/before" "$tmp/after" | sed -n 's/^> /    /p'
 		snapshot "$tmp/before"
 	fi
-	if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+	end
 }
 
 # The control: the corpus's library is good, so that each case fails for its
 # own mistake only.
-case_name=control case_ok=1
+begin control
 if (cd "$here/library" && $guard "$choreo" --check control.yaml) >"$tmp/stdout" 2>"$tmp/stderr"; then
-	[ -s "$tmp/stderr" ] && fail "library/control.yaml printed on standard error:" && cat "$tmp/stderr"
+	[ -s "$tmp/stderr" ] && bad "library/control.yaml printed on standard error:" && cat "$tmp/stderr"
 else
-	fail "library/control.yaml, a good choreography, does not load:"
+	bad "library/control.yaml, a good choreography, does not load:"
 	cat "$tmp/stderr"
 fi
-if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+end
 
 subcommand=
 for yaml in "$here"/*.yaml; do
@@ -146,20 +154,19 @@ run file_name_not_a_name 1 "$here/cmdline/file_name_not_a_name.err" "$evil"
 # Every expected message has its case.
 for err in "$here"/*.err; do
 	name=$(basename "$err" .err)
+	selected "$name" || continue
 	if [ ! -f "$here/$name.yaml" ] && [ ! -f "$here/$name.bvh" ]; then
-		echo "bad: FAIL $name: $name.err has no $name.yaml or $name.bvh"
-		failed=$((failed + 1))
+		fail "$name: $name.err has no $name.yaml or $name.bvh"
 	fi
 done
 
 for err in "$here"/cmdline/*.err; do
 	name=$(basename "$err" .err)
+	selected "$name" || continue
 	if [ "$name" != file_name_not_a_name ] &&
 		! grep -q "^$name " "$here/cmdline.list"; then
-		echo "bad: FAIL $name: cmdline/$name.err has no line in cmdline.list"
-		failed=$((failed + 1))
+		fail "$name: cmdline/$name.err has no line in cmdline.list"
 	fi
 done
 
-echo "bad: $passed passed, $failed failed"
-[ "$failed" = 0 ]
+summary

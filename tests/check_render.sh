@@ -6,13 +6,17 @@
 # way the figures face). Each view's moments are rendered by one POV-Ray run,
 # through the NAME.ini that choreo writes beside them; choreo --list says the
 # names, the moments, the directions and the colours.
+# The sheet is the suite's one case: any step that fails ends it, failed.
 #   tests/check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]
 . "$(dirname "$0")/lib.sh"
-set -e
+suite=check-render
 choreo=${1:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
 choreography=${2:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+use_choreo
+make_tmp
+work=$tmp
+trap 'st=$?; rm -rf "$work"; [ $st = 0 ] || { fail "a step failed (status $st)"; summary; }' EXIT
+set -e
 list=$("$choreo" --list --no-substitute --stick "$choreography")
 value() { printf '%s\n' "$list" | sed -n "s/^$1 //p"; }
 name=$(value name) frames=$(value frames)
@@ -65,3 +69,5 @@ mkdir -p "$(dirname "$sheet")"
 convert -background '#f4f4f4' "$work/legend.png" "$work/note.png" "$work/tiles.png" -gravity center -append \
 	+repage -depth 8 "$sheet"
 echo "check-render: $sheet"
+pass
+summary

@@ -32,10 +32,9 @@ expect()
 	got=$(printf '%s\n' "${COMPREPLY[@]}" | sort -u | tr '\n' ' ')
 	got=${got% }
 	if [ "$got" = "$want" ]; then
-		passed=$((passed + 1))
+		pass
 	else
-		failed=$((failed + 1))
-		echo "completion: FAIL: '$*' offers '$got', expected '$want'" >&2
+		fail "'$*' offers '$got', expected '$want'"
 	fi
 }
 
@@ -77,10 +76,9 @@ expect _choreo_render "$(help_options "$root/tools/choreo-render")" choreo-rende
 # Both commands are registered.
 for command in choreo choreo-render; do
 	if complete -p "$command" >/dev/null 2>&1; then
-		passed=$((passed + 1))
+		pass
 	else
-		failed=$((failed + 1))
-		echo "completion: FAIL: no completion registered for $command" >&2
+		fail "no completion registered for $command"
 	fi
 done
 summary completion

@@ -8,9 +8,8 @@
 #   tests/determinism.sh CHOREO      (CHOREO: the default build, build/choreo)
 #
 # Builds into build/det-{gcc,clang}-{O0,O2}/ with the Makefile. Generates
-# the two locales with localedef (installing Debian's `locales` first when
-# localedef is missing, as root) and skips a locale, saying why, only when it
-# cannot be made. Run from anywhere; works in the repository root.
+# the two locales with localedef (from Debian's `locales`, which tests/deps.sh
+# installs) and skips a locale, saying why, only when it cannot be made. Run from anywhere; works in the repository root.
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/determinism.sh CHOREO}
 use_choreo determinism
@@ -19,17 +18,6 @@ cd "$root" || exit 2
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-determinism.XXXXXX") || exit 2
 trap 'rm -rf "$tmp" "$root/build/det-fast" "$root/build/det-ofast"' EXIT
 trap 'exit 130' INT TERM
-passed=0 failed=0 skipped=0
-pass() { passed=$((passed + 1)); }
-fail() {
-	echo "determinism: FAIL $1"
-	[ -n "${2:-}" ] && sed 's/^/    /' "$2" | head -n "${3:-20}"
-	failed=$((failed + 1))
-}
-skip() {
-	echo "determinism: SKIP $1"
-	skipped=$((skipped + 1))
-}
 
 # ---------------------------------------------------------------- locales
 # norm NAME: how locale -a spells it (de_DE.UTF-8 -> de_de.utf8).
@@ -39,20 +27,13 @@ locales=(C)
 for loc in de_DE.UTF-8 tr_TR.UTF-8; do
 	if ! have_locale "$loc"; then
 		# localedef is in libc-bin; the locale sources it reads are in the
-		# package locales.
-		if { ! command -v localedef >/dev/null 2>&1 || [ ! -f "/usr/share/i18n/locales/${loc%%.*}" ]; } &&
-			[ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-			echo "determinism: installing the Debian package locales" >&2
-			DEBIAN_FRONTEND=noninteractive apt-get install -y -qq locales >/dev/null 2>&1 ||
-				{ apt-get update -qq >/dev/null 2>&1 &&
-					DEBIAN_FRONTEND=noninteractive apt-get install -y -qq locales >/dev/null 2>&1; }
-		fi
+		# package locales, which tests/deps.sh installs.
 		if command -v localedef >/dev/null 2>&1; then
 			localedef -i "${loc%%.*}" -f UTF-8 "$loc" >"$tmp/localedef.log" 2>&1
 		fi
 	fi
 	if ! have_locale "$loc"; then
-		why="localedef is missing"
+		why="localedef is missing; tests/deps.sh installs it"
 		command -v localedef >/dev/null 2>&1 && why="localedef failed: $(tail -n 1 "$tmp/localedef.log" 2>/dev/null)"
 		skip "locale $loc: not in 'locale -a' and cannot be made ($why)"
 		continue
@@ -102,7 +83,7 @@ outputs() {
 
 if ! outputs "$choreo" C "$tmp/base"; then
 	fail "the default build ($choreo) failed under LC_ALL=C:" "$tmp/base.err"
-	echo "determinism: $passed passed, $failed failed, $skipped skipped"
+	summary
 	exit 1
 fi
 files=$(find "$tmp/base" -type f | wc -l)
@@ -148,5 +129,4 @@ refuses "make CFLAGS=-ffast-math" BUILD=build/det-fast CFLAGS=-ffast-math build/
 # -Ofast is -O3 -ffast-math (gcc and clang): refused the same way.
 refuses "make OPT=-Ofast" BUILD=build/det-fast OPT=-Ofast build/det-fast/choreo
 
-echo "determinism: $passed passed, $failed failed, $skipped skipped"
-[ "$failed" = 0 ]
+summary

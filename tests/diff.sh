@@ -19,11 +19,6 @@
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/diff.sh CHOREO}
 make_tmp diff
-failed=0
-fail() {
-	echo "diff: FAIL: $*" >&2
-	failed=1
-}
 
 demo=$root/choreos/walk.yaml
 cp -R "$root/choreos/library" "$tmp/library" || exit 2
@@ -133,6 +128,7 @@ grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp
 	fail "malformed: $(cat "$tmp/err")"
 
 if [ $failed -eq 0 ]; then
-	echo "diff: passed ($moves moves of the forearm and hand found where wave plays)"
+	pass
+	echo "diff: $moves moves of the forearm and hand found where wave plays"
 fi
-exit $failed
+summary

@@ -34,23 +34,8 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
-passed=0 failed=0 skipped=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 20"; else guard=; fi
 
-# begin NAME / bad WHY / end: one case; a case fails on its first bad.
-begin() { case_name=$1 case_ok=1; }
-bad() {
-	[ $case_ok = 1 ] && echo "faults: FAIL $case_name"
-	echo "    $1"
-	case_ok=0
-}
-end() {
-	if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
-}
-skip() {
-	echo "faults: SKIP $1: $2"
-	skipped=$((skipped + 1))
-}
 show() { sed 's/^/    | /' "$1" | head -n 8; }
 
 # The kit: a copy of the binary beside its shapes, and the library, all
@@ -411,20 +396,24 @@ for o in plain plain/sub; do
 	end
 done
 
-# An empty -o: the system says "No such file or directory" (mkdir("")), or
-# the command line is refused (status 2); "File name too long" is not true.
-begin "(e) -o ''"
-(cd "$tmp" && exec $guard "$choreo" -q -o '' "$b") >"$tmp/out" 2>"$tmp/err"
-st=$?
-if [ $st = 3 ]; then
-	grep -qx "choreo: error: cannot write folder '': No such file or directory" "$tmp/err" ||
-		{ bad "status 3, but not the system's message for an empty path (No such file or directory):"; show "$tmp/err"; }
-elif [ $st = 2 ]; then
-	grep -q "^choreo: error: " "$tmp/err" || { bad "status 2 without a message:"; show "$tmp/err"; }
-else
-	bad "exit status $st, expected 3 (or 2)"
-fi
-end
+# An empty -o names no folder: a mistake of the command line (choreo(1):
+# status 2), refused before anything is written, the same for choreo import.
+for command in write import; do # choreo, choreo import
+	begin "(e) choreo $command -o ''"
+	mkdir "$tmp/e_empty"
+	if [ $command = write ]; then
+		args=(-o '' "$b")
+	else
+		args=(import -o '' "$root/tests/unit/fixtures/bvh/three_children.bvh")
+	fi
+	(cd "$tmp/e_empty" && exec $guard "$choreo" "${args[@]}") >"$tmp/out" 2>"$tmp/err"
+	st=$?
+	[ $st = 2 ] || bad "exit status $st, expected 2"
+	grep -qx "choreo: error: empty \(library \)\?folder name for -o" "$tmp/err" ||
+		{ bad "expected the empty name refused:"; show "$tmp/err"; }
+	[ -z "$(ls -A "$tmp/e_empty")" ] || bad "wrote files: $(ls -A "$tmp/e_empty")"
+	rm -rf "$tmp/e_empty"
+	end
+done
 
-echo "faults: $passed passed, $failed failed, $skipped skipped"
-[ "$failed" = 0 ]
+summary

@@ -28,18 +28,8 @@ use_choreo hostile
 export LC_ALL=C
 export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
 make_tmp hostile
-passed=0 failed=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 10"; else guard=; fi
 
-begin() { case_name=$1 case_ok=1; }
-bad() {
-	[ $case_ok = 1 ] && echo "hostile: FAIL $case_name"
-	echo "    $1"
-	case_ok=0
-}
-end() {
-	if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
-}
 
 # expect STATUS MESSAGE ARGS...: runs choreo in $tmp/run and checks the exit
 # status and standard error (one exact line; MESSAGE '' for none).
@@ -325,5 +315,4 @@ ls -a "$tmp/through" | grep -q '^\.choreo-' && bad "a temporary file was left"
 expect 0 "" --check through.yaml # the keys themselves are sound
 end
 
-echo "hostile: $passed passed, $failed failed"
-[ $failed = 0 ]
+summary

@@ -21,7 +21,7 @@ fixture=$here/tests/unit/fixtures/bvh/three_children.bvh
 check() { # WHAT COMMAND...: passes when the command succeeds
 	what=$1
 	shift
-	if "$@"; then passed=$((passed + 1)); else echo "import: FAIL $what"; failed=$((failed + 1)); fi
+	if "$@"; then pass; else fail "$what"; fi
 }
 files() { # LIBDIR NAME [CLASS]: the four files an import writes
 	echo "$1/classes/${3:-$2}.yaml $1/figures/$2.yaml $1/actions/$2.yaml $1/$2.yaml"
@@ -104,11 +104,10 @@ printf '#include concat("scaled_131_01_", str(frame_number * %d, -4, 0), ".pov")
 	>"$tmp/scaled/out/all.pov"
 if (cd "$tmp/scaled/out" && povray +Iall.pov +W32 +H24 -D -F +KFI0 +KFF$((frames - 1)) \
 	+KI0 +KF$((frames - 1)) >povray.log 2>&1); then
-	passed=$((passed + 1))
+	pass
 else
-	echo "import: FAIL POV-Ray could not parse the frames of 131_01:"
+	fail "POV-Ray could not parse the frames of 131_01:"
 	tail -n 15 "$tmp/scaled/out/povray.log"
-	failed=$((failed + 1))
 fi
 
 echo "import: $frames frames of 131_01 parsed by POV-Ray"

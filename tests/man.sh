@@ -21,7 +21,6 @@ choreo=${1:?usage: tests/man.sh CHOREO}
 use_choreo man
 manual=$root/docs/man/choreo.5
 make_tmp man
-fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 
 # PLACE and the manual's sections that document its keys.
 places='class|CLASS FILES

@@ -4,7 +4,6 @@
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: povray.sh CHOREO}
 make_tmp povray
-fail() { echo "povray: FAIL $*"; failed=$((failed + 1)); }
 
 # POV-Ray's animation loop parses frame after frame in one process: a master
 # scene includes the frame file named by frame_number.
@@ -68,5 +67,4 @@ for view in front back left right top bottom; do
 		if [ $ok = 1 ]; then passed=$((passed + 1)); else fail "--view $view $stick"; fi
 	done
 done
-echo "povray: $passed passed, $failed failed"
-[ $failed = 0 ]
+summary

@@ -33,7 +33,6 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
-passed=0 failed=0
 mkdir "$tmp/fs"
 if [ "$(id -u)" = 0 ] && mount -t tmpfs -o size=1g tmpfs "$tmp/fs" 2>/dev/null; then
 	mounted=1
@@ -215,5 +214,4 @@ for sig in HUP INT; do
 	if [ $trial_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 done
 
-echo "signals: $passed passed, $failed failed"
-[ "$failed" = 0 ]
+summary

@@ -9,14 +9,21 @@
 # one is the lowest at f (among those within 2e-6 of the lowest, the scene
 # text's rounding, the one that moves least). Its world x, z from frame f to
 # f + 1 must not move by more than 2e-6, on any frame; the total and the
-# largest step per character are printed.
+# largest step per character are printed. A character is a case; the suite
+# fails when --poses prints nothing or no character has two contact bones
+# (nothing would be checked).
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/slide.sh CHOREO [CHOREOGRAPHY]}
 choreography=${2:-choreos/walk.yaml}
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-slide.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-if ! "$choreo" --poses "$choreography" >"$tmp/poses"; then
-	echo "slide: FAIL: choreo --poses $choreography failed"
+make_tmp
+if ! "$choreo" --poses "$choreography" >"$tmp/poses" 2>"$tmp/err"; then
+	fail "choreo --poses $choreography failed:" "$tmp/err"
+	summary
+	exit 1
+fi
+if [ ! -s "$tmp/poses" ]; then
+	fail "choreo --poses $choreography printed nothing"
+	summary
 	exit 1
 fi
 awk -v limit=2e-6 '
@@ -29,9 +36,8 @@ awk -v limit=2e-6 '
 	if (f > last) last = f
 }
 END {
-	failed = 0
 	for (ch in count) {
-		if (count[ch] < 2) { printf "slide: FAIL %s: %d contact bones\n", ch, count[ch]; failed = 1; continue }
+		if (count[ch] < 2) { printf "slide: FAIL %s: %d contact bones\n", ch, count[ch]; continue }
 		total = 0; worst = 0; at = 0
 		for (f = 0; f < last; f++) {
 			low = 1e30
@@ -47,8 +53,12 @@ END {
 			if (best > worst) { worst = best; at = f }
 		}
 		verdict = worst > limit ? "FAIL" : "ok"
-		if (worst > limit) failed = 1
 		printf "slide: %s %s: %.6f m in all, at most %.2g m a frame (frame %d)\n", verdict, ch, total, worst, at
 	}
-	exit failed
-}' "$tmp/poses"
+}' "$tmp/poses" >"$tmp/verdicts"
+cat "$tmp/verdicts"
+passed=$(grep -c '^slide: ok ' "$tmp/verdicts")
+failed=$(grep -c '^slide: FAIL ' "$tmp/verdicts")
+[ $((passed + failed)) -gt 0 ] ||
+	fail "no bone of $choreography is named *_heel or *_toe: nothing was checked"
+summary

@@ -7,24 +7,19 @@
 #
 #   tests/valgrind.sh CHOREO      (a plain build: not the ASan one)
 #
-# Installs Debian's valgrind when it is missing and this runs as root.
+# Needs valgrind (tests/deps.sh installs it).
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/valgrind.sh CHOREO}
 use_choreo valgrind
 cd "$root" || exit 2
 export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
 export LC_ALL=C
-if ! command -v valgrind >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-	echo "valgrind: installing the Debian package valgrind" >&2
-	{ apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq valgrind; } >/dev/null 2>&1
-fi
 if ! command -v valgrind >/dev/null 2>&1; then
-	echo "valgrind: FAIL valgrind is not installed (apt-get install valgrind)"
+	echo "valgrind: FAIL valgrind is not installed (tests/deps.sh installs it)"
 	echo "valgrind: 0 passed, 1 failed"
 	exit 1
 fi
 make_tmp valgrind
-passed=0 failed=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 120"; else guard=; fi
 
 # vg NAME STATUS DIR STDOUT ARGS...: choreo ARGS under memcheck, from DIR,
@@ -110,5 +105,4 @@ if [ -c /dev/full ]; then
 	vg "--poses into /dev/full" 3 "$root" /dev/full --poses choreos/walk.yaml
 fi
 
-echo "valgrind: $passed passed, $failed failed"
-[ "$failed" = 0 ]
+summary

@@ -14,6 +14,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include "filter.h"
 
 #include "near.h"
 
@@ -274,6 +275,7 @@ static void scale_segment(void **state)
 
 int main(void)
 {
+	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(ease_values),
 		cmocka_unit_test(thesis_forearm),

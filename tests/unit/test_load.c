@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include <cmocka.h>
+#include "filter.h"
 
 #include "near.h"
 
@@ -508,6 +509,7 @@ static void worked_example_frame_20_and_after(void **state)
 
 int main(void)
 {
+	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(role_mapping_with_as),
 		cmocka_unit_test(classless_figure_is_its_own_class),

@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include <cmocka.h>
+#include "filter.h"
 
 #include "../../generator/base/diag.h"
 #include "../../generator/emit/povtext.h"
@@ -391,6 +392,7 @@ static void unwritable_numbers_refuse_the_frame(void **state)
 
 int main(void)
 {
+	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(frame_sections_in_order, setup, teardown),
 		cmocka_unit_test_setup_teardown(frame_textures, setup, teardown),

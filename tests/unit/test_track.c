@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include "filter.h"
 
 #include "near.h"
 
@@ -118,6 +119,7 @@ static void many_keys(void **state)
 
 int main(void)
 {
+	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(before_the_first_key),
 		cmocka_unit_test(exactly_at_keys),

@@ -28,6 +28,7 @@
 #include <stdlib.h>
 
 #include <cmocka.h>
+#include "filter.h"
 
 #include "../../generator/base/diag.h"
 #include "../../generator/eval/pose.h"
@@ -129,6 +130,7 @@ static void any_order(void **state)
 
 int main(void)
 {
+	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(targets_resolved, setup, teardown),
 		cmocka_unit_test_setup_teardown(first_key, setup, teardown),

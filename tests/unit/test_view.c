@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include "filter.h"
 
 #include "near.h"
 
@@ -174,6 +175,7 @@ static void bounds_hold_every_frame(void **state)
 
 int main(void)
 {
+	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(side_names),
 		cmocka_unit_test(cameras_look_from_their_side),
