@@ -75,7 +75,11 @@ static int parse_options(int argc, char **argv, import_options *o)
 	int c;
 	while ((c = getopt_long(argc, argv, ":o:vh", longs, NULL)) != -1) {
 		switch (c) {
-		case 'o': o->libdir = optarg; break;
+		case 'o':
+			if (!*optarg)
+				return usage_error("empty library folder name for -o");
+			o->libdir = optarg;
+			break;
 		case OPT_NAME:
 			if (!is_name(optarg))
 				return usage_error("--name '%s' is not a name "

@@ -141,12 +141,18 @@ static int parse_options(int argc, char **argv, options *o)
 	int c;
 	while ((c = getopt_long(argc, argv, ":o:L:f:qvh", longs, NULL)) != -1) {
 		switch (c) {
-		case 'o': o->output = optarg; break;
+		case 'o':
+			if (!*optarg)
+				return usage_error("empty folder name for -o");
+			o->output = optarg;
+			break;
 		case 'L':
 			if (o->library_count == MAX_LIBRARIES)
 				return usage_error("more than 64 -L folders");
 			if (!is_folder(optarg))
-				return usage_error("library folder '%s' does not exist", optarg);
+				return usage_error("library folder '%s' does not exist%s", optarg,
+						   optarg[0] == '/' ? ""
+						   : " (relative to the current folder)");
 			o->libraries[o->library_count++] = optarg;
 			break;
 		case 'f': {

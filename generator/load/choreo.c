@@ -55,7 +55,8 @@ static bool add_library_folders(loader *l, const ynode *list, const char *beside
 		struct stat st;
 		if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
 			diag_error(l->d, ynode_pos(list->items[i]),
-				   "library folder '%s' does not exist", folder);
+				   "library folder '%s' does not exist%s", folder,
+				   folder[0] == '/' ? "" : " beside the choreography");
 			return false;
 		}
 		if (!library_add_folder(l->lib, path))
