@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "base/cli.h"
 #include "base/names.h"
@@ -190,6 +191,37 @@ typedef struct {
 	const textbuf *text;
 } planned_file;
 
+/* Removes the folders of `made` (those the import made, deepest last), when
+ * empty: a failed import leaves nothing. */
+static void remove_made_folders(char (*made)[4200], int count)
+{
+	while (count > 0)
+		rmdir(made[--count]);
+}
+
+/* Makes each folder of the files that is not there yet, noting it in made. */
+static bool make_folders(const import_options *o, const planned_file *files, size_t n,
+			 char (*made)[4200], int *made_count)
+{
+	const char *folders[5] = {o->libdir};
+	for (size_t i = 0; i < n; i++)
+		folders[i + 1] = files[i].folder;
+	for (size_t i = 0; i <= n; i++) {
+		struct stat st;
+		if (stat(folders[i], &st) == 0 && S_ISDIR(st.st_mode))
+			continue;
+		if (!output_make_folder(folders[i])) {
+			cli_error("choreo", "cannot write folder '%s': %s", folders[i],
+				  strerror(errno));
+			return false;
+		}
+		snprintf(made[(*made_count)++], 4200, "%s", folders[i]);
+	}
+	return true;
+}
+
+/* All four files or none: each written whole under a temporary name, then
+ * all renamed into place (output_batch). */
 static int write_files(const import_options *o, const planned_file *files, size_t n)
 {
 	char path[8192];
@@ -202,22 +234,25 @@ static int write_files(const import_options *o, const planned_file *files, size_
 			return EXIT_OUTPUT;
 		}
 	}
-	for (size_t i = 0; i < n; i++) {
-		if (!output_make_folder(files[i].folder)) {
-			cli_error("choreo", "cannot write folder '%s': %s", files[i].folder,
-				  strerror(errno));
-			return EXIT_OUTPUT;
-		}
-		if (!output_write(files[i].folder, files[i].name, files[i].text->data,
-				  files[i].text->length)) {
-			cli_error("choreo", "cannot write '%s/%s': %s", files[i].folder,
-				  files[i].name, strerror(errno));
-			return EXIT_OUTPUT;
-		}
-		if (o->verbose)
-			fprintf(stderr, "choreo: wrote %s/%s\n", files[i].folder,
-				files[i].name);
+	char made[5][4200];
+	int made_count = 0;
+	static output_batch batch;
+	output_batch_start(&batch);
+	bool ok = make_folders(o, files, n, made, &made_count);
+	for (size_t i = 0; ok && i < n; i++)
+		ok = output_batch_add(&batch, files[i].folder, files[i].name,
+				      files[i].text->data, files[i].text->length);
+	if (ok)
+		ok = output_batch_commit(&batch);
+	if (!ok && batch.failed >= 0)
+		cli_error("choreo", "cannot write '%s/%s': %s", files[batch.failed].folder,
+			  files[batch.failed].name, strerror(errno));
+	if (!ok) {
+		remove_made_folders(made, made_count);
+		return EXIT_OUTPUT;
 	}
+	for (size_t i = 0; o->verbose && i < n; i++)
+		fprintf(stderr, "choreo: wrote %s/%s\n", files[i].folder, files[i].name);
 	return 0;
 }
 
@@ -282,6 +317,7 @@ int import_command(int argc, char **argv)
 		cli_error("choreo", "out of memory");
 		return EXIT_OUTPUT;
 	}
+	output_catch_signals();
 	bvh *take = bvh_read(o.file, o.scale, d);
 	if (!take) {
 		diag_print(d, stderr);

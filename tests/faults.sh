@@ -14,7 +14,9 @@
 #       a read-only bind mount; each where it works, skipped where not
 #   (d) planted symlinks, a hard link, a FIFO, a folder and dangling
 #       temporary-name symlinks in the output folder
-#   (e) -o naming a regular file
+#   (e) -o naming a regular file, or nothing (-o '')
+#   (f) choreo import: its four files all or none, on a full disk (a fresh
+#       library, and --force over an earlier take) and into a blocked folder
 #
 # Needs root for (b), (c) as root and the mounts; skips those cases, saying
 # why, otherwise. Messages are compared under LC_ALL=C.
@@ -415,5 +417,67 @@ for command in write import; do # choreo, choreo import
 	rm -rf "$tmp/e_empty"
 	end
 done
+
+# ------------------------------------------------------------------ (f)
+# import_state LIB: the files under LIB, with their bytes.
+import_state() {
+	(cd "$1" 2>/dev/null && find . -print | LC_ALL=C sort && find . -type f -exec md5sum {} + | LC_ALL=C sort -k 2)
+}
+bvh=$root/tests/unit/fixtures/bvh/three_children.bvh
+# The reference: what an import writes, at the first scale and the second.
+"$choreo" import -o "$tmp/f_ref1" --name t "$bvh" && "$choreo" import -o "$tmp/f_ref2" --name t --scale 2 "$bvh" ||
+	{ fail "(f) reference imports failed"; summary; exit 1; }
+import_state "$tmp/f_ref2" >"$tmp/f_ref2.state"
+import_state "$tmp/f_ref1" >"$tmp/f_ref1.state"
+if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
+	mounts+=("$mnt")
+	for force in "" --force; do
+		fits=0
+		for k in $(seq 0 12); do
+			begin "(f) choreo import ${force:+--force over an earlier take }onto a full disk, $k pages free"
+			rm -rf "$mnt/lib" "$mnt/fill"
+			[ -n "$force" ] && cp -r "$tmp/f_ref1" "$mnt/lib"
+			import_state "$mnt/lib" >"$tmp/f_before"
+			dd if=/dev/zero of="$mnt/fill" bs=4096 2>/dev/null
+			truncate -s "-$((k * 4096))" "$mnt/fill"
+			$guard "$choreo" import $force -o "$mnt/lib" --name t --scale 2 "$bvh" >"$tmp/out" 2>"$tmp/err"
+			st=$?
+			import_state "$mnt/lib" >"$tmp/f_after"
+			if [ $st = 0 ]; then
+				fits=1
+				cmp -s "$tmp/f_after" "$tmp/f_ref2.state" || bad "status 0, but the library is not the new take's four files"
+			elif [ $st = 3 ]; then
+				grep -qx "choreo: error: cannot write .*: No space left on device" "$tmp/err" ||
+					{ bad "expected the file and 'No space left on device' named:"; show "$tmp/err"; }
+				cmp -s "$tmp/f_before" "$tmp/f_after" ||
+					{ bad "the failed import changed the library:"; diff "$tmp/f_before" "$tmp/f_after" | head -n 8 | sed 's/^/    /'; }
+			else
+				bad "exit status $st, expected 3 (or 0 when it fits)"
+				show "$tmp/err"
+			fi
+			no_temp "$mnt"
+			end
+			[ $fits = 1 ] && break
+		done
+		[ $fits = 1 ] || { begin "(f) the import sweep reaches a disk that fits"; bad "it never fit: the sweep is too short"; end; }
+	done
+	umount "$mnt" && mounts=("${mounts[@]:0:${#mounts[@]}-1}")
+else
+	skip "(f) import onto a full disk" "cannot mount a tmpfs ($(head -n 1 "$tmp/mount.err")); run as root"
+fi
+
+# A blocked folder: actions/ is a file, so the third file cannot be written.
+begin "(f) choreo import into a library whose actions/ is a file"
+mkdir -p "$tmp/f_blocked" && echo "not a folder" >"$tmp/f_blocked/actions"
+import_state "$tmp/f_blocked" >"$tmp/f_before"
+$guard "$choreo" import -o "$tmp/f_blocked" --name t "$bvh" >"$tmp/out" 2>"$tmp/err"
+st=$?
+[ $st = 3 ] || bad "exit status $st, expected 3"
+grep -qx "choreo: error: cannot write folder '$tmp/f_blocked/actions': Not a directory" "$tmp/err" ||
+	{ bad "expected the folder and 'Not a directory' named:"; show "$tmp/err"; }
+import_state "$tmp/f_blocked" >"$tmp/f_after"
+cmp -s "$tmp/f_before" "$tmp/f_after" ||
+	{ bad "the failed import changed the library:"; diff "$tmp/f_before" "$tmp/f_after" | sed 's/^/    /'; }
+end
 
 summary

@@ -1,5 +1,6 @@
 #include "output.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -50,14 +51,19 @@ bool output_make_folder(const char *folder)
 	return true;
 }
 
-/* The temporary file being written, for the signal handler to remove. */
+/* The temporary file being written and the batch being staged, for the
+ * signal handler to remove. */
 static char pending[4096];
 static volatile sig_atomic_t have_pending;
+static output_batch *volatile pending_batch;
 
 static void on_signal(int sig)
 {
 	if (have_pending)
 		unlink(pending);
+	output_batch *b = pending_batch;
+	for (int i = 0; b && i < b->count; i++)
+		unlink(b->temp[i]);
 	signal(sig, SIG_DFL);
 	raise(sig);
 }
@@ -148,6 +154,102 @@ static bool finish_temp(const char *temp, const char *final_path, bool keep)
 	return ok;
 }
 
+/* Writes data whole into a fresh temporary file of the folder, its name in
+ * temp (still in `pending`); false, with errno, and nothing left on failure. */
+static bool write_temp(const char *folder, char *temp, size_t n, const char *data,
+		       size_t length, unsigned mode)
+{
+	int fd = open_temp(folder, temp, n, mode);
+	if (fd < 0)
+		return false;
+	bool ok = write_all(fd, data, length);
+	int saved_errno = errno;
+	if (close(fd) != 0 && ok) {
+		ok = false;
+		saved_errno = errno;
+	}
+	if (!ok)
+		finish_temp(temp, NULL, false);
+	errno = saved_errno;
+	return ok;
+}
+
+void output_batch_start(output_batch *b)
+{
+	b->count = 0;
+	b->failed = -1;
+}
+
+bool output_batch_add(output_batch *b, const char *folder, const char *name,
+		      const char *data, size_t length)
+{
+	assert(b->count < OUTPUT_BATCH_MAX);
+	int i = b->count;
+	b->failed = i;
+	if ((size_t)snprintf(b->path[i], sizeof(b->path[i]), "%s/%s", folder, name) >=
+	    sizeof(b->path[i])) {
+		output_batch_discard(b);
+		errno = ENAMETOOLONG;
+		return false;
+	}
+	if (!write_temp(folder, b->temp[i], sizeof(b->temp[i]), data, length, 0644)) {
+		int saved_errno = errno;
+		output_batch_discard(b);
+		errno = saved_errno;
+		return false;
+	}
+	sigset_t saved;
+	guard(true, &saved);
+	b->count++;
+	pending_batch = b;
+	have_pending = 0;
+	guard(false, &saved);
+	b->failed = -1;
+	return true;
+}
+
+bool output_batch_commit(output_batch *b)
+{
+	for (int i = 0; i < b->count; i++) {
+		struct stat st;
+		if (lstat(b->path[i], &st) == 0 && S_ISDIR(st.st_mode)) {
+			output_batch_discard(b);
+			b->failed = i;
+			errno = EISDIR;
+			return false;
+		}
+	}
+	sigset_t saved;
+	guard(true, &saved);
+	bool ok = true;
+	int saved_errno = 0;
+	for (int i = 0; i < b->count; i++) {
+		if (ok && rename(b->temp[i], b->path[i]) != 0) {
+			ok = false;
+			saved_errno = errno;
+			b->failed = i;
+		}
+		if (!ok)
+			unlink(b->temp[i]);
+	}
+	pending_batch = NULL;
+	b->count = 0;
+	guard(false, &saved);
+	errno = saved_errno;
+	return ok;
+}
+
+void output_batch_discard(output_batch *b)
+{
+	sigset_t saved;
+	guard(true, &saved);
+	for (int i = 0; i < b->count; i++)
+		unlink(b->temp[i]);
+	b->count = 0;
+	pending_batch = NULL;
+	guard(false, &saved);
+}
+
 bool output_write(const char *folder, const char *name, const char *data,
 		  size_t length)
 {
@@ -163,20 +265,7 @@ bool output_write_as(const char *folder, const char *name, const char *data,
 		errno = ENAMETOOLONG;
 		return false;
 	}
-	int fd = open_temp(folder, temp, sizeof(temp), mode);
-	if (fd < 0)
+	if (!write_temp(folder, temp, sizeof(temp), data, length, mode))
 		return false;
-	bool ok = write_all(fd, data, length);
-	int saved_errno = errno;
-	if (close(fd) != 0 && ok) {
-		ok = false;
-		saved_errno = errno;
-	}
-	errno = saved_errno;
-	if (!ok) {
-		finish_temp(temp, final_path, false);
-		errno = saved_errno;
-		return false;
-	}
 	return finish_temp(temp, final_path, true);
 }

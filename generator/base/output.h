@@ -30,4 +30,26 @@ bool output_write_as(const char *folder, const char *name, const char *data,
 		     size_t length, unsigned mode);
 void output_catch_signals(void);
 
+/*
+ * A batch: files written all or none (choreo import's four). Each
+ * output_batch_add() writes a file whole under a temporary name in its
+ * folder; output_batch_commit() then renames every one into place, after
+ * checking that no target is a folder. On any failure (and on a signal) the
+ * temporary files are removed and no file of the batch is in place; `failed`
+ * is the index of the file that failed, errno the system's reason.
+ */
+enum { OUTPUT_BATCH_MAX = 4, OUTPUT_PATH_MAX = 4096 };
+typedef struct {
+	int count, failed;
+	char temp[OUTPUT_BATCH_MAX][OUTPUT_PATH_MAX];
+	char path[OUTPUT_BATCH_MAX][OUTPUT_PATH_MAX];
+} output_batch;
+
+void output_batch_start(output_batch *b);
+bool output_batch_add(output_batch *b, const char *folder, const char *name,
+		      const char *data, size_t length);
+bool output_batch_commit(output_batch *b);
+/* Removes the temporary files of a batch not committed. */
+void output_batch_discard(output_batch *b);
+
 #endif
