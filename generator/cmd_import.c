@@ -1,5 +1,6 @@
 #include "cmd_import.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
@@ -9,10 +10,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "base/arena.h"
 #include "base/cli.h"
 #include "base/names.h"
 #include "base/output.h"
 #include "import/plan.h"
+#include "load/ynode.h"
 #include "import/write.h"
 
 enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
@@ -277,18 +280,104 @@ static int write_library(const import_options *o, const import_settings *s,
 	return write_files(o, files, sizeof(files) / sizeof(*files));
 }
 
+/* The names of the figures a bone must not take: the import's own and every
+ * LIBDIR/figures/NAME.yaml there already (choreo would substitute it). NULL
+ * when memory runs out; *count names in one block, freed with free(). */
+typedef char figure_name[IMPORT_NAME_MAX + 1];
+static figure_name *library_figures(const char *libdir, const char *own, size_t *count)
+{
+	size_t n = 0, room = 16;
+	figure_name *names = xmalloc(sizeof(figure_name) * room);
+	if (!names)
+		return NULL;
+	snprintf(names[n++], sizeof(figure_name), "%s", own);
+	char folder[4200];
+	snprintf(folder, sizeof(folder), "%s/figures", libdir);
+	DIR *dir = opendir(folder);
+	for (struct dirent *e; dir && (e = readdir(dir));) {
+		size_t len = strlen(e->d_name);
+		if (len <= 5 || len - 5 > IMPORT_NAME_MAX || strcmp(e->d_name + len - 5, ".yaml"))
+			continue;
+		if (n == room) {
+			figure_name *more = xrealloc(names, sizeof(figure_name) * (room *= 2));
+			if (!more) {
+				free(names);
+				closedir(dir);
+				return NULL;
+			}
+			names = more;
+		}
+		snprintf(names[n++], sizeof(figure_name), "%.*s", (int)(len - 5), e->d_name);
+	}
+	if (dir)
+		closedir(dir);
+	*count = n;
+	return names;
+}
+
+static import_plan *plan_avoiding_figures(const import_options *o, const bvh *take,
+					  const char *name, diag_list *d)
+{
+	size_t count = 0;
+	figure_name *names = library_figures(o->libdir, name, &count);
+	const char **taken = names ? xmalloc(sizeof(char *) * count) : NULL;
+	if (!taken) {
+		free(names);
+		diag_out_of_memory(d);
+		return NULL;
+	}
+	for (size_t i = 0; i < count; i++)
+		taken[i] = names[i];
+	import_plan *p = import_plan_make_avoiding(o->file, take, o->scale, taken, count, d);
+	free(taken);
+	free(names);
+	return p;
+}
+
+/* The take's errors recorded in d, printed: status 1 (3 out of memory). */
+static int take_failed(diag_list *d)
+{
+	diag_print(d, stderr);
+	return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
+}
+
+/* What choreo would refuse to load, refused here: a camera or light past
+ * 1e9, a file past the 64 MiB choreo reads. */
+static int loadable(const import_options *o, const bvh *take, const import_plan *p,
+		    const import_texts *t, diag_list *d)
+{
+	diag_pos root = {o->file, take->nodes[0].line, take->nodes[0].column};
+	if (!import_stage_in_range(p)) {
+		diag_error(d, root, "the take spans too far to be framed: its camera "
+			   "or lights would be past 1e9 in size");
+		return take_failed(d);
+	}
+	const textbuf *texts[] = {&t->klass, &t->figure, &t->action, &t->choreography};
+	const char *kinds[] = {"class", "figure", "action", "choreography"};
+	diag_pos frames = {o->file, take->frame_time_line, take->frame_time_column};
+	for (int i = 0; i < 4; i++) {
+		if (texts[i]->length <= (size_t)YNODE_MAX_FILE)
+			continue;
+		diag_error(d, i == 2 ? frames : root, "the take is too long to import: "
+			   "its %s would be %zu bytes, larger than the 64 MiB choreo reads",
+			   kinds[i], texts[i]->length);
+		return take_failed(d);
+	}
+	return 0;
+}
+
 static int import_take(const import_options *o, const bvh *take, diag_list *d)
 {
-	import_plan *p = import_plan_make(o->file, take, o->scale, d);
-	if (!p) {
-		diag_print(d, stderr);
-		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
-	}
 	char name[IMPORT_NAME_MAX + 1];
 	if (o->name)
 		snprintf(name, sizeof(name), "%s", o->name);
 	else
 		default_name(o->file, name);
+	import_plan *p = plan_avoiding_figures(o, take, name, d);
+	if (!p) {
+		diag_print(d, stderr);
+		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
+	}
 	import_settings s = {name, o->klass ? o->klass : name, 0, 0, o->in_place, {0, 0}};
 	int status = timing(o, take, &s, d);
 	if (status == 0 && o->in_place)
@@ -299,6 +388,8 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 		cli_error("choreo", "out of memory");
 		status = EXIT_OUTPUT;
 	}
+	if (status == 0)
+		status = loadable(o, take, p, &t, d);
 	if (status == 0)
 		status = write_library(o, &s, &t);
 	import_texts_free(&t);

@@ -9,7 +9,10 @@
 # and write nothing; CMU's 131_01 as published (mixed line ends, .0083333)
 # imports and loads. Then POV-Ray parses frames of the scaled take imported at
 # 120 fps: every 25th (40 of its 995) by default, every one with `all`
-# (make mocap).
+# (make mocap). What import writes, choreo loads, or import refuses it and
+# writes nothing: bones named like the take or like a figure of the library,
+# a take of one point, one whose action would pass 64 MiB, and every BVH of
+# tests/bad and tests/unit/fixtures/bvh that import takes.
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/import.sh CHOREO [all]}
 use_choreo import
@@ -78,6 +81,66 @@ mistake "--contacts without --in-place" --contacts l_arm,r_arm
 mistake "--contacts of an unknown bone" --in-place --contacts l_arm,l_leg
 mistake "--contacts of one bone" --in-place --contacts l_arm
 mistake "an unknown option" --frobnicate
+mkdir "$tmp/empty_o"
+(cd "$tmp/empty_o" && "$choreo" import -o '' "$fixture") 2>"$tmp/err"
+check "-o '': status 2" [ $? = 2 ]
+check "-o '': the empty name refused" grep -qx "choreo: error: empty library folder name for -o" "$tmp/err"
+check "-o '': nothing written" [ -z "$(ls -A "$tmp/empty_o")" ]
+
+# loads WHAT LIBDIR NAME: the import's choreography loads (--check).
+loads() {
+	"$choreo" --check "$1/$2.yaml" 2>"$tmp/err" && return 0
+	sed 's/^/    /' "$tmp/err"
+	return 1
+}
+# A joint named like the take: --name chest, and a file named after its ROOT.
+check "a joint named like the take imports" "$choreo" import -o "$tmp/own" --name chest "$fixture"
+check "a joint named like the take loads" loads "$tmp/own" chest
+sed 's/^ROOT pelvis$/ROOT Hips/' "$fixture" >"$tmp/Hips.bvh"
+check "Hips.bvh with ROOT Hips imports" "$choreo" import -o "$tmp/hips" "$tmp/Hips.bvh"
+check "Hips.bvh with ROOT Hips loads" loads "$tmp/hips" Hips
+check "the bone is renamed Hips_2" grep -q '^  name: Hips_2$' "$tmp/hips/figures/Hips.yaml"
+# A second take whose joint is named like the first take's figure.
+check "a first take named l_arm" "$choreo" import -o "$tmp/two" --name l_arm "$fixture"
+check "a second take beside it" "$choreo" import -o "$tmp/two" --name second "$fixture"
+check "the second take loads" loads "$tmp/two" second
+check "the second take's l_arm is its own bone, l_arm_2" grep -q 'name: l_arm_2$' "$tmp/two/figures/second.yaml"
+# (a bone substituted by a figure would be CHARACTER/FIGURE/BONE/ITS_BONE)
+check "no bone of the second take is a figure of the library" \
+	[ "$("$choreo" --poses -f 0 "$tmp/two/second.yaml" | awk '$2 ~ /\/.*\/.*\//' | wc -l)" = 0 ]
+# A take of one point: the camera is not at its look_at.
+printf 'HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 0 0\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0\n' >"$tmp/point.bvh"
+check "a take of one point imports" "$choreo" import -o "$tmp/point" "$tmp/point.bvh"
+check "a take of one point loads" loads "$tmp/point" point
+check "its camera is a unit away" grep -q 'camera: {location: \[-0.4, 0.222, -0.889\], look_at: \[0, 0, 0\]' "$tmp/point/point.yaml"
+# A take whose action would pass 64 MiB: 11 joints, 100,000 frames (32 MB of
+# BVH, 69 MB of action), refused at its Frame Time.
+{
+	echo HIERARCHY
+	echo 'ROOT j0'
+	echo '{ OFFSET 0 0 0 CHANNELS 3 Zrotation Xrotation Yrotation'
+	for i in 1 2 3 4 5 6 7 8 9 10; do echo "JOINT j$i { OFFSET 0 0.1 0 CHANNELS 3 Zrotation Xrotation Yrotation"; done
+	echo 'End Site { OFFSET 0 0.1 0 }'
+	echo '} } } } } } } } } } }'
+	echo MOTION
+	echo 'Frames: 100000'
+	echo 'Frame Time: 0.008333'
+	row=$(awk 'BEGIN { for (c = 0; c < 33; c++) printf " %.4f", (c * 37 % 3600) / 10 - 180.123 }')
+	yes "$row" | head -n 100000
+} >"$tmp/long_action.bvh"
+"$choreo" import -o "$tmp/never" "$tmp/long_action.bvh" 2>"$tmp/err"
+check "an action past 64 MiB: status 1" [ $? = 1 ]
+check "an action past 64 MiB: named at the Frame Time" grep -qx \
+	"$tmp/long_action.bvh:18:13: error: the take is too long to import: its action would be [0-9]* bytes, larger than the 64 MiB choreo reads" "$tmp/err"
+check "an action past 64 MiB: nothing written" [ ! -e "$tmp/never" ]
+rm -f "$tmp/long_action.bvh"
+# Every BVH of the corpora that import takes, choreo loads.
+for bvh in "$root"/tests/bad/*.bvh "$root"/tests/unit/fixtures/bvh/*.bvh; do
+	name=$(basename "$bvh" .bvh)
+	rm -rf "$tmp/corpus"
+	"$choreo" import -o "$tmp/corpus" --name c "$bvh" 2>/dev/null || continue
+	check "$name imports and loads" loads "$tmp/corpus" c
+done
 
 # A take too long for a choreography at its frame rate: the Frame Time's
 # position, status 1, nothing written.

@@ -37,16 +37,32 @@ typedef struct {
 	int *first_child, *next_sibling; /* per take node, -1 for none */
 } tree;
 
+/* The names no bone may have (import_plan_make_avoiding). */
+typedef struct {
+	const char *const *names;
+	size_t count;
+} taken_names;
+
+static bool is_taken(const taken_names *taken, const char *name)
+{
+	for (size_t i = 0; i < taken->count; i++)
+		if (strcmp(taken->names[i], name) == 0)
+			return true;
+	return false;
+}
+
 /* Makes bone i's name from raw, with the smallest free suffix when taken by
- * one of the bones named before (the `named` first ones of `order`). */
-static void name_bone(import_plan *p, const int *order, int named, const char *raw)
+ * one of the bones named before (the `named` first ones of `order`) or by a
+ * figure of the library. */
+static void name_bone(import_plan *p, const int *order, int named, const char *raw,
+		      const taken_names *taken)
 {
 	char base[IMPORT_NAME_MAX + 1];
 	import_make_name(raw, base);
 	import_bone *b = &p->bones[order[named]];
 	memcpy(b->name, base, sizeof(base));
 	for (long k = 2;; k++) {
-		bool clash = false;
+		bool clash = is_taken(taken, b->name);
 		for (int i = 0; i < named && !clash; i++)
 			clash = strcmp(p->bones[order[i]].name, b->name) == 0;
 		if (!clash)
@@ -110,6 +126,19 @@ static bool too_many_bones(const import_plan *p, const bvh_node *n, diag_list *d
 	return false;
 }
 
+/* A link bone hangs one below its joint: past the deepest chain choreo reads
+ * when the joint is at the deepest the BVH reader allows. */
+static bool link_too_deep(const import_plan *p, const bvh_node *joint,
+			  const bvh_node *child, diag_list *d)
+{
+	if (joint->depth + 1 < BVH_MAX_DEPTH)
+		return false;
+	diag_pos at = {p->path, child->line, child->column};
+	diag_error(d, at, "a link bone to this further child would nest bones more "
+		   "than %d deep", BVH_MAX_DEPTH);
+	return true;
+}
+
 static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 			int *bone_of_node)
 {
@@ -141,6 +170,8 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 				continue;
 			if (p->bone_count == MAX_BONES)
 				return too_many_bones(p, &take->nodes[c], d);
+			if (link_too_deep(p, n, &take->nodes[c], d))
+				return false;
 			import_bone *link = new_bone(p, self, -1);
 			link->link_to = c;
 			link->extent = o;
@@ -150,7 +181,7 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 }
 
 /* Joints first, in file order, then the links: a joint keeps its own name. */
-static bool name_bones(import_plan *p)
+static bool name_bones(import_plan *p, const taken_names *taken)
 {
 	int *order = xmalloc(sizeof(int) * (size_t)(p->bone_count + 1));
 	if (!order)
@@ -163,7 +194,7 @@ static bool name_bones(import_plan *p)
 				continue;
 			order[named] = i;
 			if (b->node >= 0) {
-				name_bone(p, order, named++, p->take->nodes[b->node].name);
+				name_bone(p, order, named++, p->take->nodes[b->node].name, taken);
 				continue;
 			}
 			const char *child_name = "End_Site";
@@ -173,7 +204,7 @@ static bool name_bones(import_plan *p)
 			char raw[3 * IMPORT_NAME_MAX];
 			snprintf(raw, sizeof(raw), "%s_to_%s", p->bones[b->parent].name,
 				 child_name);
-			name_bone(p, order, named++, raw);
+			name_bone(p, order, named++, raw, taken);
 		}
 	}
 	free(order);
@@ -326,6 +357,14 @@ static bool make_tree(const bvh *take, tree *t)
 import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 			      diag_list *d)
 {
+	return import_plan_make_avoiding(path, take, scale, NULL, 0, d);
+}
+
+import_plan *import_plan_make_avoiding(const char *path, const bvh *take, double scale,
+				       const char *const *taken, size_t taken_count,
+				       diag_list *d)
+{
+	taken_names avoid = {taken, taken_count};
 	import_plan *p = xmalloc(sizeof(*p));
 	if (!p)
 		return NULL;
@@ -344,7 +383,7 @@ import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 		diag_out_of_memory(d);
 	}
 	ok = ok && build_bones(p, &t, d, bone_of_node);
-	if (ok && !name_bones(p)) {
+	if (ok && !name_bones(p, &avoid)) {
 		diag_out_of_memory(d);
 		ok = false;
 	}

@@ -62,6 +62,13 @@ typedef struct {
 
 import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 			      diag_list *d);
+/* The same, with no bone named as one of the `taken` names (the figures of
+ * the library the import writes into, its own among them: choreo would put
+ * that figure in the bone's place): such a bone gets the smallest free
+ * suffix, as a second bone of a name does. */
+import_plan *import_plan_make_avoiding(const char *path, const bvh *take, double scale,
+				       const char *const *taken, size_t taken_count,
+				       diag_list *d);
 void import_plan_free(import_plan *p);
 
 /* A converted value of frame f's column c. */

@@ -335,7 +335,8 @@ static double rounded(double v)
 
 /* From the front (-z, where figures that face -z look) and a little to the
  * left and above, far enough that every corner of the box is inside the
- * picture with a tenth to spare. */
+ * picture with a tenth to spare, and at least a unit away (a take of one
+ * point, whose box has no size, is still seen from somewhere else). */
 static void frame_box(vec3 lo, vec3 hi, vec3 *location, vec3 *look_at)
 {
 	vec3 center = vec3_scale(vec3_add(lo, hi), 0.5);
@@ -347,7 +348,7 @@ static void frame_box(vec3 lo, vec3 hi, vec3 *location, vec3 *look_at)
 	vec3 up = vec3_cross(forward, right);
 	double tan_h = 0.9 * tan(camera_angle / 2 * (3.14159265358979323846 / 180));
 	double tan_v = tan_h * IMAGE_HEIGHT / IMAGE_WIDTH;
-	double distance = 1e-3;
+	double distance = 1;
 	for (int corner = 0; corner < 8; corner++) {
 		vec3 q = vec3_make(corner & 1 ? half.x : -half.x,
 				   corner & 2 ? half.y : -half.y,
@@ -405,14 +406,41 @@ static void write_character(ywriter *w, const import_plan *p, const import_setti
 	map_end(w);
 }
 
+/* The camera and the two lights of the choreography, framing the take. */
+typedef struct {
+	vec3 location, look_at, sun, fill;
+} import_stage;
+
+static import_stage stage_of(const import_plan *p)
+{
+	import_stage st;
+	frame_box(p->lo, p->hi, &st.location, &st.look_at);
+	double reach = fmax(1, vec3_length(vec3_sub(p->hi, p->lo)) / 2.5);
+	vec3 c = vec3_scale(vec3_add(p->lo, p->hi), 0.5);
+	st.sun = vec3_make(rounded(c.x - 6 * reach), rounded(10 * reach), rounded(c.z - 8 * reach));
+	st.fill = vec3_make(rounded(c.x + 7 * reach), rounded(4 * reach), rounded(c.z - 6 * reach));
+	return st;
+}
+
+static bool within(vec3 v, double limit)
+{
+	return fabs(v.x) <= limit && fabs(v.y) <= limit && fabs(v.z) <= limit;
+}
+
+bool import_stage_in_range(const import_plan *p)
+{
+	import_stage st = stage_of(p);
+	return within(st.location, IMPORT_MAX_MAGNITUDE) &&
+	       within(st.look_at, IMPORT_MAX_MAGNITUDE) &&
+	       within(st.sun, IMPORT_MAX_MAGNITUDE) && within(st.fill, IMPORT_MAX_MAGNITUDE);
+}
+
 static bool write_choreography(const import_plan *p, const import_settings *s,
 			       textbuf *out)
 {
 	ywriter w;
 	ywriter_start(&w, out);
-	vec3 location, look_at;
-	frame_box(p->lo, p->hi, &location, &look_at);
-	double reach = fmax(1, vec3_length(vec3_sub(p->hi, p->lo)) / 2.5);
+	import_stage st = stage_of(p);
 	map_start(&w, false);
 	key_name(&w, "choreography", s->name);
 	scalar(&w, "library");
@@ -433,19 +461,14 @@ static bool write_choreography(const import_plan *p, const import_settings *s,
 	seq_end(&w);
 	scalar(&w, "camera");
 	map_start(&w, true);
-	key_vector(&w, "location", location);
-	key_vector(&w, "look_at", look_at);
+	key_vector(&w, "location", st.location);
+	key_vector(&w, "look_at", st.look_at);
 	key_number(&w, "angle", camera_angle);
 	map_end(&w);
 	scalar(&w, "lights");
 	seq_start(&w, false);
-	vec3 c = vec3_scale(vec3_add(p->lo, p->hi), 0.5);
-	write_light(&w, "sun", vec3_make(rounded(c.x - 6 * reach), rounded(10 * reach),
-				  rounded(c.z - 8 * reach)),
-	      vec3_make(1, 0.96, 0.88));
-	write_light(&w, "fill", vec3_make(rounded(c.x + 7 * reach), rounded(4 * reach),
-				   rounded(c.z - 6 * reach)),
-	      vec3_make(0.32, 0.36, 0.44));
+	write_light(&w, "sun", st.sun, vec3_make(1, 0.96, 0.88));
+	write_light(&w, "fill", st.fill, vec3_make(0.32, 0.36, 0.44));
 	seq_end(&w);
 	scalar(&w, "characters");
 	seq_start(&w, false);

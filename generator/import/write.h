@@ -28,6 +28,11 @@ typedef struct {
 
 bool import_texts_make(const import_plan *p, const import_settings *s,
 		       import_texts *out);
+
+/* The camera and lights that frame the take are within the 1e9 in size that
+ * choreo reads (a take whose box spans past that cannot be framed). */
+#define IMPORT_MAX_MAGNITUDE 1e9
+bool import_stage_in_range(const import_plan *p);
 void import_texts_free(import_texts *t);
 
 /* v in fixed notation, the fewest decimals (up to 30) that read back as v;

@@ -64,3 +64,35 @@ awk 'BEGIN {
 	for (i = 1; i < 3 * 129; i++) row = row " 0"
 	print row
 }' >bvh_too_many_bones.bvh
+
+# A chain of joints 64 deep (the deepest the reader takes) whose last joint has
+# two End Sites: the link bone to the second would be 65 deep.
+awk 'BEGIN {
+	print "HIERARCHY"
+	pad = ""
+	for (i = 1; i <= 64; i++) {
+		print pad (i == 1 ? "ROOT" : "JOINT") " c" i
+		print pad "{"
+		print pad "\tOFFSET 0 1 0"
+		print pad "\tCHANNELS 3 Zrotation Xrotation Yrotation"
+		pad = pad "\t"
+	}
+	print pad "End Site"
+	print pad "{"
+	print pad "\tOFFSET 0 1 0"
+	print pad "}"
+	print pad "End Site"
+	print pad "{"
+	print pad "\tOFFSET 1 0 0"
+	print pad "}"
+	for (i = 64; i >= 1; i--) {
+		pad = substr(pad, 2)
+		print pad "}"
+	}
+	print "MOTION"
+	print "Frames: 1"
+	print "Frame Time: 0.04"
+	row = "0"
+	for (i = 2; i <= 192; i++) row = row " 0"
+	print row
+}' >bvh_link_too_deep.bvh
