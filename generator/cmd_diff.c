@@ -290,12 +290,15 @@ static const char *base_name(const char *path)
 	return slash ? slash + 1 : path;
 }
 
+/* A decimal number, 0 or more: digits, a point and an exponent only (no hex,
+ * no inf or nan); one too small for a double (1e-400) is the 0 it rounds to. */
 static bool parse_tolerance(const char *text, double *out)
 {
+	if (strspn(text, "0123456789.eE+-") != strlen(text))
+		return false;
 	char *end;
-	errno = 0;
 	double v = strtod(text, &end);
-	if (end == text || *end || errno || !isfinite(v) || v < 0)
+	if (end == text || *end || !isfinite(v) || v < 0)
 		return false;
 	*out = v;
 	return true;

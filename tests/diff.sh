@@ -127,6 +127,27 @@ expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"
 grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp/err" ||
 	fail "malformed: $(cat "$tmp/err")"
 
+# choreo's own --inline frames read as the frames they are.
+"$choreo" -q --inline -f 0-9 -o "$tmp/inline" "$demo" || exit 2
+"$choreo" diff "$tmp/a/walk_0003.pov" "$tmp/inline/walk_0003.pov" >"$tmp/out" ||
+	fail "an --inline frame against its plain one: status $?, not 0: $(head -3 "$tmp/out")"
+# A check rendering's stick frame is named as one.
+"$choreo" --stdout --stick -f 3 "$demo" >"$tmp/stick.pov" || exit 2
+expect_2 "$tmp/a/walk_0003.pov" "$tmp/stick.pov"
+grep -q "^$tmp/stick.pov:[0-9]*:1: error: a check rendering's stick figure (--stick): " "$tmp/err" ||
+	fail "a stick frame: $(cat "$tmp/err")"
+# An empty .pov is no frame.
+: >"$tmp/empty.pov"
+expect_2 "$tmp/empty.pov" "$tmp/empty.pov"
+grep -qx "$tmp/empty.pov:1:1: error: no camera line: not a frame choreo wrote (the file is empty)" "$tmp/err" ||
+	fail "an empty frame: $(cat "$tmp/err")"
+# Tolerances: decimal only; one that underflows a double is 0.
+expect_2 --tolerance 0x10 "$tmp/a/walk_0001.pov" "$tmp/a/walk_0001.pov"
+expect_2 --tolerance inf "$tmp/a/walk_0001.pov" "$tmp/a/walk_0001.pov"
+"$choreo" diff --tolerance 1e-400 "$tmp/a/walk_0001.pov" "$tmp/a/walk_0001.pov" >"$tmp/out" ||
+	fail "--tolerance 1e-400: status $?, not 0"
+grep -q " moved past 0, " "$tmp/out" || fail "--tolerance 1e-400 is not 0: $(cat "$tmp/out")"
+
 if [ $failed -eq 0 ]; then
 	pass
 	echo "diff: $moves moves of the forearm and hand found where wave plays"

@@ -43,6 +43,11 @@ for ends in crlf cr mixed; do
 	check "$ends line ends give the files of LF ones" same_files "$tmp/lf" "$tmp/$ends" t
 done
 
+# A UTF-8 byte order mark before HIERARCHY is passed over.
+{ printf '\357\273\277'; cat "$fixture"; } >"$tmp/bom.bvh"
+check "a byte order mark imports" "$choreo" import -o "$tmp/bom" --name t "$tmp/bom.bvh"
+check "a byte order mark gives the files of a file without" same_files "$tmp/lf" "$tmp/bom" t
+
 # Nothing over an existing file without --force; with it, the files again.
 cp "$tmp/lf/t.yaml" "$tmp/kept.yaml"
 echo '# mine' >>"$tmp/lf/t.yaml"

@@ -335,6 +335,12 @@ static bool read_bone(reader *r, cursor *c)
 			   "a bone line is followed by its 'object { SHAPE matrix <...> ... }'");
 		return false;
 	}
+	if (starts_with(&object, "cylinder") || starts_with(&object, "sphere")) {
+		diag_error(r->d, position(&object, 0),
+			   "a check rendering's stick figure (--stick): choreo diff compares "
+			   "the frames choreo writes without --stick");
+		return false;
+	}
 	if (!read_object(&object, &b->matrix))
 		return false;
 	s->bone_count++;
@@ -377,10 +383,48 @@ static bool is_passed_over(const cursor *c)
 	return false;
 }
 
+/* An include file written into the frame (--inline): its comment line
+ * `// #include "NAME"`, then its text, whatever it holds, then the header's
+ * background line, the last one of the frame that begins `background {`. The
+ * reader goes on from there. */
+static bool is_inlined_include(const reader *r, const cursor *c)
+{
+	const pov_scene *s = r->scene;
+	return !s->has_camera && s->light_count == 0 && s->bone_count == 0 &&
+	       c->length >= 13 && memcmp(c->text, "// #include \"", 13) == 0;
+}
+
+static bool skip_inlined(reader *r, cursor *c)
+{
+	size_t resume = 0;
+	int lines = 0, resume_lines = 0;
+	for (size_t at = r->at; at < r->length;) {
+		const char *start = r->text + at;
+		const char *eol = memchr(start, '\n', r->length - at);
+		size_t len = eol ? (size_t)(eol - start) : r->length - at;
+		if (len >= 12 && memcmp(start, "background {", 12) == 0) {
+			resume = at;
+			resume_lines = lines;
+		}
+		lines++;
+		at += len + (eol != NULL);
+	}
+	if (!resume) {
+		diag_error(r->d, position(c, 0), "an include file written into the frame "
+			   "(--inline) without the frame's background line after it");
+		return false;
+	}
+	r->at = resume;
+	r->number += resume_lines;
+	return true;
+}
+
 static bool read_line(reader *r, cursor *c)
 {
 	if (c->length >= 8 && memcmp(c->text, "// bone ", 8) == 0)
 		return read_bone(r, c);
+	if (is_inlined_include(r, c))
+		return skip_inlined(r, c);
 	if (is_passed_over(c))
 		return true;
 	if (starts_with(c, "camera"))
@@ -415,6 +459,13 @@ pov_scene *pov_scene_read(const char *file, const char *text, size_t length,
 			pov_scene_free(s);
 			return NULL;
 		}
+	}
+	if (!s->has_camera) {
+		diag_pos end = {file, r.number ? r.number : 1, 1};
+		diag_error(d, end, "no camera line: not a frame choreo wrote%s",
+			   length ? "" : " (the file is empty)");
+		pov_scene_free(s);
+		return NULL;
 	}
 	return s;
 }

@@ -384,6 +384,10 @@ static bool read_node(reader *r, int parent, token word)
 		return fail_token(r, name, "expected 'Site' after 'End'");
 	if (!end_site && (name.length == 0 || is_char(name, '{') || is_char(name, '}')))
 		return fail_token(r, name, "expected a joint name");
+	const char *nul = end_site ? NULL : memchr(name.text, '\0', name.length);
+	if (nul)
+		return fail_at(r, name.line, name.column + (int)(nul - name.text),
+			       "a NUL byte in the joint name");
 	int depth = parent < 0 ? 0 : r->take->nodes[parent].depth + 1;
 	if (!end_site && depth >= BVH_MAX_DEPTH)
 		return fail_at(r, word.line, word.column,
@@ -531,6 +535,11 @@ static bool read_rows(reader *r)
 					       "Frames (%ld)", row, b->frame_count);
 			return true;
 		}
+		if (row == b->frame_count && !number_syntax(first.text, first.length) &&
+		    !looks_nonfinite(first))
+			return fail_at(r, first.line, first.column,
+				       "text after the last of the Frames (%ld) rows: '" TOKEN_FMT
+				       "'", b->frame_count, TOKEN_ARG(first));
 		if (row == b->frame_count)
 			return fail_at(r, first.line, first.column,
 				       "more rows than Frames (%ld)", b->frame_count);
@@ -589,6 +598,9 @@ bvh *bvh_parse(const char *path, const char *text, size_t length,
 		return NULL;
 	}
 	memset(r.take, 0, sizeof(bvh));
+	/* A UTF-8 byte order mark, as some editors write one, is passed over. */
+	if (length >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
+		r.s += 3;
 	bool ok = read_take(&r);
 	free(r.column_is_angle);
 	if (!ok) {
