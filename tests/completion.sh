@@ -3,7 +3,8 @@
 # offers on a few command lines (COMP_WORDS and COMP_CWORD, as bash sets them)
 # in a folder with one file of each kind; and the options it offers after '-'
 # are exactly those that `choreo --help`, `choreo import --help`, `choreo diff
-# --help` and `choreo-render --help` list.
+# --help` and `choreo-render --help` list; and tools/walk-legs.py --help is a
+# short usage.
 #
 #   tests/completion.sh CHOREO
 . "$(dirname "$0")/lib.sh"
@@ -72,6 +73,18 @@ expect _choreo "$(help_options "$choreo")" choreo -
 expect _choreo "$(help_options "$choreo" import)" choreo import -
 expect _choreo "$(help_options "$choreo" diff)" choreo diff -
 expect _choreo_render "$(help_options "$root/tools/choreo-render")" choreo-render -
+
+# The tools' --help is a short usage, not their output.
+if command -v python3 >/dev/null 2>&1; then
+	python3 "$root/tools/walk-legs.py" --help >"$tmp/help" 2>&1
+	if [ $? = 0 ] && head -n 1 "$tmp/help" | grep -q '^usage: ' && [ "$(wc -l <"$tmp/help")" -lt 20 ]; then
+		pass
+	else
+		fail "tools/walk-legs.py --help is not a short usage:" "$tmp/help" 5
+	fi
+else
+	skip "tools/walk-legs.py --help" "python3 is not installed"
+fi
 
 # Both commands are registered.
 for command in choreo choreo-render; do

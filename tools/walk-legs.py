@@ -15,6 +15,7 @@ trailing toe leaves (frame 14, 2), so a foot is on the ground at every frame.
 walkstart speeds up from standing (g = v t^2 / 24), walkend slows down to it
 (g = v t - v t^2 / 24).
 """
+import sys
 from math import acos, atan2, cos, pi, sin, sqrt, radians, degrees
 
 L1, L2, R, HB, TF = 0.44, 0.42, 0.075, 0.03, 0.13
@@ -182,6 +183,24 @@ def end_hip(t):
     return bob(0) + (HIP - bob(0)) * ease(t / 12)
 
 
-emit("walk", 24, bob, walk_feet)
-emit("walkstart", 12, start_hip, start_feet)
-emit("walkend", 12, end_hip, end_feet)
+USAGE = """usage: tools/walk-legs.py
+  Prints the leg entries of the library's walk, walkstart and walkend actions,
+  solved by inverse kinematics, as YAML (about 400 lines) to paste into
+  choreos/library/actions/. Takes no options; run from the repository root.
+  -h, --help   this text
+"""
+
+
+def main(argv):
+    if argv:
+        wanted = argv in (["-h"], ["--help"])
+        (sys.stdout if wanted else sys.stderr).write(USAGE)
+        return 0 if wanted else 2
+    emit("walk", 24, bob, walk_feet)
+    emit("walkstart", 12, start_hip, start_feet)
+    emit("walkend", 12, end_hip, end_feet)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

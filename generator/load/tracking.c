@@ -181,6 +181,43 @@ static int find_part(resolver *r, size_t c, const ynode *n, const char *figure_n
 	return -1;
 }
 
+/* The first bone of the figure `substitute` in the character, or NULL. */
+static const char *substitute_root(const character *ch, const char *substitute, int part)
+{
+	for (size_t j = 0; j < ch->bone_count; j++) {
+		int k = ch->bones[j].part;
+		if (k != part && strcmp(ch->parts[k].figure->name, substitute) == 0)
+			return ch->bones[j].bone->name;
+	}
+	return NULL;
+}
+
+/* A hint for a name too far from every bone for diag_hint: the part's bone
+ * whose name ends in `_WORD` (`robo_head` for `head`) and, when a substitute
+ * stands in its place, that figure's first bone (`robo_head/dome`). */
+static const char *suffix_hint(const character *ch, int part, const char *word, char *out)
+{
+	size_t n = strlen(word);
+	const char *prefix = part ? ch->parts[part].figure->name : "";
+	out[0] = '\0';
+	for (size_t i = 0; i < ch->bone_count; i++) {
+		const char *name = ch->bones[i].bone->name;
+		size_t len = strlen(name);
+		if (ch->bones[i].part != part || len <= n + 1 || name[len - n - 1] != '_' ||
+		    strcmp(name + len - n, word) != 0)
+			continue;
+		const char *root = substitute_root(ch, name, part);
+		if (root)
+			snprintf(out, DIAG_HINT_MAX, "; did you mean '%s%s%s' or '%s/%s'?",
+				 prefix, part ? "/" : "", name, name, root);
+		else
+			snprintf(out, DIAG_HINT_MAX, "; did you mean '%s%s%s'?", prefix,
+				 part ? "/" : "", name);
+		break;
+	}
+	return out;
+}
+
 static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 {
 	char figure_name[64], bone_name[64];
@@ -206,9 +243,10 @@ static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 	if (!names)
 		return loader_out_of_memory(r->l);
 	char hint[DIAG_HINT_MAX];
+	if (!*diag_hint(hint, bone_name, names, count))
+		suffix_hint(ch, part, bone_name, hint);
 	diag_error(r->l->d, ynode_pos(n), "figure '%s' of character '%s' has no bone '%s'%s",
-		   ch->parts[part].figure->name, ch->name, bone_name,
-		   diag_hint(hint, bone_name, names, count));
+		   ch->parts[part].figure->name, ch->name, bone_name, hint);
 	return false;
 }
 
