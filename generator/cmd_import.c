@@ -15,8 +15,8 @@
 #include "base/names.h"
 #include "base/output.h"
 #include "import/plan.h"
-#include "load/ynode.h"
 #include "import/write.h"
+#include "load/ynode.h"
 
 enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
 
@@ -374,10 +374,8 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 	else
 		default_name(o->file, name);
 	import_plan *p = plan_avoiding_figures(o, take, name, d);
-	if (!p) {
-		diag_print(d, stderr);
-		return diag_ran_out_of_memory(d) ? EXIT_OUTPUT : EXIT_INPUT;
-	}
+	if (!p)
+		return take_failed(d);
 	import_settings s = {name, o->klass ? o->klass : name, 0, 0, o->in_place, {0, 0}};
 	int status = timing(o, take, &s, d);
 	if (status == 0 && o->in_place)

@@ -34,9 +34,12 @@ void output_catch_signals(void);
  * A batch: files written all or none (choreo import's four). Each
  * output_batch_add() writes a file whole under a temporary name in its
  * folder; output_batch_commit() then renames every one into place, after
- * checking that no target is a folder. On any failure (and on a signal) the
- * temporary files are removed and no file of the batch is in place; `failed`
- * is the index of the file that failed, errno the system's reason.
+ * checking that no target is a folder. On a failure to write (a full disk, a
+ * folder that refuses) and on a signal the temporary files are removed and no
+ * file of the batch is in place; `failed` is the index of the file that
+ * failed, errno the system's reason. Only a rename that fails after others
+ * succeeded (the targets checked, in folders just written to: rare) leaves
+ * the files before it in place.
  */
 enum { OUTPUT_BATCH_MAX = 4, OUTPUT_PATH_MAX = 4096 };
 typedef struct {
