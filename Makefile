@@ -69,8 +69,9 @@ $(BUILD)/%.o: %.c
 # test_bvh runs `choreo import` itself: the binary beside it.
 $(BUILD)/tests/test_bvh: | $(BUILD)/choreo
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
+# Every unit test runs through tests/unit/filter.c's CHOREO_TEST filter.
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/unit/filter.o $(BUILD)/libchoreo.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -Wl,--wrap=_cmocka_run_group_tests -o $@ $^ -lcmocka $(LDLIBS)
 
 # Installs the packages the build and the tests need, when they are missing.
 deps:

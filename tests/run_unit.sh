@@ -8,7 +8,7 @@
 # failed, and a binary that ends in a
 # failure without a failed test (a crash, a setup that failed) counts one
 # failure more. CHOREO_TEST=PATTERN (make check T=PATTERN) runs only the tests
-# whose name matches the glob (tests/unit/filter.h).
+# whose name matches the glob (tests/unit/filter.c).
 . "$(dirname "$0")/lib.sh"
 suite=unit
 [ $# -gt 0 ] || { echo "usage: tests/run_unit.sh TEST_BINARY..." >&2; exit 2; }

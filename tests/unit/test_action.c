@@ -14,7 +14,6 @@
 #include <stdint.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -275,7 +274,6 @@ static void scale_segment(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(ease_values),
 		cmocka_unit_test(thesis_forearm),

@@ -12,7 +12,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/emit/animation.h"
 
@@ -175,7 +174,6 @@ static void quotes_in_a_base_name_are_escaped(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(every_frame_by_default),
 		cmocka_unit_test(sets_of_lists),

@@ -29,7 +29,6 @@
 #include <unistd.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -825,7 +824,6 @@ static int remove_work(void **state)
 
 int main(int argc, char **argv)
 {
-	unit_filter();
 	(void)argc;
 	const char *slash = strrchr(argv[0], '/');
 	snprintf(choreo_binary, sizeof(choreo_binary), "%.*s/../choreo",

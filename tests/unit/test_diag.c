@@ -9,7 +9,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/diag.h"
 
@@ -235,7 +234,6 @@ static void errors_print_in_order_one_per_line(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(suggest_transposition),
 		cmocka_unit_test(suggest_closest_of_several),

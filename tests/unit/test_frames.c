@@ -7,7 +7,6 @@
 #include <stdint.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/frames.h"
 
@@ -152,7 +151,6 @@ static void at_most_4096_items(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(one_frame),
 		cmocka_unit_test(a_range_counts_both_ends),

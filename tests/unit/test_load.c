@@ -16,7 +16,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -531,7 +530,6 @@ static void worked_example_frame_20_and_after(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(role_mapping_with_as),
 		cmocka_unit_test(classless_figure_is_its_own_class),

@@ -16,7 +16,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/numfmt.h"
 
@@ -277,7 +276,6 @@ static void independent_of_locale(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(zeros_and_tiny_values),
 		cmocka_unit_test(plain_values),

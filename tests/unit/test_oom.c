@@ -12,7 +12,6 @@
 #include <stdlib.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
@@ -87,7 +86,6 @@ static void every_allocation_of_walk_fails_cleanly(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(every_allocation_of_arm_fails_cleanly),
 		cmocka_unit_test(every_allocation_of_walk_fails_cleanly),

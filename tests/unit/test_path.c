@@ -17,7 +17,6 @@
 #include <stdlib.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -277,7 +276,6 @@ static void test_sub_frame(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_step_and_turn),
 		cmocka_unit_test(test_heading_change_while_planted),

@@ -17,7 +17,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -486,7 +485,6 @@ static void slerp_at_its_start_gives_angles(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest timing[] = {
 		cmocka_unit_test(phase_quarter_with_repeat),
 		cmocka_unit_test(phase_near_one),

@@ -20,7 +20,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/diag.h"
 #include "../../generator/base/numfmt.h"
@@ -284,7 +283,6 @@ static void pairs_and_order(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(reads_camera_lights_and_bones, setup, teardown),
 		cmocka_unit_test_setup_teardown(reads_a_check_renderings_view, setup, teardown),

@@ -27,7 +27,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/diag.h"
 #include "../../generator/emit/povtext.h"
@@ -392,7 +391,6 @@ static void unwritable_numbers_refuse_the_frame(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(frame_sections_in_order, setup, teardown),
 		cmocka_unit_test_setup_teardown(frame_textures, setup, teardown),

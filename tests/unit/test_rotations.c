@@ -18,7 +18,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -183,7 +182,6 @@ static void slerp_of_two_triples(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(two_triples_halfway),
 		cmocka_unit_test(later_triple_keeps_the_first),

@@ -11,7 +11,6 @@
 #include <stdlib.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -207,7 +206,6 @@ static void million_entries(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(thesis_frame_37),
 		cmocka_unit_test(thesis_every_boundary),

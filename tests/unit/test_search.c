@@ -7,7 +7,6 @@
 #include <stdint.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/eval/search.h"
 
@@ -76,7 +75,6 @@ static void a_field_of_structs(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(before_the_first_is_zero),
 		cmocka_unit_test(exactly_at_a_key_counts_it),

@@ -10,7 +10,6 @@
 #include <string.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/strmap.h"
 
@@ -66,7 +65,6 @@ static void empty_key_and_prefixes_are_keys_of_their_own(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(keys_find_their_values),
 		cmocka_unit_test(empty_key_and_prefixes_are_keys_of_their_own),

@@ -9,7 +9,6 @@
 #include <stdint.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -119,7 +118,6 @@ static void many_keys(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(before_the_first_key),
 		cmocka_unit_test(exactly_at_keys),

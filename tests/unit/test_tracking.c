@@ -28,7 +28,6 @@
 #include <stdlib.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "../../generator/base/diag.h"
 #include "../../generator/eval/pose.h"
@@ -130,7 +129,6 @@ static void any_order(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(targets_resolved, setup, teardown),
 		cmocka_unit_test_setup_teardown(first_key, setup, teardown),

@@ -10,7 +10,6 @@
 #include <stdint.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -175,7 +174,6 @@ static void bounds_hold_every_frame(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(side_names),
 		cmocka_unit_test(cameras_look_from_their_side),

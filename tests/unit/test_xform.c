@@ -13,7 +13,6 @@
 #include <stdint.h>
 
 #include <cmocka.h>
-#include "filter.h"
 
 #include "near.h"
 
@@ -542,7 +541,6 @@ static void degenerate_cameras(void **state)
 
 int main(void)
 {
-	unit_filter();
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(rotate_x_takes_y_to_cos_sin),
 		cmocka_unit_test(rotate_y_takes_z_to_sin_cos),
