@@ -1,6 +1,5 @@
 #include "cmd_import.h"
 
-#include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
@@ -10,11 +9,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "base/arena.h"
 #include "base/cli.h"
 #include "base/names.h"
 #include "base/output.h"
 #include "import/plan.h"
+#include "import/taken.h"
 #include "import/write.h"
 #include "load/ynode.h"
 
@@ -280,60 +279,6 @@ static int write_library(const import_options *o, const import_settings *s,
 	return write_files(o, files, sizeof(files) / sizeof(*files));
 }
 
-/* The names of the figures a bone must not take: the import's own and every
- * LIBDIR/figures/NAME.yaml there already (choreo would substitute it). NULL
- * when memory runs out; *count names in one block, freed with free(). */
-typedef char figure_name[IMPORT_NAME_MAX + 1];
-static figure_name *library_figures(const char *libdir, const char *own, size_t *count)
-{
-	size_t n = 0, room = 16;
-	figure_name *names = xmalloc(sizeof(figure_name) * room);
-	if (!names)
-		return NULL;
-	snprintf(names[n++], sizeof(figure_name), "%s", own);
-	char folder[4200];
-	snprintf(folder, sizeof(folder), "%s/figures", libdir);
-	DIR *dir = opendir(folder);
-	for (struct dirent *e; dir && (e = readdir(dir));) {
-		size_t len = strlen(e->d_name);
-		if (len <= 5 || len - 5 > IMPORT_NAME_MAX || strcmp(e->d_name + len - 5, ".yaml"))
-			continue;
-		if (n == room) {
-			figure_name *more = xrealloc(names, sizeof(figure_name) * (room *= 2));
-			if (!more) {
-				free(names);
-				closedir(dir);
-				return NULL;
-			}
-			names = more;
-		}
-		snprintf(names[n++], sizeof(figure_name), "%.*s", (int)(len - 5), e->d_name);
-	}
-	if (dir)
-		closedir(dir);
-	*count = n;
-	return names;
-}
-
-static import_plan *plan_avoiding_figures(const import_options *o, const bvh *take,
-					  const char *name, diag_list *d)
-{
-	size_t count = 0;
-	figure_name *names = library_figures(o->libdir, name, &count);
-	const char **taken = names ? xmalloc(sizeof(char *) * count) : NULL;
-	if (!taken) {
-		free(names);
-		diag_out_of_memory(d);
-		return NULL;
-	}
-	for (size_t i = 0; i < count; i++)
-		taken[i] = names[i];
-	import_plan *p = import_plan_make_avoiding(o->file, take, o->scale, taken, count, d);
-	free(taken);
-	free(names);
-	return p;
-}
-
 /* The take's errors recorded in d, printed: status 1 (3 out of memory). */
 static int take_failed(diag_list *d)
 {
@@ -373,7 +318,23 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 		snprintf(name, sizeof(name), "%s", o->name);
 	else
 		default_name(o->file, name);
-	import_plan *p = plan_avoiding_figures(o, take, name, d);
+	import_taken taken;
+	if (!import_taken_read(&taken, o->libdir, name)) {
+		import_taken_free(&taken);
+		cli_error("choreo", "out of memory");
+		return EXIT_OUTPUT;
+	}
+	if (taken.figure_with_bone) {
+		int status = usage_error("the name '%s' is a bone of the library's figure '%s', "
+					 "where choreo would put the new figure in its place: "
+					 "choose another with --name", name, taken.figure_with_bone);
+		import_taken_free(&taken);
+		return status;
+	}
+	/* its bones clear of the library's figures */
+	import_plan *p = import_plan_make_avoiding(o->file, take, o->scale, taken.figures,
+						   taken.figure_count, d);
+	import_taken_free(&taken);
 	if (!p)
 		return take_failed(d);
 	import_settings s = {name, o->klass ? o->klass : name, 0, 0, o->in_place, {0, 0}};

@@ -113,6 +113,14 @@ check "the second take's l_arm is its own bone, l_arm_2" grep -q 'name: l_arm_2$
 # (a bone substituted by a figure would be CHARACTER/FIGURE/BONE/ITS_BONE)
 check "no bone of the second take is a figure of the library" \
 	[ "$("$choreo" --poses -f 0 "$tmp/two/second.yaml" | awk '$2 ~ /\/.*\/.*\//' | wc -l)" = 0 ]
+# A take named like a bone of a figure already in the library: refused (the
+# new figure would replace that bone wherever the old figure plays).
+cp -r "$tmp/two" "$tmp/two.before"
+"$choreo" import -o "$tmp/two" --name chest "$fixture" 2>"$tmp/err"
+check "a take named like a bone of the library: status 2" [ $? = 2 ]
+check "a take named like a bone of the library: named" grep -q \
+	"^choreo: error: the name 'chest' is a bone of the library's figure '\(l_arm\|second\)', where choreo would put the new figure in its place: choose another with --name$" "$tmp/err"
+check "a take named like a bone of the library: nothing written" diff -r "$tmp/two.before" "$tmp/two"
 # A take of one point: the camera is not at its look_at.
 printf 'HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 0 0\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0\n' >"$tmp/point.bvh"
 check "a take of one point imports" "$choreo" import -o "$tmp/point" "$tmp/point.bvh"
