@@ -9,14 +9,13 @@
 #include <unistd.h>
 
 #include "base/cli.h"
+#include "base/limits.h"
 #include "base/names.h"
 #include "base/output.h"
 #include "import/plan.h"
 #include "import/taken.h"
 #include "import/write.h"
-#include "load/ynode.h"
 
-enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
 
 static const char usage_text[] =
 	"usage: choreo import [options] FILE.bvh\n"
@@ -66,7 +65,7 @@ static int name_option(const char *option, const char *value, const char **out)
 {
 	if (!is_name(value))
 		return cli_usage_error(&command, "%s '%s' is not a name "
-				       "([A-Za-z_][A-Za-z0-9_-], at most 63)", option, value);
+				       "(" NAME_RULE ")", option, value);
 	*out = value;
 	return 0;
 }
@@ -83,9 +82,9 @@ static int on_option(void *ctx, int option, const char *value)
 	case OPT_NAME: return name_option("--name", value, &o->name);
 	case OPT_CLASS: return name_option("--class", value, &o->klass);
 	case OPT_SCALE:
-		if (!cli_number(value, 1e-9, 1e9, &o->scale))
+		if (!cli_number(value, 1 / MAX_MAGNITUDE, MAX_MAGNITUDE, &o->scale))
 			return cli_usage_error(&command, "--scale must be a positive number up "
-					       "to 1e9, not '%s'", value);
+					       "to " LIMIT_TEXT(MAX_MAGNITUDE) ", not '%s'", value);
 		break;
 	case OPT_FPS:
 		if (!cli_number(value, 0.001, 10000, &o->fps))
@@ -116,7 +115,7 @@ static int parse_options(int argc, char **argv, import_options *o)
 }
 
 /* The file's base name without its extension, made a name. */
-static void default_name(const char *file, char out[IMPORT_NAME_MAX + 1])
+static void default_name(const char *file, char out[MAX_NAME_LENGTH + 1])
 {
 	char stem[4096];
 	snprintf(stem, sizeof(stem), "%s", cli_base_name(file));
@@ -275,18 +274,18 @@ static int loadable(const import_options *o, const bvh *take, const import_plan 
 	diag_pos root = {o->file, take->nodes[0].line, take->nodes[0].column};
 	if (!import_stage_in_range(p)) {
 		diag_error(d, root, "the take spans too far to be framed: its camera "
-			   "or lights would be past 1e9 in size");
+			   "or lights would be past " LIMIT_TEXT(MAX_MAGNITUDE) " in size");
 		return cli_diagnostics(d);
 	}
 	const textbuf *texts[] = {&t->klass, &t->figure, &t->action, &t->choreography};
 	const char *kinds[] = {"class", "figure", "action", "choreography"};
 	diag_pos frames = {o->file, take->frame_time_line, take->frame_time_column};
 	for (int i = 0; i < 4; i++) {
-		if (texts[i]->length <= (size_t)YNODE_MAX_FILE)
+		if (texts[i]->length <= (size_t)MAX_FILE_SIZE)
 			continue;
 		diag_error(d, i == 2 ? frames : root, "the take is too long to import: "
-			   "its %s would be %zu bytes, larger than the 64 MiB choreo reads",
-			   kinds[i], texts[i]->length);
+			   "its %s would be %zu bytes, larger than the %ld MiB choreo reads",
+			   kinds[i], texts[i]->length, MAX_FILE_MIB);
 		return cli_diagnostics(d);
 	}
 	return 0;
@@ -294,7 +293,7 @@ static int loadable(const import_options *o, const bvh *take, const import_plan 
 
 static int import_take(const import_options *o, const bvh *take, diag_list *d)
 {
-	char name[IMPORT_NAME_MAX + 1];
+	char name[MAX_NAME_LENGTH + 1];
 	if (o->name)
 		snprintf(name, sizeof(name), "%s", o->name);
 	else

@@ -13,6 +13,7 @@
 #include "base/cli.h"
 #include "base/frames.h"
 #include "base/output.h"
+#include "check/check.h"
 #include "emit/animation.h"
 #include "emit/info.h"
 #include "emit/povtext.h"
@@ -539,7 +540,7 @@ int write_command(int argc, char **argv)
 	diag_list *d = diag_new();
 	if (!d)
 		return cli_out_of_memory(&command);
-	model *m = choreo_load(o.choreography, &lo, d);
+	model *m = check_load(o.choreography, &lo, d);
 	status = m ? 0 : cli_diagnostics(d);
 	diag_free(d);
 	if (m)

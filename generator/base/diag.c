@@ -1,9 +1,12 @@
 #include "diag.h"
 
+#include <assert.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "arena.h"
 
 struct diag_list {
 	char **lines;
@@ -13,7 +16,7 @@ struct diag_list {
 
 diag_list *diag_new(void)
 {
-	return calloc(1, sizeof(diag_list));
+	return xcalloc(1, sizeof(diag_list));
 }
 
 void diag_free(diag_list *d)
@@ -37,7 +40,7 @@ static char *vformat(const char *fmt, va_list ap)
 	va_end(again);
 	if (n < 0)
 		return NULL;
-	char *s = malloc((size_t)n + 1);
+	char *s = xmalloc((size_t)n + 1);
 	if (s)
 		vsnprintf(s, (size_t)n + 1, fmt, ap);
 	return s;
@@ -46,7 +49,7 @@ static char *vformat(const char *fmt, va_list ap)
 static char *join_position(diag_pos at, const char *message)
 {
 	size_t n = strlen(at.file) + strlen(message) + 48;
-	char *s = malloc(n);
+	char *s = xmalloc(n);
 	if (!s)
 		return NULL;
 	if (at.line > 0)
@@ -99,6 +102,8 @@ static void make_printable(char *line)
 
 void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 {
+	assert(d && fmt && at.file);
+	assert(at.line >= 0 && at.column >= 0); /* 1-based, or 0: the whole file */
 	va_list ap;
 	va_start(ap, fmt);
 	char *message = vformat(fmt, ap);
@@ -109,7 +114,7 @@ void diag_error(diag_list *d, diag_pos at, const char *fmt, ...)
 		make_printable(line);
 	if (d->count == d->cap) {
 		size_t cap = d->cap ? d->cap * 2 : 8;
-		char **grown = realloc(d->lines, cap * sizeof(*grown));
+		char **grown = xrealloc(d->lines, cap * sizeof(*grown));
 		if (!grown) {
 			free(line);
 			line = NULL;

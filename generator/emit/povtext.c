@@ -6,7 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../base/limits.h"
 #include "../base/numfmt.h"
+#include "../base/povscan.h"
 
 #ifndef CHOREO_VERSION
 #define CHOREO_VERSION "unknown"
@@ -162,17 +164,31 @@ static const char *included_name(const char *line, const char *end, size_t *n)
 	return name;
 }
 
-/* An include file's text, with each of its own #include lines that names
- * another of the model's include files replaced by that file's text, the
- * line kept as a comment (8 levels deep at most). */
+/* Whether the line at s starts with the directive at `hash` (blanks before). */
+static bool starts_with(const char *s, const char *hash)
+{
+	while (s < hash && (*s == ' ' || *s == '\t'))
+		s++;
+	return s == hash;
+}
+
+/* An include file's text, with each of its own #include lines (outside
+ * comments and strings, base/povscan.h) that names another of the model's
+ * include files replaced by that file's text, the line kept as a comment
+ * (8 levels deep at most). */
 static bool put_inlined(textbuf *b, const model *m, const include_file *f, int depth)
 {
 	const char *s = f->text, *end = f->text + f->length;
+	const char *hash = povscan_directive(s, end);
 	while (s < end) {
 		const char *eol = memchr(s, '\n', (size_t)(end - s));
 		const char *next = eol ? eol + 1 : end;
+		while (hash < s)
+			hash = povscan_directive(hash + 1, end);
 		size_t n = 0;
-		const char *name = depth < 8 ? included_name(s, eol ? eol : end, &n) : NULL;
+		const char *name = depth < 8 && hash < next && starts_with(s, hash)
+					   ? included_name(s, eol ? eol : end, &n)
+					   : NULL;
 		const include_file *inner = name ? include_named(m, name, n) : NULL;
 		if (!textbuf_reserve(b, (size_t)(next - s) + 4))
 			return false;
@@ -309,6 +325,7 @@ static const vec3 stick_colors[] = {
 
 vec3 povtext_stick_color(int figure_ordinal)
 {
+	assert(figure_ordinal >= 0); /* a negative ordinal's % is negative */
 	return stick_colors[figure_ordinal % (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
 }
 
@@ -435,10 +452,10 @@ static void put_fixed(textbuf *b, const povtext *w, size_t at, size_t length)
 	b->length += length;
 }
 
-/* A number the scene text can hold: finite and at most 1e9 in size. */
+/* A number the scene text can hold: finite and at most MAX_MAGNITUDE in size. */
 static bool writable(double v)
 {
-	return fabs(v) <= POVTEXT_MAX_MAGNITUDE;
+	return fabs(v) <= MAX_MAGNITUDE;
 }
 
 static bool writable_vector(vec3 v)
@@ -472,7 +489,7 @@ static bool refuse(povtext *w, double value, const char *kind, const char *name,
 	w->bad.what = w->bad_what;
 	w->bad.why = w->bad_why;
 	snprintf(w->bad_why, sizeof(w->bad_why),
-		 "reaches %g, past the 1e9 that scene text can hold", value);
+		 "reaches %g, past the " LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", value);
 	if (name)
 		snprintf(w->bad_what, sizeof(w->bad_what), "%s '%.*s'", kind,
 			 (int)name_length, name);

@@ -430,9 +430,9 @@ static bool within(vec3 v, double limit)
 bool import_stage_in_range(const import_plan *p)
 {
 	import_stage st = stage_of(p);
-	return within(st.location, IMPORT_MAX_MAGNITUDE) &&
-	       within(st.look_at, IMPORT_MAX_MAGNITUDE) &&
-	       within(st.sun, IMPORT_MAX_MAGNITUDE) && within(st.fill, IMPORT_MAX_MAGNITUDE);
+	return within(st.location, MAX_MAGNITUDE) &&
+	       within(st.look_at, MAX_MAGNITUDE) &&
+	       within(st.sun, MAX_MAGNITUDE) && within(st.fill, MAX_MAGNITUDE);
 }
 
 static bool write_choreography(const import_plan *p, const import_settings *s,

@@ -112,10 +112,10 @@ static bool read_settings(loader *l, const ynode *root, model *m)
 		if (!ymap_check(image, "image", image_keys, l->d))
 			return false;
 		if ((wn = ymap_get(image, "width")) &&
-		    !yread_count(wn, "width", 65536, &w, l->d))
+		    !yread_count(wn, "width", MAX_IMAGE_SIZE, &w, l->d))
 			return false;
 		if ((hn = ymap_get(image, "height")) &&
-		    !yread_count(hn, "height", 65536, &h, l->d))
+		    !yread_count(hn, "height", MAX_IMAGE_SIZE, &h, l->d))
 			return false;
 		if (w < 1 || h < 1) {
 			diag_error(l->d, ynode_pos(w < 1 ? wn : hn),
@@ -182,63 +182,38 @@ static const ynode *second_lens(const ynode *camera_node)
 	return camera_node;
 }
 
-/* A track's value at `frame` when the keys give it there exactly (at a key,
- * before the first, after the last) and it tracks nothing; false otherwise. */
-static bool exact_value(const track *t, double frame, vec3 *out)
-{
-	size_t lo = 0, hi = t->count - 1;
-	if (frame <= t->keys[0].frame)
-		hi = 0;
-	else if (frame >= t->keys[hi].frame)
-		lo = hi;
-	while (lo < hi) { /* keys strictly increase */
-		size_t mid = lo + (hi - lo) / 2;
-		if (t->keys[mid].frame < frame)
-			lo = mid + 1;
-		else
-			hi = mid;
-	}
-	const track_key *k = &t->keys[lo];
-	if (k->target || (frame > t->keys[0].frame && frame < t->keys[t->count - 1].frame &&
-			  k->frame != frame))
-		return false;
-	*out = k->value;
-	return true;
-}
-
-/* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
- * camera) where its location, look_at and sky are all given exactly; frames
- * in between are checked as they are written. */
-static bool check_camera_aim(loader *l, const ynode *n, const camera *c)
+/* Where each camera key was written (or the static camera), for the checks
+ * that evaluate the loaded model: SPEC 7's camera POV-Ray cannot aim is
+ * refused at each key where location, look_at and sky are given exactly
+ * (check/check.c); frames in between are checked as they are written. */
+static bool keep_camera_places(loader *l, const ynode *n, camera *c)
 {
 	const ynode *keys = ymap_get(n, "keys");
 	size_t count = keys ? keys->count : 1;
+	key_place *places = arena_array(l->out, count, sizeof(*places));
+	const char *file = arena_strdup(l->out, ynode_pos(n).file);
+	if (!places || !file)
+		return loader_out_of_memory(l);
 	for (size_t i = 0; i < count; i++) {
 		const ynode *at = keys ? keys->items[i] : n;
-		double frame = 0;
 		const ynode *f = keys ? ymap_get(at, "frame") : NULL;
-		if (f && !yread_number(f, "frame", &frame, l->d))
+		places[i].frame = 0;
+		if (f && !yread_number(f, "frame", &places[i].frame, l->d))
 			return false;
-		vec3 location, look_at, sky;
-		if (!exact_value(&c->location, frame, &location) ||
-		    !exact_value(&c->look_at, frame, &look_at) ||
-		    !exact_value(&c->sky, frame, &sky))
-			continue;
-		const char *why = camera_degeneracy(location, look_at, sky);
-		if (why) {
-			diag_error(l->d, ynode_pos(at), "the camera cannot aim: %s", why);
-			return false;
-		}
+		places[i].at = ynode_pos(at);
+		places[i].at.file = file;
 	}
+	c->places = places;
+	c->place_count = count;
 	return true;
 }
 
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-		{"look_at", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-		{"sky", 3, false, {0, 1, 0}, -1e9, 1e9, false},
+		{"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+		{"look_at", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+		{"sky", 3, false, {0, 1, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9, false},
 		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6, false},
 	};
@@ -257,7 +232,7 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	c->sky = tracks[2];
 	c->focal = !given[3];
 	c->fov = given[3] ? tracks[3] : tracks[4];
-	return check_camera_aim(l, n, c);
+	return keep_camera_places(l, n, c);
 }
 
 /* Whether `name` (kept alive by the caller) is seen for the first time in
@@ -413,13 +388,13 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[L_FIELDS] = {
-		[L_LOCATION] = {"location", 3, true, {0, 0, 0}, -1e9, 1e9, false},
+		[L_LOCATION] = {"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		[L_COLOR] = {"color", 3, false, {1, 1, 1}, 0, 1000, false},
-		[L_POINT_AT] = {"point_at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
+		[L_POINT_AT] = {"point_at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		[L_RADIUS] = {"radius", 1, false, {30, 0, 0}, 0, 90, false},
 		[L_FALLOFF] = {"falloff", 1, false, {45, 0, 0}, 0, 90, false},
 		[L_TIGHTNESS] = {"tightness", 1, false, {0, 0, 0}, 0, 100, false},
-		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, 1e9, false},
+		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, MAX_MAGNITUDE, false},
 	};
 	static const char *const other[] = {"name", "samples", NULL};
 	if (!yread_sequence(list, "lights", l->d))
@@ -457,11 +432,13 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 	return true;
 }
 
-/* SPEC 7: no number in the scene text past 1e9, whatever the frame. */
+/* SPEC 7: no number in the scene text past MAX_MAGNITUDE, whatever the frame. */
 static bool check_reach(loader *l, const ynode *n, const character *c)
 {
-	reach r = character_reach(c);
-	if (r.bound <= YNODE_MAX_MAGNITUDE)
+	reach r;
+	if (!character_reach(c, &r))
+		return loader_out_of_memory(l);
+	if (r.bound <= MAX_MAGNITUDE)
 		return true;
 	char size[48];
 	if (r.bound < 1e15)
@@ -473,7 +450,7 @@ static bool check_reach(loader *l, const ynode *n, const character *c)
 	const character_bone *cb = r.where;
 	diag_error(l->d, ynode_pos(n),
 		   "bone '%s/%s' of character '%s' can reach %s in the scene text, "
-		   "past 1e9: scales multiply and translations add up down its "
+		   "past " LIMIT_TEXT(MAX_MAGNITUDE) ": scales multiply and translations add up down its "
 		   "bone chain and path",
 		   c->parts[cb->part].figure->name, cb->bone->name, c->name, size);
 	return false;
