@@ -140,7 +140,7 @@ render: deps all
 
 # The six ordinal views as stick figures of CHOREOGRAPHY, on a contact sheet.
 check-render: deps all
-	@tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
+	@CHECK_OPTS='$(CHECK_OPTS)' tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
 
 # Built apart with the release flags (no -g), so that the measured binary is
 # the one users install.

@@ -6,8 +6,12 @@
 # way the figures face). Each view's moments are rendered by one POV-Ray run,
 # through the NAME.ini that choreo writes beside them; choreo --list says the
 # names, the moments, the directions and the colours.
-# The sheet is the suite's one case: any step that fails ends it, failed.
-#   tests/check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]
+# Substitution is on, as in the film, so that a substituted head's own
+# script shows; CHECK_OPTS adds choreo options to every run (CHECK_OPTS=
+# --no-substitute draws the figures without their substitutes), and the
+# sheet's note says which. The sheet is the suite's one case: any step that
+# fails ends it, failed.
+#   [CHECK_OPTS=...] tests/check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]
 . "$(dirname "$0")/lib.sh"
 suite=check-render
 choreo=${1:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
@@ -17,15 +21,21 @@ make_tmp
 work=$tmp
 trap 'st=$?; rm -rf "$work"; [ $st = 0 ] || { fail "a step failed (status $st)"; summary; }' EXIT
 set -e
-list=$("$choreo" --list --no-substitute --stick "$choreography")
+# shellcheck disable=SC2086 # CHECK_OPTS: options, one word each
+set -- ${CHECK_OPTS:-}
+case " ${CHECK_OPTS:-} " in
+*" --no-substitute "*) substitution="substitution off: figures drawn without their substitutes" ;;
+*) substitution="substitution on, as in the film" ;;
+esac
+list=$("$choreo" --list "$@" --stick "$choreography")
 value() { printf '%s\n' "$list" | sed -n "s/^$1 //p"; }
 name=$(value name) frames=$(value frames)
 sheet=${3:-out/$name-views.png}
 moments="0,$((frames / 3)),$((2 * frames / 3)),$((frames - 1))"
 views="front back left right top bottom"
 for view in $views; do
-	"$choreo" -q --no-substitute --stick --view "$view" -f "$moments" -o "$work/$view" "$choreography"
-	"$choreo" --list --no-substitute --view "$view" -f "$moments" "$choreography" >"$work/$view.list"
+	"$choreo" -q "$@" --stick --view "$view" -f "$moments" -o "$work/$view" "$choreography"
+	"$choreo" --list "$@" --view "$view" -f "$moments" "$choreography" >"$work/$view.list"
 done
 printf '%s\n' $views | parallel --will-cite -j "$(nproc)" \
 	"cd $work/{} && povray $name.ini +W160 +H120 -D -V -GA >povray.log 2>&1"
@@ -63,7 +73,7 @@ while read -r color figure; do
 done <"$work/legend.txt"
 convert -background '#f4f4f4' "$@" -gravity center +append "$work/legend.png"
 convert -background '#f4f4f4' -fill '#222222' $font -pointsize 11 -size "$(identify -format %w "$work/tiles.png")x" \
-	caption:"Stick figures, one colour per figure. Each view looks along the world's axes, from the side it names: front from -z along +z, left from -x along +x, top from +y down; not from a figure's own front." \
+	caption:"Stick figures, one colour per figure; $substitution. Each view looks along the world's axes, from the side it names: front from -z along +z, left from -x along +x, top from +y down; not from a figure's own front." \
 	"$work/note.png"
 mkdir -p "$(dirname "$sheet")"
 convert -background '#f4f4f4' "$work/legend.png" "$work/note.png" "$work/tiles.png" -gravity center -append \
