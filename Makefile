@@ -2,6 +2,7 @@
 #
 #   make            build build/choreo
 #   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
+#   make check T=NAME   only the cases named NAME (a glob) of make check
 #   make demo       the demo vignette choreos/walk.yaml, rendered
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
@@ -75,12 +76,21 @@ $(BUILD)/tests/arena_hook.o: generator/base/arena.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -DCHOREO_TEST_HOOKS $(CFLAGS) -c -o $@ $<
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/arena_hook.o $(BUILD)/libchoreo.a
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
+# Every unit test runs through tests/unit/filter.c's CHOREO_TEST filter.
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/arena_hook.o \
+		$(BUILD)/tests/unit/filter.o $(BUILD)/libchoreo.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -Wl,--wrap=_cmocka_run_group_tests -o $@ $^ -lcmocka $(LDLIBS)
 
 # Installs the packages the build and the tests need, when they are missing.
 deps:
 	@tests/deps.sh
+
+# One case at a time: T=PATTERN (a glob of case names: a unit test's function,
+# a golden file, a bad input's NAME) runs only the cases it matches, in every
+# suite (tests/README.md).
+ifdef T
+export CHOREO_TEST := $(T)
+endif
 
 # The edit-compile-test loop: unit, golden and bad input, side by side (under
 # a minute on 2 cores). `make test` runs these and every slower suite.
@@ -130,7 +140,7 @@ render: deps all
 
 # The six ordinal views as stick figures of CHOREOGRAPHY, on a contact sheet.
 check-render: deps all
-	@tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
+	@CHECK_OPTS='$(CHECK_OPTS)' tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
 
 # Built apart with the release flags (no -g), so that the measured binary is
 # the one users install.
