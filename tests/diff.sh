@@ -27,11 +27,6 @@
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/diff.sh CHOREO}
 make_tmp diff
-failed=0
-fail() {
-	echo "diff: FAIL: $*" >&2
-	failed=1
-}
 
 mkdir -p "$tmp/plain" || exit 2
 awk '/# wave layer: begins/, /# wave layer: ends/ { next } { print }' \
@@ -146,6 +141,27 @@ expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"
 grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp/err" ||
 	fail "malformed: $(cat "$tmp/err")"
 
+# choreo's own --inline frames read as the frames they are.
+"$choreo" -q --inline -f 0-9 -o "$tmp/inline" "$demo" || exit 2
+"$choreo" diff "$tmp/a/walk_0003.pov" "$tmp/inline/walk_0003.pov" >"$tmp/out" ||
+	fail "an --inline frame against its plain one: status $?, not 0: $(head -3 "$tmp/out")"
+# A check rendering's stick frame is named as one.
+"$choreo" --stdout --stick -f 3 "$demo" >"$tmp/stick.pov" || exit 2
+expect_2 "$tmp/a/walk_0003.pov" "$tmp/stick.pov"
+grep -q "^$tmp/stick.pov:[0-9]*:1: error: a check rendering's stick figure (--stick): " "$tmp/err" ||
+	fail "a stick frame: $(cat "$tmp/err")"
+# An empty .pov is no frame.
+: >"$tmp/empty.pov"
+expect_2 "$tmp/empty.pov" "$tmp/empty.pov"
+grep -qx "$tmp/empty.pov:1:1: error: no camera line: not a frame choreo wrote (the file is empty)" "$tmp/err" ||
+	fail "an empty frame: $(cat "$tmp/err")"
+# Tolerances: decimal only; one that underflows a double is 0.
+expect_2 --tolerance 0x10 "$tmp/a/walk_0001.pov" "$tmp/a/walk_0001.pov"
+expect_2 --tolerance inf "$tmp/a/walk_0001.pov" "$tmp/a/walk_0001.pov"
+"$choreo" diff --tolerance 1e-400 "$tmp/a/walk_0001.pov" "$tmp/a/walk_0001.pov" >"$tmp/out" ||
+	fail "--tolerance 1e-400: status $?, not 0"
+grep -q " moved past 0, " "$tmp/out" || fail "--tolerance 1e-400 is not 0: $(cat "$tmp/out")"
+
 # The wave layer: the demo with it against the demo without it.
 "$choreo" -q -o "$tmp/layered" "$root/choreos/walk.yaml" || exit 2
 key_frames=$(awk '/# wave layer: begins/, /# wave layer: ends/' "$root/choreos/walk.yaml" |
@@ -172,6 +188,7 @@ fi
 layer_moves=$(wc -l <"$tmp/expected_layer")
 
 if [ $failed -eq 0 ]; then
-	echo "diff: passed ($moves moves of the forearm and hand found where wave plays, $layer_moves of the arm where the wave layer weighs)"
+	pass
+	echo "diff: $moves moves of the forearm and hand found where wave plays, $layer_moves of the arm where the wave layer weighs"
 fi
-exit $failed
+summary

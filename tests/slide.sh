@@ -19,17 +19,21 @@
 #
 # The total and the largest step per character are printed for the first,
 # the largest step of any contact on the floor (and which) for the second.
+# Each measure of each character is a case; the suite fails when --poses
+# prints nothing or no character has two contact bones (nothing would be
+# checked).
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/slide.sh CHOREO [CHOREOGRAPHY...]}
 shift
 [ $# -gt 0 ] || set -- "$root/choreos/walk.yaml" "$root/choreos/bench.yaml"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-slide.XXXXXX") || exit 2
-trap 'rm -rf "$tmp"' EXIT
-failed=0
+make_tmp
 for choreography in "$@"; do
-	if ! "$choreo" --poses "$choreography" >"$tmp/poses"; then
-		echo "slide: FAIL: choreo --poses $choreography failed"
-		failed=1
+	if ! "$choreo" --poses "$choreography" >"$tmp/poses" 2>"$tmp/err"; then
+		fail "choreo --poses $choreography failed:" "$tmp/err"
+		continue
+	fi
+	if [ ! -s "$tmp/poses" ]; then
+		fail "choreo --poses $choreography printed nothing"
 		continue
 	fi
 	awk -v limit=2e-6 -v floor_limit=1e-5 -v touch=2e-6 -v file="${choreography##*/}" '
@@ -47,9 +51,8 @@ for choreography in "$@"; do
 		return low
 	}
 	END {
-		failed = 0
 		for (ch in count) {
-			if (count[ch] < 2) { printf "slide: FAIL %s %s: %d contact bones\n", file, ch, count[ch]; failed = 1; continue }
+			if (count[ch] < 2) { printf "slide: FAIL %s %s: %d contact bones\n", file, ch, count[ch]; continue }
 			total = 0; worst = 0; at = 0; skid = 0; skid_at = 0; skid_bone = "-"
 			for (f = 0; f < last; f++) {
 				low = lowest(f, ch); next_low = lowest(f + 1, ch)
@@ -66,13 +69,16 @@ for choreography in "$@"; do
 				if (best > worst) { worst = best; at = f }
 			}
 			verdict = worst > limit ? "FAIL" : "ok"
-			if (worst > limit) failed = 1
 			printf "slide: %s %s %s: planted %.6f m in all, at most %.2g m a frame (frame %d)\n", verdict, file, ch, total, worst, at
 			verdict = skid > floor_limit ? "FAIL" : "ok"
-			if (skid > floor_limit) failed = 1
 			printf "slide: %s %s %s: on the floor at most %.2g m a frame (%s, frame %d)\n", verdict, file, ch, skid, skid_bone, skid_at
 		}
-		exit failed
-	}' "$tmp/poses" || failed=1
+	}' "$tmp/poses" >"$tmp/verdicts"
+	cat "$tmp/verdicts"
+	ok=$(grep -c '^slide: ok ' "$tmp/verdicts")
+	bad=$(grep -c '^slide: FAIL ' "$tmp/verdicts")
+	passed=$((passed + ok)) failed=$((failed + bad))
+	[ $((ok + bad)) -gt 0 ] ||
+		fail "no bone of $choreography is named *_heel or *_toe: nothing was checked"
 done
-exit $failed
+summary

@@ -11,13 +11,12 @@
 # Needs PyYAML (python3-yaml).
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/walk_legs.sh CHOREO}
-use_choreo walk_legs
-make_tmp walk_legs
-fail() { echo "walk_legs: FAIL $*"; failed=$((failed + 1)); }
+use_choreo
+make_tmp
 tool="$root/tools/walk-legs.py"
 
 if "$tool" --help | grep -q '^usage: walk-legs.py'; then
-	passed=$((passed + 1))
+	pass
 else
 	fail "--help prints no usage"
 fi
@@ -64,13 +63,13 @@ for figure in tall_man short_man longlegs; do
 	      $figure: [walkstart, {action: walk, repeat: 2}, walkend]
 	YAML
 	if "$choreo" --check "$tmp/$figure/stroll.yaml" 2>"$tmp/err"; then
-		passed=$((passed + 1))
+		pass
 	else
 		fail "$figure: the walk does not load: $(cat "$tmp/err")"
 		continue
 	fi
 	if "$root/tests/slide.sh" "$choreo" "$tmp/$figure/stroll.yaml" >"$tmp/slide"; then
-		passed=$((passed + 1))
+		pass
 	else
 		fail "$figure: the walk slides: $(grep FAIL "$tmp/slide" | tr '\n' ' ')"
 	fi
@@ -87,7 +86,7 @@ print(sum(-b["extent"][1] for b in bones(f["patriarch"]) if b["name"] in ("l_thi
 	went=$("$choreo" --poses -f 79 "$tmp/$figure/stroll.yaml" | awk '$2 ~ /\/pelvis$/ { print $12 }')
 	if awk -v went="$went" -v legs="$legs" 'BEGIN { want = 5 * 0.62 * legs / 0.86; d = went - want
 		exit !(d < 1e-3 && d > -1e-3) }'; then
-		passed=$((passed + 1))
+		pass
 	else
 		fail "$figure: the walk went $went m, not 3.1 m times $legs / 0.86"
 	fi
@@ -98,7 +97,7 @@ done
 awk '/^  pelvis:/ { p = 1; next } /^  [a-z_]*:/ { p = 0 } p && /translate/' \
 	"$root/choreos/library/actions/walk.yaml" | sed 's/ *#.*//' >"$tmp/bob.library"
 if [ -s "$tmp/bob.tool" ] && cmp -s "$tmp/bob.tool" "$tmp/bob.library"; then
-	passed=$((passed + 1))
+	pass
 else
 	fail "bobby's walk from the tool is not the library's (pelvis)"
 fi
@@ -108,8 +107,8 @@ cp "$root/choreos/library/figures/arm.yaml" "$tmp/arm.yaml"
 if "$tool" --figure "$tmp/arm.yaml" --action walk >/dev/null 2>"$tmp/err"; then
 	fail "a figure without legs gave a walk"
 elif grep -q "^walk-legs.py: .*no bone plays the role" "$tmp/err"; then
-	passed=$((passed + 1))
+	pass
 else
 	fail "a figure without legs: $(cat "$tmp/err")"
 fi
-summary walk_legs
+summary
