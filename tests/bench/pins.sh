@@ -5,6 +5,9 @@
 #   tests/bench/pins.sh --gen DIR          the inputs (bench.sh, once)
 #   tests/bench/pins.sh --once CHOREO DIR  one round: "COST SEEK F_BARE F_PINNED S1 S1M"
 #
+# Alone, with valgrind, it also counts the instructions of a frame with and
+# without the pins (callgrind: 2,000 frames less one), which no neighbour moves.
+#
 # cost: the time a frame takes for one character of 60 bones (tests/bench/synth.sh)
 # with four pins (two-bone pins to a fixed point and to a point that tracks
 # one of its own bones, one with a pole and keep, and an aim), against the
@@ -102,4 +105,15 @@ echo "pins, cost a frame (four pins / none): median $(awk '{ print $1 }' "$dir/r
 	"$(awk '{ print $4 }' "$dir/rounds" | med) us / $(awk '{ print $3 }' "$dir/rounds" | med) us of CPU a frame of --poses"
 echo "seek with pins and 10,000 attach entries (frame 1,000,000 / frame 1): median $(awk '{ print $2 }' "$dir/rounds" | stat3);" \
 	"$(awk '{ print $6 }' "$dir/rounds" | med) us / $(awk '{ print $5 }' "$dir/rounds" | med) us of CPU, --stdout"
+ir() { # YAML FRAMES: user-space instructions of --poses
+	valgrind --tool=callgrind --callgrind-out-file=/dev/null "$choreo" -q --poses -f "$2" "$1" 2>&1 >/dev/null |
+		sed -n 's/.*Collected : *\([0-9]*\).*/\1/p'
+}
+if command -v valgrind >/dev/null; then
+	b1=$(ir "$dir/bare/synth.yaml" 0) b2=$(ir "$dir/bare/synth.yaml" 0-1999)
+	p1=$(ir "$dir/pinned/synth.yaml" 0) p2=$(ir "$dir/pinned/synth.yaml" 0-1999)
+	awk -v b1="$b1" -v b2="$b2" -v p1="$p1" -v p2="$p2" 'BEGIN {
+		b = (b2 - b1) / 1999; p = (p2 - p1) / 1999
+		printf "pins, instructions a frame (callgrind): %.0f / %.0f = %.3f\n", p, b, p / b }'
+fi
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
