@@ -148,10 +148,8 @@ static void two_bone(const character *ch, affine *world, const pin *pn,
 		keep_children(ch, world, pn, quat_then(qa, qb));
 }
 
-static void aim(const character *ch, affine *world, const pin *pn,
-		vec3 target, double w)
+static void aim(affine *world, const pin *pn, vec3 target, double w)
 {
-	(void)ch;
 	const affine *b = &world[pn->bone];
 	arc r;
 	if (!pin_aim(direction_of(b, pn->aim), pivot_of(b), target, &r))
@@ -167,7 +165,7 @@ void pin_character(const character *ch, double frame, affine *world,
 		vec3 target = track_points_at(&pn->target, frame, tracked_point, tracked);
 		double w = track_at(&pn->weight, frame).x;
 		if (pn->aims) {
-			aim(ch, world, pn, target, w);
+			aim(world, pn, target, w);
 			continue;
 		}
 		vec3 pole;

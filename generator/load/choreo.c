@@ -632,7 +632,7 @@ static bool resolve_names(loader *l, const ynode *root, const ynode *cam, model 
 	const ynode *props = ymap_get(root, "props");
 	return r && resolve_camera_tracking(r, cam, m) &&
 	       (!characters || resolve_pins(l, r, characters, m)) &&
-	       (!props || resolve_props(l, r, props, m));
+	       (!props || resolve_props(r, props, m));
 }
 
 static bool read_choreography(loader *l, const ynode *root, const char *beside,

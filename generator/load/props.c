@@ -149,9 +149,8 @@ bool load_props(loader *l, const ynode *list, model *m)
 	return true;
 }
 
-bool resolve_props(loader *l, resolver *r, const ynode *list, model *m)
+bool resolve_props(resolver *r, const ynode *list, model *m)
 {
-	(void)l;
 	for (size_t i = 0; i < m->prop_count; i++) {
 		const prop *pr = &m->props[i];
 		const ynode *attach = ymap_get(list->items[i], "attach");

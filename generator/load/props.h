@@ -16,6 +16,6 @@
 #include "tracking.h"
 
 bool load_props(loader *l, const ynode *list, model *m);
-bool resolve_props(loader *l, resolver *r, const ynode *list, model *m);
+bool resolve_props(resolver *r, const ynode *list, model *m);
 
 #endif
