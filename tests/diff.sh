@@ -15,7 +15,9 @@
 # a mirrored wave), in every figure that plays wave, at every frame of each
 # wave entry (but the first of a blended one); when wave is a script's last
 # entry, also after it, where the figure keeps its last pose (SPEC 3). The
-# frames come from `choreo --info`, not from this script.
+# frames come from `choreo --info`, not from this script. Then the same for
+# pins and props: a pin's target moved 1 cm in choreos/handover.yaml moves
+# exactly the pinned arms and the cup they hand over.
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/diff.sh CHOREO}
 make_tmp diff
@@ -131,6 +133,27 @@ column=$(($(sed -n "${line}p" "$tmp/bad.pov" | sed 's/ matrix <x.*//' | wc -c) +
 expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"
 grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp/err" ||
 	fail "malformed: $(cat "$tmp/err")"
+
+# Pins and props (SPEC 13, 14): in choreos/handover.yaml, Bobby's pinned hand
+# reaches 1 cm higher from frame 16. What moves is his left arm (upper arm,
+# forearm, hand), the short man's right arm (pinned to Bobby's hand) and the
+# cup (riding one hand, then the other), nothing else, and nothing at frame 0
+# (the pin's weight is 0 there).
+sed 's/target: \[0, 1.05, -0.15\], weight: 1/target: [0, 1.06, -0.15], weight: 1/' \
+	"$root/choreos/handover.yaml" >"$tmp/handover.yaml"
+grep -q 'target: \[0, 1.06, -0.15\]' "$tmp/handover.yaml" ||
+	{ echo "diff: the change did not apply to handover.yaml" >&2; exit 2; }
+cp -R "$root/choreos/library" "$tmp/library_h" && sed -i 's/^library: \[library\]/library: [library_h]/' "$tmp/handover.yaml"
+"$choreo" -q -o "$tmp/ha" "$root/choreos/handover.yaml" || exit 2
+"$choreo" -q -o "$tmp/hb" "$tmp/handover.yaml" || exit 2
+"$choreo" diff "$tmp/ha" "$tmp/hb" >"$tmp/hout"
+[ $? -eq 1 ] || fail "handover: diff status not 1"
+moved=$(awk '$3 == "moved" { print $2 }' "$tmp/hout" | sort -u | tr '\n' ' ')
+[ "$moved" = "bobby/bobby/l_forearm bobby/bobby/l_hand bobby/bobby/l_upperarm prop/cup short/short_man/r_forearm short/short_man/r_hand short/short_man/r_upperarm " ] ||
+	fail "handover: moved $moved"
+grep -q '^handover_0000.pov ' "$tmp/hout" && fail "handover: frame 0 moved"
+grep -q '^handover_0016.pov bobby/bobby/l_forearm moved 0.01$' "$tmp/hout" ||
+	fail "handover: the forearm's end did not move 1 cm at frame 16: $(grep 0016 "$tmp/hout" | head -3)"
 
 if [ $failed -eq 0 ]; then
 	echo "diff: passed ($moves moves of the forearm and hand found where wave plays)"
