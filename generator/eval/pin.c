@@ -73,8 +73,8 @@ bool pin_two_bone(vec3 p0, vec3 m, vec3 e, vec3 target, vec3 pole,
 	out->middle = vec3_add(p0, vec3_scale(vec3_add(vec3_scale(u, c), vec3_scale(v, s)), l1));
 	out->end = vec3_add(p0, vec3_scale(u, d));
 	out->a = arc_between(unit(vec3_sub(m, p0)), unit(vec3_sub(out->middle, p0)));
-	affine qa = quat_to_affine(arc_part(out->a, 1));
-	vec3 forearm = vec3_sub(affine_apply(qa, e), affine_apply(qa, m));
+	affine qa = quat_to_affine(arc_part(out->a, 1)); /* no translation */
+	vec3 forearm = affine_apply(qa, vec3_sub(e, m));
 	out->b = arc_between(unit(forearm), unit(vec3_sub(out->end, out->middle)));
 	return true;
 }

@@ -10,6 +10,9 @@
  * from frame 0 and the short man's right hand from frame 24: its offset to
  * the bone it rides is the same at every frame of the ride.
  *
+ * tests/unit/fixtures/pin_order.yaml: a target reads a character listed
+ * later unpinned, one listed earlier pinned; the camera reads it pinned.
+ *
  * tests/unit/fixtures/props.yaml: a keyed prop that rides a forearm, is let
  * go, rides a path frame and then an upper arm, and never jumps.
  */
@@ -134,6 +137,23 @@ static void effectors_in_the_text(void **state)
 	fixture_free(m, p);
 }
 
+static void targets_read_poses_as_they_stand(void **state)
+{
+	(void)state;
+	model *m;
+	pose *p;
+	assert_int_equal(fixture_load("tests/unit/fixtures/pin_order.yaml", &m, &p), 0);
+	pose_frame(p, 0);
+	vec3 second = end_of(p, bone_index(m, "second", "fore"));
+	assert_true(distance(second, vec3_make(0.8, 0.6, 0.2)) < 1e-9);
+	assert_true(distance(end_of(p, bone_index(m, "first", "fore")),
+			     vec3_make(0.2, 0.5, 0)) < 1e-9);
+	assert_true(distance(end_of(p, bone_index(m, "third", "fore")),
+			     vec3_make(0.5, 1, 0.2)) < 1e-9);
+	assert_true(distance(p->camera.look_at, second) < 1e-12);
+	fixture_free(m, p);
+}
+
 static size_t prop_index(const model *m, const char *name)
 {
 	for (size_t i = 0; i < m->prop_count; i++)
@@ -249,6 +269,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(effectors_reach_their_targets),
 		cmocka_unit_test(effectors_in_the_text),
+		cmocka_unit_test(targets_read_poses_as_they_stand),
 		cmocka_unit_test(a_riding_prop_keeps_its_offset),
 		cmocka_unit_test(attach_let_go_and_ride_again),
 	};
