@@ -1,10 +1,11 @@
 #include "pins.h"
 
+#include "../base/limits.h"
 #include "tracks.h"
 
 static const field_spec pin_fields[] = {
-	{"target", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-	{"pole", 3, false, {0, 0, 0}, -1e9, 1e9, true},
+	{"target", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+	{"pole", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
 	{"weight", 1, false, {1, 0, 0}, 0, 1, false},
 };
 static const char *const pin_keys[] = {"bone", "aim", "keep", NULL};

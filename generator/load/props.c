@@ -1,5 +1,7 @@
 #include "props.h"
 
+#include "../base/limits.h"
+
 #include <string.h>
 
 #include "../base/strmap.h"
@@ -11,12 +13,18 @@ static bool read_scale(loader *l, const ynode *n, vec3 *out)
 {
 	if (n->kind != YNODE_SEQUENCE) {
 		double s;
-		if (!yread_number_in(n, "scale", -1e9, 1e9, &s, l->d))
+		if (!yread_number_in(n, "scale", -MAX_MAGNITUDE, MAX_MAGNITUDE, &s, l->d))
 			return false;
 		*out = vec3_make(s, s, s);
 		return true;
 	}
-	return yread_vec3_in(n, "scale", -1e9, 1e9, out, l->d);
+	if (n->count != 3) {
+		diag_error(l->d, ynode_pos(n),
+			   "scale must be a number or a list of 3 numbers [x, y, z], not %zu",
+			   n->count);
+		return false;
+	}
+	return yread_vec3_in(n, "scale", -MAX_MAGNITUDE, MAX_MAGNITUDE, out, l->d);
 }
 
 /* `rotate`: a triple or a list of up to three; triple `slot` of it, zero
@@ -50,11 +58,11 @@ static bool read_rotate_2(loader *l, const ynode *n, vec3 *out)
 }
 
 static const field_spec prop_fields[] = {
-	{"at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
-	{"scale", 3, false, {1, 1, 1}, -1e9, 1e9, false},
-	{"rotate", 3, false, {0, 0, 0}, -1e9, 1e9, false},
-	{"rotate", 3, false, {0, 0, 0}, -1e9, 1e9, false},
-	{"rotate", 3, false, {0, 0, 0}, -1e9, 1e9, false},
+	{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+	{"scale", 3, false, {1, 1, 1}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 };
 static const field_reader prop_readers[] = {NULL, read_scale, read_rotate_0,
 					    read_rotate_1, read_rotate_2};
