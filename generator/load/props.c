@@ -1,9 +1,8 @@
 #include "props.h"
 
-#include "../base/limits.h"
-
 #include <string.h>
 
+#include "../base/limits.h"
 #include "../base/strmap.h"
 #include "rotations.h"
 #include "tracks.h"
