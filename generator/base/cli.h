@@ -71,7 +71,9 @@ int cli_diagnostics(const diag_list *d);
 /* Whether `path` is a folder (or a symbolic link to one). */
 bool cli_is_folder(const char *path);
 
-/* `text` as a whole-string finite number in [lo, hi] (strtod's syntax). */
+/* `text` as a whole-string finite number in [lo, hi], written in decimal
+ * (digits, a point, an exponent: not hex, inf or nan); one too small for a
+ * double is what strtod rounds it to (1e-400 is 0). */
 bool cli_number(const char *text, double lo, double hi, double *out);
 
 /* The part of `path` after its last '/' (all of it when there is none). */
