@@ -1,8 +1,35 @@
-# The bench vignette: five and a half seconds on the stage's left bench.
-# Bobby walks in from the right, turns to the camera on his last steps and
-# sits; his hands come to his knees. He picks up a newspaper lying beside
-# him on the seat and reads it. The tall man walks past and waves; Bobby
-# looks up at him, and back to his paper.
+# The bench vignette: five and a half seconds at the stage's left bench
+# (choreo-stage(5): centre x = -1.2, seat top y = 0.45, front edge z = 3.72,
+# facing the camera, heading 180). Bobby walks in from the right, turns to
+# the camera on his last steps, steps back to the bench and sits; his hands
+# come to his knees. He picks up the newspaper lying beside him on the seat
+# and reads it. The tall man walks past and waves; Bobby looks up at him,
+# and back to his paper.
+#
+# Both follow their heels and toes (SPEC 8.1). Bobby's heading changes only
+# over frames where one toe or one heel alone touches the floor (he turns on
+# the ball of his foot as it pushes off, and on his heel as it strikes), so
+# no flat foot turns on the floor; walkend and walkstart played reversed
+# step him back. His start is where that walk, measured back from the spot
+# in front of the bench where his ankles stand to sit (x = -1.2 -+ 0.085,
+# z = 3.46), begins. sit (the library's, its legs solved for the feet to
+# stay where they stand) brings his hips onto the seat. Nothing is tuned by
+# hand to meet a target: every hand and foot that must be somewhere is
+# pinned there (SPEC 13), in order:
+#   - both calves (two-bone, `keep`): the ankles where they stand, the feet
+#     flat, from the frame he stands there (weight 1 from frame 60);
+#   - the left forearm: the wrist on the left knee (a target that tracks his
+#     own thigh's end), the weight rising while he sits;
+#   - the right forearm (`keep`): the right knee, then the paper lying on the
+#     seat (frame 90), then up in front of him (104), while a replace layer
+#     plays read over the arm so the hand turns the paper toward him;
+#   - the head (an aim): at the paper, then at the tall man's head (his
+#     target tracks the passer-by), and back; an add layer plays look over
+#     the chest and neck meanwhile.
+# The paper is a prop (SPEC 14): from frame 92, when the hand is on it, it
+# rides the right hand, keeping where it was. The tall man waves with his
+# left hand, toward Bobby, on a replace layer over his left arm (the wave
+# mirrored) faded in and out by weight keys, while his scripts walk on.
 choreography: bench
 library: [library]
 fps: 24
