@@ -1,14 +1,16 @@
 #!/bin/sh
 # tools/walk-legs.py makes a walk for any figure of the biped class: for the
 # tall and the short man of the library and for a long-legged bobby (thigh
-# 0.55, calf 0.5), it writes walkstart, walk and walkend from the figure's
-# own legs; a choreography that plays them (walkstart, two walks, walkend)
-# on a path that follows the heels and toes loads (`choreo --check`) and
-# does not slide (tests/slide.sh: the planted contact, and every contact on
-# the floor) and goes as far as its legs (a step of 0.62 m scaled by them). Its --help answers with the usage, a figure without a biped's
-# legs is refused with a message, and the default (bobby) gives the library's
-# own legs: the walk's pelvis bob as in choreos/library/actions/walk.yaml.
-# Needs PyYAML (python3-yaml).
+# 0.55, calf 0.5), it writes walkstart, walk, walkend and sit from the
+# figure's own legs; a choreography that plays them (walkstart, two walks,
+# walkend, sit) on a path that follows the heels and toes loads (`choreo
+# --check`), does not slide (tests/slide.sh: the planted contact, and every
+# contact on the floor), goes as far as its legs (a step of 0.62 m scaled by
+# them) and sits with its feet on the floor and its hips at the seat's
+# height for its size. Its --help answers with the usage, a figure without
+# a biped's legs is refused with a message, and the default (bobby) gives
+# the library's own legs: the walk's pelvis bob as in
+# choreos/library/actions/walk.yaml. Needs PyYAML (python3-yaml).
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/walk_legs.sh CHOREO}
 use_choreo
@@ -38,7 +40,7 @@ for figure in tall_man short_man longlegs; do
 		cp "$root/choreos/library/figures/$figure.yaml" "$lib/figures/"
 	fi
 	ok=1
-	for action in walkstart walk walkend; do
+	for action in walkstart walk walkend sit; do
 		if ! "$tool" --figure "$lib/figures/$figure.yaml" --action "$action" \
 			>"$lib/actions/$action.yaml" 2>"$tmp/err"; then
 			fail "$figure: $action: $(cat "$tmp/err")"
@@ -49,7 +51,7 @@ for figure in tall_man short_man longlegs; do
 	cat >"$tmp/$figure/stroll.yaml" <<-YAML
 	choreography: stroll
 	library: [library]
-	frames: 80
+	frames: 100
 	camera: {location: [2, 1.5, -6], look_at: [2, 0.8, 0]}
 	lights: [{location: [-5, 10, -8]}]
 	characters:
@@ -60,7 +62,7 @@ for figure in tall_man short_man longlegs; do
 	      at: [0, 0, 0]
 	      heading: 90
 	    scripts:
-	      $figure: [walkstart, {action: walk, repeat: 2}, walkend]
+	      $figure: [walkstart, {action: walk, repeat: 2}, walkend, sit]
 	YAML
 	if "$choreo" --check "$tmp/$figure/stroll.yaml" 2>"$tmp/err"; then
 		pass
@@ -83,12 +85,22 @@ def bones(b):
 f = yaml.safe_load(open(sys.argv[1]))
 print(sum(-b["extent"][1] for b in bones(f["patriarch"]) if b["name"] in ("l_thigh", "l_calf")))' \
 		"$lib/figures/$figure.yaml")
-	went=$("$choreo" --poses -f 79 "$tmp/$figure/stroll.yaml" | awk '$2 ~ /\/pelvis$/ { print $12 }')
+	went=$("$choreo" --poses -f 72 "$tmp/$figure/stroll.yaml" | awk '$2 ~ /\/pelvis$/ { print $12 }')
 	if awk -v went="$went" -v legs="$legs" 'BEGIN { want = 5 * 0.62 * legs / 0.86; d = went - want
 		exit !(d < 1e-3 && d > -1e-3) }'; then
 		pass
 	else
 		fail "$figure: the walk went $went m, not 3.1 m times $legs / 0.86"
+	fi
+	# seated, the feet are still on the floor, and the hips have come down
+	# to 0.525 m at the reference size (the seat's 0.45 and a thigh's radius)
+	"$choreo" --poses -f 99 "$tmp/$figure/stroll.yaml" >"$tmp/seated"
+	if awk -v legs="$legs" '$2 ~ /_(heel|toe)$/ { y = $7 + $13; if (y > 1e-5 || y < -1e-5) bad = 1; n++ }
+		$2 ~ /\/pelvis$/ { hip = $13 }
+		END { d = hip - 0.525 * legs / 0.86; exit !(n == 4 && !bad && d < 1e-4 && d > -1e-4) }' "$tmp/seated"; then
+		pass
+	else
+		fail "$figure: seated, a foot is off the floor or the hips are not at the seat:" "$tmp/seated"
 	fi
 done
 
