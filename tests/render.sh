@@ -341,8 +341,8 @@ check "a crashed batch leaves no POV-Ray state file ($(ls -a "$tmp/crash" | grep
 	test -z "$(ls -a "$tmp/crash" "$tmp/crash/png" | grep 'pov-state')"
 
 # The job runner reaps by pid, with a bound, jobs that bash has already
-# reported and forgotten (a `wait` took them): each is logged once, its
-# status unknown (127), and the runner goes on.
+# reported and forgotten (a `wait` took them): each is logged once, with its
+# status when bash remembers it, else 127, and the runner goes on.
 reaped=$(timeout 20 bash -c '. "$1"
 	declare -A jobs=()
 	true & jobs[$!]="1 ${EPOCHREALTIME/./} a"
@@ -350,7 +350,8 @@ reaped=$(timeout 20 bash -c '. "$1"
 	wait
 	reap jobs "$2" && reap jobs "$2"; echo "${#jobs[@]}"' reap "$render" "$tmp/reap.joblog" 2>&1)
 check "reap takes two jobs bash had already reported (left: '$reaped'; log: $(cut -f 7,9 "$tmp/reap.joblog" 2>/dev/null | tr '\t\n' ' '))" eval \
-	'[ "$reaped" = 0 ] && [ "$(cut -f 7,9 "$tmp/reap.joblog" | sort | tr "\t\n" "  ")" = "127 choreo-render-job a 127 choreo-render-job b " ]'
+	'[ "$reaped" = 0 ] && [ "$(cut -f 9 "$tmp/reap.joblog" | sort | tr "\n" " ")" = "choreo-render-job a choreo-render-job b " ] &&
+	 [ -z "$(cut -f 7,9 "$tmp/reap.joblog" | grep -v -x -e "0	choreo-render-job a" -e "3	choreo-render-job b" -e "127	.*")" ]'
 
 # The hosts file is checked, line by line, before anything starts.
 printf '2/farm-a\n   deadhost.invalid\n' >"$tmp/hosts-blank"
@@ -364,25 +365,23 @@ status=$?
 check "a hosts line with a tab is status 2, named by its number (status $status)" eval \
 	'[ $status = 2 ] && grep -q "line 2: it holds a tab" "$tmp/hosts-tab.log" && [ ! -e "$tmp/hosts-bad" ]'
 
-# Start-up is linear in the frames: 50,000 frames of 4x4, the first PNG
-# within 60 s of the start (the list walked from its start for each batch
-# took 44 s before the first POV-Ray), then SIGTERM.
+# Start-up is linear in the frames: 50,000 frames made into batches (and
+# their master scenes written by choreo) within 20 s on a loaded machine
+# (walking the list from its start for each batch took 44 s before).
 tiny_as "$tmp/long" long.yaml
-sed -i 's/^frames: 8$/frames: 50000/; s/{frame: 7, at/{frame: 49999, at/' "$tmp/long/long.yaml"
-sed -i 's/short_man: \[\[walkstart, 8\]\]/short_man: [[walkstart, 50000]]/' "$tmp/long/long.yaml"
-started=$SECONDS
-"$render" -q -s 4x4 -Q draft -o "$tmp/long/out" "$tmp/long/long.yaml" 2>"$tmp/long.log" &
-pid=$!
-for _ in $(seq 1 1200); do
-	[ -z "$(find "$tmp/long/out/png" -maxdepth 1 -name 'long_*.png' 2>/dev/null | head -n 1)" ] || break
-	kill -0 $pid 2>/dev/null || break
-	sleep 0.1
-done
-took=$((SECONDS - started))
-kill -TERM $pid 2>/dev/null
-wait $pid
-check "50,000 frames: the first PNG within 60 s of the start (${took} s)" eval \
-	'[ "$took" -le 60 ] && [ -n "$(find "$tmp/long/out/png" -maxdepth 1 -name "long_*.png" | head -n 1)" ]'
+sed -i 's/^frames: 8$/frames: 50000/; s/{frame: 7, at/{frame: 49999, at/; s/\[\[walkstart, 8\]\]/[[walkstart, 50000]]/' "$tmp/long/long.yaml"
+batched=$(timeout 300 bash -c '. "$1"
+	opt[yaml]=$2 run[outdir]=$3
+	for ((f = 0; f < 50000; f++)); do printf -v s "long_%05d" $f; stems+=("$s"); frame_of[$s]=$f; done
+	mkdir -p "$3/png" && cd "$3/png" || exit 1
+	start=${EPOCHREALTIME/./}
+	make_batches batches stems 8 24
+	echo "$(( (${EPOCHREALTIME/./} - start) / 1000 )) ${#batches[@]} ${batches[2083]}"' \
+	long "$render" "$tmp/long/long.yaml" "$tmp/long/out" 2>&1)
+check "50,000 frames in 2084 batches within 20 s (${batched%% *} ms)" eval \
+	'set -- $batched; [ "$2" = 2084 ] && [ "$1" -le 20000 ] &&
+	 [ "$3" = "long_49992_batch.pov/long_49992/long_49993/long_49994/long_49995/long_49996/long_49997/long_49998/long_49999" ] &&
+	 [ -s "$tmp/long/out/long_49992_batch.pov" ]'
 rm -rf "$tmp/long"
 
 # ---- the demo's video, GIF and contact sheet --------------------------------
@@ -555,6 +554,12 @@ else
 	check "the farm resumes: renders only the 3 missing frames" \
 		eval '[ $status = 0 ] && grep -q "rendering 3 frames of tiny.*5 already rendered" "$tmp/farm2.log"'
 	check "after the farm's resume every frame is there" all_pngs "$out/png" tiny 8 64 48
+	# Nothing left to render: the run ends at once, and its ssh folder goes too.
+	share_dirs() { find /tmp -maxdepth 1 -name 'choreo-render-ssh.*' 2>/dev/null | sort; }
+	before=$(share_dirs)
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$out" "$tiny" >"$tmp/farm3.log" 2>&1
+	check "a farm run with nothing to render leaves no ssh folder in /tmp" eval \
+		'grep -q "all 8 frames already rendered" "$tmp/farm3.log" && [ "$(share_dirs)" = "$before" ]'
 
 	# This machine as a host too (':'), beside one over ssh.
 	printf '1/:\n2/farm-b\n' >"$tmp/hosts-mixed"
