@@ -13,7 +13,6 @@
 #include "import/plan.h"
 #include "import/write.h"
 
-enum { MAX_FRAMES = 10000000 }; /* SPEC 7 */
 
 static const char usage_text[] =
 	"usage: choreo import [options] FILE.bvh\n"
@@ -63,7 +62,7 @@ static int name_option(const char *option, const char *value, const char **out)
 {
 	if (!is_name(value))
 		return cli_usage_error(&command, "%s '%s' is not a name "
-				       "([A-Za-z_][A-Za-z0-9_-], at most 63)", option, value);
+				       "(" NAME_RULE ")", option, value);
 	*out = value;
 	return 0;
 }
@@ -76,9 +75,9 @@ static int on_option(void *ctx, int option, const char *value)
 	case OPT_NAME: return name_option("--name", value, &o->name);
 	case OPT_CLASS: return name_option("--class", value, &o->klass);
 	case OPT_SCALE:
-		if (!cli_number(value, 1e-9, 1e9, &o->scale))
+		if (!cli_number(value, 1 / MAX_MAGNITUDE, MAX_MAGNITUDE, &o->scale))
 			return cli_usage_error(&command, "--scale must be a positive number up "
-					       "to 1e9, not '%s'", value);
+					       "to " LIMIT_TEXT(MAX_MAGNITUDE) ", not '%s'", value);
 		break;
 	case OPT_FPS:
 		if (!cli_number(value, 0.001, 10000, &o->fps))
@@ -109,7 +108,7 @@ static int parse_options(int argc, char **argv, import_options *o)
 }
 
 /* The file's base name without its extension, made a name. */
-static void default_name(const char *file, char out[IMPORT_NAME_MAX + 1])
+static void default_name(const char *file, char out[MAX_NAME_LENGTH + 1])
 {
 	char stem[4096];
 	snprintf(stem, sizeof(stem), "%s", cli_base_name(file));
@@ -231,7 +230,7 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 	import_plan *p = import_plan_make(o->file, take, o->scale, d);
 	if (!p)
 		return cli_diagnostics(d);
-	char name[IMPORT_NAME_MAX + 1];
+	char name[MAX_NAME_LENGTH + 1];
 	if (o->name)
 		snprintf(name, sizeof(name), "%s", o->name);
 	else

@@ -6,8 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "pose.h"
+#include "../base/limits.h"
 #include "search.h"
+#include "skeleton.h"
 #include "track.h"
 
 /* Contacts within this of the lowest are tied (SPEC 8.1). */
@@ -81,6 +82,7 @@ struct path_runs {
  */
 static void *grow(void *items, size_t *cap, size_t count, size_t size)
 {
+	assert(size > 0 && (items || *cap == 0));
 	if (count < *cap)
 		return items;
 	size_t n = *cap ? *cap * 2 : 16;
@@ -102,13 +104,15 @@ static vec3 turned(double heading, vec3 v)
 /* Contact r's point in the character frame, from a posed chain. */
 static vec3 contact(const character *ch, const affine *chain, int r)
 {
+	assert(r >= 0 && (size_t)r < ch->follow.count);
 	int i = ch->follow.contacts[r];
+	assert(i >= 0 && (size_t)i < ch->follow.chain_count);
 	return affine_apply(chain[i], ch->bones[ch->follow.chain[i]].bone->extent);
 }
 
 static vec3 contact_at(const character *ch, affine *chain, int r, double frame)
 {
-	pose_chain(ch, frame, chain);
+	skeleton_chain(ch, frame, chain);
 	return contact(ch, chain, r);
 }
 
@@ -176,7 +180,7 @@ static play *play_new(path_runs *r, double start, long span)
 	size_t pool_count = 0, pool_cap = 0;
 	bool ok = p->first && p->ties && p->walks && c;
 	for (long u = 0; ok && u < span; u++) {
-		pose_chain(ch, start + (double)u, r->chain);
+		skeleton_chain(ch, start + (double)u, r->chain);
 		int low = 0;
 		for (size_t i = 0; i < n; i++) {
 			c[i] = contact(ch, r->chain, (int)i);
@@ -210,6 +214,7 @@ static play *play_new(path_runs *r, double start, long span)
 
 static bool is_tied(const play *p, long u, int contact_index)
 {
+	assert(u >= 0 && u < p->span);
 	if (p->ties[u] < 0)
 		return contact_index == p->first[u];
 	return p->tie_pool[p->ties[u] + contact_index];
@@ -218,6 +223,7 @@ static bool is_tied(const play *p, long u, int contact_index)
 /* The play entered with `in` planted at the frame before (at frame 0: p(0)). */
 static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 {
+	assert(in >= 0 && (size_t)in < r->ch->follow.count);
 	play_walk *w = &p->walks[in];
 	if (w->done)
 		return w;
@@ -228,7 +234,7 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 		int next = is_tied(p, u, q) ? q : p->first[u];
 		if (next != q) {
 			double frame = p->start + (double)u;
-			pose_chain(r->ch, frame, r->chain);
+			skeleton_chain(r->ch, frame, r->chain);
 			vec3 jump = vec3_sub(contact(r->ch, r->chain, next),
 					     contact(r->ch, r->chain, q));
 			change *c = grow(w->changes, &cap, w->count, sizeof(*c));
@@ -316,6 +322,7 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 		}
 		return pc->later;
 	}
+	assert(pc->size > 0 && (pc->size & (pc->size - 1)) == 0);
 	size_t i = (size_t)entry_hash(s, k) & (pc->size - 1);
 	while (pc->entry[i] >= 0) {
 		if (!entry_blends(s, (size_t)pc->entry[i]) &&
@@ -453,7 +460,7 @@ static int lowest(const character *ch, const affine *chain)
 static bool walk_script(path_runs *r)
 {
 	const script *s = &r->ch->parts[0].script;
-	pose_chain(r->ch, 0, r->chain);
+	skeleton_chain(r->ch, 0, r->chain);
 	walker w = {r, lowest(r->ch, r->chain), {0, 0, 0}, false};
 	play_cache pc = {s, 1, NULL, NULL, -1, NULL};
 	while (pc.size < 2 * s->count)
@@ -515,7 +522,7 @@ path_runs *path_runs_new(const character *ch)
 		return NULL;
 	}
 	vec3 at = track_at(&ch->at, 0);
-	pose_chain(ch, 0, r->chain);
+	skeleton_chain(ch, 0, r->chain);
 	vec3 c0 = contact(ch, r->chain, r->blocks[0].state);
 	r->origin = vec3_add(at, turned(track_at(&ch->heading, 0).x, c0));
 	r->y = at.y;
@@ -525,6 +532,7 @@ path_runs *path_runs_new(const character *ch)
 /* The block that holds frame f (f >= 0): the last that starts at or before it. */
 static const block *block_at(const path_runs *r, double f)
 {
+	assert(r->block_count > 0 && r->blocks[0].start <= f);
 	size_t n = search_at_or_before(&r->blocks[0].start, r->block_count,
 				       sizeof(*r->blocks), f);
 	return &r->blocks[n ? n - 1 : 0];
@@ -557,6 +565,7 @@ static vec3 changes_until(const path_runs *r, double f, int *planted)
 	double n = floor((f - b->start) / span);
 	if (n > b->plays - 1)
 		n = b->plays - 1;
+	assert(b->p->walks[b->state].done); /* walked when the block was made */
 	const play_walk *w = &b->p->walks[b->state];
 	vec3 within = vec3_scale(w->total, n);
 	const change *c = change_at(w->changes, w->count, f - b->start - n * span);
@@ -580,8 +589,8 @@ vec3 path_at(const character *ch, const path_runs *r, double frame)
 		return track_at(&ch->at, frame);
 	int planted;
 	vec3 sum = changes_until(r, frame < 0 ? 0 : floor(frame), &planted);
-	affine chain[256]; /* a chain is bones of one figure: at most 256 */
-	assert(ch->follow.chain_count <= 256);
+	affine chain[MAX_FIGURE_BONES]; /* a chain is bones of one figure */
+	assert(ch->follow.chain_count <= MAX_FIGURE_BONES);
 	vec3 c = contact_at(ch, chain, planted, frame);
 	vec3 p = vec3_sub(vec3_add(r->origin, sum),
 			  turned(track_at(&ch->heading, frame).x, c));
