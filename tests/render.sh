@@ -539,7 +539,8 @@ else
 	logins() { sed -n "$((log_lines + 1)),\$p" "$ssh_dir/sshd.log" | grep -c "^Connection from .* on $1 port $port"; }
 	check "the farm logs into each host at most 3 times ($(logins 127.0.0.1) and $(logins 127.0.0.2) for 8 frames)" \
 		eval '[ "$(logins 127.0.0.1)" -ge 1 ] && [ "$(logins 127.0.0.1)" -le 3 ] && [ "$(logins 127.0.0.2)" -ge 1 ] && [ "$(logins 127.0.0.2)" -le 3 ]'
-	check "the shared ssh connections are closed at the end" test -z "$(pgrep -f 'choreo-render-ssh' 2>/dev/null)"
+	sessions() { for _ in $(seq 1 20); do [ -z "$(pgrep -P "$sshd_pid")" ] && break; sleep 0.1; done; pgrep -P "$sshd_pid" | wc -l; }
+	check "the shared ssh connections are closed at the end (sshd serves $(sessions) sessions)" test "$(sessions)" = 0
 	check "the frames reached the hosts over ssh (sshd saw both addresses)" \
 		eval 'grep -q "on 127.0.0.1 port $port" "$ssh_dir/sshd.log" && grep -q "on 127.0.0.2 port $port" "$ssh_dir/sshd.log"'
 	check "the farm leaves no work files on the hosts ($(leftovers | tr '\n' ' '))" test -z "$(leftovers)"
