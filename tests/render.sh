@@ -38,13 +38,11 @@ check() { # NAME COMMAND...: pass when the command succeeds
 	if "$@"; then pass; else fail "$what"; fi
 }
 
-# A complete PNG of W x H: the signature, the size in IHDR, IEND at the end,
-# and ImageMagick reads it.
+# A whole PNG of W x H, by choreo-render's own check (the signature, the size
+# in IHDR, IEND at the end), and ImageMagick reads it so.
+. "$root/tools/choreo-render-png.sh"
 png_ok() { # FILE W H
-	[ -s "$1" ] || return 1
-	[ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || return 1
-	[ "$(tail -c 12 "$1" | od -An -tx1 | tr -d ' \n')" = 0000000049454e44ae426082 ] || return 1
-	[ "$(identify -format '%m %wx%h' "$1" 2>/dev/null)" = "PNG $2x$3" ]
+	png_whole "$1" "$2" "$3" && [ "$(identify -format '%m %wx%h' "$1" 2>/dev/null)" = "PNG $2x$3" ]
 }
 all_pngs() { # DIR NAME COUNT W H: frames 0..COUNT-1 all there and complete
 	local f
@@ -522,12 +520,16 @@ if [ -n "$why" ]; then
 else
 	ssh_cmd="ssh -F $ssh_dir/ssh_config"
 	home=$(ssh -F "$ssh_dir/ssh_config" farm-a 'pwd -P' </dev/null 2>/dev/null)
-	leftovers() { ls -a "$home" 2>/dev/null | grep '^\.choreo-render-' ; }
+	# The work folders a run (PID) left in the home folder, which other runs
+	# of this user may share: .choreo-render-NAME-TIME-PID.
+	leftovers() { ls -a "$home" 2>/dev/null | grep "^\.choreo-render-.*-$1\$" ; }
 	printf '# two hosts of two cores each\n2/farm-a   # a comment after a host\n\n2/farm-b\n' >"$tmp/hosts"
 	out=$tmp/farm
 	log_lines=$(wc -l <"$ssh_dir/sshd.log")
 	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" --joblog "$tmp/farm.joblog" -o "$out" "$tiny" \
-		>"$tmp/farm.log" 2>&1
+		>"$tmp/farm.log" 2>&1 &
+	run_pid=$!
+	wait $run_pid
 	status=$?
 	if [ $status = 0 ]; then pass; else
 		fail "the farm render exited with $status:"; tail -n 8 "$tmp/farm.log"; fi
@@ -543,7 +545,7 @@ else
 	check "the shared ssh connections are closed at the end (sshd serves $(sessions) sessions)" test "$(sessions)" = 0
 	check "the frames reached the hosts over ssh (sshd saw both addresses)" \
 		eval 'grep -q "on 127.0.0.1 port $port" "$ssh_dir/sshd.log" && grep -q "on 127.0.0.2 port $port" "$ssh_dir/sshd.log"'
-	check "the farm leaves no work files on the hosts ($(leftovers | tr '\n' ' '))" test -z "$(leftovers)"
+	check "the farm leaves no work files on the hosts ($(leftovers $run_pid | tr '\n' ' '))" test -z "$(leftovers $run_pid)"
 	check "the farm leaves no packed frames here" test ! -e "$out/png/.farm"
 	check "the farm's frames have the local render's pixels" eval \
 		'same_pixels "$out/png/tiny_0000.png" "$tmp/local/png/tiny_0000.png" && same_pixels "$out/png/tiny_0007.png" "$tmp/local/png/tiny_0007.png"'
@@ -570,13 +572,15 @@ else
 		eval '[ $status = 0 ] && all_pngs "$tmp/mixed/png" tiny 8 64 48'
 
 	# A failing frame on the farm: named with POV-Ray's message; no leftovers.
-	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/farm-broken" "$broken" >"$tmp/farm-broken.log" 2>&1
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/farm-broken" "$broken" >"$tmp/farm-broken.log" 2>&1 &
+	run_pid=$!
+	wait $run_pid
 	status=$?
 	check "a failing frame on the farm makes the status 1 (got $status)" test $status = 1
 	check "the farm names the failing frame with POV-Ray's message" \
 		grep -q '^choreo-render: frame 3 (broken_0003.pov) failed on .*frame 3 is broken on purpose' "$tmp/farm-broken.log"
 	check "the farm's other frames came back" test "$(count_pngs "$tmp/farm-broken/png")" = 7
-	check "a failed farm run leaves no work files on the hosts" test -z "$(leftovers)"
+	check "a failed farm run leaves no work files on the hosts" test -z "$(leftovers $run_pid)"
 
 	# A host that does not answer: its frames go to the other one.
 	printf '2/farm-a\n1/ssh -F %s -p 1 farm-b\n' "$ssh_dir/ssh_config" >"$tmp/hosts-down"
