@@ -236,7 +236,8 @@ static void camera_and_light_changes(void **state)
 	assert_near(pov_camera_change(&a, &b), 2.5, 1e-15);
 	b.angle = 50;
 	assert_near(pov_camera_change(&a, &b), 0.1, 1e-15);
-	pov_light la = {{1, 2, 3}, {1, 1, 1}}, lb = {{1, 2, 3}, {1, 0.7, 1}};
+	pov_light la = {.location = {1, 2, 3}, .color = {1, 1, 1}};
+	pov_light lb = {.location = {1, 2, 3}, .color = {1, 0.7, 1}};
 	assert_near(pov_light_change(&la, &lb), 0.3, 1e-15);
 }
 
@@ -253,8 +254,9 @@ static void pairs_and_order(void **state)
 			      {"c/f/dup", id, 4}};
 	pov_bone b_bones[] = {{"c/f/new", id, 1}, {"c/f/dup", near_by, 2},
 			      {"c/f/dup", far, 3}, {"c/f/x", id, 4}};
-	pov_light a_lights[] = {{{0, 0, 0}, {1, 1, 1}}};
-	pov_light b_lights[] = {{{0, 0, 0}, {1, 1, 1}}, {{0, 0, 0}, {1, 1, 1}}};
+	const pov_light white = {.color = {1, 1, 1}};
+	pov_light a_lights[] = {white};
+	pov_light b_lights[] = {white, white};
 	pov_camera cam = {false, {0, 1, -5}, {0, 1, 0}, {0, 1, 0}, 50, 0, 0};
 	pov_scene a = {true, cam, a_lights, 1, a_bones, 4, NULL};
 	pov_scene b = {false, cam, b_lights, 2, b_bones, 4, NULL};

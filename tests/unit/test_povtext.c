@@ -361,7 +361,7 @@ static void buffer_is_replaced(void **state)
 static void unwritable_numbers_refuse_the_frame(void **state)
 {
 	fixture *f = *state;
-	const double bad[] = {INFINITY, -INFINITY, NAN, 1.000001e9, -2e9};
+	const double bad[] = {HUGE_VAL, -HUGE_VAL, (double)NAN, 1.000001e9, -2e9};
 	for (size_t i = 0; i < sizeof(bad) / sizeof(*bad); i++) {
 		for (int poses = 0; poses < 2; poses++) {
 			pose_frame(f->p, 7);
