@@ -42,48 +42,34 @@ static affine bone_local(const bone *b, const motion *mo)
 	return m;
 }
 
-/* A role's motion in one play: mirrored, the partner's reflected; its
- * translation scaled by the play's k. */
-static void play_motion(const play_point *pp, int role, motion *out)
-{
-	if (!pp->action) {
-		motion_rest(out);
-		return;
-	}
-	const action *a = pp->action;
-	assert(!pp->mirror || a->klass->mirror_of); /* mirrored plays were checked */
-	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
-		      out);
-	if (pp->mirror)
-		motion_mirror(out);
-	out->ch[CH_TX] *= pp->k;
-	out->ch[CH_TY] *= pp->k;
-	out->ch[CH_TZ] *= pp->k;
-}
-
 void skeleton_at(skeleton_time *t, const character *ch, double frame,
-		 script_point *parts)
+		 script_point *parts, layer_point *layers)
 {
 	assert(parts && ch->part_count > 0);
 	t->ch = ch;
 	t->frame = frame;
 	t->parts = parts;
+	t->layers = layers;
 	for (size_t i = 0; i < ch->part_count; i++)
 		parts[i] = script_at(&ch->parts[i].script, frame);
+	if (layers)
+		layer_points(ch, frame, layers);
 }
 
-/* Bone cb's motion at t: its part's script point played and blended. */
+/* Bone cb's motion at t: its part's script point played and blended, then
+ * its layers. */
 static inline void bone_motion(const skeleton_time *t, const character_bone *cb,
 			       motion *out)
 {
-	const script_point *sp = &t->parts[cb->part];
-	play_point now = script_play(sp);
-	play_motion(&now, cb->bone->role, out);
-	if (sp->weight < 1) {
-		motion before;
-		play_motion(&sp->before, cb->bone->role, &before);
-		motion_blend(&before, out, sp->weight, sp->action->slerp, out);
-	}
+	script_point_motion(&t->parts[cb->part], cb->bone->role, out);
+	const character *ch = t->ch;
+	if (!ch->layers.count)
+		return;
+	size_t i = (size_t)(cb - ch->bones);
+	if (t->layers)
+		layer_mix(ch, i, t->layers, out);
+	else
+		layer_mix_at(ch, i, t->frame, out);
 }
 
 static inline affine bone_frame(const skeleton_time *t, const character_bone *cb)
@@ -124,7 +110,7 @@ void skeleton_chain(const character *ch, double frame, affine *out)
 	const follow_list *f = &ch->follow;
 	/* The chain is bones of the character's own figure: part 0 alone. */
 	script_point own = script_at(&ch->parts[0].script, frame);
-	skeleton_time t = {ch, frame, &own};
+	skeleton_time t = {ch, frame, &own, NULL};
 	for (size_t i = 0; i < f->chain_count; i++) {
 		const character_bone *cb = &ch->bones[f->chain[i]];
 		assert(cb->part == 0);

@@ -27,7 +27,7 @@ static const track_key keys[] = {
 	{20, {1, 1}, {12, 6, 34}, NULL},
 	{24, {0.5, 0.5}, {-4, 6, 34}, NULL},
 };
-static const track four = {keys, 4};
+static const track four = {keys, 4, false, 0, 0};
 
 static void before_the_first_key(void **state)
 {
@@ -87,7 +87,7 @@ static void one_key(void **state)
 {
 	(void)state;
 	const track_key k[] = {{7, {1, 1}, {1.5, -2, 3}, NULL}};
-	const track t = {k, 1};
+	const track t = {k, 1, false, 0, 0};
 	const double frames[] = {-1, 0, 6.5, 7, 7.5, 1000};
 	for (size_t i = 0; i < sizeof(frames) / sizeof(frames[0]); i++) {
 		vec3 v = track_at(&t, frames[i]);
@@ -106,7 +106,7 @@ static void many_keys(void **state)
 		many[i].ease = i % 2 ? (easing){1, 1} : (easing){0, 0};
 		many[i].value = vec3_make(i, -2.0 * i, i * i);
 	}
-	const track t = {many, N};
+	const track t = {many, N, false, 0, 0};
 	for (int i = 0; i + 1 < N; i++) {
 		/* a quarter into segment i..i+1; the arriving key i+1's ease */
 		double u = (i + 1) % 2 ? 0.15625 : 0.25;
