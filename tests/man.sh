@@ -21,7 +21,6 @@ choreo=${1:?usage: tests/man.sh CHOREO}
 use_choreo man
 manual=$root/docs/man/choreo.5
 make_tmp man
-fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 
 # PLACE and the manual's sections that document its keys.
 places='class|CLASS FILES
@@ -42,6 +41,8 @@ light_key|A light|A key
 character|A character
 path|A path|Animated values
 path_key|A path|A key
+layer_map|A layer
+layer_key|A layer|A key
 entry|A script entry'
 
 # "SECTION|KEY" for every key the manual documents.

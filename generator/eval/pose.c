@@ -23,12 +23,17 @@ pose *pose_new(const model *m)
 		if (m->characters[c].part_count > parts)
 			parts = m->characters[c].part_count;
 	p->points = xmalloc(sizeof(*p->points) * parts);
+	size_t layers = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].layers.count > layers)
+			layers = m->characters[c].layers.count;
+	p->layers = xmalloc(sizeof(*p->layers) * layers);
 	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions) {
+	    !p->positions || !p->layers) {
 		pose_free(p);
 		return NULL;
 	}
@@ -52,6 +57,7 @@ void pose_free(pose *p)
 	free(p->world);
 	free(p->shapes);
 	free(p->points);
+	free(p->layers);
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
@@ -109,13 +115,14 @@ static size_t shape_frames(const character *ch, const affine *world,
 /* Poses one character; returns how many drawn bones it wrote. */
 static size_t pose_character(const character *ch, const path_runs *runs,
 			     double frame, affine *world, affine *shapes,
-			     script_point *points, vec3 *position)
+			     script_point *points, layer_point *layers,
+			     vec3 *position)
 {
 	*position = path_at(ch, runs, frame);
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
 				  affine_translate(*position));
 	skeleton_time t;
-	skeleton_at(&t, ch, frame, points);
+	skeleton_at(&t, ch, frame, points, layers);
 	skeleton_world(&t, root, world);
 	return shape_frames(ch, world, shapes);
 }
@@ -149,7 +156,8 @@ void pose_frame(pose *p, double frame)
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
 		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
-					p->shapes + drawn, p->points, &p->positions[c]);
+					p->shapes + drawn, p->points, p->layers,
+					&p->positions[c]);
 		bones += ch->bone_count;
 	}
 	assert(bones == m->bone_count && drawn == m->drawn_count);
