@@ -16,6 +16,7 @@
 suite=check-render
 choreo=${1:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
 choreography=${2:?usage: check_render.sh CHOREO CHOREOGRAPHY.yaml [OUT.png]}
+sheet_given=${3:-} # before CHECK_OPTS takes the positional parameters
 use_choreo
 make_tmp
 work=$tmp
@@ -30,7 +31,7 @@ esac
 list=$("$choreo" --list "$@" --stick "$choreography")
 value() { printf '%s\n' "$list" | sed -n "s/^$1 //p"; }
 name=$(value name) frames=$(value frames)
-sheet=${3:-out/$name-views.png}
+sheet=${sheet_given:-out/$name-views.png}
 moments="0,$((frames / 3)),$((2 * frames / 3)),$((frames - 1))"
 views="front back left right top bottom"
 for view in $views; do

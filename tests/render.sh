@@ -50,6 +50,14 @@ all_pngs() { # DIR NAME COUNT W H: frames 0..COUNT-1 all there and complete
 		png_ok "$(printf '%s/%s_%04d.png' "$1" "$2" "$f")" "$4" "$5" || return 1
 	done
 }
+# The POV-Ray processes that run in DIR (choreo-render's run in the folder of
+# the scenes), whoever else renders on this machine.
+povray_in() { # DIR
+	local p
+	for p in $(pgrep -x povray 2>/dev/null); do
+		[ "$(readlink "/proc/$p/cwd" 2>/dev/null)" != "$1" ] || echo "$p"
+	done
+}
 count_pngs() { ls "$1" 2>/dev/null | grep -c '^[a-z]*_[0-9]*\.png$'; }
 mtimes() { (cd "$1" && stat -c '%n %Y %s' ./*.png 2>/dev/null); }
 
@@ -76,7 +84,7 @@ check "the batches of the job log are every frame once" \
 	"tiny_0000 tiny_0001 tiny_0002 tiny_0003 tiny_0004 tiny_0005 tiny_0006 tiny_0007 "
 check "a forced render makes every frame again, complete" all_pngs "$out/png" tiny 8 64 48
 check "no POV-Ray is left once choreo-render is done (the last frame's run is ended early)" \
-	test -z "$(pgrep -f "povray .*tiny" 2>/dev/null)"
+	test -z "$(povray_in "$out")"
 
 # Here GNU parallel is not used: a parallel that fails, first on the PATH.
 mkdir -p "$tmp/noparallel"
@@ -211,7 +219,7 @@ check "SIGTERM stops the render with status 143 (got $status)" test $status = 14
 check "SIGTERM says how to go on" grep -q 'run again' "$tmp/term.log"
 sleep 0.5
 check "SIGTERM leaves no POV-Ray running in the folder" \
-	test -z "$(pgrep -f "povray .*$out" 2>/dev/null)"
+	test -z "$(povray_in "$out")"
 check "SIGTERM leaves no job's file beside the PNGs ($(leftovers_in "$out/png" | tr '\n' ' '))" \
 	test -z "$(leftovers_in "$out/png")"
 "$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null
