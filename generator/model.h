@@ -223,7 +223,7 @@ typedef struct {
 	vec3 aim;
 	size_t bone, bone_end;
 	size_t parent, parent_end; /* two-bone only */
-	bool keep;                 /* two-bone only */
+	bool keep;                 /* used by two-bone pins only */
 	bool has_pole;
 	track target, pole, weight;
 } pin;

@@ -34,11 +34,6 @@ static bool read_pin(loader *l, const ynode *n, pin *out)
 	}
 	if (keep && !yread_bool(keep, "keep", &out->keep, l->d))
 		return false;
-	if (aim && keep) {
-		diag_error(l->d, ynode_pos(keep),
-			   "keep is for a two-bone pin, not one with aim");
-		return false;
-	}
 	return true;
 }
 

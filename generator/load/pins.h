@@ -7,8 +7,8 @@
  * resolved by resolve_pins once every character is loaded, since a target
  * may name a character listed later. Errors, each at its node: an unknown
  * key, character, figure or bone; a two-bone pin on a bone without a parent
- * in its own figure; a weight outside [0, 1]; an `aim` of zero length;
- * `keep` on an aim pin.
+ * in its own figure; a weight outside [0, 1]; an `aim` of zero length.
+ * `keep` is read for every pin and used by the two-bone ones only.
  */
 #ifndef CHOREO_LOAD_PINS_H
 #define CHOREO_LOAD_PINS_H
