@@ -139,6 +139,8 @@ typedef struct {
 	bool reverse;
 	double phase; /* [0, 1), cyclic actions only */
 	double blend; /* frames, at most the entry's span */
+	bool clipped; /* clip: [clip_from, clip_to], 0 <= from < to <= L */
+	double clip_from, clip_to;
 } play_options;
 
 /*
@@ -192,9 +194,14 @@ typedef struct {
 	const track_target *target; /* NULL: the value itself */
 } track_key;
 
+/* Between keys: straight lines, or with `spline` the curve of SPEC 3
+ * through the keys' values (eval/track.h), held inside [lo, hi] (the field's
+ * range), which the curve could leave. */
 typedef struct {
 	const track_key *keys;
 	size_t count; /* at least 1 */
+	bool spline;
+	double lo, hi;
 } track;
 
 /*
@@ -209,6 +216,36 @@ typedef struct {
 	const int *chain;        /* indices into the character's bones, ascending */
 	const int *chain_parent; /* index into chain; -1: the character frame */
 } follow_list;
+
+/*
+ * A layer (SPEC 12): a script played over some bones of one figure, mixed
+ * into their motion after the figure's own script and the layers listed
+ * before it. Its script's frame 0 is the choreography's frame `start`.
+ */
+typedef enum { LAYER_REPLACE, LAYER_ADD } layer_mode;
+
+typedef struct {
+	layer_mode mode;
+	double start;
+	script script;      /* for the layer's figure */
+	track weight;       /* .x, each in [0, 1]; never a spline */
+	const figure *figure; /* the parts it drives: those of this figure */
+	const bool *roles;  /* per role of its class: in the mask (the roles
+			     * named, with their descendants) */
+	bool on_follow;     /* drives a bone of the follow chain */
+} layer;
+
+/* Whether layer ly drives bone cb of the character whose parts are `parts`. */
+static inline bool layer_drives(const layer *ly, const character_bone *cb,
+				const figure_part *parts)
+{
+	return parts[cb->part].figure == ly->figure && ly->roles[cb->bone->role];
+}
+
+typedef struct {
+	const layer *items;
+	size_t count;
+} layer_list;
 
 /*
  * A pin (SPEC 13), resolved: bones are indices into the character's bones,
@@ -246,7 +283,8 @@ typedef struct {
 	bool substitute; /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
-	const pin *pins; /* applied in order after the pose */
+	layer_list layers;
+	const pin *pins; /* applied in order after the pose (and the layers) */
 	size_t pin_count;
 } character;
 

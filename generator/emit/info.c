@@ -21,6 +21,8 @@ static void add_options(textbuf *b, const play_options *o)
 		textbuf_add(b, ", \"reverse\": true");
 	if (o->blend > 0)
 		textbuf_add_all(b, ", \"blend\": ", o->blend);
+	if (o->clipped)
+		textbuf_add_all(b, ", \"clip\": [", o->clip_from, ", ", o->clip_to, "]");
 }
 
 static void add_script(textbuf *b, const script *s)
@@ -34,6 +36,26 @@ static void add_script(textbuf *b, const script *s)
 				", \"repeat\": ", s->repeat[k],
 				", \"start\": ", s->start[k]);
 		add_options(b, s->options ? &s->options[k] : NULL);
+		textbuf_add_char(b, '}');
+	}
+	textbuf_add_char(b, ']');
+}
+
+/* A character's layers (SPEC 12), when it has any: each one's figure, mode,
+ * start and script (its entries' starts counted from the layer's start). */
+static void add_layers(textbuf *b, const character *c)
+{
+	if (!c->layers.count)
+		return;
+	textbuf_add(b, ",\n     \"layers\": [");
+	for (size_t i = 0; i < c->layers.count; i++) {
+		const layer *ly = &c->layers.items[i];
+		textbuf_add(b, i ? ",\n       {\"figure\": " : "\n       {\"figure\": ");
+		add_string(b, ly->figure->name);
+		textbuf_add_all(b, ly->mode == LAYER_ADD ? ", \"mode\": \"add\""
+						       : ", \"mode\": \"replace\"",
+				", \"start\": ", ly->start, ", \"script\": ");
+		add_script(b, &ly->script);
 		textbuf_add_char(b, '}');
 	}
 	textbuf_add_char(b, ']');
@@ -67,7 +89,9 @@ static void add_character(textbuf *b, const character *c)
 		add_string(b, sub->figure);
 		textbuf_add_char(b, '}');
 	}
-	textbuf_add(b, "]}");
+	textbuf_add_char(b, ']');
+	add_layers(b, c);
+	textbuf_add_char(b, '}');
 }
 
 /* Appends a to the distinct actions seen so far, unless it is there. */
@@ -95,6 +119,11 @@ static bool add_actions(textbuf *b, const model *m)
 		const character *ch = &m->characters[c];
 		for (size_t p = 0; p < ch->part_count; p++) {
 			const script *s = &ch->parts[p].script;
+			for (size_t k = 0; k < s->count && ok; k++)
+				ok = note_action(&seen, &count, s->actions[k]);
+		}
+		for (size_t i = 0; i < ch->layers.count; i++) {
+			const script *s = &ch->layers.items[i].script;
 			for (size_t k = 0; k < s->count && ok; k++)
 				ok = note_action(&seen, &count, s->actions[k]);
 		}

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../base/limits.h"
+#include "layer.h"
 #include "search.h"
 #include "skeleton.h"
 #include "track.h"
@@ -119,8 +120,8 @@ static vec3 contact_at(const character *ch, affine *chain, int r, double frame)
 /* --- heading spans ------------------------------------------------------- */
 
 /*
- * For key i: the first whole frame past the keys from i on whose headings all
- * equal key i's (HUGE_VAL when they run to the end).
+ * For key i: the first whole frame past the keys from i on over which the
+ * heading stays key i's (HUGE_VAL when it does to the end).
  */
 static bool still_spans(path_runs *r)
 {
@@ -130,7 +131,7 @@ static bool still_spans(path_runs *r)
 		return false;
 	double until = HUGE_VAL;
 	for (size_t i = h->count; i-- > 0;) {
-		if (i + 1 < h->count && h->keys[i + 1].value.x != h->keys[i].value.x)
+		if (i + 1 < h->count && !track_segment_still(h, i))
 			until = h->keys[i].frame + 1;
 		r->still_until[i] = until;
 	}
@@ -146,8 +147,7 @@ static double heading_still_until(const path_runs *r, double f)
 	if (n == 0)
 		return r->still_until[0];
 	size_t lo = n - 1;
-	if (f == k[lo].frame || lo + 1 == h->count ||
-	    k[lo + 1].value.x == k[lo].value.x)
+	if (f == k[lo].frame || lo + 1 == h->count || track_segment_still(h, lo))
 		return r->still_until[lo];
 	return floor(f) + 1;
 }
@@ -252,7 +252,7 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 	return w;
 }
 
-static const play_options no_options = {false, false, 0, 0};
+static const play_options no_options = {false, false, 0, 0, false, 0, 0};
 
 static const play_options *options_of(const script *s, size_t k)
 {
@@ -276,7 +276,8 @@ static bool entries_alike(const script *s, size_t a, size_t b)
 	return s->actions[a] == s->actions[b] && s->frames[a] == s->frames[b] &&
 	       s->span[a] == s->span[b] && s->k[a] == s->k[b] &&
 	       oa->mirror == ob->mirror && oa->reverse == ob->reverse &&
-	       oa->phase == ob->phase;
+	       oa->phase == ob->phase && oa->clipped == ob->clipped &&
+	       oa->clip_from == ob->clip_from && oa->clip_to == ob->clip_to;
 }
 
 /*
@@ -297,9 +298,10 @@ static uint64_t entry_hash(const script *s, size_t k)
 {
 	const play_options *o = options_of(s, k);
 	uint64_t h = (uint64_t)(uintptr_t)s->actions[k] * 0x9e3779b97f4a7c15u;
-	double v[4] = {s->frames[k], s->span[k], s->k[k],
-		       o->phase + 2 * o->mirror + 4 * o->reverse};
-	for (int i = 0; i < 4; i++) {
+	double v[5] = {s->frames[k], s->span[k], s->k[k],
+		       o->phase + 2 * o->mirror + 4 * o->reverse,
+		       o->clip_from + 3 * o->clip_to};
+	for (int i = 0; i < 5; i++) {
 		uint64_t bits;
 		memcpy(&bits, &v[i], sizeof(bits));
 		h = (h ^ bits) * 0x100000001b3u;
@@ -308,16 +310,24 @@ static uint64_t entry_hash(const script *s, size_t k)
 	return h;
 }
 
-/* The play that plays j of entry k sample. */
+/* Whether a layer over the follow chain plays in [start, start + span). */
+static bool layered(const path_runs *r, double start, double span)
+{
+	return layer_follow_from(r->ch, start) < start + span;
+}
+
+/* The play that plays j of entry k sample; sampled where it plays, and its
+ * own when a layer moves the chain during it (layer.h). */
 static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 {
 	const script *s = pc->s;
+	long span = (long)s->span[k];
+	double start = s->start[k] + j * s->span[k];
+	if (layered(r, start, s->span[k]) || (entry_blends(s, k) && j == 0))
+		return play_new(r, start, span);
 	if (entry_blends(s, k)) {
-		if (j == 0)
-			return play_new(r, s->start[k], (long)s->span[k]);
 		if (pc->later_of != (long)k) {
-			pc->later = play_new(r, s->start[k] + s->span[k],
-					     (long)s->span[k]);
+			pc->later = play_new(r, start, span);
 			pc->later_of = (long)k;
 		}
 		return pc->later;
@@ -330,7 +340,7 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 			return pc->made[i];
 		i = (i + 1) & (pc->size - 1);
 	}
-	play *p = play_new(r, s->start[k], (long)s->span[k]);
+	play *p = play_new(r, start, span);
 	if (p) {
 		pc->entry[i] = (long)k;
 		pc->made[i] = p;
@@ -427,7 +437,8 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 	const play_walk *pw = play_walk_from(w->r, p, w->state);
 	if (!pw)
 		return 0;
-	double still = heading_still_until(w->r, start);
+	double still = fmin(heading_still_until(w->r, start),
+			    layer_follow_from(w->r->ch, start));
 	double plays = fmin(s->repeat[k] - j, floor((still - start) / span));
 	if (j == 0 && entry_blends(s, k))
 		plays = 1; /* the later plays are another play */
@@ -436,10 +447,14 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 	return walk_explicit(w, p, start) ? 1 : 0;
 }
 
-/* After the script the pose stays: the frame it ends at may change p, no other. */
+/* After the script the pose stays: the frame it ends at may change p, no
+ * other, but for the frames of the layers over the chain that play on, and
+ * the frame after the last of them. */
 static bool walk_tail(walker *w, double end)
 {
-	play *p = play_new(w->r, end, 1);
+	double layers_end = layer_follow_end(w->r->ch);
+	long span = layers_end > end ? (long)(layers_end - end) + 1 : 1;
+	play *p = play_new(w->r, end, span);
 	return p && walk_explicit(w, p, end);
 }
 

@@ -8,6 +8,7 @@
 
 #include "../base/strmap.h"
 
+#include "layers.h"
 #include "pins.h"
 #include "script.h"
 #include "tracks.h"
@@ -366,11 +367,18 @@ static bool finish(builder *b, character *c)
 	return true;
 }
 
+/* A layer's figure that substitution, turned off, left out (layers.h). */
+static bool layer_figure_left_out(void *context, const char *figure_name)
+{
+	return would_substitute(context, figure_name);
+}
+
 bool load_character(loader *l, const ynode *n, bool substitute_all,
 		    character *out)
 {
-	static const char *const keys[] = {"name", "figure", "substitute",
-					   "path", "scripts", "pins", NULL};
+	static const char *const keys[] = {"name",    "figure", "substitute",
+					   "path",    "scripts", "layers",
+					   "pins",    NULL};
 	if (!ymap_check(n, "a character", keys, l->d))
 		return false;
 	const ynode *name = ymap_require(n, "name", "a character", l->d);
@@ -402,5 +410,6 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return false;
 	const ynode *pins = ymap_get(n, "pins");
 	return finish(b, out) && load_follow(l, path, out) &&
+	       load_layers(l, ymap_get(n, "layers"), out, layer_figure_left_out, b) &&
 	       (!pins || load_pins(l, pins, out));
 }

@@ -231,7 +231,7 @@ static void bone_motion(const character *ch, size_t i, double frame, motion *out
 	script_point parts[8];
 	assert_true(ch->part_count <= 8);
 	skeleton_time t;
-	skeleton_at(&t, ch, frame, parts);
+	skeleton_at(&t, ch, frame, parts, NULL);
 	skeleton_motion(&t, i, out);
 }
 
