@@ -177,9 +177,9 @@ static void arm_at_rest(vec3 target, double weight, bool keep)
 	weight_key = (track_key){0, {0, 0}, {weight, 0, 0}, NULL};
 	arm_pin = (pin){.bone = 1, .bone_end = 3, .parent = 0, .parent_end = 3,
 			.keep = keep};
-	arm_pin.target = (track){&target_key, 1};
-	arm_pin.weight = (track){&weight_key, 1};
-	arm_pin.pole = (track){&pole_key, 1};
+	arm_pin.target = (track){.keys = &target_key, .count = 1};
+	arm_pin.weight = (track){.keys = &weight_key, .count = 1};
+	arm_pin.pole = (track){.keys = &pole_key, .count = 1};
 	arm = (character){.name = "arm", .bones = arm_character_bones, .bone_count = 3,
 			  .drawn_count = 3, .pins = &arm_pin, .pin_count = 1};
 }
