@@ -218,24 +218,6 @@ typedef struct {
 } follow_list;
 
 /*
- * A pin (SPEC 13), resolved: bones are indices into the character's bones,
- * each with the end of its subtree (one past its last descendant: the bones
- * are depth-first, so a bone's descendants follow it). Two-bone: `bone` is B,
- * `parent` A. Aim: `bone` turns so that `aim` (in its own space) points at
- * the target. Tracks: target and pole points (their keys may track a bone,
- * as a camera's), weight in .x.
- */
-typedef struct {
-	bool aims;
-	vec3 aim;
-	size_t bone, bone_end;
-	size_t parent, parent_end; /* two-bone only */
-	bool keep;                 /* two-bone only */
-	bool has_pole;
-	track target, pole, weight;
-} pin;
-
-/*
  * A layer (SPEC 12): a script played over some bones of one figure, mixed
  * into their motion after the figure's own script and the layers listed
  * before it. Its script's frame 0 is the choreography's frame `start`.
@@ -265,6 +247,24 @@ typedef struct {
 	size_t count;
 } layer_list;
 
+/*
+ * A pin (SPEC 13), resolved: bones are indices into the character's bones,
+ * each with the end of its subtree (one past its last descendant: the bones
+ * are depth-first, so a bone's descendants follow it). Two-bone: `bone` is B,
+ * `parent` A. Aim: `bone` turns so that `aim` (in its own space) points at
+ * the target. Tracks: target and pole points (their keys may track a bone,
+ * as a camera's), weight in .x.
+ */
+typedef struct {
+	bool aims;
+	vec3 aim;
+	size_t bone, bone_end;
+	size_t parent, parent_end; /* two-bone only */
+	bool keep;                 /* used by two-bone pins only */
+	bool has_pole;
+	track target, pole, weight;
+} pin;
+
 typedef struct {
 	const char *bone;   /* the replaced bone */
 	const char *figure; /* the substitute */
@@ -283,9 +283,9 @@ typedef struct {
 	bool substitute; /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
-	const pin *pins; /* applied in order after the pose */
-	size_t pin_count;
 	layer_list layers;
+	const pin *pins; /* applied in order after the pose (and the layers) */
+	size_t pin_count;
 } character;
 
 /* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area

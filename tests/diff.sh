@@ -25,9 +25,8 @@
 # in exactly the frames where the layer's weight is above 0: strictly
 # between its first and its last key, both of weight 0 (read from the demo).
 #
-# Then the same for pins and props: a pin's target moved 1 cm in
-# choreos/handover.yaml moves exactly the pinned arms and the cup they hand
-# over.
+# Then pins and props: a pin's target moved 1 cm in choreos/handover.yaml
+# moves exactly the pinned arms and the cup they hand over.
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/diff.sh CHOREO}
 make_tmp diff

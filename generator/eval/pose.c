@@ -38,7 +38,7 @@ pose *pose_new(const model *m)
 	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
 	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions || !p->props || !p->prop_runs || !p->layers) {
+	    !p->positions || !p->layers || !p->props || !p->prop_runs) {
 		pose_free(p);
 		return NULL;
 	}

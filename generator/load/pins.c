@@ -21,6 +21,7 @@ static bool read_pin(loader *l, const ynode *n, pin *out)
 	out->target = tracks[0];
 	out->pole = tracks[1];
 	out->weight = tracks[2];
+	out->weight.spline = false; /* SPEC 3: a weight stays linear in [0, 1] */
 	out->has_pole = given[1];
 	const ynode *aim = ymap_get(n, "aim");
 	const ynode *keep = ymap_get(n, "keep");
@@ -34,11 +35,6 @@ static bool read_pin(loader *l, const ynode *n, pin *out)
 	}
 	if (keep && !yread_bool(keep, "keep", &out->keep, l->d))
 		return false;
-	if (aim && keep) {
-		diag_error(l->d, ynode_pos(keep),
-			   "keep is for a two-bone pin, not one with aim");
-		return false;
-	}
 	return true;
 }
 

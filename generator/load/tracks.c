@@ -166,11 +166,10 @@ static bool read_interpolate(loader *l, const ynode *n, bool *spline)
 	return true;
 }
 
-/* The keyed fields of n; `interpolate` is a key of n only with curves. */
-static bool tracks_by(loader *l, const ynode *n, const char *what,
-		      const field_spec *fields, const field_reader *readers,
-		      size_t count, const char *const *other_keys, track *out,
-		      bool *given, bool curves)
+static bool tracks(loader *l, const ynode *n, const char *what,
+		   const field_spec *fields, const field_reader *readers,
+		   size_t count, const char *const *other_keys, track *out,
+		   bool *given, bool curves)
 {
 	static const char *const keys_only[] = {"keys", NULL};
 	static const char *const keys_curve[] = {"keys", "interpolate", NULL};
@@ -239,36 +238,26 @@ static bool tracks_by(loader *l, const ynode *n, const char *what,
 	return true;
 }
 
+bool read_tracks(loader *l, const ynode *n, const char *what,
+		 const field_spec *fields, size_t count,
+		 const char *const *other_keys, track *out, bool *given)
+{
+	return tracks(l, n, what, fields, NULL, count, other_keys, out, given, true);
+}
+
 bool read_tracks_by(loader *l, const ynode *n, const char *what,
 		    const field_spec *fields, const field_reader *readers,
 		    size_t count, const char *const *other_keys, track *out,
 		    bool *given)
 {
-	return tracks_by(l, n, what, fields, readers, count, other_keys, out,
-			 given, true);
-}
-
-static bool tracks(loader *l, const ynode *n, const char *what,
-		   const field_spec *fields, size_t count,
-		   const char *const *other_keys, track *out, bool *given,
-		   bool curves)
-{
-	return tracks_by(l, n, what, fields, NULL, count, other_keys, out,
-			 given, curves);
-}
-
-bool read_tracks(loader *l, const ynode *n, const char *what,
-		 const field_spec *fields, size_t count,
-		 const char *const *other_keys, track *out, bool *given)
-{
-	return tracks(l, n, what, fields, count, other_keys, out, given, true);
+	return tracks(l, n, what, fields, readers, count, other_keys, out, given, true);
 }
 
 bool read_linear_tracks(loader *l, const ynode *n, const char *what,
 			const field_spec *fields, size_t count,
 			const char *const *other_keys, track *out, bool *given)
 {
-	return tracks(l, n, what, fields, count, other_keys, out, given, false);
+	return tracks(l, n, what, fields, NULL, count, other_keys, out, given, false);
 }
 
 double track_last_frame(const track *t)

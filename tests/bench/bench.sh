@@ -329,7 +329,7 @@ for round in $(seq 1 "$rounds"); do
 	add seek_action_f1_s "$(div "$s1"e-6 3)"
 	add seek_action_fend_s "$(div "$s2"e-6 3)"
 
-	# 9. pins and props: a frame with four pins / without, and seek with
+	# 3''' and 10. pins and props: a frame with four pins / without, and seek with
 	# them and a prop attached 10,000 times (CPU time: tests/bench/pins.sh).
 	read -r r_pins r_seek t_bare t_pinned t_p1 t_p1m <<<"$("$repo/tests/bench/pins.sh" --once "$choreo" "$work/pins")"
 	[ -n "$t_p1m" ] || fail "pins.sh --once"
@@ -502,9 +502,9 @@ row "3 seek (frame 1,000,000 / frame 1)" seek "<=" 1.2 \
 row "3' seek in an action (frame 99,999 / frame 1)" seek_action "<=" 1.2 \
 	"$(ms seek_action_fend_s) / $(ms seek_action_f1_s), one action of 100,000 SubActions a bone"
 us() { awk -v v="$(median "$1")" 'BEGIN { if (v == "-") print "-"; else printf "%.3g us\n", v * 1e6 }'; }
-row "9 pins (a frame with four pins / without)" pins "<=" 1.2 \
+row "10 pins (a frame with four pins / without)" pins "<=" 1.2 \
 	"$(us pins_pinned_s) / $(us pins_bare_s) of CPU a frame of --poses, one character of 60 bones, 20,000 frames"
-row "3'' seek with pins and props (frame 1,000,000 / frame 1)" seek_props "<=" 1.2 \
+row "3''' seek with pins and props (frame 1,000,000 / frame 1)" seek_props "<=" 1.2 \
 	"$(ms seek_props_f1m_s) / $(ms seek_props_f1_s) of CPU, --stdout: the long script, four pins, a prop attached 10,000 times"
 row "3'' seek with layers (frame 1,000,000 / frame 1)" seek_layers "<=" 1.2 \
 	"$(ms seek_layers_f1m_s) / $(ms seek_layers_f1_s), the script of 100,000 entries with two layers, one of 100,000 entries"

@@ -30,6 +30,7 @@
 #include "../../generator/base/diag.h"
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
+#include "../../generator/eval/track.h"
 #include "../../generator/load/choreo.h"
 #include "fixture.h"
 #include "near.h"
@@ -154,6 +155,32 @@ static void targets_read_poses_as_they_stand(void **state)
 	fixture_free(m, p);
 }
 
+/*
+ * interpolate: spline (SPEC 3). The box's at, x: keys 0, 1, 3 at frames 0,
+ * 10, 20; tangents (1 - 0) / 10 = 0.1 at 0, (3 - 0) / 20 = 0.15 at 10; at
+ * frame 5, s = 1/2, h = 10: 0.5 v0 + 0.125 h m0 + 0.5 v1 - 0.125 h m1 =
+ * 0.125 + 0.5 - 0.1875 = 0.4375 (a line would give 0.5). The pin's weight
+ * stays linear: 0.5 at frame 5.
+ */
+static void spline_keys(void **state)
+{
+	(void)state;
+	model *m;
+	pose *p;
+	assert_int_equal(fixture_load("tests/unit/fixtures/pin_spline.yaml", &m, &p), 0);
+	const pin *pn = &m->characters[0].pins[0];
+	assert_true(pn->target.spline);
+	assert_false(pn->weight.spline);
+	assert_near(track_at(&pn->weight, 5).x, 0.5, 1e-15);
+	pose_frame(p, 5);
+	assert_near(p->props[0].m[3][0], 0.4375, 1e-12);
+	/* the pin reaches the curve's point at a key, where its weight is 1 */
+	pose_frame(p, 10);
+	assert_true(distance(end_of(p, bone_index(m, "arm", "fore")),
+			     vec3_make(0.4, 0.6, 0.2)) < 1e-9);
+	fixture_free(m, p);
+}
+
 static size_t prop_index(const model *m, const char *name)
 {
 	for (size_t i = 0; i < m->prop_count; i++)
@@ -270,6 +297,7 @@ int main(void)
 		cmocka_unit_test(effectors_reach_their_targets),
 		cmocka_unit_test(effectors_in_the_text),
 		cmocka_unit_test(targets_read_poses_as_they_stand),
+		cmocka_unit_test(spline_keys),
 		cmocka_unit_test(a_riding_prop_keeps_its_offset),
 		cmocka_unit_test(attach_let_go_and_ride_again),
 	};
