@@ -20,9 +20,11 @@
 #     flat, from the frame he stands there (weight 1 from frame 60);
 #   - the left forearm: the wrist on the left knee (a target that tracks his
 #     own thigh's end), the weight rising while he sits;
-#   - the right forearm (`keep`): the right knee, then the paper lying on the
-#     seat (frame 90), then up in front of him (104), while a replace layer
-#     plays read over the arm so the hand turns the paper toward him;
+#   - the right forearm (`keep`): the right knee, its weight falling to 0 as
+#     a second pin on it rises to 1 (frames 80-90), the hand pinned to the
+#     paper lying on the seat; that pin then lifts it up in front of him
+#     (104), while a replace layer plays read over the arm so that the hand
+#     turns the paper toward him;
 #   - the head (an aim): at the paper, then at the tall man's head (his
 #     target tracks the passer-by), and back; an add layer plays look over
 #     the chest and neck meanwhile.
@@ -84,13 +86,18 @@ characters:
         keys:
           - {frame: 62, target: {character: bobby, bone: l_thigh, offset: [0, 0.09, 0.07]}, pole: [-0.5, 0.9, 3.9], weight: 0}
           - {frame: 76, weight: 1, ease: 1}
-      - bone: r_forearm          # the right to the right knee, then the paper
-        keep: true
+      - bone: r_forearm          # the right hand to the right knee, until it goes
+        keep: true               # for the paper
         keys:
           - {frame: 62, target: {character: bobby, bone: r_thigh, offset: [0, 0.09, 0.07]}, pole: [-1.9, 0.9, 3.9], weight: 0}
           - {frame: 76, weight: 1, ease: 1}
-          - {frame: 80, target: {character: bobby, bone: r_thigh, offset: [0, 0.09, 0.07]}}
-          - {frame: 90, target: [-1.62, 0.5, 3.82], ease: 1}
+          - {frame: 80, weight: 1}
+          - {frame: 90, weight: 0, ease: 1}
+      - bone: r_forearm          # to the paper, a rising weight; then it lifts it
+        keep: true
+        keys:
+          - {frame: 80, target: [-1.62, 0.5, 3.82], pole: [-1.9, 0.9, 3.9], weight: 0}
+          - {frame: 90, weight: 1, ease: 1}
           - {frame: 92, target: [-1.62, 0.5, 3.82]}
           - {frame: 104, target: [-1.32, 0.92, 3.5], ease: 1}
       - bone: bobby_head         # looks at his paper, up at the passer-by, back

@@ -119,9 +119,10 @@ static void pins_at_weight_one_reach_their_targets(void **state)
 			}
 		}
 	}
-	/* the feet from frame 60, the hands from 76, the head from 92 */
-	assert_true(two_bone >= 2 * 72 + 2 * 56);
-	assert_true(aims >= 40);
+	/* the feet from frame 60 on, the left hand from 76, the right hand at its
+	 * knee from 76 to 80 and at the paper from 90, the head from 92 */
+	assert_int_equal(two_bone, 2 * 72 + 56 + 5 + 42);
+	assert_int_equal(aims, 40);
 	textbuf_free(&b);
 	povtext_free(w);
 	fixture_free(m, p);
