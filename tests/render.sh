@@ -38,18 +38,24 @@ check() { # NAME COMMAND...: pass when the command succeeds
 	if "$@"; then pass; else fail "$what"; fi
 }
 
-# A complete PNG of W x H: the signature, the size in IHDR, IEND at the end,
-# and ImageMagick reads it.
+# A whole PNG of W x H, by choreo-render's own check (the signature, the size
+# in IHDR, IEND at the end), and ImageMagick reads it so.
+. "$root/tools/choreo-render-png.sh"
 png_ok() { # FILE W H
-	[ -s "$1" ] || return 1
-	[ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || return 1
-	[ "$(tail -c 12 "$1" | od -An -tx1 | tr -d ' \n')" = 0000000049454e44ae426082 ] || return 1
-	[ "$(identify -format '%m %wx%h' "$1" 2>/dev/null)" = "PNG $2x$3" ]
+	png_whole "$1" "$2" "$3" && [ "$(identify -format '%m %wx%h' "$1" 2>/dev/null)" = "PNG $2x$3" ]
 }
 all_pngs() { # DIR NAME COUNT W H: frames 0..COUNT-1 all there and complete
 	local f
 	for f in $(seq 0 $(($3 - 1))); do
 		png_ok "$(printf '%s/%s_%04d.png' "$1" "$2" "$f")" "$4" "$5" || return 1
+	done
+}
+# The POV-Ray processes that run in DIR (choreo-render's run in the folder of
+# the scenes), whoever else renders on this machine.
+povray_in() { # DIR
+	local p
+	for p in $(pgrep -x povray 2>/dev/null); do
+		[ "$(readlink "/proc/$p/cwd" 2>/dev/null)" != "$1" ] || echo "$p"
 	done
 }
 count_pngs() { ls "$1" 2>/dev/null | grep -c '^[a-z]*_[0-9]*\.png$'; }
@@ -78,7 +84,7 @@ check "the batches of the job log are every frame once" \
 	"tiny_0000 tiny_0001 tiny_0002 tiny_0003 tiny_0004 tiny_0005 tiny_0006 tiny_0007 "
 check "a forced render makes every frame again, complete" all_pngs "$out/png" tiny 8 64 48
 check "no POV-Ray is left once choreo-render is done (the last frame's run is ended early)" \
-	test -z "$(pgrep -f "povray .*tiny" 2>/dev/null)"
+	test -z "$(povray_in "$out")"
 
 # Here GNU parallel is not used: a parallel that fails, first on the PATH.
 mkdir -p "$tmp/noparallel"
@@ -213,7 +219,7 @@ check "SIGTERM stops the render with status 143 (got $status)" test $status = 14
 check "SIGTERM says how to go on" grep -q 'run again' "$tmp/term.log"
 sleep 0.5
 check "SIGTERM leaves no POV-Ray running in the folder" \
-	test -z "$(pgrep -f "povray .*$out" 2>/dev/null)"
+	test -z "$(povray_in "$out")"
 check "SIGTERM leaves no job's file beside the PNGs ($(leftovers_in "$out/png" | tr '\n' ' '))" \
 	test -z "$(leftovers_in "$out/png")"
 "$render" -q -j 1 -s 320x240 -o "$out" "$tiny" 2>/dev/null
@@ -286,6 +292,104 @@ check "the retry starts at the frame after the one POV-Ray went past" \
 check "the crashed batch's first frame was rendered once ($(calls tiny_0000.pov) runs began with it)" \
 	test "$(calls tiny_0000.pov) $(calls tiny_0001.pov)" = "1 1"
 
+# ---- what choreo-render refuses, deletes and takes --------------------------
+
+# A copy of the tiny choreography under another name, its library found.
+tiny_as() { # FOLDER NAME.yaml
+	mkdir -p "$1" && cp "$root/tests/render/tiny_floor.inc" "$1/" &&
+		sed "s|^library: .*|library: [$root/choreos/library]|" "$tiny" >"$1/$2"
+}
+
+# Only what the run made is deleted: a user's hidden files beside the PNGs
+# and the scenes stay, and a choreography whose PNGs are hidden resumes.
+tiny_as "$tmp/hidden" .take.yaml
+mkdir -p "$tmp/hidden/out/png"
+echo mine >"$tmp/hidden/out/png/.notes" && : >"$tmp/hidden/out/png/.gitkeep" && echo mine >"$tmp/hidden/out/.backup.part1"
+"$render" -q -o "$tmp/hidden/out" "$tmp/hidden/.take.yaml" 2>"$tmp/hidden.log"
+check "a user's .notes, .gitkeep and .backup.part1 survive a render (status $?)" eval \
+	'[ -s "$tmp/hidden/out/png/.notes" ] && [ -e "$tmp/hidden/out/png/.gitkeep" ] && [ -s "$tmp/hidden/out/.backup.part1" ]'
+"$render" -o "$tmp/hidden/out" "$tmp/hidden/.take.yaml" >"$tmp/hidden2.log" 2>&1
+check "a choreography named .take.yaml is not rendered again" grep -q 'all 8 frames already rendered' "$tmp/hidden2.log"
+
+# A newline in a name is refused before anything is written.
+mkdir -p "$tmp/nl/film" && echo mine >"$tmp/nl/film/tiny_0000.pov"
+(cd "$tmp/nl" && "$render" -q -o $'film\nnew' "$tiny" 2>"$tmp/nl.log")
+status=$?
+check "-o with a newline is status 2 and writes nothing (status $status)" eval \
+	'[ $status = 2 ] && [ "$(cat "$tmp/nl/film/tiny_0000.pov")" = mine ] && [ "$(ls "$tmp/nl")" = film ]'
+
+# Names that begin with '-': the choreography, its frames and the folder.
+tiny_as "$tmp/dash" -tiny.yaml
+(cd "$tmp/dash" && "$render" -q -j 2 -o -out -- -tiny.yaml 2>"$tmp/dash.log")
+status=$?
+check "a choreography -tiny.yaml into -o -out renders every frame (status $status)" \
+	all_pngs "$tmp/dash/-out/png" -tiny 8 64 48
+
+# Every spelling of a size in --povray-opts is refused (POV-Ray's options are
+# not case-sensitive).
+for o in 'WIDTH=16 HEIGHT=12' 'width=16' '+w16' '-H12' 'Height=12' '+W'; do
+	"$render" -q --povray-opts "$o" -o "$tmp/size-opts" "$tiny" 2>/dev/null
+	status=$?
+	check "--povray-opts '$o' is status 2 (got $status)" eval '[ $status = 2 ] && [ ! -e "$tmp/size-opts" ]'
+done
+
+# A POV-Ray that exits 0 with junk ending in IEND: not taken, tried again,
+# then named.
+rm -f "$FLAKY_DIR"/*
+FLAKY_FAILS="tiny_0002.pov=3,junk" flaky "$render" -q -f 2 -o "$tmp/junk" "$tiny" >"$tmp/junk.log" 2>&1
+status=$?
+check "junk ending in IEND is not taken as frame 2 (status $status)" eval \
+	'[ $status = 1 ] && [ ! -e "$tmp/junk/png/tiny_0002.png" ] &&
+	 grep -q "^choreo-render: frame 2 (tiny_0002.pov) failed on .*: POV-Ray wrote no whole PNG$" "$tmp/junk.log"'
+
+# POV-Ray's state files go with the crashed batch's other files.
+check "a crashed batch leaves no POV-Ray state file ($(ls -a "$tmp/crash" | grep -c 'pov-state'))" \
+	test -z "$(ls -a "$tmp/crash" "$tmp/crash/png" | grep 'pov-state')"
+
+# The job runner reaps by pid, with a bound, jobs that bash has already
+# reported and forgotten (a `wait` took them): each is logged once, with its
+# status when bash remembers it, else 127, and the runner goes on.
+reaped=$(timeout 20 bash -c '. "$1"
+	declare -A jobs=()
+	true & jobs[$!]="1 ${EPOCHREALTIME/./} a"
+	(exit 3) & jobs[$!]="2 ${EPOCHREALTIME/./} b"
+	wait
+	reap jobs "$2" && reap jobs "$2"; echo "${#jobs[@]}"' reap "$render" "$tmp/reap.joblog" 2>&1)
+check "reap takes two jobs bash had already reported (left: '$reaped'; log: $(cut -f 7,9 "$tmp/reap.joblog" 2>/dev/null | tr '\t\n' ' '))" eval \
+	'[ "$reaped" = 0 ] && [ "$(cut -f 9 "$tmp/reap.joblog" | sort | tr "\n" " ")" = "choreo-render-job a choreo-render-job b " ] &&
+	 [ -z "$(cut -f 7,9 "$tmp/reap.joblog" | grep -v -x -e "0	choreo-render-job a" -e "3	choreo-render-job b" -e "127	.*")" ]'
+
+# The hosts file is checked, line by line, before anything starts.
+printf '2/farm-a\n   deadhost.invalid\n' >"$tmp/hosts-blank"
+"$render" -q --hosts "$tmp/hosts-blank" -o "$tmp/hosts-bad" "$tiny" 2>"$tmp/hosts-blank.log"
+status=$?
+check "a hosts line that begins with blanks is status 2, named by its number (status $status)" eval \
+	'[ $status = 2 ] && grep -q "line 2: it begins with a blank" "$tmp/hosts-blank.log" && [ ! -e "$tmp/hosts-bad" ]'
+printf '2/farm-a\n1/farm-b\tfarm-c\n' >"$tmp/hosts-tab"
+"$render" -q --hosts "$tmp/hosts-tab" -o "$tmp/hosts-bad" "$tiny" 2>"$tmp/hosts-tab.log"
+status=$?
+check "a hosts line with a tab is status 2, named by its number (status $status)" eval \
+	'[ $status = 2 ] && grep -q "line 2: it holds a tab" "$tmp/hosts-tab.log" && [ ! -e "$tmp/hosts-bad" ]'
+
+# Start-up is linear in the frames: 50,000 frames made into batches (and
+# their master scenes written by choreo) within 20 s on a loaded machine
+# (walking the list from its start for each batch took 44 s before).
+tiny_as "$tmp/long" long.yaml
+sed -i 's/^frames: 8$/frames: 50000/; s/{frame: 7, at/{frame: 49999, at/; s/\[\[walkstart, 8\]\]/[[walkstart, 50000]]/' "$tmp/long/long.yaml"
+batched=$(timeout 300 bash -c '. "$1"
+	opt[yaml]=$2 run[outdir]=$3
+	for ((f = 0; f < 50000; f++)); do printf -v s "long_%05d" $f; stems+=("$s"); frame_of[$s]=$f; done
+	mkdir -p "$3/png" && cd "$3/png" || exit 1
+	start=${EPOCHREALTIME/./}
+	make_batches batches stems 8 24
+	echo "$(( (${EPOCHREALTIME/./} - start) / 1000 )) ${#batches[@]} ${batches[2083]}"' \
+	long "$render" "$tmp/long/long.yaml" "$tmp/long/out" 2>&1)
+check "50,000 frames in 2084 batches within 20 s (${batched%% *} ms)" eval \
+	'set -- $batched; [ "$2" = 2084 ] && [ "$1" -le 20000 ] &&
+	 [ "$3" = "long_49992_batch.pov/long_49992/long_49993/long_49994/long_49995/long_49996/long_49997/long_49998/long_49999" ] &&
+	 [ -s "$tmp/long/out/long_49992_batch.pov" ]'
+rm -rf "$tmp/long"
+
 # ---- the demo's video, GIF and contact sheet --------------------------------
 
 out=$tmp/demo
@@ -311,7 +415,7 @@ check "the MP4 is H.264 with every frame ($(frames_of "$out/tiny.mp4") of 8)" ev
 	'[ "$(frames_of "$out/tiny.mp4")" = 8 ] && [ "$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$out/tiny.mp4")" = h264 ]'
 check "the MP4 plays at the choreography's 8 fps" \
 	test "$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$out/tiny.mp4")" = 8/1
-check "the GIF has every frame" test "$(frames_of "$out/tiny.gif")" = 8
+check "the GIF has every frame ($(identify "$out/tiny.gif" 2>/dev/null | wc -l))" test "$(identify "$out/tiny.gif" 2>/dev/null | wc -l)" = 8
 check "the contact sheet is a PNG bigger than two tiles" \
 	eval '[ "$(identify -format %m "$out/tiny_contact.png" 2>/dev/null)" = PNG ] && [ "$(identify -format %w "$out/tiny_contact.png")" -gt 128 ]'
 check "the demo ends by saying where the files are" grep -q "contact sheet  $out/tiny_contact.png" "$tmp/demo.log"
@@ -424,20 +528,32 @@ if [ -n "$why" ]; then
 else
 	ssh_cmd="ssh -F $ssh_dir/ssh_config"
 	home=$(ssh -F "$ssh_dir/ssh_config" farm-a 'pwd -P' </dev/null 2>/dev/null)
-	leftovers() { ls -a "$home" 2>/dev/null | grep '^\.choreo-render-' ; }
+	# The work folders a run (PID) left in the home folder, which other runs
+	# of this user may share: .choreo-render-NAME-TIME-PID.
+	leftovers() { ls -a "$home" 2>/dev/null | grep "^\.choreo-render-.*-$1\$" ; }
 	printf '# two hosts of two cores each\n2/farm-a   # a comment after a host\n\n2/farm-b\n' >"$tmp/hosts"
 	out=$tmp/farm
+	log_lines=$(wc -l <"$ssh_dir/sshd.log")
 	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" --joblog "$tmp/farm.joblog" -o "$out" "$tiny" \
-		>"$tmp/farm.log" 2>&1
+		>"$tmp/farm.log" 2>&1 &
+	run_pid=$!
+	wait $run_pid
 	status=$?
 	if [ $status = 0 ]; then pass; else
 		fail "the farm render exited with $status:"; tail -n 8 "$tmp/farm.log"; fi
 	check "every frame came back from the hosts, complete" all_pngs "$out/png" tiny 8 64 48
 	check "both hosts rendered frames ($(cut -f2 "$tmp/farm.joblog" | sed 1d | sort | uniq -c | tr '\n' ' '))" \
 		eval '[ "$(cut -f2 "$tmp/farm.joblog" | sed 1d | sort -u | tr "\n" " ")" = "farm-a farm-b " ]'
+	# ssh shares one connection a host: at most 3 logins each, whatever the
+	# number of frames (sshd logs each connection, and the address it came to).
+	logins() { sed -n "$((log_lines + 1)),\$p" "$ssh_dir/sshd.log" | grep -c "^Connection from .* on $1 port $port"; }
+	check "the farm logs into each host at most 3 times ($(logins 127.0.0.1) and $(logins 127.0.0.2) for 8 frames)" \
+		eval '[ "$(logins 127.0.0.1)" -ge 1 ] && [ "$(logins 127.0.0.1)" -le 3 ] && [ "$(logins 127.0.0.2)" -ge 1 ] && [ "$(logins 127.0.0.2)" -le 3 ]'
+	sessions() { for _ in $(seq 1 20); do [ -z "$(pgrep -P "$sshd_pid")" ] && break; sleep 0.1; done; pgrep -P "$sshd_pid" | wc -l; }
+	check "the shared ssh connections are closed at the end (sshd serves $(sessions) sessions)" test "$(sessions)" = 0
 	check "the frames reached the hosts over ssh (sshd saw both addresses)" \
 		eval 'grep -q "on 127.0.0.1 port $port" "$ssh_dir/sshd.log" && grep -q "on 127.0.0.2 port $port" "$ssh_dir/sshd.log"'
-	check "the farm leaves no work files on the hosts ($(leftovers | tr '\n' ' '))" test -z "$(leftovers)"
+	check "the farm leaves no work files on the hosts ($(leftovers $run_pid | tr '\n' ' '))" test -z "$(leftovers $run_pid)"
 	check "the farm leaves no packed frames here" test ! -e "$out/png/.farm"
 	check "the farm's frames have the local render's pixels" eval \
 		'same_pixels "$out/png/tiny_0000.png" "$tmp/local/png/tiny_0000.png" && same_pixels "$out/png/tiny_0007.png" "$tmp/local/png/tiny_0007.png"'
@@ -449,6 +565,12 @@ else
 	check "the farm resumes: renders only the 3 missing frames" \
 		eval '[ $status = 0 ] && grep -q "rendering 3 frames of tiny.*5 already rendered" "$tmp/farm2.log"'
 	check "after the farm's resume every frame is there" all_pngs "$out/png" tiny 8 64 48
+	# Nothing left to render: the run ends at once, and its ssh folder goes too.
+	share_dirs() { find /tmp -maxdepth 1 -name 'choreo-render-ssh.*' 2>/dev/null | sort; }
+	before=$(share_dirs)
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$out" "$tiny" >"$tmp/farm3.log" 2>&1
+	check "a farm run with nothing to render leaves no ssh folder in /tmp" eval \
+		'grep -q "all 8 frames already rendered" "$tmp/farm3.log" && [ "$(share_dirs)" = "$before" ]'
 
 	# This machine as a host too (':'), beside one over ssh.
 	printf '1/:\n2/farm-b\n' >"$tmp/hosts-mixed"
@@ -458,13 +580,15 @@ else
 		eval '[ $status = 0 ] && all_pngs "$tmp/mixed/png" tiny 8 64 48'
 
 	# A failing frame on the farm: named with POV-Ray's message; no leftovers.
-	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/farm-broken" "$broken" >"$tmp/farm-broken.log" 2>&1
+	"$render" --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/farm-broken" "$broken" >"$tmp/farm-broken.log" 2>&1 &
+	run_pid=$!
+	wait $run_pid
 	status=$?
 	check "a failing frame on the farm makes the status 1 (got $status)" test $status = 1
 	check "the farm names the failing frame with POV-Ray's message" \
 		grep -q '^choreo-render: frame 3 (broken_0003.pov) failed on .*frame 3 is broken on purpose' "$tmp/farm-broken.log"
 	check "the farm's other frames came back" test "$(count_pngs "$tmp/farm-broken/png")" = 7
-	check "a failed farm run leaves no work files on the hosts" test -z "$(leftovers)"
+	check "a failed farm run leaves no work files on the hosts" test -z "$(leftovers $run_pid)"
 
 	# A host that does not answer: its frames go to the other one.
 	printf '2/farm-a\n1/ssh -F %s -p 1 farm-b\n' "$ssh_dir/ssh_config" >"$tmp/hosts-down"
