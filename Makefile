@@ -2,8 +2,9 @@
 #
 #   make            build build/choreo
 #   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
-#   make demo       the demo vignette choreos/walk.yaml, rendered
-#   make demo-blur  12 of its frames with motion blur (8 samples a frame)
+#   make check T=NAME   only the cases named NAME (a glob) of make check
+#   make demo       the demo vignettes choreos/walk.yaml and bench.yaml, rendered
+#   make demo-blur  12 frames of the walk demo with motion blur (8 samples a frame)
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
 #   make bench      the performance ratios, written to BENCH.md
@@ -39,11 +40,11 @@ $(error choreo refuses -ffast-math and its parts: its output must be the same by
 endif
 
 # Every floor below the commands (base/, the model, load/, eval/, emit/,
-# import/, diff/), then main.c and the commands it dispatches to.
+# import/, diff/, check/), then main.c and the commands it dispatches to.
 LIB_SRC := $(wildcard generator/base/*.c) generator/model.c \
 	$(wildcard generator/load/*.c) $(wildcard generator/eval/*.c) \
 	$(wildcard generator/emit/*.c) $(wildcard generator/import/*.c) \
-	$(wildcard generator/diff/*.c)
+	$(wildcard generator/diff/*.c) $(wildcard generator/check/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 # main.c and the subcommands it dispatches to (generator/cmd_*.c)
 MAIN_OBJ := $(BUILD)/generator/main.o $(patsubst %.c,$(BUILD)/%.o,$(wildcard generator/cmd_*.c))
@@ -76,15 +77,32 @@ $(BUILD)/%.o: %.c
 # test_bvh runs `choreo import` itself: the binary beside it.
 $(BUILD)/tests/test_bvh: | $(BUILD)/choreo
 
-$(BUILD)/tests/test_mean: $(BUILD)/tests/unit/test_mean.o $(BUILD)/tools/mean/mean.o
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka
+$(BUILD)/tests/test_mean: $(BUILD)/tests/unit/test_mean.o $(BUILD)/tools/mean/mean.o \
+		$(BUILD)/tests/unit/filter.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -Wl,--wrap=_cmocka_run_group_tests -o $@ $^ -lcmocka
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/libchoreo.a
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LDLIBS)
+# The unit tests link their own arena.c, built with the failing-allocator hook
+# (CHOREO_TEST_HOOKS), ahead of the library: choreo itself has no hook.
+$(BUILD)/tests/unit/%.o: CPPFLAGS += -DCHOREO_TEST_HOOKS
+$(BUILD)/tests/arena_hook.o: generator/base/arena.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -DCHOREO_TEST_HOOKS $(CFLAGS) -c -o $@ $<
+
+# Every unit test runs through tests/unit/filter.c's CHOREO_TEST filter.
+$(BUILD)/tests/test_%: $(BUILD)/tests/unit/test_%.o $(BUILD)/tests/arena_hook.o \
+		$(BUILD)/tests/unit/filter.o $(BUILD)/libchoreo.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -Wl,--wrap=_cmocka_run_group_tests -o $@ $^ -lcmocka $(LDLIBS)
 
 # Installs the packages the build and the tests need, when they are missing.
 deps:
 	@tests/deps.sh
+
+# One case at a time: T=PATTERN (a glob of case names: a unit test's function,
+# a golden file, a bad input's NAME) runs only the cases it matches, in every
+# suite (tests/README.md).
+ifdef T
+export CHOREO_TEST := $(T)
+endif
 
 # The edit-compile-test loop: unit, golden and bad input, side by side (under
 # a minute on 2 cores). `make test` runs these and every slower suite.
@@ -101,6 +119,7 @@ test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/slide.sh $(BUILD)/choreo
+	@tests/walk_legs.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/import.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
@@ -123,6 +142,7 @@ golden: all
 
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
+	@tests/demo.sh $(BUILD)/choreo choreos/bench.yaml
 
 # The demo's walkers in motion: frames 36 to 47 of the demo with 8 samples a
 # frame over a half-open shutter (choreo --motion-blur), into out/walk_blur,
@@ -142,7 +162,7 @@ render: deps all
 
 # The six ordinal views as stick figures of CHOREOGRAPHY, on a contact sheet.
 check-render: deps all
-	@tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
+	@CHECK_OPTS='$(CHECK_OPTS)' tests/check_render.sh $(BUILD)/choreo $(CHOREOGRAPHY)
 
 # Built apart with the release flags (no -g), so that the measured binary is
 # the one users install.
@@ -198,4 +218,4 @@ fuzz: deps
 		-o build/fuzz/fuzz_povread tests/fuzz/fuzz_povread.c $(LIB_SRC) -lyaml -lm
 	cp golden/*.pov build/fuzz/pov_corpus/
 	build/fuzz/fuzz_povread -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
-		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus
+		-dict=tests/fuzz/povread.dict -rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus

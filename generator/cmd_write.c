@@ -13,6 +13,7 @@
 #include "base/cli.h"
 #include "base/frames.h"
 #include "base/output.h"
+#include "check/check.h"
 #include "emit/animation.h"
 #include "emit/batches.h"
 #include "emit/info.h"
@@ -114,7 +115,8 @@ static int add_library(options *o, const char *folder)
 	if (o->library_count == MAX_LIBRARIES)
 		return cli_usage_error(&command, "more than 64 -L folders");
 	if (!cli_is_folder(folder))
-		return cli_usage_error(&command, "library folder '%s' does not exist", folder);
+		return cli_usage_error(&command, "library folder '%s' does not exist%s", folder,
+				       folder[0] == '/' ? "" : " (relative to the current folder)");
 	o->libraries[o->library_count++] = folder;
 	return 0;
 }
@@ -152,7 +154,11 @@ static int on_option(void *ctx, int option, const char *value)
 	options *o = ctx;
 	const char *why;
 	switch (option) {
-	case 'o': o->output = value; break;
+	case 'o':
+		if (!*value)
+			return cli_usage_error(&command, "empty folder name for -o");
+		o->output = value;
+		break;
 	case 'L': return add_library(o, value);
 	case 'f':
 		if ((why = frame_list_parse(&o->frames, value)) != NULL)
@@ -635,7 +641,7 @@ int write_command(int argc, char **argv)
 	diag_list *d = diag_new();
 	if (!d)
 		return cli_out_of_memory(&command);
-	model *m = choreo_load(o.choreography, &lo, d);
+	model *m = check_load(o.choreography, &lo, d);
 	status = m ? 0 : cli_diagnostics(d);
 	diag_free(d);
 	if (m)

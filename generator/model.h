@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "base/arena.h"
+#include "base/diag.h"
 #include "base/xform.h"
 
 /*
@@ -138,6 +139,8 @@ typedef struct {
 	bool reverse;
 	double phase; /* [0, 1), cyclic actions only */
 	double blend; /* frames, at most the entry's span */
+	bool clipped; /* clip: [clip_from, clip_to], 0 <= from < to <= L */
+	double clip_from, clip_to;
 } play_options;
 
 /*
@@ -191,9 +194,14 @@ typedef struct {
 	const track_target *target; /* NULL: the value itself */
 } track_key;
 
+/* Between keys: straight lines, or with `spline` the curve of SPEC 3
+ * through the keys' values (eval/track.h), held inside [lo, hi] (the field's
+ * range), which the curve could leave. */
 typedef struct {
 	const track_key *keys;
 	size_t count; /* at least 1 */
+	bool spline;
+	double lo, hi;
 } track;
 
 /*
@@ -208,6 +216,54 @@ typedef struct {
 	const int *chain;        /* indices into the character's bones, ascending */
 	const int *chain_parent; /* index into chain; -1: the character frame */
 } follow_list;
+
+/*
+ * A layer (SPEC 12): a script played over some bones of one figure, mixed
+ * into their motion after the figure's own script and the layers listed
+ * before it. Its script's frame 0 is the choreography's frame `start`.
+ */
+typedef enum { LAYER_REPLACE, LAYER_ADD } layer_mode;
+
+typedef struct {
+	layer_mode mode;
+	double start;
+	script script;      /* for the layer's figure */
+	track weight;       /* .x, each in [0, 1]; never a spline */
+	const figure *figure; /* the parts it drives: those of this figure */
+	const bool *roles;  /* per role of its class: in the mask (the roles
+			     * named, with their descendants) */
+	bool on_follow;     /* drives a bone of the follow chain */
+} layer;
+
+/* Whether layer ly drives bone cb of the character whose parts are `parts`. */
+static inline bool layer_drives(const layer *ly, const character_bone *cb,
+				const figure_part *parts)
+{
+	return parts[cb->part].figure == ly->figure && ly->roles[cb->bone->role];
+}
+
+typedef struct {
+	const layer *items;
+	size_t count;
+} layer_list;
+
+/*
+ * A pin (SPEC 13), resolved: bones are indices into the character's bones,
+ * each with the end of its subtree (one past its last descendant: the bones
+ * are depth-first, so a bone's descendants follow it). Two-bone: `bone` is B,
+ * `parent` A. Aim: `bone` turns so that `aim` (in its own space) points at
+ * the target. Tracks: target and pole points (their keys may track a bone,
+ * as a camera's), weight in .x.
+ */
+typedef struct {
+	bool aims;
+	vec3 aim;
+	size_t bone, bone_end;
+	size_t parent, parent_end; /* two-bone only */
+	bool keep;                 /* used by two-bone pins only */
+	bool has_pole;
+	track target, pole, weight;
+} pin;
 
 typedef struct {
 	const char *bone;   /* the replaced bone */
@@ -227,6 +283,9 @@ typedef struct {
 	bool substitute; /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
+	layer_list layers;
+	const pin *pins; /* applied in order after the pose (and the layers) */
+	size_t pin_count;
 } character;
 
 /* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area
@@ -241,11 +300,50 @@ typedef struct {
 	int samples[2];            /* the panel's lights along width and height */
 } light;
 
+/* Where a key (or a static field) was written: its frame and the position of
+ * its mapping, for the checks made on the loaded model (check/check.h). */
+typedef struct {
+	double frame;
+	diag_pos at;
+} key_place;
+
 typedef struct {
 	track location, look_at, sky;
 	track fov;        /* angle in degrees, or focal length in mm */
 	bool focal;       /* fov holds focal lengths */
+	const key_place *places; /* every key as written, or the static camera */
+	size_t place_count;
 } camera;
+
+/* How a bone or a prop is drawn: its shape and its texture or colour. */
+typedef struct {
+	const char *shape;   /* POV-Ray identifier */
+	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
+	vec3 color;
+	double diffuse, specular;
+	bool finish_given; /* with texture: diffuse or specular written */
+} surface;
+
+/*
+ * An attach entry of a prop (SPEC 14): from `frame` on, the prop rides the
+ * target's bone (bone -1: the character's path frame), or, without `rides`,
+ * stays where it is.
+ */
+typedef struct {
+	double frame;
+	bool rides;
+	track_target target;
+} attach_entry;
+
+/* A prop (SPEC 14): a shape with its own keyed place (scale, the rotation
+ * triples, at) and attach entries, frames strictly increasing. */
+typedef struct {
+	const char *name;
+	surface look;
+	track at, scale, rotate[ROTATIONS_MAX]; /* a triple: roll, tilt, swivel */
+	const attach_entry *attach;
+	size_t attach_count;
+} prop;
 
 /* An include file: read from `path` at load, copied into the output folder. */
 typedef struct {
@@ -276,6 +374,8 @@ typedef struct {
 	size_t character_count;
 	size_t drawn_count; /* over all characters */
 	size_t bone_count;  /* over all characters */
+	const prop *props;
+	size_t prop_count;
 } model;
 
 void model_free(model *m);

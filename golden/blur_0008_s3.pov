@@ -35,22 +35,22 @@ object { Limb matrix <-0.003825, -0.004972, 0.049605, 0.2014, -0.110989, 0.00440
 // bone short/short_man/r_hand
 object { Hand matrix <-0.003825, -0.004972, 0.049605, 0.078809, -0.04343, 0.001724, 0.023842, 0.04351, 0.006199, 1.009562, 0.821968, -0.229344> texture { pigment { color rgb <0.8, 0.58, 0.42> } finish { diffuse 0.6 specular 0.1 } } }
 // bone short/short_man/l_thigh
-object { Limb matrix <0, 0, 0.09, 0.155431, -0.35223, 0, 0.08234, 0.036334, 0, 0.7, 0.7684, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.09, 0.155485, -0.352207, 0, 0.082334, 0.036347, 0, 0.7, 0.7684, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_calf
-object { Limb matrix <0, 0, 0.068, 0.09714, -0.346647, 0, 0.065478, 0.018349, 0, 0.855431, 0.41617, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.068, 0.097087, -0.346662, 0, 0.065481, 0.018339, 0, 0.855485, 0.416193, 0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/l_foot
-object { Foot matrix <0, 0, -0.065, 0.151366, 0.03774, 0, 0.015725, -0.063069, 0, 0.95257, 0.069523, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.065, 0.151366, 0.03774, 0, 0.015725, -0.063069, 0, 0.952572, 0.069532, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/l_heel
-object { Limb matrix <0, 0, -0.005, -0.009503, -0.069359, 0, -0.004954, 0.000679, 0, 0.95257, 0.069523, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.009503, -0.069359, 0, -0.004954, 0.000679, 0, 0.952572, 0.069532, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/l_toe
-object { Limb matrix <0, 0, -0.005, 0.125368, -0.035732, 0, -0.001371, -0.004809, 0, 0.95257, 0.069523, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.125368, -0.035732, 0, -0.001371, -0.004809, 0, 0.952572, 0.069532, 0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_thigh
-object { Limb matrix <0, 0, 0.09, 0.007681, -0.384923, 0, 0.089982, 0.001796, 0, 0.7, 0.7684, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.09, 0.007861, -0.38492, 0, 0.089981, 0.001838, 0, 0.7, 0.7684, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_calf
-object { Limb matrix <0, 0, 0.068, -0.231909, -0.275351, 0, 0.052011, -0.043805, 0, 0.707681, 0.383477, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
+object { Limb matrix <0, 0, 0.068, -0.231983, -0.275289, 0, 0.051999, -0.043819, 0, 0.707861, 0.38348, -0.08> texture { pigment { color rgb <0.42, 0.29, 0.17> } finish { diffuse 0.6 specular 0.05 } } }
 // bone short/short_man/r_foot
-object { Foot matrix <0, 0, -0.065, 0.138997, -0.070823, 0, -0.029509, -0.057915, 0, 0.475773, 0.108125, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
+object { Foot matrix <0, 0, -0.065, 0.13893, -0.070954, 0, -0.029564, -0.057887, 0, 0.475878, 0.108192, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0.5 } } }
 // bone short/short_man/r_heel
-object { Limb matrix <0, 0, -0.005, -0.052676, -0.046112, 0, -0.003293, 0.003762, 0, 0.475773, 0.108125, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, -0.052719, -0.046062, 0, -0.00329, 0.003765, 0, 0.475878, 0.108192, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
 // bone short/short_man/r_toe
-object { Limb matrix <0, 0, -0.005, 0.071174, -0.109216, 0, -0.004189, -0.00273, 0, 0.475773, 0.108125, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }
+object { Limb matrix <0, 0, -0.005, 0.071071, -0.109284, 0, -0.004192, -0.002726, 0, 0.475878, 0.108192, -0.08> texture { pigment { color rgb <0.08, 0.07, 0.07> } finish { diffuse 0.6 specular 0 } } }

@@ -21,7 +21,6 @@ choreo=${1:?usage: tests/man.sh CHOREO}
 use_choreo man
 manual=$root/docs/man/choreo.5
 make_tmp man
-fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 
 # PLACE and the manual's sections that document its keys.
 places='class|CLASS FILES
@@ -42,7 +41,14 @@ light_key|A light|A key
 character|A character
 path|A path|Animated values
 path_key|A path|A key
-entry|A script entry'
+layer_map|A layer
+layer_key|A layer|A key
+entry|A script entry
+pin|A pin|Animated values
+pin_key|A pin|A key
+prop|A prop|Animated values
+prop_key|A prop|A key
+attach|An attach entry'
 
 # "SECTION|KEY" for every key the manual documents.
 documented=$(awk '

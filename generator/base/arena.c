@@ -1,5 +1,6 @@
 #include "arena.h"
 
+#include <assert.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,6 +40,9 @@ struct arena {
 	struct chunk *head;
 };
 
+/* The failing-allocator hook exists in the unit tests' build alone
+ * (CHOREO_TEST_HOOKS); in choreo itself nothing is refused but by the system. */
+#ifdef CHOREO_TEST_HOOKS
 static unsigned long fail_countdown;
 
 void arena_fail_after(unsigned long n)
@@ -52,6 +56,12 @@ static int refused(void)
 		return 0;
 	return --fail_countdown == 0;
 }
+#else
+static int refused(void)
+{
+	return 0;
+}
+#endif
 
 void *xmalloc(size_t size)
 {
@@ -113,6 +123,7 @@ void *arena_alloc(arena *a, size_t size)
 		poison(c->data, want);
 	}
 	void *p = c->data + c->used;
+	assert(((uintptr_t)p & (align - 1)) == 0 && c->used + size <= c->size);
 	c->used += size;
 	unpoison(p, asked);
 	memset(p, 0, asked);
@@ -128,6 +139,7 @@ void *arena_array(arena *a, size_t count, size_t size)
 
 char *arena_strndup(arena *a, const char *s, size_t n)
 {
+	assert(s);
 	char *d = arena_alloc(a, n + 1);
 	if (d)
 		memcpy(d, s, n);

@@ -271,10 +271,10 @@ static bool read_bone_path(cursor *c, arena *a, const char **out)
 			 c->text + from);
 		bool last = part == 2;
 		bool instance_ok = part != 1 || cut_instance(name);
-		if (!instance_ok || len > 73 || (part != 1 && len > 63) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
+		if (!instance_ok || len > 73 || (part != 1 && len > MAX_NAME_LENGTH) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
 			diag_error(c->d, position(c, start),
 				   "a bone line names CHARACTER/FIGURE/BONE, each a "
-				   "name ([A-Za-z_][A-Za-z0-9_-], at most 63)");
+				   "name (" NAME_RULE ")");
 			return false;
 		}
 		if (!last)
@@ -371,6 +371,57 @@ static bool read_bone(reader *r, cursor *c)
 			   "a bone line is followed by its 'object { SHAPE matrix <...> ... }'");
 		return false;
 	}
+	if (starts_with(&object, "cylinder") || starts_with(&object, "sphere")) {
+		diag_error(r->d, position(&object, 0),
+			   "a check rendering's stick figure (--stick): choreo diff compares "
+			   "the frames choreo writes without --stick");
+		return false;
+	}
+	if (!read_object(&object, &b->matrix))
+		return false;
+	s->bone_count++;
+	return true;
+}
+
+/* `// prop NAME` (SPEC 14), then its object: kept among the bones as
+ * "prop/NAME", the path --poses prints, so that it is compared as one. */
+static bool read_prop(reader *r, cursor *c)
+{
+	pov_scene *s = r->scene;
+	size_t at = strlen("// prop ");
+	char name[72];
+	size_t len = c->length - at;
+	snprintf(name, sizeof(name), "%.*s", (int)(len < 70 ? len : 70), c->text + at);
+	if (len > 63 || memchr(c->text + at, '\0', len) || !is_name(name)) {
+		diag_error(r->d, position(c, at),
+			   "a prop line names the prop, a name ([A-Za-z_][A-Za-z0-9_-], "
+			   "at most 63)");
+		return false;
+	}
+	if (!grow((void **)&s->bones, s->bone_count, &r->bone_cap, sizeof(*s->bones))) {
+		diag_out_of_memory(r->d);
+		return false;
+	}
+	pov_bone *b = &s->bones[s->bone_count];
+	b->line = c->number;
+	char path[80];
+	snprintf(path, sizeof(path), "prop/%s", name);
+	if (!(b->path = arena_strdup(s->arena, path))) {
+		diag_out_of_memory(r->d);
+		return false;
+	}
+	cursor object;
+	if (!next_line(r, &object)) {
+		diag_error(r->d, position(c, c->length),
+			   "a prop line is followed by its 'object { SHAPE matrix <...> ... }'");
+		return false;
+	}
+	if (starts_with(&object, "box")) {
+		diag_error(r->d, position(&object, 0),
+			   "a check rendering's stick figure (--stick): choreo diff compares "
+			   "the frames choreo writes without --stick");
+		return false;
+	}
 	if (!read_object(&object, &b->matrix))
 		return false;
 	s->bone_count++;
@@ -413,10 +464,50 @@ static bool is_passed_over(const cursor *c)
 	return false;
 }
 
+/* An include file written into the frame (--inline): its comment line
+ * `// #include "NAME"`, then its text, whatever it holds, then the header's
+ * background line, the last one of the frame that begins `background {`. The
+ * reader goes on from there. */
+static bool is_inlined_include(const reader *r, const cursor *c)
+{
+	const pov_scene *s = r->scene;
+	return !s->has_camera && s->light_count == 0 && s->bone_count == 0 &&
+	       c->length >= 13 && memcmp(c->text, "// #include \"", 13) == 0;
+}
+
+static bool skip_inlined(reader *r, cursor *c)
+{
+	size_t resume = 0;
+	int lines = 0, resume_lines = 0;
+	for (size_t at = r->at; at < r->length;) {
+		const char *start = r->text + at;
+		const char *eol = memchr(start, '\n', r->length - at);
+		size_t len = eol ? (size_t)(eol - start) : r->length - at;
+		if (len >= 12 && memcmp(start, "background {", 12) == 0) {
+			resume = at;
+			resume_lines = lines;
+		}
+		lines++;
+		at += len + (eol != NULL);
+	}
+	if (!resume) {
+		diag_error(r->d, position(c, 0), "an include file written into the frame "
+			   "(--inline) without the frame's background line after it");
+		return false;
+	}
+	r->at = resume;
+	r->number += resume_lines;
+	return true;
+}
+
 static bool read_line(reader *r, cursor *c)
 {
 	if (c->length >= 8 && memcmp(c->text, "// bone ", 8) == 0)
 		return read_bone(r, c);
+	if (c->length >= 8 && memcmp(c->text, "// prop ", 8) == 0)
+		return read_prop(r, c);
+	if (is_inlined_include(r, c))
+		return skip_inlined(r, c);
 	if (is_passed_over(c))
 		return true;
 	if (starts_with(c, "camera"))
@@ -424,7 +515,8 @@ static bool read_line(reader *r, cursor *c)
 	if (starts_with(c, "light_source"))
 		return read_light_line(r, c);
 	if (starts_with(c, "object")) {
-		diag_error(r->d, position(c, 0), "an object without a '// bone' line before it");
+		diag_error(r->d, position(c, 0),
+			   "an object without a '// bone' or '// prop' line before it");
 		return false;
 	}
 	diag_error(r->d, position(c, 0), "not a line of choreo's scene text");
@@ -451,6 +543,13 @@ pov_scene *pov_scene_read(const char *file, const char *text, size_t length,
 			pov_scene_free(s);
 			return NULL;
 		}
+	}
+	if (!s->has_camera) {
+		diag_pos end = {file, r.number ? r.number : 1, 1};
+		diag_error(d, end, "no camera line: not a frame choreo wrote%s",
+			   length ? "" : " (the file is empty)");
+		pov_scene_free(s);
+		return NULL;
 	}
 	return s;
 }

@@ -74,6 +74,7 @@ void action_motion(const action *a, int role, double time, motion *out)
 		motion_rest(out);
 		return;
 	}
+	assert(done || (u >= 0 && u <= 1));
 	interpolate(e, u, done, out->ch);
 	/* at u' = 0 and 1 the angles themselves: the entry before's target, this one's */
 	out->slerped = a->slerp && !done && u != 0 && u != 1;
@@ -100,6 +101,7 @@ void motion_mirror(motion *m)
 void motion_blend(const motion *before, const motion *now, double w,
 		  bool slerp, motion *out)
 {
+	assert(w >= 0 && w <= 1); /* a blend's smoothstep weight */
 	bool by_slerp = slerp || before->slerped || now->slerped;
 	quat rotation = quat_identity();
 	if (by_slerp) {
@@ -111,5 +113,26 @@ void motion_blend(const motion *before, const motion *now, double w,
 	for (int c = 0; c < CH_COUNT; c++)
 		out->ch[c] = (1 - w) * before->ch[c] + w * now->ch[c];
 	out->slerped = by_slerp;
+	out->rotation = rotation;
+}
+
+void motion_add(const motion *base, const motion *over, double w,
+		motion *out)
+{
+	quat added = motion_rotation(over);
+	if (added.w < 0)
+		added = quat_negate(added); /* the shorter arc from none */
+	quat rotation = quat_then(motion_rotation(base),
+				  quat_slerp(quat_identity(), added, w));
+	for (int c = CH_TX; c <= CH_TZ; c++)
+		out->ch[c] = base->ch[c] + w * over->ch[c];
+	for (int c = CH_SX; c <= CH_SZ; c++)
+		out->ch[c] = base->ch[c] * (1 + w * (over->ch[c] - 1));
+	if (out != base)
+		for (int t = 0; t < ROTATIONS_MAX; t++)
+			for (int a = 0; a < 3; a++)
+				out->ch[channel_angle(t, a)] =
+					base->ch[channel_angle(t, a)];
+	out->slerped = true;
 	out->rotation = rotation;
 }

@@ -6,8 +6,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "pose.h"
+#include "../base/limits.h"
+#include "layer.h"
 #include "search.h"
+#include "skeleton.h"
 #include "track.h"
 
 /* Contacts within this of the lowest are tied (SPEC 8.1). */
@@ -81,6 +83,7 @@ struct path_runs {
  */
 static void *grow(void *items, size_t *cap, size_t count, size_t size)
 {
+	assert(size > 0 && (items || *cap == 0));
 	if (count < *cap)
 		return items;
 	size_t n = *cap ? *cap * 2 : 16;
@@ -102,21 +105,23 @@ static vec3 turned(double heading, vec3 v)
 /* Contact r's point in the character frame, from a posed chain. */
 static vec3 contact(const character *ch, const affine *chain, int r)
 {
+	assert(r >= 0 && (size_t)r < ch->follow.count);
 	int i = ch->follow.contacts[r];
+	assert(i >= 0 && (size_t)i < ch->follow.chain_count);
 	return affine_apply(chain[i], ch->bones[ch->follow.chain[i]].bone->extent);
 }
 
 static vec3 contact_at(const character *ch, affine *chain, int r, double frame)
 {
-	pose_chain(ch, frame, chain);
+	skeleton_chain(ch, frame, chain);
 	return contact(ch, chain, r);
 }
 
 /* --- heading spans ------------------------------------------------------- */
 
 /*
- * For key i: the first whole frame past the keys from i on whose headings all
- * equal key i's (HUGE_VAL when they run to the end).
+ * For key i: the first whole frame past the keys from i on over which the
+ * heading stays key i's (HUGE_VAL when it does to the end).
  */
 static bool still_spans(path_runs *r)
 {
@@ -126,7 +131,7 @@ static bool still_spans(path_runs *r)
 		return false;
 	double until = HUGE_VAL;
 	for (size_t i = h->count; i-- > 0;) {
-		if (i + 1 < h->count && h->keys[i + 1].value.x != h->keys[i].value.x)
+		if (i + 1 < h->count && !track_segment_still(h, i))
 			until = h->keys[i].frame + 1;
 		r->still_until[i] = until;
 	}
@@ -142,8 +147,7 @@ static double heading_still_until(const path_runs *r, double f)
 	if (n == 0)
 		return r->still_until[0];
 	size_t lo = n - 1;
-	if (f == k[lo].frame || lo + 1 == h->count ||
-	    k[lo + 1].value.x == k[lo].value.x)
+	if (f == k[lo].frame || lo + 1 == h->count || track_segment_still(h, lo))
 		return r->still_until[lo];
 	return floor(f) + 1;
 }
@@ -176,7 +180,7 @@ static play *play_new(path_runs *r, double start, long span)
 	size_t pool_count = 0, pool_cap = 0;
 	bool ok = p->first && p->ties && p->walks && c;
 	for (long u = 0; ok && u < span; u++) {
-		pose_chain(ch, start + (double)u, r->chain);
+		skeleton_chain(ch, start + (double)u, r->chain);
 		int low = 0;
 		for (size_t i = 0; i < n; i++) {
 			c[i] = contact(ch, r->chain, (int)i);
@@ -210,6 +214,7 @@ static play *play_new(path_runs *r, double start, long span)
 
 static bool is_tied(const play *p, long u, int contact_index)
 {
+	assert(u >= 0 && u < p->span);
 	if (p->ties[u] < 0)
 		return contact_index == p->first[u];
 	return p->tie_pool[p->ties[u] + contact_index];
@@ -218,6 +223,7 @@ static bool is_tied(const play *p, long u, int contact_index)
 /* The play entered with `in` planted at the frame before (at frame 0: p(0)). */
 static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 {
+	assert(in >= 0 && (size_t)in < r->ch->follow.count);
 	play_walk *w = &p->walks[in];
 	if (w->done)
 		return w;
@@ -228,7 +234,7 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 		int next = is_tied(p, u, q) ? q : p->first[u];
 		if (next != q) {
 			double frame = p->start + (double)u;
-			pose_chain(r->ch, frame, r->chain);
+			skeleton_chain(r->ch, frame, r->chain);
 			vec3 jump = vec3_sub(contact(r->ch, r->chain, next),
 					     contact(r->ch, r->chain, q));
 			change *c = grow(w->changes, &cap, w->count, sizeof(*c));
@@ -246,7 +252,7 @@ static const play_walk *play_walk_from(path_runs *r, play *p, int in)
 	return w;
 }
 
-static const play_options no_options = {false, false, 0, 0};
+static const play_options no_options = {false, false, 0, 0, false, 0, 0};
 
 static const play_options *options_of(const script *s, size_t k)
 {
@@ -270,7 +276,8 @@ static bool entries_alike(const script *s, size_t a, size_t b)
 	return s->actions[a] == s->actions[b] && s->frames[a] == s->frames[b] &&
 	       s->span[a] == s->span[b] && s->k[a] == s->k[b] &&
 	       oa->mirror == ob->mirror && oa->reverse == ob->reverse &&
-	       oa->phase == ob->phase;
+	       oa->phase == ob->phase && oa->clipped == ob->clipped &&
+	       oa->clip_from == ob->clip_from && oa->clip_to == ob->clip_to;
 }
 
 /*
@@ -291,9 +298,10 @@ static uint64_t entry_hash(const script *s, size_t k)
 {
 	const play_options *o = options_of(s, k);
 	uint64_t h = (uint64_t)(uintptr_t)s->actions[k] * 0x9e3779b97f4a7c15u;
-	double v[4] = {s->frames[k], s->span[k], s->k[k],
-		       o->phase + 2 * o->mirror + 4 * o->reverse};
-	for (int i = 0; i < 4; i++) {
+	double v[5] = {s->frames[k], s->span[k], s->k[k],
+		       o->phase + 2 * o->mirror + 4 * o->reverse,
+		       o->clip_from + 3 * o->clip_to};
+	for (int i = 0; i < 5; i++) {
 		uint64_t bits;
 		memcpy(&bits, &v[i], sizeof(bits));
 		h = (h ^ bits) * 0x100000001b3u;
@@ -302,20 +310,29 @@ static uint64_t entry_hash(const script *s, size_t k)
 	return h;
 }
 
-/* The play that plays j of entry k sample. */
+/* Whether a layer over the follow chain plays in [start, start + span). */
+static bool layered(const path_runs *r, double start, double span)
+{
+	return layer_follow_from(r->ch, start) < start + span;
+}
+
+/* The play that plays j of entry k sample; sampled where it plays, and its
+ * own when a layer moves the chain during it (layer.h). */
 static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 {
 	const script *s = pc->s;
+	long span = (long)s->span[k];
+	double start = s->start[k] + j * s->span[k];
+	if (layered(r, start, s->span[k]) || (entry_blends(s, k) && j == 0))
+		return play_new(r, start, span);
 	if (entry_blends(s, k)) {
-		if (j == 0)
-			return play_new(r, s->start[k], (long)s->span[k]);
 		if (pc->later_of != (long)k) {
-			pc->later = play_new(r, s->start[k] + s->span[k],
-					     (long)s->span[k]);
+			pc->later = play_new(r, start, span);
 			pc->later_of = (long)k;
 		}
 		return pc->later;
 	}
+	assert(pc->size > 0 && (pc->size & (pc->size - 1)) == 0);
 	size_t i = (size_t)entry_hash(s, k) & (pc->size - 1);
 	while (pc->entry[i] >= 0) {
 		if (!entry_blends(s, (size_t)pc->entry[i]) &&
@@ -323,7 +340,7 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 			return pc->made[i];
 		i = (i + 1) & (pc->size - 1);
 	}
-	play *p = play_new(r, s->start[k], (long)s->span[k]);
+	play *p = play_new(r, start, span);
 	if (p) {
 		pc->entry[i] = (long)k;
 		pc->made[i] = p;
@@ -420,7 +437,8 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 	const play_walk *pw = play_walk_from(w->r, p, w->state);
 	if (!pw)
 		return 0;
-	double still = heading_still_until(w->r, start);
+	double still = fmin(heading_still_until(w->r, start),
+			    layer_follow_from(w->r->ch, start));
 	double plays = fmin(s->repeat[k] - j, floor((still - start) / span));
 	if (j == 0 && entry_blends(s, k))
 		plays = 1; /* the later plays are another play */
@@ -429,10 +447,14 @@ static double walk_entry_plays(walker *w, play_cache *pc, size_t k, double j)
 	return walk_explicit(w, p, start) ? 1 : 0;
 }
 
-/* After the script the pose stays: the frame it ends at may change p, no other. */
+/* After the script the pose stays: the frame it ends at may change p, no
+ * other, but for the frames of the layers over the chain that play on, and
+ * the frame after the last of them. */
 static bool walk_tail(walker *w, double end)
 {
-	play *p = play_new(w->r, end, 1);
+	double layers_end = layer_follow_end(w->r->ch);
+	long span = layers_end > end ? (long)(layers_end - end) + 1 : 1;
+	play *p = play_new(w->r, end, span);
 	return p && walk_explicit(w, p, end);
 }
 
@@ -453,7 +475,7 @@ static int lowest(const character *ch, const affine *chain)
 static bool walk_script(path_runs *r)
 {
 	const script *s = &r->ch->parts[0].script;
-	pose_chain(r->ch, 0, r->chain);
+	skeleton_chain(r->ch, 0, r->chain);
 	walker w = {r, lowest(r->ch, r->chain), {0, 0, 0}, false};
 	play_cache pc = {s, 1, NULL, NULL, -1, NULL};
 	while (pc.size < 2 * s->count)
@@ -515,7 +537,7 @@ path_runs *path_runs_new(const character *ch)
 		return NULL;
 	}
 	vec3 at = track_at(&ch->at, 0);
-	pose_chain(ch, 0, r->chain);
+	skeleton_chain(ch, 0, r->chain);
 	vec3 c0 = contact(ch, r->chain, r->blocks[0].state);
 	r->origin = vec3_add(at, turned(track_at(&ch->heading, 0).x, c0));
 	r->y = at.y;
@@ -525,6 +547,7 @@ path_runs *path_runs_new(const character *ch)
 /* The block that holds frame f (f >= 0): the last that starts at or before it. */
 static const block *block_at(const path_runs *r, double f)
 {
+	assert(r->block_count > 0 && r->blocks[0].start <= f);
 	size_t n = search_at_or_before(&r->blocks[0].start, r->block_count,
 				       sizeof(*r->blocks), f);
 	return &r->blocks[n ? n - 1 : 0];
@@ -557,6 +580,7 @@ static vec3 changes_until(const path_runs *r, double f, int *planted)
 	double n = floor((f - b->start) / span);
 	if (n > b->plays - 1)
 		n = b->plays - 1;
+	assert(b->p->walks[b->state].done); /* walked when the block was made */
 	const play_walk *w = &b->p->walks[b->state];
 	vec3 within = vec3_scale(w->total, n);
 	const change *c = change_at(w->changes, w->count, f - b->start - n * span);
@@ -580,8 +604,8 @@ vec3 path_at(const character *ch, const path_runs *r, double frame)
 		return track_at(&ch->at, frame);
 	int planted;
 	vec3 sum = changes_until(r, frame < 0 ? 0 : floor(frame), &planted);
-	affine chain[256]; /* a chain is bones of one figure: at most 256 */
-	assert(ch->follow.chain_count <= 256);
+	affine chain[MAX_FIGURE_BONES]; /* a chain is bones of one figure */
+	assert(ch->follow.chain_count <= MAX_FIGURE_BONES);
 	vec3 c = contact_at(ch, chain, planted, frame);
 	vec3 p = vec3_sub(vec3_add(r->origin, sum),
 			  turned(track_at(&ch->heading, frame).x, c));

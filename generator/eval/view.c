@@ -1,5 +1,6 @@
 #include "view.h"
 
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -11,6 +12,7 @@ bool view_side_named(const char *name, view_side *out)
 	for (int i = 0; i < 6; i++) {
 		if (strcmp(name, names[i]) == 0) {
 			*out = (view_side)i;
+			assert(*out <= VIEW_BOTTOM);
 			return true;
 		}
 	}
@@ -44,6 +46,16 @@ static void grow_by_shape(box *b, const affine *s)
 	grow(b, end, r);
 }
 
+/* A prop's origin, widened by the longest image of its unit axes (its
+ * shape's own size is not known here). */
+static void grow_by_prop(box *b, const affine *a)
+{
+	double r = 0;
+	for (int row = 0; row < 3; row++)
+		r = fmax(r, vec3_length(vec3_make(a->m[row][0], a->m[row][1], a->m[row][2])));
+	grow(b, vec3_make(a->m[3][0], a->m[3][1], a->m[3][2]), r);
+}
+
 box view_bounds(pose *p)
 {
 	box b = {{0, 0, 0}, {0, 0, 0}, true};
@@ -51,12 +63,15 @@ box view_bounds(pose *p)
 		pose_frame(p, (double)f);
 		for (size_t i = 0; i < p->model->drawn_count; i++)
 			grow_by_shape(&b, &p->shapes[i]);
+		for (size_t i = 0; i < p->model->prop_count; i++)
+			grow_by_prop(&b, &p->props[i]);
 	}
 	return b;
 }
 
 const char *view_side_name(view_side side)
 {
+	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
 	return names[side];
 }
 
@@ -66,6 +81,7 @@ const char *view_looks_along(view_side side)
 		"from -z, looking along +z", "from +z, looking along -z",
 		"from -x, looking along +x", "from +x, looking along -x",
 		"from +y, looking down -y",  "from -y, looking up +y"};
+	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
 	return along[side];
 }
 
@@ -74,6 +90,8 @@ ortho_camera view_camera(view_side side, box b)
 {
 	static const vec3 from[6] = {{0, 0, -1}, {0, 0, 1},  {-1, 0, 0},
 				     {1, 0, 0},	 {0, 1, 0},  {0, -1, 0}};
+	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
+	assert(b.empty || (b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z));
 	vec3 size = b.empty ? vec3_make(1, 1, 1) : vec3_sub(b.hi, b.lo);
 	vec3 center = b.empty ? vec3_make(0, 0, 0) : vec3_lerp(b.lo, b.hi, 0.5);
 	double across, upward;

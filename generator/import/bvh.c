@@ -384,13 +384,17 @@ static bool read_node(reader *r, int parent, token word)
 		return fail_token(r, name, "expected 'Site' after 'End'");
 	if (!end_site && (name.length == 0 || is_char(name, '{') || is_char(name, '}')))
 		return fail_token(r, name, "expected a joint name");
+	const char *nul = end_site ? NULL : memchr(name.text, '\0', name.length);
+	if (nul)
+		return fail_at(r, name.line, name.column + (int)(nul - name.text),
+			       "a NUL byte in the joint name");
 	int depth = parent < 0 ? 0 : r->take->nodes[parent].depth + 1;
-	if (!end_site && depth >= BVH_MAX_DEPTH)
+	if (!end_site && depth >= MAX_CHAIN_DEPTH)
 		return fail_at(r, word.line, word.column,
-			       "joints are nested more than %d deep", BVH_MAX_DEPTH);
-	if (!end_site && r->joints++ == BVH_MAX_JOINTS)
+			       "joints are nested more than %d deep", MAX_CHAIN_DEPTH);
+	if (!end_site && r->joints++ == MAX_FIGURE_BONES)
 		return fail_at(r, word.line, word.column, "more than %d joints",
-			       BVH_MAX_JOINTS);
+			       MAX_FIGURE_BONES);
 	size_t index = r->take->node_count;
 	bvh_node *n = add_node(r);
 	char *copy = n && !end_site ? xmalloc(name.length + 1) : NULL;
@@ -454,9 +458,9 @@ static bool read_frame_count(reader *r)
 		return fail_at(r, t.line, t.column,
 			       "Frames must be a whole number of at least 1, not '" TOKEN_FMT
 			       "'", TOKEN_ARG(t));
-	if (v > BVH_MAX_FRAMES)
+	if (v > MAX_LIST_ITEMS)
 		return fail_at(r, t.line, t.column, "Frames must be at most %d, not '"
-			       TOKEN_FMT "'", BVH_MAX_FRAMES, TOKEN_ARG(t));
+			       TOKEN_FMT "'", MAX_LIST_ITEMS, TOKEN_ARG(t));
 	r->take->frame_count = (long)v;
 	return true;
 }
@@ -531,6 +535,11 @@ static bool read_rows(reader *r)
 					       "Frames (%ld)", row, b->frame_count);
 			return true;
 		}
+		if (row == b->frame_count && !number_syntax(first.text, first.length) &&
+		    !looks_nonfinite(first))
+			return fail_at(r, first.line, first.column,
+				       "text after the last of the Frames (%ld) rows: '" TOKEN_FMT
+				       "'", b->frame_count, TOKEN_ARG(first));
 		if (row == b->frame_count)
 			return fail_at(r, first.line, first.column,
 				       "more rows than Frames (%ld)", b->frame_count);
@@ -589,6 +598,9 @@ bvh *bvh_parse(const char *path, const char *text, size_t length,
 		return NULL;
 	}
 	memset(r.take, 0, sizeof(bvh));
+	/* A UTF-8 byte order mark, as some editors write one, is passed over. */
+	if (length >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
+		r.s += 3;
 	bool ok = read_take(&r);
 	free(r.column_is_angle);
 	if (!ok) {
@@ -612,7 +624,7 @@ void bvh_free(bvh *b)
 bvh *bvh_read(const char *path, double length_scale, diag_list *d)
 {
 	size_t n;
-	char *text = infile_text(path, (size_t)YNODE_MAX_FILE, &n, d);
+	char *text = infile_text(path, (size_t)MAX_FILE_SIZE, &n, d);
 	if (!text)
 		return NULL;
 	bvh *b = bvh_parse(path, text, n, length_scale, d);

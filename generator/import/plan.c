@@ -6,7 +6,6 @@
 
 #include "../base/arena.h"
 
-enum { MAX_BONES = 256 }; /* a figure's bones (SPEC 7) */
 
 static bool name_char(unsigned char c)
 {
@@ -14,13 +13,13 @@ static bool name_char(unsigned char c)
 	       (c >= '0' && c <= '9') || c == '_' || c == '-';
 }
 
-void import_make_name(const char *raw, char out[IMPORT_NAME_MAX + 1])
+void import_make_name(const char *raw, char out[MAX_NAME_LENGTH + 1])
 {
 	size_t n = 0;
 	const unsigned char *s = (const unsigned char *)raw;
 	if ((*s >= '0' && *s <= '9') || *s == '-')
 		out[n++] = '_';
-	while (*s && n < IMPORT_NAME_MAX) {
+	while (*s && n < MAX_NAME_LENGTH) {
 		out[n++] = name_char(*s) ? (char)*s : '_';
 		if (*s++ >= 0xc0) /* the rest of a UTF-8 sequence */
 			while ((*s & 0xc0) == 0x80)
@@ -37,16 +36,32 @@ typedef struct {
 	int *first_child, *next_sibling; /* per take node, -1 for none */
 } tree;
 
-/* Makes bone i's name from raw, with the smallest free suffix when taken by
- * one of the bones named before (the `named` first ones of `order`). */
-static void name_bone(import_plan *p, const int *order, int named, const char *raw)
+/* The names no bone may have (import_plan_make_avoiding). */
+typedef struct {
+	const char *const *names;
+	size_t count;
+} taken_names;
+
+static bool is_taken(const taken_names *taken, const char *name)
 {
-	char base[IMPORT_NAME_MAX + 1];
+	for (size_t i = 0; i < taken->count; i++)
+		if (strcmp(taken->names[i], name) == 0)
+			return true;
+	return false;
+}
+
+/* Makes bone i's name from raw, with the smallest free suffix when taken by
+ * one of the bones named before (the `named` first ones of `order`) or by a
+ * figure of the library. */
+static void name_bone(import_plan *p, const int *order, int named, const char *raw,
+		      const taken_names *taken)
+{
+	char base[MAX_NAME_LENGTH + 1];
 	import_make_name(raw, base);
 	import_bone *b = &p->bones[order[named]];
 	memcpy(b->name, base, sizeof(base));
 	for (long k = 2;; k++) {
-		bool clash = false;
+		bool clash = is_taken(taken, b->name);
 		for (int i = 0; i < named && !clash; i++)
 			clash = strcmp(p->bones[order[i]].name, b->name) == 0;
 		if (!clash)
@@ -54,8 +69,8 @@ static void name_bone(import_plan *p, const int *order, int named, const char *r
 		char suffix[24];
 		int len = snprintf(suffix, sizeof(suffix), "_%ld", k);
 		size_t keep = strlen(base);
-		if (keep > (size_t)(IMPORT_NAME_MAX - len))
-			keep = (size_t)(IMPORT_NAME_MAX - len);
+		if (keep > (size_t)(MAX_NAME_LENGTH - len))
+			keep = (size_t)(MAX_NAME_LENGTH - len);
 		memcpy(b->name, base, keep);
 		memcpy(b->name + keep, suffix, (size_t)len + 1);
 	}
@@ -106,8 +121,21 @@ static bool too_many_bones(const import_plan *p, const bvh_node *n, diag_list *d
 {
 	diag_pos at = {p->path, n->line, n->column};
 	diag_error(d, at, "more than %d bones: the joints and the links to their "
-		   "further children", MAX_BONES);
+		   "further children", MAX_FIGURE_BONES);
 	return false;
+}
+
+/* A link bone hangs one below its joint: past the deepest chain choreo reads
+ * when the joint is at the deepest the BVH reader allows. */
+static bool link_too_deep(const import_plan *p, const bvh_node *joint,
+			  const bvh_node *child, diag_list *d)
+{
+	if (joint->depth + 1 < MAX_CHAIN_DEPTH)
+		return false;
+	diag_pos at = {p->path, child->line, child->column};
+	diag_error(d, at, "a link bone to this further child would nest bones more "
+		   "than %d deep", MAX_CHAIN_DEPTH);
+	return true;
 }
 
 static bool build_bones(import_plan *p, const tree *t, diag_list *d,
@@ -119,7 +147,7 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 		bone_of_node[i] = -1;
 		if (!n->name)
 			continue;
-		if (p->bone_count == MAX_BONES)
+		if (p->bone_count == MAX_FIGURE_BONES)
 			return too_many_bones(p, n, d);
 		import_bone *b = new_bone(p, n->parent < 0 ? -1 : bone_of_node[n->parent],
 					  (int)i);
@@ -139,8 +167,10 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 			if ((o.x == 0 && o.y == 0 && o.z == 0) ||
 			    (o.x == e.x && o.y == e.y && o.z == e.z))
 				continue;
-			if (p->bone_count == MAX_BONES)
+			if (p->bone_count == MAX_FIGURE_BONES)
 				return too_many_bones(p, &take->nodes[c], d);
+			if (link_too_deep(p, n, &take->nodes[c], d))
+				return false;
 			import_bone *link = new_bone(p, self, -1);
 			link->link_to = c;
 			link->extent = o;
@@ -150,7 +180,7 @@ static bool build_bones(import_plan *p, const tree *t, diag_list *d,
 }
 
 /* Joints first, in file order, then the links: a joint keeps its own name. */
-static bool name_bones(import_plan *p)
+static bool name_bones(import_plan *p, const taken_names *taken)
 {
 	int *order = xmalloc(sizeof(int) * (size_t)(p->bone_count + 1));
 	if (!order)
@@ -163,17 +193,17 @@ static bool name_bones(import_plan *p)
 				continue;
 			order[named] = i;
 			if (b->node >= 0) {
-				name_bone(p, order, named++, p->take->nodes[b->node].name);
+				name_bone(p, order, named++, p->take->nodes[b->node].name, taken);
 				continue;
 			}
 			const char *child_name = "End_Site";
 			for (int j = 0; j < p->bone_count; j++)
 				if (p->bones[j].node == b->link_to)
 					child_name = p->bones[j].name;
-			char raw[3 * IMPORT_NAME_MAX];
+			char raw[3 * MAX_NAME_LENGTH];
 			snprintf(raw, sizeof(raw), "%s_to_%s", p->bones[b->parent].name,
 				 child_name);
-			name_bone(p, order, named++, raw);
+			name_bone(p, order, named++, raw, taken);
 		}
 	}
 	free(order);
@@ -326,6 +356,14 @@ static bool make_tree(const bvh *take, tree *t)
 import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 			      diag_list *d)
 {
+	return import_plan_make_avoiding(path, take, scale, NULL, 0, d);
+}
+
+import_plan *import_plan_make_avoiding(const char *path, const bvh *take, double scale,
+				       const char *const *taken, size_t taken_count,
+				       diag_list *d)
+{
+	taken_names avoid = {taken, taken_count};
 	import_plan *p = xmalloc(sizeof(*p));
 	if (!p)
 		return NULL;
@@ -335,16 +373,16 @@ import_plan *import_plan_make(const char *path, const bvh *take, double scale,
 	p->scale = scale;
 	tree t = {NULL, NULL};
 	int *bone_of_node = xmalloc(sizeof(int) * (take->node_count + 1));
-	p->bones = xmalloc(sizeof(import_bone) * MAX_BONES);
+	p->bones = xmalloc(sizeof(import_bone) * MAX_FIGURE_BONES);
 	p->values = xmalloc(sizeof(double) *
 			    ((size_t)take->frame_count * take->column_count + 1));
-	affine *world = xmalloc(sizeof(affine) * MAX_BONES);
+	affine *world = xmalloc(sizeof(affine) * MAX_FIGURE_BONES);
 	bool ok = bone_of_node && p->bones && p->values && world && make_tree(take, &t);
 	if (!ok) {
 		diag_out_of_memory(d);
 	}
 	ok = ok && build_bones(p, &t, d, bone_of_node);
-	if (ok && !name_bones(p)) {
+	if (ok && !name_bones(p, &avoid)) {
 		diag_out_of_memory(d);
 		ok = false;
 	}

@@ -1,12 +1,15 @@
 #include "character.h"
 #include "follow.h"
 
+#include <assert.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../base/strmap.h"
 
+#include "layers.h"
+#include "pins.h"
 #include "script.h"
 #include "tracks.h"
 
@@ -69,6 +72,8 @@ static bool add_bone(builder *b, const bone *bn, int parent, int part,
 	    !grow(l, (void **)&b->depth, &b->bone_cap, b->bone_count,
 		  sizeof(*b->depth)))
 		return false;
+	assert(parent < (int)b->bone_count); /* parents first */
+	assert(part >= 0 && (size_t)part < b->part_count);
 	int depth = parent < 0 ? 1 : b->depth[parent] + 1;
 	if (depth > MAX_CHAIN_DEPTH) {
 		diag_error(l->d, ynode_pos(name_node),
@@ -314,8 +319,8 @@ static bool read_scripts(builder *b, const ynode *scripts)
 static bool read_path(loader *l, const ynode *n, character *c)
 {
 	static const field_spec fields[] = {
-		{"at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
-		{"heading", 1, false, {0, 0, 0}, -1e9, 1e9, false},
+		{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		{"heading", 1, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 	};
 	static const char *const follow[] = {"follow", NULL};
 	track tracks[2];
@@ -362,11 +367,18 @@ static bool finish(builder *b, character *c)
 	return true;
 }
 
+/* A layer's figure that substitution, turned off, left out (layers.h). */
+static bool layer_figure_left_out(void *context, const char *figure_name)
+{
+	return would_substitute(context, figure_name);
+}
+
 bool load_character(loader *l, const ynode *n, bool substitute_all,
 		    character *out)
 {
-	static const char *const keys[] = {"name", "figure", "substitute",
-					   "path", "scripts", NULL};
+	static const char *const keys[] = {"name",    "figure", "substitute",
+					   "path",    "scripts", "layers",
+					   "pins",    NULL};
 	if (!ymap_check(n, "a character", keys, l->d))
 		return false;
 	const ynode *name = ymap_require(n, "name", "a character", l->d);
@@ -396,5 +408,8 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return false;
 	if (path ? !read_path(l, path, out) : !still_path(l, out))
 		return false;
-	return finish(b, out) && load_follow(l, path, out);
+	const ynode *pins = ymap_get(n, "pins");
+	return finish(b, out) && load_follow(l, path, out) &&
+	       load_layers(l, ymap_get(n, "layers"), out, layer_figure_left_out, b) &&
+	       (!pins || load_pins(l, pins, out));
 }

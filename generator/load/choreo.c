@@ -10,6 +10,8 @@
 #include "character.h"
 #include "includes.h"
 #include "loader.h"
+#include "pins.h"
+#include "props.h"
 #include "reach.h"
 #include "tracking.h"
 #include "tracks.h"
@@ -17,7 +19,7 @@
 static const char *const top_keys[] = {
 	"choreography", "library", "fps",    "frames",	   "image",
 	"background",	"include", "camera", "lights", "characters", "motion_blur",
-	NULL};
+	"props", NULL};
 
 /* The folder part of a path ("." for a bare file name), in the arena. */
 static char *folder_of(arena *a, const char *path)
@@ -56,7 +58,8 @@ static bool add_library_folders(loader *l, const ynode *list, const char *beside
 		struct stat st;
 		if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
 			diag_error(l->d, ynode_pos(list->items[i]),
-				   "library folder '%s' does not exist", folder);
+				   "library folder '%s' does not exist%s", folder,
+				   folder[0] == '/' ? "" : " beside the choreography");
 			return false;
 		}
 		if (!library_add_folder(l->lib, path))
@@ -111,10 +114,10 @@ static bool read_settings(loader *l, const ynode *root, model *m)
 		if (!ymap_check(image, "image", image_keys, l->d))
 			return false;
 		if ((wn = ymap_get(image, "width")) &&
-		    !yread_count(wn, "width", 65536, &w, l->d))
+		    !yread_count(wn, "width", MAX_IMAGE_SIZE, &w, l->d))
 			return false;
 		if ((hn = ymap_get(image, "height")) &&
-		    !yread_count(hn, "height", 65536, &h, l->d))
+		    !yread_count(hn, "height", MAX_IMAGE_SIZE, &h, l->d))
 			return false;
 		if (w < 1 || h < 1) {
 			diag_error(l->d, ynode_pos(w < 1 ? wn : hn),
@@ -181,63 +184,38 @@ static const ynode *second_lens(const ynode *camera_node)
 	return camera_node;
 }
 
-/* A track's value at `frame` when the keys give it there exactly (at a key,
- * before the first, after the last) and it tracks nothing; false otherwise. */
-static bool exact_value(const track *t, double frame, vec3 *out)
-{
-	size_t lo = 0, hi = t->count - 1;
-	if (frame <= t->keys[0].frame)
-		hi = 0;
-	else if (frame >= t->keys[hi].frame)
-		lo = hi;
-	while (lo < hi) { /* keys strictly increase */
-		size_t mid = lo + (hi - lo) / 2;
-		if (t->keys[mid].frame < frame)
-			lo = mid + 1;
-		else
-			hi = mid;
-	}
-	const track_key *k = &t->keys[lo];
-	if (k->target || (frame > t->keys[0].frame && frame < t->keys[t->count - 1].frame &&
-			  k->frame != frame))
-		return false;
-	*out = k->value;
-	return true;
-}
-
-/* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
- * camera) where its location, look_at and sky are all given exactly; frames
- * in between are checked as they are written. */
-static bool check_camera_aim(loader *l, const ynode *n, const camera *c)
+/* Where each camera key was written (or the static camera), for the checks
+ * that evaluate the loaded model: SPEC 7's camera POV-Ray cannot aim is
+ * refused at each key where location, look_at and sky are given exactly
+ * (check/check.c); frames in between are checked as they are written. */
+static bool keep_camera_places(loader *l, const ynode *n, camera *c)
 {
 	const ynode *keys = ymap_get(n, "keys");
 	size_t count = keys ? keys->count : 1;
+	key_place *places = arena_array(l->out, count, sizeof(*places));
+	const char *file = arena_strdup(l->out, ynode_pos(n).file);
+	if (!places || !file)
+		return loader_out_of_memory(l);
 	for (size_t i = 0; i < count; i++) {
 		const ynode *at = keys ? keys->items[i] : n;
-		double frame = 0;
 		const ynode *f = keys ? ymap_get(at, "frame") : NULL;
-		if (f && !yread_number(f, "frame", &frame, l->d))
+		places[i].frame = 0;
+		if (f && !yread_number(f, "frame", &places[i].frame, l->d))
 			return false;
-		vec3 location, look_at, sky;
-		if (!exact_value(&c->location, frame, &location) ||
-		    !exact_value(&c->look_at, frame, &look_at) ||
-		    !exact_value(&c->sky, frame, &sky))
-			continue;
-		const char *why = camera_degeneracy(location, look_at, sky);
-		if (why) {
-			diag_error(l->d, ynode_pos(at), "the camera cannot aim: %s", why);
-			return false;
-		}
+		places[i].at = ynode_pos(at);
+		places[i].at.file = file;
 	}
+	c->places = places;
+	c->place_count = count;
 	return true;
 }
 
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-		{"look_at", 3, true, {0, 0, 0}, -1e9, 1e9, true},
-		{"sky", 3, false, {0, 1, 0}, -1e9, 1e9, false},
+		{"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+		{"look_at", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+		{"sky", 3, false, {0, 1, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9, false},
 		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6, false},
 	};
@@ -256,7 +234,7 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	c->sky = tracks[2];
 	c->focal = !given[3];
 	c->fov = given[3] ? tracks[3] : tracks[4];
-	return check_camera_aim(l, n, c);
+	return keep_camera_places(l, n, c);
 }
 
 /* Whether `name` (kept alive by the caller) is seen for the first time in
@@ -412,13 +390,13 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[L_FIELDS] = {
-		[L_LOCATION] = {"location", 3, true, {0, 0, 0}, -1e9, 1e9, false},
+		[L_LOCATION] = {"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		[L_COLOR] = {"color", 3, false, {1, 1, 1}, 0, 1000, false},
-		[L_POINT_AT] = {"point_at", 3, false, {0, 0, 0}, -1e9, 1e9, false},
+		[L_POINT_AT] = {"point_at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 		[L_RADIUS] = {"radius", 1, false, {30, 0, 0}, 0, 90, false},
 		[L_FALLOFF] = {"falloff", 1, false, {45, 0, 0}, 0, 90, false},
 		[L_TIGHTNESS] = {"tightness", 1, false, {0, 0, 0}, 0, 100, false},
-		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, 1e9, false},
+		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, MAX_MAGNITUDE, false},
 	};
 	static const char *const other[] = {"name", "samples", NULL};
 	if (!yread_sequence(list, "lights", l->d))
@@ -456,11 +434,13 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 	return true;
 }
 
-/* SPEC 7: no number in the scene text past 1e9, whatever the frame. */
+/* SPEC 7: no number in the scene text past MAX_MAGNITUDE, whatever the frame. */
 static bool check_reach(loader *l, const ynode *n, const character *c)
 {
-	reach r = character_reach(c);
-	if (r.bound <= YNODE_MAX_MAGNITUDE)
+	reach r;
+	if (!character_reach(c, &r))
+		return loader_out_of_memory(l);
+	if (r.bound <= MAX_MAGNITUDE)
 		return true;
 	char size[48];
 	if (r.bound < 1e15)
@@ -472,7 +452,7 @@ static bool check_reach(loader *l, const ynode *n, const character *c)
 	const character_bone *cb = r.where;
 	diag_error(l->d, ynode_pos(n),
 		   "bone '%s/%s' of character '%s' can reach %s in the scene text, "
-		   "past 1e9: scales multiply and translations add up down its "
+		   "past " LIMIT_TEXT(MAX_MAGNITUDE) ": scales multiply and translations add up down its "
 		   "bone chain and path",
 		   c->parts[cb->part].figure->name, cb->bone->name, c->name, size);
 	return false;
@@ -519,7 +499,7 @@ static double max_d(double a, double b)
 	return a > b ? a : b;
 }
 
-/* Default length: the longest script, or the last key frame + 1. */
+/* Default length: the longest script or layer end, or the last key frame + 1. */
 static long natural_frames(const model *m)
 {
 	double last = track_last_frame(&m->camera.location);
@@ -533,6 +513,14 @@ static long natural_frames(const model *m)
 		for (size_t j = 0; j < sizeof(t) / sizeof(*t); j++)
 			last = max_d(last, track_last_frame(t[j]));
 	}
+	for (size_t i = 0; i < m->prop_count; i++) {
+		const prop *pr = &m->props[i];
+		last = max_d(last, track_last_frame(&pr->at));
+		last = max_d(last, track_last_frame(&pr->scale));
+		last = max_d(last, track_last_frame(&pr->rotate[0]));
+		if (pr->attach_count)
+			last = max_d(last, pr->attach[pr->attach_count - 1].frame);
+	}
 	double frames = last + 1;
 	for (size_t i = 0; i < m->character_count; i++) {
 		const character *c = &m->characters[i];
@@ -540,6 +528,16 @@ static long natural_frames(const model *m)
 		frames = max_d(frames, track_last_frame(&c->heading) + 1);
 		for (size_t p = 0; p < c->part_count; p++)
 			frames = max_d(frames, c->parts[p].script.total);
+		for (size_t j = 0; j < c->layers.count; j++) {
+			const layer *ly = &c->layers.items[j];
+			frames = max_d(frames, ly->start + ly->script.total);
+			frames = max_d(frames, track_last_frame(&ly->weight) + 1);
+		}
+		for (size_t p = 0; p < c->pin_count; p++) {
+			frames = max_d(frames, track_last_frame(&c->pins[p].target) + 1);
+			frames = max_d(frames, track_last_frame(&c->pins[p].pole) + 1);
+			frames = max_d(frames, track_last_frame(&c->pins[p].weight) + 1);
+		}
 	}
 	return (long)frames;
 }
@@ -643,6 +641,18 @@ static void blur_option(const load_options *o, model *m)
 	}
 }
 
+/* Every name a tracking key, a pin or a prop gives, once the characters are
+ * loaded. */
+static bool resolve_names(loader *l, const ynode *root, const ynode *cam, model *m)
+{
+	resolver *r = resolver_new(l, m);
+	const ynode *characters = ymap_get(root, "characters");
+	const ynode *props = ymap_get(root, "props");
+	return r && resolve_camera_tracking(r, cam, m) &&
+	       (!characters || resolve_pins(l, r, characters, m)) &&
+	       (!props || resolve_props(r, props, m));
+}
+
 static bool read_choreography(loader *l, const ynode *root, const char *beside,
 			      const load_options *o, model *m)
 {
@@ -653,6 +663,7 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	const ynode *cam = ymap_require(root, "camera", "a choreography", l->d);
 	const ynode *lights = ymap_get(root, "lights");
 	const ynode *characters = ymap_get(root, "characters");
+	const ynode *props = ymap_get(root, "props");
 	if (!cam)
 		return false;
 	if (name && !yread_name(name, "choreography", &m->name, l->d))
@@ -666,7 +677,8 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	       (!lights || read_lights(l, lights, m)) &&
 	       (!characters ||
 		read_characters(l, characters, !o->no_substitute, m)) &&
-	       resolve_camera_tracking(l, cam, m) && read_frames(l, root, m) &&
+	       (!props || load_props(l, props, m)) &&
+	       resolve_names(l, root, cam, m) && read_frames(l, root, m) &&
 	       check_include_names(l, root, m);
 }
 

@@ -11,18 +11,11 @@
 #ifndef CHOREO_LOADER_H
 #define CHOREO_LOADER_H
 
+#include "../base/limits.h"
 #include "../base/names.h"
 #include "../model.h"
 #include "library.h"
 #include "yread.h"
-
-enum {
-	MAX_FIGURE_BONES = 256,
-	MAX_CHAIN_DEPTH = 64,
-	MAX_CHARACTER_BONES = 65536, /* after substitution */
-	MAX_DRAWN_BONES = 1000000,   /* in one frame, over every character */
-	MAX_FRAMES = 10000000,
-};
 
 typedef struct loaded loaded;
 typedef struct declaration declaration;
@@ -71,6 +64,11 @@ typedef struct {
 	figure figure;
 	const ynode *const *bone_names; /* per bone: its `name` node */
 } figure_source;
+
+/* A bone's or a prop's look (SPEC 2.2): shape (default Limb), color or
+ * texture, diffuse, specular, each checked; `what` ("a bone") names the
+ * owner in messages. */
+bool read_surface(loader *l, const ynode *n, const char *what, surface *out);
 
 const figure_source *load_figure(loader *l, const char *name, const ynode *ref);
 const action *load_action(loader *l, const char *name, const klass *k,

@@ -47,6 +47,26 @@ static void channel_bounds(const script *s, int role, double *scale,
 	}
 }
 
+/* The layers that drive bone i widen its bounds (SPEC 12): a replace stays
+ * within the larger of the two, an add within the product of the scales and
+ * the sum of the shifts, both within these. */
+static void layer_bounds(const character *c, size_t i, double *scale,
+			 double *shift)
+{
+	for (size_t k = 0; k < c->layers.count; k++) {
+		const layer *ly = &c->layers.items[k];
+		if (!layer_drives(ly, &c->bones[i], c->parts))
+			continue;
+		double s, t;
+		channel_bounds(&ly->script, c->bones[i].bone->role, &s, &t);
+		*scale = times(*scale, s);
+		*shift = plus(*shift, t);
+	}
+}
+
+/* The largest coordinate a track reaches: its keys' linearly; a spline
+ * stays within twice them (the Hermite weights on the values sum to 1, each
+ * tangent term is at most 4/27 of a change of at most twice the largest). */
 static double largest_coordinate(const track *t)
 {
 	double m = 0;
@@ -54,22 +74,20 @@ static double largest_coordinate(const track *t)
 		vec3 v = t->keys[i].value;
 		m = max_d(m, max_d(fabs(v.x), max_d(fabs(v.y), fabs(v.z))));
 	}
-	return m;
+	return t->spline ? 2 * m : m;
 }
 
-reach character_reach(const character *c)
+bool character_reach(const character *c, reach *out)
 {
 	reach r = {0, NULL};
 	/* per bone: the size of its world matrix's linear part and of its pivot,
 	 * both in the character's frame (the path's rotation keeps sizes) */
-	double *linear = malloc(sizeof(*linear) * (c->bone_count + 1));
-	double *pivot = malloc(sizeof(*pivot) * (c->bone_count + 1));
+	double *linear = xmalloc(sizeof(*linear) * (c->bone_count + 1));
+	double *pivot = xmalloc(sizeof(*pivot) * (c->bone_count + 1));
 	if (!linear || !pivot) {
 		free(linear);
 		free(pivot);
-		r.bound = huge_bound; /* cannot tell: refuse rather than guess */
-		r.where = c->bone_count ? &c->bones[0] : NULL;
-		return r;
+		return false;
 	}
 	double at = largest_coordinate(&c->at);
 	for (size_t i = 0; i < c->bone_count; i++) {
@@ -77,6 +95,7 @@ reach character_reach(const character *c)
 		const bone *b = cb->bone;
 		double scale, shift;
 		channel_bounds(&c->parts[cb->part].script, b->role, &scale, &shift);
+		layer_bounds(c, i, &scale, &shift);
 		double parent_linear = cb->parent < 0 ? 1 : linear[cb->parent];
 		double parent_pivot = cb->parent < 0 ? 0 : pivot[cb->parent];
 		linear[i] = times(parent_linear, scale);
@@ -95,5 +114,6 @@ reach character_reach(const character *c)
 	}
 	free(linear);
 	free(pivot);
-	return r;
+	*out = r;
+	return true;
 }

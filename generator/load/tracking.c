@@ -40,13 +40,13 @@ static const entry *find(const entry *table, size_t count, const char *name, int
 	return &table[lo];
 }
 
-typedef struct {
+struct resolver {
 	loader *l;
 	const model *m;
 	entry *characters;
 	entry **bones; /* per character, built when first needed */
 	size_t *first_world; /* per character: its first bone's world index */
-} resolver;
+};
 
 static bool make_tables(resolver *r)
 {
@@ -138,7 +138,7 @@ static bool split_bone(resolver *r, const ynode *n, char *figure_name, char *bon
 	const char *slash = strchr(text, '/');
 	size_t figure_length = slash ? (size_t)(slash - text) : 0;
 	const char *rest = slash ? slash + 1 : text;
-	bool ok = figure_length < 64 && strlen(rest) < 64;
+	bool ok = figure_length <= MAX_NAME_LENGTH && strlen(rest) <= MAX_NAME_LENGTH;
 	if (ok) {
 		memcpy(figure_name, text, figure_length);
 		figure_name[figure_length] = '\0';
@@ -148,7 +148,7 @@ static bool split_bone(resolver *r, const ynode *n, char *figure_name, char *bon
 	if (!ok)
 		diag_error(r->l->d, ynode_pos(n),
 			   "bone must be FIGURE/BONE or BONE, each a name "
-			   "([A-Za-z_][A-Za-z0-9_-], at most 63), not '%s'", text);
+			   "(" NAME_RULE "), not '%s'", text);
 	return ok;
 }
 
@@ -181,9 +181,46 @@ static int find_part(resolver *r, size_t c, const ynode *n, const char *figure_n
 	return -1;
 }
 
+/* The first bone of the figure `substitute` in the character, or NULL. */
+static const char *substitute_root(const character *ch, const char *substitute, int part)
+{
+	for (size_t j = 0; j < ch->bone_count; j++) {
+		int k = ch->bones[j].part;
+		if (k != part && strcmp(ch->parts[k].figure->name, substitute) == 0)
+			return ch->bones[j].bone->name;
+	}
+	return NULL;
+}
+
+/* A hint for a name too far from every bone for diag_hint: the part's bone
+ * whose name ends in `_WORD` (`robo_head` for `head`) and, when a substitute
+ * stands in its place, that figure's first bone (`robo_head/dome`). */
+static const char *suffix_hint(const character *ch, int part, const char *word, char *out)
+{
+	size_t n = strlen(word);
+	const char *prefix = part ? ch->parts[part].figure->name : "";
+	out[0] = '\0';
+	for (size_t i = 0; i < ch->bone_count; i++) {
+		const char *name = ch->bones[i].bone->name;
+		size_t len = strlen(name);
+		if (ch->bones[i].part != part || len <= n + 1 || name[len - n - 1] != '_' ||
+		    strcmp(name + len - n, word) != 0)
+			continue;
+		const char *root = substitute_root(ch, name, part);
+		if (root)
+			snprintf(out, DIAG_HINT_MAX, "; did you mean '%s%s%s' or '%s/%s'?",
+				 prefix, part ? "/" : "", name, name, root);
+		else
+			snprintf(out, DIAG_HINT_MAX, "; did you mean '%s%s%s'?", prefix,
+				 part ? "/" : "", name);
+		break;
+	}
+	return out;
+}
+
 static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 {
-	char figure_name[64], bone_name[64];
+	char figure_name[MAX_NAME_LENGTH + 1], bone_name[MAX_NAME_LENGTH + 1];
 	if (!split_bone(r, n, figure_name, bone_name))
 		return false;
 	int part = 0;
@@ -206,28 +243,44 @@ static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 	if (!names)
 		return loader_out_of_memory(r->l);
 	char hint[DIAG_HINT_MAX];
+	if (!*diag_hint(hint, bone_name, names, count))
+		suffix_hint(ch, part, bone_name, hint);
 	diag_error(r->l->d, ynode_pos(n), "figure '%s' of character '%s' has no bone '%s'%s",
-		   ch->parts[part].figure->name, ch->name, bone_name,
-		   diag_hint(hint, bone_name, names, count));
+		   ch->parts[part].figure->name, ch->name, bone_name, hint);
 	return false;
 }
 
-/* One tracking mapping (already checked by read_tracks) into its target. */
-static bool resolve(resolver *r, const ynode *n, bool look_at, track_target *t)
+bool resolve_target(resolver *r, const ynode *n, bool to_patriarch, track_target *t)
 {
 	const ynode *bone_node = ymap_get(n, "bone");
 	if (!find_character(r, ymap_get(n, "character"), &t->character))
 		return false;
-	t->bone = look_at ? 0 : -1; /* the patriarch's end, the path position */
+	t->bone = to_patriarch ? 0 : -1; /* the patriarch's end, the path position */
 	if (bone_node && !find_bone(r, t->character, bone_node, &t->bone))
 		return false;
 	t->world = r->first_world[t->character] + (size_t)(t->bone < 0 ? 0 : t->bone);
 	return true;
 }
 
-/* The keys of one field in file order: the j-th key giving it is keys[j]. */
-static bool resolve_field(resolver *r, const ynode *camera_node, const char *field,
-			  const track *t)
+bool resolve_bone(resolver *r, size_t c, const ynode *n, long *out)
+{
+	return find_bone(r, c, n, out);
+}
+
+resolver *resolver_new(loader *l, const model *m)
+{
+	resolver *r = arena_alloc(l->scratch, sizeof(*r));
+	if (!r) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	r->l = l;
+	r->m = m;
+	return make_tables(r) ? r : NULL;
+}
+
+bool resolve_field(resolver *r, const ynode *camera_node, const char *field,
+		   const track *t, bool to_patriarch)
 {
 	const ynode *keys = ymap_get(camera_node, "keys");
 	const ynode *const *items = keys ? (const ynode *const *)keys->items : &camera_node;
@@ -239,16 +292,14 @@ static bool resolve_field(resolver *r, const ynode *camera_node, const char *fie
 		const track_key *key = &t->keys[j++];
 		/* the loader's own key, still being filled */
 		track_target *target = (track_target *)key->target;
-		if (target && !resolve(r, v, strcmp(field, "look_at") == 0, target))
+		if (target && !resolve_target(r, v, to_patriarch, target))
 			return false;
 	}
 	return true;
 }
 
-bool resolve_camera_tracking(loader *l, const ynode *camera_node, model *m)
+bool resolve_camera_tracking(resolver *r, const ynode *camera_node, model *m)
 {
-	resolver r = {l, m, NULL, NULL, NULL};
-	return make_tables(&r) &&
-	       resolve_field(&r, camera_node, "location", &m->camera.location) &&
-	       resolve_field(&r, camera_node, "look_at", &m->camera.look_at);
+	return resolve_field(r, camera_node, "location", &m->camera.location, false) &&
+	       resolve_field(r, camera_node, "look_at", &m->camera.look_at, true);
 }

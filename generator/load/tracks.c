@@ -1,5 +1,6 @@
 #include "tracks.h"
 
+#include <assert.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -25,8 +26,10 @@ static bool read_pair(loader *l, const ynode *n, const field_spec *f,
 }
 
 static bool read_value(loader *l, const ynode *n, const field_spec *f,
-		       vec3 *out)
+		       field_reader reader, vec3 *out)
 {
+	if (reader)
+		return reader(l, n, out);
 	if (f->dims == 2)
 		return read_pair(l, n, f, out);
 	if (f->dims == 1) {
@@ -60,7 +63,7 @@ static bool read_tracked(loader *l, const ynode *n, const field_spec *f,
 	if (!t)
 		return loader_out_of_memory(l);
 	key->target = t;
-	return !offset || read_value(l, offset, &plain, &key->value);
+	return !offset || read_value(l, offset, &plain, NULL, &key->value);
 }
 
 /* Allowed keys: the fields, the caller's, and `extra` (keys or frame+ease). */
@@ -77,7 +80,8 @@ static const char **key_list(loader *l, const field_spec *fields, size_t count,
 		return NULL;
 	size_t k = 0;
 	for (size_t i = 0; i < count; i++)
-		keys[k++] = fields[i].name;
+		if (i == 0 || strcmp(fields[i].name, fields[i - 1].name) != 0)
+			keys[k++] = fields[i].name;
 	for (size_t i = 0; other && other[i]; i++)
 		keys[k++] = other[i];
 	for (size_t i = 0; extra[i]; i++)
@@ -89,8 +93,8 @@ static const char **key_list(loader *l, const field_spec *fields, size_t count,
 /* One field over the key mappings: every key that gives it, in order. */
 static bool field_track(loader *l, const ynode *const *key_nodes,
 			const double *frames, const easing *eases, size_t keys,
-			const field_spec *f, const ynode *owner, const char *what,
-			track *out, bool *given)
+			const field_spec *f, field_reader reader, const ynode *owner,
+			const char *what, track *out, bool *given)
 {
 	size_t n = 0;
 	for (size_t i = 0; i < keys; i++)
@@ -117,7 +121,7 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 		tk->frame = frames[i];
 		tk->ease = eases[i];
 		if (f->trackable && is_tracked(v) ? !read_tracked(l, v, f, tk)
-						  : !read_value(l, v, f, &tk->value))
+						  : !read_value(l, v, f, reader, &tk->value))
 			return false;
 		tk++;
 	}
@@ -147,16 +151,38 @@ static bool read_key_times(loader *l, const ynode *key, const char *what,
 	return true;
 }
 
-bool read_tracks(loader *l, const ynode *n, const char *what,
-		 const field_spec *fields, size_t count,
-		 const char *const *other_keys, track *out, bool *given)
+/* interpolate: linear or spline, into *spline. */
+static bool read_interpolate(loader *l, const ynode *n, bool *spline)
+{
+	const char *how;
+	if (!yread_name(n, "interpolate", &how, l->d))
+		return false;
+	*spline = strcmp(how, "spline") == 0;
+	if (!*spline && strcmp(how, "linear") != 0) {
+		diag_error(l->d, ynode_pos(n),
+			   "interpolate must be 'linear' or 'spline', not '%.64s'", how);
+		return false;
+	}
+	return true;
+}
+
+static bool tracks(loader *l, const ynode *n, const char *what,
+		   const field_spec *fields, const field_reader *readers,
+		   size_t count, const char *const *other_keys, track *out,
+		   bool *given, bool curves)
 {
 	static const char *const keys_only[] = {"keys", NULL};
+	static const char *const keys_curve[] = {"keys", "interpolate", NULL};
 	static const char *const timing[] = {"frame", "ease", NULL};
-	const char **direct = key_list(l, fields, count, other_keys, keys_only);
+	const char **direct = key_list(l, fields, count, other_keys,
+				       curves ? keys_curve : keys_only);
 	if (!direct)
 		return loader_out_of_memory(l);
 	if (!ymap_check(n, what, direct, l->d))
+		return false;
+	bool spline = false;
+	const ynode *how = curves ? ymap_get(n, "interpolate") : NULL;
+	if (how && !read_interpolate(l, how, &spline))
 		return false;
 	const ynode *keys = ymap_get(n, "keys");
 	const ynode *single[1] = {n};
@@ -201,15 +227,41 @@ bool read_tracks(loader *l, const ynode *n, const char *what,
 	for (size_t i = 0; i < count; i++) {
 		bool gave;
 		if (!field_track(l, key_nodes, frames, eases, key_count, &fields[i],
-				 n, what, &out[i], &gave))
+				 readers ? readers[i] : NULL, n, what, &out[i], &gave))
 			return false;
+		out[i].spline = spline;
+		out[i].lo = fields[i].lo;
+		out[i].hi = fields[i].hi;
 		if (given)
 			given[i] = gave;
 	}
 	return true;
 }
 
+bool read_tracks(loader *l, const ynode *n, const char *what,
+		 const field_spec *fields, size_t count,
+		 const char *const *other_keys, track *out, bool *given)
+{
+	return tracks(l, n, what, fields, NULL, count, other_keys, out, given, true);
+}
+
+bool read_tracks_by(loader *l, const ynode *n, const char *what,
+		    const field_spec *fields, const field_reader *readers,
+		    size_t count, const char *const *other_keys, track *out,
+		    bool *given)
+{
+	return tracks(l, n, what, fields, readers, count, other_keys, out, given, true);
+}
+
+bool read_linear_tracks(loader *l, const ynode *n, const char *what,
+			const field_spec *fields, size_t count,
+			const char *const *other_keys, track *out, bool *given)
+{
+	return tracks(l, n, what, fields, NULL, count, other_keys, out, given, false);
+}
+
 double track_last_frame(const track *t)
 {
+	assert(t->count >= 1); /* a track has a key (model.h) */
 	return t->keys[t->count - 1].frame;
 }

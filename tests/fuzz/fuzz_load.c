@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include "../../generator/check/check.h"
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
@@ -39,9 +40,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		abort();
 	fwrite(data, 1, size, f);
 	fclose(f);
-	load_options o = {NULL, 0, "shapes", false};
+	load_options o = {.shapes_folder = "shapes"};
 	diag_list *d = diag_new();
-	model *m = choreo_load(input_path, &o, d);
+	model *m = check_load(input_path, &o, d);
 	if (m)
 		exercise(m);
 	model_free(m);

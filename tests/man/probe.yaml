@@ -33,7 +33,34 @@ characters:
         - frame: 0
           at: [0, 0, 0]
           #@path_key
+    layers:
+      - script: [probe]
+        #@layer_map
+        keys:
+          - frame: 0
+            weight: 1
+            #@layer_key
     scripts:
       probe:
         - action: probe
           #@entry
+    pins:
+      - bone: leg
+        target: [0, 0, 1]
+        #@pin
+      - bone: leg
+        keys:
+          - frame: 0
+            target: [0, 0, 1]
+            #@pin_key
+props:
+  - name: q
+    #@prop
+    attach:
+      - frame: 0
+        character: p
+        #@attach
+  - name: r
+    keys:
+      - frame: 0
+        #@prop_key

@@ -13,7 +13,7 @@
 static inline int fixture_load(const char *path, model **m, pose **p)
 {
 	diag_list *d = diag_new();
-	load_options o = {NULL, 0, "shapes", false};
+	load_options o = {.shapes_folder = "shapes"};
 	*m = d ? choreo_load(path, &o, d) : NULL;
 	if (d && (!*m || diag_count(d) != 0))
 		diag_print(d, stderr);

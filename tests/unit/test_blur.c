@@ -52,7 +52,7 @@ static model *load(const char *path, int samples, double shutter)
 {
 	diag_list *d = diag_new();
 	assert_non_null(d);
-	load_options o = {NULL, 0, "shapes", false, samples, shutter};
+	load_options o = {.shapes_folder = "shapes", .blur_samples = samples, .blur_shutter = shutter};
 	model *m = choreo_load(path, &o, d);
 	if (!m)
 		diag_print(d, stderr);

@@ -40,7 +40,7 @@ static char *frame_text(long frame)
 {
 	diag_list *d = diag_new();
 	assert_non_null(d);
-	load_options o = {NULL, 0, "shapes", false};
+	load_options o = {.shapes_folder = "shapes"};
 	model *m = choreo_load(LIGHTS, &o, d);
 	if (!m)
 		diag_print(d, stderr);

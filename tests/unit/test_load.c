@@ -29,7 +29,7 @@
 
 static model *load(const char *path, bool no_substitute, diag_list *d)
 {
-	load_options o = {NULL, 0, "shapes", no_substitute};
+	load_options o = {.shapes_folder = "shapes", .no_substitute = no_substitute};
 	return choreo_load(path, &o, d);
 }
 

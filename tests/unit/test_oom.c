@@ -13,11 +13,12 @@
 
 #include <cmocka.h>
 
+#include "../../generator/emit/info.h"
 #include "../../generator/emit/povtext.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
 
-static const load_options options = {NULL, 0, "shapes", false};
+static const load_options options = {.shapes_folder = "shapes"};
 
 /* What the user sees: one line without a position, whatever ran out. */
 static void assert_only_out_of_memory(const diag_list *d)
@@ -32,8 +33,9 @@ static void assert_only_out_of_memory(const diag_list *d)
 	free(text);
 }
 
-/* Loads, poses and writes one frame with allocation n failing; true once the
- * whole run needed fewer than n allocations. */
+/* Loads, poses and writes one frame (its scene text, its --poses lines and
+ * the --info summary) with allocation n failing; true once the whole run
+ * needed fewer than n allocations. */
 static bool run_failing_at(const char *path, unsigned long n)
 {
 	arena_fail_after(n);
@@ -51,12 +53,15 @@ static bool run_failing_at(const char *path, unsigned long n)
 	if (m) {
 		pose *p = pose_new(m);
 		povtext *w = povtext_new(m, NULL);
-		textbuf text = {0};
+		textbuf text = {0}, poses = {0}, info = {0};
 		if (p && w) {
 			pose_frame(p, 3);
-			finished = povtext_frame(w, &text, p, 3);
+			finished = povtext_frame(w, &text, p, 3) &&
+				   povtext_poses(w, &poses, p, 3) && info_json(&info, m);
 		}
 		textbuf_free(&text);
+		textbuf_free(&poses);
+		textbuf_free(&info);
 		povtext_free(w);
 		pose_free(p);
 	}
@@ -84,11 +89,22 @@ static void every_allocation_of_walk_fails_cleanly(void **state)
 	assert_true(n > 100);
 }
 
+/* Pins and props: their tracks, resolution, attach runs and text. */
+static void every_allocation_of_handover_fails_cleanly(void **state)
+{
+	(void)state;
+	unsigned long n = 1;
+	while (!run_failing_at("choreos/handover.yaml", n))
+		assert_true(++n < 1000000);
+	assert_true(n > 100);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(every_allocation_of_arm_fails_cleanly),
 		cmocka_unit_test(every_allocation_of_walk_fails_cleanly),
+		cmocka_unit_test(every_allocation_of_handover_fails_cleanly),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

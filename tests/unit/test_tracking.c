@@ -47,7 +47,7 @@ static int setup(void **state)
 	diag_list *d = diag_new();
 	if (!f || !d)
 		return -1;
-	load_options o = {NULL, 0, "shapes", false};
+	load_options o = {.shapes_folder = "shapes"};
 	f->m = choreo_load("tests/unit/fixtures/tracking.yaml", &o, d);
 	if (!f->m)
 		diag_print(d, stderr);

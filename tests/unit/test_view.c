@@ -136,7 +136,7 @@ static void views_say_where_they_look(void **state)
 static void bounds_hold_every_frame(void **state)
 {
 	(void)state;
-	load_options o = {NULL, 0, "shapes", false};
+	load_options o = {.shapes_folder = "shapes"};
 	diag_list *d = diag_new();
 	model *m = choreo_load("choreos/arm.yaml", &o, d);
 	assert_non_null(m);
