@@ -20,7 +20,7 @@
 # BENCH_RENDER_CMD (how to call the project's render command, see
 # render_project below), BENCH_KEEP=1 (keep the scratch folder),
 # BENCH_STRICT=1 (exit 1 when a target is missed), BENCH_BLUR=0 (leave out row
-# 9, motion blur; tests/bench/blur.sh runs that case alone).
+# 11, motion blur; tests/bench/blur.sh runs that case alone).
 set -u
 export LC_ALL=C
 
@@ -449,7 +449,7 @@ else
 	ir_b1k=- ir_b100k=- ir_ratio=-
 fi
 
-# 9. motion blur: a frame of N samples against a frame, both rendered by
+# 11. motion blur: a frame of N samples against a frame, both rendered by
 # choreo-render (tests/bench/blur.sh, its own interleaved rounds; runs alone
 # too). BENCH_BLUR=0 leaves it out.
 blur_samples=4
@@ -562,7 +562,7 @@ row "6' parallel -j $nproc, one povray a frame" render_frames_j1x ">=" 3 "$(fps 
 row "6' parallel -j $((2 * nproc)), one povray a frame" render_frames_j2x ">=" 3 "$(fps fps_frames_j2x)"
 row "6' parallel -j $((2 * nproc)), animation slices" render_slices_j2x ">=" 3 "$(fps fps_slices_j2x) ($((2 * nproc)) slices, +KFI/+KFF)"
 counting=1
-row "9 motion blur, $blur_samples samples a frame (blurred / plain render, CPU)" blur "<=" "$blur_samples.5" \
+row "11 motion blur, $blur_samples samples a frame (blurred / plain render, CPU)" blur "<=" "$blur_samples.5" \
 	"choreo-render, frames 40-47 at 320x240: $(sec blur_s) of CPU against $(sec blur_plain_s) without blur; wall $(sec blur_wall_s) against $(sec blur_wall_plain_s), a ratio of $(median blur_wall); choreo-mean $(ms blur_mean_s) a frame"
 counting=0
 row "8 import of 131_01 (choreo import / plain read)" import "<=" 10 \
@@ -651,6 +651,12 @@ none pays for another's write-back.
    (\`tests/bench/layers.c\`, frames 0-199, so that loading does not count), of \`synth.sh 20 50 2000
    200 "" 2\` (20 characters of 50 bones, each with the two layers of 3'') ÷ the same without
    layers, one pass of each a round. \`tests/bench/layers.sh CHOREO\` measures rows 3'' and 9 alone.
+11. **motion blur**: \`tools/choreo-render -q -f 40-47\` of the demo at 320x240 with
+   \`--motion-blur $blur_samples,0.5\` ÷ without, in fresh folders, the order alternating
+   a round: the CPU time of choreo-render and all it runs (POV-Ray at 16 bits, choreo-mean),
+   user and system, which other work on the machine leaves alone; the wall times beside it.
+   What a blurred frame costs in frames of render time (target: at most N + 0.5).
+   \`tests/bench/blur.sh CHOREO\` measures this row alone.
 8. **import**: \`choreo import -o DIR --fps 120 choreos/mocap/scaled_131_01.bvh\` (CMU 131_01 in
    metres, 995 frames of 31 joints, into a fresh folder: the class, figure, action and
    choreography written through libyaml's emitter) ÷ a plain read of the same numbers

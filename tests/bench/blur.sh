@@ -1,5 +1,5 @@
 #!/bin/bash
-# Motion blur's cost (make bench, row 9; runs alone too): choreo-render on
+# Motion blur's cost (make bench, row 11; runs alone too): choreo-render on
 # frames 40-47 of the demo at 320x240, once without blur and once with N
 # samples a frame (--motion-blur N,0.5), interleaved over ROUNDS rounds, in
 # fresh folders. Prints one line a round:
