@@ -601,9 +601,11 @@ else
 	# sends them back; their mean is taken here, pixel for pixel a local
 	# render's, and only the frames stay.
 	blurred=$root/tests/render/blur.yaml
-	"$render" -q -f 3-5 -o "$tmp/blur-local" "$blurred" 2>"$tmp/blur-local.log" &&
-		"$render" -q -f 3-5 --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/blur-farm" "$blurred" \
-			2>"$tmp/blur-farm.log"
+	"$render" -q -f 3-5 -o "$tmp/blur-local" "$blurred" 2>"$tmp/blur-local.log"
+	"$render" -q -f 3-5 --hosts "$tmp/hosts" --ssh "$ssh_cmd" -o "$tmp/blur-farm" "$blurred" \
+		2>"$tmp/blur-farm.log" &
+	run_pid=$!
+	wait $run_pid
 	status=$?
 	check "motion blur renders over the farm (status $status)" test $status = 0
 	for f in 0003 0004 0005; do
@@ -612,7 +614,7 @@ else
 	done
 	check "the farm's png/ holds the blurred frames only ($(ls -A "$tmp/blur-farm/png" | tr '\n' ' '))" eval \
 		'[ "$(ls -A "$tmp/blur-farm/png" | grep -v "^\.lock$\|^\.blur_000[345]\.stamp$" | tr "\n" " ")" = "blur_0003.png blur_0004.png blur_0005.png " ]'
-	check "motion blur leaves no work files on the hosts" test -z "$(leftovers)"
+	check "motion blur leaves no work files on the hosts" test -z "$(leftovers $run_pid)"
 fi
 
 if [ $skipped -gt 0 ]; then
