@@ -1,7 +1,7 @@
 # choreo: choreography files in, one POV-Ray scene per frame out.
 #
 #   make            build build/choreo
-#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
+#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render and Slurm tests
 #   make demo       the demo vignette choreos/walk.yaml, rendered
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
@@ -101,6 +101,7 @@ test: deps all $(UNIT_BIN)
 	@tests/signals.sh $(BUILD)/choreo
 	@tests/determinism.sh $(BUILD)/choreo
 	@tests/render.sh $(BUILD)/choreo
+	@tests/slurm.sh $(BUILD)/choreo
 
 # No leak and no memory error on the examples and on bad input.
 valgrind: deps all
@@ -140,6 +141,7 @@ install: all
 	install -m 755 $(BUILD)/choreo $(DESTDIR)$(PREFIX)/bin/choreo
 	install -m 755 tools/choreo-render $(DESTDIR)$(PREFIX)/bin/choreo-render
 	install -m 755 tools/choreo-render-job $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-job
+	install -m 644 tools/choreo-render-backend-slurm.sh $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-backend-slurm.sh
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1

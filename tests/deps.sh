@@ -3,7 +3,8 @@
 # need, when one of them is missing. Needs root (or sudo) only when it installs.
 set -e
 packages="build-essential clang libclang-rt-dev libyaml-dev libcmocka-dev pkg-config povray parallel ffmpeg
-imagemagick fonts-dejavu-core valgrind locales e2fsprogs rsync openssh-client openssh-server groff-base"
+imagemagick fonts-dejavu-core valgrind locales e2fsprogs rsync openssh-client openssh-server groff-base
+slurm-wlm munge"
 missing=""
 for p in $packages; do
 	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||

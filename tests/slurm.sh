@@ -1,0 +1,174 @@
+#!/bin/bash
+# End-to-end tests of choreo-render --slurm on a real cluster: a private
+# one-node Slurm on this machine (tests/slurm_cluster.sh: munged, slurmctld
+# and slurmd under a temporary folder, MaxArraySize 4), rendering the tiny
+# choreography of tests/render/ (8 frames at 64x48): pixels as a local
+# render's, a resume, SIGINT mid-run, a POV-Ray that fails on one task, an
+# array split in two, the batch script submitted by hand.
+#
+#   tests/slurm.sh CHOREO
+#
+# Needs slurm-wlm and munge (tests/deps.sh installs them). Ends with the line
+# `slurm: N passed, M failed`.
+. "$(dirname "$0")/lib.sh"
+set -u
+choreo=${1:?usage: slurm.sh CHOREO}
+use_choreo slurm
+render=$root/tools/choreo-render
+tiny=$root/tests/render/tiny.yaml
+. "$root/tests/slurm_cluster.sh"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/choreo-slurm.XXXXXX") || exit 2
+trap 'slurm_cluster_stop; rm -rf "$tmp"' EXIT
+trap 'exit 130' INT TERM
+export CHOREO=$choreo
+fail() { echo "slurm: FAIL $*"; failed=$((failed + 1)); }
+check() { # NAME COMMAND...: passes when the command succeeds
+	local what=$1
+	shift
+	if "$@"; then passed=$((passed + 1)); else fail "$what"; fi
+}
+
+if ! slurm_cluster_start "$tmp/cluster" 4; then
+	echo "slurm: the cluster did not start: $slurm_cluster_why"
+	for f in "$tmp"/cluster/log/* "$tmp"/cluster/munge/*.log; do [ -s "$f" ] && { echo "== $f"; tail -n 5 "$f"; }; done
+	failed=1
+	summary slurm
+	exit
+fi
+PATH=$PATH:/usr/sbin
+
+# A complete PNG of 64x48 that ImageMagick reads.
+png_ok() { # FILE
+	[ "$(tail -c 12 "$1" 2>/dev/null | od -An -tx1 | tr -d ' \n')" = 0000000049454e44ae426082 ] &&
+		[ "$(identify -format '%m %wx%h' "$1" 2>/dev/null)" = "PNG 64x48" ]
+}
+same_pixels() { [ "$(compare -metric AE "$1" "$2" null: 2>&1)" = 0 ]; } # A B
+# Every frame of DIR/png as the local render's, pixel for pixel.
+same_as_local() { # DIR
+	local f
+	for f in "$tmp"/local/png/tiny_*.png; do same_pixels "$f" "$1/png/${f##*/}" || return 1; done
+}
+count_pngs() { ls "$1" 2>/dev/null | grep -c '^tiny_[0-9]*\.png$'; }
+leftovers_in() { find "$1" -mindepth 1 -maxdepth 1 -name '.*' ! -name '.*.stamp' ! -name .lock; }
+queue_empty() { [ -z "$(squeue -h 2>/dev/null)" ]; }
+submits() { grep -c '_slurm_rpc_submit_batch_job: JobId=' "$tmp/cluster/log/slurmctld.log"; }
+
+"$render" -q -o "$tmp/local" "$tiny" || { echo "slurm: the local render failed"; exit 1; }
+
+# ---- a render ------------------------------------------------------------------
+
+before=$(submits)
+"$render" --slurm -o "$tmp/a" "$tiny" >"$tmp/a.log" 2>&1
+check "a Slurm render exits 0 (status $?; $(tail -n 1 "$tmp/a.log"))" test $? = 0
+check "a Slurm render makes every frame, pixel for pixel the local render's" same_as_local "$tmp/a"
+check "a Slurm render submits one array job (8 frames on 2 CPUs: 2 tasks)" test $(($(submits) - before)) = 1
+check "a Slurm render shows progress (frames done of total)" grep -q '8/8 frames' "$tmp/a.log"
+check "a Slurm render leaves no file beside the PNGs (scripts, tasks' output)" test -z "$(leftovers_in "$tmp/a/png")"
+check "a Slurm render leaves no job in the queue" queue_empty
+
+# ---- a resume ----------------------------------------------------------------
+
+mtimes() { (cd "$1" && stat -c '%n %Y.%y' tiny_0000.png tiny_0001.png tiny_0003.png tiny_0004.png tiny_0006.png tiny_0007.png); }
+kept=$(mtimes "$tmp/a/png")
+rm -f "$tmp/a/png/tiny_0002.png" "$tmp/a/png/tiny_0005.png"
+"$render" --slurm -o "$tmp/a" "$tiny" >"$tmp/resume.log" 2>&1
+check "a resumed Slurm render exits 0" test $? = 0
+check "a resumed Slurm render submits only the 2 frames deleted" grep -q 'rendering 2 frames of tiny.*6 already rendered' "$tmp/resume.log"
+check "a resumed Slurm render leaves the other PNGs alone" test "$kept" = "$(mtimes "$tmp/a/png")"
+check "a resumed Slurm render makes the deleted frames again, pixel for pixel" same_as_local "$tmp/a"
+"$render" --slurm -o "$tmp/a" "$tiny" >"$tmp/again.log" 2>&1
+check "a Slurm render with every frame whole submits nothing" grep -q 'all 8 frames already rendered' "$tmp/again.log"
+
+# ---- POV-Ray on the nodes: a wrapper first on their PATH ---------------------
+
+# (sbatch gives the tasks this environment: the wrapper and its settings.)
+mkdir -p "$tmp/bin"
+cat >"$tmp/bin/povray" <<'EOF'
+#!/bin/bash
+# POV-Ray, slowed for frames 4 to 7 (POVRAY_SLOW seconds), failing without a
+# word about the scene for POVRAY_FAIL (a frame's name); each run logged.
+input=""
+for a; do case $a in +I*) input=${a#+I} ;; esac; done
+echo "$input" >>"$POVRAY_CALLS"
+if [ -n "${POVRAY_FAIL:-}" ] && { [ "$input" = "$POVRAY_FAIL.pov" ] || grep -qs "\"$POVRAY_FAIL.pov\"" "$input"; }; then
+	echo "Timed out waiting for worker thread startup (the test's wrapper)" >&2
+	exit 1
+fi
+if [ -n "${POVRAY_SLOW:-}" ]; then
+	case $input in tiny_000[4-7].pov) sleep "$POVRAY_SLOW" ;; *) ! grep -qs 'tiny_000[4-7]' "$input" || sleep "$POVRAY_SLOW" ;; esac
+fi
+exec /usr/bin/povray "$@"
+EOF
+chmod +x "$tmp/bin/povray"
+export POVRAY_CALLS=$tmp/calls
+
+# SIGINT mid-run: frames 0-3 render, 4-7 are slowed; once 4 are in place
+# choreo-render is interrupted (with SIGINT as a terminal's Ctrl-C sends it:
+# not ignored, as bash would have it in a background job).
+: >"$POVRAY_CALLS"
+PATH=$tmp/bin:$PATH POVRAY_SLOW=30 perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$render" --slurm -o "$tmp/b" "$tiny" >"$tmp/int.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 300); do [ "$(count_pngs "$tmp/b/png")" -ge 4 ] && break; sleep 0.1; done
+kill -INT $pid
+wait $pid
+status=$?
+[ $status = 130 ] || cat "$tmp/int.log"
+check "SIGINT stops a Slurm render with status 130 (status $status)" test $status = 130
+check "SIGINT leaves no job in squeue" queue_empty
+check "SIGINT keeps the 4 frames finished, and only those" test "$(count_pngs "$tmp/b/png")" = 4
+check "SIGINT leaves only whole PNGs" eval 'for f in "$tmp"/b/png/tiny_*.png; do png_ok "$f" || exit 1; done'
+check "SIGINT leaves no temporary file behind" \
+	test -z "$(leftovers_in "$tmp/b/png")$(find "$tmp/b" -maxdepth 1 -name '.*.part*')"
+check "SIGINT leaves no POV-Ray running" test -z "$(pgrep -f "povray.*$tmp/b" 2>/dev/null; pgrep -f "sleep 30" 2>/dev/null)"
+"$render" -q --slurm -o "$tmp/b" "$tiny" 2>"$tmp/int-resume.log"
+check "after SIGINT, a second run renders the 4 frames left, as locally" \
+	eval '[ $? = 0 ] && same_as_local "$tmp/b"'
+
+# A POV-Ray that fails on frame 5 every time: the job tries it three times,
+# its task is submitted again twice, then the frame is named with what
+# POV-Ray said.
+: >"$POVRAY_CALLS"
+PATH=$tmp/bin:$PATH POVRAY_FAIL=tiny_0005 "$render" --slurm -o "$tmp/c" "$tiny" >"$tmp/fail.log" 2>&1
+check "a frame that fails for good: status 1 (status $?)" test $? = 1
+check "its task is submitted again, twice" eval \
+	'grep -q "frame 5 (tiny_0005.pov) left by its Slurm task; trying again (1 of 2)" "$tmp/fail.log" &&
+	 grep -q "frame 5 (tiny_0005.pov) left by its Slurm task; trying again (2 of 2)" "$tmp/fail.log"'
+check "frame 5 ran three times in each of its three tasks" test "$(grep -c 'tiny_0005' "$POVRAY_CALLS")" = 9
+check "the frame is named with POV-Ray's message" \
+	grep -q 'frame 5 (tiny_0005.pov) failed on .*: POV-Ray exited with status 1: Timed out waiting for worker thread startup (the test.s wrapper)' "$tmp/fail.log"
+check "the failure ends with the frames not rendered" grep -q '1 of 8 frames not rendered: 5$' "$tmp/fail.log"
+check "the other frames are whole, pixel for pixel" eval \
+	'for f in 0 1 2 3 4 6 7; do same_pixels "$tmp/local/png/tiny_000$f.png" "$tmp/c/png/tiny_000$f.png" || exit 1; done'
+check "no job left after the retries" queue_empty
+
+# ---- an array longer than MaxArraySize (4) -----------------------------------
+
+before=$(submits)
+"$render" -q --slurm --slurm-frames 1 -o "$tmp/d" "$tiny" 2>"$tmp/split.log"
+check "8 tasks of one frame: status 0 ($(tail -n 1 "$tmp/split.log"))" test $? = 0
+check "8 tasks with MaxArraySize 4: two array jobs" test $(($(submits) - before)) = 2
+check "the split array's frames, pixel for pixel the local render's" same_as_local "$tmp/d"
+
+# ---- --slurm-opts, and the script by hand -----------------------------------
+
+"$render" -q --slurm --slurm-opts '-p nosuch' -o "$tmp/e" "$tiny" 2>"$tmp/opts.log"
+status=$?
+check "--slurm-opts reaches sbatch: a partition it does not know fails the run (status $status)" \
+	eval '[ $status != 0 ] && grep -q "sbatch failed: .*nosuch\|sbatch failed: .*[Ii]nvalid partition" "$tmp/opts.log"'
+check "a refused submission leaves no job" queue_empty
+echo : >"$tmp/hosts"
+"$render" --slurm --hosts "$tmp/hosts" "$tiny" 2>/dev/null
+check "--slurm with --hosts is a usage error (status $?)" test $? = 2
+
+"$render" -q --slurm-script -o "$tmp/f" "$tiny" >"$tmp/f.sh" 2>"$tmp/f.log"
+check "--slurm-script prints a batch script (status $?)" eval '[ $? = 0 ] && head -n 1 "$tmp/f.sh" | grep -q "^#!/bin/bash"'
+check "--slurm-script submits nothing and renders nothing" test "$(count_pngs "$tmp/f/png")" = 0
+check "the script names its array when one array holds it" grep -q '^#SBATCH --array=0-' "$tmp/f.sh"
+(cd "$tmp" && sbatch --wait -Q "$tmp/f.sh" >/dev/null 2>&1)
+check "the script submitted by hand renders every frame, pixel for pixel" same_as_local "$tmp/f"
+check "a run after the hand submission finds every frame rendered" \
+	eval '"$render" --slurm -o "$tmp/f" "$tiny" 2>&1 | grep -q "all 8 frames already rendered"'
+
+slurm_cluster_stop
+check "the cluster's daemons are gone" test -z "$(pgrep -f "$tmp/cluster" 2>/dev/null)"
+summary slurm
