@@ -209,7 +209,7 @@ slurm_submit() { # SCRIPT TASKS ID TRY
 	max=$(slurm_max_array)
 	for ((first = 0; first < $2; first += max)); do
 		local last=$(($2 - 1 < first + max - 1 ? $2 - 1 : first + max - 1))
-		out=$(sbatch --parsable --job-name="choreo-${run[name]}" --chdir="$PWD" \
+		out=$(sbatch --parsable --job-name="choreo-${run[name]}" --chdir="$PWD" --open-mode=append \
 			--output="$PWD/.slurm-$3-$4-$first-%a.out" --array=0-$((last - first)) \
 			"${slurm_args[@]}" "$1" "$first" 2>&1) || {
 			echo "$prog: sbatch failed: $out" >&2

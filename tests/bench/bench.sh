@@ -19,7 +19,9 @@
 # count instructions for the scaling figure; default 1 when valgrind exists),
 # BENCH_RENDER_CMD (how to call the project's render command, see
 # render_project below), BENCH_KEEP=1 (keep the scratch folder),
-# BENCH_STRICT=1 (exit 1 when a target is missed).
+# BENCH_STRICT=1 (exit 1 when a target is missed), BENCH_SLURM=0 (no Slurm
+# row; by default it runs when slurm-wlm and munge are installed, on a
+# private one-node cluster, tests/slurm_cluster.sh).
 set -u
 export LC_ALL=C
 
@@ -38,7 +40,9 @@ mkdir -p "$work/bin" || exit 3
 # A tmpfs for the scaling figure's informative row, when there is one.
 shm=""
 [ "$(stat -f -c %T /dev/shm 2>/dev/null)" = tmpfs ] && shm=$(mktemp -d /dev/shm/choreo-bench.XXXXXX 2>/dev/null)
+slurm_up=0
 cleanup() {
+	[ "$slurm_up" = 0 ] || slurm_cluster_stop
 	[ -n "$shm" ] && rm -rf "$shm"
 	[ "${BENCH_KEEP:-0}" = 1 ] || rm -rf "$work"
 }
@@ -158,6 +162,13 @@ for c in $render_cases; do
 	printf '#include concat("walk_", str(frame_number, -4, 0), ".pov")\n' >"$rdir/scenes/master.pov"
 done
 render_use "$first_case"
+# Row 6s: the longer preview through choreo-render --slurm on a private
+# one-node cluster of this machine (its default MaxArraySize).
+if [ "${BENCH_SLURM:-1}" = 1 ] && [ -n "$render_long" ] && command -v slurmctld >/dev/null; then
+	. "$repo/tests/slurm_cluster.sh"
+	if slurm_cluster_start "$work/slurm" 1001; then slurm_up=1
+	else say "no Slurm row: the cluster did not start: $slurm_cluster_why"; fi
+fi
 render_frame_list() { seq -f '%04g' "$r_first" "$r_last"; }
 # Contiguous slices of the frames for POV-Ray's animation mode: "FIRST LAST".
 render_slices() { # COUNT
@@ -176,10 +187,12 @@ png_size() { # FILE: WIDTHxHEIGHT from the IHDR chunk
 # $tool, $frames (FIRST-LAST) and $yaml (walk.yaml) set. Whatever it
 # does, it must leave the slice's PNGs somewhere under the folder.
 render_tool=$repo/tools/choreo-render
-render_project() { # DIR
-	local tool=$render_tool frames=$render_frames yaml=walk.yaml
-	(cd "$1" && if [ -n "${BENCH_RENDER_CMD:-}" ]; then eval "$BENCH_RENDER_CMD"
-		else "$tool" -q --frames "$frames" "$yaml"; fi) >"$1.log" 2>&1
+# With OPTIONS (--slurm), the tool with them, whatever BENCH_RENDER_CMD says.
+render_project() { # DIR [OPTIONS...]
+	local tool=$render_tool frames=$render_frames yaml=walk.yaml dir=$1
+	shift
+	(cd "$dir" && if [ -n "${BENCH_RENDER_CMD:-}" ] && [ $# = 0 ]; then eval "$BENCH_RENDER_CMD"
+		else "$tool" -q "$@" --frames "$frames" "$yaml"; fi) >"$dir.log" 2>&1
 }
 # render_way KEY: renders the slice one way into a fresh folder, adds "fps".
 render_way() {
@@ -206,6 +219,10 @@ render_way() {
 		out=$rdir/proj_$1
 		cp -r "$rdir/src" "$out"
 		timeit render_project "$out" ;;
+	slurm)
+		out=$rdir/proj_$1
+		cp -r "$rdir/src" "$out"
+		timeit render_project "$out" --slurm ;;
 	esac
 	local rc=$? n
 	n=$(png_count "$out")
@@ -394,12 +411,15 @@ for round in $(seq 1 "$rounds"); do
 		naive=$(awk -v k="fps_naive$sk" '$1 == k { v = $2 } END { print v }' "$work/samples")
 		ways=$render_ways
 		[ -z "$sk" ] || ways=project
+		[ "$slurm_up" = 0 ] || [ "$render_frames" != "$render_long" ] || ways+=" slurm"
 		for way in $ways; do
 			render_way "$way" || continue
 			last=$(awk -v k="fps_$way$sk" '$1 == k { v = $2 } END { print v }' "$work/samples")
 			add "render_$way$sk" "$(div "$last" "$naive")"
 			[ "$way" = project ] && add "ceiling_project$sk" \
 				"$(awk -v f="$last" -v c="$cpu" -v n="$r_count" -v p="$nproc" 'BEGIN { printf "%.6g", f * c / n / p }')"
+			[ "$way" = slurm ] && add "slurm_vs_project$sk" \
+				"$(div "$last" "$(awk -v k="fps_project$sk" '$1 == k { v = $2 } END { print v }' "$work/samples")")"
 		done
 	done
 	render_use "$first_case"
@@ -507,6 +527,12 @@ for c in $render_cases; do
 	row "$what (project / ceiling)" "ceiling_project$sk" ">=" 0.9 \
 		"$(fps "fps_project$sk") vs $(fps "fps_naive$sk") for the naive loop, $(sec "naive_cpu_s$sk") of its CPU for $r_count frames on $nproc cores"
 done
+if [ "$slurm_up" = 1 ]; then
+	render_use "${first_case%@*}@$render_long"
+	sk=$(case_key)
+	row "6s render on Slurm at $render_size, $r_count frames (Slurm / project)" "slurm_vs_project$sk" ">=" 0.8 \
+		"$(fps "fps_slurm$sk") vs $(fps "fps_project$sk") here, one node of $nproc CPUs: choreo-render --slurm against its local render"
+fi
 render_use "$first_case"
 counting=0 # the 6' rows show what is reachable; the target is the project's
 row "6' render (project / naive loop)" render_project ">=" 3 \
