@@ -250,13 +250,16 @@ slurm_queued() {
 
 # On SIGTERM: the jobs cancelled, and waited for until they have left the
 # queue (the job keeps its finished frames and removes its files), at most a
-# minute.
+# minute. Also a job that sbatch had submitted when the signal came, before
+# its id was known: by its script's name.
 slurm_cancel() {
-	local i
-	[ ${#slurm_jobs[@]} = 0 ] || scancel "${slurm_jobs[@]}" 2>/dev/null
+	local i id command
+	while read -r id command; do
+		[[ $command != *.slurm-"${run[id]}"-* ]] || slurm_jobs+=("$id")
+	done < <(squeue -h -u "$(id -un)" -n "choreo-${run[name]}" -o '%A %o' 2>/dev/null)
 	for ((i = 0; i < 600; i++)); do
 		slurm_queued || break
-		sleep 0.1
+		read -r -t 0.1 -u "$slurm_tick"
 	done
 	slurm_close
 	rm -f .slurm-"${run[id]}"-* ./.*.part* ../.*.part* 2>/dev/null
@@ -307,8 +310,8 @@ backend_slurm_run() { # MESSAGES JOBLOG BATCH...
 		slurm_script 0 "$per" "${batches[@]}"
 		return 0
 	fi
-	trap slurm_cancel TERM
 	exec {slurm_tick}<> <(:) # read -t on it waits (and a signal ends the wait)
+	trap slurm_cancel TERM
 	for ((try = 0; try <= 2; try++)); do
 		script=.slurm-${run[id]}-$try.sh
 		slurm_script "$try" "$per" "${batches[@]}" >"$script" ||
