@@ -257,6 +257,7 @@ slurm_cancel() {
 	while read -r id command; do
 		[[ $command != *.slurm-"${run[id]}"-* ]] || slurm_jobs+=("$id")
 	done < <(squeue -h -u "$(id -un)" -n "choreo-${run[name]}" -o '%A %o' 2>/dev/null)
+	[ ${#slurm_jobs[@]} = 0 ] || scancel "${slurm_jobs[@]}" 2>/dev/null
 	for ((i = 0; i < 600; i++)); do
 		slurm_queued || break
 		read -r -t 0.1 -u "$slurm_tick"
@@ -296,20 +297,28 @@ slurm_left() { # VAR MESSAGES BATCH...
 	done
 }
 
+# With --slurm-script, instead of a run: the batch script of BATCH... on
+# standard output, status 0; else status 1.
+backend_slurm_instead() { # BATCH...
+	local -a first_frames
+	[ "${opt[slurm_script]:-}" = 1 ] || return 1
+	IFS=/ read -r -a first_frames <<<"${1#*/}"
+	slurm_script 0 "$(slurm_batches_per_task ${#first_frames[@]})" "$@"
+}
+
 # Submits the batches, waits, forwards the tasks' output; the frames a task
-# left are submitted again, at most twice. With --slurm-script, prints the
-# script instead.
+# left are submitted again, at most twice (their master scenes, which
+# make_batches writes, removed at the end).
 backend_slurm_run() { # MESSAGES JOBLOG BATCH...
-	local messages=$1 joblog=$2 try script per tasks s slurm_tick
+	local messages=$1 joblog=$2 try script per tasks s b slurm_tick
 	local -a batches left first_frames
+	local -A first_masters=()
+	local -a retry_masters=()
 	shift 2
 	batches=("$@")
+	for b; do [ -z "${b%%/*}" ] || first_masters[${b%%/*}]=1; done
 	IFS=/ read -r -a first_frames <<<"${batches[0]#*/}"
 	per=$(slurm_batches_per_task ${#first_frames[@]})
-	if [ "${opt[slurm_script]:-}" = 1 ]; then
-		slurm_script 0 "$per" "${batches[@]}"
-		return 0
-	fi
 	exec {slurm_tick}<> <(:) # read -t on it waits (and a signal ends the wait)
 	trap slurm_cancel TERM
 	for ((try = 0; try <= 2; try++)); do
@@ -337,8 +346,12 @@ backend_slurm_run() { # MESSAGES JOBLOG BATCH...
 		make_batches batches left "$(backend_slurm_slots ${#left[@]})" "$(backend_slurm_batch_limit)"
 		IFS=/ read -r -a first_frames <<<"${batches[0]#*/}"
 		per=$(slurm_batches_per_task ${#first_frames[@]})
+		for b in "${batches[@]}"; do
+			[ -z "${b%%/*}" ] || [ -n "${first_masters[${b%%/*}]:-}" ] || retry_masters+=("../${b%%/*}")
+		done
 	done
 	trap - TERM
+	[ ${#retry_masters[@]} = 0 ] || rm -f -- "${retry_masters[@]}"
 }
 slurm_cancel_quietly() {
 	[ ${#slurm_jobs[@]} = 0 ] || scancel "${slurm_jobs[@]}" 2>/dev/null
