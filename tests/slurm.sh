@@ -166,6 +166,13 @@ check "--slurm-script submits nothing and renders nothing" test "$(count_pngs "$
 check "the script names its array when one array holds it" grep -q '^#SBATCH --array=0-' "$tmp/f.sh"
 (cd "$tmp" && sbatch --wait -Q "$tmp/f.sh" >/dev/null 2>&1)
 check "the script submitted by hand renders every frame, pixel for pixel" same_as_local "$tmp/f"
+# The script run again, as a requeued task runs it, with frame 3 gone: one
+# POV-Ray run, for the batch of frame 3 (the script's 4 batches hold 2 frames).
+: >"$POVRAY_CALLS"
+rm -f "$tmp/f/png/tiny_0003.png"
+(cd "$tmp" && PATH=$tmp/bin:$PATH sbatch --wait -Q "$tmp/f.sh" >/dev/null 2>&1)
+check "the script run again, as a requeued task is, renders only the batch not in place" \
+	eval '[ "$(wc -l <"$POVRAY_CALLS")" = 1 ] && same_as_local "$tmp/f"'
 check "a run after the hand submission finds every frame rendered" \
 	eval '"$render" --slurm -o "$tmp/f" "$tiny" 2>&1 | grep -q "all 8 frames already rendered"'
 
