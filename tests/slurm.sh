@@ -50,7 +50,9 @@ same_as_local() { # DIR
 }
 count_pngs() { ls "$1" 2>/dev/null | grep -c '^tiny_[0-9]*\.png$'; }
 leftovers_in() { find "$1" -mindepth 1 -maxdepth 1 -name '.*' ! -name '.*.stamp' ! -name .lock; }
-queue_empty() { [ -z "$(squeue -h 2>/dev/null)" ]; }
+# No job in the queue (a task that has said its last line may be leaving it:
+# a few seconds).
+queue_empty() { slurm_wait_for 5 eval '[ -z "$(squeue -h 2>/dev/null)" ]'; }
 submits() { grep -c '_slurm_rpc_submit_batch_job: JobId=' "$tmp/cluster/log/slurmctld.log"; }
 
 "$render" -q -o "$tmp/local" "$tiny" || { echo "slurm: the local render failed"; exit 1; }

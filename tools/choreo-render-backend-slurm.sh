@@ -186,6 +186,7 @@ for ((i = 0; i < ${#pids[@]}; i++)); do
 		$((took / 1000000)) $((took % 1000000 / 1000)) $((s > 128 ? 0 : s)) \
 		$((s > 128 ? s - 128 : 0)) "${batch_frames[seqs[i] - 1]}"
 done
+echo "choreo-render-task-done $task $status"
 exit $status
 EOF
 }
@@ -199,7 +200,7 @@ slurm_max_array() {
 
 # The runner's state: the array jobs of this try, and what their output
 # files have said so far.
-slurm_jobs=()
+slurm_jobs=() slurm_done=0
 declare -A slurm_fd=() slurm_partial=()
 
 # Submits SCRIPT's TASKS tasks, MaxArraySize at a time; their job ids into
@@ -220,7 +221,8 @@ slurm_submit() { # SCRIPT TASKS ID TRY
 }
 
 # The new whole lines of the tasks' output files (ID, TRY): job-log lines
-# into JOBLOG, the rest into MESSAGES.
+# into JOBLOG, a task's last line counted in slurm_done, the rest into
+# MESSAGES.
 slurm_forward() { # MESSAGES JOBLOG ID TRY
 	local f line
 	for f in .slurm-"$3-$4"-*.out; do
@@ -230,6 +232,7 @@ slurm_forward() { # MESSAGES JOBLOG ID TRY
 			line=${slurm_partial[$f]}$line slurm_partial[$f]=""
 			case $line in
 			'choreo-render-joblog '*) printf '%s\n' "${line#choreo-render-joblog }" >>"$2" ;;
+			'choreo-render-task-done '*) slurm_done=$((slurm_done + 1)) ;;
 			*) printf '%s\n' "$line" >>"$1" ;;
 			esac
 		done
@@ -326,13 +329,18 @@ backend_slurm_run() { # MESSAGES JOBLOG BATCH...
 		slurm_script "$try" "$per" "${batches[@]}" >"$script" ||
 			{ echo "$prog: cannot write '$script' in ${run[outdir]}/png" >&2; return 1; }
 		tasks=$(( (${#batches[@]} + per - 1) / per ))
-		slurm_jobs=()
+		slurm_jobs=() slurm_done=0
 		slurm_submit "$script" "$tasks" "${run[id]}" "$try" || { slurm_cancel_quietly; return 1; }
-		local try_messages=.slurm-${run[id]}-$try.messages
+		local try_messages=.slurm-${run[id]}-$try.messages looks=0
 		: >"$try_messages"
-		while slurm_queued; do
+		# Done when every task has said its last line, or (a task killed,
+		# its node gone) when the queue holds none of the jobs: squeue a
+		# look in four.
+		while :; do
 			slurm_forward "$try_messages" "$joblog" "${run[id]}" "$try"
-			read -r -t 0.5 -u "$slurm_tick"
+			[ "$slurm_done" -lt "$tasks" ] || break
+			if [ $((looks++ % 4)) = 0 ]; then slurm_queued || break; fi
+			read -r -t 0.25 -u "$slurm_tick"
 		done
 		slurm_forward "$try_messages" "$joblog" "${run[id]}" "$try"
 		slurm_close
