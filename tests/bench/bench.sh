@@ -163,7 +163,9 @@ for c in $render_cases; do
 done
 render_use "$first_case"
 # Row 6s: the longer preview through choreo-render --slurm on a private
-# one-node cluster of this machine (its default MaxArraySize).
+# one-node cluster of this machine (its default MaxArraySize). On a machine
+# loaded by other work the row favours Slurm: slurmstepd starts each task in
+# a session of its own, which autogroup scheduling gives a share of the CPUs.
 if [ "${BENCH_SLURM:-1}" = 1 ] && [ -n "$render_long" ] && command -v slurmctld >/dev/null; then
 	. "$repo/tests/slurm_cluster.sh"
 	if slurm_cluster_start "$work/slurm" 1001; then slurm_up=1
