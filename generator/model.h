@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "base/arena.h"
+#include "base/diag.h"
 #include "base/xform.h"
 
 /*
@@ -109,7 +110,7 @@ typedef struct {
 	int role;   /* index into the figure's class roles */
 	int parent; /* index into the figure's bones; -1 for the patriarch */
 	vec3 position, extent;
-	double radius;
+	double radius_x, radius_z; /* half-widths along the bone's own x and z */
 	vec3 rest[ROTATIONS_MAX]; /* roll, tilt, swivel triples in degrees */
 	affine to_bone;      /* shape space to bone space: scale, then align */
 	affine rest_matrix;  /* the rest orientation as a rotation */
@@ -229,15 +230,31 @@ typedef struct {
 	follow_list follow;
 } character;
 
+/* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area
+ * light (area given), or a spotlight with an area. */
 typedef struct {
 	const char *name; /* may be NULL */
 	track location, color;
+	bool spot;                 /* some key gives point_at */
+	track point_at, radius, falloff, tightness; /* degrees for the angles */
+	bool area;                 /* some key gives area */
+	track area_size;           /* width in .x, height in .y, metres */
+	int samples[2];            /* the panel's lights along width and height */
 } light;
+
+/* Where a key (or a static field) was written: its frame and the position of
+ * its mapping, for the checks made on the loaded model (check/check.h). */
+typedef struct {
+	double frame;
+	diag_pos at;
+} key_place;
 
 typedef struct {
 	track location, look_at, sky;
 	track fov;        /* angle in degrees, or focal length in mm */
 	bool focal;       /* fov holds focal lengths */
+	const key_place *places; /* every key as written, or the static camera */
+	size_t place_count;
 } camera;
 
 /* An include file: read from `path` at load, copied into the output folder. */
@@ -258,6 +275,8 @@ typedef struct {
 	long frames;
 	int width, height;
 	vec3 background;
+	int blur_samples;    /* motion blur's samples a frame (SPEC 15); 0: none */
+	double blur_shutter; /* the open shutter, a fraction of a frame */
 	const include_file *includes; /* choreo_shapes.inc first */
 	size_t include_count;
 	camera camera;

@@ -14,7 +14,9 @@
 #       a read-only bind mount; each where it works, skipped where not
 #   (d) planted symlinks, a hard link, a FIFO, a folder and dangling
 #       temporary-name symlinks in the output folder
-#   (e) -o naming a regular file
+#   (e) -o naming a regular file, or nothing (-o '')
+#   (f) choreo import: its four files all or none, on a full disk (a fresh
+#       library, and --force over an earlier take) and into a blocked folder
 #
 # Needs root for (b), (c) as root and the mounts; skips those cases, saying
 # why, otherwise. Messages are compared under LC_ALL=C.
@@ -34,23 +36,8 @@ cleanup() {
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
-passed=0 failed=0 skipped=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 20"; else guard=; fi
 
-# begin NAME / bad WHY / end: one case; a case fails on its first bad.
-begin() { case_name=$1 case_ok=1; }
-bad() {
-	[ $case_ok = 1 ] && echo "faults: FAIL $case_name"
-	echo "    $1"
-	case_ok=0
-}
-end() {
-	if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
-}
-skip() {
-	echo "faults: SKIP $1: $2"
-	skipped=$((skipped + 1))
-}
 show() { sed 's/^/    | /' "$1" | head -n 8; }
 
 # The kit: a copy of the binary beside its shapes, and the library, all
@@ -411,20 +398,86 @@ for o in plain plain/sub; do
 	end
 done
 
-# An empty -o: the system says "No such file or directory" (mkdir("")), or
-# the command line is refused (status 2); "File name too long" is not true.
-begin "(e) -o ''"
-(cd "$tmp" && exec $guard "$choreo" -q -o '' "$b") >"$tmp/out" 2>"$tmp/err"
-st=$?
-if [ $st = 3 ]; then
-	grep -qx "choreo: error: cannot write folder '': No such file or directory" "$tmp/err" ||
-		{ bad "status 3, but not the system's message for an empty path (No such file or directory):"; show "$tmp/err"; }
-elif [ $st = 2 ]; then
-	grep -q "^choreo: error: " "$tmp/err" || { bad "status 2 without a message:"; show "$tmp/err"; }
+# An empty -o names no folder: a mistake of the command line (choreo(1):
+# status 2), refused before anything is written, the same for choreo import.
+for command in write import; do # choreo, choreo import
+	begin "(e) choreo $command -o ''"
+	mkdir "$tmp/e_empty"
+	if [ $command = write ]; then
+		args=(-o '' "$b")
+	else
+		args=(import -o '' "$root/tests/unit/fixtures/bvh/three_children.bvh")
+	fi
+	(cd "$tmp/e_empty" && exec $guard "$choreo" "${args[@]}") >"$tmp/out" 2>"$tmp/err"
+	st=$?
+	[ $st = 2 ] || bad "exit status $st, expected 2"
+	grep -qx "choreo: error: empty \(library \)\?folder name for -o" "$tmp/err" ||
+		{ bad "expected the empty name refused:"; show "$tmp/err"; }
+	[ -z "$(ls -A "$tmp/e_empty")" ] || bad "wrote files: $(ls -A "$tmp/e_empty")"
+	rm -rf "$tmp/e_empty"
+	end
+done
+
+# ------------------------------------------------------------------ (f)
+# import_state LIB: the files under LIB, with their bytes.
+import_state() {
+	(cd "$1" 2>/dev/null && find . -print | LC_ALL=C sort && find . -type f -exec md5sum {} + | LC_ALL=C sort -k 2)
+}
+bvh=$root/tests/unit/fixtures/bvh/three_children.bvh
+# The reference: what an import writes, at the first scale and the second.
+"$choreo" import -o "$tmp/f_ref1" --name t "$bvh" && "$choreo" import -o "$tmp/f_ref2" --name t --scale 2 "$bvh" ||
+	{ fail "(f) reference imports failed"; summary; exit 1; }
+import_state "$tmp/f_ref2" >"$tmp/f_ref2.state"
+import_state "$tmp/f_ref1" >"$tmp/f_ref1.state"
+if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
+	mounts+=("$mnt")
+	for force in "" --force; do
+		fits=0
+		for k in $(seq 0 12); do
+			begin "(f) choreo import ${force:+--force over an earlier take }onto a full disk, $k pages free"
+			rm -rf "$mnt/lib" "$mnt/fill"
+			[ -n "$force" ] && cp -r "$tmp/f_ref1" "$mnt/lib"
+			import_state "$mnt/lib" >"$tmp/f_before"
+			dd if=/dev/zero of="$mnt/fill" bs=4096 2>/dev/null
+			truncate -s "-$((k * 4096))" "$mnt/fill"
+			$guard "$choreo" import $force -o "$mnt/lib" --name t --scale 2 "$bvh" >"$tmp/out" 2>"$tmp/err"
+			st=$?
+			import_state "$mnt/lib" >"$tmp/f_after"
+			if [ $st = 0 ]; then
+				fits=1
+				cmp -s "$tmp/f_after" "$tmp/f_ref2.state" || bad "status 0, but the library is not the new take's four files"
+			elif [ $st = 3 ]; then
+				grep -qx "choreo: error: cannot write .*: No space left on device" "$tmp/err" ||
+					{ bad "expected the file and 'No space left on device' named:"; show "$tmp/err"; }
+				cmp -s "$tmp/f_before" "$tmp/f_after" ||
+					{ bad "the failed import changed the library:"; diff "$tmp/f_before" "$tmp/f_after" | head -n 8 | sed 's/^/    /'; }
+			else
+				bad "exit status $st, expected 3 (or 0 when it fits)"
+				show "$tmp/err"
+			fi
+			no_temp "$mnt"
+			end
+			[ $fits = 1 ] && break
+		done
+		[ $fits = 1 ] || { begin "(f) the import sweep reaches a disk that fits"; bad "it never fit: the sweep is too short"; end; }
+	done
+	umount "$mnt" && mounts=("${mounts[@]:0:${#mounts[@]}-1}")
 else
-	bad "exit status $st, expected 3 (or 2)"
+	skip "(f) import onto a full disk" "cannot mount a tmpfs ($(head -n 1 "$tmp/mount.err")); run as root"
 fi
+
+# A blocked folder: actions/ is a file, so the third file cannot be written.
+begin "(f) choreo import into a library whose actions/ is a file"
+mkdir -p "$tmp/f_blocked" && echo "not a folder" >"$tmp/f_blocked/actions"
+import_state "$tmp/f_blocked" >"$tmp/f_before"
+$guard "$choreo" import -o "$tmp/f_blocked" --name t "$bvh" >"$tmp/out" 2>"$tmp/err"
+st=$?
+[ $st = 3 ] || bad "exit status $st, expected 3"
+grep -qx "choreo: error: cannot write folder '$tmp/f_blocked/actions': Not a directory" "$tmp/err" ||
+	{ bad "expected the folder and 'Not a directory' named:"; show "$tmp/err"; }
+import_state "$tmp/f_blocked" >"$tmp/f_after"
+cmp -s "$tmp/f_before" "$tmp/f_after" ||
+	{ bad "the failed import changed the library:"; diff "$tmp/f_before" "$tmp/f_after" | sed 's/^/    /'; }
 end
 
-echo "faults: $passed passed, $failed failed, $skipped skipped"
-[ "$failed" = 0 ]
+summary

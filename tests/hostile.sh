@@ -11,7 +11,8 @@
 #   (b) include copies no wider than their source (0600, 0640, 0755, 0444)
 #   (c) the default output folder stays inside out/ (base names '.' and '..')
 #   (d) a base name whose frame names are too long: refused before any folder
-#   (e) --help and --version into a full disk or a closed standard output
+#   (e) --help and --version into a full disk or a closed standard output,
+#       also of choreo import (status 3) and choreo diff (its trouble, 2)
 #   (f) --stdout without -f on a one-frame choreography
 #   (g) one figure substituted for two bones: distinct `// bone` paths
 #   (h) C1 control characters in a message
@@ -20,6 +21,9 @@
 #       and one past each
 #   (k) a camera that passes through its look_at between keys: the frames
 #       before it, then status 1 naming the frame
+#   (l) names that begin with '-' after `--`: a choreography `-dash.yaml`
+#       written to `-o -out`, listed, compared by choreo diff, and a BVH
+#       file `-take.bvh` imported into `-o -lib`
 #
 # Messages are compared under LC_ALL=C.
 . "$(dirname "$0")/lib.sh"
@@ -28,18 +32,8 @@ use_choreo hostile
 export LC_ALL=C
 export CHOREO_SHAPES=${CHOREO_SHAPES:-$root/shapes}
 make_tmp hostile
-passed=0 failed=0
 if command -v timeout >/dev/null 2>&1; then guard="timeout 10"; else guard=; fi
 
-begin() { case_name=$1 case_ok=1; }
-bad() {
-	[ $case_ok = 1 ] && echo "hostile: FAIL $case_name"
-	echo "    $1"
-	case_ok=0
-}
-end() {
-	if [ $case_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
-}
 
 # expect STATUS MESSAGE ARGS...: runs choreo in $tmp/run and checks the exit
 # status and standard error (one exact line; MESSAGE '' for none).
@@ -217,6 +211,27 @@ for option in --help --version; do
 	[ $st = 0 ] && [ -s "$tmp/out" ] && [ ! -s "$tmp/err" ] || bad "$option itself fails ($st)"
 	end
 done
+for sub in "import 3 choreo" "diff 2 choreo diff"; do
+	set -- $sub
+	word=$1 want=$2
+	shift 2
+	who="$*"
+	begin "(e) choreo $word --help into a full disk and a closed standard output"
+	if [ -c /dev/full ]; then
+		(cd "$run" && "$choreo" $word --help >/dev/full 2>"$tmp/err")
+		st=$?
+		[ $st = $want ] || bad "exit status $st into /dev/full, expected $want"
+		[ "$(cat "$tmp/err")" = "$who: error: cannot write to 'standard output': No space left on device" ] ||
+			bad "standard error: $(cat "$tmp/err")"
+	fi
+	(cd "$run" && "$choreo" $word --help >&- 2>"$tmp/err")
+	st=$?
+	[ $st = $want ] || bad "exit status $st with standard output closed, expected $want"
+	(cd "$run" && "$choreo" $word --help >"$tmp/out" 2>"$tmp/err")
+	st=$?
+	[ $st = 0 ] && [ -s "$tmp/out" ] && [ ! -s "$tmp/err" ] || bad "$word --help itself fails ($st)"
+	end
+done
 
 # ------------------------------------------------------------------ (f)
 begin "(f) --stdout without -f on a one-frame choreography"
@@ -325,5 +340,22 @@ ls -a "$tmp/through" | grep -q '^\.choreo-' && bad "a temporary file was left"
 expect 0 "" --check through.yaml # the keys themselves are sound
 end
 
-echo "hostile: $passed passed, $failed failed"
-[ $failed = 0 ]
+# ------------------------------------------------------------------ (l)
+begin "(l) names that begin with '-', after --"
+cp "$run/good.yaml" "$run/-dash.yaml"
+expect 0 "" -o -out -- -dash.yaml
+[ -f "$run/-out/-dash_0000.pov" ] && [ -f "$run/-out/-dash.ini" ] ||
+	bad "-out/ holds: $(ls -A -- "$run/-out" 2>&1 | tr '\n' ' ')"
+expect 0 "" --list -o -out -- -dash.yaml
+grep -qx 'folder -out' "$tmp/out" && grep -qx 'frame 0 -dash_0000.pov' "$tmp/out" ||
+	bad "--list: $(tr '\n' ' ' <"$tmp/out")"
+expect 0 "" diff -- -out/-dash_0000.pov -out/-dash_0000.pov
+expect 0 "" diff -- -out -out
+printf 'HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1 0\n\tCHANNELS 3 Xposition Yposition Zposition\n\tEnd Site\n\t{\n\t\tOFFSET 0 -1 0\n\t}\n}\nMOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0\n' >"$run/-take.bvh"
+expect 0 "" import --name take -o -lib -- -take.bvh
+expect 0 "" --check -- -lib/take.yaml
+expect 2 "choreo: error: unknown option '-d'
+try 'choreo --help'" -dash.yaml
+end
+
+summary

@@ -21,7 +21,6 @@ choreo=${1:?usage: tests/man.sh CHOREO}
 use_choreo man
 manual=$root/docs/man/choreo.5
 make_tmp man
-fail() { failed=$((failed + 1)); echo "man: FAIL: $*" >&2; }
 
 # PLACE and the manual's sections that document its keys.
 places='class|CLASS FILES
@@ -33,6 +32,7 @@ subaction|A SubAction
 rotation|A rotation
 choreography|CHOREOGRAPHY FILES
 image|image
+motion_blur|motion_blur
 camera|The camera|Animated values
 camera_key|The camera|A key
 target|A tracking target
@@ -198,6 +198,18 @@ roll/signs/larm y z + positive roll swings an arm held out to the left forward
 roll/signs/rarm y z - positive roll swings an arm held out to the right backward
 heading/signs/nose y x + a positive heading turns the figure's front toward +x
 EOF
+
+# The fuzzer's dictionary knows every documented key, so that make fuzz
+# reaches the mappings a new key opens.
+dictionary=$root/tests/fuzz/choreo.dict
+while read -r entry; do
+	key=${entry#*|}
+	if grep -qxF "\"$key\"" "$dictionary"; then
+		passed=$((passed + 1))
+	else
+		fail "the key '$key' is not in ${dictionary#"$root"/}"
+	fi
+done < <(sed 's/^[^|]*|//' <<<"$documented" | sort -u)
 
 # groff's own warnings (-ww), where groff is installed.
 if command -v groff >/dev/null 2>&1; then

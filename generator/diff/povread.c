@@ -59,7 +59,8 @@ static bool fail_expected(cursor *c, const char *what)
 }
 
 /* The literal `word` next (after spaces); a word must end there. */
-static bool expect(cursor *c, const char *word)
+/* Whether `word` comes next (a whole word when it ends in a word character). */
+static bool comes_next(cursor *c, const char *word)
 {
 	skip_spaces(c);
 	size_t n = strlen(word);
@@ -67,7 +68,13 @@ static bool expect(cursor *c, const char *word)
 	if (fits && is_word_char(word[n - 1]) && c->at + n < c->length &&
 	    is_word_char(c->text[c->at + n]))
 		fits = false;
-	if (!fits) {
+	return fits;
+}
+
+static bool expect(cursor *c, const char *word)
+{
+	size_t n = strlen(word);
+	if (!comes_next(c, word)) {
 		char what[64];
 		snprintf(what, sizeof(what), "'%s'", word);
 		return fail_expected(c, what);
@@ -195,13 +202,42 @@ static bool read_camera(cursor *c, pov_camera *cam)
 	return expect(c, "}") && expect_end(c);
 }
 
-/* light_source { <..> color rgb <..> } */
+/* spotlight radius R falloff F tightness T point_at <..> */
+static bool read_spotlight(cursor *c, pov_light *l)
+{
+	return expect(c, "spotlight") && expect(c, "radius") &&
+	       read_number(c, &l->radius) && expect(c, "falloff") &&
+	       read_number(c, &l->falloff) && expect(c, "tightness") &&
+	       read_number(c, &l->tightness) && expect(c, "point_at") &&
+	       read_vector(c, &l->point_at);
+}
+
+/* area_light <W, 0, 0>, <0, 0, H>, N, M adaptive 1 jitter */
+static bool read_area_light(cursor *c, pov_light *l)
+{
+	vec3 across, deep;
+	double adaptive;
+	if (!expect(c, "area_light") || !read_vector(c, &across) || !expect(c, ",") ||
+	    !read_vector(c, &deep) || !expect(c, ",") ||
+	    !read_number(c, &l->samples[0]) || !expect(c, ",") ||
+	    !read_number(c, &l->samples[1]) || !expect(c, "adaptive") ||
+	    !read_number(c, &adaptive) || !expect(c, "jitter"))
+		return false;
+	l->width = across.x;
+	l->height = deep.z;
+	return true;
+}
+
+/* light_source { <..> color rgb <..> [spotlight ..] [area_light ..] } */
 static bool read_light(cursor *c, pov_light *l)
 {
+	memset(l, 0, sizeof(*l));
 	return expect(c, "light_source") && expect(c, "{") &&
 	       read_vector(c, &l->location) && expect(c, "color") &&
-	       expect(c, "rgb") && read_vector(c, &l->color) && expect(c, "}") &&
-	       expect_end(c);
+	       expect(c, "rgb") && read_vector(c, &l->color) &&
+	       (!comes_next(c, "spotlight") || read_spotlight(c, l)) &&
+	       (!comes_next(c, "area_light") || read_area_light(c, l)) &&
+	       expect(c, "}") && expect_end(c);
 }
 
 /* Cuts a figure's instance number (`#2`, `#3` ...: a figure that stands in a
@@ -235,10 +271,10 @@ static bool read_bone_path(cursor *c, arena *a, const char **out)
 			 c->text + from);
 		bool last = part == 2;
 		bool instance_ok = part != 1 || cut_instance(name);
-		if (!instance_ok || len > 73 || (part != 1 && len > 63) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
+		if (!instance_ok || len > 73 || (part != 1 && len > MAX_NAME_LENGTH) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
 			diag_error(c->d, position(c, start),
 				   "a bone line names CHARACTER/FIGURE/BONE, each a "
-				   "name ([A-Za-z_][A-Za-z0-9_-], at most 63)");
+				   "name (" NAME_RULE ")");
 			return false;
 		}
 		if (!last)
@@ -335,6 +371,12 @@ static bool read_bone(reader *r, cursor *c)
 			   "a bone line is followed by its 'object { SHAPE matrix <...> ... }'");
 		return false;
 	}
+	if (starts_with(&object, "cylinder") || starts_with(&object, "sphere")) {
+		diag_error(r->d, position(&object, 0),
+			   "a check rendering's stick figure (--stick): choreo diff compares "
+			   "the frames choreo writes without --stick");
+		return false;
+	}
 	if (!read_object(&object, &b->matrix))
 		return false;
 	s->bone_count++;
@@ -377,10 +419,48 @@ static bool is_passed_over(const cursor *c)
 	return false;
 }
 
+/* An include file written into the frame (--inline): its comment line
+ * `// #include "NAME"`, then its text, whatever it holds, then the header's
+ * background line, the last one of the frame that begins `background {`. The
+ * reader goes on from there. */
+static bool is_inlined_include(const reader *r, const cursor *c)
+{
+	const pov_scene *s = r->scene;
+	return !s->has_camera && s->light_count == 0 && s->bone_count == 0 &&
+	       c->length >= 13 && memcmp(c->text, "// #include \"", 13) == 0;
+}
+
+static bool skip_inlined(reader *r, cursor *c)
+{
+	size_t resume = 0;
+	int lines = 0, resume_lines = 0;
+	for (size_t at = r->at; at < r->length;) {
+		const char *start = r->text + at;
+		const char *eol = memchr(start, '\n', r->length - at);
+		size_t len = eol ? (size_t)(eol - start) : r->length - at;
+		if (len >= 12 && memcmp(start, "background {", 12) == 0) {
+			resume = at;
+			resume_lines = lines;
+		}
+		lines++;
+		at += len + (eol != NULL);
+	}
+	if (!resume) {
+		diag_error(r->d, position(c, 0), "an include file written into the frame "
+			   "(--inline) without the frame's background line after it");
+		return false;
+	}
+	r->at = resume;
+	r->number += resume_lines;
+	return true;
+}
+
 static bool read_line(reader *r, cursor *c)
 {
 	if (c->length >= 8 && memcmp(c->text, "// bone ", 8) == 0)
 		return read_bone(r, c);
+	if (is_inlined_include(r, c))
+		return skip_inlined(r, c);
 	if (is_passed_over(c))
 		return true;
 	if (starts_with(c, "camera"))
@@ -415,6 +495,13 @@ pov_scene *pov_scene_read(const char *file, const char *text, size_t length,
 			pov_scene_free(s);
 			return NULL;
 		}
+	}
+	if (!s->has_camera) {
+		diag_pos end = {file, r.number ? r.number : 1, 1};
+		diag_error(d, end, "no camera line: not a frame choreo wrote%s",
+			   length ? "" : " (the file is empty)");
+		pov_scene_free(s);
+		return NULL;
 	}
 	return s;
 }

@@ -6,8 +6,6 @@
 #include <string.h>
 #include <yaml.h>
 
-#include "../base/arena.h"
-
 size_t import_number(char *out, double v)
 {
 	if (v == 0 || !isfinite(v)) {
@@ -39,29 +37,26 @@ typedef struct {
 	bool ok, initialized;
 } ywriter;
 
+/* libyaml's output handler: its bytes onto the textbuf; 0 (failure to
+ * libyaml) once memory has run out. */
 static int append(void *data, unsigned char *bytes, size_t size)
 {
 	textbuf *b = data;
-	if (b->length + size + 1 > b->cap) {
-		size_t cap = b->cap ? b->cap : 4096;
-		while (cap < b->length + size + 1)
-			cap *= 2;
-		char *grown = xrealloc(b->data, cap);
-		if (!grown)
-			return 0;
-		b->data = grown;
-		b->cap = cap;
-	}
-	memcpy(b->data + b->length, bytes, size);
-	b->length += size;
-	b->data[b->length] = '\0';
-	return 1;
+	textbuf_add_bytes(b, (const char *)bytes, size);
+	return textbuf_ok(b);
 }
 
 static void emit(ywriter *w, yaml_event_t *event, int made)
 {
 	if (!made || !w->ok || !yaml_emitter_emit(&w->emitter, event))
 		w->ok = false;
+}
+
+/* An event made from nothing but itself: a collection's end, the stream's. */
+static void emit_bare(ywriter *w, int (*make)(yaml_event_t *))
+{
+	yaml_event_t e;
+	emit(w, &e, make(&e));
 }
 
 /* Starts a document into out; on failure every later call does nothing and
@@ -84,7 +79,7 @@ static bool ywriter_end(ywriter *w)
 {
 	yaml_event_t e;
 	emit(w, &e, yaml_document_end_event_initialize(&e, 1));
-	emit(w, &e, yaml_stream_end_event_initialize(&e));
+	emit_bare(w, yaml_stream_end_event_initialize);
 	if (w->ok && !yaml_emitter_flush(&w->emitter))
 		w->ok = false;
 	if (w->initialized)
@@ -92,32 +87,37 @@ static bool ywriter_end(ywriter *w)
 	return w->ok;
 }
 
-static void map_start(ywriter *w, bool flow)
+/* Opens a mapping or a sequence, in block or flow style. */
+static void open_collection(ywriter *w, bool mapping, bool flow)
 {
 	yaml_event_t e;
-	emit(w, &e, yaml_mapping_start_event_initialize(
-			    &e, NULL, NULL, 1,
-			    flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE));
+	int made = mapping ? yaml_mapping_start_event_initialize(
+				     &e, NULL, NULL, 1,
+				     flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE)
+			   : yaml_sequence_start_event_initialize(
+				     &e, NULL, NULL, 1,
+				     flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE);
+	emit(w, &e, made);
+}
+
+static void map_start(ywriter *w, bool flow)
+{
+	open_collection(w, true, flow);
 }
 
 static void map_end(ywriter *w)
 {
-	yaml_event_t e;
-	emit(w, &e, yaml_mapping_end_event_initialize(&e));
+	emit_bare(w, yaml_mapping_end_event_initialize);
 }
 
 static void seq_start(ywriter *w, bool flow)
 {
-	yaml_event_t e;
-	emit(w, &e, yaml_sequence_start_event_initialize(
-			    &e, NULL, NULL, 1,
-			    flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE));
+	open_collection(w, false, flow);
 }
 
 static void seq_end(ywriter *w)
 {
-	yaml_event_t e;
-	emit(w, &e, yaml_sequence_end_event_initialize(&e));
+	emit_bare(w, yaml_sequence_end_event_initialize);
 }
 
 /* The value that YAML reads as nothing: a leaf of the class's tree. */
@@ -335,7 +335,8 @@ static double rounded(double v)
 
 /* From the front (-z, where figures that face -z look) and a little to the
  * left and above, far enough that every corner of the box is inside the
- * picture with a tenth to spare. */
+ * picture with a tenth to spare, and at least a unit away (a take of one
+ * point, whose box has no size, is still seen from somewhere else). */
 static void frame_box(vec3 lo, vec3 hi, vec3 *location, vec3 *look_at)
 {
 	vec3 center = vec3_scale(vec3_add(lo, hi), 0.5);
@@ -347,7 +348,7 @@ static void frame_box(vec3 lo, vec3 hi, vec3 *location, vec3 *look_at)
 	vec3 up = vec3_cross(forward, right);
 	double tan_h = 0.9 * tan(camera_angle / 2 * (3.14159265358979323846 / 180));
 	double tan_v = tan_h * IMAGE_HEIGHT / IMAGE_WIDTH;
-	double distance = 1e-3;
+	double distance = 1;
 	for (int corner = 0; corner < 8; corner++) {
 		vec3 q = vec3_make(corner & 1 ? half.x : -half.x,
 				   corner & 2 ? half.y : -half.y,
@@ -405,14 +406,41 @@ static void write_character(ywriter *w, const import_plan *p, const import_setti
 	map_end(w);
 }
 
+/* The camera and the two lights of the choreography, framing the take. */
+typedef struct {
+	vec3 location, look_at, sun, fill;
+} import_stage;
+
+static import_stage stage_of(const import_plan *p)
+{
+	import_stage st;
+	frame_box(p->lo, p->hi, &st.location, &st.look_at);
+	double reach = fmax(1, vec3_length(vec3_sub(p->hi, p->lo)) / 2.5);
+	vec3 c = vec3_scale(vec3_add(p->lo, p->hi), 0.5);
+	st.sun = vec3_make(rounded(c.x - 6 * reach), rounded(10 * reach), rounded(c.z - 8 * reach));
+	st.fill = vec3_make(rounded(c.x + 7 * reach), rounded(4 * reach), rounded(c.z - 6 * reach));
+	return st;
+}
+
+static bool within(vec3 v, double limit)
+{
+	return fabs(v.x) <= limit && fabs(v.y) <= limit && fabs(v.z) <= limit;
+}
+
+bool import_stage_in_range(const import_plan *p)
+{
+	import_stage st = stage_of(p);
+	return within(st.location, MAX_MAGNITUDE) &&
+	       within(st.look_at, MAX_MAGNITUDE) &&
+	       within(st.sun, MAX_MAGNITUDE) && within(st.fill, MAX_MAGNITUDE);
+}
+
 static bool write_choreography(const import_plan *p, const import_settings *s,
 			       textbuf *out)
 {
 	ywriter w;
 	ywriter_start(&w, out);
-	vec3 location, look_at;
-	frame_box(p->lo, p->hi, &location, &look_at);
-	double reach = fmax(1, vec3_length(vec3_sub(p->hi, p->lo)) / 2.5);
+	import_stage st = stage_of(p);
 	map_start(&w, false);
 	key_name(&w, "choreography", s->name);
 	scalar(&w, "library");
@@ -433,19 +461,14 @@ static bool write_choreography(const import_plan *p, const import_settings *s,
 	seq_end(&w);
 	scalar(&w, "camera");
 	map_start(&w, true);
-	key_vector(&w, "location", location);
-	key_vector(&w, "look_at", look_at);
+	key_vector(&w, "location", st.location);
+	key_vector(&w, "look_at", st.look_at);
 	key_number(&w, "angle", camera_angle);
 	map_end(&w);
 	scalar(&w, "lights");
 	seq_start(&w, false);
-	vec3 c = vec3_scale(vec3_add(p->lo, p->hi), 0.5);
-	write_light(&w, "sun", vec3_make(rounded(c.x - 6 * reach), rounded(10 * reach),
-				  rounded(c.z - 8 * reach)),
-	      vec3_make(1, 0.96, 0.88));
-	write_light(&w, "fill", vec3_make(rounded(c.x + 7 * reach), rounded(4 * reach),
-				   rounded(c.z - 6 * reach)),
-	      vec3_make(0.32, 0.36, 0.44));
+	write_light(&w, "sun", st.sun, vec3_make(1, 0.96, 0.88));
+	write_light(&w, "fill", st.fill, vec3_make(0.32, 0.36, 0.44));
 	seq_end(&w);
 	scalar(&w, "characters");
 	seq_start(&w, false);

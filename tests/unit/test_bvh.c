@@ -444,6 +444,8 @@ static void check_import(const char *file, const char *name, const char *options
 		pose_frame(p, (double)frame);
 		check_pose(m, p, frame, fk, fk_end, t);
 		assert_true(povtext_frame(w, &text, p, frame));
+		textbuf_add_char(&text, '\0'); /* check_text reads a string */
+		assert_true(textbuf_ok(&text));
 		drawn += check_text(text.data, frame, fk, fk_end, t);
 	}
 	assert_true(drawn >= (size_t)m->frames);
@@ -681,7 +683,7 @@ static void line_ends_and_numbers(void **state)
 static void names_made(void **state)
 {
 	(void)state;
-	char out[IMPORT_NAME_MAX + 1];
+	char out[MAX_NAME_LENGTH + 1];
 	import_make_name("Left Arm", out);
 	assert_string_equal(out, "Left_Arm");
 	import_make_name("131_01", out);
