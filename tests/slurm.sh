@@ -87,7 +87,7 @@ check "a Slurm render with every frame whole submits nothing" grep -q 'all 8 fra
 mkdir -p "$tmp/bin"
 cat >"$tmp/bin/povray" <<'EOF'
 #!/bin/bash
-# POV-Ray, slowed for frames 4 to 7 (POVRAY_SLOW seconds), failing without a
+# POV-Ray, slowed for frames 4 to 7 (POVRAY_SLOW seconds, longer than any wait for the others), failing without a
 # word about the scene for POVRAY_FAIL (a frame's name); each run logged.
 input=""
 for a; do case $a in +I*) input=${a#+I} ;; esac; done
@@ -108,20 +108,20 @@ export POVRAY_CALLS=$tmp/calls
 # choreo-render is interrupted (with SIGINT as a terminal's Ctrl-C sends it:
 # not ignored, as bash would have it in a background job).
 : >"$POVRAY_CALLS"
-PATH=$tmp/bin:$PATH POVRAY_SLOW=30 perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$render" --slurm -o "$tmp/b" "$tiny" >"$tmp/int.log" 2>&1 &
+PATH=$tmp/bin:$PATH POVRAY_SLOW=150 perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$render" --slurm -o "$tmp/b" "$tiny" >"$tmp/int.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 300); do [ "$(count_pngs "$tmp/b/png")" -ge 4 ] && break; sleep 0.1; done
+for _ in $(seq 1 900); do [ "$(count_pngs "$tmp/b/png")" -ge 4 ] && break; sleep 0.1; done
 kill -INT $pid
 wait $pid
 status=$?
 [ $status = 130 ] || cat "$tmp/int.log"
 check "SIGINT stops a Slurm render with status 130 (status $status)" test $status = 130
 check "SIGINT leaves no job in squeue" queue_empty
-check "SIGINT keeps the 4 frames finished, and only those" test "$(count_pngs "$tmp/b/png")" = 4
+check "SIGINT keeps the 4 frames finished, and only those ($(ls "$tmp/b/png" | tr "\n" " "))" test "$(count_pngs "$tmp/b/png")" = 4
 check "SIGINT leaves only whole PNGs" eval 'for f in "$tmp"/b/png/tiny_*.png; do png_ok "$f" || exit 1; done'
 check "SIGINT leaves no temporary file behind" \
 	test -z "$(leftovers_in "$tmp/b/png")$(find "$tmp/b" -maxdepth 1 -name '.*.part*')"
-check "SIGINT leaves no POV-Ray running" test -z "$(pgrep -f "povray.*$tmp/b" 2>/dev/null; pgrep -f "sleep 30" 2>/dev/null)"
+check "SIGINT leaves no POV-Ray running" test -z "$(pgrep -f "povray.*$tmp/b" 2>/dev/null; pgrep -f "sleep 150" 2>/dev/null)"
 "$render" -q --slurm -o "$tmp/b" "$tiny" 2>"$tmp/int-resume.log"
 check "after SIGINT, a second run renders the 4 frames left, as locally" \
 	eval '[ $? = 0 ] && same_as_local "$tmp/b"'

@@ -101,8 +101,8 @@ backend_slurm_slots() { # TODO
 		echo $(( ($1 + per - 1) / per ))
 		return
 	fi
-	tasks=1 # --slurm-script: no cluster to ask
-	[ "${opt[slurm_script]:-}" = 1 ] || tasks=$(( $(slurm_cluster_cpus) / slurm_task_cpus ))
+	tasks=1 # --slurm-script where no cluster answers: one task
+	! command -v sinfo >/dev/null 2>&1 || tasks=$(( $(slurm_cluster_cpus) / slurm_task_cpus ))
 	[ "$tasks" -ge 1 ] || tasks=1
 	echo $((runs * tasks))
 }
@@ -120,14 +120,15 @@ slurm_batches_per_task() { # SIZE
 	echo "$per"
 }
 
-# The batch script for BATCH..., BATCHES_A_TASK of them an array task (try
-# TRY of the run) on standard output: the job's text, each batch's frames and job arguments, the task's
-# first batch, and for a hand submission #SBATCH lines (its name, folder,
-# output, the --slurm-opts and, when one array holds it, the array).
-slurm_script() { # TRY BATCHES_A_TASK BATCH...
-	local try=$1 per=$2 b here=$PWD tasks i max_array=""
+# The batch script for BATCH..., BATCHES_A_TASK of them an array task, on
+# standard output: the job's text, each batch's frames and job arguments,
+# each task's first batch, and for a hand submission #SBATCH lines (its
+# name, folder, output, the --slurm-opts and, when one array holds it, the
+# array).
+slurm_script() { # BATCHES_A_TASK BATCH...
+	local per=$1 b here=$PWD tasks i max_array=""
 	local -a command args firsts=()
-	shift 2
+	shift
 	job_command command text
 	tasks=$(( ($# + per - 1) / per ))
 	for ((i = 0; i < tasks; i++)); do firsts+=($((i * per))); done
@@ -266,7 +267,7 @@ slurm_cancel() {
 		read -r -t 0.1 -u "$slurm_tick"
 	done
 	slurm_close
-	rm -f .slurm-"${run[id]}"-* ./.*.part* ../.*.part* 2>/dev/null
+	rm -f .slurm-"${run[id]}"-*
 	exit 143
 }
 slurm_close() {
@@ -280,7 +281,7 @@ slurm_close() {
 # the try's output), into VAR.
 slurm_left() { # VAR MESSAGES BATCH...
 	local -n left_out=$1
-	local messages=$2 b s
+	local messages=$2 b s line
 	local -a frames
 	local -A scene_failed=() retried=()
 	shift 2
@@ -306,7 +307,7 @@ backend_slurm_instead() { # BATCH...
 	local -a first_frames
 	[ "${opt[slurm_script]:-}" = 1 ] || return 1
 	IFS=/ read -r -a first_frames <<<"${1#*/}"
-	slurm_script 0 "$(slurm_batches_per_task ${#first_frames[@]})" "$@"
+	slurm_script "$(slurm_batches_per_task ${#first_frames[@]})" "$@"
 }
 
 # Submits the batches, waits, forwards the tasks' output; the frames a task
@@ -326,7 +327,7 @@ backend_slurm_run() { # MESSAGES JOBLOG BATCH...
 	trap slurm_cancel TERM
 	for ((try = 0; try <= 2; try++)); do
 		script=.slurm-${run[id]}-$try.sh
-		slurm_script "$try" "$per" "${batches[@]}" >"$script" ||
+		slurm_script "$per" "${batches[@]}" >"$script" ||
 			{ echo "$prog: cannot write '$script' in ${run[outdir]}/png" >&2; return 1; }
 		tasks=$(( (${#batches[@]} + per - 1) / per ))
 		slurm_jobs=() slurm_done=0
