@@ -16,6 +16,7 @@
 #define CHOREO_EVAL_POSE_H
 
 #include "../model.h"
+#include "layer.h"
 #include "path.h"
 #include "script.h"
 
@@ -42,6 +43,7 @@ typedef struct {
 	/* Per character: its path position (the character frame's origin). */
 	vec3 *positions;
 	script_point *points; /* scratch: one per figure part of a character */
+	layer_point *layers;  /* scratch: one per layer of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
 } pose;
 
