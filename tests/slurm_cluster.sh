@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # tests/slurm_cluster.sh: a private one-node Slurm cluster on this machine,
 # for tests/slurm.sh and the bench's Slurm row (sourced, bash):
 #
@@ -15,7 +16,7 @@
 # by SLURM_CONF, and munge through slurm.conf's AuthInfo=socket=... When the
 # cluster does not come up, slurm_cluster_why says why (the daemons' last
 # words).
-slurm_cluster_dir="" slurm_cluster_why=""
+slurm_cluster_why=""
 slurm_munged_pid="" slurm_ctld_pid="" slurm_d_pid=""
 
 # A TCP port nobody listens on, from FIRST on.
@@ -39,8 +40,8 @@ slurm_wait_for() { # SECONDS COMMAND...
 }
 
 slurm_cluster_start() { # DIR [MAX_ARRAY_SIZE]
-	local d=$1 max_array=${2:-4} node user ctld_port d_port sbin=/usr/sbin
-	slurm_cluster_dir=$d slurm_cluster_why=""
+	local d=$1 max_array=${2:-4} node node_name user ctld_port d_port sbin=/usr/sbin
+	slurm_cluster_why=""
 	local tool
 	for tool in munged slurmctld slurmd; do
 		[ -x "$sbin/$tool" ] || command -v "$tool" >/dev/null 2>&1 || {

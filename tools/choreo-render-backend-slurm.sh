@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # choreo-render-backend-slurm.sh: choreo-render's Slurm backend (--slurm),
 # sourced by choreo-render (bash). See docs/farm.md, "On a Slurm cluster".
 #
