@@ -160,6 +160,25 @@ static void add_frame_array(textbuf *b, const frame_set *s)
 	textbuf_add(b, "\n}\n#declare choreo_frame = choreo_frames[frame_number - 1];\n");
 }
 
+/* The master scene's body: choreo_frame from POV-Ray's frame_number (itself,
+ * or, `indexed` or the set uneven, the k-th frame of the set), then the frame
+ * file of that number, included. */
+static void add_master_body(textbuf *b, const model *m, const frame_set *s, bool indexed)
+{
+	textbuf_add(b, "#version 3.7;\n");
+	if (s->even && !indexed)
+		textbuf_add(b, "#declare choreo_frame = frame_number;\n");
+	else
+		add_frame_array(b, s);
+	textbuf_add(b, "#declare choreo_frame_file = concat(\"");
+	add_escaped(b, m->basename);
+	textbuf_add_all(b, "_\", str(choreo_frame, -", frame_digits(m->frames - 1),
+			", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
+			"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
+	add_frames_said(b, s);
+	textbuf_add(b, "\")\n#end\n#include choreo_frame_file\n");
+}
+
 bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 {
 	textbuf_clear(b);
@@ -168,17 +187,27 @@ bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 			".ini (choreo " CHOREO_VERSION ", choreography ", m->name,
 			"): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
 	add_frames_said(b, s);
-	textbuf_add(b, ".\n#version 3.7;\n");
-	if (s->even)
-		textbuf_add(b, "#declare choreo_frame = frame_number;\n");
-	else
-		add_frame_array(b, s);
-	textbuf_add(b, "#declare choreo_frame_file = concat(\"");
-	add_escaped(b, base);
-	textbuf_add_all(b, "_\", str(choreo_frame, -", frame_digits(m->frames - 1),
-			", 0), \".pov\");\n#if (!file_exists(choreo_frame_file))\n"
-			"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
+	textbuf_add(b, ".\n");
+	add_master_body(b, m, s, false);
+	return textbuf_ok(b);
+}
+
+void animation_batch_scene_name(char *out, size_t n, const char *base, long first, int digits)
+{
+	snprintf(out, n, "%s_%0*ld_batch.pov", base, digits, first);
+}
+
+bool animation_batch_scene(textbuf *b, const model *m, const frame_set *s)
+{
+	char name[512];
+	animation_batch_scene_name(name, sizeof(name), m->basename, s->first,
+				   frame_digits(m->frames - 1));
+	textbuf_clear(b);
+	textbuf_add_all(b, "// ", name, ": one POV-Ray run over a batch of frames (choreo "
+			CHOREO_VERSION ", choreography ", m->name, "):\n// POV-Ray's frame k, 1 to ",
+			s->count, ", is the k-th of ");
 	add_frames_said(b, s);
-	textbuf_add(b, "\")\n#end\n#include choreo_frame_file\n");
+	textbuf_add_all(b, ": povray +I", name, " +KFI1 +KFF", s->count, "\n");
+	add_master_body(b, m, s, true);
 	return textbuf_ok(b);
 }
