@@ -7,10 +7,14 @@
  * so frames can be asked for in any order. The pose borrows the model.
  * pose_new() also builds what each followed path needs (path_runs_new(), a
  * pure function of the model) before any frame is asked for.
- * A character is posed in three steps, each over the one before: its
- * position (path.h), its bones' world frames (skeleton.h), then its drawn
- * bones' shape frames from those world frames. The camera is posed last: a
- * key that tracks a character (SPEC 11) takes its point from the posed bones.
+ * A frame is posed in steps, each over the one before: every character's
+ * position (path.h) and its bones' world frames (skeleton.h); the pins of
+ * each character in the order they are listed (pin.h, SPEC 13); the drawn
+ * bones' shape frames from those world frames; then the camera (a key that
+ * tracks a character, SPEC 11, takes its point from the posed bones) and the
+ * props (prop.h, SPEC 14), which read the final poses. pose_new() also works
+ * out once what each prop's attach entries need, posing the model at their
+ * frames.
  */
 #ifndef CHOREO_EVAL_POSE_H
 #define CHOREO_EVAL_POSE_H
@@ -18,6 +22,7 @@
 #include "../model.h"
 #include "layer.h"
 #include "path.h"
+#include "prop.h"
 #include "script.h"
 
 typedef struct {
@@ -45,6 +50,10 @@ typedef struct {
 	script_point *points; /* scratch: one per figure part of a character */
 	layer_point *layers;  /* scratch: one per layer of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
+	/* Per prop: shape space to world (SPEC 14), and what its attach
+	 * entries need. */
+	affine *props;
+	prop_runs **prop_runs;
 } pose;
 
 pose *pose_new(const model *m);

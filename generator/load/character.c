@@ -9,6 +9,7 @@
 #include "../base/strmap.h"
 
 #include "layers.h"
+#include "pins.h"
 #include "script.h"
 #include "tracks.h"
 
@@ -377,7 +378,7 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 {
 	static const char *const keys[] = {"name",    "figure", "substitute",
 					   "path",    "scripts", "layers",
-					   NULL};
+					   "pins",    NULL};
 	if (!ymap_check(n, "a character", keys, l->d))
 		return false;
 	const ynode *name = ymap_require(n, "name", "a character", l->d);
@@ -407,6 +408,8 @@ bool load_character(loader *l, const ynode *n, bool substitute_all,
 		return false;
 	if (path ? !read_path(l, path, out) : !still_path(l, out))
 		return false;
+	const ynode *pins = ymap_get(n, "pins");
 	return finish(b, out) && load_follow(l, path, out) &&
-	       load_layers(l, ymap_get(n, "layers"), out, layer_figure_left_out, b);
+	       load_layers(l, ymap_get(n, "layers"), out, layer_figure_left_out, b) &&
+	       (!pins || load_pins(l, pins, out));
 }
