@@ -1,7 +1,7 @@
 # choreo: choreography files in, one POV-Ray scene per frame out.
 #
 #   make            build build/choreo
-#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
+#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render and Slurm tests
 #   make check T=NAME   only the cases named NAME (a glob) of make check
 #   make demo       the demo vignettes choreos/walk.yaml and bench.yaml, rendered
 #   make demo-blur  12 frames of the walk demo with motion blur (8 samples a frame)
@@ -131,6 +131,7 @@ test: deps all $(UNIT_BIN)
 	@tests/signals.sh $(BUILD)/choreo
 	@tests/determinism.sh $(BUILD)/choreo
 	@tests/render.sh $(BUILD)/choreo
+	@tests/slurm.sh $(BUILD)/choreo
 	@tests/blur.sh $(BUILD)/choreo
 
 # No leak and no memory error on the examples and on bad input.
@@ -181,6 +182,7 @@ install: all
 	install -m 755 tools/choreo-render-job $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-job
 	install -m 755 $(BUILD)/choreo-mean $(DESTDIR)$(PREFIX)/lib/choreo/choreo-mean
 	install -m 644 tools/choreo-render-png.sh $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-png.sh
+	install -m 644 tools/choreo-render-backend-slurm.sh $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-backend-slurm.sh
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
