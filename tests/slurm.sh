@@ -3,8 +3,9 @@
 # one-node Slurm on this machine (tests/slurm_cluster.sh: munged, slurmctld
 # and slurmd under a temporary folder, MaxArraySize 4), rendering the tiny
 # choreography of tests/render/ (8 frames at 64x48): pixels as a local
-# render's, a resume, SIGINT mid-run, a POV-Ray that fails on one task, an
-# array split in two, the batch script submitted by hand.
+# render's, a resume, SIGINT mid-run, a POV-Ray that fails on one task, motion
+# blur's frames (tests/render/blur.yaml), an array split in two, the batch
+# script submitted by hand.
 #
 #   tests/slurm.sh CHOREO
 #
@@ -142,6 +143,20 @@ check "the failure ends with the frames not rendered" grep -q '1 of 8 frames not
 check "the other frames are whole, pixel for pixel" eval \
 	'for f in 0 1 2 3 4 6 7; do same_pixels "$tmp/local/png/tiny_000$f.png" "$tmp/c/png/tiny_000$f.png" || exit 1; done'
 check "no job left after the retries" queue_empty
+
+# ---- motion blur: a frame and its samples, one unit of a task ---------------
+blurred=$root/tests/render/blur.yaml
+"$render" -q -f 3-5 -o "$tmp/blur-local" "$blurred" 2>"$tmp/blur-local.log"
+"$render" --slurm -f 3-5 -o "$tmp/blur" "$blurred" >"$tmp/blur.log" 2>&1
+check "motion blur on Slurm exits 0 (status $?; $(tail -n 1 "$tmp/blur.log"))" test $? = 0
+for f in 0003 0004 0005; do
+	check "the blurred frame $f from Slurm is the local render's, pixel for pixel" \
+		same_pixels "$tmp/blur-local/png/blur_$f.png" "$tmp/blur/png/blur_$f.png"
+done
+check "motion blur on Slurm leaves the frames only in png/ ($(ls -A "$tmp/blur/png" | tr '\n' ' '))" \
+	eval '[ "$(ls "$tmp/blur/png" | tr "\n" " ")" = "blur_0003.png blur_0004.png blur_0005.png " ] &&
+	      [ -z "$(leftovers_in "$tmp/blur/png")" ]'
+check "motion blur on Slurm leaves no job in the queue" queue_empty
 
 # ---- an array longer than MaxArraySize (4) -----------------------------------
 
