@@ -1,9 +1,11 @@
 # choreo-render-png.sh: whether a file is a whole PNG of a given size, the
 # one check that choreo-render (a resume, a frame back from a host), its job
-# (each PNG it moves into place) and tests/render.sh make. Sourced, not run;
-# choreo-render sends it to a render host in front of the job's text.
+# (each PNG it moves into place) and tests/render.sh make; and whether a
+# folder's disk has room to render one. Sourced, not run; choreo-render sends
+# it to a render host in front of the job's text.
 #
 #   png_whole FILE WIDTH HEIGHT
+#   png_room FOLDER WIDTH HEIGHT
 #
 # Status 0 when FILE begins with the PNG signature and an IHDR chunk of
 # WIDTH x HEIGHT (its first 24 bytes) and ends with the IEND chunk (its last
@@ -64,4 +66,22 @@ png_whole() { # FILE WIDTH HEIGHT
 	png_pieces_read got 24 <"$1" 2>/dev/null && [ "$got" = "${png_header_pieces[$size]}" ] &&
 		png_pieces_read got 12 < <(exec tail -c 12 -- "$1" 2>/dev/null) &&
 		[ "$got" = "$png_iend_pieces" ]
+}
+
+# Status 1 when the file system of FOLDER has no room to render a frame of
+# WIDTH x HEIGHT in it: no free inode, or fewer free bytes than POV-Ray's
+# state file (20 bytes a pixel while it renders) and the PNG (at most 8 more:
+# 16-bit RGBA) take; for root, who may write into the blocks reserved for it,
+# the free blocks, else those free to anyone. Status 0 when there is room, or
+# when `stat -f` cannot tell. Asked after a render failed, never per frame:
+# a full disk fails every frame after it, the job and choreo-render say so
+# and stop.
+png_room() { # FOLDER WIDTH HEIGHT
+	local avail free block inodes free_inodes
+	read -r avail free block inodes free_inodes < <(exec stat -f -c '%a %f %S %c %d' -- "$1" 2>/dev/null) ||
+		return 0
+	case $avail$free$block$inodes$free_inodes in '' | *[!0-9]*) return 0 ;; esac
+	[ "$EUID" != 0 ] || avail=$free
+	[ "$inodes" = 0 ] || [ "$free_inodes" != 0 ] || return 1
+	[ $((avail * block)) -ge $((28 * $2 * $3)) ]
 }

@@ -1,7 +1,9 @@
 #include "batches.h"
 
 #include <stdbool.h>
+#include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "../base/frames.h"
 #include "../base/output.h"
@@ -43,6 +45,21 @@ static batches_result write_batch(const frame_set *set, const model *m, const ch
 	return textbuf_ok(said) ? BATCHES_DONE : BATCHES_OUT_OF_MEMORY;
 }
 
+/* The scenes said so far (`batch N NAME` lines) removed from the folder. */
+static void remove_said(const char *folder, const textbuf *said)
+{
+	char path[OUTPUT_PATH_MAX];
+	const char *line = said->data, *end = said->data + said->length;
+	while (line && line < end) {
+		const char *newline = memchr(line, '\n', (size_t)(end - line));
+		const char *name = memchr(line + strlen("batch "), ' ', (size_t)(newline - line));
+		if (name && snprintf(path, sizeof(path), "%s/%.*s", folder, (int)(newline - name - 1),
+				     name + 1) < (int)sizeof(path))
+			unlink(path);
+		line = newline + 1;
+	}
+}
+
 batches_result batches_write(FILE *in, const model *m, const char *folder,
 			     textbuf *said, batches_failure *failure)
 {
@@ -71,6 +88,8 @@ batches_result batches_write(FILE *in, const model *m, const char *folder,
 	}
 	if (r == BATCHES_DONE && ferror(in))
 		r = BATCHES_CANNOT_READ;
+	if (r == BATCHES_CANNOT_WRITE)
+		remove_said(folder, said);
 	textbuf_free(&scene);
 	return r;
 }

@@ -7,7 +7,9 @@
  * each, a master scene (animation_batch_scene) is written into the folder,
  * NAME_0040_batch.pov after the batch's first frame, and the line
  * `batch 40 NAME_0040_batch.pov` is appended to `said`. Blank lines are
- * skipped. Nothing else is written; the frames themselves are a run's.
+ * skipped. Nothing else is written; the frames themselves are a run's. All
+ * or none: when a scene cannot be written (a full disk), those written
+ * before it are removed again.
  */
 #ifndef CHOREO_BATCHES_H
 #define CHOREO_BATCHES_H
