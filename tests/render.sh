@@ -346,6 +346,61 @@ check "junk ending in IEND is not taken as frame 2 (status $status)" eval \
 check "a crashed batch leaves no POV-Ray state file ($(ls -a "$tmp/crash" | grep -c 'pov-state'))" \
 	test -z "$(ls -a "$tmp/crash" "$tmp/crash/png" | grep 'pov-state')"
 
+# A disk that fills during the run: a 512 KiB tmpfs (as root; skipped
+# otherwise) filled but for K pages, from choreo's scenes not fitting, through
+# POV-Ray's state files and PNGs not fitting (-j 1: one batch of eight frames,
+# one POV-Ray run over its master scene), to every frame fitting. Each
+# run ends with status 3 saying that the disk of DIR is full (or 0 when all
+# fit), and leaves only whole PNGs: no POV-Ray state file, no master scene, no
+# file of its own. Once there is room again, the run resumes to every frame.
+full=$tmp/full
+mkdir -p "$full"
+if mount -t tmpfs -o size=512k,mode=755 tmpfs "$full" 2>"$tmp/full.err"; then
+	full_said="choreo-render: error: the disk of '$full/out' is full: make room there and run again to render the frames left"
+	fill_but() { # PAGES: the disk filled but for PAGES pages of 4 KiB
+		rm -rf "$full/out" "$full/fill"
+		dd if=/dev/zero of="$full/fill" bs=4096 2>/dev/null
+		truncate -s "-$(($1 * 4096))" "$full/fill"
+	}
+	problems="" fits="" rendering="" partial=""
+	for k in $(seq 0 2 160); do
+		fill_but "$k"
+		"$render" -q -j 1 -o "$full/out" "$tiny" >/dev/null 2>"$tmp/full.log"
+		status=$?
+		pngs=$(count_pngs "$full/out/png")
+		for png in "$full"/out/png/*.png; do
+			[ ! -e "$png" ] || png_ok "$png" 64 48 || problems+=" K=$k: ${png##*/} is not whole;"
+		done
+		left=$( { leftovers_in "$full/out/png"; find "$full/out" -mindepth 1 -maxdepth 1 -name '.*'
+			find "$full/out" -name '*.pov-state' -o -name '*_batch.pov'; } 2>/dev/null | sort -u | tr '\n' ' ')
+		[ -z "$left" ] || problems+=" K=$k: left $left;"
+		if [ $status = 0 ]; then
+			[ "$pngs" = 8 ] || problems+=" K=$k: status 0 with $pngs PNGs;"
+			fits=$k
+			break
+		fi
+		[ $status = 3 ] && [ "$(tail -n 1 "$tmp/full.log")" = "$full_said" ] ||
+			problems+=" K=$k: status $status, last words '$(tail -n 1 "$tmp/full.log")';"
+		grep -q "^choreo-render: frame .* failed on .*: the disk of '$full/out' is full\$" "$tmp/full.log" && rendering+=" $k"
+		[ "$pngs" = 0 ] || [ -n "$partial" ] || {
+			partial=$k
+			rm -f "$full/fill"
+			"$render" -j 1 -o "$full/out" "$tiny" >"$tmp/full-resume.log" 2>&1
+			status=$?
+			check "with room again, the run resumes to every frame (status $status, $pngs kept)" eval \
+				'[ $status = 0 ] && grep -q "rendering $((8 - pngs)) frames of tiny.*$pngs already rendered" "$tmp/full-resume.log" &&
+				 all_pngs "$full/out/png" tiny 8 64 48'
+		}
+	done
+	check "a disk that fills is status 3, says the disk of DIR is full, leaves only whole PNGs and no state file or file of the run (${problems:-every K})" \
+		test -z "$problems"
+	check "the sweep fills the disk while POV-Ray renders (K:${rendering:- none}), part of the frames rendered (K ${partial:-none}), until all fit (K ${fits:-never})" \
+		eval '[ -n "$rendering" ] && [ -n "$partial" ] && [ -n "$fits" ]'
+	umount "$full"
+else
+	skip "a disk that fills: cannot mount a tmpfs ($(head -n 1 "$tmp/full.err")); run as root"
+fi
+
 # The job runner reaps by pid, with a bound, jobs that bash has already
 # reported and forgotten (a `wait` took them): each is logged once, with its
 # status when bash remembers it, else 127, and the runner goes on.
