@@ -17,6 +17,7 @@
 #   (e) -o naming a regular file, or nothing (-o '')
 #   (f) choreo import: its four files all or none, on a full disk (a fresh
 #       library, and --force over an earlier take) and into a blocked folder
+#   (g) choreo --batches: the master scenes all or none, on a full disk
 #
 # Needs root for (b), (c) as root and the mounts; skips those cases, saying
 # why, otherwise. Messages are compared under LC_ALL=C.
@@ -479,5 +480,41 @@ import_state "$tmp/f_blocked" >"$tmp/f_after"
 cmp -s "$tmp/f_before" "$tmp/f_after" ||
 	{ bad "the failed import changed the library:"; diff "$tmp/f_before" "$tmp/f_after" | sed 's/^/    /'; }
 end
+
+# ------------------------------------------------------------------ (g)
+# Three batches' master scenes (a page each) onto a disk with K pages free:
+# all three, or status 3 naming the scene and none of them left.
+if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
+	mounts+=("$mnt")
+	fits=0
+	for k in $(seq 0 4); do
+		begin "(g) choreo --batches onto a full disk, $k pages free"
+		rm -rf "$mnt/out" "$mnt/fill" && mkdir "$mnt/out"
+		dd if=/dev/zero of="$mnt/fill" bs=4096 2>/dev/null
+		truncate -s "-$((k * 4096))" "$mnt/fill"
+		printf '0-3\n4-7\n8-11\n' | $guard "$choreo" --batches - -o "$mnt/out" "$a" >"$tmp/out" 2>"$tmp/err"
+		st=$?
+		scenes=$(cd "$mnt/out" && ls -A | tr '\n' ' ')
+		if [ $st = 0 ]; then
+			fits=1
+			[ "$scenes" = "run_0000_batch.pov run_0004_batch.pov run_0008_batch.pov " ] ||
+				bad "status 0, but the folder holds '$scenes'"
+		elif [ $st = 3 ]; then
+			grep -qx "choreo: error: cannot write batch scene 'run_000[048]_batch.pov': No space left on device" "$tmp/err" ||
+				{ bad "expected the scene and 'No space left on device' named:"; show "$tmp/err"; }
+			[ -z "$scenes" ] || bad "the failed run left '$scenes'"
+			[ ! -s "$tmp/out" ] || bad "the failed run said what it wrote: $(head -n 1 "$tmp/out")"
+		else
+			bad "exit status $st, expected 3 (or 0 when it fits)"
+			show "$tmp/err"
+		fi
+		end
+		[ $fits = 1 ] && break
+	done
+	[ $fits = 1 ] || { begin "(g) the --batches sweep reaches a disk that fits"; bad "it never fit: the sweep is too short"; end; }
+	umount "$mnt" && mounts=("${mounts[@]:0:${#mounts[@]}-1}")
+else
+	skip "(g) --batches onto a full disk" "cannot mount a tmpfs ($(head -n 1 "$tmp/mount.err")); run as root"
+fi
 
 summary
