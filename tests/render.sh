@@ -346,7 +346,7 @@ check "junk ending in IEND is not taken as frame 2 (status $status)" eval \
 check "a crashed batch leaves no POV-Ray state file ($(ls -a "$tmp/crash" | grep -c 'pov-state'))" \
 	test -z "$(ls -a "$tmp/crash" "$tmp/crash/png" | grep 'pov-state')"
 
-# A disk that fills during the run: a 512 KiB tmpfs (as root; skipped
+# A disk that fills during the run: a 1 MiB tmpfs (as root; skipped
 # otherwise) filled but for K pages, from choreo's scenes not fitting, through
 # POV-Ray's state files and PNGs not fitting (-j 1: one batch of eight frames,
 # one POV-Ray run over its master scene), to every frame fitting. Each
@@ -355,7 +355,7 @@ check "a crashed batch leaves no POV-Ray state file ($(ls -a "$tmp/crash" | grep
 # file of its own. Once there is room again, the run resumes to every frame.
 full=$tmp/full
 mkdir -p "$full"
-if mount -t tmpfs -o size=512k,mode=755 tmpfs "$full" 2>"$tmp/full.err"; then
+if mount -t tmpfs -o size=1m,mode=755 tmpfs "$full" 2>"$tmp/full.err"; then
 	full_said="choreo-render: error: the disk of '$full/out' is full: make room there and run again to render the frames left"
 	fill_but() { # PAGES: the disk filled but for PAGES pages of 4 KiB
 		rm -rf "$full/out" "$full/fill"
@@ -396,6 +396,18 @@ if mount -t tmpfs -o size=512k,mode=755 tmpfs "$full" 2>"$tmp/full.err"; then
 		test -z "$problems"
 	check "the sweep fills the disk while POV-Ray renders (K:${rendering:- none}), part of the frames rendered (K ${partial:-none}), until all fit (K ${fits:-never})" \
 		eval '[ -n "$rendering" ] && [ -n "$partial" ] && [ -n "$fits" ]'
+	# 50 frames at -j 1 are three batches (24, 24, 2), one job at a time;
+	# at 320x240 the scenes fit, but no POV-Ray state file (1.5 MB): the
+	# first batch fails at its first frame, once, and no other starts.
+	rm -rf "$full/out" "$full/fill"
+	tiny_as "$tmp/many" many.yaml
+	sed -i 's/^frames: 8$/frames: 50/; s/{frame: 7, at/{frame: 49, at/; s/\[\[walkstart, 8\]\]/[[walkstart, 50]]/' "$tmp/many/many.yaml"
+	rm -f "$FLAKY_DIR"/*
+	FLAKY_FAILS="" flaky "$render" -q -j 1 -s 320x240 -o "$full/out" "$tmp/many/many.yaml" >/dev/null 2>"$tmp/many.log"
+	status=$?
+	check "a full disk stops the run at its first failed frame: no retry, no other batch (status $status, POV-Ray run for $(cd "$FLAKY_DIR" && ls | tr '\n' ' '))" eval \
+		'[ $status = 3 ] && [ "$(cd "$FLAKY_DIR" && ls)" = many_0000.pov.calls ] && [ "$(calls many_0000.pov)" = 1 ] &&
+		 [ "$(tail -n 1 "$tmp/many.log")" = "$full_said" ]'
 	umount "$full"
 else
 	skip "a disk that fills: cannot mount a tmpfs ($(head -n 1 "$tmp/full.err")); run as root"

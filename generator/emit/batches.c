@@ -50,9 +50,12 @@ static void remove_said(const char *folder, const textbuf *said)
 {
 	char path[OUTPUT_PATH_MAX];
 	const char *line = said->data, *end = said->data + said->length;
+	size_t word = strlen("batch ");
 	while (line && line < end) {
 		const char *newline = memchr(line, '\n', (size_t)(end - line));
-		const char *name = memchr(line + strlen("batch "), ' ', (size_t)(newline - line));
+		if (!newline || (size_t)(newline - line) <= word)
+			break;
+		const char *name = memchr(line + word, ' ', (size_t)(newline - line) - word);
 		if (name && snprintf(path, sizeof(path), "%s/%.*s", folder, (int)(newline - name - 1),
 				     name + 1) < (int)sizeof(path))
 			unlink(path);
