@@ -43,7 +43,12 @@ path|A path|Animated values
 path_key|A path|A key
 layer_map|A layer
 layer_key|A layer|A key
-entry|A script entry'
+entry|A script entry
+pin|A pin|Animated values
+pin_key|A pin|A key
+prop|A prop|Animated values
+prop_key|A prop|A key
+attach|An attach entry'
 
 # "SECTION|KEY" for every key the manual documents.
 documented=$(awk '

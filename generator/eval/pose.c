@@ -6,8 +6,11 @@
 
 #include "../base/limits.h"
 #include "path.h"
+#include "pin.h"
 #include "skeleton.h"
 #include "track.h"
+
+static void pose_bodies(void *context, double frame);
 
 pose *pose_new(const model *m)
 {
@@ -32,8 +35,10 @@ pose *pose_new(const model *m)
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
+	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
+	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions || !p->layers) {
+	    !p->positions || !p->layers || !p->props || !p->prop_runs) {
 		pose_free(p);
 		return NULL;
 	}
@@ -42,6 +47,13 @@ pose *pose_new(const model *m)
 			continue;
 		assert(m->characters[c].follow.chain_count <= MAX_FIGURE_BONES);
 		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
+			pose_free(p);
+			return NULL;
+		}
+	}
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++) {
+		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p, &posed))) {
 			pose_free(p);
 			return NULL;
 		}
@@ -61,6 +73,10 @@ void pose_free(pose *p)
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
+	for (size_t i = 0; p->prop_runs && i < p->model->prop_count; i++)
+		prop_runs_free(p->prop_runs[i]);
+	free(p->prop_runs);
+	free(p->props);
 	free(p->positions);
 	free(p);
 }
@@ -70,29 +86,12 @@ double focal_to_angle(double focal_length)
 	return 2 * atan_degrees(18 / focal_length);
 }
 
-/* A camera key's point at the frame posed in p: its value, or its target's
- * point plus the value as an offset. */
-static vec3 camera_key_point(const track_key *key, const void *context)
-{
-	const pose *p = context;
-	const track_target *t = key->target;
-	if (!t)
-		return key->value;
-	assert(t->character < p->model->character_count);
-	vec3 at = p->positions[t->character];
-	if (t->bone >= 0) {
-		const character *ch = &p->model->characters[t->character];
-		assert((size_t)t->bone < ch->bone_count && t->world < p->model->bone_count);
-		at = affine_apply(p->world[t->world], ch->bones[t->bone].bone->extent);
-	}
-	return vec3_add(at, key->value);
-}
-
 static void pose_camera(pose *p, const camera *c, double frame)
 {
 	camera_pose *out = &p->camera;
-	out->location = track_points_at(&c->location, frame, camera_key_point, p);
-	out->look_at = track_points_at(&c->look_at, frame, camera_key_point, p);
+	tracked_world posed = {p->model, p->world, p->positions};
+	out->location = track_points_at(&c->location, frame, tracked_point, &posed);
+	out->look_at = track_points_at(&c->look_at, frame, tracked_point, &posed);
 	out->sky = track_at(&c->sky, frame);
 	double fov = track_at(&c->fov, frame).x;
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
@@ -112,11 +111,10 @@ static size_t shape_frames(const character *ch, const affine *world,
 	return drawn;
 }
 
-/* Poses one character; returns how many drawn bones it wrote. */
-static size_t pose_character(const character *ch, const path_runs *runs,
-			     double frame, affine *world, affine *shapes,
-			     script_point *points, layer_point *layers,
-			     vec3 *position)
+/* Poses one character's position and world frames. */
+static void pose_character(const character *ch, const path_runs *runs,
+			   double frame, affine *world, script_point *points,
+			   layer_point *layers, vec3 *position)
 {
 	*position = path_at(ch, runs, frame);
 	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
@@ -124,7 +122,6 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 	skeleton_time t;
 	skeleton_at(&t, ch, frame, points, layers);
 	skeleton_world(&t, root, world);
-	return shape_frames(ch, world, shapes);
 }
 
 /* Between keys that each keep radius <= falloff (checked at load), the two
@@ -147,19 +144,55 @@ static void pose_light(const light *l, double frame, light_pose *out)
 	}
 }
 
+/*
+ * Every character posed, then pinned in the order they are listed (SPEC 13:
+ * a target reads the world frames as they stand), then its shape frames:
+ * what the camera and the props read. A pose_bodies_fn for the props'
+ * attach entries.
+ */
+static void pose_bodies(void *context, double frame)
+{
+	pose *p = context;
+	const model *m = p->model;
+	size_t bones = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		pose_character(ch, p->paths[c], frame, p->world + bones, p->points,
+			       p->layers, &p->positions[c]);
+		bones += ch->bone_count;
+	}
+	tracked_world posed = {m, p->world, p->positions};
+	bones = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		if (ch->pin_count)
+			pin_character(ch, frame, p->world + bones, &posed);
+		bones += ch->bone_count;
+	}
+	size_t drawn = 0;
+	bones = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		drawn += shape_frames(ch, p->world + bones, p->shapes + drawn);
+		bones += ch->bone_count;
+	}
+	assert(bones == m->bone_count && drawn == m->drawn_count);
+}
+
+static void pose_props(pose *p, double frame)
+{
+	const model *m = p->model;
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++)
+		p->props[i] = prop_at(&m->props[i], p->prop_runs[i], &posed, frame);
+}
+
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;
 	for (size_t i = 0; i < m->light_count; i++)
 		pose_light(&m->lights[i], frame, &p->lights[i]);
-	size_t bones = 0, drawn = 0;
-	for (size_t c = 0; c < m->character_count; c++) {
-		const character *ch = &m->characters[c];
-		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
-					p->shapes + drawn, p->points, p->layers,
-					&p->positions[c]);
-		bones += ch->bone_count;
-	}
-	assert(bones == m->bone_count && drawn == m->drawn_count);
+	pose_bodies(p, frame);
 	pose_camera(p, &m->camera, frame);
+	pose_props(p, frame);
 }

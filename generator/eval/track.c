@@ -96,6 +96,22 @@ bool track_segment_still(const track *t, size_t i)
 	return before && after;
 }
 
+vec3 tracked_point(const track_key *key, const void *context)
+{
+	const tracked_world *tw = context;
+	const track_target *t = key->target;
+	if (!t)
+		return key->value;
+	assert(t->character < tw->model->character_count);
+	vec3 at = tw->positions[t->character];
+	if (t->bone >= 0) {
+		const character *ch = &tw->model->characters[t->character];
+		assert((size_t)t->bone < ch->bone_count && t->world < tw->model->bone_count);
+		at = affine_apply(tw->world[t->world], ch->bones[t->bone].bone->extent);
+	}
+	return vec3_add(at, key->value);
+}
+
 bool track_exact_at(const track *t, double frame, vec3 *out)
 {
 	assert(t->count >= 1);
