@@ -535,7 +535,7 @@ int write_command(int argc, char **argv)
 	diag_list *d = diag_new();
 	if (!d)
 		return cli_out_of_memory(&command);
-	model *m = check_load(o.choreography, &lo, d);
+	model *m = check_load(o.choreography, &lo, &o.frames, d);
 	status = m ? 0 : cli_diagnostics(d);
 	diag_free(d);
 	if (m)

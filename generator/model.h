@@ -208,6 +208,7 @@ typedef struct {
 	size_t chain_count;
 	const int *chain;        /* indices into the character's bones, ascending */
 	const int *chain_parent; /* index into chain; -1: the character frame */
+	diag_pos at;             /* where `follow` was written (check/check.h) */
 } follow_list;
 
 typedef struct {

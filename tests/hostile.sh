@@ -19,8 +19,9 @@
 #   (i) -f steps and ranges near LONG_MAX
 #   (j) 65,536 bones in a character and 1,000,000 in a frame: at the limits,
 #       and one past each
-#   (k) a camera that passes through its look_at between keys: the frames
-#       before it, then status 1 naming the frame
+#   (k) a camera that passes through its look_at between keys: refused
+#       before anything is written, naming the frame and the key in force,
+#       by the run and by --check; the frames before it can be written
 #   (l) names that begin with '-' after `--`: a choreography `-dash.yaml`
 #       written to `-o -out`, listed, compared by choreo diff, and a BVH
 #       file `-take.bvh` imported into `-o -lib`
@@ -343,11 +344,12 @@ camera:
 characters:
   - {name: who, figure: stub}
 EOF
-expect 1 "choreo: error: frame 5: the camera cannot aim: its location is its look_at; nothing written from this frame on" -o "$tmp/through" through.yaml
+expect 1 "through.yaml:6:7: error: frame 5: the camera cannot aim: its location is its look_at" -o "$tmp/through" through.yaml
+[ -e "$tmp/through" ] && bad "the run made its folder: $(ls -A "$tmp/through" | tr '\n' ' ')"
+expect 1 "through.yaml:6:7: error: frame 5: the camera cannot aim: its location is its look_at" --check through.yaml
+expect 0 "" -o "$tmp/through" -f 0-4 through.yaml
 [ "$(ls "$tmp/through" | grep -c '^through_00[0-9][0-9].pov$')" = 5 ] ||
 	bad "frames written: $(ls "$tmp/through" | tr '\n' ' ') (expected 0 to 4)"
-ls -a "$tmp/through" | grep -q '^\.choreo-' && bad "a temporary file was left"
-expect 0 "" --check through.yaml # the keys themselves are sound
 end
 
 # ------------------------------------------------------------------ (l)

@@ -12,6 +12,7 @@
 #ifndef CHOREO_FRAMES_H
 #define CHOREO_FRAMES_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 enum { FRAMES_MAX_RANGES = 4096 };
@@ -36,5 +37,24 @@ long frame_list_count(const frame_list *l);
  * a loop over them never steps past last (a step may be near LONG_MAX). */
 long frame_range_count(const frame_range *r);
 long frame_range_at(const frame_range *r, long k);
+
+/*
+ * A frame_set is the set of frames a run writes (each once, in increasing
+ * order), made from a -f list over a choreography of `total` frames; the
+ * caller owns it and frees it with frame_set_free (which takes a zeroed one).
+ * It is "even" when it is exactly first, first + step, ..., last.
+ * frame_set_make() is false when memory runs out.
+ */
+typedef struct {
+	unsigned char *bits; /* one bit per frame of the choreography */
+	long total;          /* the choreography's frames */
+	long first, last, step, count;
+	bool even;
+} frame_set;
+
+/* The frames of `asked` (NULL or count 0: every frame), each below total. */
+bool frame_set_make(frame_set *s, const frame_list *asked, long total);
+bool frame_set_has(const frame_set *s, long frame);
+void frame_set_free(frame_set *s);
 
 #endif

@@ -1,9 +1,16 @@
 #include "check.h"
 
 #include <assert.h>
+#include <math.h>
 
+#include "../base/limits.h"
 #include "../base/numfmt.h"
+#include "../base/frames.h"
+#include "../eval/path.h"
+#include "../eval/pose.h"
+#include "../eval/search.h"
 #include "../eval/track.h"
+#include "../load/reach.h"
 
 /* v as the scene text writes it: each coordinate rounded to 6 decimals. */
 static vec3 as_written(vec3 v)
@@ -48,10 +55,186 @@ bool check_camera_aim(const model *m, diag_list *d)
 	return true;
 }
 
-model *check_load(const char *path, const load_options *options, diag_list *d)
+/* --- the frames a run writes ----------------------------------------------- */
+
+/* A camera value the scene text cannot hold (SPEC 7), or NULL. */
+static bool camera_writable(const camera_pose *c, double *bad)
+{
+	double all[] = {c->location.x, c->location.y, c->location.z,
+			c->look_at.x,  c->look_at.y,  c->look_at.z,
+			c->sky.x,      c->sky.y,      c->sky.z,
+			c->angle};
+	for (size_t i = 0; i < sizeof(all) / sizeof(*all); i++) {
+		if (!(fabs(all[i]) <= MAX_MAGNITUDE)) {
+			*bad = all[i];
+			return false;
+		}
+	}
+	return true;
+}
+
+/* The camera key in force at `frame`: the last written at or before it. */
+static const key_place *place_at(const camera *c, double frame)
+{
+	size_t n = search_at_or_before(&c->places[0].frame, c->place_count,
+				       sizeof(c->places[0]), frame);
+	return &c->places[n ? n - 1 : 0];
+}
+
+/* The camera posed at `frame`, refused as the run would refuse it. */
+static bool camera_frame_sound(pose *p, long frame, diag_list *d)
+{
+	const camera *c = &p->model->camera;
+	pose_camera_alone(p, (double)frame);
+	const camera_pose *cp = &p->camera;
+	double bad;
+	if (!camera_writable(cp, &bad)) {
+		diag_error(d, place_at(c, (double)frame)->at,
+			   "frame %ld: the camera reaches %g, past the "
+			   LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", frame, bad);
+		return false;
+	}
+	const char *why = aim_degeneracy(cp->location, cp->look_at, cp->sky);
+	if (why) {
+		diag_error(d, place_at(c, (double)frame)->at,
+			   "frame %ld: the camera cannot aim: %s", frame, why);
+		return false;
+	}
+	return true;
+}
+
+/* Whether a key whose point is used between frames a and b tracks. */
+static bool tracks_between(const track *t, double a, double b)
+{
+	size_t lo = search_at_or_before(&t->keys[0].frame, t->count,
+					sizeof(t->keys[0]), a);
+	size_t hi = search_at_or_before(&t->keys[0].frame, t->count,
+					sizeof(t->keys[0]), b);
+	for (size_t i = lo ? lo - 1 : 0; i <= hi && i < t->count; i++)
+		if (t->keys[i].target)
+			return true;
+	return false;
+}
+
+/* How far the numbers numfmt writes can be from the doubles: half of the
+ * sixth decimal in each of three coordinates. */
+#define ROUNDING (0.5e-6 * 1.7320508075688772)
+
+/*
+ * Between frames a and b every camera key in use is fixed: each value moves
+ * along the segment from its value at a to its value at b (an ease is
+ * nondecreasing), so the view from location to look_at stays within `moved`
+ * of the view at a and the sky within `turned` of the sky at a (both with the
+ * text's rounding). True when no frame between can be degenerate: the view
+ * longer than the 1e-6 camera_degeneracy asks, the sky too, and the sine
+ * between them above its 1e-9, with a margin of ten.
+ */
+static bool fixed_span_sound(const camera *c, double a, double b)
+{
+	vec3 view = vec3_sub(track_at(&c->look_at, a), track_at(&c->location, a));
+	vec3 sky = track_at(&c->sky, a);
+	double moved = vec3_length(vec3_sub(track_at(&c->look_at, b), track_at(&c->look_at, a))) +
+		       vec3_length(vec3_sub(track_at(&c->location, b), track_at(&c->location, a))) +
+		       2 * ROUNDING;
+	double turned = vec3_length(vec3_sub(track_at(&c->sky, b), sky)) + ROUNDING;
+	double v = vec3_length(view), s = vec3_length(sky);
+	if (!(v - moved > 1e-5 && s - turned > 1e-5))
+		return false;
+	double cross = vec3_length(vec3_cross(view, sky)) - v * turned - moved * s -
+		       moved * turned;
+	return cross > 1e-8 * (v + moved) * (s + turned);
+}
+
+/* The camera keys' frames cut time into spans; span i is [knot i - 1,
+ * knot i] (span 0 before the first key, the last after it). */
+static double knot(const camera *c, size_t i, bool end)
+{
+	if (i == 0)
+		return end ? c->places[0].frame : -HUGE_VAL;
+	if (i == c->place_count)
+		return end ? HUGE_VAL : c->places[i - 1].frame;
+	return c->places[end ? i : i - 1].frame;
+}
+
+/* The camera at every frame of `set`: a span of fixed keys by the bound of
+ * fixed_span_sound when it holds, any other frame posed. */
+static bool check_camera_frames(pose *p, const frame_set *set, diag_list *d)
+{
+	const camera *c = &p->model->camera;
+	size_t span = 0;
+	int verdict = -1; /* of `span`: 1 sound, 0 pose its frames, -1 unknown */
+	for (long f = set->first; set->count && f <= set->last; f++) {
+		if (!frame_set_has(set, f))
+			continue;
+		while (span < c->place_count && (double)f > knot(c, span, true)) {
+			span++;
+			verdict = -1;
+		}
+		if (verdict < 0) {
+			double a = fmax(knot(c, span, false), (double)f);
+			double b = fmin(knot(c, span, true), (double)set->last);
+			verdict = !tracks_between(&c->location, a, b) &&
+				  !tracks_between(&c->look_at, a, b) &&
+				  fixed_span_sound(c, a, b);
+		}
+		if (!verdict && !camera_frame_sound(p, f, d))
+			return false;
+	}
+	return true;
+}
+
+/* A path that follows contacts, within the scene text's numbers up to the
+ * last frame written: its bound from its runs, with the character's body
+ * twice (the planted contact, then the bone) and at's height. */
+static bool check_followed_paths(const pose *p, const frame_set *set,
+				 diag_list *d)
+{
+	const model *m = p->model;
+	for (size_t i = 0; set->count && i < m->character_count; i++) {
+		const character *ch = &m->characters[i];
+		if (!ch->follow.count)
+			continue;
+		reach r;
+		if (!character_reach(ch, &r)) {
+			diag_out_of_memory(d);
+			return false;
+		}
+		double margin = fabs(track_at(&ch->at, 0).y) + 2 * r.body;
+		double f = path_first_past(p->paths[i], (double)set->last, margin,
+					   MAX_MAGNITUDE);
+		if (f >= 0) {
+			diag_error(d, ch->follow.at,
+				   "character '%s' can reach past " LIMIT_TEXT(MAX_MAGNITUDE)
+				   " in the scene text at frame %.0f: its path follows its "
+				   "contacts that far", ch->name, f);
+			return false;
+		}
+	}
+	return true;
+}
+
+bool check_frames_written(const model *m, const frame_list *frames, diag_list *d)
+{
+	frame_set set;
+	if (!frame_set_make(&set, frames, m->frames)) {
+		diag_out_of_memory(d);
+		return false;
+	}
+	pose *p = pose_new(m);
+	bool ok = p != NULL;
+	if (!ok)
+		diag_out_of_memory(d);
+	ok = ok && check_followed_paths(p, &set, d) && check_camera_frames(p, &set, d);
+	pose_free(p);
+	frame_set_free(&set);
+	return ok;
+}
+
+model *check_load(const char *path, const load_options *options,
+		  const frame_list *frames, diag_list *d)
 {
 	model *m = choreo_load(path, options, d);
-	if (m && !check_camera_aim(m, d)) {
+	if (m && (!check_camera_aim(m, d) || !check_frames_written(m, frames, d))) {
 		model_free(m);
 		return NULL;
 	}

@@ -11,61 +11,6 @@
 #define CHOREO_VERSION "unknown"
 #endif
 
-bool frame_set_make(frame_set *s, const frame_list *asked, long total)
-{
-	memset(s, 0, sizeof(*s));
-	s->total = total;
-	s->bits = xcalloc((size_t)total / 8 + 1, 1);
-	if (!s->bits)
-		return false;
-	if (!asked || asked->count == 0) {
-		memset(s->bits, 0xff, (size_t)total / 8 + 1);
-	} else {
-		for (size_t i = 0; i < asked->count; i++) {
-			const frame_range *r = &asked->ranges[i];
-			/* by count: a step near LONG_MAX must not overflow */
-			for (long k = 0, n = frame_range_count(r); k < n; k++) {
-				long f = frame_range_at(r, k);
-				if (f >= total)
-					break;
-				s->bits[f / 8] |= (unsigned char)(1u << (f % 8));
-			}
-		}
-	}
-	long gap = 0, previous = -1;
-	for (long f = 0; f < total; f++) {
-		if (!frame_set_has(s, f))
-			continue;
-		if (previous < 0) {
-			s->first = f;
-		} else {
-			long d = f - previous;
-			while (d) { /* gap = gcd(gap, d) */
-				long t = gap % d;
-				gap = d;
-				d = t;
-			}
-		}
-		previous = f;
-		s->count++;
-	}
-	s->last = previous;
-	s->step = gap ? gap : 1;
-	s->even = s->count > 0 && (s->last - s->first) / s->step + 1 == s->count;
-	return true;
-}
-
-bool frame_set_has(const frame_set *s, long frame)
-{
-	return frame >= 0 && frame < s->total && (s->bits[frame / 8] >> (frame % 8) & 1);
-}
-
-void frame_set_free(frame_set *s)
-{
-	free(s->bits);
-	s->bits = NULL;
-}
-
 void animation_ini_name(char *out, size_t n, const char *base)
 {
 	snprintf(out, n, "%s.ini", base);

@@ -4,10 +4,8 @@
  * NAME.ini` in the output folder renders every frame written with POV-Ray's
  * animation loop, and `povray NAME.ini +SF10 +EF20` a slice.
  *
- * A frame_set is the set of frames a run writes (each once, in increasing
- * order), made from a -f list over a choreography of `total` frames; the
- * caller owns it and frees it with frame_set_free (which takes a zeroed one).
- * It is "even" when it is exactly first, first + step, ..., last: then POV-Ray's
+ * The frames written are a frame_set (base/frames.h). When the set is
+ * "even" (exactly first, first + step, ..., last), POV-Ray's
  * frame_number is choreo's frame number (Initial_Frame, Final_Frame and
  * Frame_Step over the frames written). Otherwise POV-Ray's frames are numbered
  * 1 to count, and the master scene maps frame k to the k-th frame written.
@@ -24,17 +22,6 @@
 #include "../base/frames.h"
 #include "povtext.h"
 
-typedef struct {
-	unsigned char *bits; /* one bit per frame of the choreography */
-	long total;          /* the choreography's frames */
-	long first, last, step, count;
-	bool even;
-} frame_set;
-
-/* The frames of `asked` (NULL or count 0: every frame), each below total. */
-bool frame_set_make(frame_set *s, const frame_list *asked, long total);
-bool frame_set_has(const frame_set *s, long frame);
-void frame_set_free(frame_set *s);
 
 /* "NAME.ini" and "NAME.pov" into out (size n). */
 void animation_ini_name(char *out, size_t n, const char *base);

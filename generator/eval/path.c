@@ -597,3 +597,100 @@ vec3 path_at(const character *ch, const path_runs *r, double frame)
 	p.y = r->y;
 	return p;
 }
+
+/* --- bounds --------------------------------------------------------------- */
+
+/* |v| over x and z. */
+static double flat_length(vec3 v)
+{
+	return sqrt(v.x * v.x + v.z * v.z);
+}
+
+typedef struct {
+	const path_runs *r;
+	double last, limit; /* limit less the margin */
+} past_search;
+
+/* Whether the point at sum `sum` passes the search's limit. */
+static bool passes(const past_search *s, vec3 sum)
+{
+	return !(flat_length(vec3_add(s->r->origin, sum)) <= s->limit);
+}
+
+/* An explicit block: the sum before its first change, then at each. */
+static double explicit_first_past(const past_search *s, const block *b)
+{
+	if (passes(s, b->before))
+		return ceil(b->start);
+	for (size_t i = 0; i < b->count; i++) {
+		const change *c = &s->r->changes[b->first + i];
+		if (c->at > s->last)
+			break;
+		if (passes(s, c->sum))
+			return ceil(c->at);
+	}
+	return -1;
+}
+
+/* A periodic block's point at play n with `partial` of the play done. */
+static vec3 periodic_sum(const block *b, const play_walk *w, double n,
+			 vec3 partial)
+{
+	return vec3_add(b->before,
+			affine_apply(b->turn, vec3_add(vec3_scale(w->total, n), partial)));
+}
+
+/* The first play n of b whose point `partial` into it (at u = at) passes,
+ * among the plays up to the search's last frame; -1 when none. */
+static double first_play_past(const past_search *s, const block *b,
+			      const play_walk *w, vec3 partial, double at)
+{
+	double span = (double)b->p->span;
+	double top = fmin(b->plays - 1, floor((s->last - b->start - at) / span));
+	if (top < 0)
+		return -1;
+	if (passes(s, periodic_sum(b, w, 0, partial)))
+		return 0;
+	if (!passes(s, periodic_sum(b, w, top, partial)))
+		return -1;
+	/* convex in n: below the limit on [0, lo], past it at hi */
+	double lo = 0, hi = top;
+	while (hi - lo > 1) {
+		double mid = floor((lo + hi) / 2);
+		if (passes(s, periodic_sum(b, w, mid, partial)))
+			hi = mid;
+		else
+			lo = mid;
+	}
+	return hi;
+}
+
+static double periodic_first_past(const past_search *s, const block *b)
+{
+	const play_walk *w = &b->p->walks[b->state];
+	double span = (double)b->p->span, first = -1;
+	for (size_t i = 0; i <= w->count; i++) {
+		/* i == 0: a play before its first change */
+		double at = i ? w->changes[i - 1].at : 0;
+		vec3 partial = i ? w->changes[i - 1].sum : vec3_make(0, 0, 0);
+		double n = first_play_past(s, b, w, partial, at);
+		double frame = n < 0 ? -1 : ceil(b->start + n * span + at);
+		if (frame >= 0 && (first < 0 || frame < first))
+			first = frame;
+	}
+	return first;
+}
+
+double path_first_past(const path_runs *r, double last, double margin,
+		       double limit)
+{
+	past_search s = {r, last, limit - margin};
+	for (size_t i = 0; i < r->block_count && r->blocks[i].start <= last; i++) {
+		const block *b = &r->blocks[i];
+		double f = b->periodic ? periodic_first_past(&s, b)
+				       : explicit_first_past(&s, b);
+		if (f >= 0)
+			return f;
+	}
+	return -1;
+}

@@ -34,6 +34,18 @@ void path_runs_free(path_runs *runs);
 /* The path's position; runs is NULL for a keyed path. */
 vec3 path_at(const character *ch, const path_runs *runs, double frame);
 
+/*
+ * A bound on how far a followed path goes, from its runs: the first whole
+ * frame f <= last at which |origin + changes' sum| over x and z, plus
+ * `margin`, passes `limit` (the position P(f) is within |c_p(f)| of that
+ * point, the planted contact's distance from the character's origin, and y is
+ * at's). The sum only moves at a change, and within a periodic block its size
+ * at the same point of each play is convex in the play, so a block costs its
+ * play's changes times a binary search over its plays. -1 when no such frame.
+ */
+double path_first_past(const path_runs *runs, double last, double margin,
+		       double limit);
+
 /* The planted contact p(floor frame), an index into ch->follow. */
 int path_planted(const path_runs *runs, double frame);
 

@@ -82,14 +82,58 @@ static vec3 camera_key_point(const track_key *key, const void *context)
 	return vec3_add(at, key->value);
 }
 
-static void pose_camera(pose *p, const camera *c, double frame)
+static void pose_camera_with(pose *p, double frame, key_point point,
+			     const void *context)
 {
+	const camera *c = &p->model->camera;
 	camera_pose *out = &p->camera;
-	out->location = track_points_at(&c->location, frame, camera_key_point, p);
-	out->look_at = track_points_at(&c->look_at, frame, camera_key_point, p);
+	out->location = track_points_at(&c->location, frame, point, context);
+	out->look_at = track_points_at(&c->look_at, frame, point, context);
 	out->sky = track_at(&c->sky, frame);
 	double fov = track_at(&c->fov, frame).x;
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
+}
+
+/* The character frame of ch at `frame`, its path position in *position. */
+static affine character_root(const character *ch, const path_runs *runs,
+			     double frame, vec3 *position)
+{
+	*position = path_at(ch, runs, frame);
+	return affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
+			   affine_translate(*position));
+}
+
+/* pose_camera_alone's key points: each target posed on its own. */
+typedef struct {
+	pose *p;
+	double frame;
+} alone;
+
+static vec3 camera_key_point_alone(const track_key *key, const void *context)
+{
+	const alone *a = context;
+	const track_target *t = key->target;
+	if (!t)
+		return key->value;
+	const pose *p = a->p;
+	assert(t->character < p->model->character_count);
+	const character *ch = &p->model->characters[t->character];
+	vec3 at;
+	affine root = character_root(ch, p->paths[t->character], a->frame, &at);
+	if (t->bone >= 0) {
+		assert((size_t)t->bone < ch->bone_count);
+		skeleton_time st;
+		skeleton_at(&st, ch, a->frame, p->points);
+		affine world = skeleton_bone_world(&st, root, (size_t)t->bone);
+		at = affine_apply(world, ch->bones[t->bone].bone->extent);
+	}
+	return vec3_add(at, key->value);
+}
+
+void pose_camera_alone(pose *p, double frame)
+{
+	alone a = {p, frame};
+	pose_camera_with(p, frame, camera_key_point_alone, &a);
 }
 
 /* The shape frames of ch's drawn bones from its posed world frames; returns
@@ -111,9 +155,7 @@ static size_t pose_character(const character *ch, const path_runs *runs,
 			     double frame, affine *world, affine *shapes,
 			     script_point *points, vec3 *position)
 {
-	*position = path_at(ch, runs, frame);
-	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
-				  affine_translate(*position));
+	affine root = character_root(ch, runs, frame, position);
 	skeleton_time t;
 	skeleton_at(&t, ch, frame, points);
 	skeleton_world(&t, root, world);
@@ -153,5 +195,5 @@ void pose_frame(pose *p, double frame)
 		bones += ch->bone_count;
 	}
 	assert(bones == m->bone_count && drawn == m->drawn_count);
-	pose_camera(p, &m->camera, frame);
+	pose_camera_with(p, frame, camera_key_point, p);
 }

@@ -49,6 +49,12 @@ pose *pose_new(const model *m);
 void pose_free(pose *p);
 void pose_frame(pose *p, double frame);
 
+/* The camera alone at `frame` into p->camera, the same numbers as
+ * pose_frame() gives it: of the characters, only the points its keys in use
+ * track are posed (a bone's end from its ancestors' frames and its own).
+ * p's other fields are scratch afterwards. */
+void pose_camera_alone(pose *p, double frame);
+
 /* 2 atan(18 / focal_length), in degrees: the horizontal angle on 36 mm film. */
 double focal_to_angle(double focal_length);
 

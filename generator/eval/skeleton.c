@@ -119,6 +119,16 @@ void skeleton_world(const skeleton_time *t, affine root, affine *world)
 	}
 }
 
+affine skeleton_bone_world(const skeleton_time *t, affine root, size_t i)
+{
+	assert(i < t->ch->bone_count);
+	const character_bone *cb = &t->ch->bones[i];
+	affine local = bone_frame(t, cb);
+	assert(cb->parent < (int)i); /* parents first: the recursion ends */
+	return affine_then(local, cb->parent < 0 ? root
+			   : skeleton_bone_world(t, root, (size_t)cb->parent));
+}
+
 void skeleton_chain(const character *ch, double frame, affine *out)
 {
 	const follow_list *f = &ch->follow;

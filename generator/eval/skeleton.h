@@ -53,6 +53,12 @@ affine skeleton_local(const skeleton_time *t, size_t i);
 void skeleton_world(const skeleton_time *t, affine root, affine *world);
 
 /*
+ * The world frame of bone i alone, as skeleton_world() poses it (the same
+ * numbers): its ancestors' frames and its own, nothing else.
+ */
+affine skeleton_bone_world(const skeleton_time *t, affine root, size_t i);
+
+/*
  * The character-frame matrices (bone to character frame, before the path's
  * heading and position) of ch->follow's chain at `frame`: out[i] for chain[i],
  * chain_count of them (at most MAX_FIGURE_BONES). The seam the followed path

@@ -136,7 +136,9 @@ bool load_follow(loader *l, const ynode *path, character *c)
 	if (!check_at_only_first(l, path))
 		return false;
 	int *bones = arena_array(l->scratch, list->count, sizeof(*bones));
-	if (!bones)
+	c->follow.at = ynode_pos(list);
+	c->follow.at.file = arena_strdup(l->out, c->follow.at.file);
+	if (!bones || !c->follow.at.file)
 		return loader_out_of_memory(l);
 	return read_roles(l, list, c, bones) &&
 	       build_chain(l, c, bones, list->count);

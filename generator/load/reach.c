@@ -59,7 +59,7 @@ static double largest_coordinate(const track *t)
 
 bool character_reach(const character *c, reach *out)
 {
-	reach r = {0, NULL};
+	reach r = {0, 0, NULL};
 	/* per bone: the size of its world matrix's linear part and of its pivot,
 	 * both in the character's frame (the path's rotation keeps sizes) */
 	double *linear = xmalloc(sizeof(*linear) * (c->bone_count + 1));
@@ -80,12 +80,12 @@ bool character_reach(const character *c, reach *out)
 		linear[i] = times(parent_linear, scale);
 		pivot[i] = plus(parent_pivot,
 				times(parent_linear, plus(vec3_length(b->position), shift)));
+		double across = times(linear[i], max_d(max_d(b->radius_x, b->radius_z),
+						       vec3_length(b->extent)));
+		r.body = max_d(r.body, plus(pivot[i], across));
 		if (!cb->drawn)
 			continue;
-		double size = max_d(times(linear[i],
-					  max_d(max_d(b->radius_x, b->radius_z),
-						 vec3_length(b->extent))),
-				    plus(at, pivot[i]));
+		double size = max_d(across, plus(at, pivot[i]));
 		if (size > r.bound || !r.where) {
 			r.bound = max_d(size, r.bound);
 			r.where = cb;

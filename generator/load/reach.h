@@ -19,6 +19,10 @@
 
 typedef struct {
 	double bound;                /* the largest size a number can reach */
+	/* the largest distance from the character's origin of a point of any of
+	 * its bones (pivot, end, the matrix's axes), in its own frame: a bound
+	 * for a path that follows contacts, which `bound` holds only at its start */
+	double body;
 	const character_bone *where; /* the drawn bone that reaches it; NULL: none */
 } reach;
 

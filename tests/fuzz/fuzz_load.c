@@ -42,7 +42,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	fclose(f);
 	load_options o = {NULL, 0, "shapes", false};
 	diag_list *d = diag_new();
-	model *m = check_load(input_path, &o, d);
+	model *m = check_load(input_path, &o, NULL, d);
 	if (m)
 		exercise(m);
 	model_free(m);
