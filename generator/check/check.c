@@ -55,6 +55,40 @@ bool check_camera_aim(const model *m, diag_list *d)
 	return true;
 }
 
+/* radius <= falloff at every key of either where both are fixed; the
+ * message points at the radius or falloff key that breaks it. */
+static bool check_light_cone(const light *li, diag_list *d)
+{
+	const track *r = &li->radius, *f = &li->falloff;
+	size_t ri = 0, fi = 0;
+	while (ri < r->count || fi < f->count) {
+		bool radius_next = fi == f->count ||
+				   (ri < r->count && r->keys[ri].frame <= f->keys[fi].frame);
+		double frame = radius_next ? r->keys[ri].frame : f->keys[fi].frame;
+		vec3 rv, fv;
+		if (track_exact_at(r, frame, &rv) && track_exact_at(f, frame, &fv) &&
+		    rv.x > fv.x) {
+			diag_error(d, radius_next ? li->radius_at[ri] : li->falloff_at[fi],
+				   "a spotlight's radius (%g) must not exceed its falloff (%g)",
+				   rv.x, fv.x);
+			return false;
+		}
+		if (radius_next)
+			ri++;
+		else
+			fi++;
+	}
+	return true;
+}
+
+bool check_spot_angles(const model *m, diag_list *d)
+{
+	for (size_t i = 0; i < m->light_count; i++)
+		if (m->lights[i].spot && !check_light_cone(&m->lights[i], d))
+			return false;
+	return true;
+}
+
 /* --- the frames a run writes ----------------------------------------------- */
 
 /* A camera value the scene text cannot hold (SPEC 7), or NULL. */
@@ -234,7 +268,8 @@ model *check_load(const char *path, const load_options *options,
 		  const frame_list *frames, diag_list *d)
 {
 	model *m = choreo_load(path, options, d);
-	if (m && (!check_camera_aim(m, d) || !check_frames_written(m, frames, d))) {
+	if (m && (!check_spot_angles(m, d) || !check_camera_aim(m, d) ||
+		  !check_frames_written(m, frames, d))) {
 		model_free(m);
 		return NULL;
 	}

@@ -26,6 +26,11 @@ model *check_load(const char *path, const load_options *options,
  * doubles, or once rounded to the 6 decimals the scene text writes. */
 bool check_camera_aim(const model *m, diag_list *d);
 
+/* SPEC 2.4: a spotlight's radius at most its falloff, at every key of either
+ * where both are fixed (track_exact_at), refused at the radius or falloff
+ * key that breaks it (between keys the cone is clamped as it is posed). */
+bool check_spot_angles(const model *m, diag_list *d);
+
 /*
  * What the run refuses part-way through, found before anything is written:
  * over the frames of `frames` below the choreography's length (NULL or none:

@@ -279,26 +279,12 @@ static const ynode *key_value_node(const ynode *n, const char *field, size_t k)
 	return NULL;
 }
 
-/* A track's value at `frame` where its keys fix it exactly: one key, before
- * the first, after the last, or at a key. Keys are walked from *at on, so a
- * merge over two tracks stays linear. */
-static bool fixed_at(const track *t, double frame, size_t *at, double *out)
+/* falloff < 90 (SPEC 2.4) at every key; radius <= falloff where both are
+ * fixed is checked on the loaded model, from where each key of the two was
+ * written (check/check.h). */
+static bool check_falloff(loader *l, const ynode *n, const light *li)
 {
-	while (*at + 1 < t->count && t->keys[*at + 1].frame <= frame)
-		(*at)++;
-	const track_key *k = &t->keys[*at];
-	bool fixed = t->count == 1 || k->frame == frame ||
-		     frame <= t->keys[0].frame || frame >= t->keys[t->count - 1].frame;
-	if (fixed)
-		*out = frame <= t->keys[0].frame ? t->keys[0].value.x : k->value.x;
-	return fixed;
-}
-
-/* radius <= falloff < 90 (SPEC 2.4) at every key of either where both are
- * fixed; the message points at the radius or falloff key that breaks it. */
-static bool check_spot_angles(loader *l, const ynode *n, const light *li)
-{
-	const track *r = &li->radius, *f = &li->falloff;
+	const track *f = &li->falloff;
 	for (size_t k = 0; k < f->count; k++)
 		if (f->keys[k].value.x >= 90) {
 			diag_error(l->d, ynode_pos(key_value_node(n, "falloff", k)),
@@ -306,28 +292,26 @@ static bool check_spot_angles(loader *l, const ynode *n, const light *li)
 				   f->keys[k].value.x);
 			return false;
 		}
-	size_t ri = 0, fi = 0, at_r = 0, at_f = 0;
-	while (ri < r->count || fi < f->count) {
-		bool radius_next = fi == f->count ||
-				   (ri < r->count && r->keys[ri].frame <= f->keys[fi].frame);
-		double frame = radius_next ? r->keys[ri].frame : f->keys[fi].frame;
-		double rv, fv;
-		if (fixed_at(r, frame, &at_r, &rv) && fixed_at(f, frame, &at_f, &fv) &&
-		    rv > fv) {
-			const char *field = radius_next ? "radius" : "falloff";
-			size_t k = radius_next ? ri : fi;
-			const ynode *at = key_value_node(n, field, k);
-			diag_error(l->d, ynode_pos(at ? at : n),
-				   "a spotlight's radius (%g) must not exceed its falloff (%g)",
-				   rv, fv);
-			return false;
-		}
-		if (radius_next)
-			ri++;
-		else
-			fi++;
-	}
 	return true;
+}
+
+/* Where each key of t's field was written: its value, or the light itself
+ * for a field left to its default. */
+static const diag_pos *field_places(loader *l, const ynode *n, const char *field,
+				    const track *t)
+{
+	diag_pos *at = arena_array(l->out, t->count, sizeof(*at));
+	const char *file = arena_strdup(l->out, ynode_pos(n).file);
+	if (!at || !file) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	for (size_t k = 0; k < t->count; k++) {
+		const ynode *v = key_value_node(n, field, k);
+		at[k] = ynode_pos(v ? v : n);
+		at[k].file = file;
+	}
+	return at;
 }
 
 /* samples: [N, M], whole numbers 2..16, beside the keys (never keyed). */
@@ -381,7 +365,11 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 	}
 	if (samples && !read_samples(l, samples, li->samples))
 		return false;
-	return !li->spot || check_spot_angles(l, n, li);
+	if (!li->spot)
+		return true;
+	li->radius_at = field_places(l, n, "radius", &li->radius);
+	li->falloff_at = field_places(l, n, "falloff", &li->falloff);
+	return li->radius_at && li->falloff_at && check_falloff(l, n, li);
 }
 
 static bool read_lights(loader *l, const ynode *list, model *m)
