@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -53,7 +54,15 @@ bool output_make_folder(const char *folder)
 	return true;
 }
 
-/* The temporary file being written, for the signal handler to remove. */
+/*
+ * The temporary file being written, for the signal handler to remove. No
+ * signal is ever blocked: `pending` changes only while `have_pending` is 0
+ * (the handler does not read it then), and it is 1 from before the file is
+ * created until after it is renamed or removed. A signal in the moments
+ * around those calls unlinks a name that does not exist (yet, or any more):
+ * harmless. The fences keep the compiler from moving the name's bytes across
+ * the flag.
+ */
 static char pending[4096];
 static volatile sig_atomic_t have_pending;
 
@@ -84,39 +93,48 @@ void output_catch_signals(void)
 	}
 }
 
-/* Blocks the handled signals while `pending` changes. */
-static void guard(bool on, sigset_t *saved)
+/* `path` is the file the handler removes from now on. */
+static void pend(const char *path)
 {
-	if (on) {
-		sigset_t all;
-		sigemptyset(&all);
-		sigaddset(&all, SIGINT);
-		sigaddset(&all, SIGTERM);
-		sigaddset(&all, SIGHUP);
-		sigaddset(&all, SIGPIPE);
-		sigprocmask(SIG_BLOCK, &all, saved);
-	} else {
-		sigprocmask(SIG_SETMASK, saved, NULL);
-	}
+	size_t n = strlen(path) + 1;
+	assert(!have_pending && n <= sizeof(pending));
+	memcpy(pending, path, n);
+	atomic_signal_fence(memory_order_seq_cst);
+	have_pending = 1;
+	atomic_signal_fence(memory_order_seq_cst);
+}
+
+/* The handler removes nothing from now on. */
+static void settle(void)
+{
+	atomic_signal_fence(memory_order_seq_cst);
+	have_pending = 0;
+	atomic_signal_fence(memory_order_seq_cst);
+}
+
+/* The process's id, asked once: choreo never forks. */
+static long process_id(void)
+{
+	static long pid;
+	if (!pid)
+		pid = (long)getpid();
+	return pid;
 }
 
 static int open_temp(const char *folder, char *path, size_t n, unsigned mode)
 {
 	static unsigned long serial;
 	for (int attempt = 0; attempt < 100; attempt++) {
-		snprintf(path, n, "%s/.choreo-%ld-%lu.tmp", folder, (long)getpid(),
+		snprintf(path, n, "%s/.choreo-%ld-%lu.tmp", folder, process_id(),
 			 serial++);
-		sigset_t saved;
-		guard(true, &saved);
+		pend(path);
 		int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
 			      (mode_t)mode);
-		if (fd >= 0) {
-			memcpy(pending, path, strlen(path) + 1);
-			have_pending = 1;
-		}
-		guard(false, &saved);
-		if (fd >= 0 || errno != EEXIST)
+		if (fd >= 0)
 			return fd;
+		settle(); /* not ours: never removed */
+		if (errno != EEXIST)
+			return -1;
 	}
 	return -1;
 }
@@ -136,17 +154,14 @@ static bool write_all(int fd, const char *data, size_t length)
 	return true;
 }
 
-/* Renames (or, on failure, removes) the temporary file, signals held off. */
+/* Renames (or, on failure, removes) the temporary file. */
 static bool finish_temp(const char *temp, const char *final_path, bool keep)
 {
-	sigset_t saved;
-	guard(true, &saved);
 	bool ok = keep && rename(temp, final_path) == 0;
 	int saved_errno = errno;
 	if (!ok)
 		unlink(temp);
-	have_pending = 0;
-	guard(false, &saved);
+	settle();
 	errno = saved_errno;
 	return ok;
 }
