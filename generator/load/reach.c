@@ -1,6 +1,7 @@
 #include "reach.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 static const double huge_bound = REACH_HUGE;
@@ -24,27 +25,122 @@ static double max_d(double a, double b)
 	return a > b ? a : b;
 }
 
-/* The largest scale factor and translation length one role's channels take
- * over every entry of a script (a mirrored entry gives it its partner's; a
- * blend stays between the two it mixes); rest is scale 1, translation 0. */
-static void channel_bounds(const script *s, int role, double *scale,
-			   double *shift)
+/* The largest scale factor and translation length of one role's
+ * SubActions in an action, its translations times k. */
+static void role_bounds(const subaction_list *list, double k, double *scale,
+			double *shift)
 {
-	*scale = 1;
-	*shift = 0;
-	for (size_t k = 0; k < s->count; k++) {
-		const action *a = s->actions[k];
-		bool mirror = s->options && s->options[k].mirror;
-		const subaction_list *list =
-			&a->by_role[mirror ? a->klass->mirror_of[role] : role];
-		for (size_t i = 0; i < list->count; i++) {
-			const double *to = list->entries[i].to;
-			for (int c = CH_SX; c <= CH_SZ; c++)
-				*scale = max_d(*scale, fabs(to[c]));
-			vec3 t = vec3_make(to[CH_TX], to[CH_TY], to[CH_TZ]);
-			*shift = max_d(*shift, times(vec3_length(t), s->k[k]));
+	for (size_t i = 0; i < list->count; i++) {
+		const double *to = list->entries[i].to;
+		for (int c = CH_SX; c <= CH_SZ; c++)
+			*scale = max_d(*scale, fabs(to[c]));
+		vec3 t = vec3_make(to[CH_TX], to[CH_TY], to[CH_TZ]);
+		*shift = max_d(*shift, times(vec3_length(t), k));
+	}
+}
+
+/* A script's entries by how they play an action: its action, mirrored or
+ * not, with the largest k of its entries (a translation bound grows with k). */
+typedef struct {
+	const action *action;
+	bool mirror;
+	double k;
+} play_kind;
+
+/* The distinct play kinds of s into kinds (room for s->count); how many. */
+static size_t play_kinds(const script *s, play_kind *kinds, size_t *slots,
+			 size_t size)
+{
+	size_t count = 0;
+	for (size_t i = 0; i < size; i++)
+		slots[i] = SIZE_MAX;
+	for (size_t e = 0; e < s->count; e++) {
+		bool mirror = s->options && s->options[e].mirror;
+		size_t h = ((size_t)(uintptr_t)s->actions[e] / sizeof(void *) * 2 + mirror) &
+			   (size_t)(size - 1);
+		while (slots[h] != SIZE_MAX && (kinds[slots[h]].action != s->actions[e] ||
+						kinds[slots[h]].mirror != mirror))
+			h = (h + 1) & (size - 1);
+		if (slots[h] == SIZE_MAX) {
+			slots[h] = count;
+			kinds[count++] = (play_kind){s->actions[e], mirror, s->k[e]};
+		} else {
+			kinds[slots[h]].k = max_d(kinds[slots[h]].k, s->k[e]);
 		}
 	}
+	return count;
+}
+
+/*
+ * Per role of a script's figure, the largest scale factor and translation
+ * length its channels take over every entry (a mirrored entry gives it its
+ * partner's; a blend stays between the two it mixes); rest is scale 1,
+ * translation 0. Each distinct play kind is read once: linear in the
+ * script and the actions it plays.
+ */
+static bool script_bounds(const script *s, size_t roles, double *scale,
+			  double *shift)
+{
+	size_t size = 1;
+	while (size < 2 * s->count)
+		size *= 2;
+	play_kind *kinds = xmalloc(sizeof(*kinds) * (s->count + 1));
+	size_t *slots = xmalloc(sizeof(*slots) * size);
+	if (!kinds || !slots) {
+		free(kinds);
+		free(slots);
+		return false;
+	}
+	size_t count = play_kinds(s, kinds, slots, size);
+	for (size_t r = 0; r < roles; r++) {
+		scale[r] = 1;
+		shift[r] = 0;
+	}
+	for (size_t i = 0; i < count; i++) {
+		const action *a = kinds[i].action;
+		for (size_t r = 0; r < roles; r++) {
+			size_t role = kinds[i].mirror ? (size_t)a->klass->mirror_of[r] : r;
+			role_bounds(&a->by_role[role], kinds[i].k, &scale[r], &shift[r]);
+		}
+	}
+	free(kinds);
+	free(slots);
+	return true;
+}
+
+/* Per figure part of c, its roles' bounds: scale[p][role], shift[p][role]. */
+typedef struct {
+	double **scale, **shift;
+	size_t parts;
+} part_bounds;
+
+static void part_bounds_free(part_bounds *pb)
+{
+	for (size_t p = 0; p < pb->parts; p++) {
+		free(pb->scale[p]);
+		free(pb->shift[p]);
+	}
+	free(pb->scale);
+	free(pb->shift);
+}
+
+static bool part_bounds_make(const character *c, part_bounds *pb)
+{
+	pb->parts = 0;
+	pb->scale = xmalloc(sizeof(*pb->scale) * c->part_count);
+	pb->shift = xmalloc(sizeof(*pb->shift) * c->part_count);
+	bool ok = pb->scale && pb->shift;
+	for (size_t p = 0; ok && p < c->part_count; p++) {
+		size_t roles = c->parts[p].figure->klass->role_count;
+		pb->scale[p] = xmalloc(sizeof(double) * (roles + 1));
+		pb->shift[p] = xmalloc(sizeof(double) * (roles + 1));
+		pb->parts++;
+		ok = pb->scale[p] && pb->shift[p] &&
+		     script_bounds(&c->parts[p].script, roles, pb->scale[p], pb->shift[p]);
+	}
+	if (!ok)
+		part_bounds_free(pb);
+	return ok;
 }
 
 static double largest_coordinate(const track *t)
@@ -64,7 +160,8 @@ bool character_reach(const character *c, reach *out)
 	 * both in the character's frame (the path's rotation keeps sizes) */
 	double *linear = xmalloc(sizeof(*linear) * (c->bone_count + 1));
 	double *pivot = xmalloc(sizeof(*pivot) * (c->bone_count + 1));
-	if (!linear || !pivot) {
+	part_bounds pb = {NULL, NULL, 0};
+	if (!linear || !pivot || !part_bounds_make(c, &pb)) {
 		free(linear);
 		free(pivot);
 		return false;
@@ -73,8 +170,8 @@ bool character_reach(const character *c, reach *out)
 	for (size_t i = 0; i < c->bone_count; i++) {
 		const character_bone *cb = &c->bones[i];
 		const bone *b = cb->bone;
-		double scale, shift;
-		channel_bounds(&c->parts[cb->part].script, b->role, &scale, &shift);
+		double scale = pb.scale[cb->part][b->role];
+		double shift = pb.shift[cb->part][b->role];
 		double parent_linear = cb->parent < 0 ? 1 : linear[cb->parent];
 		double parent_pivot = cb->parent < 0 ? 0 : pivot[cb->parent];
 		linear[i] = times(parent_linear, scale);
@@ -93,6 +190,7 @@ bool character_reach(const character *c, reach *out)
 	}
 	free(linear);
 	free(pivot);
+	part_bounds_free(&pb);
 	*out = r;
 	return true;
 }
