@@ -317,6 +317,18 @@ static bool read_channels(reader *r, size_t node)
 
 static bool read_node(reader *r, int parent, token word);
 
+/* A word a joint holds once (OFFSET, CHANNELS), t, and what follows it:
+ * refused the second time. */
+static bool read_once(reader *r, token t, bool *seen, size_t node,
+		      const char *label, bool (*read)(reader *, size_t))
+{
+	if (*seen)
+		return fail_at(r, t.line, t.column, "a second " TOKEN_FMT " in %s",
+			       TOKEN_ARG(t), label);
+	*seen = true;
+	return read(r, node);
+}
+
 /* The words inside one joint's braces, up to and with its `}`. */
 static bool read_body(reader *r, size_t node, const char *label)
 {
@@ -338,18 +350,10 @@ static bool read_body(reader *r, size_t node, const char *label)
 			return true;
 		}
 		if (is_word(t, "OFFSET")) {
-			if (offset)
-				return fail_at(r, t.line, t.column,
-					       "a second OFFSET in %s", label);
-			offset = true;
-			if (!read_offset(r, node))
+			if (!read_once(r, t, &offset, node, label, read_offset))
 				return false;
 		} else if (is_word(t, "CHANNELS") && !end_site) {
-			if (channels)
-				return fail_at(r, t.line, t.column,
-					       "a second CHANNELS in %s", label);
-			channels = true;
-			if (!read_channels(r, node))
+			if (!read_once(r, t, &channels, node, label, read_channels))
 				return false;
 		} else if ((is_word(t, "JOINT") || is_word(t, "End")) && !end_site) {
 			if (!read_node(r, (int)node, t))
@@ -442,13 +446,22 @@ static bool read_label(reader *r, const char *word, const char *shown)
 	return fail_token(r, t, expected);
 }
 
+/* `WORD:` (shown as `shown` when it is missing), then the number of `what`
+ * into *v, its token into *t. */
+static bool labelled_number(reader *r, const char *word, const char *shown,
+			    const char *what, token *t, double *v)
+{
+	if (!read_label(r, word, shown))
+		return false;
+	*t = next_token(r, false);
+	return token_number(r, *t, what, v);
+}
+
 static bool read_frame_count(reader *r)
 {
-	if (!read_label(r, "Frames", "Frames:"))
-		return false;
-	token t = next_token(r, false);
+	token t;
 	double v;
-	if (!token_number(r, t, "Frames", &v))
+	if (!labelled_number(r, "Frames", "Frames:", "Frames", &t, &v))
 		return false;
 	if (v != floor(v) || v < 1)
 		return fail_at(r, t.line, t.column,
@@ -466,11 +479,9 @@ static bool read_frame_time(reader *r)
 	token first = next_token(r, true);
 	if (!is_word(first, "Frame"))
 		return fail_token(r, first, "expected 'Frame Time:'");
-	if (!read_label(r, "Time", "Frame Time:"))
-		return false;
-	token t = next_token(r, false);
+	token t;
 	double v;
-	if (!token_number(r, t, "Frame Time", &v))
+	if (!labelled_number(r, "Time", "Frame Time:", "Frame Time", &t, &v))
 		return false;
 	if (v <= 0)
 		return fail_at(r, t.line, t.column,

@@ -241,14 +241,22 @@ static void figure_bone(ywriter *w, const import_plan *p, int at, double radius)
 	map_end(w);
 }
 
+/* A library file of the take's class that names itself `kind: NAME`: its
+ * top mapping opened, those two keys in it. */
+static void start_of_class(ywriter *w, textbuf *out, const char *kind,
+			   const import_settings *s)
+{
+	ywriter_start(w, out);
+	map_start(w, false);
+	key_name(w, kind, s->name);
+	key_name(w, "class", s->klass);
+}
+
 static bool write_figure(const import_plan *p, const import_settings *s,
 			 textbuf *out)
 {
 	ywriter w;
-	ywriter_start(&w, out);
-	map_start(&w, false);
-	key_name(&w, "figure", s->name);
-	key_name(&w, "class", s->klass);
+	start_of_class(&w, out, "figure", s);
 	scalar(&w, "patriarch");
 	figure_bone(&w, p, 0, bone_radius(p));
 	map_end(&w);
@@ -300,10 +308,7 @@ static bool write_action(const import_plan *p, const import_settings *s,
 			 textbuf *out)
 {
 	ywriter w;
-	ywriter_start(&w, out);
-	map_start(&w, false);
-	key_name(&w, "action", s->name);
-	key_name(&w, "class", s->klass);
+	start_of_class(&w, out, "action", s);
 	key_name(&w, "interpolate", "slerp");
 	scalar(&w, "bones");
 	map_start(&w, false);

@@ -12,6 +12,14 @@ typedef struct {
 	bool resolved, failed; /* roles resolved against the class once */
 } action_source;
 
+/* Three channels from `first` on (x, y, z of a translation or a scale). */
+static void set_channels(double to[CH_COUNT], int first, vec3 v)
+{
+	to[first] = v.x;
+	to[first + 1] = v.y;
+	to[first + 2] = v.z;
+}
+
 static bool read_scale(loader *l, const ynode *n, double to[CH_COUNT])
 {
 	if (n->kind == YNODE_SCALAR) {
@@ -24,9 +32,7 @@ static bool read_scale(loader *l, const ynode *n, double to[CH_COUNT])
 	vec3 v;
 	if (!yread_vec3_positive(n, "scale", &v, l->d))
 		return false;
-	to[CH_SX] = v.x;
-	to[CH_SY] = v.y;
-	to[CH_SZ] = v.z;
+	set_channels(to, CH_SX, v);
 	return true;
 }
 
@@ -73,9 +79,7 @@ static bool read_targets(loader *l, const ynode *n, double to[CH_COUNT])
 		vec3 t;
 		if (!yread_vec3(translate, "translate", &t, l->d))
 			return false;
-		to[CH_TX] = t.x;
-		to[CH_TY] = t.y;
-		to[CH_TZ] = t.z;
+		set_channels(to, CH_TX, t);
 	}
 	const ynode *scale = ymap_get(n, "scale");
 	return !scale || read_scale(l, scale, to);
@@ -163,18 +167,9 @@ static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
 		return loader_out_of_memory(l);
 	for (size_t i = 0; i < bones->count; i++) {
 		const ynode *key = ymap_key_node(bones, i);
-		const char *role;
-		if (!yread_name(key, "bone role", &role, l->d))
+		int r = read_class_role(l, key, "bone role", k, "action ", a->name, "");
+		if (r < 0)
 			return false;
-		int r = class_role(k, role);
-		if (r < 0) {
-			char hint[DIAG_HINT_MAX];
-			diag_error(l->d, ynode_pos(key),
-				   "unknown bone role '%s' in action '%s'%s", role,
-				   a->name,
-				   diag_hint(hint, role, k->roles, k->role_count));
-			return false;
-		}
 		if (!ymap_key_is_new(bones, i, "bones", l->d))
 			return false;
 		if (!read_subactions(l, ymap_value(bones, i), &lists[r], a))

@@ -234,18 +234,35 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	return keep_camera_places(l, n, c);
 }
 
-/* Whether `name` (kept alive by the caller) is seen for the first time in
- * *seen, a set made on first use; false when out of memory. */
-static bool first_of_its_name(loader *l, strmap **seen, const char *name,
-			      bool *fresh)
+/* `name` (kept alive by the caller) seen for the first time in *seen, a set
+ * made on first use: else "two KINDS are named 'NAME'" at `at`, or out of
+ * memory, and false. */
+static bool name_once(loader *l, strmap **seen, const char *name,
+		      const ynode *at, const char *kinds)
 {
+	bool fresh;
 	if (!*seen && !(*seen = strmap_new(l->scratch)))
 		return loader_out_of_memory(l);
-	void **slot = strmap_slot(*seen, name, fresh);
+	void **slot = strmap_slot(*seen, name, &fresh);
 	if (!slot)
 		return loader_out_of_memory(l);
 	*slot = (void *)name;
-	return true;
+	if (!fresh)
+		diag_error(l->d, ynode_pos(at), "two %s are named '%s'", kinds, name);
+	return fresh;
+}
+
+/* The model's array for the items of the sequence `list` (`what` for its
+ * message), one spare; NULL after a diagnostic. */
+static void *list_array(loader *l, const ynode *list, const char *what,
+			size_t size)
+{
+	if (!yread_sequence(list, what, l->d))
+		return NULL;
+	void *items = arena_array(l->out, list->count + 1, size);
+	if (!items)
+		loader_out_of_memory(l);
+	return items;
 }
 
 /* A light's fields (SPEC 2.4), in the order read_light stores them. */
@@ -384,12 +401,10 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, MAX_MAGNITUDE, false},
 	};
 	static const char *const other[] = {"name", "samples", NULL};
-	if (!yread_sequence(list, "lights", l->d))
-		return false;
-	light *lights = arena_array(l->out, list->count + 1, sizeof(*lights));
+	light *lights = list_array(l, list, "lights", sizeof(*lights));
 	strmap *names = NULL;
 	if (!lights)
-		return loader_out_of_memory(l);
+		return false;
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *n = list->items[i];
 		track tracks[L_FIELDS];
@@ -401,14 +416,8 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 			return false;
 		if (name && !(lights[i].name = arena_strdup(l->out, lights[i].name)))
 			return loader_out_of_memory(l);
-		bool fresh = true;
-		if (name && !first_of_its_name(l, &names, lights[i].name, &fresh))
+		if (name && !name_once(l, &names, lights[i].name, name, "lights"))
 			return false;
-		if (!fresh) {
-			diag_error(l->d, ynode_pos(name), "two lights are named '%s'",
-				   lights[i].name);
-			return false;
-		}
 		lights[i].location = tracks[L_LOCATION];
 		lights[i].color = tracks[L_COLOR];
 		if (!read_light_kinds(l, n, tracks, given, &lights[i]))
@@ -446,24 +455,17 @@ static bool check_reach(loader *l, const ynode *n, const character *c)
 static bool read_characters(loader *l, const ynode *list, bool substitute,
 			    model *m)
 {
-	if (!yread_sequence(list, "characters", l->d))
-		return false;
-	character *cs = arena_array(l->out, list->count + 1, sizeof(*cs));
+	character *cs = list_array(l, list, "characters", sizeof(*cs));
 	strmap *names = NULL;
 	if (!cs)
-		return loader_out_of_memory(l);
+		return false;
 	for (size_t i = 0; i < list->count; i++) {
 		if (!load_character(l, list->items[i], substitute, &cs[i]) ||
 		    !check_reach(l, list->items[i], &cs[i]))
 			return false;
-		bool fresh;
-		if (!first_of_its_name(l, &names, cs[i].name, &fresh))
+		if (!name_once(l, &names, cs[i].name, ymap_get(list->items[i], "name"),
+			       "characters"))
 			return false;
-		if (!fresh) {
-			diag_error(l->d, ynode_pos(ymap_get(list->items[i], "name")),
-				   "two characters are named '%s'", cs[i].name);
-			return false;
-		}
 		m->bone_count += cs[i].bone_count;
 		m->drawn_count += cs[i].drawn_count;
 		if (m->drawn_count > MAX_DRAWN_BONES) {

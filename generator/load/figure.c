@@ -338,7 +338,7 @@ static bone_walk *new_walk(loader *l)
 	return w;
 }
 
-static const figure_source *parse_figure(loader *l, const char *name,
+static const void *parse_figure(loader *l, const char *name,
 					 const ynode *root)
 {
 	static const char *const keys[] = {"figure", "class", "patriarch", NULL};
@@ -393,11 +393,5 @@ static const figure_source *parse_figure(loader *l, const char *name,
 
 const figure_source *load_figure(loader *l, const char *name, const ynode *ref)
 {
-	bool seen;
-	const figure_source *f = loader_cached(l, &l->figures, name, &seen);
-	if (seen)
-		return f;
-	const ynode *root = loader_read(l, LIB_FIGURE, name, ref);
-	f = root ? parse_figure(l, name, root) : NULL;
-	return loader_cache(l, &l->figures, name, (void *)f) ? f : NULL;
+	return loader_load(l, &l->figures, LIB_FIGURE, name, ref, parse_figure);
 }

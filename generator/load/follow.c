@@ -52,18 +52,11 @@ static bool read_roles(loader *l, const ynode *list, const character *c,
 	const klass *k = c->parts[0].figure->klass;
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *item = list->items[i];
-		const char *role;
-		if (!yread_name(item, "contact role", &role, l->d))
+		int r = read_class_role(l, item, "contact role", k, "follow (class ",
+					k->name, ")");
+		if (r < 0)
 			return false;
-		int r = class_role(k, role);
-		if (r < 0) {
-			char hint[DIAG_HINT_MAX];
-			diag_error(l->d, ynode_pos(item),
-				   "unknown bone role '%s' in follow (class '%s')%s",
-				   role, k->name,
-				   diag_hint(hint, role, k->roles, k->role_count));
-			return false;
-		}
+		const char *role = item->text;
 		for (size_t j = 0; j < i; j++) {
 			if (strcmp(list->items[j]->text, role) == 0) {
 				diag_error(l->d, ynode_pos(item),

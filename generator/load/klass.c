@@ -19,6 +19,23 @@ int class_role(const klass *k, const char *role)
 	return -1;
 }
 
+int read_class_role(loader *l, const ynode *node, const char *what,
+		    const klass *k, const char *before, const char *name,
+		    const char *after)
+{
+	const char *role;
+	if (!yread_name(node, what, &role, l->d))
+		return -1;
+	int r = class_role(k, role);
+	if (r < 0) {
+		char hint[DIAG_HINT_MAX];
+		diag_error(l->d, ynode_pos(node), "unknown bone role '%s' in %s'%s'%s%s",
+			   role, before, name, after,
+			   diag_hint(hint, role, k->roles, k->role_count));
+	}
+	return r;
+}
+
 static bool add_role(role_walk *w, const ynode *key, int parent, int depth)
 {
 	const char *role;
@@ -160,7 +177,7 @@ static bool read_mirror(loader *l, const ynode *pairs, klass *k)
 	return true;
 }
 
-static const klass *parse_class(loader *l, const char *name, const ynode *root)
+static const void *parse_class(loader *l, const char *name, const ynode *root)
 {
 	static const char *const keys[] = {"class", "bones", "mirror", NULL};
 	if (!ymap_check(root, "a class", keys, l->d))
@@ -190,11 +207,5 @@ static const klass *parse_class(loader *l, const char *name, const ynode *root)
 
 const klass *load_class(loader *l, const char *name, const ynode *ref)
 {
-	bool seen;
-	const klass *k = loader_cached(l, &l->classes, name, &seen);
-	if (seen)
-		return k;
-	const ynode *root = loader_read(l, LIB_CLASS, name, ref);
-	k = root ? parse_class(l, name, root) : NULL;
-	return loader_cache(l, &l->classes, name, (void *)k) ? k : NULL;
+	return loader_load(l, &l->classes, LIB_CLASS, name, ref, parse_class);
 }

@@ -42,6 +42,18 @@ bool loader_cache(loader *l, loaded **list, const char *name, void *object)
 	return true;
 }
 
+const void *loader_load(loader *l, loaded **list, lib_kind kind,
+			const char *name, const ynode *ref, library_parse parse)
+{
+	bool seen;
+	const void *object = loader_cached(l, list, name, &seen);
+	if (seen)
+		return object;
+	const ynode *root = loader_read(l, kind, name, ref);
+	object = root ? parse(l, name, root) : NULL;
+	return loader_cache(l, list, name, (void *)object) ? object : NULL;
+}
+
 bool loader_out_of_memory(loader *l)
 {
 	diag_out_of_memory(l->d);

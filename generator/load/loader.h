@@ -40,6 +40,13 @@ void *loader_cached(loader *l, loaded *const *list, const char *name,
 		    bool *seen);
 /* Caches `object` (NULL for a failure) under name; false when out of memory. */
 bool loader_cache(loader *l, loaded **list, const char *name, void *object);
+/* A library object of `kind` named `name`, parsed once: the one cached
+ * under (list, name), else KIND/NAME.yaml's root (loader_read) through
+ * `parse`, cached; NULL on failure (cached too, so reported once). */
+typedef const void *(*library_parse)(loader *l, const char *name,
+				     const ynode *root);
+const void *loader_load(loader *l, loaded **list, lib_kind kind,
+			const char *name, const ynode *ref, library_parse parse);
 bool loader_out_of_memory(loader *l);
 /* Indexes the declarations for the two calls below; false when out of memory. */
 bool loader_index_declarations(loader *l);
@@ -58,6 +65,12 @@ const klass *make_class(loader *l, const char *name, const char *const *roles,
 			const int *parents, size_t count);
 /* The class's role index of `role`, or -1. */
 int class_role(const klass *k, const char *role);
+/* The role of k that `node` names (`what`: "bone role", "contact role"), or
+ * -1 after reporting it: "unknown bone role 'R' in BEFORE'NAME'AFTER" and a
+ * hint (say before "action ", after "", or "follow (class ", ")"). */
+int read_class_role(loader *l, const ynode *node, const char *what,
+		    const klass *k, const char *before, const char *name,
+		    const char *after);
 
 /* A loaded figure with the nodes its diagnostics point at. */
 typedef struct {
