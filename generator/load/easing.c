@@ -3,19 +3,10 @@
 
 bool read_easing(loader *l, const ynode *n, easing *out)
 {
-	if (n->kind != YNODE_SEQUENCE) {
-		double e;
-		if (!yread_number_in(n, "ease", 0, 1, &e, l->d))
-			return false;
-		out->in = out->out = e;
-		return true;
-	}
-	if (n->count != 2) {
-		diag_error(l->d, ynode_pos(n),
-			   "ease must be a number or a pair [in, out], not a list of %zu",
-			   n->count);
+	const ynode *v[2];
+	if (!yread_one_or_pair(n, "ease", "a pair [in, out]", "a list of ", v, l->d))
 		return false;
-	}
-	return yread_number_in(n->items[0], "ease in", 0, 1, &out->in, l->d) &&
-	       yread_number_in(n->items[1], "ease out", 0, 1, &out->out, l->d);
+	bool one = v[0] == v[1];
+	return yread_number_in(v[0], one ? "ease" : "ease in", 0, 1, &out->in, l->d) &&
+	       yread_number_in(v[1], one ? "ease" : "ease out", 0, 1, &out->out, l->d);
 }

@@ -138,20 +138,10 @@ static affine shape_to_bone(const bone *b)
  * own x and z (a plate, a visor). */
 static bool read_radius(loader *l, const ynode *n, bone *b)
 {
-	if (n->kind != YNODE_SEQUENCE) {
-		if (!yread_positive(n, "radius", &b->radius_x, l->d))
-			return false;
-		b->radius_z = b->radius_x;
-		return true;
-	}
-	if (n->count != 2) {
-		diag_error(l->d, ynode_pos(n),
-			   "radius must be a number or a list of 2 numbers [x, z], not %zu",
-			   n->count);
-		return false;
-	}
-	return yread_positive(n->items[0], "radius", &b->radius_x, l->d) &&
-	       yread_positive(n->items[1], "radius", &b->radius_z, l->d);
+	const ynode *v[2];
+	return yread_one_or_pair(n, "radius", "a list of 2 numbers [x, z]", "", v, l->d) &&
+	       yread_positive(v[0], "radius", &b->radius_x, l->d) &&
+	       yread_positive(v[1], "radius", &b->radius_z, l->d);
 }
 
 static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent)

@@ -109,6 +109,23 @@ static bool expect_scalar(const ynode *n, const char *what, const char *kind,
 	return false;
 }
 
+bool yread_one_or_pair(const ynode *n, const char *what, const char *pair,
+		       const char *not_prefix, const ynode *both[2], diag_list *d)
+{
+	if (n->kind != YNODE_SEQUENCE) {
+		both[0] = both[1] = n;
+		return true;
+	}
+	if (n->count != 2) {
+		diag_error(d, ynode_pos(n), "%s must be a number or %s, not %s%zu", what,
+			   pair, not_prefix, n->count);
+		return false;
+	}
+	both[0] = n->items[0];
+	both[1] = n->items[1];
+	return true;
+}
+
 bool yread_sequence(const ynode *n, const char *what, diag_list *d)
 {
 	if (n->kind == YNODE_SEQUENCE)

@@ -35,6 +35,11 @@ const ynode *ymap_require(const ynode *map, const char *key, const char *what,
 			  diag_list *d);
 
 bool yread_sequence(const ynode *n, const char *what, diag_list *d);
+/* A value that is one number or a pair: the nodes of its two values into
+ * both (a single one's twice), or false after "WHAT must be a number or PAIR,
+ * not NOT_PREFIX%zu" (the list's length). */
+bool yread_one_or_pair(const ynode *n, const char *what, const char *pair,
+		       const char *not_prefix, const ynode *both[2], diag_list *d);
 bool yread_number(const ynode *n, const char *what, double *out, diag_list *d);
 /* A number in [lo, hi]. */
 bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
