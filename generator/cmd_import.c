@@ -6,11 +6,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "base/cli.h"
+#include "base/limits.h"
 #include "base/names.h"
 #include "base/output.h"
 #include "import/plan.h"
+#include "import/taken.h"
 #include "import/write.h"
 
 
@@ -71,7 +74,11 @@ static int on_option(void *ctx, int option, const char *value)
 {
 	import_options *o = ctx;
 	switch (option) {
-	case 'o': o->libdir = value; break;
+	case 'o':
+		if (!*value)
+			return cli_usage_error(&command, "empty library folder name for -o");
+		o->libdir = value;
+		break;
 	case OPT_NAME: return name_option("--name", value, &o->name);
 	case OPT_CLASS: return name_option("--class", value, &o->klass);
 	case OPT_SCALE:
@@ -173,6 +180,37 @@ typedef struct {
 	const textbuf *text;
 } planned_file;
 
+/* Removes the folders of `made` (those the import made, deepest last), when
+ * empty: a failed import leaves nothing. */
+static void remove_made_folders(char (*made)[4200], int count)
+{
+	while (count > 0)
+		rmdir(made[--count]);
+}
+
+/* Makes each folder of the files that is not there yet, noting it in made. */
+static bool make_folders(const import_options *o, const planned_file *files, size_t n,
+			 char (*made)[4200], int *made_count)
+{
+	const char *folders[5] = {o->libdir};
+	for (size_t i = 0; i < n; i++)
+		folders[i + 1] = files[i].folder;
+	for (size_t i = 0; i <= n; i++) {
+		struct stat st;
+		if (stat(folders[i], &st) == 0 && S_ISDIR(st.st_mode))
+			continue;
+		if (!output_make_folder(folders[i])) {
+			cli_error("choreo", "cannot write folder '%s': %s", folders[i],
+				  strerror(errno));
+			return false;
+		}
+		snprintf(made[(*made_count)++], 4200, "%s", folders[i]);
+	}
+	return true;
+}
+
+/* All four files or none: each written whole under a temporary name, then
+ * all renamed into place (output_batch). */
 static int write_files(const import_options *o, const planned_file *files, size_t n)
 {
 	char path[8192];
@@ -185,22 +223,25 @@ static int write_files(const import_options *o, const planned_file *files, size_
 			return EXIT_OUTPUT;
 		}
 	}
-	for (size_t i = 0; i < n; i++) {
-		if (!output_make_folder(files[i].folder)) {
-			cli_error("choreo", "cannot write folder '%s': %s", files[i].folder,
-				  strerror(errno));
-			return EXIT_OUTPUT;
-		}
-		if (!output_write(files[i].folder, files[i].name, files[i].text->data,
-				  files[i].text->length)) {
-			cli_error("choreo", "cannot write '%s/%s': %s", files[i].folder,
-				  files[i].name, strerror(errno));
-			return EXIT_OUTPUT;
-		}
-		if (o->verbose)
-			fprintf(stderr, "choreo: wrote %s/%s\n", files[i].folder,
-				files[i].name);
+	char made[5][4200];
+	int made_count = 0;
+	static output_batch batch;
+	output_batch_start(&batch);
+	bool ok = make_folders(o, files, n, made, &made_count);
+	for (size_t i = 0; ok && i < n; i++)
+		ok = output_batch_add(&batch, files[i].folder, files[i].name,
+				      files[i].text->data, files[i].text->length);
+	if (ok)
+		ok = output_batch_commit(&batch);
+	if (!ok && batch.failed >= 0)
+		cli_error("choreo", "cannot write '%s/%s': %s", files[batch.failed].folder,
+			  files[batch.failed].name, strerror(errno));
+	if (!ok) {
+		remove_made_folders(made, made_count);
+		return EXIT_OUTPUT;
 	}
+	for (size_t i = 0; o->verbose && i < n; i++)
+		fprintf(stderr, "choreo: wrote %s/%s\n", files[i].folder, files[i].name);
 	return 0;
 }
 
@@ -225,16 +266,56 @@ static int write_library(const import_options *o, const import_settings *s,
 	return write_files(o, files, sizeof(files) / sizeof(*files));
 }
 
+/* What choreo would refuse to load, refused here: a camera or light past
+ * 1e9, a file past the 64 MiB choreo reads. */
+static int loadable(const import_options *o, const bvh *take, const import_plan *p,
+		    const import_texts *t, diag_list *d)
+{
+	diag_pos root = {o->file, take->nodes[0].line, take->nodes[0].column};
+	if (!import_stage_in_range(p)) {
+		diag_error(d, root, "the take spans too far to be framed: its camera "
+			   "or lights would be past " LIMIT_TEXT(MAX_MAGNITUDE) " in size");
+		return cli_diagnostics(d);
+	}
+	const textbuf *texts[] = {&t->klass, &t->figure, &t->action, &t->choreography};
+	const char *kinds[] = {"class", "figure", "action", "choreography"};
+	diag_pos frames = {o->file, take->frame_time_line, take->frame_time_column};
+	for (int i = 0; i < 4; i++) {
+		if (texts[i]->length <= (size_t)MAX_FILE_SIZE)
+			continue;
+		diag_error(d, i == 2 ? frames : root, "the take is too long to import: "
+			   "its %s would be %zu bytes, larger than the %ld MiB choreo reads",
+			   kinds[i], texts[i]->length, MAX_FILE_MIB);
+		return cli_diagnostics(d);
+	}
+	return 0;
+}
+
 static int import_take(const import_options *o, const bvh *take, diag_list *d)
 {
-	import_plan *p = import_plan_make(o->file, take, o->scale, d);
-	if (!p)
-		return cli_diagnostics(d);
 	char name[MAX_NAME_LENGTH + 1];
 	if (o->name)
 		snprintf(name, sizeof(name), "%s", o->name);
 	else
 		default_name(o->file, name);
+	import_taken taken;
+	if (!import_taken_read(&taken, o->libdir, name)) {
+		import_taken_free(&taken);
+		return cli_out_of_memory(&command);
+	}
+	if (taken.figure_with_bone) {
+		int status = cli_usage_error(&command, "the name '%s' is a bone of the library's figure '%s', "
+					 "where choreo would put the new figure in its place: "
+					 "choose another with --name", name, taken.figure_with_bone);
+		import_taken_free(&taken);
+		return status;
+	}
+	/* its bones clear of the library's figures */
+	import_plan *p = import_plan_make_avoiding(o->file, take, o->scale, taken.figures,
+						   taken.figure_count, d);
+	import_taken_free(&taken);
+	if (!p)
+		return cli_diagnostics(d);
 	import_settings s = {name, o->klass ? o->klass : name, 0, 0, o->in_place, {0, 0}};
 	int status = timing(o, take, &s, d);
 	if (status == 0 && o->in_place)
@@ -243,6 +324,8 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 	memset(&t, 0, sizeof(t));
 	if (status == 0 && !import_texts_make(p, &s, &t))
 		status = cli_out_of_memory(&command);
+	if (status == 0)
+		status = loadable(o, take, p, &t, d);
 	if (status == 0)
 		status = write_library(o, &s, &t);
 	import_texts_free(&t);
@@ -259,6 +342,7 @@ int import_command(int argc, char **argv)
 	diag_list *d = diag_new();
 	if (!d)
 		return cli_out_of_memory(&command);
+	output_catch_signals();
 	bvh *take = bvh_read(o.file, o.scale, d);
 	status = take ? import_take(&o, take, d) : cli_diagnostics(d);
 	bvh_free(take);

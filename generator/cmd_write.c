@@ -103,7 +103,8 @@ static int add_library(options *o, const char *folder)
 	if (o->library_count == MAX_LIBRARIES)
 		return cli_usage_error(&command, "more than 64 -L folders");
 	if (!cli_is_folder(folder))
-		return cli_usage_error(&command, "library folder '%s' does not exist", folder);
+		return cli_usage_error(&command, "library folder '%s' does not exist%s", folder,
+				       folder[0] == '/' ? "" : " (relative to the current folder)");
 	o->libraries[o->library_count++] = folder;
 	return 0;
 }
@@ -113,7 +114,11 @@ static int on_option(void *ctx, int option, const char *value)
 	options *o = ctx;
 	const char *why;
 	switch (option) {
-	case 'o': o->output = value; break;
+	case 'o':
+		if (!*value)
+			return cli_usage_error(&command, "empty folder name for -o");
+		o->output = value;
+		break;
 	case 'L': return add_library(o, value);
 	case 'f':
 		if ((why = frame_list_parse(&o->frames, value)) != NULL)

@@ -98,10 +98,12 @@ bool cli_is_folder(const char *path)
 
 bool cli_number(const char *text, double lo, double hi, double *out)
 {
+	if (strspn(text, "0123456789.eE+-") != strlen(text))
+		return false; /* no hex, no inf or nan */
 	char *end;
-	errno = 0;
 	double v = strtod(text, &end);
-	if (end == text || *end || errno || !isfinite(v) || v < lo || v > hi)
+	/* too large is not finite; too small rounds to 0 or near it, and stands */
+	if (end == text || *end || !isfinite(v) || v < lo || v > hi)
 		return false;
 	*out = v;
 	return true;
