@@ -9,6 +9,7 @@
  * against the recurrence itself, frame by frame, on a long script and on
  * the demo.
  */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -275,6 +276,52 @@ static void test_sub_frame(void **state)
 	model_free(m);
 }
 
+/* |at + Y(h(0)) c_p(0)(0) + the changes' sum| over x and z at frame f: the
+ * path's position with the planted contact's offset put back. */
+static double reach_at(const character *ch, const path_runs *r, double f)
+{
+	vec3 p = vec3_add(path_at(ch, r, f), turn(track_at(&ch->heading, f).x,
+						  contact(ch, f, path_planted(r, f))));
+	return sqrt(p.x * p.x + p.z * p.z);
+}
+
+/* path_first_past against every frame walked: on follow_long (periodic
+ * blocks and explicit ones) the first frame whose reach passes each limit
+ * between two of the reaches met, up to two last frames, margin or not. */
+static void test_first_past_matches_every_frame(void **state)
+{
+	(void)state;
+	model *m = load_ok(FIX "follow_long.yaml");
+	const character *ch = &m->characters[0];
+	path_runs *r = path_runs_new(ch);
+	assert_non_null(r);
+	enum { FRAMES = 460 };
+	static double reach[FRAMES];
+	double lo = HUGE_VAL, hi = 0;
+	for (int f = 0; f < FRAMES; f++) {
+		reach[f] = reach_at(ch, r, f);
+		lo = fmin(lo, reach[f]);
+		hi = fmax(hi, reach[f]);
+	}
+	assert_true(hi - lo > 1); /* the walk goes somewhere */
+	const double lasts[] = {FRAMES - 1, 150};
+	for (int k = 0; k <= 40; k++) {
+		double limit = lo + (hi - lo) * (k + 0.5) / 41;
+		for (size_t j = 0; j < 2; j++) {
+			double want = -1;
+			for (int f = 0; f <= (int)lasts[j] && want < 0; f++)
+				if (reach[f] > limit)
+					want = f;
+			assert_near(path_first_past(r, lasts[j], 0, limit), want, 0);
+			assert_near(path_first_past(r, lasts[j], 0.25, limit + 0.25), want, 0);
+		}
+	}
+	assert_near(path_first_past(r, FRAMES - 1, 0, hi + 1e-6), -1, 0);
+	assert_near(path_first_past(r, FRAMES - 1, 0, lo - 1e-6), 0, 0);
+	path_runs_free(r);
+	model_free(m);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -285,6 +332,7 @@ int main(void)
 		cmocka_unit_test(test_random_access_matches_recurrence),
 		cmocka_unit_test(test_demo_matches_recurrence),
 		cmocka_unit_test(test_sub_frame),
+		cmocka_unit_test(test_first_past_matches_every_frame),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
