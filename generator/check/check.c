@@ -137,17 +137,21 @@ static bool camera_frame_sound(pose *p, long frame, diag_list *d)
 	return true;
 }
 
-/* Whether a key whose point is used between frames a and b tracks. */
-static bool tracks_between(const track *t, double a, double b)
+/* Whether t moves along straight segments between frames a and b: no
+ * spline (a curve can swing past its keys), and no key whose point is used
+ * there tracks. */
+static bool straight_between(const track *t, double a, double b)
 {
+	if (t->spline)
+		return false;
 	size_t lo = search_at_or_before(&t->keys[0].frame, t->count,
 					sizeof(t->keys[0]), a);
 	size_t hi = search_at_or_before(&t->keys[0].frame, t->count,
 					sizeof(t->keys[0]), b);
 	for (size_t i = lo ? lo - 1 : 0; i <= hi && i < t->count; i++)
 		if (t->keys[i].target)
-			return true;
-	return false;
+			return false;
+	return true;
 }
 
 /* How far the numbers numfmt writes can be from the doubles: half of the
@@ -155,9 +159,9 @@ static bool tracks_between(const track *t, double a, double b)
 #define ROUNDING (0.5e-6 * 1.7320508075688772)
 
 /*
- * Between frames a and b every camera key in use is fixed: each value moves
- * along the segment from its value at a to its value at b (an ease is
- * nondecreasing), so the view from location to look_at stays within `moved`
+ * Between frames a and b every camera track moves straight (straight_between):
+ * each value moves along the segment from its value at a to its value at b
+ * (an ease is nondecreasing), so the view from location to look_at stays within `moved`
  * of the view at a and the sky within `turned` of the sky at a (both with the
  * text's rounding). True when no frame between can be degenerate: the view
  * longer than the 1e-6 camera_degeneracy asks, the sky too, and the sine
@@ -190,8 +194,9 @@ static double knot(const camera *c, size_t i, bool end)
 	return c->places[end ? i : i - 1].frame;
 }
 
-/* The camera at every frame of `set`: a span of fixed keys by the bound of
- * fixed_span_sound when it holds, any other frame posed. */
+/* The camera at every frame of `set`: a span where it moves straight by the
+ * bound of fixed_span_sound when it holds, any other frame posed (a span of
+ * a spline or of a tracked key). */
 static bool check_camera_frames(pose *p, const frame_set *set, diag_list *d)
 {
 	const camera *c = &p->model->camera;
@@ -207,8 +212,9 @@ static bool check_camera_frames(pose *p, const frame_set *set, diag_list *d)
 		if (verdict < 0) {
 			double a = fmax(knot(c, span, false), (double)f);
 			double b = fmin(knot(c, span, true), (double)set->last);
-			verdict = !tracks_between(&c->location, a, b) &&
-				  !tracks_between(&c->look_at, a, b) &&
+			verdict = straight_between(&c->location, a, b) &&
+				  straight_between(&c->look_at, a, b) &&
+				  straight_between(&c->sky, a, b) &&
 				  fixed_span_sound(c, a, b);
 		}
 		if (!verdict && !camera_frame_sound(p, f, d))

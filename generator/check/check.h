@@ -37,9 +37,10 @@ bool check_spot_angles(const model *m, diag_list *d);
  * every frame), the camera as each frame poses it (its numbers within
  * MAX_MAGNITUDE, and aimed as check_camera_aim asks), and each path that
  * follows contacts within MAX_MAGNITUDE up to the last of those frames.
- * Cheap where it can be: a span between camera keys that track nothing is
- * cleared by a bound on how far its values move (each frame posed only when
- * the bound fails), a tracked key's frames pose only the points it tracks,
+ * Cheap where it can be: a span between camera keys that track nothing and
+ * are no spline is cleared by a bound on how far its values move (each
+ * frame posed only when the bound fails; a spline's frames are posed, the
+ * camera alone), a tracked key's frames pose only the points it tracks,
  * and a followed path is bounded from its runs (eval/path.h), so the check
  * does not pose every frame; a path the bound refuses may stay, by the size
  * of its body, just inside the limit.

@@ -23,12 +23,17 @@ pose *pose_new(const model *m)
 		if (m->characters[c].part_count > parts)
 			parts = m->characters[c].part_count;
 	p->points = xmalloc(sizeof(*p->points) * parts);
+	size_t layers = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].layers.count > layers)
+			layers = m->characters[c].layers.count;
+	p->layers = xmalloc(sizeof(*p->layers) * layers);
 	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions) {
+	    !p->positions || !p->layers) {
 		pose_free(p);
 		return NULL;
 	}
@@ -52,6 +57,7 @@ void pose_free(pose *p)
 	free(p->world);
 	free(p->shapes);
 	free(p->points);
+	free(p->layers);
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
@@ -123,7 +129,7 @@ static vec3 camera_key_point_alone(const track_key *key, const void *context)
 	if (t->bone >= 0) {
 		assert((size_t)t->bone < ch->bone_count);
 		skeleton_time st;
-		skeleton_at(&st, ch, a->frame, p->points);
+		skeleton_at(&st, ch, a->frame, p->points, p->layers);
 		affine world = skeleton_bone_world(&st, root, (size_t)t->bone);
 		at = affine_apply(world, ch->bones[t->bone].bone->extent);
 	}
@@ -153,11 +159,12 @@ static size_t shape_frames(const character *ch, const affine *world,
 /* Poses one character; returns how many drawn bones it wrote. */
 static size_t pose_character(const character *ch, const path_runs *runs,
 			     double frame, affine *world, affine *shapes,
-			     script_point *points, vec3 *position)
+			     script_point *points, layer_point *layers,
+			     vec3 *position)
 {
 	affine root = character_root(ch, runs, frame, position);
 	skeleton_time t;
-	skeleton_at(&t, ch, frame, points);
+	skeleton_at(&t, ch, frame, points, layers);
 	skeleton_world(&t, root, world);
 	return shape_frames(ch, world, shapes);
 }
@@ -191,7 +198,8 @@ void pose_frame(pose *p, double frame)
 	for (size_t c = 0; c < m->character_count; c++) {
 		const character *ch = &m->characters[c];
 		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
-					p->shapes + drawn, p->points, &p->positions[c]);
+					p->shapes + drawn, p->points, p->layers,
+					&p->positions[c]);
 		bones += ch->bone_count;
 	}
 	assert(bones == m->bone_count && drawn == m->drawn_count);

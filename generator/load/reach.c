@@ -108,17 +108,18 @@ static bool script_bounds(const script *s, size_t roles, double *scale,
 	return true;
 }
 
-/* Per figure part of c, its roles' bounds: scale[p][role], shift[p][role]. */
+/* Per script of c, its roles' bounds, scale[i][role] and shift[i][role]:
+ * first its figure parts' scripts in order, then its layers'. */
 typedef struct {
 	double **scale, **shift;
-	size_t parts;
+	size_t made;
 } part_bounds;
 
 static void part_bounds_free(part_bounds *pb)
 {
-	for (size_t p = 0; p < pb->parts; p++) {
-		free(pb->scale[p]);
-		free(pb->shift[p]);
+	for (size_t i = 0; i < pb->made; i++) {
+		free(pb->scale[i]);
+		free(pb->shift[i]);
 	}
 	free(pb->scale);
 	free(pb->shift);
@@ -126,23 +127,46 @@ static void part_bounds_free(part_bounds *pb)
 
 static bool part_bounds_make(const character *c, part_bounds *pb)
 {
-	pb->parts = 0;
-	pb->scale = xmalloc(sizeof(*pb->scale) * c->part_count);
-	pb->shift = xmalloc(sizeof(*pb->shift) * c->part_count);
+	size_t count = c->part_count + c->layers.count;
+	pb->made = 0;
+	pb->scale = xmalloc(sizeof(*pb->scale) * (count + 1));
+	pb->shift = xmalloc(sizeof(*pb->shift) * (count + 1));
 	bool ok = pb->scale && pb->shift;
-	for (size_t p = 0; ok && p < c->part_count; p++) {
-		size_t roles = c->parts[p].figure->klass->role_count;
-		pb->scale[p] = xmalloc(sizeof(double) * (roles + 1));
-		pb->shift[p] = xmalloc(sizeof(double) * (roles + 1));
-		pb->parts++;
-		ok = pb->scale[p] && pb->shift[p] &&
-		     script_bounds(&c->parts[p].script, roles, pb->scale[p], pb->shift[p]);
+	for (size_t i = 0; ok && i < count; i++) {
+		bool part = i < c->part_count;
+		const layer *ly = part ? NULL : &c->layers.items[i - c->part_count];
+		const figure *f = part ? c->parts[i].figure : ly->figure;
+		size_t roles = f->klass->role_count;
+		pb->scale[i] = xmalloc(sizeof(double) * (roles + 1));
+		pb->shift[i] = xmalloc(sizeof(double) * (roles + 1));
+		pb->made++;
+		ok = pb->scale[i] && pb->shift[i] &&
+		     script_bounds(part ? &c->parts[i].script : &ly->script, roles,
+				   pb->scale[i], pb->shift[i]);
 	}
 	if (!ok)
 		part_bounds_free(pb);
 	return ok;
 }
 
+/* The layers that drive bone i widen its bounds (SPEC 12): a replace stays
+ * within the larger of the two, an add within the product of the scales and
+ * the sum of the shifts, both within these. */
+static void layer_bounds(const character *c, const part_bounds *pb, size_t i,
+			 double *scale, double *shift)
+{
+	int role = c->bones[i].bone->role;
+	for (size_t k = 0; k < c->layers.count; k++) {
+		if (!layer_drives(&c->layers.items[k], &c->bones[i], c->parts))
+			continue;
+		*scale = times(*scale, pb->scale[c->part_count + k][role]);
+		*shift = plus(*shift, pb->shift[c->part_count + k][role]);
+	}
+}
+
+/* The largest coordinate a track reaches: its keys' linearly; a spline
+ * stays within twice them (the Hermite weights on the values sum to 1, each
+ * tangent term is at most 4/27 of a change of at most twice the largest). */
 static double largest_coordinate(const track *t)
 {
 	double m = 0;
@@ -150,7 +174,7 @@ static double largest_coordinate(const track *t)
 		vec3 v = t->keys[i].value;
 		m = max_d(m, max_d(fabs(v.x), max_d(fabs(v.y), fabs(v.z))));
 	}
-	return m;
+	return t->spline ? 2 * m : m;
 }
 
 bool character_reach(const character *c, reach *out)
@@ -172,6 +196,7 @@ bool character_reach(const character *c, reach *out)
 		const bone *b = cb->bone;
 		double scale = pb.scale[cb->part][b->role];
 		double shift = pb.shift[cb->part][b->role];
+		layer_bounds(c, &pb, i, &scale, &shift);
 		double parent_linear = cb->parent < 0 ? 1 : linear[cb->parent];
 		double parent_pivot = cb->parent < 0 ? 0 : pivot[cb->parent];
 		linear[i] = times(parent_linear, scale);
