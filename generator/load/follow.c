@@ -119,13 +119,9 @@ bool load_follow(loader *l, const ynode *path, character *c)
 	const ynode *list = path ? ymap_get(path, "follow") : NULL;
 	if (!list)
 		return true;
-	if (!yread_sequence(list, "follow", l->d))
+	if (!yread_some(list, "follow", "follow must name at least one contact role",
+			l->d))
 		return false;
-	if (list->count == 0) {
-		diag_error(l->d, ynode_pos(list),
-			   "follow must name at least one contact role");
-		return false;
-	}
 	if (!check_at_only_first(l, path))
 		return false;
 	int *bones = arena_array(l->scratch, list->count, sizeof(*bones));

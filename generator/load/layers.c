@@ -40,27 +40,16 @@ static bool read_mask(loader *l, const ynode *list, const klass *k, bool *in)
 			in[r] = true;
 		return true;
 	}
-	if (!yread_sequence(list, "roles", l->d))
+	if (!yread_some(list, "roles",
+			"roles must not be empty (leave it out to drive every bone)", l->d))
 		return false;
-	if (list->count == 0) {
-		diag_error(l->d, ynode_pos(list),
-			   "roles must not be empty (leave it out to drive every bone)");
-		return false;
-	}
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *item = list->items[i];
-		const char *role;
-		if (!yread_name(item, "bone role", &role, l->d))
+		int r = read_class_role(l, item, "bone role", k, "the layer's roles (class ",
+					k->name, ")");
+		if (r < 0)
 			return false;
-		int r = class_role(k, role);
-		if (r < 0) {
-			char hint[DIAG_HINT_MAX];
-			diag_error(l->d, ynode_pos(item),
-				   "unknown bone role '%s' in the layer's roles (class '%s')%s",
-				   role, k->name,
-				   diag_hint(hint, role, k->roles, k->role_count));
-			return false;
-		}
+		const char *role = item->text;
 		if (in[r]) {
 			diag_error(l->d, ynode_pos(item),
 				   "role '%s' is named twice in the layer's roles", role);

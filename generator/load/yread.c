@@ -109,6 +109,18 @@ static bool expect_scalar(const ynode *n, const char *what, const char *kind,
 	return false;
 }
 
+bool yread_some(const ynode *n, const char *what, const char *why_empty,
+		diag_list *d)
+{
+	if (!yread_sequence(n, what, d))
+		return false;
+	if (n->count == 0) {
+		diag_error(d, ynode_pos(n), "%s", why_empty);
+		return false;
+	}
+	return true;
+}
+
 bool yread_one_or_pair(const ynode *n, const char *what, const char *pair,
 		       const char *not_prefix, const ynode *both[2], diag_list *d)
 {

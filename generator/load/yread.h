@@ -35,6 +35,9 @@ const ynode *ymap_require(const ynode *map, const char *key, const char *what,
 			  diag_list *d);
 
 bool yread_sequence(const ynode *n, const char *what, diag_list *d);
+/* A sequence of at least one item; `why_empty` is the message for none. */
+bool yread_some(const ynode *n, const char *what, const char *why_empty,
+		diag_list *d);
 /* A value that is one number or a pair: the nodes of its two values into
  * both (a single one's twice), or false after "WHAT must be a number or PAIR,
  * not NOT_PREFIX%zu" (the list's length). */
