@@ -2,6 +2,8 @@
 
 #include <assert.h>
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "../base/limits.h"
 #include "../base/numfmt.h"
@@ -9,6 +11,7 @@
 #include "../eval/path.h"
 #include "../eval/pose.h"
 #include "../eval/search.h"
+#include "../eval/shutter.h"
 #include "../eval/track.h"
 #include "../load/reach.h"
 
@@ -115,23 +118,41 @@ static const key_place *place_at(const camera *c, double frame)
 	return &c->places[n ? n - 1 : 0];
 }
 
-/* The camera posed at `frame`, refused as the run would refuse it. */
+/* Why the camera posed at `time` cannot be written, into *bad (the number)
+ * and the returned words; NULL: it can. */
+static const char *camera_fault(pose *p, double time, double *bad)
+{
+	pose_camera_alone(p, time);
+	const camera_pose *cp = &p->camera;
+	if (!camera_writable(cp, bad))
+		return "reaches";
+	return aim_degeneracy(cp->location, cp->look_at, cp->sky);
+}
+
+/* The camera at frame `frame` (and at each of its motion blur samples),
+ * refused as the run would refuse it. */
 static bool camera_frame_sound(pose *p, long frame, diag_list *d)
 {
-	const camera *c = &p->model->camera;
-	pose_camera_alone(p, (double)frame);
-	const camera_pose *cp = &p->camera;
-	double bad;
-	if (!camera_writable(cp, &bad)) {
-		diag_error(d, place_at(c, (double)frame)->at,
-			   "frame %ld: the camera reaches %g, past the "
-			   LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", frame, bad);
-		return false;
-	}
-	const char *why = aim_degeneracy(cp->location, cp->look_at, cp->sky);
-	if (why) {
-		diag_error(d, place_at(c, (double)frame)->at,
-			   "frame %ld: the camera cannot aim: %s", frame, why);
+	const model *m = p->model;
+	int samples = m->blur_samples >= 2 ? m->blur_samples : 0;
+	for (int j = -1; j < samples; j++) {
+		double time = j < 0 ? (double)frame : shutter_sample_time(m, frame, j);
+		double bad = 0;
+		const char *why = camera_fault(p, time, &bad);
+		if (!why)
+			continue;
+		char when[96];
+		if (j < 0)
+			snprintf(when, sizeof(when), "frame %ld", frame);
+		else
+			snprintf(when, sizeof(when), "frame %ld (its motion blur sample at %g)",
+				 frame, time);
+		diag_pos at = place_at(&m->camera, time)->at;
+		if (strcmp(why, "reaches") == 0)
+			diag_error(d, at, "%s: the camera reaches %g, past the "
+				   LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", when, bad);
+		else
+			diag_error(d, at, "%s: the camera cannot aim: %s", when, why);
 		return false;
 	}
 	return true;
@@ -199,7 +220,8 @@ static double knot(const camera *c, size_t i, bool end)
  * a spline or of a tracked key). */
 static bool check_camera_frames(pose *p, const frame_set *set, diag_list *d)
 {
-	const camera *c = &p->model->camera;
+	const model *m = p->model;
+	const camera *c = &m->camera;
 	size_t span = 0;
 	int verdict = -1; /* of `span`: 1 sound, 0 pose its frames, -1 unknown */
 	for (long f = set->first; set->count && f <= set->last; f++) {
@@ -209,7 +231,9 @@ static bool check_camera_frames(pose *p, const frame_set *set, diag_list *d)
 			span++;
 			verdict = -1;
 		}
-		if (verdict < 0) {
+		if (verdict < 0 && m->blur_samples >= 2) {
+			verdict = 0; /* samples fall between frames: each is posed */
+		} else if (verdict < 0) {
 			double a = fmax(knot(c, span, false), (double)f);
 			double b = fmin(knot(c, span, true), (double)set->last);
 			verdict = straight_between(&c->location, a, b) &&
