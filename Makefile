@@ -1,9 +1,9 @@
 # choreo: choreography files in, one POV-Ray scene per frame out.
 #
 #   make            build build/choreo
-#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render tests
+#   make test       unit, golden, bad input, POV-Ray, faults, hostile input, render and Slurm tests
 #   make check T=NAME   only the cases named NAME (a glob) of make check
-#   make demo       the demo vignette choreos/walk.yaml, rendered
+#   make demo       the demo vignettes choreos/walk.yaml and bench.yaml, rendered
 #   make mocap      CMU's take 131_01 imported (choreo import) and rendered
 #   make render     CHOREOGRAPHY=... rendered to PNGs by tools/choreo-render
 #   make bench      the performance ratios, written to BENCH.md
@@ -107,6 +107,7 @@ test: deps all $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/slide.sh $(BUILD)/choreo
+	@tests/walk_legs.sh $(BUILD)/choreo
 	@tests/bad.sh $(BUILD)/choreo
 	@tests/import.sh $(BUILD)/choreo
 	@tests/diff.sh $(BUILD)/choreo
@@ -118,6 +119,7 @@ test: deps all $(UNIT_BIN)
 	@tests/signals.sh $(BUILD)/choreo
 	@tests/determinism.sh $(BUILD)/choreo
 	@tests/render.sh $(BUILD)/choreo
+	@tests/slurm.sh $(BUILD)/choreo
 
 # No leak and no memory error on the examples and on bad input.
 valgrind: deps all
@@ -128,6 +130,7 @@ golden: all
 
 demo: deps all
 	@tests/demo.sh $(BUILD)/choreo
+	@tests/demo.sh $(BUILD)/choreo choreos/bench.yaml
 
 mocap: deps all
 	@tests/mocap.sh $(BUILD)/choreo
@@ -158,6 +161,7 @@ install: all
 	install -m 755 tools/choreo-render $(DESTDIR)$(PREFIX)/bin/choreo-render
 	install -m 755 tools/choreo-render-job $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-job
 	install -m 644 tools/choreo-render-png.sh $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-png.sh
+	install -m 644 tools/choreo-render-backend-slurm.sh $(DESTDIR)$(PREFIX)/lib/choreo/choreo-render-backend-slurm.sh
 	install -m 644 shapes/*.inc $(DESTDIR)$(SHAPES_DIR)
 	install -d $(DESTDIR)$(MAN_DIR)/man1 $(DESTDIR)$(MAN_DIR)/man5 $(DESTDIR)$(COMPLETION_DIR)
 	install -m 644 docs/man/choreo.1 docs/man/choreo-render.1 $(DESTDIR)$(MAN_DIR)/man1
@@ -195,4 +199,4 @@ fuzz: deps
 		-o build/fuzz/fuzz_povread tests/fuzz/fuzz_povread.c $(LIB_SRC) -lyaml -lm
 	cp golden/*.pov build/fuzz/pov_corpus/
 	build/fuzz/fuzz_povread -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=5 \
-		-rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus
+		-dict=tests/fuzz/povread.dict -rss_limit_mb=2048 -artifact_prefix=build/fuzz/pov- build/fuzz/pov_corpus

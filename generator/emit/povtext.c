@@ -59,17 +59,25 @@ static int *figure_instances(const character *c)
 	return instance;
 }
 
-static void put_texture(textbuf *b, const bone *bn, bool plain)
+/* A bone's or a prop's texture; `plain` (check renderings): its colour. */
+static void put_texture(textbuf *b, const surface *s, bool plain)
 {
 	textbuf_add(b, " texture { ");
-	if (bn->texture && !plain)
-		textbuf_add_all(b, bn->texture, " ");
+	if (s->texture && !plain)
+		textbuf_add_all(b, s->texture, " ");
 	else
-		textbuf_add_all(b, "pigment { color rgb ", bn->color, " } ");
-	if (!bn->texture || bn->finish_given || plain)
-		textbuf_add_all(b, "finish { diffuse ", bn->diffuse, " specular ",
-				bn->specular, " } ");
+		textbuf_add_all(b, "pigment { color rgb ", s->color, " } ");
+	if (!s->texture || s->finish_given || plain)
+		textbuf_add_all(b, "finish { diffuse ", s->diffuse, " specular ",
+				s->specular, " } ");
 	textbuf_add(b, "}");
+}
+
+static surface surface_of(const bone *bn)
+{
+	surface s = {bn->shape, bn->texture, bn->color, bn->diffuse, bn->specular,
+		     bn->finish_given};
+	return s;
 }
 
 /* Check renderings include only what the bones' shapes need; sticks nothing. */
@@ -247,6 +255,7 @@ struct povtext {
 	bool checking, inline_includes;
 	textbuf fixed;
 	bone_text *bones; /* model->drawn_count */
+	bone_text *props; /* model->prop_count; `path` is "prop/NAME" */
 	unwritable bad;   /* after a frame refused for its numbers */
 	char bad_what[256], bad_why[128];
 };
@@ -267,11 +276,35 @@ static void prepare_bone(povtext *w, const character *ch,
 	t->prefix_length = f->length - t->prefix;
 	t->suffix = f->length;
 	if (!w->style.stick) {
+		surface look = surface_of(cb->bone);
 		textbuf_add_char(f, '>');
-		put_texture(f, cb->bone, w->checking);
+		put_texture(f, &look, w->checking);
 		textbuf_add(f, " }\n");
 	}
 	t->suffix_length = f->length - t->suffix;
+}
+
+/* SPEC 14: "// prop NAME" and "object { SHAPE matrix <", then "> TEXTURE }";
+ * the path --poses prints, "prop/NAME", after them. */
+static void prepare_prop(povtext *w, const prop *pr, bone_text *t)
+{
+	textbuf *f = &w->fixed;
+	t->figure = 0;
+	t->prefix = f->length;
+	textbuf_add_all(f, "// prop ", pr->name, "\n");
+	if (!w->style.stick)
+		textbuf_add_all(f, "object { ", pr->look.shape, " matrix <");
+	t->prefix_length = f->length - t->prefix;
+	t->suffix = f->length;
+	if (!w->style.stick) {
+		textbuf_add_char(f, '>');
+		put_texture(f, &pr->look, w->checking);
+		textbuf_add(f, " }\n");
+	}
+	t->suffix_length = f->length - t->suffix;
+	t->path = f->length;
+	textbuf_add_all(f, "prop/", pr->name);
+	t->path_length = f->length - t->path;
 }
 
 povtext *povtext_new(const model *m, const check_style *style)
@@ -297,6 +330,10 @@ povtext *povtext_new(const model *m, const check_style *style)
 					     &w->bones[drawn++]);
 		free(instance);
 	}
+	w->props = ok ? xmalloc(sizeof(*w->props) * (m->prop_count + 1)) : NULL;
+	ok = ok && w->props;
+	for (size_t i = 0; ok && i < m->prop_count; i++)
+		prepare_prop(w, &m->props[i], &w->props[i]);
 	if (!ok || !textbuf_ok(&w->fixed)) {
 		povtext_free(w);
 		return NULL;
@@ -315,6 +352,7 @@ void povtext_free(povtext *w)
 		return;
 	textbuf_free(&w->fixed);
 	free(w->bones);
+	free(w->props);
 	free(w);
 }
 
@@ -384,6 +422,12 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 				      "bone", w->fixed.data + t->path, t->path_length);
 		}
 	}
+	for (size_t i = 0; i < m->prop_count; i++) {
+		const affine *a = &p->props[i];
+		if (!writable_matrix(a))
+			return refuse(w, first_unwritable(&a->m[0][0], 12), "prop",
+				      m->props[i].name, strlen(m->props[i].name));
+	}
 	if (!everything)
 		return true;
 	const camera_pose *c = &p->camera;
@@ -429,6 +473,31 @@ const unwritable *povtext_unwritable(const povtext *w)
 	return w->bad.what ? &w->bad : NULL;
 }
 
+/* A stick rendering's prop: a small box of flat colour at its origin. */
+/* A stick rendering's prop: a small box of flat colour at its origin, six
+ * stick radii across. */
+static void put_stick_prop(textbuf *b, const affine *a, double radius)
+{
+	vec3 at = vec3_make(a->m[3][0], a->m[3][1], a->m[3][2]);
+	vec3 half = vec3_make(3 * radius, 3 * radius, 3 * radius);
+	textbuf_add_all(b, "box { ", vec3_sub(at, half), ", ", vec3_add(at, half),
+			" pigment { color rgb <0.95, 0.95, 0.95> } finish { ambient 1 diffuse 0 } }\n");
+}
+
+/* SPEC 14: the props after the characters, in file order. */
+static void put_props(textbuf *b, const povtext *w, const pose *p)
+{
+	for (size_t i = 0; i < w->model->prop_count; i++) {
+		const bone_text *t = &w->props[i];
+		put_fixed(b, w, t->prefix, t->prefix_length);
+		if (w->style.stick)
+			put_stick_prop(b, &p->props[i], w->style.stick_radius);
+		else
+			put_matrix(b, &p->props[i], ", ");
+		put_fixed(b, w, t->suffix, t->suffix_length);
+	}
+}
+
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 {
 	const check_style *style = w->checking ? &w->style : NULL;
@@ -447,6 +516,7 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 			put_matrix(b, &p->shapes[i], ", ");
 		put_fixed(b, w, t->suffix, t->suffix_length);
 	}
+	put_props(b, w, p);
 	return textbuf_ok(b);
 }
 
@@ -462,6 +532,14 @@ bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 		put_fixed(b, w, t->path, t->path_length);
 		textbuf_add_char(b, ' ');
 		put_matrix(b, &p->shapes[i], " ");
+		textbuf_add_char(b, '\n');
+	}
+	for (size_t i = 0; i < w->model->prop_count; i++) {
+		const bone_text *t = &w->props[i];
+		textbuf_add_all(b, frame, " ");
+		put_fixed(b, w, t->path, t->path_length);
+		textbuf_add_char(b, ' ');
+		put_matrix(b, &p->props[i], " ");
 		textbuf_add_char(b, '\n');
 	}
 	return textbuf_ok(b);

@@ -6,8 +6,22 @@
 
 #include "../base/limits.h"
 #include "path.h"
+#include "pin.h"
 #include "skeleton.h"
 #include "track.h"
+
+static void pose_bodies(void *context, double frame);
+
+/* Whether a key of t tracks a character that pins (SPEC 13): its bones then
+ * stand where its pins put them, after every character is posed. */
+static bool tracks_a_pinned(const model *m, const track *t)
+{
+	for (size_t i = 0; i < t->count; i++)
+		if (t->keys[i].target &&
+		    m->characters[t->keys[i].target->character].pin_count)
+			return true;
+	return false;
+}
 
 pose *pose_new(const model *m)
 {
@@ -32,8 +46,10 @@ pose *pose_new(const model *m)
 	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
 	for (size_t c = 0; p->paths && c < m->character_count; c++)
 		p->paths[c] = NULL;
+	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
+	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
 	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions || !p->layers) {
+	    !p->positions || !p->layers || !p->props || !p->prop_runs) {
 		pose_free(p);
 		return NULL;
 	}
@@ -42,6 +58,15 @@ pose *pose_new(const model *m)
 			continue;
 		assert(m->characters[c].follow.chain_count <= MAX_FIGURE_BONES);
 		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
+			pose_free(p);
+			return NULL;
+		}
+	}
+	p->camera_reads_pins = tracks_a_pinned(m, &m->camera.location) ||
+			       tracks_a_pinned(m, &m->camera.look_at);
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++) {
+		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p, &posed))) {
 			pose_free(p);
 			return NULL;
 		}
@@ -61,6 +86,10 @@ void pose_free(pose *p)
 	for (size_t c = 0; p->paths && c < p->model->character_count; c++)
 		path_runs_free(p->paths[c]);
 	free(p->paths);
+	for (size_t i = 0; p->prop_runs && i < p->model->prop_count; i++)
+		prop_runs_free(p->prop_runs[i]);
+	free(p->prop_runs);
+	free(p->props);
 	free(p->positions);
 	free(p);
 }
@@ -68,24 +97,6 @@ void pose_free(pose *p)
 double focal_to_angle(double focal_length)
 {
 	return 2 * atan_degrees(18 / focal_length);
-}
-
-/* A camera key's point at the frame posed in p: its value, or its target's
- * point plus the value as an offset. */
-static vec3 camera_key_point(const track_key *key, const void *context)
-{
-	const pose *p = context;
-	const track_target *t = key->target;
-	if (!t)
-		return key->value;
-	assert(t->character < p->model->character_count);
-	vec3 at = p->positions[t->character];
-	if (t->bone >= 0) {
-		const character *ch = &p->model->characters[t->character];
-		assert((size_t)t->bone < ch->bone_count && t->world < p->model->bone_count);
-		at = affine_apply(p->world[t->world], ch->bones[t->bone].bone->extent);
-	}
-	return vec3_add(at, key->value);
 }
 
 static void pose_camera_with(pose *p, double frame, key_point point,
@@ -138,6 +149,13 @@ static vec3 camera_key_point_alone(const track_key *key, const void *context)
 
 void pose_camera_alone(pose *p, double frame)
 {
+	const model *m = p->model;
+	if (p->camera_reads_pins) {
+		pose_bodies(p, frame);
+		tracked_world posed = {m, p->world, p->positions};
+		pose_camera_with(p, frame, tracked_point, &posed);
+		return;
+	}
 	alone a = {p, frame};
 	pose_camera_with(p, frame, camera_key_point_alone, &a);
 }
@@ -156,17 +174,15 @@ static size_t shape_frames(const character *ch, const affine *world,
 	return drawn;
 }
 
-/* Poses one character; returns how many drawn bones it wrote. */
-static size_t pose_character(const character *ch, const path_runs *runs,
-			     double frame, affine *world, affine *shapes,
-			     script_point *points, layer_point *layers,
-			     vec3 *position)
+/* Poses one character's position and world frames. */
+static void pose_character(const character *ch, const path_runs *runs,
+			   double frame, affine *world, script_point *points,
+			   layer_point *layers, vec3 *position)
 {
 	affine root = character_root(ch, runs, frame, position);
 	skeleton_time t;
 	skeleton_at(&t, ch, frame, points, layers);
 	skeleton_world(&t, root, world);
-	return shape_frames(ch, world, shapes);
 }
 
 /* Between keys that each keep radius <= falloff (checked at load), the two
@@ -189,19 +205,56 @@ static void pose_light(const light *l, double frame, light_pose *out)
 	}
 }
 
+/*
+ * Every character posed, then pinned in the order they are listed (SPEC 13:
+ * a target reads the world frames as they stand), then its shape frames:
+ * what the camera and the props read. A pose_bodies_fn for the props'
+ * attach entries.
+ */
+static void pose_bodies(void *context, double frame)
+{
+	pose *p = context;
+	const model *m = p->model;
+	size_t bones = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		pose_character(ch, p->paths[c], frame, p->world + bones, p->points,
+			       p->layers, &p->positions[c]);
+		bones += ch->bone_count;
+	}
+	tracked_world posed = {m, p->world, p->positions};
+	bones = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		if (ch->pin_count)
+			pin_character(ch, frame, p->world + bones, &posed);
+		bones += ch->bone_count;
+	}
+	size_t drawn = 0;
+	bones = 0;
+	for (size_t c = 0; c < m->character_count; c++) {
+		const character *ch = &m->characters[c];
+		drawn += shape_frames(ch, p->world + bones, p->shapes + drawn);
+		bones += ch->bone_count;
+	}
+	assert(bones == m->bone_count && drawn == m->drawn_count);
+}
+
+static void pose_props(pose *p, double frame)
+{
+	const model *m = p->model;
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++)
+		p->props[i] = prop_at(&m->props[i], p->prop_runs[i], &posed, frame);
+}
+
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;
 	for (size_t i = 0; i < m->light_count; i++)
 		pose_light(&m->lights[i], frame, &p->lights[i]);
-	size_t bones = 0, drawn = 0;
-	for (size_t c = 0; c < m->character_count; c++) {
-		const character *ch = &m->characters[c];
-		drawn += pose_character(ch, p->paths[c], frame, p->world + bones,
-					p->shapes + drawn, p->points, p->layers,
-					&p->positions[c]);
-		bones += ch->bone_count;
-	}
-	assert(bones == m->bone_count && drawn == m->drawn_count);
-	pose_camera_with(p, frame, camera_key_point, p);
+	pose_bodies(p, frame);
+	tracked_world posed = {m, p->world, p->positions};
+	pose_camera_with(p, frame, tracked_point, &posed);
+	pose_props(p, frame);
 }

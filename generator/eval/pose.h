@@ -7,10 +7,14 @@
  * so frames can be asked for in any order. The pose borrows the model.
  * pose_new() also builds what each followed path needs (path_runs_new(), a
  * pure function of the model) before any frame is asked for.
- * A character is posed in three steps, each over the one before: its
- * position (path.h), its bones' world frames (skeleton.h), then its drawn
- * bones' shape frames from those world frames. The camera is posed last: a
- * key that tracks a character (SPEC 11) takes its point from the posed bones.
+ * A frame is posed in steps, each over the one before: every character's
+ * position (path.h) and its bones' world frames (skeleton.h); the pins of
+ * each character in the order they are listed (pin.h, SPEC 13); the drawn
+ * bones' shape frames from those world frames; then the camera (a key that
+ * tracks a character, SPEC 11, takes its point from the posed bones) and the
+ * props (prop.h, SPEC 14), which read the final poses. pose_new() also works
+ * out once what each prop's attach entries need, posing the model at their
+ * frames.
  */
 #ifndef CHOREO_EVAL_POSE_H
 #define CHOREO_EVAL_POSE_H
@@ -18,6 +22,7 @@
 #include "../model.h"
 #include "layer.h"
 #include "path.h"
+#include "prop.h"
 #include "script.h"
 
 typedef struct {
@@ -45,6 +50,11 @@ typedef struct {
 	script_point *points; /* scratch: one per figure part of a character */
 	layer_point *layers;  /* scratch: one per layer of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
+	/* Per prop: shape space to world (SPEC 14), and what its attach
+	 * entries need. */
+	affine *props;
+	prop_runs **prop_runs;
+	bool camera_reads_pins; /* a camera key tracks a character that pins */
 } pose;
 
 pose *pose_new(const model *m);
@@ -53,8 +63,10 @@ void pose_frame(pose *p, double frame);
 
 /* The camera alone at `frame` into p->camera, the same numbers as
  * pose_frame() gives it: of the characters, only the points its keys in use
- * track are posed (a bone's end from its ancestors' frames and its own).
- * p's other fields are scratch afterwards. */
+ * track are posed (a bone's end from its ancestors' frames and its own), or,
+ * when a key tracks a character that pins (its bones stand where the pins
+ * put them, after every character is posed), every character as pose_frame
+ * poses them. p's other fields are scratch afterwards. */
 void pose_camera_alone(pose *p, double frame);
 
 /* 2 atan(18 / focal_length), in degrees: the horizontal angle on 36 mm film. */
