@@ -19,20 +19,6 @@ static const char *const bone_keys[] = {
 	"shape", "color",   "texture",	"diffuse",  "specular", "visible",
 	"children", NULL};
 
-/* A rest orientation: one triple, or a list of 1 to 3 applied in order. */
-static bool read_rotate(loader *l, const ynode *n, bone *b)
-{
-	double angles[ROTATIONS_MAX][3] = {{0}};
-	int count = 1;
-	if (n->kind == YNODE_SEQUENCE
-		    ? !read_rotation_list(l, n, "rotate", angles, NULL, &count)
-		    : !read_rotation_triple(l, n, "rotate", angles[0], NULL))
-		return false;
-	for (int t = 0; t < ROTATIONS_MAX; t++)
-		b->rest[t] = vec3_make(angles[t][0], angles[t][1], angles[t][2]);
-	return true;
-}
-
 static bool is_zero(vec3 v)
 {
 	return v.x == 0 && v.y == 0 && v.z == 0;
@@ -172,7 +158,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 		return false;
 	if (radius && !read_radius(l, radius, b))
 		return false;
-	if (rotate && !read_rotate(l, rotate, b))
+	if (rotate && !read_rotate(l, rotate, b->rest))
 		return false;
 	if (visible && !yread_bool(visible, "visible", &b->visible, l->d))
 		return false;

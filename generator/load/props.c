@@ -30,14 +30,10 @@ static bool read_scale(loader *l, const ynode *n, vec3 *out)
  * where the list is shorter. */
 static bool read_rotate_slot(loader *l, const ynode *n, int slot, vec3 *out)
 {
-	double angles[ROTATIONS_MAX][3] = {{0}};
-	int count = 1;
-	if (n->kind == YNODE_SEQUENCE
-		    ? !read_rotation_list(l, n, "rotate", angles, NULL, &count)
-		    : !read_rotation_triple(l, n, "rotate", angles[0], NULL))
+	vec3 all[ROTATIONS_MAX];
+	if (!read_rotate(l, n, all))
 		return false;
-	const double *t = angles[slot];
-	*out = vec3_make(t[0], t[1], t[2]);
+	*out = all[slot];
 	return true;
 }
 

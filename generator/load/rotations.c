@@ -39,3 +39,16 @@ bool read_rotation_list(loader *l, const ynode *n, const char *what,
 	*count = (int)n->count;
 	return true;
 }
+
+bool read_rotate(loader *l, const ynode *n, vec3 out[ROTATIONS_MAX])
+{
+	double angles[ROTATIONS_MAX][3] = {{0}};
+	int count = 1;
+	if (n->kind == YNODE_SEQUENCE
+		    ? !read_rotation_list(l, n, "rotate", angles, NULL, &count)
+		    : !read_rotation_triple(l, n, "rotate", angles[0], NULL))
+		return false;
+	for (int t = 0; t < ROTATIONS_MAX; t++)
+		out[t] = vec3_make(angles[t][0], angles[t][1], angles[t][2]);
+	return true;
+}

@@ -21,5 +21,9 @@ bool read_rotation_triple(loader *l, const ynode *n, const char *what,
 bool read_rotation_list(loader *l, const ynode *n, const char *what,
 			double angles[ROTATIONS_MAX][3],
 			bool given[ROTATIONS_MAX][3], int *count);
+/* A `rotate:` value (a figure's rest, a prop's attach): one triple, or a
+ * list of 1 to ROTATIONS_MAX applied in order; out gets every triple, zero
+ * where the list is shorter. */
+bool read_rotate(loader *l, const ynode *n, vec3 out[ROTATIONS_MAX]);
 
 #endif
