@@ -353,6 +353,33 @@ static bool starts_with(const cursor *c, const char *word)
 	       (c->length == n || !is_word_char(c->text[n]));
 }
 
+/* The object line after a `// bone` or `// prop` line (`kind`) into b,
+ * counted among the scene's bones; a check rendering's stick (its object a
+ * word of `sticks`) is refused as such. */
+static bool read_object_line(reader *r, cursor *c, const char *kind,
+			     const char *const *sticks, pov_bone *b)
+{
+	cursor object;
+	if (!next_line(r, &object)) {
+		diag_error(r->d, position(c, c->length),
+			   "a %s line is followed by its 'object { SHAPE matrix <...> ... }'",
+			   kind);
+		return false;
+	}
+	for (size_t i = 0; sticks[i]; i++) {
+		if (starts_with(&object, sticks[i])) {
+			diag_error(r->d, position(&object, 0),
+				   "a check rendering's stick figure (--stick): choreo diff "
+				   "compares the frames choreo writes without --stick");
+			return false;
+		}
+	}
+	if (!read_object(&object, &b->matrix))
+		return false;
+	r->scene->bone_count++;
+	return true;
+}
+
 static bool read_bone(reader *r, cursor *c)
 {
 	pov_scene *s = r->scene;
@@ -365,22 +392,8 @@ static bool read_bone(reader *r, cursor *c)
 	c->at = strlen("// bone ");
 	if (!read_bone_path(c, s->arena, &b->path))
 		return false;
-	cursor object;
-	if (!next_line(r, &object)) {
-		diag_error(r->d, position(c, c->length),
-			   "a bone line is followed by its 'object { SHAPE matrix <...> ... }'");
-		return false;
-	}
-	if (starts_with(&object, "cylinder") || starts_with(&object, "sphere")) {
-		diag_error(r->d, position(&object, 0),
-			   "a check rendering's stick figure (--stick): choreo diff compares "
-			   "the frames choreo writes without --stick");
-		return false;
-	}
-	if (!read_object(&object, &b->matrix))
-		return false;
-	s->bone_count++;
-	return true;
+	static const char *const sticks[] = {"cylinder", "sphere", NULL};
+	return read_object_line(r, c, "bone", sticks, b);
 }
 
 /* `// prop NAME` (SPEC 14), then its object: kept among the bones as
@@ -410,22 +423,8 @@ static bool read_prop(reader *r, cursor *c)
 		diag_out_of_memory(r->d);
 		return false;
 	}
-	cursor object;
-	if (!next_line(r, &object)) {
-		diag_error(r->d, position(c, c->length),
-			   "a prop line is followed by its 'object { SHAPE matrix <...> ... }'");
-		return false;
-	}
-	if (starts_with(&object, "box")) {
-		diag_error(r->d, position(&object, 0),
-			   "a check rendering's stick figure (--stick): choreo diff compares "
-			   "the frames choreo writes without --stick");
-		return false;
-	}
-	if (!read_object(&object, &b->matrix))
-		return false;
-	s->bone_count++;
-	return true;
+	static const char *const sticks[] = {"box", NULL};
+	return read_object_line(r, c, "prop", sticks, b);
 }
 
 static bool read_light_line(reader *r, cursor *c)
