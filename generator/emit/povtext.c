@@ -520,27 +520,26 @@ bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame)
 	return textbuf_ok(b);
 }
 
+/* One --poses line: `FRAME PATH` and the 12 numbers of the matrix. */
+static void put_pose_line(textbuf *b, const povtext *w, const bone_text *t,
+			  const affine *matrix, long frame)
+{
+	textbuf_add_all(b, frame, " ");
+	put_fixed(b, w, t->path, t->path_length);
+	textbuf_add_char(b, ' ');
+	put_matrix(b, matrix, " ");
+	textbuf_add_char(b, '\n');
+}
+
 bool povtext_poses(povtext *w, textbuf *b, const pose *p, long frame)
 {
 	textbuf_clear(b);
 	w->bad.what = NULL;
 	if (!check_numbers(w, p, false))
 		return false;
-	for (size_t i = 0; i < w->model->drawn_count; i++) {
-		const bone_text *t = &w->bones[i];
-		textbuf_add_all(b, frame, " ");
-		put_fixed(b, w, t->path, t->path_length);
-		textbuf_add_char(b, ' ');
-		put_matrix(b, &p->shapes[i], " ");
-		textbuf_add_char(b, '\n');
-	}
-	for (size_t i = 0; i < w->model->prop_count; i++) {
-		const bone_text *t = &w->props[i];
-		textbuf_add_all(b, frame, " ");
-		put_fixed(b, w, t->path, t->path_length);
-		textbuf_add_char(b, ' ');
-		put_matrix(b, &p->props[i], " ");
-		textbuf_add_char(b, '\n');
-	}
+	for (size_t i = 0; i < w->model->drawn_count; i++)
+		put_pose_line(b, w, &w->bones[i], &p->shapes[i], frame);
+	for (size_t i = 0; i < w->model->prop_count; i++)
+		put_pose_line(b, w, &w->props[i], &p->props[i], frame);
 	return textbuf_ok(b);
 }
