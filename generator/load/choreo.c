@@ -237,18 +237,35 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 	return keep_camera_places(l, n, c);
 }
 
-/* Whether `name` (kept alive by the caller) is seen for the first time in
- * *seen, a set made on first use; false when out of memory. */
-static bool first_of_its_name(loader *l, strmap **seen, const char *name,
-			      bool *fresh)
+/* `name` (kept alive by the caller) seen for the first time in *seen, a set
+ * made on first use: else "two KINDS are named 'NAME'" at `at`, or out of
+ * memory, and false. */
+static bool name_once(loader *l, strmap **seen, const char *name,
+		      const ynode *at, const char *kinds)
 {
+	bool fresh;
 	if (!*seen && !(*seen = strmap_new(l->scratch)))
 		return loader_out_of_memory(l);
-	void **slot = strmap_slot(*seen, name, fresh);
+	void **slot = strmap_slot(*seen, name, &fresh);
 	if (!slot)
 		return loader_out_of_memory(l);
 	*slot = (void *)name;
-	return true;
+	if (!fresh)
+		diag_error(l->d, ynode_pos(at), "two %s are named '%s'", kinds, name);
+	return fresh;
+}
+
+/* The model's array for the items of the sequence `list` (`what` for its
+ * message), one spare; NULL after a diagnostic. */
+static void *list_array(loader *l, const ynode *list, const char *what,
+			size_t size)
+{
+	if (!yread_sequence(list, what, l->d))
+		return NULL;
+	void *items = arena_array(l->out, list->count + 1, size);
+	if (!items)
+		loader_out_of_memory(l);
+	return items;
 }
 
 /* A light's fields (SPEC 2.4), in the order read_light stores them. */
@@ -282,26 +299,12 @@ static const ynode *key_value_node(const ynode *n, const char *field, size_t k)
 	return NULL;
 }
 
-/* A track's value at `frame` where its keys fix it exactly: one key, before
- * the first, after the last, or at a key. Keys are walked from *at on, so a
- * merge over two tracks stays linear. */
-static bool fixed_at(const track *t, double frame, size_t *at, double *out)
+/* falloff < 90 (SPEC 2.4) at every key; radius <= falloff where both are
+ * fixed is checked on the loaded model, from where each key of the two was
+ * written (check/check.h). */
+static bool check_falloff(loader *l, const ynode *n, const light *li)
 {
-	while (*at + 1 < t->count && t->keys[*at + 1].frame <= frame)
-		(*at)++;
-	const track_key *k = &t->keys[*at];
-	bool fixed = t->count == 1 || k->frame == frame ||
-		     frame <= t->keys[0].frame || frame >= t->keys[t->count - 1].frame;
-	if (fixed)
-		*out = frame <= t->keys[0].frame ? t->keys[0].value.x : k->value.x;
-	return fixed;
-}
-
-/* radius <= falloff < 90 (SPEC 2.4) at every key of either where both are
- * fixed; the message points at the radius or falloff key that breaks it. */
-static bool check_spot_angles(loader *l, const ynode *n, const light *li)
-{
-	const track *r = &li->radius, *f = &li->falloff;
+	const track *f = &li->falloff;
 	for (size_t k = 0; k < f->count; k++)
 		if (f->keys[k].value.x >= 90) {
 			diag_error(l->d, ynode_pos(key_value_node(n, "falloff", k)),
@@ -309,28 +312,26 @@ static bool check_spot_angles(loader *l, const ynode *n, const light *li)
 				   f->keys[k].value.x);
 			return false;
 		}
-	size_t ri = 0, fi = 0, at_r = 0, at_f = 0;
-	while (ri < r->count || fi < f->count) {
-		bool radius_next = fi == f->count ||
-				   (ri < r->count && r->keys[ri].frame <= f->keys[fi].frame);
-		double frame = radius_next ? r->keys[ri].frame : f->keys[fi].frame;
-		double rv, fv;
-		if (fixed_at(r, frame, &at_r, &rv) && fixed_at(f, frame, &at_f, &fv) &&
-		    rv > fv) {
-			const char *field = radius_next ? "radius" : "falloff";
-			size_t k = radius_next ? ri : fi;
-			const ynode *at = key_value_node(n, field, k);
-			diag_error(l->d, ynode_pos(at ? at : n),
-				   "a spotlight's radius (%g) must not exceed its falloff (%g)",
-				   rv, fv);
-			return false;
-		}
-		if (radius_next)
-			ri++;
-		else
-			fi++;
-	}
 	return true;
+}
+
+/* Where each key of t's field was written: its value, or the light itself
+ * for a field left to its default. */
+static const diag_pos *field_places(loader *l, const ynode *n, const char *field,
+				    const track *t)
+{
+	diag_pos *at = arena_array(l->out, t->count, sizeof(*at));
+	const char *file = arena_strdup(l->out, ynode_pos(n).file);
+	if (!at || !file) {
+		loader_out_of_memory(l);
+		return NULL;
+	}
+	for (size_t k = 0; k < t->count; k++) {
+		const ynode *v = key_value_node(n, field, k);
+		at[k] = ynode_pos(v ? v : n);
+		at[k].file = file;
+	}
+	return at;
 }
 
 /* samples: [N, M], whole numbers 2..16, beside the keys (never keyed). */
@@ -384,7 +385,11 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 	}
 	if (samples && !read_samples(l, samples, li->samples))
 		return false;
-	return !li->spot || check_spot_angles(l, n, li);
+	if (!li->spot)
+		return true;
+	li->radius_at = field_places(l, n, "radius", &li->radius);
+	li->falloff_at = field_places(l, n, "falloff", &li->falloff);
+	return li->radius_at && li->falloff_at && check_falloff(l, n, li);
 }
 
 static bool read_lights(loader *l, const ynode *list, model *m)
@@ -399,12 +404,10 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 		[L_AREA] = {"area", 2, false, {1, 1, 0}, 1e-6, MAX_MAGNITUDE, false},
 	};
 	static const char *const other[] = {"name", "samples", NULL};
-	if (!yread_sequence(list, "lights", l->d))
-		return false;
-	light *lights = arena_array(l->out, list->count + 1, sizeof(*lights));
+	light *lights = list_array(l, list, "lights", sizeof(*lights));
 	strmap *names = NULL;
 	if (!lights)
-		return loader_out_of_memory(l);
+		return false;
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *n = list->items[i];
 		track tracks[L_FIELDS];
@@ -416,14 +419,8 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 			return false;
 		if (name && !(lights[i].name = arena_strdup(l->out, lights[i].name)))
 			return loader_out_of_memory(l);
-		bool fresh = true;
-		if (name && !first_of_its_name(l, &names, lights[i].name, &fresh))
+		if (name && !name_once(l, &names, lights[i].name, name, "lights"))
 			return false;
-		if (!fresh) {
-			diag_error(l->d, ynode_pos(name), "two lights are named '%s'",
-				   lights[i].name);
-			return false;
-		}
 		lights[i].location = tracks[L_LOCATION];
 		lights[i].color = tracks[L_COLOR];
 		if (!read_light_kinds(l, n, tracks, given, &lights[i]))
@@ -461,24 +458,17 @@ static bool check_reach(loader *l, const ynode *n, const character *c)
 static bool read_characters(loader *l, const ynode *list, bool substitute,
 			    model *m)
 {
-	if (!yread_sequence(list, "characters", l->d))
-		return false;
-	character *cs = arena_array(l->out, list->count + 1, sizeof(*cs));
+	character *cs = list_array(l, list, "characters", sizeof(*cs));
 	strmap *names = NULL;
 	if (!cs)
-		return loader_out_of_memory(l);
+		return false;
 	for (size_t i = 0; i < list->count; i++) {
 		if (!load_character(l, list->items[i], substitute, &cs[i]) ||
 		    !check_reach(l, list->items[i], &cs[i]))
 			return false;
-		bool fresh;
-		if (!first_of_its_name(l, &names, cs[i].name, &fresh))
+		if (!name_once(l, &names, cs[i].name, ymap_get(list->items[i], "name"),
+			       "characters"))
 			return false;
-		if (!fresh) {
-			diag_error(l->d, ynode_pos(ymap_get(list->items[i], "name")),
-				   "two characters are named '%s'", cs[i].name);
-			return false;
-		}
 		m->bone_count += cs[i].bone_count;
 		m->drawn_count += cs[i].drawn_count;
 		if (m->drawn_count > MAX_DRAWN_BONES) {

@@ -52,18 +52,11 @@ static bool read_roles(loader *l, const ynode *list, const character *c,
 	const klass *k = c->parts[0].figure->klass;
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *item = list->items[i];
-		const char *role;
-		if (!yread_name(item, "contact role", &role, l->d))
+		int r = read_class_role(l, item, "contact role", k, "follow (class ",
+					k->name, ")");
+		if (r < 0)
 			return false;
-		int r = class_role(k, role);
-		if (r < 0) {
-			char hint[DIAG_HINT_MAX];
-			diag_error(l->d, ynode_pos(item),
-				   "unknown bone role '%s' in follow (class '%s')%s",
-				   role, k->name,
-				   diag_hint(hint, role, k->roles, k->role_count));
-			return false;
-		}
+		const char *role = item->text;
 		for (size_t j = 0; j < i; j++) {
 			if (strcmp(list->items[j]->text, role) == 0) {
 				diag_error(l->d, ynode_pos(item),
@@ -126,17 +119,15 @@ bool load_follow(loader *l, const ynode *path, character *c)
 	const ynode *list = path ? ymap_get(path, "follow") : NULL;
 	if (!list)
 		return true;
-	if (!yread_sequence(list, "follow", l->d))
+	if (!yread_some(list, "follow", "follow must name at least one contact role",
+			l->d))
 		return false;
-	if (list->count == 0) {
-		diag_error(l->d, ynode_pos(list),
-			   "follow must name at least one contact role");
-		return false;
-	}
 	if (!check_at_only_first(l, path))
 		return false;
 	int *bones = arena_array(l->scratch, list->count, sizeof(*bones));
-	if (!bones)
+	c->follow.at = ynode_pos(list);
+	c->follow.at.file = arena_strdup(l->out, c->follow.at.file);
+	if (!bones || !c->follow.at.file)
 		return loader_out_of_memory(l);
 	return read_roles(l, list, c, bones) &&
 	       build_chain(l, c, bones, list->count);
