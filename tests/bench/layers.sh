@@ -20,8 +20,11 @@ gen() { # DIR
 	"$repo/tests/bench/synth.sh" "$dir/plain" 20 50 2000 200 || exit 3
 	"$repo/tests/bench/synth.sh" "$dir/layered" 20 50 2000 200 "" 2 || exit 3
 	"$repo/tests/bench/synth.sh" "$dir/long" 1 60 1100000 100000 b6,b12 2 || exit 3
+	# the library of the release build make bench measures, made when missing
+	local lib=$repo/build/release/libchoreo.a
+	[ -e "$lib" ] || make -s -C "$repo" BUILD=build/release OPT=-O2 build/release/libchoreo.a || exit 3
 	[ -x "$dir/layers" ] || cc -O2 -std=c11 -D_POSIX_C_SOURCE=200809L -ffp-contract=off \
-		-o "$dir/layers" "$repo/tests/bench/layers.c" "$repo/build/libchoreo.a" -lyaml -lm || exit 3
+		-o "$dir/layers" "$repo/tests/bench/layers.c" "$lib" -lyaml -lm || exit 3
 }
 once() { # CHOREO DIR
 	local choreo=$1 dir=$2 s s1=0 s2=0 i per_frame
