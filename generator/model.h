@@ -215,6 +215,7 @@ typedef struct {
 	size_t chain_count;
 	const int *chain;        /* indices into the character's bones, ascending */
 	const int *chain_parent; /* index into chain; -1: the character frame */
+	diag_pos at;             /* where `follow` was written (check/check.h) */
 } follow_list;
 
 /*
@@ -295,6 +296,9 @@ typedef struct {
 	track location, color;
 	bool spot;                 /* some key gives point_at */
 	track point_at, radius, falloff, tightness; /* degrees for the angles */
+	/* a spotlight's: per key of radius and of falloff, where its value was
+	 * written (the light's own place for a default), for check/check.h */
+	const diag_pos *radius_at, *falloff_at;
 	bool area;                 /* some key gives area */
 	track area_size;           /* width in .x, height in .y, metres */
 	int samples[2];            /* the panel's lights along width and height */

@@ -12,6 +12,17 @@
 
 static void pose_bodies(void *context, double frame);
 
+/* Whether a key of t tracks a character that pins (SPEC 13): its bones then
+ * stand where its pins put them, after every character is posed. */
+static bool tracks_a_pinned(const model *m, const track *t)
+{
+	for (size_t i = 0; i < t->count; i++)
+		if (t->keys[i].target &&
+		    m->characters[t->keys[i].target->character].pin_count)
+			return true;
+	return false;
+}
+
 pose *pose_new(const model *m)
 {
 	pose *p = xmalloc(sizeof(*p));
@@ -51,6 +62,8 @@ pose *pose_new(const model *m)
 			return NULL;
 		}
 	}
+	p->camera_reads_pins = tracks_a_pinned(m, &m->camera.location) ||
+			       tracks_a_pinned(m, &m->camera.look_at);
 	tracked_world posed = {m, p->world, p->positions};
 	for (size_t i = 0; i < m->prop_count; i++) {
 		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p, &posed))) {
@@ -86,15 +99,65 @@ double focal_to_angle(double focal_length)
 	return 2 * atan_degrees(18 / focal_length);
 }
 
-static void pose_camera(pose *p, const camera *c, double frame)
+static void pose_camera_with(pose *p, double frame, key_point point,
+			     const void *context)
 {
+	const camera *c = &p->model->camera;
 	camera_pose *out = &p->camera;
-	tracked_world posed = {p->model, p->world, p->positions};
-	out->location = track_points_at(&c->location, frame, tracked_point, &posed);
-	out->look_at = track_points_at(&c->look_at, frame, tracked_point, &posed);
+	out->location = track_points_at(&c->location, frame, point, context);
+	out->look_at = track_points_at(&c->look_at, frame, point, context);
 	out->sky = track_at(&c->sky, frame);
 	double fov = track_at(&c->fov, frame).x;
 	out->angle = c->focal ? focal_to_angle(fov) : fov;
+}
+
+/* The character frame of ch at `frame`, its path position in *position. */
+static affine character_root(const character *ch, const path_runs *runs,
+			     double frame, vec3 *position)
+{
+	*position = path_at(ch, runs, frame);
+	return affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
+			   affine_translate(*position));
+}
+
+/* pose_camera_alone's key points: each target posed on its own. */
+typedef struct {
+	pose *p;
+	double frame;
+} alone;
+
+static vec3 camera_key_point_alone(const track_key *key, const void *context)
+{
+	const alone *a = context;
+	const track_target *t = key->target;
+	if (!t)
+		return key->value;
+	const pose *p = a->p;
+	assert(t->character < p->model->character_count);
+	const character *ch = &p->model->characters[t->character];
+	vec3 at;
+	affine root = character_root(ch, p->paths[t->character], a->frame, &at);
+	if (t->bone >= 0) {
+		assert((size_t)t->bone < ch->bone_count);
+		skeleton_time st;
+		skeleton_at(&st, ch, a->frame, p->points, p->layers);
+		affine world = skeleton_bone_world(&st, root, (size_t)t->bone);
+		at = affine_apply(world, ch->bones[t->bone].bone->extent);
+	}
+	return vec3_add(at, key->value);
+}
+
+void pose_camera_alone(pose *p, double frame)
+{
+	const model *m = p->model;
+	if (p->camera_reads_pins) {
+		pose_bodies(p, frame);
+		tracked_world posed = {m, p->world, p->positions};
+		pose_camera_with(p, frame, tracked_point, &posed);
+		return;
+	}
+	alone a = {p, frame};
+	pose_camera_with(p, frame, camera_key_point_alone, &a);
 }
 
 /* The shape frames of ch's drawn bones from its posed world frames; returns
@@ -116,9 +179,7 @@ static void pose_character(const character *ch, const path_runs *runs,
 			   double frame, affine *world, script_point *points,
 			   layer_point *layers, vec3 *position)
 {
-	*position = path_at(ch, runs, frame);
-	affine root = affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
-				  affine_translate(*position));
+	affine root = character_root(ch, runs, frame, position);
 	skeleton_time t;
 	skeleton_at(&t, ch, frame, points, layers);
 	skeleton_world(&t, root, world);
@@ -193,6 +254,7 @@ void pose_frame(pose *p, double frame)
 	for (size_t i = 0; i < m->light_count; i++)
 		pose_light(&m->lights[i], frame, &p->lights[i]);
 	pose_bodies(p, frame);
-	pose_camera(p, &m->camera, frame);
+	tracked_world posed = {m, p->world, p->positions};
+	pose_camera_with(p, frame, tracked_point, &posed);
 	pose_props(p, frame);
 }

@@ -19,20 +19,6 @@ static const char *const bone_keys[] = {
 	"shape", "color",   "texture",	"diffuse",  "specular", "visible",
 	"children", NULL};
 
-/* A rest orientation: one triple, or a list of 1 to 3 applied in order. */
-static bool read_rotate(loader *l, const ynode *n, bone *b)
-{
-	double angles[ROTATIONS_MAX][3] = {{0}};
-	int count = 1;
-	if (n->kind == YNODE_SEQUENCE
-		    ? !read_rotation_list(l, n, "rotate", angles, NULL, &count)
-		    : !read_rotation_triple(l, n, "rotate", angles[0], NULL))
-		return false;
-	for (int t = 0; t < ROTATIONS_MAX; t++)
-		b->rest[t] = vec3_make(angles[t][0], angles[t][1], angles[t][2]);
-	return true;
-}
-
 static bool is_zero(vec3 v)
 {
 	return v.x == 0 && v.y == 0 && v.z == 0;
@@ -150,20 +136,10 @@ static affine shape_to_bone(const bone *b)
  * own x and z (a plate, a visor). */
 static bool read_radius(loader *l, const ynode *n, bone *b)
 {
-	if (n->kind != YNODE_SEQUENCE) {
-		if (!yread_positive(n, "radius", &b->radius_x, l->d))
-			return false;
-		b->radius_z = b->radius_x;
-		return true;
-	}
-	if (n->count != 2) {
-		diag_error(l->d, ynode_pos(n),
-			   "radius must be a number or a list of 2 numbers [x, z], not %zu",
-			   n->count);
-		return false;
-	}
-	return yread_positive(n->items[0], "radius", &b->radius_x, l->d) &&
-	       yread_positive(n->items[1], "radius", &b->radius_z, l->d);
+	const ynode *v[2];
+	return yread_one_or_pair(n, "radius", "a list of 2 numbers [x, z]", "", v, l->d) &&
+	       yread_positive(v[0], "radius", &b->radius_x, l->d) &&
+	       yread_positive(v[1], "radius", &b->radius_z, l->d);
 }
 
 static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent)
@@ -182,7 +158,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 		return false;
 	if (radius && !read_radius(l, radius, b))
 		return false;
-	if (rotate && !read_rotate(l, rotate, b))
+	if (rotate && !read_rotate(l, rotate, b->rest))
 		return false;
 	if (visible && !yread_bool(visible, "visible", &b->visible, l->d))
 		return false;
@@ -350,7 +326,7 @@ static bone_walk *new_walk(loader *l)
 	return w;
 }
 
-static const figure_source *parse_figure(loader *l, const char *name,
+static const void *parse_figure(loader *l, const char *name,
 					 const ynode *root)
 {
 	static const char *const keys[] = {"figure", "class", "patriarch", NULL};
@@ -405,11 +381,5 @@ static const figure_source *parse_figure(loader *l, const char *name,
 
 const figure_source *load_figure(loader *l, const char *name, const ynode *ref)
 {
-	bool seen;
-	const figure_source *f = loader_cached(l, &l->figures, name, &seen);
-	if (seen)
-		return f;
-	const ynode *root = loader_read(l, LIB_FIGURE, name, ref);
-	f = root ? parse_figure(l, name, root) : NULL;
-	return loader_cache(l, &l->figures, name, (void *)f) ? f : NULL;
+	return loader_load(l, &l->figures, LIB_FIGURE, name, ref, parse_figure);
 }
