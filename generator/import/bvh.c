@@ -12,7 +12,6 @@
 
 #include "../base/arena.h"
 #include "../base/infile.h"
-#include "../load/ynode.h"
 
 typedef struct {
 	const char *text;

@@ -10,7 +10,7 @@
 #ifndef CHOREO_IMPORT_WRITE_H
 #define CHOREO_IMPORT_WRITE_H
 
-#include "../emit/povtext.h"
+#include "../base/textbuf.h"
 #include "plan.h"
 
 typedef struct {
