@@ -22,7 +22,7 @@
 
 static model *load_ok(const char *path)
 {
-	load_options o = {NULL, 0, "shapes", false};
+	load_options o = {.shapes_folder = "shapes"};
 	diag_list *d = diag_new();
 	assert_non_null(d);
 	model *m = choreo_load(path, &o, d);
