@@ -53,7 +53,7 @@ UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
 .PHONY: demo-blur
-.PHONY: all check check-unit check-golden check-bad test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
+.PHONY: all check check-unit check-golden check-bad check-format format test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
 
 all: $(BUILD)/choreo $(BUILD)/choreo-mean
 
@@ -107,7 +107,7 @@ endif
 # The edit-compile-test loop: unit, golden and bad input, side by side (under
 # a minute on 2 cores). `make test` runs these and every slower suite.
 check:
-	@$(MAKE) --no-print-directory -j3 check-unit check-golden check-bad
+	@$(MAKE) --no-print-directory -j3 check-unit check-golden check-bad check-format
 check-unit: $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 check-golden: all
@@ -115,7 +115,21 @@ check-golden: all
 check-bad: all
 	@tests/bad.sh $(BUILD)/choreo
 
+# The C style is .clang-format's: `make format` rewrites the sources to it,
+# `make check` fails on a file that differs.
+FORMAT_SRC := $(sort $(wildcard generator/*.[ch] generator/*/*.[ch] tests/unit/*.[ch] \
+	tests/fuzz/*.c tests/bench/*.c tools/mean/*.[ch]))
+format:
+	@clang-format -i $(FORMAT_SRC)
+check-format:
+	@mkdir -p $(BUILD)
+	@if clang-format --dry-run -Werror $(FORMAT_SRC) 2>$(BUILD)/format.log; then \
+		echo "format: $(words $(FORMAT_SRC)) passed, 0 failed"; \
+	else sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: .*/\1/p' $(BUILD)/format.log | sort -u | \
+		sed 's/^/format: FAIL /'; echo "format: run make format"; exit 1; fi
+
 test: deps all $(UNIT_BIN)
+	@$(MAKE) --no-print-directory check-format
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/slide.sh $(BUILD)/choreo

@@ -37,9 +37,12 @@ static const struct option long_options[] = {
 };
 
 /* A command-line mistake is status 2, DIFF_TROUBLE, as in cli. */
-static const cli_command command = {
-	.who = "choreo diff", .command = "choreo diff", .help = diff_usage,
-	.shorts = "h", .longs = long_options, .output_status = DIFF_TROUBLE};
+static const cli_command command = {.who = "choreo diff",
+				    .command = "choreo diff",
+				    .help = diff_usage,
+				    .shorts = "h",
+				    .longs = long_options,
+				    .output_status = DIFF_TROUBLE};
 
 static int trouble(const char *what, const char *path)
 {
@@ -67,7 +70,8 @@ static char *read_scene_file(const char *path, size_t *length)
 	}
 	errno = 0;
 	if (!S_ISREG(st.st_mode) || st.st_size > DIFF_MAX_FILE) {
-		trouble(S_ISREG(st.st_mode) ? "larger than 1 GiB:" : "not a regular file:",
+		trouble(S_ISREG(st.st_mode) ? "larger than 1 GiB:"
+					    : "not a regular file:",
 			path);
 		return NULL;
 	}
@@ -147,8 +151,7 @@ static void print_changes(const char *frame, const pov_scene *a, const pov_scene
 }
 
 /* One pair of frames, printed under the name `frame`. */
-static int diff_frame(const char *frame, const char *path_a, const char *path_b,
-		      tally *t)
+static int diff_frame(const char *frame, const char *path_a, const char *path_b, tally *t)
 {
 	int status;
 	pov_scene *a = read_scene(path_a, &status);
@@ -173,7 +176,8 @@ static bool is_frame_name(const char *name)
 	if (n < 9 || strcmp(name + n - 4, ".pov") != 0)
 		return false;
 	size_t digits = 0;
-	while (digits < n - 4 && name[n - 5 - digits] >= '0' && name[n - 5 - digits] <= '9')
+	while (digits < n - 4 && name[n - 5 - digits] >= '0' &&
+	       name[n - 5 - digits] <= '9')
 		digits++;
 	return digits >= 4 && digits < n - 4 && name[n - 5 - digits] == '_';
 }
@@ -243,8 +247,8 @@ static char *join(const char *folder, const char *name)
 	return s;
 }
 
-static int diff_named_frame(const char *folder_a, const char *folder_b,
-			    const char *name, tally *t)
+static int diff_named_frame(const char *folder_a, const char *folder_b, const char *name,
+			    tally *t)
 {
 	char *a = join(folder_a, name), *b = join(folder_b, name);
 	int status = a && b ? diff_frame(name, a, b, t) : cli_out_of_memory(&command);
@@ -268,8 +272,9 @@ static int diff_folders(const char *folder_a, const char *folder_b, tally *t)
 		status = list_frames(folder_b, &b);
 	size_t i = 0, j = 0;
 	while (status == 0 && (i < a.count || j < b.count)) {
-		int order = i == a.count ? 1 : j == b.count ? -1
-							  : strcmp(a.names[i], b.names[j]);
+		int order = i == a.count   ? 1
+			    : j == b.count ? -1
+					   : strcmp(a.names[i], b.names[j]);
 		if (order < 0) {
 			frame_only_in(a.names[i++], "A", t);
 		} else if (order > 0) {
@@ -289,8 +294,8 @@ static int on_option(void *ctx, int option, const char *value)
 {
 	double *tolerance = ctx;
 	if (option == 't' && !cli_number(value, 0, HUGE_VAL, tolerance))
-		return cli_usage_error(&command, "bad tolerance '%s': a number, 0 or more",
-				       value);
+		return cli_usage_error(&command,
+				       "bad tolerance '%s': a number, 0 or more", value);
 	return 0;
 }
 
@@ -309,8 +314,8 @@ static void print_summary(const tally *t)
 {
 	printf("summary: %ld frames compared, %ld differ, %ld moved past %.6g, "
 	       "largest %.6g, %ld only in one, %ld frames only in one\n",
-	       t->compared, t->differ, t->moved, t->tolerance, t->largest,
-	       t->only_one, t->frames_only_one);
+	       t->compared, t->differ, t->moved, t->tolerance, t->largest, t->only_one,
+	       t->frames_only_one);
 }
 
 int diff_command(int argc, char **argv)
@@ -322,9 +327,12 @@ int diff_command(int argc, char **argv)
 	const char *a = argv[optind], *b = argv[optind + 1];
 	bool folder_a = cli_is_folder(a), folder_b = cli_is_folder(b);
 	if (folder_a != folder_b)
-		return cli_usage_error(&command, "'%s' and the other are not both folders or "
-				       "both files", folder_a ? a : b);
-	status = folder_a ? diff_folders(a, b, &t) : diff_frame(cli_base_name(a), a, b, &t);
+		return cli_usage_error(&command,
+				       "'%s' and the other are not both folders or "
+				       "both files",
+				       folder_a ? a : b);
+	status = folder_a ? diff_folders(a, b, &t)
+			  : diff_frame(cli_base_name(a), a, b, &t);
 	if (status)
 		return status;
 	print_summary(&t);

@@ -16,10 +16,10 @@
 #include "import/taken.h"
 #include "import/write.h"
 
-
 static const char usage_text[] =
 	"usage: choreo import [options] FILE.bvh\n"
-	"  -o DIR            the library folder written (default: .): classes/CLASS.yaml,\n"
+	"  -o DIR            the library folder written (default: .): "
+	"classes/CLASS.yaml,\n"
 	"                    figures/NAME.yaml, actions/NAME.yaml and NAME.yaml\n"
 	"      --name NAME   figure, action and choreography (default: the file's name)\n"
 	"      --class CLASS the class (default: NAME)\n"
@@ -39,8 +39,15 @@ typedef struct {
 	bool in_place, force, verbose;
 } import_options;
 
-enum { OPT_NAME = 256, OPT_CLASS, OPT_SCALE, OPT_FPS, OPT_IN_PLACE, OPT_CONTACTS,
-       OPT_FORCE };
+enum {
+	OPT_NAME = 256,
+	OPT_CLASS,
+	OPT_SCALE,
+	OPT_FPS,
+	OPT_IN_PLACE,
+	OPT_CONTACTS,
+	OPT_FORCE
+};
 
 static const struct option long_options[] = {
 	{"output", required_argument, NULL, 'o'},
@@ -56,16 +63,21 @@ static const struct option long_options[] = {
 	{NULL, 0, NULL, 0},
 };
 
-static const cli_command command = {
-	.who = "choreo", .command = "choreo import", .help = usage_text,
-	.shorts = "o:vh", .longs = long_options, .output_status = EXIT_OUTPUT};
+static const cli_command command = {.who = "choreo",
+				    .command = "choreo import",
+				    .help = usage_text,
+				    .shorts = "o:vh",
+				    .longs = long_options,
+				    .output_status = EXIT_OUTPUT};
 
 /* --name and --class take a name as it is (SPEC 7), never one made from it. */
 static int name_option(const char *option, const char *value, const char **out)
 {
 	if (!is_name(value))
-		return cli_usage_error(&command, "%s '%s' is not a name "
-				       "(" NAME_RULE ")", option, value);
+		return cli_usage_error(&command,
+				       "%s '%s' is not a name "
+				       "(" NAME_RULE ")",
+				       option, value);
 	*out = value;
 	return 0;
 }
@@ -76,25 +88,41 @@ static int on_option(void *ctx, int option, const char *value)
 	switch (option) {
 	case 'o':
 		if (!*value)
-			return cli_usage_error(&command, "empty library folder name for -o");
+			return cli_usage_error(&command,
+					       "empty library folder name for -o");
 		o->libdir = value;
 		break;
-	case OPT_NAME: return name_option("--name", value, &o->name);
-	case OPT_CLASS: return name_option("--class", value, &o->klass);
+	case OPT_NAME:
+		return name_option("--name", value, &o->name);
+	case OPT_CLASS:
+		return name_option("--class", value, &o->klass);
 	case OPT_SCALE:
 		if (!cli_number(value, 1 / MAX_MAGNITUDE, MAX_MAGNITUDE, &o->scale))
-			return cli_usage_error(&command, "--scale must be a positive number up "
-					       "to " LIMIT_TEXT(MAX_MAGNITUDE) ", not '%s'", value);
+			return cli_usage_error(
+				&command,
+				"--scale must be a positive number up "
+				"to " LIMIT_TEXT(MAX_MAGNITUDE) ", not '%s'",
+				value);
 		break;
 	case OPT_FPS:
 		if (!cli_number(value, 0.001, 10000, &o->fps))
-			return cli_usage_error(&command, "--fps must be a number from 0.001 to "
-					       "10000, not '%s'", value);
+			return cli_usage_error(&command,
+					       "--fps must be a number from 0.001 to "
+					       "10000, not '%s'",
+					       value);
 		break;
-	case OPT_IN_PLACE: o->in_place = true; break;
-	case OPT_CONTACTS: o->contacts = value; break;
-	case OPT_FORCE: o->force = true; break;
-	case 'v': o->verbose = true; break;
+	case OPT_IN_PLACE:
+		o->in_place = true;
+		break;
+	case OPT_CONTACTS:
+		o->contacts = value;
+		break;
+	case OPT_FORCE:
+		o->force = true;
+		break;
+	case 'v':
+		o->verbose = true;
+		break;
 	}
 	return 0;
 }
@@ -105,11 +133,14 @@ static int parse_options(int argc, char **argv, import_options *o)
 	if (status)
 		return status;
 	if (o->contacts && !o->in_place)
-		return cli_usage_error(&command, "--contacts '%s' needs --in-place", o->contacts);
+		return cli_usage_error(&command, "--contacts '%s' needs --in-place",
+				       o->contacts);
 	if (optind != argc - 1)
-		return optind == argc ? cli_usage_error(&command, "no BVH file given")
-				      : cli_usage_error(&command, "one BVH file at a time, not '%s'",
-							argv[optind + 1]);
+		return optind == argc
+			       ? cli_usage_error(&command, "no BVH file given")
+			       : cli_usage_error(&command,
+						 "one BVH file at a time, not '%s'",
+						 argv[optind + 1]);
 	o->file = argv[optind];
 	return 0;
 }
@@ -131,8 +162,9 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 	if (!o->contacts) {
 		if (import_default_contacts(p, &out[0], &out[1]))
 			return 0;
-		cli_error(o->file, "--in-place finds no bone ending in an End Site on each "
-				   "side of the ROOT; name two with --contacts");
+		cli_error(o->file,
+			  "--in-place finds no bone ending in an End Site on each "
+			  "side of the ROOT; name two with --contacts");
 		return EXIT_INPUT;
 	}
 	const char *comma = strchr(o->contacts, ',');
@@ -140,8 +172,10 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 	if (!comma || strchr(comma + 1, ',') ||
 	    snprintf(names[0], sizeof(names[0]), "%.*s", (int)(comma - o->contacts),
 		     o->contacts) >= (int)sizeof(names[0]) ||
-	    snprintf(names[1], sizeof(names[1]), "%s", comma + 1) >= (int)sizeof(names[1]))
-		return cli_usage_error(&command, "--contacts takes two bone names, A,B, not '%s'",
+	    snprintf(names[1], sizeof(names[1]), "%s", comma + 1) >=
+		    (int)sizeof(names[1]))
+		return cli_usage_error(&command,
+				       "--contacts takes two bone names, A,B, not '%s'",
 				       o->contacts);
 	for (int i = 0; i < 2; i++) {
 		out[i] = import_bone_named(p, names[i]);
@@ -166,8 +200,8 @@ static int timing(const import_options *o, const bvh *take, import_settings *s,
 	double f = round((double)(take->frame_count - 1) * fps * take->frame_time);
 	if (f + 1 > MAX_FRAMES) {
 		diag_pos at = {o->file, take->frame_time_line, take->frame_time_column};
-		diag_error(d, at, "the take is more than %d frames long at %g fps", MAX_FRAMES,
-			   fps);
+		diag_error(d, at, "the take is more than %d frames long at %g fps",
+			   MAX_FRAMES, fps);
 		return cli_diagnostics(d);
 	}
 	s->fps = fps;
@@ -218,8 +252,8 @@ static int write_files(const import_options *o, const planned_file *files, size_
 		snprintf(path, sizeof(path), "%s/%s", files[i].folder, files[i].name);
 		struct stat st;
 		if (lstat(path, &st) == 0) {
-			cli_error("choreo", "'%s' is there already; --force writes over it",
-				  path);
+			cli_error("choreo",
+				  "'%s' is there already; --force writes over it", path);
 			return EXIT_OUTPUT;
 		}
 	}
@@ -234,8 +268,9 @@ static int write_files(const import_options *o, const planned_file *files, size_
 	if (ok)
 		ok = output_batch_commit(&batch);
 	if (!ok && batch.failed >= 0)
-		cli_error("choreo", "cannot write '%s/%s': %s", files[batch.failed].folder,
-			  files[batch.failed].name, strerror(errno));
+		cli_error("choreo", "cannot write '%s/%s': %s",
+			  files[batch.failed].folder, files[batch.failed].name,
+			  strerror(errno));
 	if (!ok) {
 		remove_made_folders(made, made_count);
 		return EXIT_OUTPUT;
@@ -253,7 +288,8 @@ static int write_library(const import_options *o, const import_settings *s,
 	for (int i = 0; i < 3; i++)
 		if (snprintf(folders[i], sizeof(folders[i]), "%s/%s", o->libdir,
 			     kinds[i]) >= (int)sizeof(folders[i]))
-			return cli_usage_error(&command, "library folder '%s' is too long", o->libdir);
+			return cli_usage_error(
+				&command, "library folder '%s' is too long", o->libdir);
 	snprintf(names[0], sizeof(names[0]), "%s.yaml", s->klass);
 	for (int i = 1; i < 4; i++)
 		snprintf(names[i], sizeof(names[i]), "%s.yaml", s->name);
@@ -273,8 +309,10 @@ static int loadable(const import_options *o, const bvh *take, const import_plan 
 {
 	diag_pos root = {o->file, take->nodes[0].line, take->nodes[0].column};
 	if (!import_stage_in_range(p)) {
-		diag_error(d, root, "the take spans too far to be framed: its camera "
-			   "or lights would be past " LIMIT_TEXT(MAX_MAGNITUDE) " in size");
+		diag_error(
+			d, root,
+			"the take spans too far to be framed: its camera "
+			"or lights would be past " LIMIT_TEXT(MAX_MAGNITUDE) " in size");
 		return cli_diagnostics(d);
 	}
 	const textbuf *texts[] = {&t->klass, &t->figure, &t->action, &t->choreography};
@@ -283,9 +321,11 @@ static int loadable(const import_options *o, const bvh *take, const import_plan 
 	for (int i = 0; i < 4; i++) {
 		if (texts[i]->length <= (size_t)MAX_FILE_SIZE)
 			continue;
-		diag_error(d, i == 2 ? frames : root, "the take is too long to import: "
-			   "its %s would be %zu bytes, larger than the %ld MiB choreo reads",
-			   kinds[i], texts[i]->length, MAX_FILE_MIB);
+		diag_error(
+			d, i == 2 ? frames : root,
+			"the take is too long to import: "
+			"its %s would be %zu bytes, larger than the %ld MiB choreo reads",
+			kinds[i], texts[i]->length, MAX_FILE_MIB);
 		return cli_diagnostics(d);
 	}
 	return 0;
@@ -304,9 +344,12 @@ static int import_take(const import_options *o, const bvh *take, diag_list *d)
 		return cli_out_of_memory(&command);
 	}
 	if (taken.figure_with_bone) {
-		int status = cli_usage_error(&command, "the name '%s' is a bone of the library's figure '%s', "
-					 "where choreo would put the new figure in its place: "
-					 "choose another with --name", name, taken.figure_with_bone);
+		int status = cli_usage_error(
+			&command,
+			"the name '%s' is a bone of the library's figure '%s', "
+			"where choreo would put the new figure in its place: "
+			"choose another with --name",
+			name, taken.figure_with_bone);
 		import_taken_free(&taken);
 		return status;
 	}

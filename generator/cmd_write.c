@@ -34,7 +34,15 @@
 
 enum { MAX_LIBRARIES = 64 };
 
-typedef enum { MODE_WRITE, MODE_STDOUT, MODE_CHECK, MODE_INFO, MODE_POSES, MODE_LIST, MODE_BATCHES } mode;
+typedef enum {
+	MODE_WRITE,
+	MODE_STDOUT,
+	MODE_CHECK,
+	MODE_INFO,
+	MODE_POSES,
+	MODE_LIST,
+	MODE_BATCHES
+} mode;
 
 typedef struct {
 	const char *choreography;
@@ -81,8 +89,20 @@ static const char usage_text[] =
 	"  -h, --help            this text\n"
 	"      --version         choreo's version\n";
 
-enum { OPT_STDOUT = 256, OPT_CHECK, OPT_POSES, OPT_INFO, OPT_NOSUB, OPT_VERSION,
-       OPT_VIEW, OPT_STICK, OPT_LIST, OPT_INLINE, OPT_BATCHES, OPT_BLUR };
+enum {
+	OPT_STDOUT = 256,
+	OPT_CHECK,
+	OPT_POSES,
+	OPT_INFO,
+	OPT_NOSUB,
+	OPT_VERSION,
+	OPT_VIEW,
+	OPT_STICK,
+	OPT_LIST,
+	OPT_INLINE,
+	OPT_BATCHES,
+	OPT_BLUR
+};
 
 static const struct option long_options[] = {
 	{"output", required_argument, NULL, 'o'},
@@ -106,17 +126,21 @@ static const struct option long_options[] = {
 	{NULL, 0, NULL, 0},
 };
 
-static const cli_command command = {
-	.who = "choreo", .command = "choreo", .help = usage_text,
-	.shorts = "o:L:f:qvh", .longs = long_options, .output_status = EXIT_OUTPUT};
+static const cli_command command = {.who = "choreo",
+				    .command = "choreo",
+				    .help = usage_text,
+				    .shorts = "o:L:f:qvh",
+				    .longs = long_options,
+				    .output_status = EXIT_OUTPUT};
 
 static int add_library(options *o, const char *folder)
 {
 	if (o->library_count == MAX_LIBRARIES)
 		return cli_usage_error(&command, "more than 64 -L folders");
 	if (!cli_is_folder(folder))
-		return cli_usage_error(&command, "library folder '%s' does not exist%s", folder,
-				       folder[0] == '/' ? "" : " (relative to the current folder)");
+		return cli_usage_error(
+			&command, "library folder '%s' does not exist%s", folder,
+			folder[0] == '/' ? "" : " (relative to the current folder)");
 	o->libraries[o->library_count++] = folder;
 	return 0;
 }
@@ -136,14 +160,17 @@ static int blur_option(options *o, const char *value)
 	if (ok) {
 		memcpy(samples, value, n);
 		samples[n] = '\0';
-		ok = strspn(samples, "0123456789") == n && cli_number(samples, 2, 64, &count);
+		ok = strspn(samples, "0123456789") == n &&
+		     cli_number(samples, 2, 64, &count);
 	}
 	if (ok && comma)
 		ok = cli_number(comma + 1, 0, 1, &shutter) && shutter > 0;
 	if (!ok)
-		return cli_usage_error(&command, "bad motion blur '%s': write SAMPLES[,SHUTTER], "
+		return cli_usage_error(&command,
+				       "bad motion blur '%s': write SAMPLES[,SHUTTER], "
 				       "2 to 64 samples and a shutter above 0, at most 1 "
-				       "(like 8,0.5), or off", value);
+				       "(like 8,0.5), or off",
+				       value);
 	o->blur_samples = (int)count;
 	o->blur_shutter = shutter;
 	return 0;
@@ -159,30 +186,59 @@ static int on_option(void *ctx, int option, const char *value)
 			return cli_usage_error(&command, "empty folder name for -o");
 		o->output = value;
 		break;
-	case 'L': return add_library(o, value);
+	case 'L':
+		return add_library(o, value);
 	case 'f':
 		if ((why = frame_list_parse(&o->frames, value)) != NULL)
-			return cli_usage_error(&command, "bad frame list '%s': %s", value, why);
+			return cli_usage_error(&command, "bad frame list '%s': %s", value,
+					       why);
 		break;
-	case OPT_STDOUT: o->mode = MODE_STDOUT; break;
-	case OPT_CHECK: o->mode = MODE_CHECK; break;
-	case OPT_POSES: o->mode = MODE_POSES; break;
-	case OPT_INFO: o->mode = MODE_INFO; break;
-	case OPT_NOSUB: o->no_substitute = true; break;
+	case OPT_STDOUT:
+		o->mode = MODE_STDOUT;
+		break;
+	case OPT_CHECK:
+		o->mode = MODE_CHECK;
+		break;
+	case OPT_POSES:
+		o->mode = MODE_POSES;
+		break;
+	case OPT_INFO:
+		o->mode = MODE_INFO;
+		break;
+	case OPT_NOSUB:
+		o->no_substitute = true;
+		break;
 	case OPT_VIEW:
 		if (!view_side_named(value, &o->view))
-			return cli_usage_error(&command, "unknown view '%s' (front, back, left, "
-					   "right, top, bottom)", value);
+			return cli_usage_error(&command,
+					       "unknown view '%s' (front, back, left, "
+					       "right, top, bottom)",
+					       value);
 		o->has_view = true;
 		break;
-	case OPT_STICK: o->stick = true; break;
-	case OPT_LIST: o->mode = MODE_LIST; break;
-	case OPT_INLINE: o->inline_includes = true; break;
-	case OPT_BATCHES: o->mode = MODE_BATCHES; o->batches = value; break;
-	case OPT_BLUR: return blur_option(o, value);
-	case 'q': o->quiet = true; break;
-	case 'v': o->verbose = true; break;
-	case OPT_VERSION: return cli_print(&command, "choreo " CHOREO_VERSION "\n");
+	case OPT_STICK:
+		o->stick = true;
+		break;
+	case OPT_LIST:
+		o->mode = MODE_LIST;
+		break;
+	case OPT_INLINE:
+		o->inline_includes = true;
+		break;
+	case OPT_BATCHES:
+		o->mode = MODE_BATCHES;
+		o->batches = value;
+		break;
+	case OPT_BLUR:
+		return blur_option(o, value);
+	case 'q':
+		o->quiet = true;
+		break;
+	case 'v':
+		o->verbose = true;
+		break;
+	case OPT_VERSION:
+		return cli_print(&command, "choreo " CHOREO_VERSION "\n");
 	}
 	return 0;
 }
@@ -195,7 +251,8 @@ static int parse_options(int argc, char **argv, options *o)
 	if (optind == argc)
 		return cli_usage_error(&command, "no choreography file given");
 	if (optind != argc - 1)
-		return cli_usage_error(&command, "one choreography file at a time, not '%s'",
+		return cli_usage_error(&command,
+				       "one choreography file at a time, not '%s'",
 				       argv[optind + 1]);
 	o->choreography = argv[optind];
 	return 0;
@@ -238,14 +295,16 @@ static int check_frames(const options *o, const model *m)
 {
 	for (size_t i = 0; i < o->frames.count; i++) {
 		if (o->frames.ranges[i].last >= m->frames) {
-			cli_error("choreo", "frame %ld is past the last frame %ld of '%s'",
-				  o->frames.ranges[i].last, m->frames - 1, o->choreography);
+			cli_error(
+				"choreo", "frame %ld is past the last frame %ld of '%s'",
+				o->frames.ranges[i].last, m->frames - 1, o->choreography);
 			return EXIT_USAGE;
 		}
 	}
 	if (o->mode == MODE_STDOUT &&
 	    (o->frames.count ? frame_list_count(&o->frames) : m->frames) != 1) {
-		cli_error("choreo", "--stdout writes exactly one frame; choose it with -f");
+		cli_error("choreo",
+			  "--stdout writes exactly one frame; choose it with -f");
 		return EXIT_USAGE;
 	}
 	return 0;
@@ -305,9 +364,9 @@ typedef struct {
 	const model *m;
 	pose *pose;
 	povtext *writer;
-	textbuf text;       /* the scene being written, reused */
+	textbuf text;	    /* the scene being written, reused */
 	const char *folder; /* -o, or the default folder */
-	int digits;         /* of the frame numbers in file names */
+	int digits;	    /* of the frame numbers in file names */
 	long written, total;
 	progress progress;
 } run;
@@ -317,19 +376,22 @@ typedef struct {
  * the sample's fractional time. */
 static int scene_text(run *r, long frame, int sample)
 {
-	double time = sample < 0 ? (double)frame : shutter_sample_time(r->m, frame, sample);
+	double time = sample < 0 ? (double)frame
+				 : shutter_sample_time(r->m, frame, sample);
 	pose_frame(r->pose, time);
 	bool ok = r->o->mode == MODE_POSES
 			  ? povtext_poses(r->writer, &r->text, r->pose, frame)
 		  : sample < 0 ? povtext_frame(r->writer, &r->text, r->pose, frame)
-			       : povtext_sample(r->writer, &r->text, r->pose, frame, sample, time);
+			       : povtext_sample(r->writer, &r->text, r->pose, frame,
+						sample, time);
 	const unwritable *bad = ok ? NULL : povtext_unwritable(r->writer);
 	if (bad) {
 		char which[64] = "";
 		if (sample >= 0)
 			snprintf(which, sizeof(which), " (sample %d)", sample);
-		cli_error("choreo", "frame %ld%s: %s %s; nothing written from this frame on",
-			  frame, which, bad->what, bad->why);
+		cli_error("choreo",
+			  "frame %ld%s: %s %s; nothing written from this frame on", frame,
+			  which, bad->what, bad->why);
 		return EXIT_INPUT;
 	}
 	return ok ? 0 : cli_out_of_memory(&command);
@@ -417,8 +479,10 @@ static int check_output(const run *r)
 {
 	const char *base = r->m->basename;
 	if (!r->o->output && (strcmp(base, ".") == 0 || strcmp(base, "..") == 0)) {
-		cli_error("choreo", "the default output folder '%s' would not be inside 'out/'; "
-			  "choose a folder with -o", r->folder);
+		cli_error("choreo",
+			  "the default output folder '%s' would not be inside 'out/'; "
+			  "choose a folder with -o",
+			  r->folder);
 		return EXIT_USAGE;
 	}
 	size_t length = strlen(base) + 1 + (size_t)r->digits + 4;
@@ -431,8 +495,8 @@ static int check_output(const run *r)
 					 r->m->blur_samples - 1);
 		else
 			frame_file_name(name, sizeof(name), base, 0, r->digits);
-		cli_error("choreo", "cannot write frame '%s' in '%s': %s", name, r->folder,
-			  strerror(ENAMETOOLONG));
+		cli_error("choreo", "cannot write frame '%s' in '%s': %s", name,
+			  r->folder, strerror(ENAMETOOLONG));
 		return EXIT_OUTPUT;
 	}
 	return 0;
@@ -548,13 +612,15 @@ static int print_list(const options *o, const model *m)
 	textbuf b = {0};
 	char *folder = o->output ? NULL : default_output(m);
 	int status = (o->output || folder) && frame_set_make(&set, &o->frames, m->frames)
-			     ? 0 : cli_out_of_memory(&command);
+			     ? 0
+			     : cli_out_of_memory(&command);
 	if (status == 0) {
-		runlist_check check = {.stick = o->stick, .has_view = o->has_view,
-				       .view = o->view};
+		runlist_check check = {
+			.stick = o->stick, .has_view = o->has_view, .view = o->view};
 		status = runlist_text(&b, m, &set, o->output ? o->output : folder,
 				      o->stick || o->has_view ? &check : NULL)
-				 ? emit_stdout(&b) : cli_out_of_memory(&command);
+				 ? emit_stdout(&b)
+				 : cli_out_of_memory(&command);
 		frame_set_free(&set);
 	}
 	textbuf_free(&b);
@@ -569,24 +635,28 @@ static int write_batches(const options *o, const model *m)
 	const char *path = from_stdin ? "standard input" : o->batches;
 	FILE *in = from_stdin ? stdin : fopen(o->batches, "r");
 	if (!in)
-		return cli_usage_error(&command, "cannot read '%s': %s", path, strerror(errno));
+		return cli_usage_error(&command, "cannot read '%s': %s", path,
+				       strerror(errno));
 	char *folder = o->output ? NULL : default_output(m);
 	const char *where = o->output ? o->output : folder;
 	textbuf said = {0};
 	batches_failure why = {0};
 	int status = 0;
 	batches_result r = !where ? BATCHES_OUT_OF_MEMORY
-			 : !output_make_folder(where) ? BATCHES_CANNOT_WRITE
-			 : batches_write(in, m, where, &said, &why);
+			   : !output_make_folder(where)
+				   ? BATCHES_CANNOT_WRITE
+				   : batches_write(in, m, where, &said, &why);
 	if (r == BATCHES_DONE)
 		status = emit_stdout(&said);
 	else if (r == BATCHES_BAD_LINE)
-		status = cli_usage_error(&command, "%s:%ld: bad batch '%s': %s", path, why.line,
-					 why.text, why.why);
+		status = cli_usage_error(&command, "%s:%ld: bad batch '%s': %s", path,
+					 why.line, why.text, why.why);
 	else if (r == BATCHES_CANNOT_READ)
-		status = cli_usage_error(&command, "cannot read '%s': %s", path, strerror(errno));
+		status = cli_usage_error(&command, "cannot read '%s': %s", path,
+					 strerror(errno));
 	else if (r == BATCHES_CANNOT_WRITE)
-		status = write_error(why.name[0] ? "batch scene" : "folder", why.name[0] ? why.name : where);
+		status = write_error(why.name[0] ? "batch scene" : "folder",
+				     why.name[0] ? why.name : where);
 	else
 		status = cli_out_of_memory(&command);
 	if (!from_stdin)
@@ -612,13 +682,18 @@ static int run_mode(const options *o, const model *m)
 		return status;
 	output_catch_signals();
 	switch (o->mode) {
-	case MODE_INFO: return print_info(m);
-	case MODE_LIST: return print_list(o, m);
-	case MODE_BATCHES: return write_batches(o, m);
-	case MODE_CHECK: return 0;
+	case MODE_INFO:
+		return print_info(m);
+	case MODE_LIST:
+		return print_list(o, m);
+	case MODE_BATCHES:
+		return write_batches(o, m);
+	case MODE_CHECK:
+		return 0;
 	case MODE_WRITE:
 	case MODE_STDOUT:
-	case MODE_POSES: return write_frames(o, m);
+	case MODE_POSES:
+		return write_frames(o, m);
 	}
 	return 0;
 }

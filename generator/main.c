@@ -28,7 +28,8 @@ static const subcommand subcommands[] = {
 
 int main(int argc, char **argv)
 {
-	for (size_t i = 0; argc > 1 && i < sizeof(subcommands) / sizeof(*subcommands); i++)
+	for (size_t i = 0; argc > 1 && i < sizeof(subcommands) / sizeof(*subcommands);
+	     i++)
 		if (strcmp(argv[1], subcommands[i].word) == 0)
 			return subcommands[i].run(argc - 1, argv + 1);
 	return write_command(argc, argv);

@@ -1,7 +1,6 @@
 #include "model.h"
 
-const double channel_rest[CH_COUNT] = {0, 0, 0, 0, 0, 0, 1, 1, 1,
-				       0, 0, 0, 0, 0, 0};
+const double channel_rest[CH_COUNT] = {0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0};
 
 quat channels_rotation(const double ch[CH_COUNT])
 {

@@ -61,7 +61,7 @@ typedef struct {
 	const char *name;
 	size_t role_count;
 	const char *const *roles; /* depth-first, parents first */
-	const int *role_parent;   /* -1 for the root role */
+	const int *role_parent;	  /* -1 for the root role */
 	/* Per role, its mirror partner (itself when unpaired); NULL when the
 	 * class names no mirror pairs and cannot play mirrored (SPEC 8.2). */
 	const int *mirror_of;
@@ -98,7 +98,7 @@ typedef struct {
 	const char *name;
 	const klass *klass;
 	double reference; /* patriarch length it was made for; 0: no scaling */
-	double length;    /* L, in action frames */
+	double length;	  /* L, in action frames */
 	vec3 advance;
 	const subaction_list *by_role; /* klass->role_count lists */
 	bool cyclic;
@@ -111,9 +111,9 @@ typedef struct {
 	int parent; /* index into the figure's bones; -1 for the patriarch */
 	vec3 position, extent;
 	double radius_x, radius_z; /* half-widths along the bone's own x and z */
-	vec3 rest[ROTATIONS_MAX]; /* roll, tilt, swivel triples in degrees */
-	affine to_bone;      /* shape space to bone space: scale, then align */
-	affine rest_matrix;  /* the rest orientation as a rotation */
+	vec3 rest[ROTATIONS_MAX];  /* roll, tilt, swivel triples in degrees */
+	affine to_bone;		   /* shape space to bone space: scale, then align */
+	affine rest_matrix;	   /* the rest orientation as a rotation */
 	bool rest_is_identity;
 	const char *shape;   /* POV-Ray identifier */
 	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
@@ -129,7 +129,7 @@ typedef struct {
 	const bone *bones; /* depth-first, parents first */
 	size_t bone_count;
 	double patriarch_length; /* |extent| of bones[0] */
-	int ordinal;             /* 0, 1, 2 ... in the order figures were loaded */
+	int ordinal;		 /* 0, 1, 2 ... in the order figures were loaded */
 } figure;
 
 /* How a script entry plays its action (SPEC 8.2); every play of a repeated
@@ -152,12 +152,12 @@ typedef struct {
 typedef struct {
 	size_t count;
 	const action *const *actions;
-	const double *frames; /* F_k */
-	const double *span;   /* F_k + H_k, at least 1 */
-	const double *repeat; /* r_k, at least 1 */
-	const double *start;  /* C_k */
-	const double *k;      /* translation factor for the entry's action */
-	double total;         /* the frames the whole script covers */
+	const double *frames;	     /* F_k */
+	const double *span;	     /* F_k + H_k, at least 1 */
+	const double *repeat;	     /* r_k, at least 1 */
+	const double *start;	     /* C_k */
+	const double *k;	     /* translation factor for the entry's action */
+	double total;		     /* the frames the whole script covers */
 	const play_options *options; /* per entry; NULL: none anywhere */
 } script;
 
@@ -182,7 +182,7 @@ typedef struct {
  */
 typedef struct {
 	size_t character; /* index into model->characters */
-	long bone;        /* index into the character's bones; -1: its path position */
+	long bone;	  /* index into the character's bones; -1: its path position */
 	size_t world;
 } track_target;
 
@@ -210,12 +210,12 @@ typedef struct {
  * that poses them: those bones and their ancestors, parents first.
  */
 typedef struct {
-	size_t count;          /* 0: a keyed path, not followed */
-	const int *contacts;   /* per contact: its index into chain */
+	size_t count;	     /* 0: a keyed path, not followed */
+	const int *contacts; /* per contact: its index into chain */
 	size_t chain_count;
-	const int *chain;        /* indices into the character's bones, ascending */
+	const int *chain;	 /* indices into the character's bones, ascending */
 	const int *chain_parent; /* index into chain; -1: the character frame */
-	diag_pos at;             /* where `follow` was written (check/check.h) */
+	diag_pos at;		 /* where `follow` was written (check/check.h) */
 } follow_list;
 
 /*
@@ -228,12 +228,12 @@ typedef enum { LAYER_REPLACE, LAYER_ADD } layer_mode;
 typedef struct {
 	layer_mode mode;
 	double start;
-	script script;      /* for the layer's figure */
-	track weight;       /* .x, each in [0, 1]; never a spline */
+	script script;	      /* for the layer's figure */
+	track weight;	      /* .x, each in [0, 1]; never a spline */
 	const figure *figure; /* the parts it drives: those of this figure */
-	const bool *roles;  /* per role of its class: in the mask (the roles
+	const bool *roles;    /* per role of its class: in the mask (the roles
 			     * named, with their descendants) */
-	bool on_follow;     /* drives a bone of the follow chain */
+	bool on_follow;	      /* drives a bone of the follow chain */
 } layer;
 
 /* Whether layer ly drives bone cb of the character whose parts are `parts`. */
@@ -261,7 +261,7 @@ typedef struct {
 	vec3 aim;
 	size_t bone, bone_end;
 	size_t parent, parent_end; /* two-bone only */
-	bool keep;                 /* used by two-bone pins only */
+	bool keep;		   /* used by two-bone pins only */
 	bool has_pole;
 	track target, pole, weight;
 } pin;
@@ -281,7 +281,7 @@ typedef struct {
 	size_t drawn_count;
 	const substitution *substitutions;
 	size_t substitution_count;
-	bool substitute; /* substitution was on for it */
+	bool substitute;   /* substitution was on for it */
 	track at, heading; /* with follow, `at` has one key: the start */
 	follow_list follow;
 	layer_list layers;
@@ -294,14 +294,14 @@ typedef struct {
 typedef struct {
 	const char *name; /* may be NULL */
 	track location, color;
-	bool spot;                 /* some key gives point_at */
+	bool spot;				    /* some key gives point_at */
 	track point_at, radius, falloff, tightness; /* degrees for the angles */
 	/* a spotlight's: per key of radius and of falloff, where its value was
 	 * written (the light's own place for a default), for check/check.h */
 	const diag_pos *radius_at, *falloff_at;
-	bool area;                 /* some key gives area */
-	track area_size;           /* width in .x, height in .y, metres */
-	int samples[2];            /* the panel's lights along width and height */
+	bool area;	 /* some key gives area */
+	track area_size; /* width in .x, height in .y, metres */
+	int samples[2];	 /* the panel's lights along width and height */
 } light;
 
 /* Where a key (or a static field) was written: its frame and the position of
@@ -313,8 +313,8 @@ typedef struct {
 
 typedef struct {
 	track location, look_at, sky;
-	track fov;        /* angle in degrees, or focal length in mm */
-	bool focal;       /* fov holds focal lengths */
+	track fov;		 /* angle in degrees, or focal length in mm */
+	bool focal;		 /* fov holds focal lengths */
 	const key_place *places; /* every key as written, or the static camera */
 	size_t place_count;
 } camera;
@@ -355,7 +355,7 @@ typedef struct {
 	const char *path;
 	const char *text;
 	size_t length;
-	unsigned mode;        /* the source's permission bits */
+	unsigned mode;	      /* the source's permission bits */
 	bool declares_shapes; /* declares a shape some bone uses */
 } include_file;
 

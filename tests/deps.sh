@@ -2,7 +2,7 @@
 # Installs, through apt-get, the Debian packages choreo's build, tests and demo
 # need, when one of them is missing. Needs root (or sudo) only when it installs.
 set -e
-packages="build-essential clang libclang-rt-dev libyaml-dev libcmocka-dev libpng-dev pkg-config povray parallel ffmpeg
+packages="build-essential clang clang-format libclang-rt-dev libyaml-dev libcmocka-dev libpng-dev pkg-config povray parallel ffmpeg
 imagemagick fonts-dejavu-core valgrind locales e2fsprogs rsync openssh-client openssh-server groff-base
 python3-yaml slurm-wlm munge"
 missing=""

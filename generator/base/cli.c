@@ -42,7 +42,8 @@ int cli_out_of_memory(const cli_command *c)
 int cli_print(const cli_command *c, const char *text)
 {
 	if (fputs(text, stdout) == EOF || fflush(stdout) != 0 || ferror(stdout)) {
-		cli_error(c->who, "cannot write to 'standard output': %s", strerror(errno));
+		cli_error(c->who, "cannot write to 'standard output': %s",
+			  strerror(errno));
 		return c->output_status;
 	}
 	return CLI_DONE;
@@ -71,11 +72,13 @@ int cli_parse(const cli_command *c, int argc, char **argv,
 	opterr = 0;
 	optind = 1;
 	int option, status = 0;
-	while (status == 0 && (option = getopt_long(argc, argv, shorts, c->longs, NULL)) != -1) {
+	while (status == 0 &&
+	       (option = getopt_long(argc, argv, shorts, c->longs, NULL)) != -1) {
 		if (option == 'h')
 			status = cli_print(c, c->help);
 		else if (option == ':')
-			status = cli_usage_error(c, "option '%s' needs a value", argv[optind - 1]);
+			status = cli_usage_error(c, "option '%s' needs a value",
+						 argv[optind - 1]);
 		else if (option == '?')
 			status = unknown_option(c, argv);
 		else

@@ -33,7 +33,7 @@ typedef struct {
 	const char *help;    /* what -h and --help print */
 	const char *shorts;  /* getopt_long's short options, without a leading ':' */
 	const struct option *longs;
-	int output_status;   /* when standard output cannot be written, or memory runs out */
+	int output_status; /* when standard output cannot be written, or memory runs out */
 } cli_command;
 
 /*
@@ -53,7 +53,8 @@ int cli_parse(const cli_command *c, int argc, char **argv,
  * after the message. For --help and --version. */
 int cli_print(const cli_command *c, const char *text);
 
-void cli_error(const char *who, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void cli_error(const char *who, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
 void cli_verror(const char *who, const char *fmt, va_list ap)
 	__attribute__((format(printf, 2, 0)));
 

@@ -29,8 +29,7 @@ void diag_free(diag_list *d)
 	free(d);
 }
 
-static char *vformat(const char *fmt, va_list ap)
-	__attribute__((format(printf, 1, 0)));
+static char *vformat(const char *fmt, va_list ap) __attribute__((format(printf, 1, 0)));
 
 static char *vformat(const char *fmt, va_list ap)
 {
@@ -53,8 +52,8 @@ static char *join_position(diag_pos at, const char *message)
 	if (!s)
 		return NULL;
 	if (at.line > 0)
-		snprintf(s, n, "%s:%d:%d: error: %s", at.file, at.line,
-			 at.column, message);
+		snprintf(s, n, "%s:%d:%d: error: %s", at.file, at.line, at.column,
+			 message);
 	else
 		snprintf(s, n, "%s: error: %s", at.file, message);
 	return s;
@@ -63,12 +62,16 @@ static char *join_position(diag_pos at, const char *message)
 /* The length of the well-formed UTF-8 sequence at s, or 0. */
 static size_t utf8_length(const unsigned char *s)
 {
-	size_t n = s[0] < 0x80 ? 1 : s[0] < 0xc2 ? 0 : s[0] < 0xe0 ? 2
-		 : s[0] < 0xf0 ? 3 : s[0] < 0xf5 ? 4 : 0;
+	size_t n = s[0] < 0x80	 ? 1
+		   : s[0] < 0xc2 ? 0
+		   : s[0] < 0xe0 ? 2
+		   : s[0] < 0xf0 ? 3
+		   : s[0] < 0xf5 ? 4
+				 : 0;
 	for (size_t i = 1; i < n; i++)
 		if ((s[i] & 0xc0) != 0x80)
 			return 0;
-	if ((n == 3 && s[0] == 0xe0 && s[1] < 0xa0) || /* overlong */
+	if ((n == 3 && s[0] == 0xe0 && s[1] < 0xa0) ||	/* overlong */
 	    (n == 3 && s[0] == 0xed && s[1] >= 0xa0) || /* surrogate */
 	    (n == 4 && s[0] == 0xf0 && s[1] < 0x90) ||
 	    (n == 4 && s[0] == 0xf4 && s[1] >= 0x90))
@@ -217,8 +220,7 @@ static size_t edit_distance(const char *a, const char *b, size_t limit)
 	return d[la][lb];
 }
 
-const char *diag_suggest(const char *word, const char *const *known,
-			 size_t count)
+const char *diag_suggest(const char *word, const char *const *known, size_t count)
 {
 	const char *recased = other_case(word, known, count);
 	if (recased)
@@ -243,8 +245,7 @@ const char *diag_suggest(const char *word, const char *const *known,
 	return tie || best_distance > limit ? NULL : best;
 }
 
-const char *diag_hint(char *out, const char *word, const char *const *known,
-		      size_t count)
+const char *diag_hint(char *out, const char *word, const char *const *known, size_t count)
 {
 	const char *close = diag_suggest(word, known, count);
 	out[0] = '\0';

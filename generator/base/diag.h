@@ -46,8 +46,7 @@ void diag_print(const diag_list *d, FILE *to);
  * Case does not count: the one name that is the word in another case wins
  * ('ball' finds 'Ball'), and letters are compared without their case.
  */
-const char *diag_suggest(const char *word, const char *const *known,
-			 size_t count);
+const char *diag_suggest(const char *word, const char *const *known, size_t count);
 
 /* A hint to end a message with: "; did you mean 'NAME'?" when diag_suggest
  * finds one, else "". Written into `out` (DIAG_HINT_MAX bytes) and returned. */

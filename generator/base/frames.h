@@ -47,7 +47,7 @@ long frame_range_at(const frame_range *r, long k);
  */
 typedef struct {
 	unsigned char *bits; /* one bit per frame of the choreography */
-	long total;          /* the choreography's frames */
+	long total;	     /* the choreography's frames */
 	long first, last, step, count;
 	bool even;
 } frame_set;

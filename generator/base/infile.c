@@ -70,8 +70,7 @@ static infile_status read_all(int fd, size_t hint, size_t max, infile *out,
 	return INFILE_OK;
 }
 
-infile_status infile_read(const char *path, size_t max, infile *out,
-			  const char **why)
+infile_status infile_read(const char *path, size_t max, infile *out, const char **why)
 {
 	struct stat st;
 	if (stat(path, &st) != 0)

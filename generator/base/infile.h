@@ -19,7 +19,7 @@ typedef enum {
 	INFILE_OK,
 	INFILE_NOT_REGULAR, /* *why: what it is ("a folder", "a FIFO" ...) */
 	INFILE_TOO_LARGE,   /* more than `max` bytes */
-	INFILE_ERROR,       /* *why: the system's message */
+	INFILE_ERROR,	    /* *why: the system's message */
 	INFILE_NO_MEMORY,
 } infile_status;
 
@@ -29,8 +29,7 @@ typedef struct {
 	mode_t mode; /* the file's permission bits */
 } infile;
 
-infile_status infile_read(const char *path, size_t max, infile *out,
-			  const char **why);
+infile_status infile_read(const char *path, size_t max, infile *out, const char **why);
 
 /* The whole text of an input file the user named (a choreography, a library
  * file, a BVH take), or NULL after recording the one message each failure

@@ -110,7 +110,7 @@ static bool round_micros_fast(double magnitude, uint64_t *out)
 	if (!(p < 0x1p52))
 		return false;
 	uint64_t whole = (uint64_t)(int64_t)p; /* floor: 0 <= p < 2^52 */
-	double fraction = p - (double)whole; /* exact */
+	double fraction = p - (double)whole;   /* exact */
 	if (fabs(fraction - 0.5) <= p * 0x1p-50 + 0x1p-60)
 		return false;
 	*out = whole + (fraction > 0.5);

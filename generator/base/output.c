@@ -18,16 +18,15 @@ int frame_digits(long last_frame)
 	return digits < 4 ? 4 : digits;
 }
 
-void frame_file_name(char *out, size_t n, const char *base, long frame,
-		     int digits)
+void frame_file_name(char *out, size_t n, const char *base, long frame, int digits)
 {
 	assert(out && n > 0 && base && frame >= 0);
 	assert(digits >= 4 && digits <= 19); /* frame_digits() of a long */
 	snprintf(out, n, "%s_%0*ld.pov", base, digits, frame);
 }
 
-void sample_file_name(char *out, size_t n, const char *base, long frame,
-		      int digits, int sample)
+void sample_file_name(char *out, size_t n, const char *base, long frame, int digits,
+		      int sample)
 {
 	snprintf(out, n, "%s_%0*ld_s%d.pov", base, digits, frame, sample);
 }
@@ -289,8 +288,7 @@ void output_batch_discard(output_batch *b)
 	guard(false, &saved);
 }
 
-bool output_write(const char *folder, const char *name, const char *data,
-		  size_t length)
+bool output_write(const char *folder, const char *name, const char *data, size_t length)
 {
 	return output_write_as(folder, name, data, length, 0644);
 }
@@ -299,8 +297,8 @@ bool output_write_as(const char *folder, const char *name, const char *data,
 		     size_t length, unsigned mode)
 {
 	char temp[4096], final_path[4096];
-	if ((size_t)snprintf(final_path, sizeof(final_path), "%s/%s", folder,
-			     name) >= sizeof(final_path)) {
+	if ((size_t)snprintf(final_path, sizeof(final_path), "%s/%s", folder, name) >=
+	    sizeof(final_path)) {
 		errno = ENAMETOOLONG;
 		return false;
 	}

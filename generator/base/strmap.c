@@ -25,12 +25,22 @@ static uint64_t rotl(uint64_t x, int b)
 	return (x << b) | (x >> (64 - b));
 }
 
-#define SIPROUND                                                               \
-	do {                                                                   \
-		v0 += v1; v1 = rotl(v1, 13); v1 ^= v0; v0 = rotl(v0, 32);      \
-		v2 += v3; v3 = rotl(v3, 16); v3 ^= v2;                         \
-		v0 += v3; v3 = rotl(v3, 21); v3 ^= v0;                         \
-		v2 += v1; v1 = rotl(v1, 17); v1 ^= v2; v2 = rotl(v2, 32);      \
+#define SIPROUND                   \
+	do {                       \
+		v0 += v1;          \
+		v1 = rotl(v1, 13); \
+		v1 ^= v0;          \
+		v0 = rotl(v0, 32); \
+		v2 += v3;          \
+		v3 = rotl(v3, 16); \
+		v3 ^= v2;          \
+		v0 += v3;          \
+		v3 = rotl(v3, 21); \
+		v3 ^= v0;          \
+		v2 += v1;          \
+		v1 = rotl(v1, 17); \
+		v1 ^= v2;          \
+		v2 = rotl(v2, 32); \
 	} while (0)
 
 static uint64_t siphash13(const uint64_t k[2], const unsigned char *s, size_t n)
@@ -111,8 +121,8 @@ static bool grow(strmap *m)
 		return false;
 	for (size_t i = 0; i < m->cap; i++)
 		if (m->entries[i].key)
-			*find(entries, cap, m->entries[i].key, m->entries[i].hash) =
-				m->entries[i];
+			*find(entries, cap, m->entries[i].key,
+			      m->entries[i].hash) = m->entries[i];
 	assert(m->count <= cap / 4);
 	m->entries = entries; /* the old table stays in the arena */
 	m->cap = cap;

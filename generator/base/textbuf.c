@@ -96,8 +96,7 @@ void textbuf_add_vector(textbuf *b, vec3 v)
 	textbuf_add_char(b, '>');
 }
 
-void textbuf_add_numbers(textbuf *b, const double *v, size_t n,
-			 const char *separator)
+void textbuf_add_numbers(textbuf *b, const double *v, size_t n, const char *separator)
 {
 	size_t gap = strlen(separator);
 	if (n > SIZE_MAX / (NUMFMT_MAX + gap)) {

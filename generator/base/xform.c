@@ -51,7 +51,8 @@ const char *camera_degeneracy(vec3 location, vec3 look_at, vec3 sky)
 	double sky_length = vec3_length(sky);
 	if (!(sky_length >= 1e-6))
 		return "its sky has no length";
-	double sine = vec3_length(vec3_cross(view, sky)) / (vec3_length(view) * sky_length);
+	double sine = vec3_length(vec3_cross(view, sky)) /
+		      (vec3_length(view) * sky_length);
 	if (!(sine >= 1e-9))
 		return "its sky is parallel to the view from location to look_at";
 	return NULL;
@@ -132,17 +133,16 @@ affine affine_rotate_z(double degrees)
 
 affine affine_rotate_xyz(vec3 degrees)
 {
-	return affine_then(affine_then(affine_rotate_x(degrees.x),
-				       affine_rotate_y(degrees.y)),
-			   affine_rotate_z(degrees.z));
+	return affine_then(
+		affine_then(affine_rotate_x(degrees.x), affine_rotate_y(degrees.y)),
+		affine_rotate_z(degrees.z));
 }
 
 affine affine_roll_tilt_swivel(double roll, double tilt, double swivel)
 {
 	if (roll == 0 && tilt == 0 && swivel == 0)
 		return affine_identity();
-	return affine_then(affine_then(affine_rotate_y(roll),
-				       affine_rotate_x(tilt)),
+	return affine_then(affine_then(affine_rotate_y(roll), affine_rotate_x(tilt)),
 			   affine_rotate_z(swivel));
 }
 

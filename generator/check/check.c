@@ -5,9 +5,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../base/frames.h"
 #include "../base/limits.h"
 #include "../base/numfmt.h"
-#include "../base/frames.h"
 #include "../eval/path.h"
 #include "../eval/pose.h"
 #include "../eval/search.h"
@@ -66,13 +66,16 @@ static bool check_light_cone(const light *li, diag_list *d)
 	size_t ri = 0, fi = 0;
 	while (ri < r->count || fi < f->count) {
 		bool radius_next = fi == f->count ||
-				   (ri < r->count && r->keys[ri].frame <= f->keys[fi].frame);
+				   (ri < r->count &&
+				    r->keys[ri].frame <= f->keys[fi].frame);
 		double frame = radius_next ? r->keys[ri].frame : f->keys[fi].frame;
 		vec3 rv, fv;
 		if (track_exact_at(r, frame, &rv) && track_exact_at(f, frame, &fv) &&
 		    rv.x > fv.x) {
-			diag_error(d, radius_next ? li->radius_at[ri] : li->falloff_at[fi],
-				   "a spotlight's radius (%g) must not exceed its falloff (%g)",
+			diag_error(d,
+				   radius_next ? li->radius_at[ri] : li->falloff_at[fi],
+				   "a spotlight's radius (%g) must not exceed its "
+				   "falloff (%g)",
 				   rv.x, fv.x);
 			return false;
 		}
@@ -97,10 +100,9 @@ bool check_spot_angles(const model *m, diag_list *d)
 /* A camera value the scene text cannot hold (SPEC 7), or NULL. */
 static bool camera_writable(const camera_pose *c, double *bad)
 {
-	double all[] = {c->location.x, c->location.y, c->location.z,
-			c->look_at.x,  c->look_at.y,  c->look_at.z,
-			c->sky.x,      c->sky.y,      c->sky.z,
-			c->angle};
+	double all[] = {c->location.x, c->location.y, c->location.z, c->look_at.x,
+			c->look_at.y,  c->look_at.z,  c->sky.x,	     c->sky.y,
+			c->sky.z,      c->angle};
 	for (size_t i = 0; i < sizeof(all) / sizeof(*all); i++) {
 		if (!(fabs(all[i]) <= MAX_MAGNITUDE)) {
 			*bad = all[i];
@@ -145,12 +147,14 @@ static bool camera_frame_sound(pose *p, long frame, diag_list *d)
 		if (j < 0)
 			snprintf(when, sizeof(when), "frame %ld", frame);
 		else
-			snprintf(when, sizeof(when), "frame %ld (its motion blur sample at %g)",
-				 frame, time);
+			snprintf(when, sizeof(when),
+				 "frame %ld (its motion blur sample at %g)", frame, time);
 		diag_pos at = place_at(&m->camera, time)->at;
 		if (strcmp(why, "reaches") == 0)
-			diag_error(d, at, "%s: the camera reaches %g, past the "
-				   LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", when, bad);
+			diag_error(d, at,
+				   "%s: the camera reaches %g, past the " LIMIT_TEXT(
+					   MAX_MAGNITUDE) " that scene text can hold",
+				   when, bad);
 		else
 			diag_error(d, at, "%s: the camera cannot aim: %s", when, why);
 		return false;
@@ -165,10 +169,10 @@ static bool straight_between(const track *t, double a, double b)
 {
 	if (t->spline)
 		return false;
-	size_t lo = search_at_or_before(&t->keys[0].frame, t->count,
-					sizeof(t->keys[0]), a);
-	size_t hi = search_at_or_before(&t->keys[0].frame, t->count,
-					sizeof(t->keys[0]), b);
+	size_t lo = search_at_or_before(&t->keys[0].frame, t->count, sizeof(t->keys[0]),
+					a);
+	size_t hi = search_at_or_before(&t->keys[0].frame, t->count, sizeof(t->keys[0]),
+					b);
 	for (size_t i = lo ? lo - 1 : 0; i <= hi && i < t->count; i++)
 		if (t->keys[i].target)
 			return false;
@@ -192,8 +196,10 @@ static bool fixed_span_sound(const camera *c, double a, double b)
 {
 	vec3 view = vec3_sub(track_at(&c->look_at, a), track_at(&c->location, a));
 	vec3 sky = track_at(&c->sky, a);
-	double moved = vec3_length(vec3_sub(track_at(&c->look_at, b), track_at(&c->look_at, a))) +
-		       vec3_length(vec3_sub(track_at(&c->location, b), track_at(&c->location, a))) +
+	double moved = vec3_length(vec3_sub(track_at(&c->look_at, b),
+					    track_at(&c->look_at, a))) +
+		       vec3_length(vec3_sub(track_at(&c->location, b),
+					    track_at(&c->location, a))) +
 		       2 * ROUNDING;
 	double turned = vec3_length(vec3_sub(track_at(&c->sky, b), sky)) + ROUNDING;
 	double v = vec3_length(view), s = vec3_length(sky);
@@ -250,8 +256,7 @@ static bool check_camera_frames(pose *p, const frame_set *set, diag_list *d)
 /* A path that follows contacts, within the scene text's numbers up to the
  * last frame written: its bound from its runs, with the character's body
  * twice (the planted contact, then the bone) and at's height. */
-static bool check_followed_paths(const pose *p, const frame_set *set,
-				 diag_list *d)
+static bool check_followed_paths(const pose *p, const frame_set *set, diag_list *d)
 {
 	const model *m = p->model;
 	for (size_t i = 0; set->count && i < m->character_count; i++) {
@@ -268,9 +273,11 @@ static bool check_followed_paths(const pose *p, const frame_set *set,
 					   MAX_MAGNITUDE);
 		if (f >= 0) {
 			diag_error(d, ch->follow.at,
-				   "character '%s' can reach past " LIMIT_TEXT(MAX_MAGNITUDE)
-				   " in the scene text at frame %.0f: its path follows its "
-				   "contacts that far", ch->name, f);
+				   "character '%s' can reach past " LIMIT_TEXT(
+					   MAX_MAGNITUDE) " in the scene text at frame "
+							  "%.0f: its path follows its "
+							  "contacts that far",
+				   ch->name, f);
 			return false;
 		}
 	}
@@ -294,8 +301,8 @@ bool check_frames_written(const model *m, const frame_list *frames, diag_list *d
 	return ok;
 }
 
-model *check_load(const char *path, const load_options *options,
-		  const frame_list *frames, diag_list *d)
+model *check_load(const char *path, const load_options *options, const frame_list *frames,
+		  diag_list *d)
 {
 	model *m = choreo_load(path, options, d);
 	if (m && (!check_spot_angles(m, d) || !check_camera_aim(m, d) ||

@@ -18,8 +18,8 @@
 #include "../load/choreo.h"
 #include "../model.h"
 
-model *check_load(const char *path, const load_options *options,
-		  const frame_list *frames, diag_list *d);
+model *check_load(const char *path, const load_options *options, const frame_list *frames,
+		  diag_list *d);
 
 /* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
  * camera) where its location, look_at and sky are all given exactly: in

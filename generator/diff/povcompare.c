@@ -39,7 +39,8 @@ double pov_camera_change(const pov_camera *a, const pov_camera *b)
 
 double pov_light_change(const pov_light *a, const pov_light *b)
 {
-	double most = larger(distance(a->location, b->location), distance(a->color, b->color));
+	double most = larger(distance(a->location, b->location),
+			     distance(a->color, b->color));
 	most = larger(most, distance(a->point_at, b->point_at));
 	most = larger(most, fabs(a->radius - b->radius));
 	most = larger(most, fabs(a->falloff - b->falloff));
@@ -50,8 +51,8 @@ double pov_light_change(const pov_light *a, const pov_light *b)
 	return larger(most, fabs(a->samples[1] - b->samples[1]));
 }
 
-static bool add(pov_changes *c, pov_change_kind kind, pov_subject subject,
-		size_t index, double amount)
+static bool add(pov_changes *c, pov_change_kind kind, pov_subject subject, size_t index,
+		double amount)
 {
 	if (c->count == c->cap) {
 		size_t cap = c->cap ? c->cap * 2 : 32;
@@ -67,8 +68,8 @@ static bool add(pov_changes *c, pov_change_kind kind, pov_subject subject,
 }
 
 /* A change past the tolerance is listed; every one counts for `largest`. */
-static bool add_if_moved(pov_changes *c, pov_subject subject, size_t index,
-			 double amount, double tolerance)
+static bool add_if_moved(pov_changes *c, pov_subject subject, size_t index, double amount,
+			 double tolerance)
 {
 	c->largest = larger(c->largest, amount);
 	return !(amount > tolerance) || add(c, POV_MOVED, subject, index, amount);
@@ -81,7 +82,8 @@ static bool compare_camera(const pov_scene *a, const pov_scene *b, double tolera
 		return add_if_moved(out, POV_CAMERA, 0,
 				    pov_camera_change(&a->camera, &b->camera), tolerance);
 	if (a->has_camera != b->has_camera)
-		return add(out, a->has_camera ? POV_ONLY_A : POV_ONLY_B, POV_CAMERA, 0, 0);
+		return add(out, a->has_camera ? POV_ONLY_A : POV_ONLY_B, POV_CAMERA, 0,
+			   0);
 	return true;
 }
 
@@ -91,7 +93,8 @@ static bool compare_lights(const pov_scene *a, const pov_scene *b, double tolera
 	size_t both = a->light_count < b->light_count ? a->light_count : b->light_count;
 	for (size_t i = 0; i < both; i++)
 		if (!add_if_moved(out, POV_LIGHT, i,
-				  pov_light_change(&a->lights[i], &b->lights[i]), tolerance))
+				  pov_light_change(&a->lights[i], &b->lights[i]),
+				  tolerance))
 			return false;
 	for (size_t i = both; i < a->light_count; i++)
 		if (!add(out, POV_ONLY_A, POV_LIGHT, i, 0))
@@ -159,8 +162,9 @@ static bool list_bones(const pov_scene *a, const pov_scene *b, const size_t *par
 		bool ok = partner[i] == SIZE_MAX
 				  ? add(out, POV_ONLY_A, POV_BONE, i, 0)
 				  : add_if_moved(out, POV_BONE, i,
-						 pov_bone_distance(&a->bones[i].matrix,
-								   &b->bones[partner[i]].matrix),
+						 pov_bone_distance(
+							 &a->bones[i].matrix,
+							 &b->bones[partner[i]].matrix),
 						 tolerance);
 		if (!ok)
 			return false;

@@ -28,7 +28,7 @@ typedef enum { POV_MOVED, POV_ONLY_A, POV_ONLY_B } pov_change_kind;
 typedef struct {
 	pov_change_kind kind;
 	pov_subject subject;
-	size_t index;  /* a light's or a bone's index in the scene that has it (A when in both) */
+	size_t index; /* a light's or a bone's index in the scene that has it (A when in both) */
 	double amount; /* POV_MOVED: by how much */
 } pov_change;
 

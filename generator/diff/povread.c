@@ -44,8 +44,8 @@ static void found(const cursor *c, char *out, size_t n)
 		return;
 	}
 	size_t len = 1;
-	while (c->at + len < c->length && len < 24 &&
-	       is_word_char(c->text[c->at]) && is_word_char(c->text[c->at + len]))
+	while (c->at + len < c->length && len < 24 && is_word_char(c->text[c->at]) &&
+	       is_word_char(c->text[c->at + len]))
 		len++;
 	snprintf(out, n, "'%.*s'", (int)len, c->text + c->at);
 }
@@ -102,8 +102,8 @@ static bool read_number(cursor *c, double *out)
 static bool read_vector(cursor *c, vec3 *out)
 {
 	return expect(c, "<") && read_number(c, &out->x) && expect(c, ",") &&
-	       read_number(c, &out->y) && expect(c, ",") &&
-	       read_number(c, &out->z) && expect(c, ">");
+	       read_number(c, &out->y) && expect(c, ",") && read_number(c, &out->z) &&
+	       expect(c, ">");
 }
 
 /* A word of letters, digits and '_' into out (n bytes, cut to fit). */
@@ -159,8 +159,7 @@ static bool read_up(cursor *c, pov_camera *cam)
 	return read_number(c, &cam->height);
 }
 
-static bool read_camera_field(cursor *c, pov_camera *cam, const char *word,
-			      size_t start)
+static bool read_camera_field(cursor *c, pov_camera *cam, const char *word, size_t start)
 {
 	if (strcmp(word, "perspective") == 0)
 		cam->orthographic = false;
@@ -233,8 +232,8 @@ static bool read_light(cursor *c, pov_light *l)
 {
 	memset(l, 0, sizeof(*l));
 	return expect(c, "light_source") && expect(c, "{") &&
-	       read_vector(c, &l->location) && expect(c, "color") &&
-	       expect(c, "rgb") && read_vector(c, &l->color) &&
+	       read_vector(c, &l->location) && expect(c, "color") && expect(c, "rgb") &&
+	       read_vector(c, &l->color) &&
 	       (!comes_next(c, "spotlight") || read_spotlight(c, l)) &&
 	       (!comes_next(c, "area_light") || read_area_light(c, l)) &&
 	       expect(c, "}") && expect_end(c);
@@ -271,7 +270,9 @@ static bool read_bone_path(cursor *c, arena *a, const char **out)
 			 c->text + from);
 		bool last = part == 2;
 		bool instance_ok = part != 1 || cut_instance(name);
-		if (!instance_ok || len > 73 || (part != 1 && len > MAX_NAME_LENGTH) || memchr(c->text + from, '\0', len) || !is_name(name) || (last != (c->at == c->length))) {
+		if (!instance_ok || len > 73 || (part != 1 && len > MAX_NAME_LENGTH) ||
+		    memchr(c->text + from, '\0', len) || !is_name(name) ||
+		    (last != (c->at == c->length))) {
 			diag_error(c->d, position(c, start),
 				   "a bone line names CHARACTER/FIGURE/BONE, each a "
 				   "name (" NAME_RULE ")");
@@ -325,7 +326,7 @@ typedef struct {
 	const char *file;
 	const char *text;
 	size_t length, at; /* the next line starts at `at` */
-	int number;        /* of the line last taken */
+	int number;	   /* of the line last taken */
 	diag_list *d;
 } reader;
 
@@ -362,15 +363,17 @@ static bool read_object_line(reader *r, cursor *c, const char *kind,
 	cursor object;
 	if (!next_line(r, &object)) {
 		diag_error(r->d, position(c, c->length),
-			   "a %s line is followed by its 'object { SHAPE matrix <...> ... }'",
+			   "a %s line is followed by its 'object { SHAPE matrix <...> "
+			   "... }'",
 			   kind);
 		return false;
 	}
 	for (size_t i = 0; sticks[i]; i++) {
 		if (starts_with(&object, sticks[i])) {
-			diag_error(r->d, position(&object, 0),
-				   "a check rendering's stick figure (--stick): choreo diff "
-				   "compares the frames choreo writes without --stick");
+			diag_error(
+				r->d, position(&object, 0),
+				"a check rendering's stick figure (--stick): choreo diff "
+				"compares the frames choreo writes without --stick");
 			return false;
 		}
 	}
@@ -490,7 +493,8 @@ static bool skip_inlined(reader *r, cursor *c)
 		at += len + (eol != NULL);
 	}
 	if (!resume) {
-		diag_error(r->d, position(c, 0), "an include file written into the frame "
+		diag_error(r->d, position(c, 0),
+			   "an include file written into the frame "
 			   "(--inline) without the frame's background line after it");
 		return false;
 	}
@@ -522,8 +526,7 @@ static bool read_line(reader *r, cursor *c)
 	return false;
 }
 
-pov_scene *pov_scene_read(const char *file, const char *text, size_t length,
-			  diag_list *d)
+pov_scene *pov_scene_read(const char *file, const char *text, size_t length, diag_list *d)
 {
 	pov_scene *s = xmalloc(sizeof(*s));
 	if (s) {

@@ -39,14 +39,14 @@ typedef struct {
 typedef struct {
 	vec3 location, color, point_at;
 	double radius, falloff, tightness; /* a spotlight's */
-	double width, height;              /* an area light's panel */
+	double width, height;		   /* an area light's panel */
 	double samples[2];
 } pov_light;
 
 typedef struct {
 	const char *path; /* CHARACTER/FIGURE/BONE, or prop/NAME */
-	affine matrix;    /* shape space to world space */
-	int line;         /* of its `// bone` line */
+	affine matrix;	  /* shape space to world space */
+	int line;	  /* of its `// bone` line */
 } pov_bone;
 
 typedef struct {

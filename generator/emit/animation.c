@@ -62,10 +62,13 @@ static void add_blur_said(textbuf *b, const model *m, long first)
 	int digits = frame_digits(m->frames - 1);
 	sample_file_name(from, sizeof(from), m->basename, first, digits, 0);
 	sample_file_name(to, sizeof(to), m->basename, first, digits, m->blur_samples - 1);
-	textbuf_add_all(b, "; Motion blur: this renders each frame at its own time, without blur.\n"
-			"; POV-Ray's animation loop cannot average images: the ", m->blur_samples,
-			" samples of each\n; frame (", from, " .. ", to, " for frame ", first,
-			")\n; are averaged by choreo-render into the frame's PNG.\n");
+	textbuf_add_all(
+		b,
+		"; Motion blur: this renders each frame at its own time, without blur.\n"
+		"; POV-Ray's animation loop cannot average images: the ",
+		m->blur_samples, " samples of each\n; frame (", from, " .. ", to,
+		" for frame ", first,
+		")\n; are averaged by choreo-render into the frame's PNG.\n");
 }
 
 bool animation_ini(textbuf *b, const model *m, const frame_set *s)
@@ -89,19 +92,22 @@ bool animation_ini(textbuf *b, const model *m, const frame_set *s)
 	long half = initial + (s->even ? s->step : 1) * ((s->count - 1) / 2);
 	if (s->count > 1)
 		textbuf_add_all(b, ";   povray ", base, ".ini +SF", initial, " +EF", half,
-				s->even ? "    renders frames " : "    renders POV-Ray's frames ",
+				s->even ? "    renders frames "
+					: "    renders POV-Ray's frames ",
 				initial, " to ", half,
 				s->even ? " (POV-Ray's frame number is choreo's)\n"
-					: "\n; The frames written are not evenly spaced: POV-Ray's frame k is the\n"
-					  "; k-th of them, in the order of the list in the master scene.\n");
+					: "\n; The frames written are not evenly spaced: "
+					  "POV-Ray's frame k is the\n"
+					  "; k-th of them, in the order of the list in "
+					  "the master scene.\n");
 	if (m->blur_samples)
 		add_blur_said(b, m, s->first);
 	textbuf_add_all(b, "Input_File_Name=", base,
 			".pov\nOutput_File_Type=N\nWidth=", m->width,
 			"\nHeight=", m->height,
 			"\nAntialias=on\nAntialias_Threshold=0.3\nSampling_Method=2\n"
-			"Display=off\nInitial_Frame=", initial,
-			"\nFinal_Frame=", final,
+			"Display=off\nInitial_Frame=",
+			initial, "\nFinal_Frame=", final,
 			"\nFrame_Step=", s->even ? s->step : 1, "\n");
 	return textbuf_ok(b);
 }
@@ -135,7 +141,8 @@ static void add_master_body(textbuf *b, const model *m, const frame_set *s, bool
 {
 	textbuf_add(b, "#version 3.7;\n");
 	if (samples)
-		textbuf_add_all(b, "#declare choreo_sample = mod(frame_number - 1, ", samples, ");\n");
+		textbuf_add_all(b, "#declare choreo_sample = mod(frame_number - 1, ",
+				samples, ");\n");
 	if (s->even && !indexed)
 		textbuf_add(b, "#declare choreo_frame = frame_number;\n");
 	else
@@ -146,7 +153,8 @@ static void add_master_body(textbuf *b, const model *m, const frame_set *s, bool
 			samples ? ", 0), \"_s\", str(choreo_sample, 0, 0), \".pov\");\n"
 				: ", 0), \".pov\");\n",
 			"#if (!file_exists(choreo_frame_file))\n"
-			"  #error concat(\"no \", choreo_frame_file, \" in this folder: choreo wrote ");
+			"  #error concat(\"no \", choreo_frame_file, \" in this folder: "
+			"choreo wrote ");
 	add_frames_said(b, s);
 	textbuf_add(b, "\")\n#end\n#include choreo_frame_file\n");
 }
@@ -155,16 +163,18 @@ bool animation_scene(textbuf *b, const model *m, const frame_set *s)
 {
 	textbuf_clear(b);
 	const char *base = m->basename;
-	textbuf_add_all(b, "// ", base, ".pov: the master scene of ", base,
-			".ini (choreo " CHOREO_VERSION ", choreography ", m->name,
-			"): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
+	textbuf_add_all(
+		b, "// ", base, ".pov: the master scene of ", base,
+		".ini (choreo " CHOREO_VERSION ", choreography ", m->name,
+		"): POV-Ray's\n// frame_number picks the frame file that choreo wrote, ");
 	add_frames_said(b, s);
 	textbuf_add(b, ".\n");
 	add_master_body(b, m, s, false, 0);
 	return textbuf_ok(b);
 }
 
-void animation_batch_scene_name(char *out, size_t n, const char *base, long first, int digits)
+void animation_batch_scene_name(char *out, size_t n, const char *base, long first,
+				int digits)
 {
 	snprintf(out, n, "%s_%0*ld_batch.pov", base, digits, first);
 }
@@ -177,12 +187,13 @@ bool animation_batch_scene(textbuf *b, const model *m, const frame_set *s)
 	textbuf_clear(b);
 	int samples = m->blur_samples;
 	long count = s->count * (samples ? samples : 1);
-	textbuf_add_all(b, "// ", name, ": one POV-Ray run over a batch of frames (choreo "
-			CHOREO_VERSION ", choreography ", m->name, "):\n// POV-Ray's frame k, 1 to ",
-			count);
+	textbuf_add_all(b, "// ", name,
+			": one POV-Ray run over a batch of frames (choreo " CHOREO_VERSION
+			", choreography ",
+			m->name, "):\n// POV-Ray's frame k, 1 to ", count);
 	if (samples)
-		textbuf_add_all(b, ", is sample mod(k - 1, ", samples, ") of the (div(k - 1, ",
-				samples, ") + 1)-th of ");
+		textbuf_add_all(b, ", is sample mod(k - 1, ", samples,
+				") of the (div(k - 1, ", samples, ") + 1)-th of ");
 	else
 		textbuf_add(b, ", is the k-th of ");
 	add_frames_said(b, s);

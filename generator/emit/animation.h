@@ -26,7 +26,6 @@
 #include "../base/frames.h"
 #include "povtext.h"
 
-
 /* "NAME.ini" and "NAME.pov" into out (size n). */
 void animation_ini_name(char *out, size_t n, const char *base);
 void animation_scene_name(char *out, size_t n, const char *base);
@@ -35,7 +34,8 @@ bool animation_ini(textbuf *b, const model *m, const frame_set *s);
 bool animation_scene(textbuf *b, const model *m, const frame_set *s);
 
 /* "NAME_0040_batch.pov" (the batch's first frame, digits as the frames'). */
-void animation_batch_scene_name(char *out, size_t n, const char *base, long first, int digits);
+void animation_batch_scene_name(char *out, size_t n, const char *base, long first,
+				int digits);
 bool animation_batch_scene(textbuf *b, const model *m, const frame_set *s);
 
 #endif

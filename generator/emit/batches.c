@@ -24,12 +24,14 @@ static batches_result batch_of(const char *text, const model *m, frame_set *set,
 		failure->why = why;
 		return BATCHES_BAD_LINE;
 	}
-	return frame_set_make(set, &list, m->frames) ? BATCHES_DONE : BATCHES_OUT_OF_MEMORY;
+	return frame_set_make(set, &list, m->frames) ? BATCHES_DONE
+						     : BATCHES_OUT_OF_MEMORY;
 }
 
 /* One batch's master scene written and said. */
-static batches_result write_batch(const frame_set *set, const model *m, const char *folder,
-				  textbuf *scene, textbuf *said, batches_failure *failure)
+static batches_result write_batch(const frame_set *set, const model *m,
+				  const char *folder, textbuf *scene, textbuf *said,
+				  batches_failure *failure)
 {
 	animation_batch_scene_name(failure->name, sizeof(failure->name), m->basename,
 				   set->first, frame_digits(m->frames - 1));
@@ -55,16 +57,18 @@ static void remove_said(const char *folder, const textbuf *said)
 		const char *newline = memchr(line, '\n', (size_t)(end - line));
 		if (!newline || (size_t)(newline - line) <= word)
 			break;
-		const char *name = memchr(line + word, ' ', (size_t)(newline - line) - word);
-		if (name && snprintf(path, sizeof(path), "%s/%.*s", folder, (int)(newline - name - 1),
-				     name + 1) < (int)sizeof(path))
+		const char *name = memchr(line + word, ' ',
+					  (size_t)(newline - line) - word);
+		if (name &&
+		    snprintf(path, sizeof(path), "%s/%.*s", folder,
+			     (int)(newline - name - 1), name + 1) < (int)sizeof(path))
 			unlink(path);
 		line = newline + 1;
 	}
 }
 
-batches_result batches_write(FILE *in, const model *m, const char *folder,
-			     textbuf *said, batches_failure *failure)
+batches_result batches_write(FILE *in, const model *m, const char *folder, textbuf *said,
+			     batches_failure *failure)
 {
 	char line[BATCH_LINE_MAX];
 	textbuf scene = {0};
@@ -73,7 +77,8 @@ batches_result batches_write(FILE *in, const model *m, const char *folder,
 	while (r == BATCHES_DONE && fgets(line, sizeof(line), in)) {
 		failure->line++;
 		size_t n = strlen(line);
-		snprintf(failure->text, sizeof(failure->text), "%.*s", (int)strcspn(line, "\n"), line);
+		snprintf(failure->text, sizeof(failure->text), "%.*s",
+			 (int)strcspn(line, "\n"), line);
 		if (n && line[n - 1] == '\n') {
 			line[--n] = '\0';
 		} else if (!feof(in)) {

@@ -21,20 +21,20 @@
 
 typedef enum {
 	BATCHES_DONE,
-	BATCHES_BAD_LINE,      /* line, text and why say which and why */
+	BATCHES_BAD_LINE, /* line, text and why say which and why */
 	BATCHES_OUT_OF_MEMORY,
-	BATCHES_CANNOT_READ,   /* errno says why */
-	BATCHES_CANNOT_WRITE,  /* name says which file; errno why */
+	BATCHES_CANNOT_READ,  /* errno says why */
+	BATCHES_CANNOT_WRITE, /* name says which file; errno why */
 } batches_result;
 
 typedef struct {
 	long line;
-	char text[64];  /* the start of the line */
+	char text[64]; /* the start of the line */
 	const char *why;
 	char name[512];
 } batches_failure;
 
-batches_result batches_write(FILE *in, const model *m, const char *folder,
-			     textbuf *said, batches_failure *failure);
+batches_result batches_write(FILE *in, const model *m, const char *folder, textbuf *said,
+			     batches_failure *failure);
 
 #endif

@@ -52,8 +52,9 @@ static void add_layers(textbuf *b, const character *c)
 		const layer *ly = &c->layers.items[i];
 		textbuf_add(b, i ? ",\n       {\"figure\": " : "\n       {\"figure\": ");
 		add_string(b, ly->figure->name);
-		textbuf_add_all(b, ly->mode == LAYER_ADD ? ", \"mode\": \"add\""
-						       : ", \"mode\": \"replace\"",
+		textbuf_add_all(b,
+				ly->mode == LAYER_ADD ? ", \"mode\": \"add\""
+						      : ", \"mode\": \"replace\"",
 				", \"start\": ", ly->start, ", \"script\": ");
 		add_script(b, &ly->script);
 		textbuf_add_char(b, '}');
@@ -66,8 +67,7 @@ static void add_character(textbuf *b, const character *c)
 	textbuf_add(b, "    {\"name\": ");
 	add_string(b, c->name);
 	textbuf_add_all(b, ", \"bones\": ", (long)c->bone_count,
-			", \"drawn\": ", (long)c->drawn_count,
-			",\n     \"figures\": [");
+			", \"drawn\": ", (long)c->drawn_count, ",\n     \"figures\": [");
 	for (size_t p = 0; p < c->part_count; p++) {
 		const figure *f = c->parts[p].figure;
 		textbuf_add(b, p ? ",\n       {\"figure\": " : "\n       {\"figure\": ");

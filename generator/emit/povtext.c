@@ -75,8 +75,8 @@ static void put_texture(textbuf *b, const surface *s, bool plain)
 
 static surface surface_of(const bone *bn)
 {
-	surface s = {bn->shape, bn->texture, bn->color, bn->diffuse, bn->specular,
-		     bn->finish_given};
+	surface s = {bn->shape,	  bn->texture,	bn->color,
+		     bn->diffuse, bn->specular, bn->finish_given};
 	return s;
 }
 
@@ -90,7 +90,8 @@ static bool wanted(const include_file *f, const check_style *style)
 static const include_file *include_named(const model *m, const char *name, size_t n)
 {
 	for (size_t i = 0; i < m->include_count; i++)
-		if (strlen(m->includes[i].name) == n && memcmp(m->includes[i].name, name, n) == 0)
+		if (strlen(m->includes[i].name) == n &&
+		    memcmp(m->includes[i].name, name, n) == 0)
 			return &m->includes[i];
 	return NULL;
 }
@@ -214,17 +215,15 @@ static void put_light(textbuf *b, const light *l, const light_pose *lp)
 	textbuf_add(b, " }\n");
 }
 
-static void put_camera_and_lights(textbuf *b, const pose *p,
-				  const check_style *style)
+static void put_camera_and_lights(textbuf *b, const pose *p, const check_style *style)
 {
 	const camera_pose *c = &p->camera;
 	if (style && style->view)
 		put_view(b, style->view);
 	else
-		textbuf_add_all(b, "camera { perspective location ", c->location,
-				" sky ", c->sky,
-				" right x*image_width/image_height angle ", c->angle,
-				" look_at ", c->look_at, " }\n");
+		textbuf_add_all(b, "camera { perspective location ", c->location, " sky ",
+				c->sky, " right x*image_width/image_height angle ",
+				c->angle, " look_at ", c->look_at, " }\n");
 	for (size_t i = 0; i < p->model->light_count; i++)
 		put_light(b, &p->model->lights[i], &p->lights[i]);
 }
@@ -232,13 +231,14 @@ static void put_camera_and_lights(textbuf *b, const pose *p,
 /* Flat colours for stick figures, one per figure part of a character. */
 static const vec3 stick_colors[] = {
 	{0.9, 0.2, 0.15}, {0.15, 0.45, 0.9}, {0.1, 0.7, 0.25}, {0.95, 0.65, 0.1},
-	{0.6, 0.25, 0.8}, {0.1, 0.7, 0.75}, {0.85, 0.3, 0.6},  {0.45, 0.45, 0.45},
+	{0.6, 0.25, 0.8}, {0.1, 0.7, 0.75},  {0.85, 0.3, 0.6}, {0.45, 0.45, 0.45},
 };
 
 vec3 povtext_stick_color(int figure_ordinal)
 {
 	assert(figure_ordinal >= 0); /* a negative ordinal's % is negative */
-	return stick_colors[figure_ordinal % (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
+	return stick_colors[figure_ordinal %
+			    (int)(sizeof(stick_colors) / sizeof(*stick_colors))];
 }
 
 static void put_stick(textbuf *b, const affine *s, int part, double radius)
@@ -249,8 +249,8 @@ static void put_stick(textbuf *b, const affine *s, int part, double radius)
 	vec3 color = povtext_stick_color(part);
 	textbuf_add_all(b, "cylinder { ", pivot, ", ", end, ", ", radius,
 			" pigment { color rgb ", color, " }", flat);
-	textbuf_add_all(b, "sphere { ", pivot, ", ", radius * 2,
-			" pigment { color rgb ", color, " }", flat);
+	textbuf_add_all(b, "sphere { ", pivot, ", ", radius * 2, " pigment { color rgb ",
+			color, " }", flat);
 }
 
 /* Per drawn bone, where its unchanging text sits in `fixed`. */
@@ -258,7 +258,7 @@ typedef struct {
 	size_t prefix, prefix_length; /* "// bone PATH\nobject { SHAPE matrix <" */
 	size_t suffix, suffix_length; /* "> TEXTURE }\n" */
 	size_t path, path_length;     /* "CHARACTER/FIGURE/BONE" */
-	int figure;                   /* its figure's ordinal: a stick's colour */
+	int figure;		      /* its figure's ordinal: a stick's colour */
 } bone_text;
 
 struct povtext {
@@ -268,12 +268,12 @@ struct povtext {
 	textbuf fixed;
 	bone_text *bones; /* model->drawn_count */
 	bone_text *props; /* model->prop_count; `path` is "prop/NAME" */
-	unwritable bad;   /* after a frame refused for its numbers */
+	unwritable bad;	  /* after a frame refused for its numbers */
 	char bad_what[256], bad_why[128];
 };
 
-static void prepare_bone(povtext *w, const character *ch,
-			 const character_bone *cb, int instance, bone_text *t)
+static void prepare_bone(povtext *w, const character *ch, const character_bone *cb,
+			 int instance, bone_text *t)
 {
 	textbuf *f = &w->fixed;
 	t->figure = ch->parts[cb->part].figure->ordinal;
@@ -410,7 +410,9 @@ static bool refuse(povtext *w, double value, const char *kind, const char *name,
 	w->bad.what = w->bad_what;
 	w->bad.why = w->bad_why;
 	snprintf(w->bad_why, sizeof(w->bad_why),
-		 "reaches %g, past the " LIMIT_TEXT(MAX_MAGNITUDE) " that scene text can hold", value);
+		 "reaches %g, past the " LIMIT_TEXT(
+			 MAX_MAGNITUDE) " that scene text can hold",
+		 value);
 	if (name)
 		snprintf(w->bad_what, sizeof(w->bad_what), "%s '%.*s'", kind,
 			 (int)name_length, name);
@@ -430,8 +432,8 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 		if (!writable_matrix(a) || (w->style.stick && !writable_vector(end))) {
 			const bone_text *t = &w->bones[i];
 			double v = first_unwritable(&a->m[0][0], 12);
-			return refuse(w, v != 0 ? v : first_unwritable(&end.x, 3),
-				      "bone", w->fixed.data + t->path, t->path_length);
+			return refuse(w, v != 0 ? v : first_unwritable(&end.x, 3), "bone",
+				      w->fixed.data + t->path, t->path_length);
 		}
 	}
 	for (size_t i = 0; i < m->prop_count; i++) {
@@ -444,17 +446,17 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 		return true;
 	const camera_pose *c = &p->camera;
 	const ortho_camera *v = w->checking ? w->style.view : NULL;
-	double cam[] = {c->location.x, c->location.y, c->location.z,
-			c->look_at.x,  c->look_at.y,  c->look_at.z,
-			c->sky.x,      c->sky.y,      c->sky.z,
-			c->angle};
+	double cam[] = {c->location.x, c->location.y, c->location.z, c->look_at.x,
+			c->look_at.y,  c->look_at.z,  c->sky.x,	     c->sky.y,
+			c->sky.z,      c->angle};
 	double view[] = {v ? v->location.x : 0, v ? v->location.y : 0,
 			 v ? v->location.z : 0, v ? v->look_at.x : 0,
-			 v ? v->look_at.y : 0,  v ? v->look_at.z : 0,
-			 v ? v->across : 0,     v ? v->upward : 0};
+			 v ? v->look_at.y : 0,	v ? v->look_at.z : 0,
+			 v ? v->across : 0,	v ? v->upward : 0};
 	if (!v && first_unwritable(cam, 10) != 0)
 		return refuse(w, first_unwritable(cam, 10), "the camera", NULL, 0);
-	const char *degenerate = v ? NULL : camera_degeneracy(c->location, c->look_at, c->sky);
+	const char *degenerate = v ? NULL
+				   : camera_degeneracy(c->location, c->look_at, c->sky);
 	if (degenerate) {
 		refuse(w, 0, "the camera", NULL, 0);
 		snprintf(w->bad_why, sizeof(w->bad_why), "cannot aim: %s", degenerate);
@@ -465,7 +467,8 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 	for (size_t i = 0; i < m->light_count; i++) {
 		if (!writable_vector(p->lights[i].location) ||
 		    !writable_vector(p->lights[i].color)) {
-			const vec3 *l = &p->lights[i].location, *col = &p->lights[i].color;
+			const vec3 *l = &p->lights[i].location,
+				   *col = &p->lights[i].color;
 			double all[] = {l->x, l->y, l->z, col->x, col->y, col->z};
 			char number[32];
 			const char *name = m->lights[i].name;
@@ -493,7 +496,8 @@ static void put_stick_prop(textbuf *b, const affine *a, double radius)
 	vec3 at = vec3_make(a->m[3][0], a->m[3][1], a->m[3][2]);
 	vec3 half = vec3_make(3 * radius, 3 * radius, 3 * radius);
 	textbuf_add_all(b, "box { ", vec3_sub(at, half), ", ", vec3_add(at, half),
-			" pigment { color rgb <0.95, 0.95, 0.95> } finish { ambient 1 diffuse 0 } }\n");
+			" pigment { color rgb <0.95, 0.95, 0.95> } finish { ambient 1 "
+			"diffuse 0 } }\n");
 }
 
 /* SPEC 14: the props after the characters, in file order. */

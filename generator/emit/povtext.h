@@ -16,7 +16,6 @@
 #include "../eval/pose.h"
 #include "../eval/view.h"
 
-
 /*
  * A check rendering (SPEC 5): the figures only, without the choreography's
  * scenery. Only the include files that declare a shape a bone uses are

@@ -30,8 +30,8 @@ static void stick_lines(textbuf *b, const model *m)
 		if (!f)
 			continue;
 		vec3 rgb = povtext_stick_color(o);
-		textbuf_add_all(b, "stick ", rgb.x, " ", rgb.y, " ", rgb.z, " ",
-				f->name, "\n");
+		textbuf_add_all(b, "stick ", rgb.x, " ", rgb.y, " ", rgb.z, " ", f->name,
+				"\n");
 	}
 }
 
@@ -53,15 +53,16 @@ static void frame_lines(textbuf *b, const model *m, const frame_set *s)
 	}
 }
 
-bool runlist_text(textbuf *b, const model *m, const frame_set *s,
-		  const char *folder, const runlist_check *check)
+bool runlist_text(textbuf *b, const model *m, const frame_set *s, const char *folder,
+		  const runlist_check *check)
 {
 	char name[512];
 	textbuf_clear(b);
-	textbuf_add_all(b, "name ", m->basename, "\nfps ", m->fps, "\nimage ",
-			m->width, " ", m->height, "\nframes ", m->frames, "\n");
+	textbuf_add_all(b, "name ", m->basename, "\nfps ", m->fps, "\nimage ", m->width,
+			" ", m->height, "\nframes ", m->frames, "\n");
 	if (m->blur_samples)
-		textbuf_add_all(b, "motion_blur ", m->blur_samples, " ", m->blur_shutter, "\n");
+		textbuf_add_all(b, "motion_blur ", m->blur_samples, " ", m->blur_shutter,
+				"\n");
 	textbuf_add_all(b, "folder ", folder, "\n");
 	for (size_t i = 0; i < m->include_count; i++)
 		textbuf_add_all(b, "include ", m->includes[i].name, "\n");

@@ -34,7 +34,7 @@ typedef struct {
 	view_side view;
 } runlist_check;
 
-bool runlist_text(textbuf *b, const model *m, const frame_set *s,
-		  const char *folder, const runlist_check *check);
+bool runlist_text(textbuf *b, const model *m, const frame_set *s, const char *folder,
+		  const runlist_check *check);
 
 #endif

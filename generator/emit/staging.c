@@ -2,8 +2,7 @@
 
 #include "../base/output.h"
 
-bool stage_includes(const char *folder, const model *m,
-		    const char **failed_name)
+bool stage_includes(const char *folder, const model *m, const char **failed_name)
 {
 	for (size_t i = 0; i < m->include_count; i++) {
 		const include_file *f = &m->includes[i];

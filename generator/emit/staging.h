@@ -12,7 +12,6 @@
 
 /* Copies the model's include files into the folder, each with its source's
  * permissions and no more than 0644. On failure *failed_name tells which. */
-bool stage_includes(const char *folder, const model *m,
-		    const char **failed_name);
+bool stage_includes(const char *folder, const model *m, const char **failed_name);
 
 #endif

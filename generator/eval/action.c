@@ -20,8 +20,8 @@ static size_t entries_begun(const subaction_list *list, double time)
  * tells that its targets are reached (a hold, a jump, after the last entry);
  * otherwise *u is the eased u inside its between frames.
  */
-static const subaction *playing(const action *a, int role, double time,
-				double *u, bool *done)
+static const subaction *playing(const action *a, int role, double time, double *u,
+				bool *done)
 {
 	assert(role >= 0 && (size_t)role < a->klass->role_count);
 	const subaction_list *list = &a->by_role[role];
@@ -36,8 +36,7 @@ static const subaction *playing(const action *a, int role, double time,
 	return e;
 }
 
-static void interpolate(const subaction *e, double u, bool done,
-			double out[CH_COUNT])
+static void interpolate(const subaction *e, double u, bool done, double out[CH_COUNT])
 {
 	if (done) {
 		memcpy(out, e->to, sizeof(e->to));
@@ -47,8 +46,7 @@ static void interpolate(const subaction *e, double u, bool done,
 		out[c] = e->from[c] + (e->to[c] - e->from[c]) * u;
 }
 
-void action_channels(const action *a, int role, double time,
-		     double out[CH_COUNT])
+void action_channels(const action *a, int role, double time, double out[CH_COUNT])
 {
 	double u = 0;
 	bool done;
@@ -98,8 +96,8 @@ void motion_mirror(motion *m)
 		m->rotation = quat_mirror_x(m->rotation);
 }
 
-void motion_blend(const motion *before, const motion *now, double w,
-		  bool slerp, motion *out)
+void motion_blend(const motion *before, const motion *now, double w, bool slerp,
+		  motion *out)
 {
 	assert(w >= 0 && w <= 1); /* a blend's smoothstep weight */
 	bool by_slerp = slerp || before->slerped || now->slerped;
@@ -116,8 +114,7 @@ void motion_blend(const motion *before, const motion *now, double w,
 	out->rotation = rotation;
 }
 
-void motion_add(const motion *base, const motion *over, double w,
-		motion *out)
+void motion_add(const motion *base, const motion *over, double w, motion *out)
 {
 	quat added = motion_rotation(over);
 	if (added.w < 0)

@@ -12,8 +12,7 @@
 #include "../model.h"
 
 /* Every channel interpolated channel by channel (the `euler` way). */
-void action_channels(const action *a, int role, double time,
-		     double out[CH_COUNT]);
+void action_channels(const action *a, int role, double time, double out[CH_COUNT]);
 
 /*
  * A bone's motion: its channels, and when `slerped` its action rotation as a
@@ -44,8 +43,8 @@ void motion_mirror(motion *m);
  * shorter arc) when `slerp` or when either side holds a slerped rotation.
  * `out` may be `now`.
  */
-void motion_blend(const motion *before, const motion *now, double w,
-		  bool slerp, motion *out);
+void motion_blend(const motion *before, const motion *now, double w, bool slerp,
+		  motion *out);
 
 /*
  * `over` (a layer's motion) added onto `base` by the fraction w (SPEC 12's
@@ -54,7 +53,6 @@ void motion_blend(const motion *before, const motion *now, double w,
  * (over's already times its k); each scale base times 1 + w (over - 1).
  * `out` may be `base`.
  */
-void motion_add(const motion *base, const motion *over, double w,
-		motion *out);
+void motion_add(const motion *base, const motion *over, double w, motion *out);
 
 #endif

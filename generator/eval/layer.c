@@ -37,8 +37,7 @@ static bool lists(const play_point *pp, int role)
 	return a->by_role[pp->mirror ? a->klass->mirror_of[role] : role].count > 0;
 }
 
-static void mix_one(const layer *ly, const layer_point *lp, int role,
-		    motion *mo)
+static void mix_one(const layer *ly, const layer_point *lp, int role, motion *mo)
 {
 	const script_point *sp = &lp->point;
 	play_point now = script_play(sp);
@@ -54,8 +53,7 @@ static void mix_one(const layer *ly, const layer_point *lp, int role,
 		motion_blend(mo, &n, lp->weight, sp->action->slerp, mo);
 }
 
-void layer_mix(const character *ch, size_t i, const layer_point *points,
-	       motion *mo)
+void layer_mix(const character *ch, size_t i, const layer_point *points, motion *mo)
 {
 	const character_bone *cb = &ch->bones[i];
 	for (size_t k = 0; k < ch->layers.count; k++)

@@ -32,8 +32,7 @@ void layer_points(const character *ch, double frame, layer_point *out);
 
 /* Bone i's motion so far, `mo`, with the layers mixed in; `points` from
  * layer_points() at the frame. */
-void layer_mix(const character *ch, size_t i, const layer_point *points,
-	       motion *mo);
+void layer_mix(const character *ch, size_t i, const layer_point *points, motion *mo);
 
 /* The same at `frame`, each layer that drives bone i evaluated here. */
 void layer_mix_at(const character *ch, size_t i, double frame, motion *mo);

@@ -39,10 +39,10 @@ typedef struct {
 typedef struct {
 	double start;
 	long span;
-	int *first;            /* per u */
-	long *ties;            /* per u: offset into tie_pool, or -1: no tie */
+	int *first; /* per u */
+	long *ties; /* per u: offset into tie_pool, or -1: no tie */
 	unsigned char *tie_pool;
-	play_walk *walks;      /* per incoming contact */
+	play_walk *walks; /* per incoming contact */
 } play;
 
 /*
@@ -73,7 +73,7 @@ struct path_runs {
 	play **plays; /* every play made, to free */
 	size_t play_count, play_cap;
 	double *still_until; /* per heading key, see heading_still_until() */
-	affine *chain;       /* scratch while building */
+	affine *chain;	     /* scratch while building */
 };
 
 /*
@@ -159,8 +159,7 @@ static play *play_new(path_runs *r, double start, long span)
 	const character *ch = r->ch;
 	size_t n = ch->follow.count;
 	play *p = xmalloc(sizeof(*p));
-	play **plays = p ? grow(r->plays, &r->play_cap, r->play_count,
-				sizeof(*plays))
+	play **plays = p ? grow(r->plays, &r->play_cap, r->play_count, sizeof(*plays))
 			 : NULL;
 	if (!plays) {
 		free(p);
@@ -199,8 +198,7 @@ static play *play_new(path_runs *r, double start, long span)
 		p->ties[u] = -1;
 		if (tied < 2)
 			continue;
-		unsigned char *pool = grow(p->tie_pool, &pool_cap,
-					   pool_count + n - 1, 1);
+		unsigned char *pool = grow(p->tie_pool, &pool_cap, pool_count + n - 1, 1);
 		if (!(ok = pool != NULL))
 			break;
 		p->tie_pool = pool;
@@ -287,10 +285,10 @@ static bool entries_alike(const script *s, size_t a, size_t b)
  */
 typedef struct {
 	const script *s;
-	size_t size;      /* a power of two */
-	long *entry;      /* -1: empty */
+	size_t size; /* a power of two */
+	long *entry; /* -1: empty */
 	play **made;
-	long later_of;    /* the blending entry whose later play is `later` */
+	long later_of; /* the blending entry whose later play is `later` */
 	play *later;
 } play_cache;
 
@@ -352,8 +350,7 @@ static play *entry_play(path_runs *r, play_cache *pc, size_t k, double j)
 
 static block *block_add(path_runs *r, double start, int state, vec3 before)
 {
-	block *blocks = grow(r->blocks, &r->block_cap, r->block_count,
-			     sizeof(*blocks));
+	block *blocks = grow(r->blocks, &r->block_cap, r->block_count, sizeof(*blocks));
 	if (!blocks)
 		return NULL;
 	r->blocks = blocks;
@@ -368,9 +365,9 @@ static block *block_add(path_runs *r, double start, int state, vec3 before)
 
 typedef struct {
 	path_runs *r;
-	int state;  /* p of the last frame walked */
-	vec3 sum;   /* the changes' sum so far */
-	bool open;  /* the last block is explicit and takes more plays */
+	int state; /* p of the last frame walked */
+	vec3 sum;  /* the changes' sum so far */
+	bool open; /* the last block is explicit and takes more plays */
 } walker;
 
 /* One play at `start`, its changes at their own frames and headings. */
@@ -390,8 +387,8 @@ static bool walk_explicit(walker *w, play *p, double start)
 		double frame = start + c->at;
 		vec3 jump = vec3_sub(c->sum, before);
 		before = c->sum;
-		w->sum = vec3_add(w->sum, turned(track_at(&r->ch->heading, frame).x,
-						 jump));
+		w->sum = vec3_add(w->sum,
+				  turned(track_at(&r->ch->heading, frame).x, jump));
 		change *all = grow(r->changes, &r->change_cap, r->change_count,
 				   sizeof(*all));
 		if (!all)
@@ -568,8 +565,7 @@ static vec3 changes_until(const path_runs *r, double f, int *planted)
 	const block *b = block_at(r, f);
 	*planted = b->state;
 	if (!b->periodic) {
-		const change *c = b->count ? change_at(r->changes + b->first,
-						       b->count, f)
+		const change *c = b->count ? change_at(r->changes + b->first, b->count, f)
 					   : NULL;
 		if (!c)
 			return b->before;
@@ -648,17 +644,16 @@ static double explicit_first_past(const past_search *s, const block *b)
 }
 
 /* A periodic block's point at play n with `partial` of the play done. */
-static vec3 periodic_sum(const block *b, const play_walk *w, double n,
-			 vec3 partial)
+static vec3 periodic_sum(const block *b, const play_walk *w, double n, vec3 partial)
 {
-	return vec3_add(b->before,
-			affine_apply(b->turn, vec3_add(vec3_scale(w->total, n), partial)));
+	return vec3_add(b->before, affine_apply(b->turn, vec3_add(vec3_scale(w->total, n),
+								  partial)));
 }
 
 /* The first play n of b whose point `partial` into it (at u = at) passes,
  * among the plays up to the search's last frame; -1 when none. */
-static double first_play_past(const past_search *s, const block *b,
-			      const play_walk *w, vec3 partial, double at)
+static double first_play_past(const past_search *s, const block *b, const play_walk *w,
+			      vec3 partial, double at)
 {
 	double span = (double)b->p->span;
 	double top = fmin(b->plays - 1, floor((s->last - b->start - at) / span));
@@ -696,8 +691,7 @@ static double periodic_first_past(const past_search *s, const block *b)
 	return first;
 }
 
-double path_first_past(const path_runs *r, double last, double margin,
-		       double limit)
+double path_first_past(const path_runs *r, double last, double margin, double limit)
 {
 	past_search s = {r, last, limit - margin};
 	for (size_t i = 0; i < r->block_count && r->blocks[i].start <= last; i++) {

@@ -47,8 +47,7 @@ vec3 path_at(const character *ch, const path_runs *runs, double frame);
  * at the same point of each play is convex in the play, so a block costs its
  * play's changes times a binary search over its plays. -1 when no such frame.
  */
-double path_first_past(const path_runs *runs, double last, double margin,
-		       double limit);
+double path_first_past(const path_runs *runs, double last, double margin, double limit);
 
 /* The planted contact p(floor frame), an index into ch->follow. */
 int path_planted(const path_runs *runs, double frame);

@@ -51,8 +51,7 @@ quat arc_part(arc r, double w)
 	return q;
 }
 
-bool pin_two_bone(vec3 p0, vec3 m, vec3 e, vec3 target, vec3 pole,
-		  two_bone_turns *out)
+bool pin_two_bone(vec3 p0, vec3 m, vec3 e, vec3 target, vec3 pole, two_bone_turns *out)
 {
 	double l1 = vec3_length(vec3_sub(m, p0));
 	double l2 = vec3_length(vec3_sub(e, m));
@@ -70,7 +69,8 @@ bool pin_two_bone(vec3 p0, vec3 m, vec3 e, vec3 target, vec3 pole,
 	double c = (l1 * l1 + d * d - l2 * l2) / (2 * l1 * d);
 	c = fmin(fmax(c, -1), 1);
 	double s = sqrt(1 - c * c);
-	out->middle = vec3_add(p0, vec3_scale(vec3_add(vec3_scale(u, c), vec3_scale(v, s)), l1));
+	out->middle = vec3_add(
+		p0, vec3_scale(vec3_add(vec3_scale(u, c), vec3_scale(v, s)), l1));
 	out->end = vec3_add(p0, vec3_scale(u, d));
 	out->a = arc_between(unit(vec3_sub(m, p0)), unit(vec3_sub(out->middle, p0)));
 	affine qa = quat_to_affine(arc_part(out->a, 1)); /* no translation */
@@ -118,8 +118,7 @@ static quat quat_inverse(quat q)
 
 /* With keep: each child of B, and its descendants, given back the world
  * rotation it had before `turned` (its pivot stays where B carries it). */
-static void keep_children(const character *ch, affine *world, const pin *pn,
-			  quat turned)
+static void keep_children(const character *ch, affine *world, const pin *pn, quat turned)
 {
 	quat back = quat_inverse(turned);
 	size_t i = pn->bone + 1;
@@ -132,8 +131,8 @@ static void keep_children(const character *ch, affine *world, const pin *pn,
 	}
 }
 
-static void two_bone(const character *ch, affine *world, const pin *pn,
-		     vec3 target, const vec3 *pole, double w)
+static void two_bone(const character *ch, affine *world, const pin *pn, vec3 target,
+		     const vec3 *pole, double w)
 {
 	const affine *a = &world[pn->parent], *b = &world[pn->bone];
 	vec3 p0 = pivot_of(a), m = pivot_of(b);

@@ -44,8 +44,7 @@ typedef struct {
 	vec3 middle, end;
 } two_bone_turns;
 
-bool pin_two_bone(vec3 p0, vec3 m, vec3 e, vec3 target, vec3 pole,
-		  two_bone_turns *out);
+bool pin_two_bone(vec3 p0, vec3 m, vec3 e, vec3 target, vec3 pole, two_bone_turns *out);
 
 /* An aim: the bone's world axis (not normalized), its pivot and the target.
  * False (nothing) when the target is within 1e-9 of the pivot or the axis

@@ -66,7 +66,8 @@ pose *pose_new(const model *m)
 			       tracks_a_pinned(m, &m->camera.look_at);
 	tracked_world posed = {m, p->world, p->positions};
 	for (size_t i = 0; i < m->prop_count; i++) {
-		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p, &posed))) {
+		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p,
+						      &posed))) {
 			pose_free(p);
 			return NULL;
 		}
@@ -99,8 +100,7 @@ double focal_to_angle(double focal_length)
 	return 2 * atan_degrees(18 / focal_length);
 }
 
-static void pose_camera_with(pose *p, double frame, key_point point,
-			     const void *context)
+static void pose_camera_with(pose *p, double frame, key_point point, const void *context)
 {
 	const camera *c = &p->model->camera;
 	camera_pose *out = &p->camera;
@@ -112,8 +112,8 @@ static void pose_camera_with(pose *p, double frame, key_point point,
 }
 
 /* The character frame of ch at `frame`, its path position in *position. */
-static affine character_root(const character *ch, const path_runs *runs,
-			     double frame, vec3 *position)
+static affine character_root(const character *ch, const path_runs *runs, double frame,
+			     vec3 *position)
 {
 	*position = path_at(ch, runs, frame);
 	return affine_then(affine_rotate_y(track_at(&ch->heading, frame).x),
@@ -162,8 +162,7 @@ void pose_camera_alone(pose *p, double frame)
 
 /* The shape frames of ch's drawn bones from its posed world frames; returns
  * how many it wrote. */
-static size_t shape_frames(const character *ch, const affine *world,
-			   affine *shapes)
+static size_t shape_frames(const character *ch, const affine *world, affine *shapes)
 {
 	size_t drawn = 0;
 	for (size_t i = 0; i < ch->bone_count; i++)
@@ -175,9 +174,9 @@ static size_t shape_frames(const character *ch, const affine *world,
 }
 
 /* Poses one character's position and world frames. */
-static void pose_character(const character *ch, const path_runs *runs,
-			   double frame, affine *world, script_point *points,
-			   layer_point *layers, vec3 *position)
+static void pose_character(const character *ch, const path_runs *runs, double frame,
+			   affine *world, script_point *points, layer_point *layers,
+			   vec3 *position)
 {
 	affine root = character_root(ch, runs, frame, position);
 	skeleton_time t;

@@ -32,9 +32,9 @@ typedef struct {
 
 typedef struct {
 	vec3 location, color;
-	vec3 point_at;                     /* a spotlight's */
+	vec3 point_at;			   /* a spotlight's */
 	double radius, falloff, tightness; /* radius at most falloff */
-	double width, height;              /* an area light's panel */
+	double width, height;		   /* an area light's panel */
 } light_pose;
 
 typedef struct {

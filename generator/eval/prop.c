@@ -36,11 +36,12 @@ struct prop_runs {
 	run *runs; /* one per attach entry */
 };
 
-static affine run_at(const prop *pr, const run *r, size_t k,
-		     const tracked_world *posed, double frame)
+static affine run_at(const prop *pr, const run *r, size_t k, const tracked_world *posed,
+		     double frame)
 {
-	return r->rides ? affine_then(r->fixed, attach_frame(&pr->attach[k], posed, frame))
-			: r->fixed;
+	return r->rides
+		       ? affine_then(r->fixed, attach_frame(&pr->attach[k], posed, frame))
+		       : r->fixed;
 }
 
 prop_runs *prop_runs_new(const prop *pr, pose_bodies_fn pose_bodies, void *context,

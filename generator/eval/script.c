@@ -100,8 +100,7 @@ static void play_motion(const play_point *pp, int role, motion *out)
 	}
 	const action *a = pp->action;
 	assert(!pp->mirror || a->klass->mirror_of); /* mirrored plays were checked */
-	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time,
-		      out);
+	action_motion(a, pp->mirror ? a->klass->mirror_of[role] : role, pp->time, out);
 	if (pp->mirror)
 		motion_mirror(out);
 	out->ch[CH_TX] *= pp->k;

@@ -15,16 +15,16 @@
 /* One play of an action at one moment. */
 typedef struct {
 	const action *action; /* NULL: the figure at rest */
-	double time;          /* action time a, after phase and reverse */
-	double k;             /* translation factor */
+	double time;	      /* action time a, after phase and reverse */
+	double k;	      /* translation factor */
 	bool mirror;
 } play_point;
 
 typedef struct {
 	const action *action; /* NULL: the figure stays at rest */
-	size_t entry;         /* index of the active entry, as written */
-	double time;          /* action time a, after phase and reverse */
-	double k;             /* translation factor */
+	size_t entry;	      /* index of the active entry, as written */
+	double time;	      /* action time a, after phase and reverse */
+	double k;	      /* translation factor */
 	bool mirror;
 	/* Inside a blend, the weight w of this play over `before`, the pose at
 	 * the end of the play before (rest before the first); 1 outside one. */

@@ -17,11 +17,11 @@
 #include <assert.h>
 #include <stddef.h>
 
-static inline size_t search_at_or_before(const double *first, size_t count,
-					 size_t stride, double x)
+static inline size_t search_at_or_before(const double *first, size_t count, size_t stride,
+					 double x)
 {
 	const char *base = (const char *)first;
-#define SEARCH_KEY(i) (*(const double *)(base + (i) * stride))
+#define SEARCH_KEY(i) (*(const double *)(base + (i)*stride))
 	assert(count == 0 || (first && stride >= sizeof(double)));
 	assert(count < 2 || SEARCH_KEY(0) <= SEARCH_KEY(count - 1));
 	size_t lo = 0, hi = count; /* keys before lo are <= x, from hi on > x */

@@ -42,8 +42,8 @@ static affine bone_local(const bone *b, const motion *mo)
 	return m;
 }
 
-void skeleton_at(skeleton_time *t, const character *ch, double frame,
-		 script_point *parts, layer_point *layers)
+void skeleton_at(skeleton_time *t, const character *ch, double frame, script_point *parts,
+		 layer_point *layers)
 {
 	assert(parts && ch->part_count > 0);
 	t->ch = ch;
@@ -100,8 +100,7 @@ void skeleton_world(const skeleton_time *t, affine root, affine *world)
 		const character_bone *cb = &ch->bones[i];
 		affine local = bone_frame(t, cb);
 		assert(cb->parent < (int)i); /* parents first (model.h) */
-		world[i] = affine_then(local, cb->parent < 0 ? root
-							     : world[cb->parent]);
+		world[i] = affine_then(local, cb->parent < 0 ? root : world[cb->parent]);
 	}
 }
 
@@ -111,8 +110,9 @@ affine skeleton_bone_world(const skeleton_time *t, affine root, size_t i)
 	const character_bone *cb = &t->ch->bones[i];
 	affine local = bone_frame(t, cb);
 	assert(cb->parent < (int)i); /* parents first: the recursion ends */
-	return affine_then(local, cb->parent < 0 ? root
-			   : skeleton_bone_world(t, root, (size_t)cb->parent));
+	return affine_then(
+		local,
+		cb->parent < 0 ? root : skeleton_bone_world(t, root, (size_t)cb->parent));
 }
 
 void skeleton_chain(const character *ch, double frame, affine *out)

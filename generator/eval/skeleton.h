@@ -38,8 +38,8 @@ typedef struct {
 
 /* Fills t for ch at `frame`, with `parts` (ch->part_count, the caller's) and
  * `layers` (ch->layers.count, the caller's; may be NULL). */
-void skeleton_at(skeleton_time *t, const character *ch, double frame,
-		 script_point *parts, layer_point *layers);
+void skeleton_at(skeleton_time *t, const character *ch, double frame, script_point *parts,
+		 layer_point *layers);
 
 /*
  * The motion that poses bone i at t: its part's script played (mirrored,

@@ -17,8 +17,8 @@ vec3 track_at(const track *t, double frame)
 }
 
 /* The tangent at key i from the points of its neighbours (SPEC 3). */
-static vec3 tangent(const track_key *keys, size_t count, size_t i,
-		    vec3 before, vec3 here, vec3 after)
+static vec3 tangent(const track_key *keys, size_t count, size_t i, vec3 before, vec3 here,
+		    vec3 after)
 {
 	size_t a = i > 0 ? i - 1 : i, b = i + 1 < count ? i + 1 : i;
 	vec3 from = i > 0 ? before : here, to = i + 1 < count ? after : here;
@@ -55,8 +55,7 @@ static vec3 held(vec3 v, double lo, double hi)
 	return vec3_make(within(v.x, lo, hi), within(v.y, lo, hi), within(v.z, lo, hi));
 }
 
-vec3 track_points_at(const track *t, double frame, key_point point,
-		     const void *context)
+vec3 track_points_at(const track *t, double frame, key_point point, const void *context)
 {
 	const track_key *keys = t->keys;
 	assert(t->count >= 1);
@@ -65,8 +64,7 @@ vec3 track_points_at(const track *t, double frame, key_point point,
 	if (frame >= keys[t->count - 1].frame)
 		return point(&keys[t->count - 1], context);
 	/* strictly inside: keys[lo].frame <= frame < keys[hi].frame */
-	size_t hi = search_at_or_before(&keys[0].frame, t->count, sizeof(keys[0]),
-					frame);
+	size_t hi = search_at_or_before(&keys[0].frame, t->count, sizeof(keys[0]), frame);
 	assert(hi > 0 && hi < t->count); /* strictly inside the keys */
 	size_t lo = hi - 1;
 	assert(keys[lo].frame < keys[hi].frame);
@@ -106,7 +104,8 @@ vec3 tracked_point(const track_key *key, const void *context)
 	vec3 at = tw->positions[t->character];
 	if (t->bone >= 0) {
 		const character *ch = &tw->model->characters[t->character];
-		assert((size_t)t->bone < ch->bone_count && t->world < tw->model->bone_count);
+		assert((size_t)t->bone < ch->bone_count &&
+		       t->world < tw->model->bone_count);
 		at = affine_apply(tw->world[t->world], ch->bones[t->bone].bone->extent);
 	}
 	return vec3_add(at, key->value);
@@ -116,8 +115,7 @@ bool track_exact_at(const track *t, double frame, vec3 *out)
 {
 	assert(t->count >= 1);
 	const track_key *keys = t->keys;
-	size_t n = search_at_or_before(&keys[0].frame, t->count, sizeof(keys[0]),
-				       frame);
+	size_t n = search_at_or_before(&keys[0].frame, t->count, sizeof(keys[0]), frame);
 	const track_key *k = &keys[n ? n - 1 : 0]; /* the key in force */
 	if (k->target || (n > 0 && n < t->count && k->frame != frame))
 		return false;

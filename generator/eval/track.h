@@ -27,8 +27,7 @@
 vec3 track_at(const track *t, double frame);
 
 typedef vec3 (*key_point)(const track_key *key, const void *context);
-vec3 track_points_at(const track *t, double frame, key_point point,
-		     const void *context);
+vec3 track_points_at(const track *t, double frame, key_point point, const void *context);
 
 /*
  * A tracked key's point (SPEC 11) read from posed bones: the world frames of

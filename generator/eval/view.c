@@ -4,8 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-static const char *const names[] = {"front", "back", "left",
-				    "right", "top",  "bottom"};
+static const char *const names[] = {"front", "back", "left", "right", "top", "bottom"};
 
 bool view_side_named(const char *name, view_side *out)
 {
@@ -52,7 +51,8 @@ static void grow_by_prop(box *b, const affine *a)
 {
 	double r = 0;
 	for (int row = 0; row < 3; row++)
-		r = fmax(r, vec3_length(vec3_make(a->m[row][0], a->m[row][1], a->m[row][2])));
+		r = fmax(r, vec3_length(
+				    vec3_make(a->m[row][0], a->m[row][1], a->m[row][2])));
 	grow(b, vec3_make(a->m[3][0], a->m[3][1], a->m[3][2]), r);
 }
 
@@ -88,17 +88,28 @@ const char *view_looks_along(view_side side)
 /* The camera sits 2 box diagonals out; 10% of margin around the box. */
 ortho_camera view_camera(view_side side, box b)
 {
-	static const vec3 from[6] = {{0, 0, -1}, {0, 0, 1},  {-1, 0, 0},
-				     {1, 0, 0},	 {0, 1, 0},  {0, -1, 0}};
+	static const vec3 from[6] = {{0, 0, -1}, {0, 0, 1}, {-1, 0, 0},
+				     {1, 0, 0},	 {0, 1, 0}, {0, -1, 0}};
 	assert(side >= VIEW_FRONT && side <= VIEW_BOTTOM);
 	assert(b.empty || (b.lo.x <= b.hi.x && b.lo.y <= b.hi.y && b.lo.z <= b.hi.z));
 	vec3 size = b.empty ? vec3_make(1, 1, 1) : vec3_sub(b.hi, b.lo);
 	vec3 center = b.empty ? vec3_make(0, 0, 0) : vec3_lerp(b.lo, b.hi, 0.5);
 	double across, upward;
 	switch (side) {
-	case VIEW_FRONT: case VIEW_BACK: across = size.x; upward = size.y; break;
-	case VIEW_LEFT: case VIEW_RIGHT: across = size.z; upward = size.y; break;
-	default: across = size.x; upward = size.z; break;
+	case VIEW_FRONT:
+	case VIEW_BACK:
+		across = size.x;
+		upward = size.y;
+		break;
+	case VIEW_LEFT:
+	case VIEW_RIGHT:
+		across = size.z;
+		upward = size.y;
+		break;
+	default:
+		across = size.x;
+		upward = size.z;
+		break;
 	}
 	ortho_camera c;
 	double distance = 2 * vec3_length(size) + 1;

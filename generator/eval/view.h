@@ -20,7 +20,14 @@
 
 #include "pose.h"
 
-typedef enum { VIEW_FRONT, VIEW_BACK, VIEW_LEFT, VIEW_RIGHT, VIEW_TOP, VIEW_BOTTOM } view_side;
+typedef enum {
+	VIEW_FRONT,
+	VIEW_BACK,
+	VIEW_LEFT,
+	VIEW_RIGHT,
+	VIEW_TOP,
+	VIEW_BOTTOM
+} view_side;
 
 typedef struct {
 	vec3 lo, hi;

@@ -56,8 +56,8 @@ static bool out_of_memory(reader *r)
 
 /* A token as a message shows it: at most 40 characters. */
 #define TOKEN_FMT "%.*s%s"
-#define TOKEN_ARG(t) (int)((t).length > 40 ? 40 : (t).length), (t).text, \
-		     ((t).length > 40 ? "..." : "")
+#define TOKEN_ARG(t) \
+	(int)((t).length > 40 ? 40 : (t).length), (t).text, ((t).length > 40 ? "..." : "")
 
 static bool fail_token(reader *r, token t, const char *what)
 {
@@ -175,8 +175,8 @@ static bool looks_nonfinite(token t)
 		s++, n--;
 	if (n && *s == '.')
 		s++, n--;
-	return (n == 3 && (strncasecmp(s, "nan", 3) == 0 ||
-			   strncasecmp(s, "inf", 3) == 0)) ||
+	return (n == 3 &&
+		(strncasecmp(s, "nan", 3) == 0 || strncasecmp(s, "inf", 3) == 0)) ||
 	       (n == 8 && strncasecmp(s, "infinity", 8) == 0);
 }
 
@@ -190,11 +190,14 @@ static bool token_number(reader *r, token t, const char *what, double *out)
 		return fail_token(r, t, expected);
 	}
 	if (!number_syntax(t.text, t.length) && !looks_nonfinite(t))
-		return fail_at(r, t.line, t.column, "'" TOKEN_FMT "' is not a number (%s)",
-			       TOKEN_ARG(t), what);
+		return fail_at(r, t.line, t.column,
+			       "'" TOKEN_FMT "' is not a number (%s)", TOKEN_ARG(t),
+			       what);
 	if (t.length >= sizeof(buf))
-		return fail_at(r, t.line, t.column, "'" TOKEN_FMT "' is too long for a "
-			       "number (%s)", TOKEN_ARG(t), what);
+		return fail_at(r, t.line, t.column,
+			       "'" TOKEN_FMT "' is too long for a "
+			       "number (%s)",
+			       TOKEN_ARG(t), what);
 	memcpy(buf, t.text, t.length);
 	buf[t.length] = '\0';
 	double v = looks_nonfinite(t) ? (double)NAN : strtod(buf, NULL);
@@ -207,23 +210,23 @@ static bool token_number(reader *r, token t, const char *what, double *out)
 }
 
 /* A number that becomes a length (scaled) or an angle, within the bound. */
-static bool token_value(reader *r, token t, const char *what, bool angle,
-			double *out)
+static bool token_value(reader *r, token t, const char *what, bool angle, double *out)
 {
 	if (!token_number(r, t, what, out))
 		return false;
 	double size = fabs(*out) * (angle ? 1 : r->length_scale);
 	if (size > BVH_MAX_MAGNITUDE)
 		return fail_at(r, t.line, t.column,
-			       "'" TOKEN_FMT "' is out of range (%s): at most 5e8 in size%s",
+			       "'" TOKEN_FMT
+			       "' is out of range (%s): at most 5e8 in size%s",
 			       TOKEN_ARG(t), what, angle ? "" : " once scaled");
 	return true;
 }
 
 /* ---- the hierarchy ---------------------------------------------------------- */
 
-static const char *const known_words[] = {"HIERARCHY", "ROOT",   "JOINT",
-					  "End",       "Site",   "OFFSET",
+static const char *const known_words[] = {"HIERARCHY", "ROOT",	 "JOINT",
+					  "End",       "Site",	 "OFFSET",
 					  "CHANNELS",  "MOTION", "Frames:"};
 
 static bool unknown_word(reader *r, token t, const char *where)
@@ -280,9 +283,9 @@ static bool channel_named(token t, bvh_channel *c)
 
 static bool read_channels(reader *r, size_t node)
 {
-	static const char *const channel_names[] = {
-		"Xposition", "Yposition", "Zposition",
-		"Xrotation", "Yrotation", "Zrotation"};
+	static const char *const channel_names[] = {"Xposition", "Yposition",
+						    "Zposition", "Xrotation",
+						    "Yrotation", "Zrotation"};
 	bvh_node *n = &r->take->nodes[node];
 	token count = next_token(r, false);
 	if (!is_word(count, "3") && !is_word(count, "6"))
@@ -294,7 +297,8 @@ static bool read_channels(reader *r, size_t node)
 		bvh_channel *c = &n->channels[i];
 		if (t.length == 0)
 			return fail_at(r, t.line, t.column,
-				       "CHANNELS %d lists %d channels", n->channel_count, i);
+				       "CHANNELS %d lists %d channels", n->channel_count,
+				       i);
 		if (!channel_named(t, c)) {
 			char word_text[64], hint[DIAG_HINT_MAX];
 			snprintf(word_text, sizeof(word_text), "%.*s",
@@ -318,8 +322,8 @@ static bool read_node(reader *r, int parent, token word);
 
 /* A word a joint holds once (OFFSET, CHANNELS), t, and what follows it:
  * refused the second time. */
-static bool read_once(reader *r, token t, bool *seen, size_t node,
-		      const char *label, bool (*read)(reader *, size_t))
+static bool read_once(reader *r, token t, bool *seen, size_t node, const char *label,
+		      bool (*read)(reader *, size_t))
 {
 	if (*seen)
 		return fail_at(r, t.line, t.column, "a second " TOKEN_FMT " in %s",
@@ -336,13 +340,14 @@ static bool read_body(reader *r, size_t node, const char *label)
 	for (;;) {
 		token t = next_token(r, true);
 		if (t.length == 0)
-			return fail_at(r, t.line, t.column,
-				       "unexpected end of file: %s is not closed with '}'",
-				       label);
+			return fail_at(
+				r, t.line, t.column,
+				"unexpected end of file: %s is not closed with '}'",
+				label);
 		if (is_char(t, '}')) {
 			if (!offset)
-				return fail_at(r, t.line, t.column, "missing OFFSET in %s",
-					       label);
+				return fail_at(r, t.line, t.column,
+					       "missing OFFSET in %s", label);
 			if (!channels && !end_site)
 				return fail_at(r, t.line, t.column,
 					       "missing CHANNELS in %s", label);
@@ -360,12 +365,14 @@ static bool read_body(reader *r, size_t node, const char *label)
 		} else if (is_word(t, "MOTION") || is_word(t, "ROOT")) {
 			return fail_at(r, t.line, t.column,
 				       "missing '}': %s is not closed before '" TOKEN_FMT
-				       "'", label, TOKEN_ARG(t));
+				       "'",
+				       label, TOKEN_ARG(t));
 		} else if (end_site && (is_word(t, "CHANNELS") || is_word(t, "JOINT") ||
 					is_word(t, "End"))) {
 			return fail_at(r, t.line, t.column,
 				       "an End Site has only an OFFSET, not '" TOKEN_FMT
-				       "'", TOKEN_ARG(t));
+				       "'",
+				       TOKEN_ARG(t));
 		} else if (is_char(t, '{') || number_syntax(t.text, t.length)) {
 			return fail_at(r, t.line, t.column,
 				       "unexpected '" TOKEN_FMT "' in %s", TOKEN_ARG(t),
@@ -467,12 +474,15 @@ static bool read_frame_count(reader *r)
 	if (!labelled_number(r, "Frames", "Frames:", "Frames", &t, &v))
 		return false;
 	if (v != floor(v) || v < 1)
-		return fail_at(r, t.line, t.column,
-			       "Frames must be a whole number of at least 1, not '" TOKEN_FMT
-			       "'", TOKEN_ARG(t));
+		return fail_at(
+			r, t.line, t.column,
+			"Frames must be a whole number of at least 1, not '" TOKEN_FMT
+			"'",
+			TOKEN_ARG(t));
 	if (v > MAX_LIST_ITEMS)
-		return fail_at(r, t.line, t.column, "Frames must be at most %d, not '"
-			       TOKEN_FMT "'", MAX_LIST_ITEMS, TOKEN_ARG(t));
+		return fail_at(r, t.line, t.column,
+			       "Frames must be at most %d, not '" TOKEN_FMT "'",
+			       MAX_LIST_ITEMS, TOKEN_ARG(t));
 	r->take->frame_count = (long)v;
 	return true;
 }
@@ -542,14 +552,16 @@ static bool read_rows(reader *r)
 			if (row < b->frame_count)
 				return fail_at(r, first.line, first.column,
 					       "the file ends after %ld rows, fewer than "
-					       "Frames (%ld)", row, b->frame_count);
+					       "Frames (%ld)",
+					       row, b->frame_count);
 			return true;
 		}
 		if (row == b->frame_count && !number_syntax(first.text, first.length) &&
 		    !looks_nonfinite(first))
 			return fail_at(r, first.line, first.column,
-				       "text after the last of the Frames (%ld) rows: '" TOKEN_FMT
-				       "'", b->frame_count, TOKEN_ARG(first));
+				       "text after the last of the Frames (%ld) rows: "
+				       "'" TOKEN_FMT "'",
+				       b->frame_count, TOKEN_ARG(first));
 		if (row == b->frame_count)
 			return fail_at(r, first.line, first.column,
 				       "more rows than Frames (%ld)", b->frame_count);
@@ -576,7 +588,8 @@ static bool read_take(reader *r)
 		return fail_at(r, t.line, t.column, "not a BVH file: it is empty");
 	if (!is_word(t, "HIERARCHY"))
 		return fail_at(r, t.line, t.column,
-			       "not a BVH file: expected 'HIERARCHY', not '" TOKEN_FMT "'",
+			       "not a BVH file: expected 'HIERARCHY', not '" TOKEN_FMT
+			       "'",
 			       TOKEN_ARG(t));
 	t = next_token(r, true);
 	if (!is_word(t, "ROOT"))
@@ -598,8 +611,8 @@ static bool read_take(reader *r)
 	return read_frame_count(r) && read_frame_time(r) && read_rows(r);
 }
 
-bvh *bvh_parse(const char *path, const char *text, size_t length,
-	       double length_scale, diag_list *d)
+bvh *bvh_parse(const char *path, const char *text, size_t length, double length_scale,
+	       diag_list *d)
 {
 	reader r = {path, text, text + length, 1, 1, d, NULL, 0, 0, length_scale, NULL};
 	r.take = xmalloc(sizeof(bvh));

@@ -34,8 +34,8 @@ typedef struct {
 
 typedef struct {
 	const char *name; /* as written; NULL for an End Site */
-	int parent;       /* index into the take's nodes; -1 for the ROOT */
-	int depth;        /* 0 for the ROOT */
+	int parent;	  /* index into the take's nodes; -1 for the ROOT */
+	int depth;	  /* 0 for the ROOT */
 	double offset[3];
 	int channel_count; /* 0 (End Site), 3 or 6 */
 	bvh_channel channels[6];
@@ -49,7 +49,7 @@ typedef struct {
 	size_t column_count; /* numbers in a row: the sum of the channels */
 	long frame_count;
 	double frame_time; /* seconds, positive */
-	double *motion;    /* frame_count rows of column_count numbers */
+	double *motion;	   /* frame_count rows of column_count numbers */
 	int frame_time_line, frame_time_column;
 } bvh;
 
@@ -60,8 +60,8 @@ typedef struct {
 #define BVH_MAX_MAGNITUDE (MAX_MAGNITUDE / 2)
 
 bvh *bvh_read(const char *path, double length_scale, diag_list *d);
-bvh *bvh_parse(const char *path, const char *text, size_t length,
-	       double length_scale, diag_list *d);
+bvh *bvh_parse(const char *path, const char *text, size_t length, double length_scale,
+	       diag_list *d);
 void bvh_free(bvh *b);
 
 /* The value of frame f's column c. */

@@ -6,7 +6,6 @@
 
 #include "../base/arena.h"
 
-
 static bool name_char(unsigned char c)
 {
 	return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
@@ -120,8 +119,10 @@ static import_bone *new_bone(import_plan *p, int parent, int node)
 static bool too_many_bones(const import_plan *p, const bvh_node *n, diag_list *d)
 {
 	diag_pos at = {p->path, n->line, n->column};
-	diag_error(d, at, "more than %d bones: the joints and the links to their "
-		   "further children", MAX_FIGURE_BONES);
+	diag_error(d, at,
+		   "more than %d bones: the joints and the links to their "
+		   "further children",
+		   MAX_FIGURE_BONES);
 	return false;
 }
 
@@ -133,13 +134,14 @@ static bool link_too_deep(const import_plan *p, const bvh_node *joint,
 	if (joint->depth + 1 < MAX_CHAIN_DEPTH)
 		return false;
 	diag_pos at = {p->path, child->line, child->column};
-	diag_error(d, at, "a link bone to this further child would nest bones more "
-		   "than %d deep", MAX_CHAIN_DEPTH);
+	diag_error(d, at,
+		   "a link bone to this further child would nest bones more "
+		   "than %d deep",
+		   MAX_CHAIN_DEPTH);
 	return true;
 }
 
-static bool build_bones(import_plan *p, const tree *t, diag_list *d,
-			int *bone_of_node)
+static bool build_bones(import_plan *p, const tree *t, diag_list *d, int *bone_of_node)
 {
 	const bvh *take = p->take;
 	for (size_t i = 0; i < take->node_count; i++) {
@@ -193,7 +195,8 @@ static bool name_bones(import_plan *p, const taken_names *taken)
 				continue;
 			order[named] = i;
 			if (b->node >= 0) {
-				name_bone(p, order, named++, p->take->nodes[b->node].name, taken);
+				name_bone(p, order, named++, p->take->nodes[b->node].name,
+					  taken);
 				continue;
 			}
 			const char *child_name = "End_Site";
@@ -275,8 +278,8 @@ static void widen(vec3 *lo, vec3 *hi, vec3 v)
 }
 
 /* The box of pivots and ends at captured frames [first, last]; -1 the rest. */
-static void bounds(const import_plan *p, long first, long last, affine *world,
-		   vec3 *lo, vec3 *hi)
+static void bounds(const import_plan *p, long first, long last, affine *world, vec3 *lo,
+		   vec3 *hi)
 {
 	*lo = vec3_make(HUGE_VAL, HUGE_VAL, HUGE_VAL);
 	*hi = vec3_make(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
@@ -284,7 +287,8 @@ static void bounds(const import_plan *p, long first, long last, affine *world,
 		for (int i = 0; i < p->bone_count; i++) {
 			const import_bone *b = &p->bones[i];
 			affine local = import_bone_local(p, b, b->node >= 0 ? f : -1);
-			world[i] = b->parent < 0 ? local : affine_then(local, world[b->parent]);
+			world[i] = b->parent < 0 ? local
+						 : affine_then(local, world[b->parent]);
 			widen(lo, hi, affine_apply(world[i], vec3_make(0, 0, 0)));
 			widen(lo, hi, affine_apply(world[i], b->extent));
 		}

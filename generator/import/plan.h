@@ -21,7 +21,6 @@
 #include "../base/xform.h"
 #include "bvh.h"
 
-
 /*
  * A name made from `raw` (SPEC 10): each character outside the name rule
  * becomes `_` (a UTF-8 sequence is one character), `_` goes before a leading
@@ -37,9 +36,9 @@ typedef struct {
 
 typedef struct {
 	char name[MAX_NAME_LENGTH + 1];
-	int parent; /* bone index, -1 for the ROOT */
-	int node;   /* the take's node; -1 for a link bone */
-	int link_to; /* a link bone's child node in the take; -1 for a joint */
+	int parent;	       /* bone index, -1 for the ROOT */
+	int node;	       /* the take's node; -1 for a link bone */
+	int link_to;	       /* a link bone's child node in the take; -1 for a joint */
 	bool ends_in_end_site; /* its extent is an End Site's OFFSET */
 	vec3 position, extent;
 	int triple_count; /* 0 to 3, in the order they apply */
@@ -57,7 +56,7 @@ typedef struct {
 	 * converted and unwrapped; a position channel's translate (the channel
 	 * converted, minus the converted OFFSET). */
 	double *values;
-	vec3 lo, hi; /* the box of every pivot and end over every frame */
+	vec3 lo, hi;	       /* the box of every pivot and end over every frame */
 	vec3 rest_lo, rest_hi; /* the same in the rest pose (every channel 0) */
 } import_plan;
 

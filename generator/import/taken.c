@@ -14,7 +14,8 @@ static bool has_bone(const ynode *bone, const char *name)
 	if (own && own->kind == YNODE_SCALAR && strcmp(own->text, name) == 0)
 		return true;
 	const ynode *children = ymap_get(bone, "children");
-	for (size_t i = 0; children && children->kind == YNODE_SEQUENCE && i < children->count; i++)
+	for (size_t i = 0;
+	     children && children->kind == YNODE_SEQUENCE && i < children->count; i++)
 		if (has_bone(children->items[i], name))
 			return true;
 	return false;
@@ -28,7 +29,8 @@ static const char *figure_with_bone(library *lib, const char *const *names, size
 			continue;
 		bool failed;
 		const ynode *root = library_find(lib, LIB_FIGURE, names[i], &failed);
-		if (root && root->kind == YNODE_MAPPING && has_bone(ymap_get(root, "patriarch"), name))
+		if (root && root->kind == YNODE_MAPPING &&
+		    has_bone(ymap_get(root, "patriarch"), name))
 			return names[i];
 	}
 	return NULL;

@@ -93,10 +93,12 @@ static void open_collection(ywriter *w, bool mapping, bool flow)
 	yaml_event_t e;
 	int made = mapping ? yaml_mapping_start_event_initialize(
 				     &e, NULL, NULL, 1,
-				     flow ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE)
+				     flow ? YAML_FLOW_MAPPING_STYLE
+					  : YAML_BLOCK_MAPPING_STYLE)
 			   : yaml_sequence_start_event_initialize(
 				     &e, NULL, NULL, 1,
-				     flow ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE);
+				     flow ? YAML_FLOW_SEQUENCE_STYLE
+					  : YAML_BLOCK_SEQUENCE_STYLE);
 	emit(w, &e, made);
 }
 
@@ -124,8 +126,9 @@ static void seq_end(ywriter *w)
 static void null_value(ywriter *w)
 {
 	yaml_event_t e;
-	emit(w, &e, yaml_scalar_event_initialize(&e, NULL, NULL, (yaml_char_t *)"", 0,
-						 1, 1, YAML_PLAIN_SCALAR_STYLE));
+	emit(w, &e,
+	     yaml_scalar_event_initialize(&e, NULL, NULL, (yaml_char_t *)"", 0, 1, 1,
+					  YAML_PLAIN_SCALAR_STYLE));
 }
 
 /* A plain scalar; words that YAML reads as nothing are quoted. */
@@ -134,10 +137,11 @@ static void scalar(ywriter *w, const char *text)
 	bool null_word = !*text || strcmp(text, "~") == 0 || strcmp(text, "null") == 0 ||
 			 strcmp(text, "Null") == 0 || strcmp(text, "NULL") == 0;
 	yaml_event_t e;
-	emit(w, &e, yaml_scalar_event_initialize(
-			    &e, NULL, NULL, (yaml_char_t *)text, (int)strlen(text), 1, 1,
-			    null_word ? YAML_SINGLE_QUOTED_SCALAR_STYLE
-				      : YAML_PLAIN_SCALAR_STYLE));
+	emit(w, &e,
+	     yaml_scalar_event_initialize(&e, NULL, NULL, (yaml_char_t *)text,
+					  (int)strlen(text), 1, 1,
+					  null_word ? YAML_SINGLE_QUOTED_SCALAR_STYLE
+						    : YAML_PLAIN_SCALAR_STYLE));
 }
 
 static void number(ywriter *w, double v)
@@ -228,8 +232,8 @@ static void figure_bone(ywriter *w, const import_plan *p, int at, double radius)
 	key_vector(w, "position", b->position);
 	key_vector(w, "extent", b->extent);
 	key_number(w, "radius", radius);
-	key_vector(w, "color", b->node >= 0 ? vec3_make(0.85, 0.6, 0.4)
-					    : vec3_make(0.75, 0.75, 0.7));
+	key_vector(w, "color",
+		   b->node >= 0 ? vec3_make(0.85, 0.6, 0.4) : vec3_make(0.75, 0.75, 0.7));
 	if (has_children(p, at)) {
 		scalar(w, "children");
 		seq_start(w, false);
@@ -252,8 +256,7 @@ static void start_of_class(ywriter *w, textbuf *out, const char *kind,
 	key_name(w, "class", s->klass);
 }
 
-static bool write_figure(const import_plan *p, const import_settings *s,
-			 textbuf *out)
+static bool write_figure(const import_plan *p, const import_settings *s, textbuf *out)
 {
 	ywriter w;
 	start_of_class(&w, out, "figure", s);
@@ -274,7 +277,7 @@ static void triple(ywriter *w, const import_plan *p, const import_triple *t, lon
 }
 
 static void write_subaction(ywriter *w, const import_plan *p, const import_settings *s,
-		      const import_bone *b, long f)
+			    const import_bone *b, long f)
 {
 	map_start(w, true);
 	if (b->triple_count == 1) {
@@ -304,8 +307,7 @@ static void write_subaction(ywriter *w, const import_plan *p, const import_setti
 	map_end(w);
 }
 
-static bool write_action(const import_plan *p, const import_settings *s,
-			 textbuf *out)
+static bool write_action(const import_plan *p, const import_settings *s, textbuf *out)
 {
 	ywriter w;
 	start_of_class(&w, out, "action", s);
@@ -391,8 +393,9 @@ static void write_character(ywriter *w, const import_plan *p, const import_setti
 		scalar(w, p->bones[s->contacts[1]].name);
 		seq_end(w);
 		const int *tc = p->bones[0].translate_column;
-		key_vector(w, "at", vec3_make(tc[0] < 0 ? 0 : import_value(p, 0, tc[0]), 0,
-					      tc[2] < 0 ? 0 : import_value(p, 0, tc[2])));
+		key_vector(w, "at",
+			   vec3_make(tc[0] < 0 ? 0 : import_value(p, 0, tc[0]), 0,
+				     tc[2] < 0 ? 0 : import_value(p, 0, tc[2])));
 	} else {
 		key_vector(w, "at", vec3_make(0, 0, 0));
 	}
@@ -422,8 +425,10 @@ static import_stage stage_of(const import_plan *p)
 	frame_box(p->lo, p->hi, &st.location, &st.look_at);
 	double reach = fmax(1, vec3_length(vec3_sub(p->hi, p->lo)) / 2.5);
 	vec3 c = vec3_scale(vec3_add(p->lo, p->hi), 0.5);
-	st.sun = vec3_make(rounded(c.x - 6 * reach), rounded(10 * reach), rounded(c.z - 8 * reach));
-	st.fill = vec3_make(rounded(c.x + 7 * reach), rounded(4 * reach), rounded(c.z - 6 * reach));
+	st.sun = vec3_make(rounded(c.x - 6 * reach), rounded(10 * reach),
+			   rounded(c.z - 8 * reach));
+	st.fill = vec3_make(rounded(c.x + 7 * reach), rounded(4 * reach),
+			    rounded(c.z - 6 * reach));
 	return st;
 }
 
@@ -435,8 +440,7 @@ static bool within(vec3 v, double limit)
 bool import_stage_in_range(const import_plan *p)
 {
 	import_stage st = stage_of(p);
-	return within(st.location, MAX_MAGNITUDE) &&
-	       within(st.look_at, MAX_MAGNITUDE) &&
+	return within(st.location, MAX_MAGNITUDE) && within(st.look_at, MAX_MAGNITUDE) &&
 	       within(st.sun, MAX_MAGNITUDE) && within(st.fill, MAX_MAGNITUDE);
 }
 
@@ -483,8 +487,7 @@ static bool write_choreography(const import_plan *p, const import_settings *s,
 	return ywriter_end(&w);
 }
 
-bool import_texts_make(const import_plan *p, const import_settings *s,
-		       import_texts *out)
+bool import_texts_make(const import_plan *p, const import_settings *s, import_texts *out)
 {
 	return write_class(p, s, &out->klass) && write_figure(p, s, &out->figure) &&
 	       write_action(p, s, &out->action) &&

@@ -18,7 +18,7 @@ typedef struct {
 	const char *klass; /* the class */
 	double fps;
 	long entry_frames; /* F: the script entry plays the action in F frames */
-	bool in_place;     /* the ROOT's x, z translation left to a follow path */
+	bool in_place;	   /* the ROOT's x, z translation left to a follow path */
 	int contacts[2];   /* with in_place: the followed bones */
 } import_settings;
 
@@ -26,8 +26,7 @@ typedef struct {
 	textbuf klass, figure, action, choreography;
 } import_texts;
 
-bool import_texts_make(const import_plan *p, const import_settings *s,
-		       import_texts *out);
+bool import_texts_make(const import_plan *p, const import_settings *s, import_texts *out);
 
 /* The camera and lights that frame the take are within the MAX_MAGNITUDE
  * (base/limits.h) that choreo reads: a take whose box spans past that cannot

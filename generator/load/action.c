@@ -112,12 +112,11 @@ static bool read_timing(loader *l, const ynode *n, subaction *e)
 	return true;
 }
 
-static bool read_subactions(loader *l, const ynode *list, subaction_list *out,
-			    action *a)
+static bool read_subactions(loader *l, const ynode *list, subaction_list *out, action *a)
 {
-	static const char *const keys[] = {"roll",   "tilt",   "swivel",
-					   "rotations", "translate", "scale",
-					   "frames", "hold",   "ease",   NULL};
+	static const char *const keys[] = {"roll",	"tilt",	 "swivel", "rotations",
+					   "translate", "scale", "frames", "hold",
+					   "ease",	NULL};
 	if (!yread_sequence(list, "the SubActions of a role", l->d))
 		return false;
 	subaction *entries = arena_array(l->out, list->count, sizeof(*entries));
@@ -161,8 +160,7 @@ static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
 			   ynode_kind_name(bones));
 		return false;
 	}
-	subaction_list *lists = arena_array(l->out, k->role_count + 1,
-					    sizeof(*lists));
+	subaction_list *lists = arena_array(l->out, k->role_count + 1, sizeof(*lists));
 	if (!lists)
 		return loader_out_of_memory(l);
 	for (size_t i = 0; i < bones->count; i++) {
@@ -195,9 +193,9 @@ static bool read_interpolate(loader *l, const ynode *n, action *a)
 
 static bool read_header(loader *l, const ynode *root, action_source *src)
 {
-	static const char *const keys[] = {"action",  "class",	 "reference",
-					   "cyclic",  "advance", "interpolate",
-					   "bones",   NULL};
+	static const char *const keys[] = {"action", "class",	"reference",
+					   "cyclic", "advance", "interpolate",
+					   "bones",  NULL};
 	if (!ymap_check(root, "an action", keys, l->d))
 		return false;
 	action *a = src->action;
@@ -206,8 +204,7 @@ static bool read_header(loader *l, const ynode *root, action_source *src)
 	const ynode *cyclic = ymap_get(root, "cyclic");
 	const ynode *advance = ymap_get(root, "advance");
 	const ynode *interpolate = ymap_get(root, "interpolate");
-	return class_node &&
-	       yread_name(class_node, "class", &src->class_name, l->d) &&
+	return class_node && yread_name(class_node, "class", &src->class_name, l->d) &&
 	       ymap_require(root, "bones", "an action", l->d) &&
 	       (!reference ||
 		yread_positive(reference, "reference", &a->reference, l->d)) &&
@@ -232,8 +229,7 @@ static action_source *read_action(loader *l, const char *name, const ynode *ref)
 	return read_header(l, root, src) ? src : NULL;
 }
 
-const action *load_action(loader *l, const char *name, const klass *k,
-			  const ynode *ref)
+const action *load_action(loader *l, const char *name, const klass *k, const ynode *ref)
 {
 	bool seen;
 	action_source *src = loader_cached(l, &l->actions, name, &seen);

@@ -31,8 +31,7 @@ typedef struct {
 	uintptr_t search; /* the current search: 1, 2 ... */
 } builder;
 
-static bool grow(loader *l, void **items, size_t *cap, size_t count,
-		 size_t size)
+static bool grow(loader *l, void **items, size_t *cap, size_t count, size_t size)
 {
 	if (count < *cap)
 		return true;
@@ -69,8 +68,7 @@ static bool add_bone(builder *b, const bone *bn, int parent, int part,
 	}
 	size_t cap = b->bone_cap;
 	if (!grow(l, (void **)&b->bones, &cap, b->bone_count, sizeof(*b->bones)) ||
-	    !grow(l, (void **)&b->depth, &b->bone_cap, b->bone_count,
-		  sizeof(*b->depth)))
+	    !grow(l, (void **)&b->depth, &b->bone_cap, b->bone_count, sizeof(*b->depth)))
 		return false;
 	assert(parent < (int)b->bone_count); /* parents first */
 	assert(part >= 0 && (size_t)part < b->part_count);
@@ -104,8 +102,7 @@ static bool cycle_error(builder *b, const ynode *at, const char *name)
 }
 
 /* Bone `self` of the character is replaced by the library figure of its name. */
-static bool substitute(builder *b, const figure_source *owner, size_t i,
-		       int self)
+static bool substitute(builder *b, const figure_source *owner, size_t i, int self)
 {
 	loader *l = b->l;
 	const bone *bn = &owner->figure.bones[i];
@@ -150,8 +147,7 @@ static bool join_figure(builder *b, const figure_source *src, int parent)
 		index[i] = self;
 		ok = add_bone(b, bn, bn->parent < 0 ? parent : index[bn->parent], part,
 			      src->bone_names[i]);
-		if (ok && b->substitute &&
-		    library_has(b->l->lib, LIB_FIGURE, bn->name)) {
+		if (ok && b->substitute && library_has(b->l->lib, LIB_FIGURE, bn->name)) {
 			left_out[i] = true;
 			ok = substitute(b, src, i, self);
 		}
@@ -183,8 +179,7 @@ static bool seen_before(builder *b, const char *figure_name)
  * bone of f, or of a bone of a figure it would join there, and so on; each
  * would-be substitute is looked into once (a cycle is the substituting
  * run's error). */
-static bool would_join(builder *b, const figure_source *f, const char *name,
-		       int depth)
+static bool would_join(builder *b, const figure_source *f, const char *name, int depth)
 {
 	loader *l = b->l;
 	for (size_t i = 0; i < f->figure.bone_count; i++) {
@@ -240,11 +235,12 @@ static void no_figure(builder *b, const ynode *key, const char *name,
 	char hint[DIAG_HINT_MAX];
 	const character_bone *cb = NULL;
 	if (!diag_hint(hint, name, names, b->part_count)[0] && (cb = playing(b, name))) {
-		diag_error(l->d, ynode_pos(key),
-			   "the character has no figure '%s': its bone '%s' plays the role "
-			   "'%s', but a library figure replaces a bone by the bone's own "
-			   "name (a figure '%s' would replace it)",
-			   name, cb->bone->name, name, cb->bone->name);
+		diag_error(
+			l->d, ynode_pos(key),
+			"the character has no figure '%s': its bone '%s' plays the role "
+			"'%s', but a library figure replaces a bone by the bone's own "
+			"name (a figure '%s' would replace it)",
+			name, cb->bone->name, name, cb->bone->name);
 	} else if (!hint[0] && library_has(l->lib, LIB_FIGURE, name)) {
 		diag_error(l->d, ynode_pos(key),
 			   "the character has no figure '%s': the library's figure '%s' "
@@ -303,8 +299,8 @@ static bool read_scripts(builder *b, const ynode *scripts)
 			figure_part *part = &b->parts[p];
 			if (first)
 				part->script = *first;
-			else if (!load_script(l, ymap_value(scripts, i),
-					      part->figure, &part->script))
+			else if (!load_script(l, ymap_value(scripts, i), part->figure,
+					      &part->script))
 				return false;
 			first = first ? first : &part->script;
 		}
@@ -373,12 +369,10 @@ static bool layer_figure_left_out(void *context, const char *figure_name)
 	return would_substitute(context, figure_name);
 }
 
-bool load_character(loader *l, const ynode *n, bool substitute_all,
-		    character *out)
+bool load_character(loader *l, const ynode *n, bool substitute_all, character *out)
 {
-	static const char *const keys[] = {"name",    "figure", "substitute",
-					   "path",    "scripts", "layers",
-					   "pins",    NULL};
+	static const char *const keys[] = {"name",    "figure", "substitute", "path",
+					   "scripts", "layers", "pins",	      NULL};
 	if (!ymap_check(n, "a character", keys, l->d))
 		return false;
 	const ynode *name = ymap_require(n, "name", "a character", l->d);

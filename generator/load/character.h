@@ -10,7 +10,6 @@
 #include "loader.h"
 
 /* Reads one entry of `characters:` into out. */
-bool load_character(loader *l, const ynode *n, bool substitute_all,
-		    character *out);
+bool load_character(loader *l, const ynode *n, bool substitute_all, character *out);
 
 #endif

@@ -17,9 +17,9 @@
 #include "tracks.h"
 
 static const char *const top_keys[] = {
-	"choreography", "library", "fps",    "frames",	   "image",
-	"background",	"include", "camera", "lights", "characters", "motion_blur",
-	"props", NULL};
+	"choreography", "library", "fps",    "frames", "image",
+	"background",	"include", "camera", "lights", "characters",
+	"motion_blur",	"props",   NULL};
 
 /* The folder part of a path ("." for a bare file name), in the arena. */
 static char *folder_of(arena *a, const char *path)
@@ -128,8 +128,7 @@ static bool read_settings(loader *l, const ynode *root, model *m)
 		m->height = (int)h;
 	}
 	if (background) {
-		if (!yread_vec3_in(background, "background", 0, 1, &m->background,
-				   l->d))
+		if (!yread_vec3_in(background, "background", 0, 1, &m->background, l->d))
 			return false;
 	}
 	const ynode *blur = ymap_get(root, "motion_blur");
@@ -143,8 +142,7 @@ static bool read_includes(loader *l, const ynode *root, const char *beside,
 	size_t extra = list ? list->count : 0;
 	if (list && !yread_sequence(list, "include", l->d))
 		return false;
-	include_request *wanted = arena_array(l->scratch, extra + 1,
-					      sizeof(*wanted));
+	include_request *wanted = arena_array(l->scratch, extra + 1, sizeof(*wanted));
 	include_file *files = arena_array(l->out, extra + 1, sizeof(*files));
 	if (!wanted || !files)
 		return loader_out_of_memory(l);
@@ -152,8 +150,8 @@ static bool read_includes(loader *l, const ynode *root, const char *beside,
 	wanted[0].ref = list ? list : root;
 	for (size_t i = 0; i < extra; i++) {
 		wanted[i + 1].ref = list->items[i];
-		if (!yread_string(list->items[i], "an include file",
-				  &wanted[i + 1].name, l->d))
+		if (!yread_string(list->items[i], "an include file", &wanted[i + 1].name,
+				  l->d))
 			return false;
 	}
 	if (!load_includes(l, wanted, extra + 1, beside, shapes_folder, files))
@@ -240,8 +238,8 @@ static bool read_camera(loader *l, const ynode *n, camera *c)
 /* `name` (kept alive by the caller) seen for the first time in *seen, a set
  * made on first use: else "two KINDS are named 'NAME'" at `at`, or out of
  * memory, and false. */
-static bool name_once(loader *l, strmap **seen, const char *name,
-		      const ynode *at, const char *kinds)
+static bool name_once(loader *l, strmap **seen, const char *name, const ynode *at,
+		      const char *kinds)
 {
 	bool fresh;
 	if (!*seen && !(*seen = strmap_new(l->scratch)))
@@ -257,8 +255,7 @@ static bool name_once(loader *l, strmap **seen, const char *name,
 
 /* The model's array for the items of the sequence `list` (`what` for its
  * message), one spare; NULL after a diagnostic. */
-static void *list_array(loader *l, const ynode *list, const char *what,
-			size_t size)
+static void *list_array(loader *l, const ynode *list, const char *what, size_t size)
 {
 	if (!yread_sequence(list, what, l->d))
 		return NULL;
@@ -269,7 +266,16 @@ static void *list_array(loader *l, const ynode *list, const char *what,
 }
 
 /* A light's fields (SPEC 2.4), in the order read_light stores them. */
-enum { L_LOCATION, L_COLOR, L_POINT_AT, L_RADIUS, L_FALLOFF, L_TIGHTNESS, L_AREA, L_FIELDS };
+enum {
+	L_LOCATION,
+	L_COLOR,
+	L_POINT_AT,
+	L_RADIUS,
+	L_FALLOFF,
+	L_TIGHTNESS,
+	L_AREA,
+	L_FIELDS
+};
 
 /* The first key of a light that gives `field` (the light itself when static). */
 static const ynode *first_giving(const ynode *n, const char *field)
@@ -395,9 +401,21 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[L_FIELDS] = {
-		[L_LOCATION] = {"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		[L_LOCATION] = {"location",
+				3,
+				true,
+				{0, 0, 0},
+				-MAX_MAGNITUDE,
+				MAX_MAGNITUDE,
+				false},
 		[L_COLOR] = {"color", 3, false, {1, 1, 1}, 0, 1000, false},
-		[L_POINT_AT] = {"point_at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		[L_POINT_AT] = {"point_at",
+				3,
+				false,
+				{0, 0, 0},
+				-MAX_MAGNITUDE,
+				MAX_MAGNITUDE,
+				false},
 		[L_RADIUS] = {"radius", 1, false, {30, 0, 0}, 0, 90, false},
 		[L_FALLOFF] = {"falloff", 1, false, {45, 0, 0}, 0, 90, false},
 		[L_TIGHTNESS] = {"tightness", 1, false, {0, 0, 0}, 0, 100, false},
@@ -449,14 +467,14 @@ static bool check_reach(loader *l, const ynode *n, const character *c)
 	const character_bone *cb = r.where;
 	diag_error(l->d, ynode_pos(n),
 		   "bone '%s/%s' of character '%s' can reach %s in the scene text, "
-		   "past " LIMIT_TEXT(MAX_MAGNITUDE) ": scales multiply and translations add up down its "
-		   "bone chain and path",
+		   "past " LIMIT_TEXT(MAX_MAGNITUDE) ": scales multiply and translations "
+						     "add up down its "
+						     "bone chain and path",
 		   c->parts[cb->part].figure->name, cb->bone->name, c->name, size);
 	return false;
 }
 
-static bool read_characters(loader *l, const ynode *list, bool substitute,
-			    model *m)
+static bool read_characters(loader *l, const ynode *list, bool substitute, model *m)
 {
 	character *cs = list_array(l, list, "characters", sizeof(*cs));
 	strmap *names = NULL;
@@ -498,8 +516,9 @@ static long natural_frames(const model *m)
 	last = max_d(last, track_last_frame(&m->camera.fov));
 	for (size_t i = 0; i < m->light_count; i++) {
 		const light *li = &m->lights[i];
-		const track *t[] = {&li->location, &li->color, &li->point_at, &li->radius,
-				    &li->falloff, &li->tightness, &li->area_size};
+		const track *t[] = {&li->location, &li->color,	 &li->point_at,
+				    &li->radius,   &li->falloff, &li->tightness,
+				    &li->area_size};
 		for (size_t j = 0; j < sizeof(t) / sizeof(*t); j++)
 			last = max_d(last, track_last_frame(t[j]));
 	}
@@ -593,18 +612,22 @@ static bool check_include_names(loader *l, const ynode *root, const model *m)
 		const char *name = m->includes[i].name;
 		size_t base = strlen(m->basename);
 		if (strncmp(name, m->basename, base) == 0 &&
-		    (strcmp(name + base, ".pov") == 0 || strcmp(name + base, ".ini") == 0)) {
-			diag_error(l->d, ynode_pos(list->items[i - 1]),
-				   "include file '%s' has the name of the animation file "
-				   "this choreography writes beside its frames; rename it",
-				   name);
+		    (strcmp(name + base, ".pov") == 0 ||
+		     strcmp(name + base, ".ini") == 0)) {
+			diag_error(
+				l->d, ynode_pos(list->items[i - 1]),
+				"include file '%s' has the name of the animation file "
+				"this choreography writes beside its frames; rename it",
+				name);
 			return false;
 		}
 		long sample, frame = frame_named(m, name, &sample);
 		if (frame >= 0 && sample >= 0) {
 			diag_error(l->d, ynode_pos(list->items[i - 1]),
-				   "include file '%s' has the name of sample %ld of frame %ld "
-				   "of this choreography, which is written beside it; rename it",
+				   "include file '%s' has the name of sample %ld of "
+				   "frame %ld "
+				   "of this choreography, which is written beside it; "
+				   "rename it",
 				   m->includes[i].name, sample, frame);
 			return false;
 		}
@@ -665,11 +688,9 @@ static bool read_choreography(loader *l, const ynode *root, const char *beside,
 	       read_includes(l, root, beside, o->shapes_folder, m) &&
 	       read_camera(l, cam, &m->camera) &&
 	       (!lights || read_lights(l, lights, m)) &&
-	       (!characters ||
-		read_characters(l, characters, !o->no_substitute, m)) &&
-	       (!props || load_props(l, props, m)) &&
-	       resolve_names(l, root, cam, m) && read_frames(l, root, m) &&
-	       check_include_names(l, root, m);
+	       (!characters || read_characters(l, characters, !o->no_substitute, m)) &&
+	       (!props || load_props(l, props, m)) && resolve_names(l, root, cam, m) &&
+	       read_frames(l, root, m) && check_include_names(l, root, m);
 }
 
 model *choreo_load(const char *path, const load_options *o, diag_list *d)

@@ -19,7 +19,7 @@ typedef struct {
 	const char *const *library_folders; /* -L, searched first, in order */
 	size_t library_count;
 	const char *shapes_folder; /* choreo's own include files; may be NULL */
-	bool no_substitute;        /* --no-substitute */
+	bool no_substitute;	   /* --no-substitute */
 	/* --motion-blur: samples (2..64) and shutter (0, 1] in place of the
 	 * file's motion_blur; samples -1 turns motion blur off, 0 keeps the
 	 * file's. The caller checks the ranges. */
@@ -27,7 +27,6 @@ typedef struct {
 	double blur_shutter;
 } load_options;
 
-model *choreo_load(const char *path, const load_options *options,
-		   diag_list *d);
+model *choreo_load(const char *path, const load_options *options, diag_list *d);
 
 #endif

@@ -15,9 +15,8 @@ typedef struct {
 } bone_walk;
 
 static const char *const bone_keys[] = {
-	"name",  "as",	    "position", "extent",   "radius",	"rotate",
-	"shape", "color",   "texture",	"diffuse",  "specular", "visible",
-	"children", NULL};
+	"name",	 "as",	    "position", "extent",   "radius",  "rotate",   "shape",
+	"color", "texture", "diffuse",	"specular", "visible", "children", NULL};
 
 static bool is_zero(vec3 v)
 {
@@ -36,15 +35,12 @@ static void set_rest_matrix(bone *b)
 			continue;
 		affine r = affine_roll_tilt_swivel(b->rest[t].x, b->rest[t].y,
 						   b->rest[t].z);
-		b->rest_matrix = b->rest_is_identity
-					 ? r
-					 : affine_then(b->rest_matrix, r);
+		b->rest_matrix = b->rest_is_identity ? r : affine_then(b->rest_matrix, r);
 		b->rest_is_identity = false;
 	}
 }
 
-static bool read_color(loader *l, const ynode *n, const char *what, double max,
-		       vec3 *out)
+static bool read_color(loader *l, const ynode *n, const char *what, double max, vec3 *out)
 {
 	return yread_vec3_in(n, what, 0, max, out, l->d);
 }
@@ -56,9 +52,11 @@ static bool read_declared(loader *l, const ynode *n, const char *what, const cha
 	char hint[DIAG_HINT_MAX];
 	if (n->kind == YNODE_SCALAR && !is_ident(n->text) &&
 	    diag_hint(hint, n->text, l->declared, l->declared_count)[0]) {
-		diag_error(l->d, ynode_pos(n),
-			   "%s '%.40s' is not a POV-Ray identifier ([A-Z][A-Za-z0-9_], at "
-			   "most 40)%s", what, n->text, hint);
+		diag_error(
+			l->d, ynode_pos(n),
+			"%s '%.40s' is not a POV-Ray identifier ([A-Z][A-Za-z0-9_], at "
+			"most 40)%s",
+			what, n->text, hint);
 		return false;
 	}
 	return yread_ident(n, what, out, l->d);
@@ -86,15 +84,13 @@ bool read_surface(loader *l, const ynode *n, const char *what, surface *out)
 		return false;
 	if (diffuse && !yread_number_in(diffuse, "diffuse", 0, 1, &b->diffuse, l->d))
 		return false;
-	if (specular &&
-	    !yread_number_in(specular, "specular", 0, 1, &b->specular, l->d))
+	if (specular && !yread_number_in(specular, "specular", 0, 1, &b->specular, l->d))
 		return false;
 	b->finish_given = diffuse || specular;
 	char hint[DIAG_HINT_MAX];
 	if (!loader_declared(l, b->shape)) {
 		diag_error(l->d, ynode_pos(shape ? shape : n),
-			   "shape '%s' is not declared by any included file%s",
-			   b->shape,
+			   "shape '%s' is not declared by any included file%s", b->shape,
 			   diag_hint(hint, b->shape, l->declared, l->declared_count));
 		return false;
 	}
@@ -137,7 +133,8 @@ static affine shape_to_bone(const bone *b)
 static bool read_radius(loader *l, const ynode *n, bone *b)
 {
 	const ynode *v[2];
-	return yread_one_or_pair(n, "radius", "a list of 2 numbers [x, z]", "", v, l->d) &&
+	return yread_one_or_pair(n, "radius", "a list of 2 numbers [x, z]", "", v,
+				 l->d) &&
 	       yread_positive(v[0], "radius", &b->radius_x, l->d) &&
 	       yread_positive(v[1], "radius", &b->radius_z, l->d);
 }
@@ -169,8 +166,7 @@ static bool read_geometry(loader *l, const ynode *n, bone *b, const bone *parent
 
 static bool walk_bone(bone_walk *w, const ynode *n, int parent, int depth);
 
-static bool walk_children(bone_walk *w, const ynode *children, int self,
-			  int depth)
+static bool walk_children(bone_walk *w, const ynode *children, int self, int depth)
 {
 	if (!yread_sequence(children, "children", w->l->d))
 		return false;
@@ -188,9 +184,8 @@ static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
 		return false;
 	if (w->count == MAX_FIGURE_BONES || depth > MAX_CHAIN_DEPTH) {
 		diag_error(l->d, ynode_pos(name),
-			   w->count == MAX_FIGURE_BONES
-			       ? "more than %d bones in a figure"
-			       : "bone chain deeper than %d",
+			   w->count == MAX_FIGURE_BONES ? "more than %d bones in a figure"
+							: "bone chain deeper than %d",
 			   w->count == MAX_FIGURE_BONES ? MAX_FIGURE_BONES
 							: MAX_CHAIN_DEPTH);
 		return false;
@@ -248,8 +243,8 @@ static bool map_roles(bone_walk *w, const klass *k, const ynode *class_node)
 		if (role < 0) {
 			char hint[DIAG_HINT_MAX];
 			diag_error(l->d, ynode_pos(w->roles[i]),
-				   "bone '%s': class '%s' has no role '%s'%s",
-				   b->name, k->name, w->role_names[i],
+				   "bone '%s': class '%s' has no role '%s'%s", b->name,
+				   k->name, w->role_names[i],
 				   diag_hint(hint, w->role_names[i], k->roles,
 					     k->role_count));
 			return false;
@@ -268,12 +263,11 @@ static bool map_roles(bone_walk *w, const klass *k, const ynode *class_node)
 			diag_error(l->d, ynode_pos(w->names[i]),
 				   "bone '%s' (role '%s') hangs from %s%s%s (role '%s'), "
 				   "but class '%s' hangs role '%s' from '%s'",
-				   b->name, k->roles[role],
-				   b->parent < 0 ? "" : "'",
+				   b->name, k->roles[role], b->parent < 0 ? "" : "'",
 				   b->parent < 0 ? "the figure"
 						 : w->bones[b->parent].name,
-				   b->parent < 0 ? "" : "'",
-				   role_of(k, parent_role), k->name, k->roles[role],
+				   b->parent < 0 ? "" : "'", role_of(k, parent_role),
+				   k->name, k->roles[role],
 				   role_of(k, k->role_parent[role]));
 			return false;
 		}
@@ -281,16 +275,15 @@ static bool map_roles(bone_walk *w, const klass *k, const ynode *class_node)
 	for (size_t r = 0; r < k->role_count; r++) {
 		if (played_by[r] < 0) {
 			diag_error(l->d, ynode_pos(class_node),
-				   "no bone plays role '%s' of class '%s'",
-				   k->roles[r], k->name);
+				   "no bone plays role '%s' of class '%s'", k->roles[r],
+				   k->name);
 			return false;
 		}
 	}
 	return true;
 }
 
-static const klass *figure_class(bone_walk *w, const char *name,
-				 const ynode *class_node)
+static const klass *figure_class(bone_walk *w, const char *name, const ynode *class_node)
 {
 	loader *l = w->l;
 	if (class_node) {
@@ -320,14 +313,13 @@ static const klass *figure_class(bone_walk *w, const char *name,
 static bone_walk *new_walk(loader *l)
 {
 	bone_walk *w = arena_alloc(l->scratch, sizeof(*w));
-	if (w && !(w->bones = arena_array(l->scratch, MAX_FIGURE_BONES,
-					  sizeof(*w->bones))))
+	if (w &&
+	    !(w->bones = arena_array(l->scratch, MAX_FIGURE_BONES, sizeof(*w->bones))))
 		return NULL;
 	return w;
 }
 
-static const void *parse_figure(loader *l, const char *name,
-					 const ynode *root)
+static const void *parse_figure(loader *l, const char *name, const ynode *root)
 {
 	static const char *const keys[] = {"figure", "class", "patriarch", NULL};
 	if (!ymap_check(root, "a figure", keys, l->d))
@@ -353,7 +345,8 @@ static const void *parse_figure(loader *l, const char *name,
 	const ynode **names = arena_array(l->scratch, w->count, sizeof(*names));
 	if (!k)
 		return NULL;
-	if (!src || !bones || !names || !(src->figure.name = arena_strdup(l->out, name))) {
+	if (!src || !bones || !names ||
+	    !(src->figure.name = arena_strdup(l->out, name))) {
 		loader_out_of_memory(l);
 		return NULL;
 	}

@@ -15,7 +15,8 @@ static bool check_at_only_first(loader *l, const ynode *path)
 		const ynode *at = ymap_get(keys->items[i], "at");
 		if (at) {
 			diag_error(l->d, ynode_pos(at),
-				   "a path that follows contacts takes 'at' only at its start, not in a later key");
+				   "a path that follows contacts takes 'at' only at its "
+				   "start, not in a later key");
 			return false;
 		}
 	}
@@ -46,8 +47,7 @@ static const char *replaced_above(const character *c, int role)
 	return "?";
 }
 
-static bool read_roles(loader *l, const ynode *list, const character *c,
-		       int *bones)
+static bool read_roles(loader *l, const ynode *list, const character *c, int *bones)
 {
 	const klass *k = c->parts[0].figure->klass;
 	for (size_t i = 0; i < list->count; i++) {
@@ -68,7 +68,8 @@ static bool read_roles(loader *l, const ynode *list, const character *c,
 		bones[i] = own_bone(c, r);
 		if (bones[i] < 0) {
 			diag_error(l->d, ynode_pos(item),
-				   "contact role '%s' is not in the character: it hangs below '%s', which a substitute replaces",
+				   "contact role '%s' is not in the character: it hangs "
+				   "below '%s', which a substitute replaces",
 				   role, replaced_above(c, r));
 			return false;
 		}
@@ -77,8 +78,7 @@ static bool read_roles(loader *l, const ynode *list, const character *c,
 }
 
 /* The contact bones and their ancestors, ascending, with parents in chain. */
-static bool build_chain(loader *l, character *c, const int *bones,
-			size_t count)
+static bool build_chain(loader *l, character *c, const int *bones, size_t count)
 {
 	bool *needed = arena_array(l->scratch, c->bone_count, sizeof(*needed));
 	int *at = arena_array(l->scratch, c->bone_count, sizeof(*at));
@@ -129,6 +129,5 @@ bool load_follow(loader *l, const ynode *path, character *c)
 	c->follow.at.file = arena_strdup(l->out, c->follow.at.file);
 	if (!bones || !c->follow.at.file)
 		return loader_out_of_memory(l);
-	return read_roles(l, list, c, bones) &&
-	       build_chain(l, c, bones, list->count);
+	return read_roles(l, list, c, bones) && build_chain(l, c, bones, list->count);
 }

@@ -21,8 +21,8 @@ typedef struct {
 	size_t count, cap;
 } declarations;
 
-static bool add_declaration(loader *l, declarations *ds, const char *start,
-			    size_t length, size_t file)
+static bool add_declaration(loader *l, declarations *ds, const char *start, size_t length,
+			    size_t file)
 {
 	if (ds->count == ds->cap) {
 		size_t grown = ds->cap ? ds->cap * 2 : 64;
@@ -48,8 +48,8 @@ static bool add_declaration(loader *l, declarations *ds, const char *start,
 
 /* Records every `#declare NAME` of an include file's text, outside comments
  * and strings. */
-static bool scan_declares(loader *l, const char *text, size_t length,
-			  size_t file, declarations *ds)
+static bool scan_declares(loader *l, const char *text, size_t length, size_t file,
+			  declarations *ds)
 {
 	const char *end = text + length;
 	for (const char *p = povscan_directive(text, end); p < end;
@@ -74,8 +74,7 @@ static bool scan_declares(loader *l, const char *text, size_t length,
 	return true;
 }
 
-static bool read_text(loader *l, const char *path, const ynode *ref,
-		      include_file *out)
+static bool read_text(loader *l, const char *path, const ynode *ref, include_file *out)
 {
 	infile in;
 	const char *why;
@@ -89,8 +88,9 @@ static bool read_text(loader *l, const char *path, const ynode *ref,
 			   out->name, path, why);
 		return false;
 	case INFILE_TOO_LARGE:
-		diag_error(l->d, ynode_pos(ref), "include file '%s' is larger than %ld MiB",
-			   out->name, MAX_FILE_MIB);
+		diag_error(l->d, ynode_pos(ref),
+			   "include file '%s' is larger than %ld MiB", out->name,
+			   MAX_FILE_MIB);
 		return false;
 	case INFILE_ERROR:
 		diag_error(l->d, ynode_pos(ref), "cannot read include file '%s': %s",
@@ -111,8 +111,7 @@ static bool read_text(loader *l, const char *path, const ynode *ref,
 }
 
 bool load_includes(loader *l, const include_request *wanted, size_t count,
-		   const char *beside, const char *shapes_dir,
-		   include_file *out)
+		   const char *beside, const char *shapes_dir, include_file *out)
 {
 	declarations ds = {NULL, NULL, 0, 0};
 	strmap *listed = strmap_new(l->scratch); /* name to its index + 1 */
@@ -144,8 +143,7 @@ bool load_includes(loader *l, const include_request *wanted, size_t count,
 					   "include file '%s' is listed twice", w->name);
 			return false;
 		}
-		const char *path = library_find_file(l->lib, beside, w->name,
-						     shapes_dir);
+		const char *path = library_find_file(l->lib, beside, w->name, shapes_dir);
 		if (!path) {
 			diag_error(l->d, ynode_pos(w->ref),
 				   "include file '%s' not found beside the "

@@ -18,7 +18,6 @@ typedef struct {
 } include_request;
 
 bool load_includes(loader *l, const include_request *wanted, size_t count,
-		   const char *beside, const char *shapes_dir,
-		   include_file *out);
+		   const char *beside, const char *shapes_dir, include_file *out);
 
 #endif

@@ -19,9 +19,8 @@ int class_role(const klass *k, const char *role)
 	return -1;
 }
 
-int read_class_role(loader *l, const ynode *node, const char *what,
-		    const klass *k, const char *before, const char *name,
-		    const char *after)
+int read_class_role(loader *l, const ynode *node, const char *what, const klass *k,
+		    const char *before, const char *name, const char *after)
 {
 	const char *role;
 	if (!yread_name(node, what, &role, l->d))
@@ -43,20 +42,20 @@ static bool add_role(role_walk *w, const ynode *key, int parent, int depth)
 		return false;
 	if (depth > MAX_CHAIN_DEPTH) {
 		diag_error(w->l->d, ynode_pos(key),
-			   "bone chain deeper than %d at role '%s'",
-			   MAX_CHAIN_DEPTH, role);
+			   "bone chain deeper than %d at role '%s'", MAX_CHAIN_DEPTH,
+			   role);
 		return false;
 	}
 	if (w->count == MAX_FIGURE_BONES) {
-		diag_error(w->l->d, ynode_pos(key),
-			   "more than %d bone roles in a class", MAX_FIGURE_BONES);
+		diag_error(w->l->d, ynode_pos(key), "more than %d bone roles in a class",
+			   MAX_FIGURE_BONES);
 		return false;
 	}
 	for (size_t i = 0; i < w->count; i++) {
 		if (strcmp(w->roles[i], role) == 0) {
 			diag_error(w->l->d, ynode_pos(key),
-				   "role '%s' appears twice (first at line %d)",
-				   role, w->nodes[i]->line);
+				   "role '%s' appears twice (first at line %d)", role,
+				   w->nodes[i]->line);
 			return false;
 		}
 	}
@@ -68,8 +67,7 @@ static bool add_role(role_walk *w, const ynode *key, int parent, int depth)
 }
 
 /* `children` is null (a leaf) or a mapping of roles to their children. */
-static bool walk_roles(role_walk *w, const ynode *children, int parent,
-		       int depth)
+static bool walk_roles(role_walk *w, const ynode *children, int parent, int depth)
 {
 	if (ynode_is_null(children))
 		return true;
@@ -112,8 +110,7 @@ const klass *make_class(loader *l, const char *name, const char *const *roles,
 }
 
 /* A role named in the mirror pairs: a known role, not met in another pair. */
-static int mirror_role(loader *l, const klass *k, const ynode *n,
-		       const int *partner)
+static int mirror_role(loader *l, const klass *k, const ynode *n, const int *partner)
 {
 	const char *role;
 	if (!yread_name(n, "bone role", &role, l->d))

@@ -16,8 +16,7 @@ static int part_named(const character *c, const char *name)
 	return -1;
 }
 
-static bool no_figure(loader *l, const ynode *at, const character *c,
-		      const char *name)
+static bool no_figure(loader *l, const ynode *at, const character *c, const char *name)
 {
 	const char **names = arena_array(l->scratch, c->part_count, sizeof(*names));
 	if (!names)
@@ -26,8 +25,8 @@ static bool no_figure(loader *l, const ynode *at, const character *c,
 		names[p] = c->parts[p].figure->name;
 	char hint[DIAG_HINT_MAX];
 	diag_error(l->d, ynode_pos(at),
-		   "a layer over figure '%s', which the character does not have%s",
-		   name, diag_hint(hint, name, names, c->part_count));
+		   "a layer over figure '%s', which the character does not have%s", name,
+		   diag_hint(hint, name, names, c->part_count));
 	return false;
 }
 
@@ -41,12 +40,13 @@ static bool read_mask(loader *l, const ynode *list, const klass *k, bool *in)
 		return true;
 	}
 	if (!yread_some(list, "roles",
-			"roles must not be empty (leave it out to drive every bone)", l->d))
+			"roles must not be empty (leave it out to drive every bone)",
+			l->d))
 		return false;
 	for (size_t i = 0; i < list->count; i++) {
 		const ynode *item = list->items[i];
-		int r = read_class_role(l, item, "bone role", k, "the layer's roles (class ",
-					k->name, ")");
+		int r = read_class_role(l, item, "bone role", k,
+					"the layer's roles (class ", k->name, ")");
 		if (r < 0)
 			return false;
 		const char *role = item->text;
@@ -94,27 +94,26 @@ static bool read_start(loader *l, const ynode *n, double *out)
 
 /* The mask: the parts of the layer's figure, the roles `in` holds; whether it
  * drives a bone of the follow chain. */
-static void set_mask(const character *c, layer *ly, const figure *f,
-		     const bool *in)
+static void set_mask(const character *c, layer *ly, const figure *f, const bool *in)
 {
 	ly->figure = f;
 	ly->roles = in;
 	ly->on_follow = false;
 	for (size_t i = 0; i < c->follow.chain_count; i++)
-		ly->on_follow |= layer_drives(ly, &c->bones[c->follow.chain[i]], c->parts);
+		ly->on_follow |= layer_drives(ly, &c->bones[c->follow.chain[i]],
+					      c->parts);
 }
 
 /* One layer; *used false when it is over a figure substitution left out. */
-static bool read_layer(loader *l, const ynode *n, character *c, layer *ly,
-		       bool *used, figure_left_out unused, void *context)
+static bool read_layer(loader *l, const ynode *n, character *c, layer *ly, bool *used,
+		       figure_left_out unused, void *context)
 {
 	static const field_spec weight[] = {
 		{"weight", 1, false, {1, 0, 0}, 0, 1, false},
 	};
-	static const char *const other[] = {"figure", "roles", "mode", "start",
-					    "script", NULL};
-	if (!read_linear_tracks(l, n, "a layer", weight, 1, other, &ly->weight,
-				NULL))
+	static const char *const other[] = {"figure", "roles",	"mode",
+					    "start",  "script", NULL};
+	if (!read_linear_tracks(l, n, "a layer", weight, 1, other, &ly->weight, NULL))
 		return false;
 	const ynode *fig = ymap_get(n, "figure");
 	const ynode *mode = ymap_get(n, "mode");
@@ -142,8 +141,8 @@ static bool read_layer(loader *l, const ynode *n, character *c, layer *ly,
 	return true;
 }
 
-bool load_layers(loader *l, const ynode *list, character *c,
-		 figure_left_out unused, void *context)
+bool load_layers(loader *l, const ynode *list, character *c, figure_left_out unused,
+		 void *context)
 {
 	c->layers.items = NULL;
 	c->layers.count = 0;

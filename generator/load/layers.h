@@ -18,7 +18,7 @@
 typedef bool (*figure_left_out)(void *context, const char *figure_name);
 
 /* `list` may be NULL (no layers). */
-bool load_layers(loader *l, const ynode *list, character *c,
-		 figure_left_out unused, void *context);
+bool load_layers(loader *l, const ynode *list, character *c, figure_left_out unused,
+		 void *context);
 
 #endif

@@ -120,8 +120,7 @@ bool library_has(library *lib, lib_kind kind, const char *name)
 	return c && c->path;
 }
 
-const ynode *library_find(library *lib, lib_kind kind, const char *name,
-			  bool *failed)
+const ynode *library_find(library *lib, lib_kind kind, const char *name, bool *failed)
 {
 	cached *c = lookup(lib, kind, name);
 	*failed = false;
@@ -140,8 +139,8 @@ const ynode *library_find(library *lib, lib_kind kind, const char *name,
 	return c->root;
 }
 
-const char *library_find_file(library *lib, const char *first,
-			      const char *name, const char *last)
+const char *library_find_file(library *lib, const char *first, const char *name,
+			      const char *last)
 {
 	char *p = path_join(lib->arena, first, name);
 	if (p && is_file(p))
@@ -181,8 +180,7 @@ static bool add_name(library *lib, name_list *list, const char *file)
 	return true;
 }
 
-bool library_names(library *lib, lib_kind kind, const char *const **names,
-		   size_t *count)
+bool library_names(library *lib, lib_kind kind, const char *const **names, size_t *count)
 {
 	assert(kind >= LIB_CLASS && kind <= LIB_ACTION);
 	name_list *list = &lib->listed[kind];

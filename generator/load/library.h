@@ -28,18 +28,16 @@ bool library_has(library *lib, lib_kind kind, const char *name);
  * The parsed root of KIND/NAME.yaml, or NULL: *failed tells a file that could
  * not be read or parsed (already reported) from a name no folder has.
  */
-const ynode *library_find(library *lib, lib_kind kind, const char *name,
-			  bool *failed);
+const ynode *library_find(library *lib, lib_kind kind, const char *name, bool *failed);
 
 /* Every NAME with a KIND/NAME.yaml in some folder (for suggestions); the
  * array is borrowed from the library. False when out of memory. */
-bool library_names(library *lib, lib_kind kind, const char *const **names,
-		   size_t *count);
+bool library_names(library *lib, lib_kind kind, const char *const **names, size_t *count);
 
 /* The path of a file in the first folder (of `first`, then the library
  * folders, then `last`) that has it, or NULL. */
-const char *library_find_file(library *lib, const char *first,
-			      const char *name, const char *last);
+const char *library_find_file(library *lib, const char *first, const char *name,
+			      const char *last);
 
 /* dir/name, with no second '/' when dir ends in one; from the arena, NULL
  * when out of memory. */

@@ -14,8 +14,7 @@ typedef struct {
 	void *object;
 } cached_object;
 
-void *loader_cached(loader *l, loaded *const *list, const char *name,
-		    bool *seen)
+void *loader_cached(loader *l, loaded *const *list, const char *name, bool *seen)
 {
 	(void)l;
 	const cached_object *c = *list ? strmap_get((*list)->map, name) : NULL;
@@ -42,8 +41,8 @@ bool loader_cache(loader *l, loaded **list, const char *name, void *object)
 	return true;
 }
 
-const void *loader_load(loader *l, loaded **list, lib_kind kind,
-			const char *name, const ynode *ref, library_parse parse)
+const void *loader_load(loader *l, loaded **list, lib_kind kind, const char *name,
+			const ynode *ref, library_parse parse)
 {
 	bool seen;
 	const void *object = loader_cached(l, list, name, &seen);
@@ -99,8 +98,7 @@ bool loader_index_declarations(loader *l)
 
 static const char *const kind_key[] = {"class", "figure", "action"};
 
-const ynode *loader_read(loader *l, lib_kind kind, const char *name,
-			 const ynode *ref)
+const ynode *loader_read(loader *l, lib_kind kind, const char *name, const ynode *ref)
 {
 	bool failed;
 	const ynode *root = library_find(l->lib, kind, name, &failed);
@@ -111,9 +109,8 @@ const ynode *loader_read(loader *l, lib_kind kind, const char *name,
 		size_t count = 0;
 		char hint[DIAG_HINT_MAX];
 		library_names(l->lib, kind, &known, &count);
-		diag_error(l->d, ynode_pos(ref), "unknown %s '%s'%s",
-			   lib_kind_name(kind), name,
-			   diag_hint(hint, name, known, count));
+		diag_error(l->d, ynode_pos(ref), "unknown %s '%s'%s", lib_kind_name(kind),
+			   name, diag_hint(hint, name, known, count));
 		return NULL;
 	}
 	if (root->kind != YNODE_MAPPING) {
@@ -124,15 +121,13 @@ const ynode *loader_read(loader *l, lib_kind kind, const char *name,
 	const ynode *key = ymap_get(root, kind_key[kind]);
 	const char *written;
 	if (!key) {
-		diag_error(l->d, ynode_pos(root), "missing key '%s'",
-			   kind_key[kind]);
+		diag_error(l->d, ynode_pos(root), "missing key '%s'", kind_key[kind]);
 		return NULL;
 	}
 	if (!yread_name(key, kind_key[kind], &written, l->d))
 		return NULL;
 	if (strcmp(written, name) != 0) {
-		diag_error(l->d, ynode_pos(key),
-			   "the file of %s '%s' names it '%s'",
+		diag_error(l->d, ynode_pos(key), "the file of %s '%s' names it '%s'",
 			   lib_kind_name(kind), name, written);
 		return NULL;
 	}

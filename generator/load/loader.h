@@ -30,23 +30,21 @@ typedef struct {
 	const size_t *declared_in;   /* for each, the include file declaring it */
 	size_t declared_count;
 	struct strmap *declared_map; /* identifier to its declarations */
-	include_file *includes; /* the model's, while loading */
+	include_file *includes;	     /* the model's, while loading */
 	int figures_loaded;
 	void *figure_walk; /* figure.c's scratch for one figure, reused */
 } loader;
 
 /* The object cached under (list, name), or NULL; *seen tells a cached NULL. */
-void *loader_cached(loader *l, loaded *const *list, const char *name,
-		    bool *seen);
+void *loader_cached(loader *l, loaded *const *list, const char *name, bool *seen);
 /* Caches `object` (NULL for a failure) under name; false when out of memory. */
 bool loader_cache(loader *l, loaded **list, const char *name, void *object);
 /* A library object of `kind` named `name`, parsed once: the one cached
  * under (list, name), else KIND/NAME.yaml's root (loader_read) through
  * `parse`, cached; NULL on failure (cached too, so reported once). */
-typedef const void *(*library_parse)(loader *l, const char *name,
-				     const ynode *root);
-const void *loader_load(loader *l, loaded **list, lib_kind kind,
-			const char *name, const ynode *ref, library_parse parse);
+typedef const void *(*library_parse)(loader *l, const char *name, const ynode *root);
+const void *loader_load(loader *l, loaded **list, lib_kind kind, const char *name,
+			const ynode *ref, library_parse parse);
 bool loader_out_of_memory(loader *l);
 /* Indexes the declarations for the two calls below; false when out of memory. */
 bool loader_index_declarations(loader *l);
@@ -56,8 +54,7 @@ bool loader_declared(const loader *l, const char *ident);
 void loader_uses_shape(loader *l, const char *ident);
 /* Reads the root of KIND/NAME.yaml, checking its kind key names it. On a
  * missing file reports "unknown KIND 'NAME'" at ref, with a suggestion. */
-const ynode *loader_read(loader *l, lib_kind kind, const char *name,
-			 const ynode *ref);
+const ynode *loader_read(loader *l, lib_kind kind, const char *name, const ynode *ref);
 
 const klass *load_class(loader *l, const char *name, const ynode *ref);
 /* A class named `name` with the given roles (a classless figure's own). */
@@ -68,9 +65,8 @@ int class_role(const klass *k, const char *role);
 /* The role of k that `node` names (`what`: "bone role", "contact role"), or
  * -1 after reporting it: "unknown bone role 'R' in BEFORE'NAME'AFTER" and a
  * hint (say before "action ", after "", or "follow (class ", ")"). */
-int read_class_role(loader *l, const ynode *node, const char *what,
-		    const klass *k, const char *before, const char *name,
-		    const char *after);
+int read_class_role(loader *l, const ynode *node, const char *what, const klass *k,
+		    const char *before, const char *name, const char *after);
 
 /* A loaded figure with the nodes its diagnostics point at. */
 typedef struct {
@@ -84,7 +80,6 @@ typedef struct {
 bool read_surface(loader *l, const ynode *n, const char *what, surface *out);
 
 const figure_source *load_figure(loader *l, const char *name, const ynode *ref);
-const action *load_action(loader *l, const char *name, const klass *k,
-			  const ynode *ref);
+const action *load_action(loader *l, const char *name, const klass *k, const ynode *ref);
 
 #endif

@@ -19,7 +19,8 @@ static bool read_scale(loader *l, const ynode *n, vec3 *out)
 	}
 	if (n->count != 3) {
 		diag_error(l->d, ynode_pos(n),
-			   "scale must be a number or a list of 3 numbers [x, y, z], not %zu",
+			   "scale must be a number or a list of 3 numbers [x, y, z], not "
+			   "%zu",
 			   n->count);
 		return false;
 	}
@@ -63,8 +64,8 @@ static const field_reader prop_readers[] = {NULL, read_scale, read_rotate_0,
 					    read_rotate_1, read_rotate_2};
 enum { PROP_FIELDS = sizeof(prop_fields) / sizeof(prop_fields[0]) };
 
-static const char *const prop_keys[] = {"name",	    "shape",	"color", "texture",
-					"diffuse",  "specular", "attach", NULL};
+static const char *const prop_keys[] = {"name",	   "shape",    "color",	 "texture",
+					"diffuse", "specular", "attach", NULL};
 
 static bool read_attach(loader *l, const ynode *list, prop *out)
 {
@@ -82,9 +83,10 @@ static bool read_attach(loader *l, const ynode *list, prop *out)
 		    !yread_count(frame, "frame", MAX_FRAMES, &f, l->d))
 			return false;
 		if (i && (double)f <= entries[i - 1].frame) {
-			diag_error(l->d, ynode_pos(frame),
-				   "attach frames must increase: frame %ld after frame %g",
-				   f, entries[i - 1].frame);
+			diag_error(
+				l->d, ynode_pos(frame),
+				"attach frames must increase: frame %ld after frame %g",
+				f, entries[i - 1].frame);
 			return false;
 		}
 		const ynode *bone_node = ymap_get(n, "bone");
@@ -158,8 +160,10 @@ bool resolve_props(resolver *r, const ynode *list, model *m)
 		const prop *pr = &m->props[i];
 		const ynode *attach = ymap_get(list->items[i], "attach");
 		for (size_t k = 0; k < pr->attach_count; k++) {
-			attach_entry *e = (attach_entry *)&pr->attach[k]; /* the loader's own */
-			if (e->rides && !resolve_target(r, attach->items[k], false, &e->target))
+			attach_entry *e =
+				(attach_entry *)&pr->attach[k]; /* the loader's own */
+			if (e->rides &&
+			    !resolve_target(r, attach->items[k], false, &e->target))
 				return false;
 		}
 	}

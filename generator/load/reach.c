@@ -48,15 +48,15 @@ typedef struct {
 } play_kind;
 
 /* The distinct play kinds of s into kinds (room for s->count); how many. */
-static size_t play_kinds(const script *s, play_kind *kinds, size_t *slots,
-			 size_t size)
+static size_t play_kinds(const script *s, play_kind *kinds, size_t *slots, size_t size)
 {
 	size_t count = 0;
 	for (size_t i = 0; i < size; i++)
 		slots[i] = SIZE_MAX;
 	for (size_t e = 0; e < s->count; e++) {
 		bool mirror = s->options && s->options[e].mirror;
-		size_t h = ((size_t)(uintptr_t)s->actions[e] / sizeof(void *) * 2 + mirror) &
+		size_t h = ((size_t)(uintptr_t)s->actions[e] / sizeof(void *) * 2 +
+			    mirror) &
 			   (size_t)(size - 1);
 		while (slots[h] != SIZE_MAX && (kinds[slots[h]].action != s->actions[e] ||
 						kinds[slots[h]].mirror != mirror))
@@ -78,8 +78,7 @@ static size_t play_kinds(const script *s, play_kind *kinds, size_t *slots,
  * translation 0. Each distinct play kind is read once: linear in the
  * script and the actions it plays.
  */
-static bool script_bounds(const script *s, size_t roles, double *scale,
-			  double *shift)
+static bool script_bounds(const script *s, size_t roles, double *scale, double *shift)
 {
 	size_t size = 1;
 	while (size < 2 * s->count)
@@ -99,7 +98,8 @@ static bool script_bounds(const script *s, size_t roles, double *scale,
 	for (size_t i = 0; i < count; i++) {
 		const action *a = kinds[i].action;
 		for (size_t r = 0; r < roles; r++) {
-			size_t role = kinds[i].mirror ? (size_t)a->klass->mirror_of[r] : r;
+			size_t role = kinds[i].mirror ? (size_t)a->klass->mirror_of[r]
+						      : r;
 			role_bounds(&a->by_role[role], kinds[i].k, &scale[r], &shift[r]);
 		}
 	}
@@ -200,8 +200,9 @@ bool character_reach(const character *c, reach *out)
 		double parent_linear = cb->parent < 0 ? 1 : linear[cb->parent];
 		double parent_pivot = cb->parent < 0 ? 0 : pivot[cb->parent];
 		linear[i] = times(parent_linear, scale);
-		pivot[i] = plus(parent_pivot,
-				times(parent_linear, plus(vec3_length(b->position), shift)));
+		pivot[i] = plus(
+			parent_pivot,
+			times(parent_linear, plus(vec3_length(b->position), shift)));
 		double across = times(linear[i], max_d(max_d(b->radius_x, b->radius_z),
 						       vec3_length(b->extent)));
 		r.body = max_d(r.body, plus(pivot[i], across));

@@ -18,7 +18,7 @@
 #define REACH_HUGE 1e300
 
 typedef struct {
-	double bound;                /* the largest size a number can reach */
+	double bound; /* the largest size a number can reach */
 	/* the largest distance from the character's origin of a point of any of
 	 * its bones (pivot, end, the matrix's axes), in its own frame: a bound
 	 * for a path that follows contacts, which `bound` holds only at its start */

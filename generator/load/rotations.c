@@ -3,8 +3,8 @@
 
 static const char *const angle_names[] = {"roll", "tilt", "swivel", NULL};
 
-bool read_rotation_triple(loader *l, const ynode *n, const char *what,
-			  double angles[3], bool given[3])
+bool read_rotation_triple(loader *l, const ynode *n, const char *what, double angles[3],
+			  bool given[3])
 {
 	if (!ymap_check(n, what, angle_names, l->d))
 		return false;
@@ -19,8 +19,8 @@ bool read_rotation_triple(loader *l, const ynode *n, const char *what,
 }
 
 bool read_rotation_list(loader *l, const ynode *n, const char *what,
-			double angles[ROTATIONS_MAX][3],
-			bool given[ROTATIONS_MAX][3], int *count)
+			double angles[ROTATIONS_MAX][3], bool given[ROTATIONS_MAX][3],
+			int *count)
 {
 	if (!yread_sequence(n, what, l->d))
 		return false;
@@ -31,8 +31,8 @@ bool read_rotation_list(loader *l, const ynode *n, const char *what,
 		return false;
 	}
 	for (size_t t = 0; t < n->count; t++)
-		if (!read_rotation_triple(l, n->items[t], "a rotation triple",
-					  angles[t], given ? given[t] : NULL))
+		if (!read_rotation_triple(l, n->items[t], "a rotation triple", angles[t],
+					  given ? given[t] : NULL))
 			return false;
 	for (size_t t = n->count; given && t < ROTATIONS_MAX; t++)
 		given[t][0] = given[t][1] = given[t][2] = false;

@@ -14,13 +14,13 @@
 #include "ynode.h"
 
 /* One mapping of roll, tilt and swivel; `what` names it in messages. */
-bool read_rotation_triple(loader *l, const ynode *n, const char *what,
-			  double angles[3], bool given[3]);
+bool read_rotation_triple(loader *l, const ynode *n, const char *what, double angles[3],
+			  bool given[3]);
 /* A list of 1 to ROTATIONS_MAX triples; `what` is the list's key. Sets
  * *count to the list's length. */
 bool read_rotation_list(loader *l, const ynode *n, const char *what,
-			double angles[ROTATIONS_MAX][3],
-			bool given[ROTATIONS_MAX][3], int *count);
+			double angles[ROTATIONS_MAX][3], bool given[ROTATIONS_MAX][3],
+			int *count);
 /* A `rotate:` value (a figure's rest, a prop's attach): one triple, or a
  * list of 1 to ROTATIONS_MAX applied in order; out gets every triple, zero
  * where the list is shorter. */

@@ -13,9 +13,9 @@ typedef struct {
 
 static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 {
-	static const char *const keys[] = {"action", "frames",	"hold",
-					   "repeat", "mirror",	"phase",
-					   "reverse", "blend",	"clip",	 NULL};
+	static const char *const keys[] = {"action", "frames", "hold",	  "repeat",
+					   "mirror", "phase",  "reverse", "blend",
+					   "clip",   NULL};
 	memset(e, 0, sizeof(*e));
 	if (n->kind == YNODE_SCALAR) {
 		e->name = n;
@@ -50,8 +50,8 @@ static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 
 /* mirror, phase, reverse and blend of an entry (SPEC 8.2), checked against
  * its action and its span. */
-static bool entry_options(loader *l, const entry_nodes *e, const action *a,
-			  double span, play_options *o)
+static bool entry_options(loader *l, const entry_nodes *e, const action *a, double span,
+			  play_options *o)
 {
 	if (e->mirror && !yread_bool(e->mirror, "mirror", &o->mirror, l->d))
 		return false;
@@ -82,8 +82,7 @@ static bool entry_options(loader *l, const entry_nodes *e, const action *a,
 		}
 	}
 	if (e->blend) {
-		if (!yread_number_in(e->blend, "blend", 0, MAX_FRAMES, &o->blend,
-				     l->d))
+		if (!yread_number_in(e->blend, "blend", 0, MAX_FRAMES, &o->blend, l->d))
 			return false;
 		if (o->blend > span) {
 			diag_error(l->d, ynode_pos(e->blend),
@@ -96,13 +95,12 @@ static bool entry_options(loader *l, const entry_nodes *e, const action *a,
 	return true;
 }
 
-
 /*
  * clip: [A, B], 0 <= A < B <= L (SPEC 8.2), into o; *frames becomes the
  * default F = B - A (a whole number of frames, else `frames` must be given).
  */
-static bool entry_clip(loader *l, const entry_nodes *e, const action *a,
-		       play_options *o, long *frames)
+static bool entry_clip(loader *l, const entry_nodes *e, const action *a, play_options *o,
+		       long *frames)
 {
 	const ynode *c = e->clip;
 	if (c->kind != YNODE_SEQUENCE || c->count != 2) {
@@ -153,8 +151,8 @@ typedef struct {
 	play_options *options;
 } script_arrays;
 
-static bool script_entry(loader *l, const ynode *n, const figure *f,
-			 script_arrays *s, size_t i, double *total)
+static bool script_entry(loader *l, const ynode *n, const figure *f, script_arrays *s,
+			 size_t i, double *total)
 {
 	entry_nodes e;
 	const char *name;

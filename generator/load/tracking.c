@@ -44,7 +44,7 @@ struct resolver {
 	loader *l;
 	const model *m;
 	entry *characters;
-	entry **bones; /* per character, built when first needed */
+	entry **bones;	     /* per character, built when first needed */
 	size_t *first_world; /* per character: its first bone's world index */
 };
 
@@ -53,7 +53,8 @@ static bool make_tables(resolver *r)
 	const model *m = r->m;
 	r->characters = arena_array(r->l->scratch, m->character_count + 1, sizeof(entry));
 	r->bones = arena_array(r->l->scratch, m->character_count + 1, sizeof(entry *));
-	r->first_world = arena_array(r->l->scratch, m->character_count + 1, sizeof(size_t));
+	r->first_world = arena_array(r->l->scratch, m->character_count + 1,
+				     sizeof(size_t));
 	if (!r->characters || !r->bones || !r->first_world)
 		return loader_out_of_memory(r->l);
 	size_t world = 0;
@@ -94,7 +95,8 @@ static const char **character_names(resolver *r)
 
 static const char **part_names(resolver *r, const character *ch)
 {
-	const char **names = arena_array(r->l->scratch, ch->part_count + 1, sizeof(*names));
+	const char **names = arena_array(r->l->scratch, ch->part_count + 1,
+					 sizeof(*names));
 	for (size_t i = 0; names && i < ch->part_count; i++)
 		names[i] = ch->parts[i].figure->name;
 	return names;
@@ -102,7 +104,8 @@ static const char **part_names(resolver *r, const character *ch)
 
 static const char **bone_names(resolver *r, const character *ch, int part, size_t *count)
 {
-	const char **names = arena_array(r->l->scratch, ch->bone_count + 1, sizeof(*names));
+	const char **names = arena_array(r->l->scratch, ch->bone_count + 1,
+					 sizeof(*names));
 	*count = 0;
 	for (size_t i = 0; names && i < ch->bone_count; i++)
 		if (ch->bones[i].part == part)
@@ -148,7 +151,8 @@ static bool split_bone(resolver *r, const ynode *n, char *figure_name, char *bon
 	if (!ok)
 		diag_error(r->l->d, ynode_pos(n),
 			   "bone must be FIGURE/BONE or BONE, each a name "
-			   "(" NAME_RULE "), not '%s'", text);
+			   "(" NAME_RULE "), not '%s'",
+			   text);
 	return ok;
 }
 
@@ -165,7 +169,8 @@ static int find_part(resolver *r, size_t c, const ynode *n, const char *figure_n
 	const entry *table = bone_table(r, c);
 	if (!table)
 		return -1;
-	const entry *e = ch->substitute ? NULL : find(table, ch->bone_count, figure_name, -1);
+	const entry *e = ch->substitute ? NULL
+					: find(table, ch->bone_count, figure_name, -1);
 	if (e) {
 		*stand_in = (long)e->index;
 		return -1;
@@ -203,13 +208,14 @@ static const char *suffix_hint(const character *ch, int part, const char *word, 
 	for (size_t i = 0; i < ch->bone_count; i++) {
 		const char *name = ch->bones[i].bone->name;
 		size_t len = strlen(name);
-		if (ch->bones[i].part != part || len <= n + 1 || name[len - n - 1] != '_' ||
-		    strcmp(name + len - n, word) != 0)
+		if (ch->bones[i].part != part || len <= n + 1 ||
+		    name[len - n - 1] != '_' || strcmp(name + len - n, word) != 0)
 			continue;
 		const char *root = substitute_root(ch, name, part);
 		if (root)
-			snprintf(out, DIAG_HINT_MAX, "; did you mean '%s%s%s' or '%s/%s'?",
-				 prefix, part ? "/" : "", name, name, root);
+			snprintf(out, DIAG_HINT_MAX,
+				 "; did you mean '%s%s%s' or '%s/%s'?", prefix,
+				 part ? "/" : "", name, name, root);
 		else
 			snprintf(out, DIAG_HINT_MAX, "; did you mean '%s%s%s'?", prefix,
 				 part ? "/" : "", name);
@@ -245,7 +251,8 @@ static bool find_bone(resolver *r, size_t c, const ynode *n, long *out)
 	char hint[DIAG_HINT_MAX];
 	if (!*diag_hint(hint, bone_name, names, count))
 		suffix_hint(ch, part, bone_name, hint);
-	diag_error(r->l->d, ynode_pos(n), "figure '%s' of character '%s' has no bone '%s'%s",
+	diag_error(r->l->d, ynode_pos(n),
+		   "figure '%s' of character '%s' has no bone '%s'%s",
 		   ch->parts[part].figure->name, ch->name, bone_name, hint);
 	return false;
 }
@@ -283,7 +290,8 @@ bool resolve_field(resolver *r, const ynode *camera_node, const char *field,
 		   const track *t, bool to_patriarch)
 {
 	const ynode *keys = ymap_get(camera_node, "keys");
-	const ynode *const *items = keys ? (const ynode *const *)keys->items : &camera_node;
+	const ynode *const *items = keys ? (const ynode *const *)keys->items
+					 : &camera_node;
 	size_t count = keys ? keys->count : 1, j = 0;
 	for (size_t i = 0; i < count; i++) {
 		const ynode *v = ymap_get(items[i], field);

@@ -30,8 +30,8 @@ bool resolve_camera_tracking(resolver *r, const ynode *camera_node, model *m);
  * fields themselves), as read_tracks read them: each tracking key's target
  * filled. Without `bone`, to_patriarch aims at the patriarch's end; else the
  * target is the path position. */
-bool resolve_field(resolver *r, const ynode *owner, const char *field,
-		   const track *t, bool to_patriarch);
+bool resolve_field(resolver *r, const ynode *owner, const char *field, const track *t,
+		   bool to_patriarch);
 /* One mapping with `character` and an optional `bone` into t, as above. */
 bool resolve_target(resolver *r, const ynode *n, bool to_patriarch, track_target *t);
 /* A bone `FIGURE/BONE` or `BONE` (of its own figure) of character c. */

@@ -7,8 +7,7 @@
 #include "easing.h"
 
 /* A pair [a, b] of positive numbers, into .x and .y. */
-static bool read_pair(loader *l, const ynode *n, const field_spec *f,
-		      vec3 *out)
+static bool read_pair(loader *l, const ynode *n, const field_spec *f, vec3 *out)
 {
 	if (n->kind != YNODE_SEQUENCE) {
 		diag_error(l->d, ynode_pos(n), "%s must be a list of 2 numbers, not %s",
@@ -46,8 +45,7 @@ bool is_tracked(const ynode *value)
 
 /* {character, bone, offset}: the offset into the key's value, and a target
  * for the caller to resolve. */
-static bool read_tracked(loader *l, const ynode *n, const field_spec *f,
-			 track_key *key)
+static bool read_tracked(loader *l, const ynode *n, const field_spec *f, track_key *key)
 {
 	static const char *const known[] = {"character", "bone", "offset", NULL};
 	char what[64];
@@ -91,10 +89,10 @@ static const char **key_list(loader *l, const field_spec *fields, size_t count,
 }
 
 /* One field over the key mappings: every key that gives it, in order. */
-static bool field_track(loader *l, const ynode *const *key_nodes,
-			const double *frames, const easing *eases, size_t keys,
-			const field_spec *f, field_reader reader, const ynode *owner,
-			const char *what, track *out, bool *given)
+static bool field_track(loader *l, const ynode *const *key_nodes, const double *frames,
+			const easing *eases, size_t keys, const field_spec *f,
+			field_reader reader, const ynode *owner, const char *what,
+			track *out, bool *given)
 {
 	size_t n = 0;
 	for (size_t i = 0; i < keys; i++)
@@ -120,8 +118,9 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 			continue;
 		tk->frame = frames[i];
 		tk->ease = eases[i];
-		if (f->trackable && is_tracked(v) ? !read_tracked(l, v, f, tk)
-						  : !read_value(l, v, f, reader, &tk->value))
+		if (f->trackable && is_tracked(v)
+			    ? !read_tracked(l, v, f, tk)
+			    : !read_value(l, v, f, reader, &tk->value))
 			return false;
 		tk++;
 	}
@@ -129,8 +128,8 @@ static bool field_track(loader *l, const ynode *const *key_nodes,
 }
 
 static bool read_key_times(loader *l, const ynode *key, const char *what,
-			   const char *const *allowed, double *frame,
-			   easing *ease, double previous)
+			   const char *const *allowed, double *frame, easing *ease,
+			   double previous)
 {
 	if (!ymap_check(key, what, allowed, l->d))
 		return false;
@@ -144,8 +143,8 @@ static bool read_key_times(loader *l, const ynode *key, const char *what,
 	*frame = (double)whole;
 	if (*frame <= previous) {
 		diag_error(l->d, ynode_pos(f),
-			   "key frames must increase: frame %ld after frame %g",
-			   whole, previous);
+			   "key frames must increase: frame %ld after frame %g", whole,
+			   previous);
 		return false;
 	}
 	return true;
@@ -166,10 +165,9 @@ static bool read_interpolate(loader *l, const ynode *n, bool *spline)
 	return true;
 }
 
-static bool tracks(loader *l, const ynode *n, const char *what,
-		   const field_spec *fields, const field_reader *readers,
-		   size_t count, const char *const *other_keys, track *out,
-		   bool *given, bool curves)
+static bool tracks(loader *l, const ynode *n, const char *what, const field_spec *fields,
+		   const field_reader *readers, size_t count,
+		   const char *const *other_keys, track *out, bool *given, bool curves)
 {
 	static const char *const keys_only[] = {"keys", NULL};
 	static const char *const keys_curve[] = {"keys", "interpolate", NULL};
@@ -195,7 +193,8 @@ static bool tracks(loader *l, const ynode *n, const char *what,
 			const ynode *v = ymap_get(n, fields[i].name);
 			if (v) {
 				diag_error(l->d, ynode_pos(v),
-					   "'%s' goes inside the keys of %s when it has keys",
+					   "'%s' goes inside the keys of %s when it has "
+					   "keys",
 					   fields[i].name, what);
 				return false;
 			}
@@ -238,17 +237,15 @@ static bool tracks(loader *l, const ynode *n, const char *what,
 	return true;
 }
 
-bool read_tracks(loader *l, const ynode *n, const char *what,
-		 const field_spec *fields, size_t count,
-		 const char *const *other_keys, track *out, bool *given)
+bool read_tracks(loader *l, const ynode *n, const char *what, const field_spec *fields,
+		 size_t count, const char *const *other_keys, track *out, bool *given)
 {
 	return tracks(l, n, what, fields, NULL, count, other_keys, out, given, true);
 }
 
-bool read_tracks_by(loader *l, const ynode *n, const char *what,
-		    const field_spec *fields, const field_reader *readers,
-		    size_t count, const char *const *other_keys, track *out,
-		    bool *given)
+bool read_tracks_by(loader *l, const ynode *n, const char *what, const field_spec *fields,
+		    const field_reader *readers, size_t count,
+		    const char *const *other_keys, track *out, bool *given)
 {
 	return tracks(l, n, what, fields, readers, count, other_keys, out, given, true);
 }

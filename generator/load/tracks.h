@@ -15,10 +15,10 @@
 
 typedef struct {
 	const char *name;
-	int dims;      /* 1 (stored in .x), 2 (.x, .y: positive) or 3 */
-	bool required; /* some key must give it */
-	vec3 fallback; /* when no key gives it */
-	double lo, hi; /* every component's range */
+	int dims;	/* 1 (stored in .x), 2 (.x, .y: positive) or 3 */
+	bool required;	/* some key must give it */
+	vec3 fallback;	/* when no key gives it */
+	double lo, hi;	/* every component's range */
 	bool trackable; /* a key may give {character, bone, offset} instead */
 } field_spec;
 
@@ -28,9 +28,8 @@ typedef struct {
  * or beside `keys:` and left to the caller. given[i] tells whether any key gave
  * field i (may be NULL).
  */
-bool read_tracks(loader *l, const ynode *n, const char *what,
-		 const field_spec *fields, size_t count,
-		 const char *const *other_keys, track *out, bool *given);
+bool read_tracks(loader *l, const ynode *n, const char *what, const field_spec *fields,
+		 size_t count, const char *const *other_keys, track *out, bool *given);
 
 /* The same for a thing that is always linear (a layer's weight): no
  * `interpolate` key. */
@@ -45,10 +44,9 @@ bool read_linear_tracks(loader *l, const ynode *n, const char *what,
  * its own part of it (a prop's rotate: three triples).
  */
 typedef bool (*field_reader)(loader *l, const ynode *n, vec3 *out);
-bool read_tracks_by(loader *l, const ynode *n, const char *what,
-		    const field_spec *fields, const field_reader *readers,
-		    size_t count, const char *const *other_keys, track *out,
-		    bool *given);
+bool read_tracks_by(loader *l, const ynode *n, const char *what, const field_spec *fields,
+		    const field_reader *readers, size_t count,
+		    const char *const *other_keys, track *out, bool *given);
 
 /*
  * A trackable field's value given as a mapping `{character: C, bone: B,

@@ -62,8 +62,7 @@ static bool out_of_memory(builder *b)
 }
 
 /* A name given again names the newer node from here on (YAML 1.1). */
-static bool remember_anchor(builder *b, const char *name, ynode *n,
-			    size_t weight)
+static bool remember_anchor(builder *b, const char *name, ynode *n, size_t weight)
 {
 	anchor_entry *e = arena_alloc(b->arena, sizeof(*e));
 	char *key = arena_strdup(b->arena, name);
@@ -102,8 +101,7 @@ static bool attach(builder *b, ynode *n, size_t weight, yaml_mark_t mark)
 	size_t per_entry = parent->node->kind == YNODE_MAPPING ? 2 : 1;
 	if (parent->count >= per_entry * (size_t)MAX_LIST_ITEMS) {
 		diag_error(b->d, mark_pos(b, mark),
-			   "more than %d entries in one list or mapping",
-			   MAX_LIST_ITEMS);
+			   "more than %d entries in one list or mapping", MAX_LIST_ITEMS);
 		return false;
 	}
 	parent->items[parent->count++] = n;
@@ -145,8 +143,7 @@ static const char *shown_tag(const char *tag, char *buf, size_t n)
 
 /* The node's explicit tag, when it is one of those choreo reads and fits a
  * node of its kind; false after recording why otherwise. */
-static bool read_tag(builder *b, ynode *n, const yaml_char_t *tag,
-		     yaml_mark_t mark)
+static bool read_tag(builder *b, ynode *n, const yaml_char_t *tag, yaml_mark_t mark)
 {
 	static const struct {
 		const char *name;
@@ -172,7 +169,7 @@ static bool read_tag(builder *b, ynode *n, const yaml_char_t *tag,
 		if (known[i].kind != n->kind && !(n->kind != YNODE_SCALAR && i == 0)) {
 			diag_error(b->d, mark_pos(b, mark), "tag '%s' on %s",
 				   shown_tag((const char *)tag, shown, sizeof(shown)),
-				   n->kind == YNODE_MAPPING  ? "a mapping"
+				   n->kind == YNODE_MAPPING    ? "a mapping"
 				   : n->kind == YNODE_SEQUENCE ? "a list"
 							       : "a scalar");
 			return false;
@@ -193,8 +190,7 @@ static bool on_scalar(builder *b, const yaml_event_t *ev)
 	if (!n)
 		return false;
 	n->length = ev->data.scalar.length;
-	n->text = arena_strndup(b->arena, (const char *)ev->data.scalar.value,
-				n->length);
+	n->text = arena_strndup(b->arena, (const char *)ev->data.scalar.value, n->length);
 	if (!n->text)
 		return out_of_memory(b);
 	n->plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
@@ -256,8 +252,8 @@ static bool on_alias(builder *b, const yaml_event_t *ev)
 	}
 	anchor_entry *e = strmap_get(b->anchors, name);
 	if (!e) {
-		diag_error(b->d, mark_pos(b, ev->start_mark),
-			   "unknown alias '*%s'", name);
+		diag_error(b->d, mark_pos(b, ev->start_mark), "unknown alias '*%s'",
+			   name);
 		return false;
 	}
 	return attach(b, e->node, e->weight, ev->start_mark);
@@ -276,12 +272,10 @@ static bool on_event(builder *b, const yaml_event_t *ev)
 	case YAML_SCALAR_EVENT:
 		return on_scalar(b, ev);
 	case YAML_SEQUENCE_START_EVENT:
-		return on_start(b, ev, YNODE_SEQUENCE,
-				ev->data.sequence_start.anchor,
+		return on_start(b, ev, YNODE_SEQUENCE, ev->data.sequence_start.anchor,
 				ev->data.sequence_start.tag);
 	case YAML_MAPPING_START_EVENT:
-		return on_start(b, ev, YNODE_MAPPING,
-				ev->data.mapping_start.anchor,
+		return on_start(b, ev, YNODE_MAPPING, ev->data.mapping_start.anchor,
 				ev->data.mapping_start.tag);
 	case YAML_SEQUENCE_END_EVENT:
 	case YAML_MAPPING_END_EVENT:
@@ -308,8 +302,8 @@ static yaml_mark_t offset_mark(const unsigned char *text, size_t offset)
 	return m;
 }
 
-static void syntax_error(builder *b, const yaml_parser_t *p,
-			 const unsigned char *text, size_t size)
+static void syntax_error(builder *b, const yaml_parser_t *p, const unsigned char *text,
+			 size_t size)
 {
 	if (p->error == YAML_MEMORY_ERROR) {
 		out_of_memory(b);
@@ -318,14 +312,15 @@ static void syntax_error(builder *b, const yaml_parser_t *p,
 	if (p->error == YAML_READER_ERROR) {
 		size_t at = p->problem_offset < size ? p->problem_offset : size;
 		/* a bad trailing byte is reported where its sequence starts */
-		for (int back = 0; back < 3 && at > 0 && at < size &&
-				   text[at] < 0xc0 && text[at - 1] >= 0x80;
+		for (int back = 0; back < 3 && at > 0 && at < size && text[at] < 0xc0 &&
+				   text[at - 1] >= 0x80;
 		     back++)
 			at--;
 		if (at < size)
-			diag_error(b->d, mark_pos(b, offset_mark(text, at)),
-				   "byte 0x%02x is not valid UTF-8; save the file as UTF-8",
-				   text[at]);
+			diag_error(
+				b->d, mark_pos(b, offset_mark(text, at)),
+				"byte 0x%02x is not valid UTF-8; save the file as UTF-8",
+				text[at]);
 		else
 			diag_error(b->d, mark_pos(b, offset_mark(text, at)),
 				   "the file ends inside a UTF-8 character");
@@ -345,8 +340,8 @@ static void syntax_error(builder *b, const yaml_parser_t *p,
 		diag_error(b->d, mark_pos(b, p->problem_mark), "%s", problem);
 }
 
-static bool parse_events(builder *b, yaml_parser_t *parser,
-			 const unsigned char *text, size_t size)
+static bool parse_events(builder *b, yaml_parser_t *parser, const unsigned char *text,
+			 size_t size)
 {
 	for (;;) {
 		yaml_event_t ev;

@@ -42,7 +42,7 @@ struct ynode {
 	ynode_tag tag;
 	const char *file;
 	int line, column;
-	bool plain;       /* a scalar written without quotes */
+	bool plain;	  /* a scalar written without quotes */
 	const char *text; /* scalar, NUL-terminated */
 	size_t length;
 	ynode **items; /* sequence: items; mapping: key, value, key, value ... */

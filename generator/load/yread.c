@@ -32,7 +32,8 @@ static void allowed_keys(char *out, const char *const *known, size_t n)
 			snprintf(out + at, KEYS_TEXT_MAX - at, "...");
 			return;
 		}
-		at += (size_t)snprintf(out + at, KEYS_TEXT_MAX - at, "%s'%s'", join, known[i]);
+		at += (size_t)snprintf(out + at, KEYS_TEXT_MAX - at, "%s'%s'", join,
+				       known[i]);
 	}
 }
 
@@ -53,15 +54,14 @@ static bool check_key(const ynode *map, size_t i, const char *what,
 		char hint[DIAG_HINT_MAX], keys[KEYS_TEXT_MAX];
 		if (!diag_hint(hint, k->text, known, n)[0])
 			allowed_keys(keys, known, n);
-		diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s%s", k->text,
-			   what, hint[0] ? hint : keys);
+		diag_error(d, ynode_pos(k), "unknown key '%.64s' in %s%s", k->text, what,
+			   hint[0] ? hint : keys);
 		return false;
 	}
 	return ymap_key_is_new(map, i, what, d);
 }
 
-bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
-		     diag_list *d)
+bool ymap_key_is_new(const ynode *map, size_t i, const char *what, diag_list *d)
 {
 	const char *key = ymap_key(map, i);
 	for (size_t j = 0; j < i; j++) {
@@ -78,8 +78,8 @@ bool ymap_check(const ynode *map, const char *what, const char *const *known,
 		diag_list *d)
 {
 	if (map->kind != YNODE_MAPPING) {
-		diag_error(d, ynode_pos(map), "expected a mapping for %s, found %s",
-			   what, ynode_kind_name(map));
+		diag_error(d, ynode_pos(map), "expected a mapping for %s, found %s", what,
+			   ynode_kind_name(map));
 		return false;
 	}
 	for (size_t i = 0; i < map->count; i++)
@@ -109,8 +109,7 @@ static bool expect_scalar(const ynode *n, const char *what, const char *kind,
 	return false;
 }
 
-bool yread_some(const ynode *n, const char *what, const char *why_empty,
-		diag_list *d)
+bool yread_some(const ynode *n, const char *what, const char *why_empty, diag_list *d)
 {
 	if (!yread_sequence(n, what, d))
 		return false;
@@ -178,8 +177,8 @@ static bool is_nonfinite_word(const char *s)
 {
 	if (*s == '-' || *s == '+')
 		s++;
-	const char *words[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN",
-			       "inf", "nan", "NaN", "infinity", "Infinity"};
+	const char *words[] = {".inf", ".Inf", ".INF", ".nan",	   ".NaN",    ".NAN",
+			       "inf",  "nan",  "NaN",  "infinity", "Infinity"};
 	for (size_t i = 0; i < sizeof(words) / sizeof(*words); i++)
 		if (strcmp(s, words[i]) == 0)
 			return true;
@@ -188,19 +187,19 @@ static bool is_nonfinite_word(const char *s)
 
 static const char *tag_name(ynode_tag t)
 {
-	static const char *const names[] = {"", "!!str", "!!int", "!!float",
+	static const char *const names[] = {"",	      "!!str",	"!!int", "!!float",
 					    "!!bool", "!!null", "!!seq", "!!map"};
 	return names[t];
 }
 
 /* A tagged scalar read as another type than its tag says is refused. */
-static bool tag_allows(const ynode *n, const char *what, const char *kind,
-		       ynode_tag a, ynode_tag b, diag_list *d)
+static bool tag_allows(const ynode *n, const char *what, const char *kind, ynode_tag a,
+		       ynode_tag b, diag_list *d)
 {
 	if (n->tag == YNODE_TAG_NONE || n->tag == a || n->tag == b)
 		return true;
-	diag_error(d, ynode_pos(n), "%s must be %s, not a value tagged '%s'", what,
-		   kind, tag_name(n->tag));
+	diag_error(d, ynode_pos(n), "%s must be %s, not a value tagged '%s'", what, kind,
+		   tag_name(n->tag));
 	return false;
 }
 
@@ -228,13 +227,14 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 		return false;
 	bool tagged = n->tag == YNODE_TAG_INT || n->tag == YNODE_TAG_FLOAT;
 	if (n->tag == YNODE_TAG_INT && !integer_text(n->text)) {
-		diag_error(d, ynode_pos(n), "%s is tagged '!!int' but '%.64s' is not an integer",
-			   what, n->text);
+		diag_error(d, ynode_pos(n),
+			   "%s is tagged '!!int' but '%.64s' is not an integer", what,
+			   n->text);
 		return false;
 	}
 	if ((n->plain || tagged) && is_nonfinite_word(n->text)) {
-		diag_error(d, ynode_pos(n), "%s must be a finite number, not '%s'",
-			   what, n->text);
+		diag_error(d, ynode_pos(n), "%s must be a finite number, not '%s'", what,
+			   n->text);
 		return false;
 	}
 	if (!n->plain && !tagged) {
@@ -256,22 +256,24 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 			   "%s '%.64s' has a leading zero, which YAML 1.1 %s; write %s%s",
 			   what, n->text,
 			   octal ? "reads as octal" : "does not read as a number",
-			   n->text[0] == '-' ? "-" : "", digits[zeros] ? digits + zeros : "0");
+			   n->text[0] == '-' ? "-" : "",
+			   digits[zeros] ? digits + zeros : "0");
 		return false;
 	}
 	double v = strtod(n->text, NULL);
 	if (!isfinite(v) || fabs(v) > MAX_MAGNITUDE) {
 		diag_error(d, ynode_pos(n),
-			   "%s is out of range: '%.64s' (at most " LIMIT_TEXT(MAX_MAGNITUDE) " in size)", what,
-			   n->text);
+			   "%s is out of range: '%.64s' (at most " LIMIT_TEXT(
+				   MAX_MAGNITUDE) " in size)",
+			   what, n->text);
 		return false;
 	}
 	*out = v == 0 ? 0 : v; /* no -0 from the input */
 	return true;
 }
 
-bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
-		     double *out, diag_list *d)
+bool yread_number_in(const ynode *n, const char *what, double lo, double hi, double *out,
+		     diag_list *d)
 {
 	double v;
 	if (!yread_number(n, what, &v, d))
@@ -280,38 +282,35 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
 		char los[32], his[32];
 		snprintf(los, sizeof(los), "%g", lo);
 		snprintf(his, sizeof(his), "%g", hi);
-		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s",
-			   what, los, his, n->text);
+		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s", what,
+			   los, his, n->text);
 		return false;
 	}
 	*out = v;
 	return true;
 }
 
-bool yread_positive(const ynode *n, const char *what, double *out,
-		    diag_list *d)
+bool yread_positive(const ynode *n, const char *what, double *out, diag_list *d)
 {
 	double v;
 	if (!yread_number(n, what, &v, d))
 		return false;
 	if (v < 1e-6) {
-		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what,
-			   n->text);
+		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what, n->text);
 		return false;
 	}
 	*out = v;
 	return true;
 }
 
-bool yread_count(const ynode *n, const char *what, long max, long *out,
-		 diag_list *d)
+bool yread_count(const ynode *n, const char *what, long max, long *out, diag_list *d)
 {
 	double v;
 	if (!yread_number(n, what, &v, d))
 		return false;
 	if (v != floor(v)) {
-		diag_error(d, ynode_pos(n), "%s must be a whole number, not %s",
-			   what, n->text);
+		diag_error(d, ynode_pos(n), "%s must be a whole number, not %s", what,
+			   n->text);
 		return false;
 	}
 	if (v < 0) {
@@ -320,8 +319,8 @@ bool yread_count(const ynode *n, const char *what, long max, long *out,
 		return false;
 	}
 	if (v > (double)max) {
-		diag_error(d, ynode_pos(n), "%s must be at most %ld, not %s", what,
-			   max, n->text);
+		diag_error(d, ynode_pos(n), "%s must be at most %ld, not %s", what, max,
+			   n->text);
 		return false;
 	}
 	*out = (long)v;
@@ -331,9 +330,9 @@ bool yread_count(const ynode *n, const char *what, long max, long *out,
 bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d)
 {
 	static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes",
-					  "YES", "on", "On", "ON"};
+					  "YES",  "on",	  "On",	  "ON"};
 	static const char *const no[] = {"false", "False", "FALSE", "no", "No",
-					 "NO", "off", "Off", "OFF"};
+					 "NO",	  "off",   "Off",   "OFF"};
 	if (!expect_scalar(n, what, "true or false", d) ||
 	    !tag_allows(n, what, "true or false", YNODE_TAG_BOOL, YNODE_TAG_BOOL, d))
 		return false;
@@ -371,8 +370,8 @@ bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d)
 
 /* Each component of a vec3 read from n in [lo, hi]; `positive` words the
  * message as yread_positive does. */
-static bool vec3_components_in(const ynode *n, const char *what, double lo,
-			       double hi, bool positive, vec3 v, diag_list *d)
+static bool vec3_components_in(const ynode *n, const char *what, double lo, double hi,
+			       bool positive, vec3 v, diag_list *d)
 {
 	double c[3] = {v.x, v.y, v.z};
 	for (int i = 0; i < 3; i++) {
@@ -391,22 +390,20 @@ static bool vec3_components_in(const ynode *n, const char *what, double lo,
 	return true;
 }
 
-bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
-		   vec3 *out, diag_list *d)
+bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi, vec3 *out,
+		   diag_list *d)
 {
 	return yread_vec3(n, what, out, d) &&
 	       vec3_components_in(n, what, lo, hi, false, *out, d);
 }
 
-bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
-			 diag_list *d)
+bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out, diag_list *d)
 {
 	return yread_vec3(n, what, out, d) &&
 	       vec3_components_in(n, what, 1e-6, HUGE_VAL, true, *out, d);
 }
 
-bool yread_string(const ynode *n, const char *what, const char **out,
-		  diag_list *d)
+bool yread_string(const ynode *n, const char *what, const char **out, diag_list *d)
 {
 	if (!expect_scalar(n, what, "a string", d) ||
 	    !tag_allows(n, what, "a string", YNODE_TAG_STR, YNODE_TAG_STR, d))
@@ -416,8 +413,7 @@ bool yread_string(const ynode *n, const char *what, const char **out,
 }
 
 static bool read_checked(const ynode *n, const char *what, const char **out,
-			 bool (*valid)(const char *), const char *rule,
-			 diag_list *d)
+			 bool (*valid)(const char *), const char *rule, diag_list *d)
 {
 	if (!yread_string(n, what, out, d))
 		return false;
@@ -433,15 +429,12 @@ static bool read_checked(const ynode *n, const char *what, const char **out,
 	return true;
 }
 
-bool yread_name(const ynode *n, const char *what, const char **out,
-		diag_list *d)
+bool yread_name(const ynode *n, const char *what, const char **out, diag_list *d)
 {
-	return read_checked(n, what, out, is_name,
-			    "name (" NAME_RULE ")", d);
+	return read_checked(n, what, out, is_name, "name (" NAME_RULE ")", d);
 }
 
-bool yread_ident(const ynode *n, const char *what, const char **out,
-		 diag_list *d)
+bool yread_ident(const ynode *n, const char *what, const char **out, diag_list *d)
 {
 	return read_checked(n, what, out, is_ident,
 			    "POV-Ray identifier ([A-Z][A-Za-z0-9_], at most 40)", d);

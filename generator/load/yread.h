@@ -28,16 +28,14 @@ bool ymap_check(const ynode *map, const char *what, const char *const *known,
  * key by key as they are read: false after recording "duplicate key 'KEY' in
  * WHAT" when key i repeats one of the keys before it.
  */
-bool ymap_key_is_new(const ynode *map, size_t i, const char *what,
-		     diag_list *d);
+bool ymap_key_is_new(const ynode *map, size_t i, const char *what, diag_list *d);
 /* Records "missing key 'KEY' in WHAT" at the mapping when absent. */
 const ynode *ymap_require(const ynode *map, const char *key, const char *what,
 			  diag_list *d);
 
 bool yread_sequence(const ynode *n, const char *what, diag_list *d);
 /* A sequence of at least one item; `why_empty` is the message for none. */
-bool yread_some(const ynode *n, const char *what, const char *why_empty,
-		diag_list *d);
+bool yread_some(const ynode *n, const char *what, const char *why_empty, diag_list *d);
 /* A value that is one number or a pair: the nodes of its two values into
  * both (a single one's twice), or false after "WHAT must be a number or PAIR,
  * not NOT_PREFIX%zu" (the list's length). */
@@ -45,31 +43,25 @@ bool yread_one_or_pair(const ynode *n, const char *what, const char *pair,
 		       const char *not_prefix, const ynode *both[2], diag_list *d);
 bool yread_number(const ynode *n, const char *what, double *out, diag_list *d);
 /* A number in [lo, hi]. */
-bool yread_number_in(const ynode *n, const char *what, double lo, double hi,
-		     double *out, diag_list *d);
+bool yread_number_in(const ynode *n, const char *what, double lo, double hi, double *out,
+		     diag_list *d);
 /* A number of at least 1e-6 ("positive": sizes, scales, lengths). */
-bool yread_positive(const ynode *n, const char *what, double *out,
-		    diag_list *d);
+bool yread_positive(const ynode *n, const char *what, double *out, diag_list *d);
 /* A whole number in [0, max]. */
-bool yread_count(const ynode *n, const char *what, long max, long *out,
-		 diag_list *d);
+bool yread_count(const ynode *n, const char *what, long max, long *out, diag_list *d);
 bool yread_bool(const ynode *n, const char *what, bool *out, diag_list *d);
 bool yread_vec3(const ynode *n, const char *what, vec3 *out, diag_list *d);
 /* A vec3 whose components are each in [lo, hi]: "WHAT components must be
  * between LO and HI, not X" at the first that is not. */
-bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi,
-		   vec3 *out, diag_list *d);
+bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi, vec3 *out,
+		   diag_list *d);
 /* A vec3 whose components are each at least 1e-6, as yread_positive. */
-bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out,
-			 diag_list *d);
+bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out, diag_list *d);
 /* Any scalar that is not null. */
-bool yread_string(const ynode *n, const char *what, const char **out,
-		  diag_list *d);
+bool yread_string(const ynode *n, const char *what, const char **out, diag_list *d);
 /* A name: [A-Za-z_][A-Za-z0-9_-]{0,62}. */
-bool yread_name(const ynode *n, const char *what, const char **out,
-		diag_list *d);
+bool yread_name(const ynode *n, const char *what, const char **out, diag_list *d);
 /* A POV-Ray identifier: [A-Z][A-Za-z0-9_]{0,39}. */
-bool yread_ident(const ynode *n, const char *what, const char **out,
-		 diag_list *d);
+bool yread_ident(const ynode *n, const char *what, const char **out, diag_list *d);
 
 #endif

@@ -19,7 +19,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	import_plan *p = take ? import_plan_make("fuzz.bvh", take, 1, d) : NULL;
 	for (int in_place = 0; p && in_place < 2; in_place++) {
 		import_settings s = {"take", "take", 24, 1, in_place, {0, 0}};
-		if (in_place && !import_default_contacts(p, &s.contacts[0], &s.contacts[1]))
+		if (in_place &&
+		    !import_default_contacts(p, &s.contacts[0], &s.contacts[1]))
 			break;
 		import_texts t;
 		memset(&t, 0, sizeof(t));

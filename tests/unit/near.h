@@ -14,21 +14,21 @@ static inline void near_check(double actual, double expected, double tol,
 			      const char *what, const char *file, int line)
 {
 	if (!(fabs(actual - expected) <= tol)) {
-		print_error("%s = %.17g, expected %.17g (tolerance %g)\n", what,
-			    actual, expected, tol);
+		print_error("%s = %.17g, expected %.17g (tolerance %g)\n", what, actual,
+			    expected, tol);
 		_fail(file, line);
 	}
 }
 
-#define assert_near(actual, expected, tol)                                    \
+#define assert_near(actual, expected, tol) \
 	near_check((actual), (expected), (tol), #actual, __FILE__, __LINE__)
 
 /* Three components of a vec3-like value (anything with .x .y .z). */
-#define assert_vec_near(v, ex, ey, ez, tol)                                   \
-	do {                                                                  \
-		near_check((v).x, (ex), (tol), #v ".x", __FILE__, __LINE__);  \
-		near_check((v).y, (ey), (tol), #v ".y", __FILE__, __LINE__);  \
-		near_check((v).z, (ez), (tol), #v ".z", __FILE__, __LINE__);  \
+#define assert_vec_near(v, ex, ey, ez, tol)                                  \
+	do {                                                                 \
+		near_check((v).x, (ex), (tol), #v ".x", __FILE__, __LINE__); \
+		near_check((v).y, (ey), (tol), #v ".y", __FILE__, __LINE__); \
+		near_check((v).z, (ez), (tol), #v ".z", __FILE__, __LINE__); \
 	} while (0)
 
 #endif

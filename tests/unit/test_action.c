@@ -24,8 +24,8 @@
 
 typedef struct {
 	double frames, hold, ease;
-	int count;        /* channels given */
-	int channel[3];   /* enum channel */
+	int count;	/* channels given */
+	int channel[3]; /* enum channel */
 	double value[3];
 } entry_spec;
 
@@ -119,7 +119,8 @@ static void expect(int role, double time, const double want[CH_COUNT])
 	action_channels(&test_action, role, time, out);
 	for (int c = 0; c < CH_COUNT; c++) {
 		if (!(fabs(out[c] - want[c]) <= TOL)) {
-			print_error("role %d at time %g: channel %d = %.17g, expected %.17g\n",
+			print_error("role %d at time %g: channel %d = %.17g, expected "
+				    "%.17g\n",
 				    role, time, c, out[c], want[c]);
 			fail();
 		}
@@ -163,15 +164,15 @@ static void thesis_forearm(void **state)
 {
 	(void)state;
 	expect_tilt(0, 0, 0);
-	expect_tilt(0, 3, 0);   /* in the first hold */
-	expect_tilt(0, 6, 0);   /* the swing starts */
+	expect_tilt(0, 3, 0); /* in the first hold */
+	expect_tilt(0, 6, 0); /* the swing starts */
 	expect_tilt(0, 7.5, 8.75);
 	expect_tilt(0, 9, 17.5);
 	expect_tilt(0, 12, 35); /* exactly at the key */
 	expect_tilt(0, 15, 17.5);
 	expect_tilt(0, 18, 0);
-	expect_tilt(0, 24, 0);  /* the end of the last hold */
-	expect_tilt(0, 30, 0);  /* after the end */
+	expect_tilt(0, 24, 0); /* the end of the last hold */
+	expect_tilt(0, 30, 0); /* after the end */
 	expect_tilt(0, 11.999, 35 * 5.999 / 6);
 }
 

@@ -99,11 +99,13 @@ static void ini_of_a_stepped_slice(void **state)
 	textbuf b = {0};
 	assert_true(animation_ini(&b, &m, &s));
 	const char *want =
-		"; walk.ini: POV-Ray's own animation of frames 0 to 92 by 4 of the choreography walk-and-talk,\n"
+		"; walk.ini: POV-Ray's own animation of frames 0 to 92 by 4 of the "
+		"choreography walk-and-talk,\n"
 		"; written by choreo " CHOREO_VERSION " beside the frames.\n"
 		"; In this folder:\n"
 		";   povray walk.ini    renders them: walk00.png ... walk92.png\n"
-		";   povray walk.ini +SF0 +EF44    renders frames 0 to 44 (POV-Ray's frame number is choreo's)\n"
+		";   povray walk.ini +SF0 +EF44    renders frames 0 to 44 (POV-Ray's "
+		"frame number is choreo's)\n"
 		"Input_File_Name=walk.pov\n"
 		"Output_File_Type=N\n"
 		"Width=640\n"
@@ -130,7 +132,8 @@ static void scene_of_an_even_set(void **state)
 	assert_true(animation_scene(&b, &m, &s));
 	b.data[b.length - 1] = '\0';
 	assert_non_null(strstr(b.data, "\n#declare choreo_frame = frame_number;\n"));
-	assert_non_null(strstr(b.data, "concat(\"walk_\", str(choreo_frame, -4, 0), \".pov\")"));
+	assert_non_null(
+		strstr(b.data, "concat(\"walk_\", str(choreo_frame, -4, 0), \".pov\")"));
 	assert_non_null(strstr(b.data, "choreo wrote frames 10 to 20\")"));
 	assert_non_null(strstr(b.data, "\n#include choreo_frame_file"));
 	textbuf_free(&b);
@@ -150,8 +153,9 @@ static void uneven_frames_are_numbered_from_1(void **state)
 	assert_non_null(strstr(b.data, "\nInitial_Frame=1\nFinal_Frame=3\nFrame_Step=1"));
 	assert_true(animation_scene(&b, &m, &s));
 	b.data[b.length - 1] = '\0';
-	assert_non_null(strstr(b.data, "#declare choreo_frames = array[3] {\n  0, 12, 37\n}\n"
-				       "#declare choreo_frame = choreo_frames[frame_number - 1];\n"));
+	assert_non_null(strstr(
+		b.data, "#declare choreo_frames = array[3] {\n  0, 12, 37\n}\n"
+			"#declare choreo_frame = choreo_frames[frame_number - 1];\n"));
 	assert_non_null(strstr(b.data, "str(choreo_frame, -5, 0)"));
 	assert_non_null(strstr(b.data, "choreo wrote 3 frames from 0 to 37\")"));
 	textbuf_free(&b);
@@ -185,10 +189,13 @@ static void a_batch_is_numbered_from_1(void **state)
 	assert_string_equal(name, "walk_0040_batch.pov");
 	assert_true(animation_batch_scene(&b, &m, &s));
 	b.data[b.length - 1] = '\0';
-	assert_non_null(strstr(b.data, "// walk_0040_batch.pov: one POV-Ray run over a batch"));
-	assert_non_null(strstr(b.data, "povray +Iwalk_0040_batch.pov +KFI1 +KFF4\n#version 3.7;\n"));
-	assert_non_null(strstr(b.data, "#declare choreo_frames = array[4] {\n  40, 41, 42, 43\n}\n"
-				       "#declare choreo_frame = choreo_frames[frame_number - 1];\n"));
+	assert_non_null(
+		strstr(b.data, "// walk_0040_batch.pov: one POV-Ray run over a batch"));
+	assert_non_null(strstr(
+		b.data, "povray +Iwalk_0040_batch.pov +KFI1 +KFF4\n#version 3.7;\n"));
+	assert_non_null(strstr(
+		b.data, "#declare choreo_frames = array[4] {\n  40, 41, 42, 43\n}\n"
+			"#declare choreo_frame = choreo_frames[frame_number - 1];\n"));
 	assert_null(strstr(b.data, "choreo_frame = frame_number;"));
 	assert_non_null(strstr(b.data, "\n#include choreo_frame_file"));
 	textbuf_free(&b);

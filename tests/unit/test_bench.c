@@ -96,25 +96,39 @@ static void pins_at_weight_one_reach_their_targets(void **state)
 					continue;
 				vec3 target = target_of(p, pn, (double)f);
 				if (pn->aims) {
-					vec3 pivot = affine_apply(p->world[world + pn->bone], vec3_make(0, 0, 0));
-					vec3 axis = vec3_sub(affine_apply(p->world[world + pn->bone], pn->aim), pivot);
+					vec3 pivot = affine_apply(
+						p->world[world + pn->bone],
+						vec3_make(0, 0, 0));
+					vec3 axis = vec3_sub(
+						affine_apply(p->world[world + pn->bone],
+							     pn->aim),
+						pivot);
 					vec3 to = unit(vec3_sub(target, pivot));
-					double off = vec3_length(vec3_sub(unit(axis), to));
+					double off = vec3_length(
+						vec3_sub(unit(axis), to));
 					if (off >= 1e-9)
-						fail_msg("frame %ld: %s's aim pin %zu is off by %g", f, ch->name, i, off);
+						fail_msg("frame %ld: %s's aim pin %zu is "
+							 "off by %g",
+							 f, ch->name, i, off);
 					aims++;
 					continue;
 				}
-				double off = vec3_length(vec3_sub(end_of(p, ch, world, pn->bone), target));
+				double off = vec3_length(
+					vec3_sub(end_of(p, ch, world, pn->bone), target));
 				if (off >= 1e-9)
-					fail_msg("frame %ld: %s's pin %zu is %g from its target", f, ch->name, i, off);
+					fail_msg("frame %ld: %s's pin %zu is %g from its "
+						 "target",
+						 f, ch->name, i, off);
 				char path[160];
 				snprintf(path, sizeof(path), " %s/%s/%s ", ch->name,
 					 ch->parts[ch->bones[pn->bone].part].figure->name,
 					 ch->bones[pn->bone].bone->name);
-				off = vec3_length(vec3_sub(end_in_text(b.data, path), target));
+				off = vec3_length(
+					vec3_sub(end_in_text(b.data, path), target));
 				if (off >= 2e-6)
-					fail_msg("frame %ld: %s in the text is %g from its target", f, path, off);
+					fail_msg("frame %ld: %s in the text is %g from "
+						 "its target",
+						 f, path, off);
 				two_bone++;
 			}
 		}

@@ -52,7 +52,9 @@ static model *load(const char *path, int samples, double shutter)
 {
 	diag_list *d = diag_new();
 	assert_non_null(d);
-	load_options o = {.shapes_folder = "shapes", .blur_samples = samples, .blur_shutter = shutter};
+	load_options o = {.shapes_folder = "shapes",
+			  .blur_samples = samples,
+			  .blur_shutter = shutter};
 	model *m = choreo_load(path, &o, d);
 	if (!m)
 		diag_print(d, stderr);
@@ -130,20 +132,23 @@ static void samples_at_quarter_frames(void **state)
 {
 	fixture *f = *state;
 	sample_text(f, 5, 0);
-	assert_true(starts_with(text_from(f, 3), "// frame 5\n// sample 0 of 3, at frame 4.75\n"
+	assert_true(starts_with(text_from(f, 3),
+				"// frame 5\n// sample 0 of 3, at frame 4.75\n"
 				"// time 0.197917\n#version 3.7;\n"));
 	const char *s = text_from(f, 1);
-	assert_non_null(strstr(s, "// bone arm/arm/upper\nobject { Limb matrix <0, 0, 0.06, "
+	assert_non_null(strstr(s,
+			       "// bone arm/arm/upper\nobject { Limb matrix <0, 0, 0.06, "
 			       "-0.182235, -0.465607, 0, "));
 	assert_non_null(strstr(s, ", 2, 1, 0> texture"));
-	assert_non_null(strstr(s, "// bone arm/arm/fore\nobject { Limb matrix <0, 0, 0.05, "
+	assert_non_null(strstr(s,
+			       "// bone arm/arm/fore\nobject { Limb matrix <0, 0, 0.05, "
 			       "-0.224795, -0.330858, 0, "));
 	assert_non_null(strstr(s, ", 1.817765, 0.534393, 0> texture"));
 
 	sample_text(f, 5, 2);
 	s = text_from(f, 3);
 	assert_true(starts_with(s, "// frame 5\n// sample 2 of 3, at frame 5.25\n"
-				"// time 0.21875\n#version 3.7;\n"));
+				   "// time 0.21875\n#version 3.7;\n"));
 	assert_non_null(strstr(s, "-0.200374, -0.458094, 0, "));
 	assert_non_null(strstr(s, "-0.251586, -0.310973, 0, "));
 	assert_non_null(strstr(s, ", 1.799626, 0.541906, 0> texture"));
@@ -180,7 +185,8 @@ static void list_names_the_samples(void **state)
 	frame_set_free(&s);
 	const char *t = text_from(f, 1);
 	assert_non_null(strstr(t, "\nframes 24\nmotion_blur 3 0.5\nfolder out/arm\n"));
-	assert_non_null(strstr(t, "\nframe 5 arm_0005.pov\nsample 5 0 arm_0005_s0.pov\n"
+	assert_non_null(strstr(t,
+			       "\nframe 5 arm_0005.pov\nsample 5 0 arm_0005_s0.pov\n"
 			       "sample 5 1 arm_0005_s1.pov\nsample 5 2 arm_0005_s2.pov\n"
 			       "frame 7 arm_0007.pov\nsample 7 0 arm_0007_s0.pov\n"));
 	assert_int_equal(t[strlen(t) - 1], '\n');
@@ -196,12 +202,13 @@ static void ini_says_it_renders_unblurred(void **state)
 	assert_true(frame_set_make(&s, NULL, f->m->frames));
 	assert_true(animation_ini(&f->b, f->m, &s));
 	frame_set_free(&s);
-	assert_non_null(strstr(text_from(f, 1),
-			       "; Motion blur: this renders each frame at its own time, without "
-			       "blur.\n; POV-Ray's animation loop cannot average images: the 3 "
-			       "samples of each\n; frame (arm_0000_s0.pov .. arm_0000_s2.pov for "
-			       "frame 0)\n; are averaged by choreo-render into the frame's PNG.\n"
-			       "Input_File_Name=arm.pov\n"));
+	assert_non_null(
+		strstr(text_from(f, 1),
+		       "; Motion blur: this renders each frame at its own time, without "
+		       "blur.\n; POV-Ray's animation loop cannot average images: the 3 "
+		       "samples of each\n; frame (arm_0000_s0.pov .. arm_0000_s2.pov for "
+		       "frame 0)\n; are averaged by choreo-render into the frame's PNG.\n"
+		       "Input_File_Name=arm.pov\n"));
 }
 
 /* A batch's master scene under blur: POV-Ray's frames are the samples of
@@ -216,15 +223,18 @@ static void batch_scene_walks_the_samples(void **state)
 	assert_true(animation_batch_scene(&f->b, f->m, &s));
 	frame_set_free(&s);
 	const char *t = text_from(f, 1);
-	assert_non_null(strstr(t, "// POV-Ray's frame k, 1 to 6, is sample mod(k - 1, 3) of the "
-			       "(div(k - 1, 3) + 1)-th of "));
-	assert_non_null(strstr(t, " +KFI1 +KFF6\n#version 3.7;\n"
-			       "#declare choreo_sample = mod(frame_number - 1, 3);\n"
-			       "#declare choreo_frames = array[2] {\n  5, 7\n}\n"
-			       "#declare choreo_frame = choreo_frames[div(frame_number - 1, 3)];\n"
-			       "#declare choreo_frame_file = concat(\"arm_\", str(choreo_frame, -4, 0), "
-			       "\"_s\", str(choreo_sample, 0, 0), \".pov\");\n"
-			       "#if (!file_exists(choreo_frame_file))\n"));
+	assert_non_null(
+		strstr(t, "// POV-Ray's frame k, 1 to 6, is sample mod(k - 1, 3) of the "
+			  "(div(k - 1, 3) + 1)-th of "));
+	assert_non_null(strstr(
+		t,
+		" +KFI1 +KFF6\n#version 3.7;\n"
+		"#declare choreo_sample = mod(frame_number - 1, 3);\n"
+		"#declare choreo_frames = array[2] {\n  5, 7\n}\n"
+		"#declare choreo_frame = choreo_frames[div(frame_number - 1, 3)];\n"
+		"#declare choreo_frame_file = concat(\"arm_\", str(choreo_frame, -4, 0), "
+		"\"_s\", str(choreo_sample, 0, 0), \".pov\");\n"
+		"#if (!file_exists(choreo_frame_file))\n"));
 }
 
 /* Without blur, none of it. */
@@ -269,11 +279,15 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(file_names),
-		cmocka_unit_test_setup_teardown(samples_at_quarter_frames, setup, teardown),
-		cmocka_unit_test_setup_teardown(middle_sample_is_the_frame, setup, teardown),
+		cmocka_unit_test_setup_teardown(samples_at_quarter_frames, setup,
+						teardown),
+		cmocka_unit_test_setup_teardown(middle_sample_is_the_frame, setup,
+						teardown),
 		cmocka_unit_test_setup_teardown(list_names_the_samples, setup, teardown),
-		cmocka_unit_test_setup_teardown(ini_says_it_renders_unblurred, setup, teardown),
-		cmocka_unit_test_setup_teardown(batch_scene_walks_the_samples, setup, teardown),
+		cmocka_unit_test_setup_teardown(ini_says_it_renders_unblurred, setup,
+						teardown),
+		cmocka_unit_test_setup_teardown(batch_scene_walks_the_samples, setup,
+						teardown),
 		cmocka_unit_test(no_blur_no_samples),
 		cmocka_unit_test(option_over_the_file),
 	};

@@ -53,7 +53,7 @@ typedef struct {
 	int parent;
 	double offset[3];
 	int channels;
-	char axis[6];      /* 'X', 'Y', 'Z' */
+	char axis[6]; /* 'X', 'Y', 'Z' */
 	int is_rotation[6];
 	int column;
 } fk_node;
@@ -167,7 +167,8 @@ static void mat_mul(double a[3][3], double b[3][3], double out[3][3])
 	double m[3][3];
 	for (int i = 0; i < 3; i++)
 		for (int j = 0; j < 3; j++)
-			m[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+			m[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] +
+				  a[i][2] * b[2][j];
 	memcpy(out, m, sizeof(m));
 }
 
@@ -262,8 +263,8 @@ static rigid halfway(rigid a, rigid b)
  * its OFFSET puts it in its parent (the end of the parent's bone, SPEC 10),
  * which differs from its position only when it has position channels.
  */
-static void fk_positions(const fk_take *t, long f, bool half, double scale,
-			 vec3 *out, vec3 *at_offset)
+static void fk_positions(const fk_take *t, long f, bool half, double scale, vec3 *out,
+			 vec3 *at_offset)
 {
 	rigid world[MAX_NODES];
 	for (int i = 0; i < t->count; i++) {
@@ -276,18 +277,22 @@ static void fk_positions(const fk_take *t, long f, bool half, double scale,
 		} else {
 			local = fk_local(n, t->motion + f * t->columns);
 			if (half)
-				local = halfway(local,
-						fk_local(n, t->motion + (f + 1) * t->columns));
+				local = halfway(
+					local,
+					fk_local(n, t->motion + (f + 1) * t->columns));
 		}
-		world[i] = n->parent < 0 ? local : rigid_then_parent(world[n->parent], local);
+		world[i] = n->parent < 0 ? local
+					 : rigid_then_parent(world[n->parent], local);
 		out[i] = vec3_make(world[i].t[0] * scale, world[i].t[1] * scale,
 				   -world[i].t[2] * scale);
 		if (n->parent < 0) {
-			at_offset[i] = vec3_make(n->offset[0] * scale, n->offset[1] * scale,
+			at_offset[i] = vec3_make(n->offset[0] * scale,
+						 n->offset[1] * scale,
 						 -n->offset[2] * scale);
 			continue;
 		}
-		local.t[0] = n->offset[0], local.t[1] = n->offset[1], local.t[2] = n->offset[2];
+		local.t[0] = n->offset[0], local.t[1] = n->offset[1],
+		local.t[2] = n->offset[2];
 		rigid rest = rigid_then_parent(world[n->parent], local);
 		at_offset[i] = vec3_make(rest.t[0] * scale, rest.t[1] * scale,
 					 -rest.t[2] * scale);
@@ -346,7 +351,8 @@ static int fk_bone_end(const fk_take *t, const char *bone_name)
 	assert_true(p >= 0);
 	for (int i = p + 1; i < t->count; i++)
 		if (t->nodes[i].parent == p &&
-		    strcmp(t->nodes[i].name[0] ? t->nodes[i].name : "End_Site", to + 4) == 0)
+		    strcmp(t->nodes[i].name[0] ? t->nodes[i].name : "End_Site", to + 4) ==
+			    0)
 			return i;
 	fail_msg("no child '%s' of '%s'", to + 4, parent);
 	return -1;
@@ -365,9 +371,11 @@ static void check_near(vec3 got, vec3 want, double tol, long frame, const char *
 {
 	double d = vec3_length(vec3_sub(got, want));
 	if (!(d <= tol))
-		fail_msg("frame %ld, %s %s: <%.12g, %.12g, %.12g>, expected <%.12g, %.12g, "
-			 "%.12g> (%.3g away)", frame, bone_name, what, got.x, got.y, got.z,
-			 want.x, want.y, want.z, d);
+		fail_msg("frame %ld, %s %s: <%.12g, %.12g, %.12g>, expected <%.12g, "
+			 "%.12g, "
+			 "%.12g> (%.3g away)",
+			 frame, bone_name, what, got.x, got.y, got.z, want.x, want.y,
+			 want.z, d);
 }
 
 /* Every bone's pivot and end in memory, frame by frame. */
@@ -388,8 +396,8 @@ static void check_pose(const model *m, pose *p, long frame, const vec3 *fk,
 }
 
 /* Every drawn bone's pivot and end from the scene text's matrices. */
-static size_t check_text(const char *text, long frame, const vec3 *fk,
-			 const vec3 *fk_end, const fk_take *t)
+static size_t check_text(const char *text, long frame, const vec3 *fk, const vec3 *fk_end,
+			 const fk_take *t)
 {
 	size_t bones = 0;
 	for (const char *s = strstr(text, "// bone "); s; s = strstr(s + 1, "// bone ")) {
@@ -403,10 +411,11 @@ static size_t check_text(const char *text, long frame, const vec3 *fk,
 		const char *mx = strstr(eol, "matrix <");
 		assert_non_null(mx);
 		double v[12];
-		assert_int_equal(sscanf(mx, "matrix <%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,"
-					    "%lf,%lf,%lf>", &v[0], &v[1], &v[2], &v[3],
-					&v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10],
-					&v[11]),
+		assert_int_equal(sscanf(mx,
+					"matrix <%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,"
+					"%lf,%lf,%lf>",
+					&v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
+					&v[7], &v[8], &v[9], &v[10], &v[11]),
 				 12);
 		vec3 pivot = vec3_make(v[9], v[10], v[11]);
 		vec3 end = vec3_make(v[3] + v[9], v[4] + v[10], v[5] + v[11]);
@@ -542,7 +551,8 @@ static void in_place_follows_the_feet(void **state)
 		pose_frame(b, (double)f);
 		vec3 ends[2];
 		for (int k = 0; k < 2; k++)
-			ends[k] = affine_apply(a->world[toe[k]], ch->bones[toe[k]].bone->extent);
+			ends[k] = affine_apply(a->world[toe[k]],
+					       ch->bones[toe[k]].bone->extent);
 		if (f > 0)
 			slip = vec3_add(slip, vec3_sub(ends[planted], planted_end));
 		planted = ends[1].y < ends[0].y ? 1 : 0;
@@ -551,8 +561,10 @@ static void in_place_follows_the_feet(void **state)
 		vec3 rb = affine_apply(b->world[0], vec3_make(0, 0, 0));
 		assert_near(rb.y, ra.y, 1e-9);
 		for (size_t i = 1; i < bones; i++) {
-			vec3 pa = vec3_sub(affine_apply(a->world[i], vec3_make(0, 0, 0)), ra);
-			vec3 pb = vec3_sub(affine_apply(b->world[i], vec3_make(0, 0, 0)), rb);
+			vec3 pa = vec3_sub(affine_apply(a->world[i], vec3_make(0, 0, 0)),
+					   ra);
+			vec3 pb = vec3_sub(affine_apply(b->world[i], vec3_make(0, 0, 0)),
+					   rb);
 			check_near(pb, pa, 1e-9, f, ch->bones[i].bone->name,
 				   "pivot from the root");
 		}
@@ -711,19 +723,21 @@ static void names_made(void **state)
 static void names_taken(void **state)
 {
 	(void)state;
-	const char text[] =
-		"HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n"
-		"JOINT x y\n"; /* a name is one word: this is a mistake */
+	const char text[] = "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation "
+			    "Yrotation Zrotation\n"
+			    "JOINT x y\n"; /* a name is one word: this is a mistake */
 	diag_list *d = diag_new();
 	assert_null(parse(text, d));
 	diag_free(d);
 	const char good[] =
-		"HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n"
+		"HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation "
+		"Zrotation\n"
 		"JOINT a.b\n{\nOFFSET 0 1 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n"
 		"End Site\n{\nOFFSET 0 1 0\n}\n}\n"
 		"JOINT a:b\n{\nOFFSET 1 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n"
 		"End Site\n{\nOFFSET 0 1 0\n}\n}\n"
-		"JOINT r_to_a_b_2\n{\nOFFSET 0 0 1\nCHANNELS 3 Xrotation Yrotation Zrotation\n"
+		"JOINT r_to_a_b_2\n{\nOFFSET 0 0 1\nCHANNELS 3 Xrotation Yrotation "
+		"Zrotation\n"
 		"End Site\n{\nOFFSET 0 1 0\n}\n}\n"
 		"}\nMOTION\nFrames: 1\nFrame Time: 0.04\n0 0 0 0 0 0 0 0 0 0 0 0\n";
 	d = diag_new();
@@ -731,8 +745,8 @@ static void names_taken(void **state)
 	assert_non_null(b);
 	import_plan *p = import_plan_make("t.bvh", b, 1, d);
 	assert_non_null(p);
-	const char *want[] = {"r", "r_to_a_b_2_2", "r_to_r_to_a_b_2", "a_b", "a_b_2",
-			      "r_to_a_b_2"};
+	const char *want[] = {"r",   "r_to_a_b_2_2", "r_to_r_to_a_b_2",
+			      "a_b", "a_b_2",	     "r_to_a_b_2"};
 	/* bones: r, its two links (to a:b and r_to_a_b_2), then the joints */
 	assert_int_equal(p->bone_count, 6);
 	for (int i = 0; i < 6; i++)
@@ -754,7 +768,7 @@ static void rotations_packed(void **state)
 		const char *slots; /* per triple, the axes in roll, tilt, swivel order */
 	} cases[] = {
 		{"XYZ", 2, "Z|YX"}, {"XZY", 2, "YZ|X"}, {"YXZ", 3, "Z|X|Y"},
-		{"YZX", 2, "XZ|Y"}, {"ZXY", 1, "YXZ"},  {"ZYX", 2, "X|YZ"},
+		{"YZX", 2, "XZ|Y"}, {"ZXY", 1, "YXZ"},	{"ZYX", 2, "X|YZ"},
 	};
 	for (int i = 0; i < 6; i++) {
 		char file[128];

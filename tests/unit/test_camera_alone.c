@@ -55,7 +55,8 @@ static void same_camera(const char *path, bool pinned)
 		for (int k = 0; k < 2; k++) {
 			pose_frame(whole, times[k]);
 			pose_camera_alone(alone, times[k]);
-			if (memcmp(&whole->camera, &alone->camera, sizeof(camera_pose)) != 0)
+			if (memcmp(&whole->camera, &alone->camera, sizeof(camera_pose)) !=
+			    0)
 				fail_msg("%s: the cameras differ at %g", path, times[k]);
 		}
 	}

@@ -108,9 +108,9 @@ static void numbers(void **state)
 	assert_false(cli_number("inf", 0, HUGE_VAL, &v));
 	assert_false(cli_number("nan", 0, HUGE_VAL, &v));
 	assert_false(cli_number("1e400", 0, HUGE_VAL, &v)); /* ERANGE */
-	assert_false(cli_number("0x10", 0, HUGE_VAL, &v)); /* hex is not decimal */
+	assert_false(cli_number("0x10", 0, HUGE_VAL, &v));  /* hex is not decimal */
 	assert_false(cli_number("0X1p4", 0, HUGE_VAL, &v));
-	assert_true(v == 7); /* untouched when refused */
+	assert_true(v == 7);			     /* untouched when refused */
 	assert_true(cli_number("1e-400", 0, 1, &v)); /* underflows: 0 */
 	assert_true(v == 0);
 	assert_false(cli_number("1e-400", 1e-9, 1, &v)); /* 0 is below 1e-9 */

@@ -61,8 +61,11 @@ static void clip_alone(void **state)
 static void clip_of_a_reversed_phased_entry(void **state)
 {
 	(void)state;
-	play_options o = {.reverse = true, .phase = 0.25, .clipped = true,
-			  .clip_from = 2, .clip_to = 6};
+	play_options o = {.reverse = true,
+			  .phase = 0.25,
+			  .clipped = true,
+			  .clip_from = 2,
+			  .clip_to = 6};
 	assert_near(time_at(&o, 0), 5, TOL);
 	assert_near(time_at(&o, 2), 4, TOL);
 	assert_near(time_at(&o, 6), 6, TOL);

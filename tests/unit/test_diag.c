@@ -14,16 +14,14 @@
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
-static const char *const top_keys[] = {"choreography", "library", "fps",
-				       "frames", "image", "background",
-				       "include", "camera", "lights",
-				       "characters"};
+static const char *const top_keys[] = {"choreography", "library",    "fps",	"frames",
+				       "image",	       "background", "include", "camera",
+				       "lights",       "characters"};
 
 static const char *const biped[] = {
-	"pelvis",     "spine",	  "neck",     "head",	  "l_eye",    "r_eye",
-	"l_upperarm", "l_forearm", "l_hand",   "r_upperarm", "r_forearm",
-	"r_hand",     "l_thigh",  "l_calf",   "l_foot",   "r_thigh",  "r_calf",
-	"r_foot"};
+	"pelvis",     "spine",	   "neck",   "head",	   "l_eye",	"r_eye",
+	"l_upperarm", "l_forearm", "l_hand", "r_upperarm", "r_forearm", "r_hand",
+	"l_thigh",    "l_calf",	   "l_foot", "r_thigh",	   "r_calf",	"r_foot"};
 
 static void suggest_transposition(void **state)
 {
@@ -159,7 +157,8 @@ static void line_zero_is_the_whole_file(void **state)
 	diag_pos at = {"library/figures/bobby.yaml", 0, 0};
 	diag_error(d, at, "cannot read '%s'", "bobby.yaml");
 	char *text = printed(d);
-	assert_string_equal(text, "library/figures/bobby.yaml: error: cannot read 'bobby.yaml'\n");
+	assert_string_equal(
+		text, "library/figures/bobby.yaml: error: cannot read 'bobby.yaml'\n");
 	test_free(text);
 	diag_free(d);
 }
@@ -169,7 +168,9 @@ static void control_characters_print_as_question_marks(void **state)
 	(void)state;
 	diag_list *d = diag_new();
 	diag_pos at = {"x.yaml", 3, 1};
-	diag_error(d, at, "bad name '%s'", "a\tb\nc\rd\x1b[31m\x7f" "e");
+	diag_error(d, at, "bad name '%s'",
+		   "a\tb\nc\rd\x1b[31m\x7f"
+		   "e");
 	diag_error(d, at, "kept: caf\xc3\xa9 ~");
 	char *text = printed(d);
 	assert_string_equal(text, "x.yaml:3:1: error: bad name 'a?b?c?d?[31m?e'\n"
@@ -184,15 +185,23 @@ static void c1_controls_and_broken_utf8_print_as_question_marks(void **state)
 {
 	(void)state;
 	diag_list *d = diag_new();
-	diag_pos at = {"x\xc2\x9b" "1m.yaml", 3, 1};
-	diag_error(d, at, "name '%s'", "a\xc2\x80" "b\xc2\x9f" "c\xc2\xa0" "d");
-	diag_error(d, at, "raw \x9b" "2J, cut \xe2\x82, over \xc0\xaf, "
-			  "euro \xe2\x82\xac, emoji \xf0\x9f\x98\x80");
+	diag_pos at = {"x\xc2\x9b"
+		       "1m.yaml",
+		       3, 1};
+	diag_error(d, at, "name '%s'",
+		   "a\xc2\x80"
+		   "b\xc2\x9f"
+		   "c\xc2\xa0"
+		   "d");
+	diag_error(d, at,
+		   "raw \x9b"
+		   "2J, cut \xe2\x82, over \xc0\xaf, "
+		   "euro \xe2\x82\xac, emoji \xf0\x9f\x98\x80");
 	char *text = printed(d);
-	assert_string_equal(text,
-			    "x?1m.yaml:3:1: error: name 'a?b?c\xc2\xa0" "d'\n"
-			    "x?1m.yaml:3:1: error: raw ?2J, cut ??, over ??, euro "
-			    "\xe2\x82\xac, emoji \xf0\x9f\x98\x80\n");
+	assert_string_equal(text, "x?1m.yaml:3:1: error: name 'a?b?c\xc2\xa0"
+				  "d'\n"
+				  "x?1m.yaml:3:1: error: raw ?2J, cut ??, over ??, euro "
+				  "\xe2\x82\xac, emoji \xf0\x9f\x98\x80\n");
 	test_free(text);
 	diag_free(d);
 }
@@ -218,7 +227,8 @@ static void errors_print_in_order_one_per_line(void **state)
 			   "c.yaml: error: third\n"
 			   "a.yaml:1:2: error: more 0\n";
 	assert_memory_equal(text, head, strlen(head));
-	assert_non_null(strstr(text, "a.yaml:1:2: error: more 19\nb.yaml:30:40: error: zzz"));
+	assert_non_null(
+		strstr(text, "a.yaml:1:2: error: more 19\nb.yaml:30:40: error: zzz"));
 	size_t lines = 0;
 	for (const char *p = text; *p; p++)
 		lines += *p == '\n';

@@ -63,7 +63,7 @@ static void a_step_counts_the_frames_it_lands_on(void **state)
 	assert_int_equal(frame_list_count(&list), 24); /* 0, 4, ... 92 */
 	parses("3-10/7");
 	assert_int_equal(frame_list_count(&list), 2); /* 3, 10 */
-	parses("5/3"); /* one frame, its step moot */
+	parses("5/3");				      /* one frame, its step moot */
 	assert_range(0, 5, 5, 3);
 	assert_int_equal(frame_list_count(&list), 1);
 }
@@ -90,8 +90,8 @@ static void items_in_the_order_written(void **state)
 static void not_a_list(void **state)
 {
 	(void)state;
-	const char *junk[] = {"", "x", "-1", "1-", "1-x", "1/", ",1", "1,", "1,,2",
-			      "1 ", " 1", "+1", "1.5", "0-95/4x", "1-2-3"};
+	const char *junk[] = {"",     "x",  "-1", "1-", "1-x", "1/",	  ",1",	  "1,",
+			      "1,,2", "1 ", " 1", "+1", "1.5", "0-95/4x", "1-2-3"};
 	for (size_t i = 0; i < sizeof(junk) / sizeof(junk[0]); i++)
 		refused_with(junk[i], forms);
 }

@@ -86,22 +86,21 @@ static motion motion_of(const char *name, int index, double frame)
 }
 
 /* Channels roll tilt swivel, tx ty tz, sx sy sz of an unslerped motion. */
-static void expect(const char *name, int index, double frame,
-		   const double want[9])
+static void expect(const char *name, int index, double frame, const double want[9])
 {
 	motion mo = motion_of(name, index, frame);
 	assert_false(mo.slerped);
 	for (int c = 0; c < 9; c++) {
 		if (!(fabs(mo.ch[c] - want[c]) <= TOL)) {
-			print_error("%s bone %d frame %g: channel %d = %.17g, expected %.17g\n",
+			print_error("%s bone %d frame %g: channel %d = %.17g, expected "
+				    "%.17g\n",
 				    name, index, frame, c, mo.ch[c], want[c]);
 			fail();
 		}
 	}
 }
 
-static void expect_same_motion(const char *a, const char *b, int index,
-			       double frame)
+static void expect_same_motion(const char *a, const char *b, int index, double frame)
 {
 	motion x = motion_of(a, index, frame), y = motion_of(b, index, frame);
 	assert_int_equal(x.slerped, y.slerped);
@@ -126,8 +125,7 @@ static void weight_zero_is_the_base_exactly(void **state)
 	/* a keyed weight at its 0: frame 0 of faded */
 	size_t faded = offset_of(named("faded"));
 	pose_frame(p, 0);
-	assert_memory_equal(&p->world[plain], &p->world[faded],
-			    BONES * sizeof(affine));
+	assert_memory_equal(&p->world[plain], &p->world[faded], BONES * sizeof(affine));
 }
 
 /* replace at weight 1: the roles raise lists take its motion exactly (as
@@ -163,8 +161,7 @@ static void replace_by_a_keyed_weight(void **state)
 	expect("faded", L_TIP, 5, tilt5);
 }
 
-static void expect_rotation(const char *name, int index, double frame,
-			    affine want)
+static void expect_rotation(const char *name, int index, double frame, affine want)
 {
 	motion mo = motion_of(name, index, frame);
 	affine got = quat_to_affine(motion_rotation(&mo));
@@ -179,8 +176,7 @@ static void add_of_a_pure_swivel_adds_its_angle(void **state)
 {
 	(void)state;
 	expect_rotation("swivelled", L_UP, 3, affine_roll_tilt_swivel(0, 0, 50));
-	expect_rotation("half_swivelled", L_UP, 3,
-			affine_roll_tilt_swivel(0, 0, 40));
+	expect_rotation("half_swivelled", L_UP, 3, affine_roll_tilt_swivel(0, 0, 40));
 	expect_rotation("stacked", L_UP, 3, affine_roll_tilt_swivel(0, 0, 70));
 	assert_true(motion_of("swivelled", L_UP, 3).slerped);
 	/* past the layer's 10 frames: the base's swivel 30 */

@@ -97,14 +97,13 @@ static void spotlight_defaults_and_keys(void **state)
 	(void)state;
 	char *s = light_lines(2);
 	assert_string_equal(
-		s,
-		"light_source { <0, 4, -2> color rgb <1, 1, 1> spotlight radius 30 "
-		"falloff 45 tightness 0 point_at <0, 0, 0> }\n"
-		"light_source { <1, 4, 0> color rgb <1, 1, 1> spotlight radius 27 "
-		"falloff 28.148148 tightness 15 point_at <2, 0, 0> }\n"
-		"light_source { <-2, 3, -2> color rgb <1, 1, 1> spotlight radius 30 "
-		"falloff 45 tightness 0 point_at <0, 1, 0> area_light <3, 0, 0>, "
-		"<0, 0, 2>, 3, 4 adaptive 1 jitter }\n");
+		s, "light_source { <0, 4, -2> color rgb <1, 1, 1> spotlight radius 30 "
+		   "falloff 45 tightness 0 point_at <0, 0, 0> }\n"
+		   "light_source { <1, 4, 0> color rgb <1, 1, 1> spotlight radius 27 "
+		   "falloff 28.148148 tightness 15 point_at <2, 0, 0> }\n"
+		   "light_source { <-2, 3, -2> color rgb <1, 1, 1> spotlight radius 30 "
+		   "falloff 45 tightness 0 point_at <0, 1, 0> area_light <3, 0, 0>, "
+		   "<0, 0, 2>, 3, 4 adaptive 1 jitter }\n");
 	test_free(s);
 }
 

@@ -285,9 +285,12 @@ static void radius_pair_scales_x_and_z(void **state)
 	const affine *s = &p->shapes[0];
 	vec3 pivot = affine_apply(*s, vec3_make(0, 0, 0));
 	assert_vec_near(pivot, 1, 1, 2, TOL);
-	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(1, 0, 0)), pivot), 0, 0, -0.2, TOL);
-	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 1, 0)), pivot), 0, 0.5, 0, TOL);
-	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 0, 1)), pivot), 0.05, 0, 0, TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(1, 0, 0)), pivot), 0, 0, -0.2,
+			TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 1, 0)), pivot), 0, 0.5, 0,
+			TOL);
+	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 0, 1)), pivot), 0.05, 0, 0,
+			TOL);
 	pose_free(p);
 	model_free(m);
 }
@@ -336,7 +339,7 @@ static void substitute_false_ignores_a_deeper_substitute_script(void **state)
 	(void)state;
 	model *m = load_ok(FIX "nosub_deep.yaml", false);
 	const character *a = find_character(m, "a");
-	const char *const joined[] = {"trunk", "deep_mid", "m_base", "deep_tip",
+	const char *const joined[] = {"trunk",	"deep_mid",  "m_base", "deep_tip",
 				      "t_base", "deep_leaf", "l_base"};
 	assert_bones(a, joined, 7);
 	assert_int_equal(a->part_count, 4);

@@ -124,10 +124,10 @@ static void plain_values(void **state)
 static void ties_to_even(void **state)
 {
 	(void)state;
-	check(0.0078125, "0.007812");  /* 1/128 */
-	check(0.0234375, "0.023438");  /* 3/128 */
-	check(0.0390625, "0.039062");  /* 5/128 */
-	check(0.0546875, "0.054688");  /* 7/128 */
+	check(0.0078125, "0.007812"); /* 1/128 */
+	check(0.0234375, "0.023438"); /* 3/128 */
+	check(0.0390625, "0.039062"); /* 5/128 */
+	check(0.0546875, "0.054688"); /* 7/128 */
 	check(-0.0078125, "-0.007812");
 	check(-0.0234375, "-0.023438");
 	check(1000.0078125, "1000.007812");
@@ -159,13 +159,17 @@ static void large_values_in_full(void **state)
 	(void)state;
 	check(1e15, "1000000000000000");
 	check(-1e15, "-1000000000000000");
-	check(4503599627370496.0, "4503599627370496"); /* 2^52 */
+	check(4503599627370496.0, "4503599627370496");	 /* 2^52 */
 	check(4503599627370495.5, "4503599627370495.5"); /* 2^52 - 1/2 */
 	check(-4503599627370495.5, "-4503599627370495.5");
 	check(4503599627370497.0, "4503599627370497");
 	check(9007199254740994.0, "9007199254740994"); /* 2^53 + 2 */
 	check(1e9, "1000000000");
-	check(1e300, "1000000000000000052504760255204420248704468581108159154915854115511802457988908195786371375080447864043704443832883878176942523235360430575644792184786706982848387200926575803737830233794788090059368953234970799945081119038967640880074652742780142494579258788820056842838115669472196386865459400540160");
+	check(1e300, "1000000000000000052504760255204420248704468581108159154915854115511"
+		     "8024579889081957863713750804478640437044438328838781769425232353604"
+		     "3057564479218478670698284838720092657580373783023379478809005936895"
+		     "3234970799945081119038967640880074652742780142494579258788820056842"
+		     "838115669472196386865459400540160");
 	char text[NUMFMT_MAX + 1];
 	size_t len = format(text, -DBL_MAX);
 	assert_int_equal(len, 310); /* sign and 309 digits */
@@ -194,8 +198,9 @@ static void compare(double v, unsigned long *mismatches)
 	if (len != rlen || memcmp(got, ref, len) != 0) {
 		if (*mismatches < 5) {
 			got[len < NUMFMT_MAX ? len : NUMFMT_MAX] = '\0';
-			print_error("numfmt(%a = %.17g) = \"%.40s\", reference \"%.40s\"\n",
-				    v, v, got, ref);
+			print_error(
+				"numfmt(%a = %.17g) = \"%.40s\", reference \"%.40s\"\n",
+				v, v, got, ref);
 		}
 		(*mismatches)++;
 	}
@@ -241,12 +246,14 @@ static void random_doubles_match_printf(void **state)
 		int64_t n = (int64_t)(next64() % 2000000000) - 1000000000;
 		int shift = 7 + (int)(next64() % 4);
 		double v = ldexp((double)n, -shift);
-		compare(i % 3 == 0 ? nextafter(v, 0) : i % 3 == 1 ? nextafter(v, 2e9) : v,
+		compare(i % 3 == 0   ? nextafter(v, 0)
+			: i % 3 == 1 ? nextafter(v, 2e9)
+				     : v,
 			&mismatches);
 	}
 	if (mismatches) {
-		print_error("%lu of %lu000000 doubles differ from %%.6f\n",
-			    mismatches, scale);
+		print_error("%lu of %lu000000 doubles differ from %%.6f\n", mismatches,
+			    scale);
 		fail();
 	}
 }
@@ -274,8 +281,8 @@ static void every_fraction_of_six_decimals(void **state)
 static void independent_of_locale(void **state)
 {
 	(void)state;
-	const char *names[] = {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8",
-			       "fr_FR.utf8", "ru_RU.UTF-8", NULL};
+	const char *names[] = {"de_DE.UTF-8", "de_DE.utf8",  "fr_FR.UTF-8",
+			       "fr_FR.utf8",  "ru_RU.UTF-8", NULL};
 	const char *found = NULL;
 	for (int i = 0; names[i] && !found; i++)
 		found = setlocale(LC_NUMERIC, names[i]) ? names[i] : NULL;

@@ -48,8 +48,7 @@ static model *load_ok(const char *path)
 }
 
 /* World end of character bone i after pose_frame. */
-static vec3 world_end(const pose *p, size_t first_bone, const character *ch,
-		      size_t i)
+static vec3 world_end(const pose *p, size_t first_bone, const character *ch, size_t i)
 {
 	return affine_apply(p->world[first_bone + i], ch->bones[i].bone->extent);
 }
@@ -188,8 +187,7 @@ static int planted(const character *ch, double f, int before)
 
 /* Every frame of character c's script, asked for last to first, against the
  * recurrence walked forward; the planted contact's world x, z stay put. */
-static void matches_recurrence(const char *path, size_t c, int n,
-			       int min_changes)
+static void matches_recurrence(const char *path, size_t c, int n, int min_changes)
 {
 	model *m = load_ok(path);
 	const character *ch = &m->characters[c];
@@ -202,9 +200,9 @@ static void matches_recurrence(const char *path, size_t c, int n,
 	want_p[0] = planted(ch, 0, -1);
 	for (int f = 0; f + 1 < n; f++) {
 		int p = want_p[f];
-		vec3 step = vec3_sub(turn(track_at(&ch->heading, f).x, contact(ch, f, p)),
-				     turn(track_at(&ch->heading, f + 1).x,
-					  contact(ch, f + 1, p)));
+		vec3 step = vec3_sub(
+			turn(track_at(&ch->heading, f).x, contact(ch, f, p)),
+			turn(track_at(&ch->heading, f + 1).x, contact(ch, f + 1, p)));
 		want[f + 1] = vec3_add(want[f], step);
 		want[f + 1].y = at.y;
 		want_p[f + 1] = planted(ch, f + 1, p);
@@ -214,14 +212,13 @@ static void matches_recurrence(const char *path, size_t c, int n,
 	int changes = 0;
 	for (int f = n - 1; f >= 0; f--) {
 		assert_int_equal(path_planted(r, f), want_p[f]);
-		assert_vec_near(path_at(ch, r, f), want[f].x, want[f].y, want[f].z,
-				1e-9);
+		assert_vec_near(path_at(ch, r, f), want[f].x, want[f].y, want[f].z, 1e-9);
 		changes += f > 0 && want_p[f] != want_p[f - 1];
 		if (f + 1 < n) {
 			int p = want_p[f];
-			vec3 now = vec3_add(path_at(ch, r, f),
-					    turn(track_at(&ch->heading, f).x,
-						 contact(ch, f, p)));
+			vec3 now = vec3_add(
+				path_at(ch, r, f),
+				turn(track_at(&ch->heading, f).x, contact(ch, f, p)));
 			vec3 next = vec3_add(path_at(ch, r, f + 1),
 					     turn(track_at(&ch->heading, f + 1).x,
 						  contact(ch, f + 1, p)));
@@ -264,10 +261,10 @@ static void test_sub_frame(void **state)
 		double x = f + 0.375;
 		int p = path_planted(r, f);
 		assert_int_equal(path_planted(r, x), p);
-		vec3 want = vec3_sub(vec3_add(path_at(ch, r, f),
-					      turn(track_at(&ch->heading, f).x,
-						   contact(ch, f, p))),
-				     turn(track_at(&ch->heading, x).x, contact(ch, x, p)));
+		vec3 want = vec3_sub(
+			vec3_add(path_at(ch, r, f),
+				 turn(track_at(&ch->heading, f).x, contact(ch, f, p))),
+			turn(track_at(&ch->heading, x).x, contact(ch, x, p)));
 		vec3 got = path_at(ch, r, x);
 		assert_near(got.x, want.x, 1e-9);
 		assert_near(got.z, want.z, 1e-9);
@@ -313,7 +310,8 @@ static void test_first_past_matches_every_frame(void **state)
 				if (reach[f] > limit)
 					want = f;
 			assert_near(path_first_past(r, lasts[j], 0, limit), want, 0);
-			assert_near(path_first_past(r, lasts[j], 0.25, limit + 0.25), want, 0);
+			assert_near(path_first_past(r, lasts[j], 0.25, limit + 0.25),
+				    want, 0);
 		}
 	}
 	assert_near(path_first_past(r, FRAMES - 1, 0, hi + 1e-6), -1, 0);

@@ -175,13 +175,17 @@ static void arm_at_rest(vec3 target, double weight, bool keep)
 	world[2] = affine_translate(v3(1, 1, 0));
 	target_key = (track_key){0, {0, 0}, target, NULL};
 	weight_key = (track_key){0, {0, 0}, {weight, 0, 0}, NULL};
-	arm_pin = (pin){.bone = 1, .bone_end = 3, .parent = 0, .parent_end = 3,
-			.keep = keep};
+	arm_pin = (pin){
+		.bone = 1, .bone_end = 3, .parent = 0, .parent_end = 3, .keep = keep};
 	arm_pin.target = (track){.keys = &target_key, .count = 1};
 	arm_pin.weight = (track){.keys = &weight_key, .count = 1};
 	arm_pin.pole = (track){.keys = &pole_key, .count = 1};
-	arm = (character){.name = "arm", .bones = arm_character_bones, .bone_count = 3,
-			  .drawn_count = 3, .pins = &arm_pin, .pin_count = 1};
+	arm = (character){.name = "arm",
+			  .bones = arm_character_bones,
+			  .bone_count = 3,
+			  .drawn_count = 3,
+			  .pins = &arm_pin,
+			  .pin_count = 1};
 }
 
 static vec3 end_of(int i)
@@ -247,7 +251,7 @@ static void aim_pin_turns_the_bone_about_its_pivot(void **state)
 	tracked_world tw = {NULL, world, NULL};
 	pin_character(&arm, 0, world, &tw);
 	assert_vec_near(end_of(0), 1, 0, 0, 0); /* A untouched */
-	assert_near(world[1].m[3][0], 1, TOL);  /* the pivot stays */
+	assert_near(world[1].m[3][0], 1, TOL);	/* the pivot stays */
 	vec3 x_axis = vec3_sub(affine_apply(world[1], v3(1, 0, 0)), v3(1, 0, 0));
 	assert_vec_near(x_axis, 0, 1, 0, TOL);
 	/* the child carried: its pivot at B's end, (1, 0, 0) + (-1, 0, 0) */

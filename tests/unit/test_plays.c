@@ -62,8 +62,8 @@ static void phase_quarter_with_repeat(void **state)
 	script s = one_entry(&o);
 	assert_near(time_at(&s, 0), 2.5, TOL);
 	assert_near(time_at(&s, 10), 7.5, TOL);
-	assert_near(time_at(&s, 15), 0, TOL);  /* 7.5 + 2.5 wraps to 0 */
-	assert_near(time_at(&s, 19), 2, TOL);  /* 9.5 + 2.5 = 12 */
+	assert_near(time_at(&s, 15), 0, TOL);	/* 7.5 + 2.5 wraps to 0 */
+	assert_near(time_at(&s, 19), 2, TOL);	/* 9.5 + 2.5 = 12 */
 	assert_near(time_at(&s, 20), 2.5, TOL); /* u = F: the hold */
 	assert_near(time_at(&s, 24), 2.5, TOL);
 	assert_near(time_at(&s, 25), 2.5, TOL); /* the second play's start */
@@ -117,8 +117,8 @@ static void reverse_at_0_F_and_hold(void **state)
 static void blend_weights_and_before(void **state)
 {
 	(void)state;
-	static const double span[] = {25, 20}, once[] = {1, 1},
-			    start[] = {0, 25}, k[] = {2, 3};
+	static const double span[] = {25, 20}, once[] = {1, 1}, start[] = {0, 25},
+			    k[] = {2, 3};
 	const play_options o[] = {{.reverse = false}, {.blend = 4}};
 	script s = {2, one_action, f20, span, once, start, k, 45, o};
 	script_point p = script_at(&s, 25);
@@ -131,8 +131,8 @@ static void blend_weights_and_before(void **state)
 	assert_near(script_at(&s, 26).weight, 0.15625, TOL); /* t = 1/4 */
 	assert_near(script_at(&s, 27).weight, 0.5, TOL);     /* t = 1/2 */
 	assert_near(script_at(&s, 28).weight, 0.84375, TOL); /* t = 3/4 */
-	assert_near(script_at(&s, 29).weight, 1, 0);          /* u = B: done */
-	assert_near(script_at(&s, 10).weight, 1, 0);          /* no blend */
+	assert_near(script_at(&s, 29).weight, 1, 0);	     /* u = B: done */
+	assert_near(script_at(&s, 10).weight, 1, 0);	     /* no blend */
 }
 
 /* The first entry blends from rest; a repeated entry from its own play
@@ -172,7 +172,8 @@ static void ease_pairs(void **state)
 	for (size_t i = 0; i < sizeof(us) / sizeof(us[0]); i++) {
 		double u = us[i];
 		assert_near(ease_apply((easing){0, 0}, u), u, TOL);
-		assert_near(ease_apply((easing){1, 1}, u), 3 * u * u - 2 * u * u * u, TOL);
+		assert_near(ease_apply((easing){1, 1}, u), 3 * u * u - 2 * u * u * u,
+			    TOL);
 		assert_true(ease_apply((easing){0.3, 0.3}, u) == scalar(0.3, u));
 		/* the Bezier with in = out is the scalar formula too */
 		double v = 1 - u, e = 0.3;
@@ -244,7 +245,8 @@ static void expect_channels(const char *name, int index, double frame,
 	assert_false(mo.slerped);
 	for (int c = 0; c < CH_COUNT; c++) {
 		if (!(fabs(mo.ch[c] - want[c]) <= TOL)) {
-			print_error("%s bone %d frame %g: channel %d = %.17g, expected %.17g\n",
+			print_error("%s bone %d frame %g: channel %d = %.17g, expected "
+				    "%.17g\n",
 				    name, index, frame, c, mo.ch[c], want[c]);
 			fail();
 		}
@@ -260,10 +262,10 @@ static double tilt_at(const char *name, int index, double frame)
 
 /* Channel order: roll tilt swivel, tx ty tz, sx sy sz, then the second and
  * third triples. pose_l gives l_arm every channel, translations times k = 2. */
-static const double l_arm_pose[CH_COUNT] = {10, 20, 30, 0.2, 0.4, 0.6, 2, 3, 4,
-					    5, 6, 7, 8, 9, 1};
-static const double head_pose[CH_COUNT] = {11, 12, 13, 0.8, 1.0, 1.2, 1, 1, 1,
-					   0, 0, 0, 0, 0, 0};
+static const double l_arm_pose[CH_COUNT] = {10, 20, 30, 0.2, 0.4, 0.6, 2, 3,
+					    4,	5,  6,	7,   8,	  9,   1};
+static const double head_pose[CH_COUNT] = {11, 12, 13, 0.8, 1.0, 1.2, 1, 1,
+					   1,  0,  0,  0,   0,	 0,   0};
 
 static void plain_play(void **state)
 {
@@ -279,8 +281,8 @@ static void plain_play(void **state)
 static void mirror_of_every_channel(void **state)
 {
 	(void)state;
-	const double r_arm[CH_COUNT] = {-10, 20, -30, -0.2, 0.4, 0.6, 2, 3, 4,
-					-5, 6, -7, -8, 9, -1};
+	const double r_arm[CH_COUNT] = {-10, 20, -30, -0.2, 0.4, 0.6, 2, 3,
+					4,   -5, 6,   -7,   -8,	 9,   -1};
 	expect_channels("mirrored", R_ARM, 5, r_arm);
 	const double l_arm[CH_COUNT] = {0, -40, 0, 0, 0, 0, 1, 1, 1};
 	expect_channels("mirrored", L_ARM, 5, l_arm);
@@ -325,8 +327,8 @@ static void blend_at_0_half_and_end(void **state)
 	expect_channels("blended", HEAD, 10, head_pose);
 	assert_near(tilt_at("blended", R_ARM, 10), -40, TOL);
 	/* u = 2, w = 1/2: halfway from pose_l's end to rest */
-	const double l_half[CH_COUNT] = {5, 10, 15, 0.1, 0.2, 0.3, 1.5, 2, 2.5,
-					 2.5, 3, 3.5, 4, 4.5, 0.5};
+	const double l_half[CH_COUNT] = {5,   10,  15, 0.1, 0.2, 0.3, 1.5, 2,
+					 2.5, 2.5, 3,  3.5, 4,	 4.5, 0.5};
 	expect_channels("blended", L_ARM, 12, l_half);
 	/* r_arm: tilt (-40 + 12) / 2, y (0 + 0.02 k) / 2 with lift_r's k 0.5 */
 	const double r_half[CH_COUNT] = {0, -14, 0, 0, 0.005, 0, 1, 1, 1};
@@ -346,8 +348,8 @@ static void blend_of_the_first_entry_from_rest(void **state)
 	(void)state;
 	const double rest[CH_COUNT] = {0, 0, 0, 0, 0, 0, 1, 1, 1};
 	expect_channels("first", L_ARM, 0, rest);
-	const double half[CH_COUNT] = {5, 10, 15, 0.1, 0.2, 0.3, 1.5, 2, 2.5,
-				       2.5, 3, 3.5, 4, 4.5, 0.5};
+	const double half[CH_COUNT] = {5,   10,	 15, 0.1, 0.2, 0.3, 1.5, 2,
+				       2.5, 2.5, 3,  3.5, 4,   4.5, 0.5};
 	expect_channels("first", L_ARM, 2, half);
 	expect_channels("first", L_ARM, 4, l_arm_pose);
 }
@@ -467,8 +469,8 @@ static void slerp_at_its_start_gives_angles(void **state)
 	(void)state;
 	static const char *const roles[] = {"leg"};
 	static const int parents[] = {-1};
-	klass one = {.name = "one", .role_count = 1, .roles = roles,
-		     .role_parent = parents};
+	klass one = {
+		.name = "one", .role_count = 1, .roles = roles, .role_parent = parents};
 	subaction e[2];
 	memset(e, 0, sizeof(e));
 	memcpy(e[0].from, channel_rest, sizeof(e[0].from));
@@ -481,7 +483,10 @@ static void slerp_at_its_start_gives_angles(void **state)
 	e[0].to_q = e[1].from_q = quat_roll_tilt_swivel(0, 170, 0);
 	e[1].to_q = quat_negate(quat_roll_tilt_swivel(0, -170, 0));
 	subaction_list list = {e, 2};
-	action a = {.name = "turn", .klass = &one, .length = 10, .slerp = true,
+	action a = {.name = "turn",
+		    .klass = &one,
+		    .length = 10,
+		    .slerp = true,
 		    .by_role = &list};
 	motion got;
 	action_motion(&a, 0, 0, &got);

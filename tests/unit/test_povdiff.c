@@ -155,9 +155,9 @@ static void mistakes_are_placed(void **state)
 		 "t.pov:1:21: error: expected ',', found '>'\n"},
 		{"#version 3.7;\nlight_source { <1, 2, 3> color rgb <1, 1, x> }\n",
 		 "t.pov:2:43: error: expected a number, found 'x'\n"},
-		{"// bone a/b/c\n",
-		 "t.pov:1:14: error: a bone line is followed by its 'object { SHAPE matrix "
-		 "<...> ... }'\n"},
+		{"// bone a/b/c\n", "t.pov:1:14: error: a bone line is followed by its "
+				    "'object { SHAPE matrix "
+				    "<...> ... }'\n"},
 		{"// bone a/b\nobject { Limb matrix <1> }\n",
 		 "t.pov:1:9: error: a bone line names CHARACTER/FIGURE/BONE, each a name "
 		 "([A-Za-z_][A-Za-z0-9_-], at most 63)\n"},
@@ -167,18 +167,21 @@ static void mistakes_are_placed(void **state)
 		 "t.pov:2:27: error: expected ',', found '>'\n"},
 		{"sphere { <0, 0, 0>, 1 }\n",
 		 "t.pov:1:1: error: not a line of choreo's scene text\n"},
-		{"camera { fisheye }\n", "t.pov:1:10: error: unknown camera field 'fisheye'\n"},
+		{"camera { fisheye }\n",
+		 "t.pov:1:10: error: unknown camera field 'fisheye'\n"},
 		{"camera { angle 5 }\ncamera { angle 5 }\n",
 		 "t.pov:2:1: error: a second camera\n"},
 		{"camera { angle 5 } x\n",
 		 "t.pov:1:20: error: expected the end of the line, found 'x'\n"},
 		{"object { Limb matrix <1> }\n",
-		 "t.pov:1:1: error: an object without a '// bone' or '// prop' line before it\n"},
+		 "t.pov:1:1: error: an object without a '// bone' or '// prop' line "
+		 "before it\n"},
 	};
 	for (size_t i = 0; i < sizeof(cases) / sizeof(*cases); i++) {
 		diag_free(f->d);
 		f->d = diag_new();
-		assert_null(pov_scene_read("t.pov", cases[i].text, strlen(cases[i].text), f->d));
+		assert_null(pov_scene_read("t.pov", cases[i].text, strlen(cases[i].text),
+					   f->d));
 		char buf[512];
 		assert_string_equal(message(f, buf, sizeof(buf)), cases[i].error);
 	}
@@ -206,14 +209,16 @@ static void bone_distance_by_hand(void **state)
 static void a_roll_alone_is_reported(void **state)
 {
 	(void)state;
-	affine a = affine_then(radius_length(0.04, 0.3), affine_translate(vec3_make(1, 2, 3)));
+	affine a = affine_then(radius_length(0.04, 0.3),
+			       affine_translate(vec3_make(1, 2, 3)));
 	affine b = affine_then(affine_then(radius_length(0.04, 0.3), affine_rotate_y(10)),
 			       affine_translate(vec3_make(1, 2, 3)));
 	vec3 end_a = affine_apply(a, vec3_make(0, 1, 0));
 	vec3 end_b = affine_apply(b, vec3_make(0, 1, 0));
 	assert_near(vec3_length(vec3_sub(end_a, end_b)), 0, 1e-15);
 	/* the side axes, radius 0.04, turn by 10 degrees: chord 2 r sin 5 */
-	assert_near(pov_bone_distance(&a, &b), 2 * 0.04 * sin(5 * 3.14159265358979323846 / 180), 1e-15);
+	assert_near(pov_bone_distance(&a, &b),
+		    2 * 0.04 * sin(5 * 3.14159265358979323846 / 180), 1e-15);
 
 	pov_bone ba = {"c/f/b", a, 1}, bb = {"c/f/b", b, 1};
 	pov_scene sa = {false, {0}, NULL, 0, &ba, 1, NULL};
@@ -250,10 +255,14 @@ static void pairs_and_order(void **state)
 	affine id = affine_identity();
 	affine far = affine_translate(vec3_make(0, 0, 2));
 	affine near_by = affine_translate(vec3_make(0, 0, 1e-7));
-	pov_bone a_bones[] = {{"c/f/x", id, 1}, {"c/f/dup", id, 2}, {"c/f/gone", id, 3},
+	pov_bone a_bones[] = {{"c/f/x", id, 1},
+			      {"c/f/dup", id, 2},
+			      {"c/f/gone", id, 3},
 			      {"c/f/dup", id, 4}};
-	pov_bone b_bones[] = {{"c/f/new", id, 1}, {"c/f/dup", near_by, 2},
-			      {"c/f/dup", far, 3}, {"c/f/x", id, 4}};
+	pov_bone b_bones[] = {{"c/f/new", id, 1},
+			      {"c/f/dup", near_by, 2},
+			      {"c/f/dup", far, 3},
+			      {"c/f/x", id, 4}};
 	const pov_light white = {.color = {1, 1, 1}};
 	pov_light a_lights[] = {white};
 	pov_light b_lights[] = {white, white};
@@ -286,8 +295,10 @@ static void pairs_and_order(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test_setup_teardown(reads_camera_lights_and_bones, setup, teardown),
-		cmocka_unit_test_setup_teardown(reads_a_check_renderings_view, setup, teardown),
+		cmocka_unit_test_setup_teardown(reads_camera_lights_and_bones, setup,
+						teardown),
+		cmocka_unit_test_setup_teardown(reads_a_check_renderings_view, setup,
+						teardown),
 		cmocka_unit_test(numbers_in_numfmts_grammar),
 		cmocka_unit_test_setup_teardown(mistakes_are_placed, setup, teardown),
 		cmocka_unit_test(bone_distance_by_hand),

@@ -29,7 +29,8 @@ static void expect_directives(const char *text, const long *want)
 static void plain_directives_are_found(void **state)
 {
 	(void)state;
-	expect_directives("#declare A = 1;\n#include \"b.inc\"\n", (const long[]){0, 16, -1});
+	expect_directives("#declare A = 1;\n#include \"b.inc\"\n",
+			  (const long[]){0, 16, -1});
 }
 
 static void comments_hide_directives(void **state)

@@ -118,9 +118,8 @@ static void expect_line(char **lines, size_t n, size_t i, const char *want)
 		fail_msg("line %zu:\n  got  %s\n  want %s", i + 1, lines[i], want);
 }
 
-static const char *const bone_names[] = {
-	"h/host/body", "h/gadget/g_base", "h/gadget/g_top", "h/host/leg",
-	"t/tex/block"};
+static const char *const bone_names[] = {"h/host/body", "h/gadget/g_base",
+					 "h/gadget/g_top", "h/host/leg", "t/tex/block"};
 static const char *const bone_shapes[] = {"Limb", "Limb", "Limb", "Limb", "Box"};
 static const char *const bone_matrices[] = {
 	"-0.05, 0, 0, 0, 1, 0, 0, 0, -0.05, 1, 0, 2",
@@ -152,7 +151,8 @@ static void frame_sections_in_order(void **state)
 		    "right x*image_width/image_height angle 74.607897 "
 		    "look_at <0, 1, 0> }");
 	expect_line(lines, n, 10, "light_source { <-4, 6, -5> color rgb <1, 1, 1> }");
-	expect_line(lines, n, 11, "light_source { <5, 3, -4> color rgb <0.4, 0.4, 0.45> }");
+	expect_line(lines, n, 11,
+		    "light_source { <5, 3, -4> color rgb <0.4, 0.4, 0.45> }");
 	for (size_t i = 0; i < 5; i++) {
 		char want[256];
 		snprintf(want, sizeof(want), "// bone %s", bone_names[i]);
@@ -161,8 +161,8 @@ static void frame_sections_in_order(void **state)
 		snprintf(want, sizeof(want), "object { %s matrix <%s> texture { ",
 			 bone_shapes[i], bone_matrices[i]);
 		if (strncmp(object, want, strlen(want)) != 0)
-			fail_msg("line %zu:\n  got  %s\n  want %s...", 14 + 2 * i,
-				 object, want);
+			fail_msg("line %zu:\n  got  %s\n  want %s...", 14 + 2 * i, object,
+				 want);
 		size_t len = strlen(object);
 		assert_true(len > 4);
 		assert_string_equal(object + len - 3, "} }");
@@ -196,14 +196,16 @@ static void camera_angle_from_focal_length(void **state)
 	fixture *f = *state;
 	char *s0 = frame_text(f, 0, false);
 	/* f = 18: 2 atan(1) = 90 */
-	assert_non_null(strstr(s0, "location <0, 1.5, -6> sky <0, 1, 0> right "
-				   "x*image_width/image_height angle 90 look_at <0, 1, 0> }"));
+	assert_non_null(
+		strstr(s0, "location <0, 1.5, -6> sky <0, 1, 0> right "
+			   "x*image_width/image_height angle 90 look_at <0, 1, 0> }"));
 	assert_non_null(strstr(s0, "// frame 0\n// time 0\n"));
 	test_free(s0);
 	char *s28 = frame_text(f, 28, false);
 	/* f = 54: 2 atan(1/3) = 36.8698976 */
-	assert_non_null(strstr(s28, "location <3, 1.5, -6> sky <0, 1, 0> right "
-				    "x*image_width/image_height angle 36.869898 look_at"));
+	assert_non_null(strstr(s28,
+			       "location <3, 1.5, -6> sky <0, 1, 0> right "
+			       "x*image_width/image_height angle 36.869898 look_at"));
 	assert_non_null(strstr(s28, "// frame 28\n// time 1.166667\n"));
 	test_free(s28);
 }
@@ -268,19 +270,21 @@ static void numbers_are_plain(void **state)
 			for (size_t i = 0; i < n; i++) {
 				const char *why = number_problem(lines[i]);
 				if (why)
-					fail_msg("frame %ld: %s in: %s", frame, why, lines[i]);
+					fail_msg("frame %ld: %s in: %s", frame, why,
+						 lines[i]);
 			}
 			test_free(s);
 		}
 	}
 	/* the checker itself catches what it is for, and only that */
-	const char *const bad[] = {"<-0, 1, 2>", "x -0.000 y", "1e-07", "<1, 2.5E3>",
-				   "0.50", "3. ", "1.0000001", "7 a/b/c -0"};
+	const char *const bad[] = {"<-0, 1, 2>", "x -0.000 y", "1e-07",	    "<1, 2.5E3>",
+				   "0.50",	 "3. ",	       "1.0000001", "7 a/b/c -0"};
 	for (size_t i = 0; i < sizeof(bad) / sizeof(bad[0]); i++)
 		if (!number_problem(bad[i]))
 			fail_msg("the checker misses \"%s\"", bad[i]);
 	const char *const good[] = {"<-0.05, 0, 10>", "// bone a2/b_3/c-0x", "1.000001",
-				    "global_settings { assumed_gamma 1.0 }", "-1 0.5 -100"};
+				    "global_settings { assumed_gamma 1.0 }",
+				    "-1 0.5 -100"};
 	for (size_t i = 0; i < sizeof(good) / sizeof(good[0]); i++)
 		if (number_problem(good[i]))
 			fail_msg("the checker rejects \"%s\": %s", good[i],
@@ -323,10 +327,12 @@ static void poses_follow_the_scene_text(void **state)
 		assert_int_equal(sn, 12 + 2 * pn);
 		for (size_t i = 0; i < pn; i++) {
 			const char *name = sl[12 + 2 * i] + strlen("// bone ");
-			const char *m = strstr(sl[13 + 2 * i], "matrix <") + strlen("matrix <");
+			const char *m = strstr(sl[13 + 2 * i], "matrix <") +
+					strlen("matrix <");
 			const char *end = strchr(m, '>');
 			char want[512];
-			int len = snprintf(want, sizeof(want), "%ld %s ", frames[j], name);
+			int len = snprintf(want, sizeof(want), "%ld %s ", frames[j],
+					   name);
 			for (const char *c = m; c < end; c++)
 				if (*c != ',')
 					want[len++] = *c;
@@ -430,14 +436,16 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(frame_sections_in_order, setup, teardown),
 		cmocka_unit_test_setup_teardown(frame_textures, setup, teardown),
-		cmocka_unit_test_setup_teardown(camera_angle_from_focal_length, setup, teardown),
+		cmocka_unit_test_setup_teardown(camera_angle_from_focal_length, setup,
+						teardown),
 		cmocka_unit_test_setup_teardown(numbers_are_plain, setup, teardown),
 		cmocka_unit_test(inline_skips_comments_and_strings),
 		cmocka_unit_test_setup_teardown(poses_lines, setup, teardown),
-		cmocka_unit_test_setup_teardown(poses_follow_the_scene_text, setup, teardown),
-		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup, teardown),
-		cmocka_unit_test_setup_teardown(unwritable_numbers_refuse_the_frame, setup,
+		cmocka_unit_test_setup_teardown(poses_follow_the_scene_text, setup,
 						teardown),
+		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup, teardown),
+		cmocka_unit_test_setup_teardown(unwritable_numbers_refuse_the_frame,
+						setup, teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

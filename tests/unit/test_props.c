@@ -84,7 +84,8 @@ static void effectors_reach_their_targets(void **state)
 	size_t short_fore = bone_index(m, "short", "r_forearm");
 	for (int f = 16; f <= 26; f++) {
 		pose_frame(p, f);
-		assert_true(distance(end_of(p, bobby_fore), vec3_make(0, 1.05, -0.15)) < 1e-9);
+		assert_true(distance(end_of(p, bobby_fore), vec3_make(0, 1.05, -0.15)) <
+			    1e-9);
 	}
 	for (int f = 22; f <= 47; f++) {
 		pose_frame(p, f);
@@ -222,7 +223,8 @@ static void a_riding_prop_keeps_its_offset(void **state)
 	assert_near(p->props[cup].m[3][2], -0.19, 1e-12);
 	for (int f = 1; f < 24; f++) {
 		pose_frame(p, f);
-		assert_affine_near(offset_to(p, cup, &p->world[bobby_hand]), first, 1e-12);
+		assert_affine_near(offset_to(p, cup, &p->world[bobby_hand]), first,
+				   1e-12);
 	}
 	/* handed over at 24: where Bobby's hand had it, then the short man's */
 	pose_frame(p, 24);
@@ -231,7 +233,8 @@ static void a_riding_prop_keeps_its_offset(void **state)
 	assert_affine_near(p->props[cup], carried, 1e-12);
 	for (int f = 25; f < 48; f++) {
 		pose_frame(p, f);
-		assert_affine_near(offset_to(p, cup, &p->world[short_hand]), second, 1e-12);
+		assert_affine_near(offset_to(p, cup, &p->world[short_hand]), second,
+				   1e-12);
 	}
 	fixture_free(m, p);
 }
@@ -280,8 +283,8 @@ static void attach_let_go_and_ride_again(void **state)
 	/* from 25 on the upper arm, without a jump */
 	pose_frame(p, 25);
 	affine on_upper = offset_to(p, box_prop, &p->world[upper]);
-	assert_affine_near(p->props[box_prop], affine_then(let_go, affine_rotate_y(10 * 90.0 / 40)),
-			   1e-12);
+	assert_affine_near(p->props[box_prop],
+			   affine_then(let_go, affine_rotate_y(10 * 90.0 / 40)), 1e-12);
 	pose_frame(p, 40);
 	assert_affine_near(offset_to(p, box_prop, &p->world[upper]), on_upper, 1e-12);
 	/* a prop that never rides */

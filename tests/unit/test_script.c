@@ -22,15 +22,15 @@ static action walk = {.name = "walk", .length = 24};
 static action walkend = {.name = "walkend", .length = 8};
 static action walkstart = {.name = "walkstart", .length = 10};
 
-static void expect(const script *s, double frame, const action *a,
-		   size_t entry, double time)
+static void expect(const script *s, double frame, const action *a, size_t entry,
+		   double time)
 {
 	script_point p = script_at(s, frame);
 	if (p.action != a || p.entry != entry || !(fabs(p.time - time) <= TOL)) {
 		print_error("frame %.17g: action %s entry %zu time %.17g; "
 			    "expected %s entry %zu time %.17g\n",
-			    frame, p.action ? p.action->name : "NULL", p.entry,
-			    p.time, a ? a->name : "NULL", entry, time);
+			    frame, p.action ? p.action->name : "NULL", p.entry, p.time,
+			    a ? a->name : "NULL", entry, time);
 		fail();
 	}
 }
@@ -39,15 +39,15 @@ static void expect(const script *s, double frame, const action *a,
  * The thesis's table: walk 12/0, walkend 2/6, walkstart 2/0, walk 12/0,
  * walk 12/0. C = 0, 12, 20, 22, 34; the script covers 46 frames.
  */
-static const action *const table_actions[] = {&walk, &walkend, &walkstart,
-					      &walk, &walk};
+static const action *const table_actions[] = {&walk, &walkend, &walkstart, &walk, &walk};
 static const double table_frames[] = {12, 2, 2, 12, 12};
 static const double table_span[] = {12, 8, 2, 12, 12};
 static const double table_repeat[] = {1, 1, 1, 1, 1};
 static const double table_start[] = {0, 12, 20, 22, 34};
 static const double table_k[] = {1, 2, 3, 4, 5};
-static const script table = {5, table_actions, table_frames, table_span,
-			     table_repeat, table_start, table_k, 46, NULL};
+static const script table = {
+	5,	     table_actions, table_frames, table_span, table_repeat,
+	table_start, table_k,	    46,		  NULL};
 
 static void thesis_frame_37(void **state)
 {
@@ -63,13 +63,13 @@ static void thesis_every_boundary(void **state)
 	(void)state;
 	expect(&table, 0, &walk, 0, 0);
 	expect(&table, 1, &walk, 0, 2);
-	expect(&table, 11, &walk, 0, 22);     /* the last frame of entry 0 */
+	expect(&table, 11, &walk, 0, 22); /* the last frame of entry 0 */
 	expect(&table, 11.5, &walk, 0, 23);
-	expect(&table, 12, &walkend, 1, 0);   /* the first of entry 1 */
-	expect(&table, 13, &walkend, 1, 4);   /* 1 * 8 / 2 */
-	expect(&table, 14, &walkend, 1, 8);   /* u = F: the hold, at L */
+	expect(&table, 12, &walkend, 1, 0); /* the first of entry 1 */
+	expect(&table, 13, &walkend, 1, 4); /* 1 * 8 / 2 */
+	expect(&table, 14, &walkend, 1, 8); /* u = F: the hold, at L */
 	expect(&table, 17, &walkend, 1, 8);
-	expect(&table, 19, &walkend, 1, 8);   /* the last frame of the hold */
+	expect(&table, 19, &walkend, 1, 8); /* the last frame of the hold */
 	expect(&table, 19.75, &walkend, 1, 8);
 	expect(&table, 20, &walkstart, 2, 0);
 	expect(&table, 21, &walkstart, 2, 5); /* 1 * 10 / 2 */
@@ -77,7 +77,7 @@ static void thesis_every_boundary(void **state)
 	expect(&table, 33, &walk, 3, 22);
 	expect(&table, 34, &walk, 4, 0);
 	expect(&table, 36.5, &walk, 4, 5);
-	expect(&table, 45, &walk, 4, 22);     /* the last frame of the script */
+	expect(&table, 45, &walk, 4, 22); /* the last frame of the script */
 	assert_near(script_at(&table, 12).k, 2, TOL);
 	assert_near(script_at(&table, 21).k, 3, TOL);
 }
@@ -108,22 +108,22 @@ static const double rep_span[] = {14, 2, 5};
 static const double rep_repeat[] = {3, 1, 2};
 static const double rep_start[] = {0, 42, 44};
 static const double rep_k[] = {1, 1, 1};
-static const script rep = {3, rep_actions, rep_frames, rep_span, rep_repeat,
-			   rep_start, rep_k, 54, NULL};
+static const script rep = {3,	      rep_actions, rep_frames, rep_span, rep_repeat,
+			   rep_start, rep_k,	   54,	       NULL};
 
 static void repeat_plays(void **state)
 {
 	(void)state;
 	expect(&rep, 0, &walk, 0, 0);
 	expect(&rep, 11, &walk, 0, 22);
-	expect(&rep, 12, &walk, 0, 24);  /* first play's hold */
+	expect(&rep, 12, &walk, 0, 24); /* first play's hold */
 	expect(&rep, 13, &walk, 0, 24);
-	expect(&rep, 14, &walk, 0, 0);   /* the second play starts over */
+	expect(&rep, 14, &walk, 0, 0); /* the second play starts over */
 	expect(&rep, 17, &walk, 0, 6);
 	expect(&rep, 25, &walk, 0, 22);
-	expect(&rep, 26, &walk, 0, 24);  /* second play's hold */
+	expect(&rep, 26, &walk, 0, 24); /* second play's hold */
 	expect(&rep, 27.5, &walk, 0, 24);
-	expect(&rep, 28, &walk, 0, 0);   /* the third play */
+	expect(&rep, 28, &walk, 0, 0); /* the third play */
 	expect(&rep, 33, &walk, 0, 10);
 	expect(&rep, 40, &walk, 0, 24);
 	expect(&rep, 41, &walk, 0, 24);
@@ -195,7 +195,8 @@ static void million_entries(void **state)
 		       span[i] - 0.25 < frames[i] ? (span[i] - 0.25) * L / frames[i] : L);
 	}
 	for (size_t i = 0; i < N; i += 1009)
-		expect(&s, start[i] + 0.5, actions[i], i, 0.5 * actions[i]->length / frames[i]);
+		expect(&s, start[i] + 0.5, actions[i], i,
+		       0.5 * actions[i]->length / frames[i]);
 	free(actions);
 	free(frames);
 	free(span);

@@ -137,11 +137,10 @@ static vec3 moved_point(const track_key *key, const void *context)
 static void tracked_neighbour(void **state)
 {
 	(void)state;
-	assert_near(track_points_at(&three, 5, moved_point, &three_keys[2]).x,
-		    5.625, TOL);
+	assert_near(track_points_at(&three, 5, moved_point, &three_keys[2]).x, 5.625,
+		    TOL);
 	const track straight = {three_keys, 3, false, -1e9, 1e9};
-	assert_near(track_points_at(&straight, 5, moved_point, &three_keys[2]).x,
-		    5, TOL);
+	assert_near(track_points_at(&straight, 5, moved_point, &three_keys[2]).x, 5, TOL);
 }
 
 /* Still segments: equal values and, with a spline, zero tangents. */
@@ -149,13 +148,12 @@ static void still_segments(void **state)
 {
 	(void)state;
 	static const track_key keys[] = {
-		{0, {0, 0}, {90, 0, 0}, NULL},
-		{10, {0, 0}, {90, 0, 0}, NULL},
-		{20, {0, 0}, {140, 0, 0}, NULL},
-		{30, {0, 0}, {140, 0, 0}, NULL},
+		{0, {0, 0}, {90, 0, 0}, NULL},	 {10, {0, 0}, {90, 0, 0}, NULL},
+		{20, {0, 0}, {140, 0, 0}, NULL}, {30, {0, 0}, {140, 0, 0}, NULL},
 		{40, {0, 0}, {140, 0, 0}, NULL},
 	};
-	const track lines = {keys, 5, false, -1e9, 1e9}, curve = {keys, 5, true, -1e9, 1e9};
+	const track lines = {keys, 5, false, -1e9, 1e9},
+		    curve = {keys, 5, true, -1e9, 1e9};
 	assert_true(track_segment_still(&lines, 0));
 	assert_false(track_segment_still(&lines, 1));
 	assert_true(track_segment_still(&lines, 2));
@@ -183,7 +181,8 @@ static void held_inside_the_range(void **state)
 	const track held = {keys, 3, true, 0, 10}, wide = {keys, 3, true, -1e9, 1e9};
 	assert_near(track_at(&wide, 15).x, 10.625, TOL);
 	assert_near(track_at(&held, 15).x, 10, 0);
-	assert_near(track_at(&held, 5).x, track_at(&wide, 5).x, 0); /* inside: untouched */
+	assert_near(track_at(&held, 5).x, track_at(&wide, 5).x,
+		    0); /* inside: untouched */
 }
 
 /* ---- through the loader ---- */

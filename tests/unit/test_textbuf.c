@@ -49,9 +49,11 @@ static void pieces_append_in_turn(void **state)
 static void numbers_are_numfmt_bytes(void **state)
 {
 	(void)state;
-	const double values[] = {0, -0.0, 1, -1, 0.1, 1.0 / 3, -2.5e-7, 5e-7,
-				 0.0000005, 123456.0000005, 1e9, -1e15, 0x1p60,
-				 1e300, -1.7976931348623157e308, 4.9e-324};
+	const double values[] = {
+		0,	 -0.0,	  1,	  -1,	     0.1,
+		1.0 / 3, -2.5e-7, 5e-7,	  0.0000005, 123456.0000005,
+		1e9,	 -1e15,	  0x1p60, 1e300,     -1.7976931348623157e308,
+		4.9e-324};
 	for (size_t i = 0; i < sizeof(values) / sizeof(*values); i++) {
 		char expected[NUMFMT_MAX];
 		size_t n = numfmt(expected, values[i]);
@@ -68,8 +70,8 @@ static void longs_at_their_limits(void **state)
 {
 	(void)state;
 	char expected[64];
-	const long values[] = {0, 7, -7, 10, 99, 100, -100, 1234567890L, LONG_MAX,
-			       LONG_MIN, LONG_MIN + 1};
+	const long values[] = {0,    7,		  -7,	    10,	      99,	   100,
+			       -100, 1234567890L, LONG_MAX, LONG_MIN, LONG_MIN + 1};
 	for (size_t i = 0; i < sizeof(values) / sizeof(*values); i++) {
 		textbuf b = {0};
 		textbuf_add_long(&b, values[i]);
@@ -100,9 +102,10 @@ static void add_all_appends_each_piece_by_its_type(void **state)
 	textbuf b = {0};
 	const char *name = "arm";
 	long frame = 12;
-	textbuf_add_all(&b, "// bone ", name, " frame ", frame, " of ", 96,
-			" at ", 0.125, " ", vec3_make(0, 1.5, -2), "\n");
-	assert_string_equal(text_of(&b), "// bone arm frame 12 of 96 at 0.125 <0, 1.5, -2>\n");
+	textbuf_add_all(&b, "// bone ", name, " frame ", frame, " of ", 96, " at ", 0.125,
+			" ", vec3_make(0, 1.5, -2), "\n");
+	assert_string_equal(text_of(&b),
+			    "// bone arm frame 12 of 96 at 0.125 <0, 1.5, -2>\n");
 	textbuf_free(&b);
 }
 

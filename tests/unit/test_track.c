@@ -45,7 +45,8 @@ static void exactly_at_keys(void **state)
 	(void)state;
 	for (size_t i = 0; i < 4; i++) {
 		vec3 v = track_at(&four, keys[i].frame);
-		assert_vec_near(v, keys[i].value.x, keys[i].value.y, keys[i].value.z, TOL);
+		assert_vec_near(v, keys[i].value.x, keys[i].value.y, keys[i].value.z,
+				TOL);
 	}
 }
 

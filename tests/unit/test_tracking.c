@@ -83,8 +83,8 @@ static void targets_resolved(void **state)
 	assert_null(c->location.keys[1].target);
 	assert_int_equal(c->look_at.count, 3);
 	assert_null(c->look_at.keys[0].target);
-	assert_int_equal(c->look_at.keys[1].target->bone, 1);  /* fore */
-	assert_int_equal(c->look_at.keys[2].target->bone, 0);  /* the patriarch */
+	assert_int_equal(c->look_at.keys[1].target->bone, 1);	 /* fore */
+	assert_int_equal(c->look_at.keys[2].target->bone, 0);	 /* the patriarch */
 	assert_vec_near(c->look_at.keys[1].value, 0, 0.1, 0, 0); /* the offset */
 }
 
@@ -124,7 +124,8 @@ static void any_order(void **state)
 	camera_pose first = *at(f, 10);
 	at(f, 29);
 	camera_pose again = *at(f, 10);
-	assert_vec_near(again.look_at, first.look_at.x, first.look_at.y, first.look_at.z, 0);
+	assert_vec_near(again.look_at, first.look_at.x, first.look_at.y, first.look_at.z,
+			0);
 }
 
 int main(void)
@@ -132,7 +133,8 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test_setup_teardown(targets_resolved, setup, teardown),
 		cmocka_unit_test_setup_teardown(first_key, setup, teardown),
-		cmocka_unit_test_setup_teardown(each_point_taken_at_the_frame, setup, teardown),
+		cmocka_unit_test_setup_teardown(each_point_taken_at_the_frame, setup,
+						teardown),
 		cmocka_unit_test_setup_teardown(arriving_keys_ease, setup, teardown),
 		cmocka_unit_test_setup_teardown(after_the_last_key, setup, teardown),
 		cmocka_unit_test_setup_teardown(any_order, setup, teardown),

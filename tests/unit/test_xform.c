@@ -32,8 +32,7 @@ static vec3 ref_apply(const double m[4][3], vec3 p)
 	return r;
 }
 
-static void assert_row(const affine *a, int r, double x, double y, double z,
-		       double tol)
+static void assert_row(const affine *a, int r, double x, double y, double z, double tol)
 {
 	assert_near(a->m[r][0], x, tol);
 	assert_near(a->m[r][1], y, tol);
@@ -389,7 +388,8 @@ static void apply_rows_and_translation(void **state)
 	assert_vec_near(o, 10, 11, 12, 0);
 	vec3 s = affine_apply(affine_scale(vec3_make(2, -3, 0.5)), vec3_make(1, 1, 1));
 	assert_vec_near(s, 2, -3, 0.5, 0);
-	vec3 t = affine_apply(affine_translate(vec3_make(2, -3, 0.5)), vec3_make(1, 1, 1));
+	vec3 t = affine_apply(affine_translate(vec3_make(2, -3, 0.5)),
+			      vec3_make(1, 1, 1));
 	assert_vec_near(t, 3, -2, 1.5, 0);
 }
 
@@ -433,13 +433,14 @@ static void quat_matches_roll_tilt_swivel(void **state)
 {
 	(void)state;
 	static const double triples[][3] = {
-		{30, 40, 50}, {-120, 75, 10}, {179, -179, 90}, {0, 0, 0},
-		{360, 45, -270}, {12.5, -0.25, 300},
+		{30, 40, 50}, {-120, 75, 10},  {179, -179, 90},
+		{0, 0, 0},    {360, 45, -270}, {12.5, -0.25, 300},
 	};
 	for (size_t i = 0; i < sizeof(triples) / sizeof(triples[0]); i++) {
 		const double *t = triples[i];
-		assert_affine_near(quat_to_affine(quat_roll_tilt_swivel(t[0], t[1], t[2])),
-				   affine_roll_tilt_swivel(t[0], t[1], t[2]), TOL);
+		assert_affine_near(
+			quat_to_affine(quat_roll_tilt_swivel(t[0], t[1], t[2])),
+			affine_roll_tilt_swivel(t[0], t[1], t[2]), TOL);
 	}
 }
 
@@ -497,11 +498,9 @@ static void quat_slerp_170_to_minus_170_turns_20(void **state)
 	assert_true(quat_dot(a, b) < 0); /* the shorter arc is through -b */
 	b = quat_negate(b);
 	/* a quarter of the way is roll 175, half is roll 180 */
-	vec3 x = affine_apply(quat_to_affine(quat_slerp(a, b, 0.25)),
-			      vec3_make(1, 0, 0));
+	vec3 x = affine_apply(quat_to_affine(quat_slerp(a, b, 0.25)), vec3_make(1, 0, 0));
 	assert_vec_near(x, -0.9961946980917455, 0, -0.0871557427476582, TOL);
-	vec3 h = affine_apply(quat_to_affine(quat_slerp(a, b, 0.5)),
-			      vec3_make(1, 0, 0));
+	vec3 h = affine_apply(quat_to_affine(quat_slerp(a, b, 0.5)), vec3_make(1, 0, 0));
 	assert_vec_near(h, -1, 0, 0, TOL);
 }
 
@@ -527,7 +526,8 @@ static void degenerate_cameras(void **state)
 	assert_string_equal(camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3), up),
 			    "its location is its look_at");
 	/* closer than the scene text's 6 decimals can tell apart */
-	assert_non_null(camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3.0000004), up));
+	assert_non_null(
+		camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3.0000004), up));
 	assert_null(camera_degeneracy(vec3_make(1, 2, 3), vec3_make(1, 2, 3.00001), up));
 	assert_string_equal(camera_degeneracy(vec3_make(0, 5, 0), vec3_make(0, 0, 0), up),
 			    "its sky is parallel to the view from location to look_at");

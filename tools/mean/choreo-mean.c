@@ -45,7 +45,7 @@ static int error(int status, const char *fmt, ...)
 typedef struct {
 	png_uint_32 width, height;
 	int color_type; /* after the expansions: GRAY, GRAY_ALPHA, RGB, RGB_ALPHA */
-	size_t values;  /* per row: width times channels */
+	size_t values;	/* per row: width times channels */
 	uint32_t *sums; /* values * height */
 } frame;
 
@@ -91,7 +91,7 @@ static int add_sample(frame *f, const char *path, bool first)
 	png_init_io(png, in);
 	png_set_sig_bytes(png, 8);
 	png_read_info(png, info);
-	png_set_expand(png);    /* a palette to RGB, grey below 8 bits to 8, tRNS to alpha */
+	png_set_expand(png); /* a palette to RGB, grey below 8 bits to 8, tRNS to alpha */
 	png_set_expand_16(png); /* 8 bits to 16: v * 257 */
 	png_read_update_info(png, info);
 	png_uint_32 width = png_get_image_width(png, info);
@@ -109,9 +109,11 @@ static int add_sample(frame *f, const char *path, bool first)
 			goto done;
 		}
 	} else if (width != f->width || height != f->height || type != f->color_type) {
-		error(EXIT_INPUT, "'%s' is %ux%u (colour type %d), not %ux%u (colour type %d) "
-		      "as the first sample", path, (unsigned)width, (unsigned)height, type,
-		      (unsigned)f->width, (unsigned)f->height, f->color_type);
+		error(EXIT_INPUT,
+		      "'%s' is %ux%u (colour type %d), not %ux%u (colour type %d) "
+		      "as the first sample",
+		      path, (unsigned)width, (unsigned)height, type, (unsigned)f->width,
+		      (unsigned)f->height, f->color_type);
 		goto done;
 	}
 	if (png_get_interlace_type(png, info) != PNG_INTERLACE_NONE) {

@@ -23,7 +23,8 @@ enum { MEAN_MAX_IMAGES = 65536 };
 /* The 8-bit mean of one channel from the sum of its n 16-bit values. */
 static inline uint8_t mean_of_sum(uint32_t sum, unsigned n)
 {
-	return (uint8_t)((510u * (uint64_t)sum + 65535u * (uint64_t)n) / (131070u * (uint64_t)n));
+	return (uint8_t)((510u * (uint64_t)sum + 65535u * (uint64_t)n) /
+			 (131070u * (uint64_t)n));
 }
 
 /* Adds one row of big-endian 16-bit samples (PNG's order: count values, two
