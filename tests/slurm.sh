@@ -105,11 +105,14 @@ EOF
 chmod +x "$tmp/bin/povray"
 export POVRAY_CALLS=$tmp/calls
 
-# SIGINT mid-run: frames 0-3 render, 4-7 are slowed; once 4 are in place
+# SIGINT mid-run: frames 0-3 render, 4-7 are slowed (a sleep of this run's
+# own length, 150 seconds and $$ millionths, so that another suite's sleep
+# is not taken for it); once 4 are in place
 # choreo-render is interrupted (with SIGINT as a terminal's Ctrl-C sends it:
 # not ignored, as bash would have it in a background job).
 : >"$POVRAY_CALLS"
-PATH=$tmp/bin:$PATH POVRAY_SLOW=150 perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$render" --slurm -o "$tmp/b" "$tiny" >"$tmp/int.log" 2>&1 &
+slow=150.$(printf %06d $(($$ % 1000000)))
+PATH=$tmp/bin:$PATH POVRAY_SLOW=$slow perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$render" --slurm -o "$tmp/b" "$tiny" >"$tmp/int.log" 2>&1 &
 pid=$!
 for _ in $(seq 1 900); do [ "$(count_pngs "$tmp/b/png")" -ge 4 ] && break; sleep 0.1; done
 kill -INT $pid
@@ -122,7 +125,7 @@ check "SIGINT keeps the 4 frames finished, and only those ($(ls "$tmp/b/png" | t
 check "SIGINT leaves only whole PNGs" eval 'for f in "$tmp"/b/png/tiny_*.png; do png_ok "$f" || exit 1; done'
 check "SIGINT leaves no temporary file behind" \
 	test -z "$(leftovers_in "$tmp/b/png")$(find "$tmp/b" -maxdepth 1 -name '.*.part*')"
-check "SIGINT leaves no POV-Ray running" test -z "$(pgrep -f "povray.*$tmp/b" 2>/dev/null; pgrep -f "sleep 150" 2>/dev/null)"
+check "SIGINT leaves no POV-Ray running" test -z "$(pgrep -f "povray.*$tmp/b" 2>/dev/null; pgrep -fx "sleep $slow" 2>/dev/null)"
 "$render" -q --slurm -o "$tmp/b" "$tiny" 2>"$tmp/int-resume.log"
 check "after SIGINT, a second run renders the 4 frames left, as locally" \
 	eval '[ $? = 0 ] && same_as_local "$tmp/b"'
