@@ -60,28 +60,28 @@ static uint64_t pair_at(uint32_t n)
 }
 
 /*
- * Appends ".dddddd" without its trailing zeros; nothing for 0. The six
- * digits are three independent look-ups gathered in one word (the first
- * digit in its lowest byte, then "00"); the last digit kept is the word's
- * highest byte that is not '0'. Writes 9 bytes whatever the length: the
- * caller's room allows it.
+ * Appends ".dddddd" without its trailing zeros; nothing for 0. The point and
+ * the six digits are three independent look-ups in the pair table gathered
+ * in one word ('.' in its lowest byte, then the digits, then a '0'); the
+ * last byte kept is the word's highest digit that is not '0', and none is
+ * kept when there is none. Writes 8 bytes whatever the length, without a
+ * branch: the caller's room allows it.
  */
-static size_t write_fraction(char *out, uint32_t micros)
+static inline size_t write_fraction(char *out, uint32_t micros)
 {
-	if (micros == 0)
-		return 0;
-	uint64_t digits = pair_at(micros / 10000) | pair_at(micros / 100 % 100) << 16 |
-			  pair_at(micros % 100) << 32 | (uint64_t)0x3030 << 48;
-	uint64_t nonzero = digits ^ 0x3030303030303030u;
-	size_t len = (size_t)(63 - __builtin_clzll(nonzero)) / 8 + 1;
-	out[0] = '.';
+	uint32_t hundreds = micros / 100;
+	uint64_t digits = '.' | pair_at(hundreds / 100) << 8 |
+			  pair_at(hundreds % 100) << 24 |
+			  pair_at(micros - hundreds * 100) << 40 | (uint64_t)'0' << 56;
+	uint64_t nonzero = digits ^ 0x303030303030302Eu; /* 0 where '0' (and '.') */
+	size_t last = (size_t)(63 - __builtin_clzll(nonzero | 1)) / 8;
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-	memcpy(out + 1, &digits, 8);
+	memcpy(out, &digits, 8);
 #else
 	for (int i = 0; i < 8; i++)
-		out[1 + i] = (char)(digits >> 8 * i);
+		out[i] = (char)(digits >> 8 * i);
 #endif
-	return len + 1;
+	return last + (last != 0);
 }
 
 /* mantissa * 2^-shift * 10^6 rounded to an integer, ties to even. */
@@ -117,26 +117,40 @@ static bool round_micros_fast(double magnitude, uint64_t *out)
 	return true;
 }
 
-static size_t write_micros(char *out, int negative, uint64_t micros)
+/* micros / 10^6 with its sign; 0 (whatever the sign) is "0". Out of
+ * numfmt's body (a whole part of 100 or more, and the exact path), so that
+ * the fast path saves no registers for it. */
+__attribute__((noinline)) static size_t write_micros_long(char *out, bool negative,
+							  uint64_t micros)
 {
-	if (micros == 0) {
-		out[0] = '0';
-		return 1;
-	}
 	size_t len = 0;
-	if (negative)
+	if (negative && micros != 0)
 		out[len++] = '-';
 	len += write_u64(out + len, micros / 1000000u);
 	len += write_fraction(out + len, (uint32_t)(micros % 1000000u));
 	return len;
 }
 
-size_t numfmt(char *out, double v)
+/* The same, below 100 (a scene's usual number) without a branch on the
+ * sign or the length: the whole part is two digits of the table, the first
+ * left out below 10, over a '-' kept only when negative. */
+static inline size_t write_micros(char *out, bool negative, uint64_t micros)
 {
-	assert(isfinite(v)); /* the writers refuse what is not, before */
-	uint64_t fast;
-	if (round_micros_fast(fabs(v), &fast))
-		return write_micros(out, v < 0, fast);
+	uint64_t whole = micros / 1000000u;
+	if (whole >= 100)
+		return write_micros_long(out, negative, micros);
+	out[0] = '-';
+	size_t len = negative && micros != 0;
+	size_t one = whole < 10;
+	memcpy(out + len, pairs + 2 * whole + one, 2);
+	len += 2 - one;
+	return len + write_fraction(out + len, (uint32_t)(micros - whole * 1000000u));
+}
+
+/* The exact path: near a midpoint, and for |v| >= 2^52 / 10^6. Out of
+ * numfmt's body, as write_micros_long. */
+__attribute__((noinline)) static size_t numfmt_exact(char *out, double v)
+{
 	uint64_t bits;
 	memcpy(&bits, &v, sizeof(bits));
 	int negative = (int)(bits >> 63);
@@ -152,13 +166,22 @@ size_t numfmt(char *out, double v)
 		biased = 1;
 	u128 micros = round_micros(mantissa, 1075 - biased);
 	if (micros >> 64 == 0)
-		return write_micros(out, negative, (uint64_t)micros);
+		return write_micros_long(out, negative, (uint64_t)micros);
 	size_t len = 0; /* beyond 2^64 micros: integer part past 64 bits */
 	if (negative)
 		out[len++] = '-';
 	len += write_u64(out + len, (uint64_t)(micros / 1000000u));
 	len += write_fraction(out + len, (uint32_t)(micros % 1000000u));
 	return len;
+}
+
+size_t numfmt(char *out, double v)
+{
+	assert(isfinite(v)); /* the writers refuse what is not, before */
+	uint64_t micros;
+	if (!round_micros_fast(fabs(v), &micros))
+		return numfmt_exact(out, v);
+	return write_micros(out, v < 0, micros);
 }
 
 static size_t digits_at(const char *s, size_t n)

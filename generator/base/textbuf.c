@@ -96,6 +96,17 @@ void textbuf_add_vector(textbuf *b, vec3 v)
 	textbuf_add_char(b, '>');
 }
 
+/* The separator between two numbers: ", " in the scene text, without a call
+ * to memcpy for it. */
+static char *put_separator(char *at, const char *separator, size_t gap)
+{
+	if (gap == 2)
+		memcpy(at, separator, 2);
+	else
+		memcpy(at, separator, gap);
+	return at + gap;
+}
+
 void textbuf_add_numbers(textbuf *b, const double *v, size_t n, const char *separator)
 {
 	size_t gap = strlen(separator);
@@ -103,14 +114,12 @@ void textbuf_add_numbers(textbuf *b, const double *v, size_t n, const char *sepa
 		b->failed = true;
 		return;
 	}
-	if (!textbuf_reserve(b, n * (NUMFMT_MAX + gap)))
+	if (n == 0 || !textbuf_reserve(b, n * (NUMFMT_MAX + gap)))
 		return;
 	char *at = b->data + b->length;
-	for (size_t i = 0; i < n; i++) {
-		if (i) {
-			memcpy(at, separator, gap);
-			at += gap;
-		}
+	at += numfmt(at, v[0]);
+	for (size_t i = 1; i < n; i++) {
+		at = put_separator(at, separator, gap);
 		at += numfmt(at, v[i]);
 	}
 	b->length = (size_t)(at - b->data);
