@@ -89,13 +89,15 @@ double atan_degrees(double x)
 	return atan(x) * (180 / pi);
 }
 
-/* Exact values at multiples of 90 degrees keep text free of 6.1e-17 noise. */
+/* Exact values at multiples of 90 degrees keep text free of 6.1e-17 noise.
+ * A whole number of quarters below 2^52 is one a long long holds exactly, and
+ * its remainder by 4 has the sign of the quarters, as fmod's. */
 static void cos_sin(double degrees, double *c, double *s)
 {
 	double quarters = degrees / 90.0;
-	if (quarters == floor(quarters) && fabs(quarters) < 0x1p52) {
+	if (fabs(quarters) < 0x1p52 && quarters == (double)(long long)quarters) {
 		static const double cosines[4] = {1, 0, -1, 0};
-		long q = (long)fmod(quarters, 4.0);
+		long long q = (long long)quarters % 4;
 		q = q < 0 ? q + 4 : q;
 		*c = cosines[q];
 		*s = cosines[(q + 3) % 4];
@@ -138,12 +140,32 @@ affine affine_rotate_xyz(vec3 degrees)
 		affine_rotate_z(degrees.z));
 }
 
+/*
+ * rotate_y(roll), then rotate_x(tilt), then rotate_z(swivel), multiplied out:
+ * each entry is the sum of the products that are not zero in the general
+ * product, in its order, so every number is the general product's (a zero
+ * may differ in its sign, which no text shows and no later product turns
+ * into another number).
+ */
 affine affine_roll_tilt_swivel(double roll, double tilt, double swivel)
 {
 	if (roll == 0 && tilt == 0 && swivel == 0)
 		return affine_identity();
-	return affine_then(affine_then(affine_rotate_y(roll), affine_rotate_x(tilt)),
-			   affine_rotate_z(swivel));
+	double cr, sr, ct, st, cw, sw;
+	cos_sin(roll, &cr, &sr);
+	cos_sin(tilt, &ct, &st);
+	cos_sin(swivel, &cw, &sw);
+	const double rolled[3][3] = {/* rotate_y(roll), then rotate_x(tilt) */
+				     {cr, sr * st, -(sr * ct)},
+				     {0, ct, st},
+				     {sr, -(cr * st), cr * ct}};
+	affine a = affine_identity();
+	for (int r = 0; r < 3; r++) {
+		a.m[r][0] = rolled[r][0] * cw - rolled[r][1] * sw;
+		a.m[r][1] = rolled[r][0] * sw + rolled[r][1] * cw;
+		a.m[r][2] = rolled[r][2];
+	}
+	return a;
 }
 
 /*

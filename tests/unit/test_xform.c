@@ -192,6 +192,31 @@ static double det3(const affine *a)
  * d/|d| and keeps the axis y x d fixed: the rotation in the plane of y and d,
  * the smallest one.
  */
+/* The multiplied-out rotation is the general product of the three, number
+ * for number (== takes -0 for 0: the sign of a zero is all that may differ),
+ * at quarter turns, their neighbours and arbitrary angles of both signs. */
+static void roll_tilt_swivel_is_the_product_exactly(void **state)
+{
+	(void)state;
+	const double angles[] = {0,    -0.0, 90,  -90,	180,	 270,	-360, 450,
+				 1e-7, 12.5, -30, 45,	89.99,	 137,	-179, 1e6,
+				 7.25, 33.3, 60,  -0.5, 123.456, 3e-300};
+	size_t n = sizeof(angles) / sizeof(*angles);
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = 0; j < n; j++)
+			for (size_t k = 0; k < n; k++) {
+				double r = angles[i], t = angles[j], w = angles[k];
+				affine got = affine_roll_tilt_swivel(r, t, w);
+				affine want = affine_then(affine_then(affine_rotate_y(r),
+								      affine_rotate_x(t)),
+							  affine_rotate_z(w));
+				for (int row = 0; row < 4; row++)
+					for (int c = 0; c < 3; c++)
+						assert_true(got.m[row][c] ==
+							    want.m[row][c]);
+			}
+}
+
 static void check_alignment(vec3 d, double tol)
 {
 	affine r = affine_align_y(d);
@@ -550,6 +575,7 @@ int main(void)
 		cmocka_unit_test(roll_tilt_swivel_order_quarter_turns),
 		cmocka_unit_test(roll_tilt_swivel_matches_povray),
 		cmocka_unit_test(roll_tilt_swivel_single_channels),
+		cmocka_unit_test(roll_tilt_swivel_is_the_product_exactly),
 		cmocka_unit_test(align_y_plus_y_is_identity),
 		cmocka_unit_test(align_y_minus_y_is_half_turn_about_z),
 		cmocka_unit_test(align_y_axes),
