@@ -60,19 +60,18 @@ static uint64_t pair_at(uint32_t n)
 }
 
 /*
- * Appends ".dddddd" without its trailing zeros; nothing for 0. The point and
- * the six digits are three independent look-ups in the pair table gathered
+ * Appends ".dddddd" without its trailing zeros, nothing for 0, from its
+ * three pairs of digits. The point and the pairs of the table are gathered
  * in one word ('.' in its lowest byte, then the digits, then a '0'); the
  * last byte kept is the word's highest digit that is not '0', and none is
  * kept when there is none. Writes 8 bytes whatever the length, without a
  * branch: the caller's room allows it.
  */
-static inline size_t write_fraction(char *out, uint32_t micros)
+static inline size_t write_pairs(char *out, uint32_t first, uint32_t second,
+				 uint32_t third)
 {
-	uint32_t hundreds = micros / 100;
-	uint64_t digits = '.' | pair_at(hundreds / 100) << 8 |
-			  pair_at(hundreds % 100) << 24 |
-			  pair_at(micros - hundreds * 100) << 40 | (uint64_t)'0' << 56;
+	uint64_t digits = '.' | pair_at(first) << 8 | pair_at(second) << 24 |
+			  pair_at(third) << 40 | (uint64_t)'0' << 56;
 	uint64_t nonzero = digits ^ 0x303030303030302Eu; /* 0 where '0' (and '.') */
 	size_t last = (size_t)(63 - __builtin_clzll(nonzero | 1)) / 8;
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
@@ -82,6 +81,12 @@ static inline size_t write_fraction(char *out, uint32_t micros)
 		out[i] = (char)(digits >> 8 * i);
 #endif
 	return last + (last != 0);
+}
+
+/* The fraction of `micros` millionths (below 10^6), as write_pairs. */
+static size_t write_fraction(char *out, uint32_t micros)
+{
+	return write_pairs(out, micros / 10000, micros / 100 % 100, micros % 100);
 }
 
 /* mantissa * 2^-shift * 10^6 rounded to an integer, ties to even. */
@@ -131,20 +136,22 @@ __attribute__((noinline)) static size_t write_micros_long(char *out, bool negati
 	return len;
 }
 
-/* The same, below 100 (a scene's usual number) without a branch on the
- * sign or the length: the whole part is two digits of the table, the first
- * left out below 10, over a '-' kept only when negative. */
+/* The same, below 100 (a scene's usual number) in 32 bits and without a
+ * branch on the sign or the length: the whole part is two digits of the
+ * table, the first left out below 10, over a '-' kept only when negative;
+ * the pairs come from the four digits on either side of the hundredths. */
 static inline size_t write_micros(char *out, bool negative, uint64_t micros)
 {
-	uint64_t whole = micros / 1000000u;
-	if (whole >= 100)
+	if (micros >= 100000000u)
 		return write_micros_long(out, negative, micros);
+	uint32_t high = (uint32_t)micros / 10000, low = (uint32_t)micros % 10000;
+	uint32_t whole = high / 100;
 	out[0] = '-';
 	size_t len = negative && micros != 0;
 	size_t one = whole < 10;
 	memcpy(out + len, pairs + 2 * whole + one, 2);
 	len += 2 - one;
-	return len + write_fraction(out + len, (uint32_t)(micros - whole * 1000000u));
+	return len + write_pairs(out + len, high % 100, low / 100, low % 100);
 }
 
 /* The exact path: near a midpoint, and for |v| >= 2^52 / 10^6. Out of
