@@ -91,17 +91,27 @@ affine quat_to_affine(quat q);
  * Below an angle of 1e-9 between them, linear and normalized.
  */
 quat quat_slerp(quat a, quat b, double u);
-/* "a, then b". Inline: the per-bone path calls it several times a bone. */
+/* Row a of a matrix carried through the linear part of b: out = a * B. */
+static inline void affine_row_then(const double a[3], const affine *b, double out[3])
+{
+	out[0] = a[0] * b->m[0][0] + a[1] * b->m[1][0] + a[2] * b->m[2][0];
+	out[1] = a[0] * b->m[0][1] + a[1] * b->m[1][1] + a[2] * b->m[2][1];
+	out[2] = a[0] * b->m[0][2] + a[1] * b->m[1][2] + a[2] * b->m[2][2];
+}
+
+/* "a, then b". Inline, and written out row by row (without a loop or a
+ * branch for the translation row): the per-bone path calls it several times
+ * a bone. */
 static inline affine affine_then(affine a, affine b)
 {
 	affine out;
-	for (int r = 0; r < 4; r++) {
-		for (int c = 0; c < 3; c++) {
-			double sum = a.m[r][0] * b.m[0][c] + a.m[r][1] * b.m[1][c] +
-				     a.m[r][2] * b.m[2][c];
-			out.m[r][c] = r == 3 ? sum + b.m[3][c] : sum;
-		}
-	}
+	affine_row_then(a.m[0], &b, out.m[0]);
+	affine_row_then(a.m[1], &b, out.m[1]);
+	affine_row_then(a.m[2], &b, out.m[2]);
+	affine_row_then(a.m[3], &b, out.m[3]);
+	out.m[3][0] += b.m[3][0];
+	out.m[3][1] += b.m[3][1];
+	out.m[3][2] += b.m[3][2];
 	return out;
 }
 

@@ -386,11 +386,11 @@ static bool writable_vector(vec3 v)
 
 static bool writable_matrix(const affine *a)
 {
+	bool all = true; /* without a branch a number: this runs for every bone */
 	for (int r = 0; r < 4; r++)
 		for (int c = 0; c < 3; c++)
-			if (!writable(a->m[r][c]))
-				return false;
-	return true;
+			all &= writable(a->m[r][c]);
+	return all;
 }
 
 /* The first number of v that the scene text cannot hold; 0 when none. */
@@ -428,8 +428,9 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 	for (size_t i = 0; i < m->drawn_count; i++) {
 		const affine *a = &p->shapes[i];
 		/* a stick is drawn to its end: the pivot plus the bone's vector */
-		vec3 end = affine_apply(*a, vec3_make(0, 1, 0));
-		if (!writable_matrix(a) || (w->style.stick && !writable_vector(end))) {
+		vec3 end = w->style.stick ? affine_apply(*a, vec3_make(0, 1, 0))
+					  : vec3_make(0, 0, 0);
+		if (!writable_matrix(a) || !writable_vector(end)) {
 			const bone_text *t = &w->bones[i];
 			double v = first_unwritable(&a->m[0][0], 12);
 			return refuse(w, v != 0 ? v : first_unwritable(&end.x, 3), "bone",
