@@ -124,6 +124,11 @@ static const trig_slot *known_cos_sin(double degrees)
  * its remainder by 4 has the sign of the quarters, as fmod's. */
 static void cos_sin(double degrees, double *c, double *s)
 {
+	if (degrees == 0) { /* the usual roll, and what the quarters give it */
+		*c = 1;
+		*s = 0;
+		return;
+	}
 	double quarters = degrees / 90.0;
 	if (fabs(quarters) < 0x1p52 && quarters == (double)(long long)quarters) {
 		static const double cosines[4] = {1, 0, -1, 0};
