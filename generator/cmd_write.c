@@ -1,5 +1,6 @@
 #include "cmd_write.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <limits.h>
 #include <stdio.h>
@@ -52,6 +53,7 @@ typedef struct {
 	size_t library_count;
 	frame_list frames; /* count 0: every frame */
 	mode mode;
+	const char *mode_option; /* the option that chose it; NULL: none */
 	bool no_substitute, quiet, verbose;
 	bool stick, has_view, inline_includes;
 	view_side view;
@@ -176,6 +178,36 @@ static int blur_option(options *o, const char *value)
 	return 0;
 }
 
+/* The options that each choose what the run does instead of writing the
+ * frames: one of them, or one given again. */
+static const struct {
+	int option;
+	mode mode;
+	const char *name;
+} mode_options[] = {
+	{OPT_STDOUT, MODE_STDOUT, "--stdout"}, {OPT_CHECK, MODE_CHECK, "--check"},
+	{OPT_POSES, MODE_POSES, "--poses"},    {OPT_INFO, MODE_INFO, "--info"},
+	{OPT_LIST, MODE_LIST, "--list"},       {OPT_BATCHES, MODE_BATCHES, "--batches"},
+};
+
+/* The mode of a mode option; another mode chosen before it is a mistake. */
+static int choose_mode(options *o, int option)
+{
+	size_t i = 0, n = sizeof(mode_options) / sizeof(mode_options[0]);
+	while (i < n && mode_options[i].option != option)
+		i++;
+	assert(i < n); /* every option of long_options is a case or a mode */
+	if (i == n)
+		return 0;
+	if (o->mode_option && o->mode != mode_options[i].mode)
+		return cli_usage_error(&command,
+				       "%s and %s choose two different outputs; give one",
+				       o->mode_option, mode_options[i].name);
+	o->mode = mode_options[i].mode;
+	o->mode_option = mode_options[i].name;
+	return 0;
+}
+
 static int on_option(void *ctx, int option, const char *value)
 {
 	options *o = ctx;
@@ -193,18 +225,6 @@ static int on_option(void *ctx, int option, const char *value)
 			return cli_usage_error(&command, "bad frame list '%s': %s", value,
 					       why);
 		break;
-	case OPT_STDOUT:
-		o->mode = MODE_STDOUT;
-		break;
-	case OPT_CHECK:
-		o->mode = MODE_CHECK;
-		break;
-	case OPT_POSES:
-		o->mode = MODE_POSES;
-		break;
-	case OPT_INFO:
-		o->mode = MODE_INFO;
-		break;
 	case OPT_NOSUB:
 		o->no_substitute = true;
 		break;
@@ -219,16 +239,12 @@ static int on_option(void *ctx, int option, const char *value)
 	case OPT_STICK:
 		o->stick = true;
 		break;
-	case OPT_LIST:
-		o->mode = MODE_LIST;
-		break;
 	case OPT_INLINE:
 		o->inline_includes = true;
 		break;
 	case OPT_BATCHES:
-		o->mode = MODE_BATCHES;
 		o->batches = value;
-		break;
+		return choose_mode(o, option);
 	case OPT_BLUR:
 		return blur_option(o, value);
 	case 'q':
@@ -239,6 +255,8 @@ static int on_option(void *ctx, int option, const char *value)
 		break;
 	case OPT_VERSION:
 		return cli_print(&command, "choreo " CHOREO_VERSION "\n");
+	default:
+		return choose_mode(o, option);
 	}
 	return 0;
 }
