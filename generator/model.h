@@ -337,6 +337,7 @@ typedef struct {
 	double frame;
 	bool rides;
 	track_target target;
+	diag_pos at; /* where the entry was written (check/check.h) */
 } attach_entry;
 
 /* A prop (SPEC 14): a shape with its own keyed place (scale, the rotation
@@ -347,6 +348,7 @@ typedef struct {
 	track at, scale, rotate[ROTATIONS_MAX]; /* a triple: roll, tilt, swivel */
 	const attach_entry *attach;
 	size_t attach_count;
+	diag_pos where; /* where the prop was written (check/check.h) */
 } prop;
 
 /* An include file: read from `path` at load, copied into the output folder. */

@@ -3,8 +3,10 @@
 #include <assert.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "../base/arena.h"
 #include "../base/frames.h"
 #include "../base/limits.h"
 #include "../base/numfmt.h"
@@ -284,6 +286,146 @@ static bool check_followed_paths(const pose *p, const frame_set *set, diag_list 
 	return true;
 }
 
+/* --- the props ---------------------------------------------------------- */
+
+/*
+ * Whether a prop's own place (prop_place) holds numbers the scene text can
+ * hold at every time: its first three rows are rotations' (each entry at
+ * most 1 in size) times its scale, its last row is `at`, and every track
+ * stays within the range it was read in. Cleared when the scale's keys stay
+ * below the limit (a spline within twice them) by a margin for the
+ * rounding of the rotations' products.
+ */
+static bool place_bounded(const prop *pr)
+{
+	double largest = 0;
+	for (size_t i = 0; i < pr->scale.count; i++) {
+		vec3 v = pr->scale.keys[i].value;
+		largest = fmax(largest, fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z))));
+	}
+	if (pr->scale.spline)
+		largest *= 2;
+	return largest < MAX_MAGNITUDE * (1 - 1e-9);
+}
+
+/* Where the prop's place at `time` was written: the attach entry in force,
+ * or the prop itself before its first. */
+static diag_pos prop_written_at(const prop *pr, double time)
+{
+	size_t n = pr->attach_count
+			   ? search_at_or_before(&pr->attach[0].frame, pr->attach_count,
+						 sizeof(pr->attach[0]), time)
+			   : 0;
+	return n ? pr->attach[n - 1].at : pr->where;
+}
+
+/* The first of a matrix's 12 numbers that the scene text cannot hold, into
+ * *bad; false when there is one. */
+static bool matrix_writable(const affine *a, double *bad)
+{
+	for (int r = 0; r < 4; r++) {
+		for (int c = 0; c < 3; c++) {
+			if (!(fabs(a->m[r][c]) <= MAX_MAGNITUDE)) {
+				*bad = a->m[r][c];
+				return false;
+			}
+		}
+	}
+	return true;
+}
+
+/* A prop's scan over the frames: the span of its attach entries the frame is
+ * in (how many have begun) and its verdict, as check_camera_frames'. */
+typedef struct {
+	size_t span;
+	int verdict; /* 1 sound, 0 pose its frames, -1 unknown */
+} prop_scan;
+
+/* What a prop's span asks of frame f, the first of the span met: a place
+ * cleared by its bound is sound; a held prop is posed at f alone (without
+ * motion blur: its samples fall into the span before); a riding one at
+ * each frame. */
+static int prop_span_verdict(const pose *p, size_t i, const prop_scan *s, long f)
+{
+	const prop *pr = &p->model->props[i];
+	if (s->span == 0)
+		return place_bounded(pr);
+	if (p->model->blur_samples >= 2 || prop_riding_at(pr, p->prop_runs[i], (double)f))
+		return 0;
+	return -2; /* held: pose this frame, then sound */
+}
+
+/* The props at frame f (and at each of its motion blur samples) whose scan
+ * asks for it, refused as the run would refuse them. */
+static bool props_frame_sound(pose *p, const prop_scan *scans, long f, diag_list *d)
+{
+	const model *m = p->model;
+	int samples = m->blur_samples >= 2 ? m->blur_samples : 0;
+	for (int j = -1; j < samples; j++) {
+		double time = j < 0 ? (double)f : shutter_sample_time(m, f, j);
+		pose_props_alone(p, time);
+		for (size_t i = 0; i < m->prop_count; i++) {
+			double bad = 0;
+			if (scans[i].verdict > 0 || matrix_writable(&p->props[i], &bad))
+				continue;
+			char when[96];
+			if (j < 0)
+				snprintf(when, sizeof(when), "frame %ld", f);
+			else
+				snprintf(when, sizeof(when),
+					 "frame %ld (its motion blur sample at %g)", f,
+					 time);
+			diag_error(d, prop_written_at(&m->props[i], time),
+				   "%s: prop '%s' reaches %g, past the " LIMIT_TEXT(
+					   MAX_MAGNITUDE) " that scene text can hold",
+				   when, m->props[i].name, bad);
+			return false;
+		}
+	}
+	return true;
+}
+
+/* Every prop at every frame of `set`: its own place cleared by its bound, a
+ * held place posed once, a riding one posed at each frame (pose_props_alone:
+ * only the frames it rides). */
+static bool check_props_frames(pose *p, const frame_set *set, diag_list *d)
+{
+	const model *m = p->model;
+	if (!m->prop_count || !set->count)
+		return true;
+	prop_scan *scans = xmalloc(sizeof(*scans) * m->prop_count);
+	if (!scans) {
+		diag_out_of_memory(d);
+		return false;
+	}
+	for (size_t i = 0; i < m->prop_count; i++)
+		scans[i] = (prop_scan){0, -1};
+	bool ok = true;
+	for (long f = set->first; ok && f <= set->last; f++) {
+		if (!frame_set_has(set, f))
+			continue;
+		bool pose_it = false;
+		for (size_t i = 0; i < m->prop_count; i++) {
+			const prop *pr = &m->props[i];
+			prop_scan *s = &scans[i];
+			while (s->span < pr->attach_count &&
+			       pr->attach[s->span].frame <= (double)f) {
+				s->span++;
+				s->verdict = -1;
+			}
+			if (s->verdict == -1)
+				s->verdict = prop_span_verdict(p, i, s, f);
+			pose_it = pose_it || s->verdict <= 0;
+		}
+		ok = !pose_it || props_frame_sound(p, scans, f, d);
+		for (size_t i = 0; i < m->prop_count; i++)
+			if (scans[i].verdict == -2)
+				scans[i].verdict = 1;
+	}
+	free(scans);
+	return ok;
+}
+
 bool check_frames_written(const model *m, const frame_list *frames, diag_list *d)
 {
 	frame_set set;
@@ -295,7 +437,8 @@ bool check_frames_written(const model *m, const frame_list *frames, diag_list *d
 	bool ok = p != NULL;
 	if (!ok)
 		diag_out_of_memory(d);
-	ok = ok && check_followed_paths(p, &set, d) && check_camera_frames(p, &set, d);
+	ok = ok && check_followed_paths(p, &set, d) && check_camera_frames(p, &set, d) &&
+	     check_props_frames(p, &set, d);
 	pose_free(p);
 	frame_set_free(&set);
 	return ok;

@@ -35,15 +35,19 @@ bool check_spot_angles(const model *m, diag_list *d);
  * What the run refuses part-way through, found before anything is written:
  * over the frames of `frames` below the choreography's length (NULL or none:
  * every frame), the camera as each frame poses it (its numbers within
- * MAX_MAGNITUDE, and aimed as check_camera_aim asks), and each path that
- * follows contacts within MAX_MAGNITUDE up to the last of those frames.
+ * MAX_MAGNITUDE, and aimed as check_camera_aim asks), each path that
+ * follows contacts within MAX_MAGNITUDE up to the last of those frames, and
+ * each prop's matrix within MAX_MAGNITUDE at each of those frames (and
+ * motion blur samples), refused at the attach entry in force (or the prop).
  * Cheap where it can be: a span between camera keys that track nothing and
  * are no spline is cleared by a bound on how far its values move (each
  * frame posed only when the bound fails; a spline's frames are posed, the
  * camera alone), a tracked key's frames pose only the points it tracks,
- * and a followed path is bounded from its runs (eval/path.h), so the check
- * does not pose every frame; a path the bound refuses may stay, by the size
- * of its body, just inside the limit.
+ * and a followed path is bounded from its runs (eval/path.h); a prop's own
+ * place is cleared by its scale's bound, a held prop posed once, a riding
+ * one at each frame with only the bone or path frame it rides
+ * (pose_props_alone); so the check does not pose every frame. A path the
+ * bound refuses may stay, by the size of its body, just inside the limit.
  */
 bool check_frames_written(const model *m, const frame_list *frames, diag_list *d);
 

@@ -247,6 +247,40 @@ static void pose_props(pose *p, double frame)
 		p->props[i] = prop_at(&m->props[i], p->prop_runs[i], &posed, frame);
 }
 
+/* The frame target t of a riding prop reads, posed alone into p's arrays:
+ * its character's path position, and its bone's world frame. */
+static void pose_target_alone(pose *p, const track_target *t, double frame)
+{
+	const model *m = p->model;
+	assert(t->character < m->character_count);
+	const character *ch = &m->characters[t->character];
+	affine root = character_root(ch, p->paths[t->character], frame,
+				     &p->positions[t->character]);
+	if (t->bone < 0)
+		return;
+	assert((size_t)t->bone < ch->bone_count && t->world < m->bone_count);
+	skeleton_time st;
+	skeleton_at(&st, ch, frame, p->points, p->layers);
+	p->world[t->world] = skeleton_bone_world(&st, root, (size_t)t->bone);
+}
+
+void pose_props_alone(pose *p, double frame)
+{
+	const model *m = p->model;
+	bool bodies_posed = false;
+	for (size_t i = 0; i < m->prop_count && !bodies_posed; i++) {
+		const attach_entry *e = prop_riding_at(&m->props[i], p->prop_runs[i],
+						       frame);
+		if (e && m->characters[e->target.character].pin_count) {
+			pose_bodies(p, frame);
+			bodies_posed = true;
+		} else if (e) {
+			pose_target_alone(p, &e->target, frame);
+		}
+	}
+	pose_props(p, frame);
+}
+
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;

@@ -91,14 +91,27 @@ void prop_runs_free(prop_runs *r)
 	free(r);
 }
 
+/* How many attach entries have begun at `frame`: the one in force is the
+ * last of them; 0: the prop is at its own place. */
+static size_t entries_begun(const prop *pr, double frame)
+{
+	if (pr->attach_count == 0)
+		return 0;
+	return search_at_or_before(&pr->attach[0].frame, pr->attach_count,
+				   sizeof(pr->attach[0]), frame);
+}
+
 affine prop_at(const prop *pr, const prop_runs *r, const tracked_world *posed,
 	       double frame)
 {
-	if (pr->attach_count == 0)
-		return prop_place(pr, frame);
-	size_t n = search_at_or_before(&pr->attach[0].frame, pr->attach_count,
-				       sizeof(pr->attach[0]), frame);
+	size_t n = entries_begun(pr, frame);
 	if (n == 0)
 		return prop_place(pr, frame);
 	return run_at(pr, &r->runs[n - 1], n - 1, posed, frame);
+}
+
+const attach_entry *prop_riding_at(const prop *pr, const prop_runs *r, double frame)
+{
+	size_t n = entries_begun(pr, frame);
+	return n && r->runs[n - 1].rides ? &pr->attach[n - 1] : NULL;
 }

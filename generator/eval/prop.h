@@ -43,4 +43,9 @@ void prop_runs_free(prop_runs *r);
 affine prop_at(const prop *pr, const prop_runs *r, const tracked_world *posed,
 	       double frame);
 
+/* The attach entry in force at `frame` when the prop rides its target there
+ * (prop_at then reads the target's frame from `posed`); NULL when the prop
+ * stands at its own place or is held, which reads nothing posed. */
+const attach_entry *prop_riding_at(const prop *pr, const prop_runs *r, double frame);
+
 #endif

@@ -96,6 +96,7 @@ static bool read_attach(loader *l, const ynode *list, prop *out)
 			return false;
 		}
 		entries[i].frame = (double)f;
+		entries[i].at = ynode_pos(n);
 		entries[i].rides = ymap_get(n, "character") != NULL;
 	}
 	out->attach = entries;
@@ -121,6 +122,7 @@ static bool read_prop(loader *l, const ynode *n, prop *out)
 	     !(out->look.texture = arena_strdup(l->out, out->look.texture))))
 		return loader_out_of_memory(l);
 	out->at = tracks[0];
+	out->where = ynode_pos(n);
 	out->scale = tracks[1];
 	for (int t = 0; t < ROTATIONS_MAX; t++)
 		out->rotate[t] = tracks[2 + t];
