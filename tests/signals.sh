@@ -14,8 +14,13 @@
 #
 # The delay before the signal is drawn in [0, T], T the time a full run takes
 # here, measured first. A trial whose run ended before its signal is checked
-# the same way and counted as finished. Then: SIGHUP dies the same way, and a
-# signal the caller ignores (nohup, a background job) stays ignored.
+# the same way and counted as finished. Then: SIGHUP dies the same way, a
+# signal the caller ignores (nohup, a background job) stays ignored, and
+# SIGKILL, which no program can catch, leaves at most the one temporary file
+# it was writing (choreo(1): safe to delete) and no torn file at a frame's
+# name.
+#
+#   SIGNAL_KILLS   number of SIGKILL trials (default 10)
 # The frames go to a private tmpfs when it can be mounted (root), else TMPDIR.
 . "$(dirname "$0")/lib.sh"
 choreo=${1:?usage: tests/signals.sh CHOREO}
@@ -107,6 +112,8 @@ else
 	launch() {
 		if [ -n "${4:-}" ]; then
 			(trap '' "$2"; exec "$choreo" -q -o "$3" "$tmp/run.yaml") &
+		elif [ "$2" = KILL ]; then # no disposition to set
+			"$choreo" -q -o "$3" "$tmp/run.yaml" &
 		else
 			env --default-signal="$2" "$choreo" -q -o "$3" "$tmp/run.yaml" &
 		fi
@@ -136,6 +143,22 @@ check() {
 	left=$(find "$1" -name '.choreo-*' 2>/dev/null | head -n 5)
 	[ -z "$left" ] || fail "temporary files left: $(echo $left)"
 	diffs=$(diff -rq "$ref" "$1" 2>&1 | grep -v "^Only in $ref: " | head -n 5)
+	[ -z "$diffs" ] || fail "frames not whole (not the reference's bytes):
+$(echo "$diffs" | sed 's/^/      /')"
+}
+
+# check_killed OUTDIR: after a SIGKILL, at most one hidden file, choreo's
+# temporary .choreo-PID-N.tmp, and every file at a frame's name the
+# reference's.
+check_killed() {
+	local hidden others diffs
+	[ -e "$1" ] || return 0
+	hidden=$(ls -A "$1" | grep '^\.')
+	others=$(echo "$hidden" | grep -v '^\.choreo-[0-9]*-[0-9]*\.tmp$' | head -n 5)
+	[ -z "$others" ] || fail "hidden files other than choreo's temporary one: $(echo $others)"
+	[ "$(echo "$hidden" | grep -c .)" -le 1 ] || fail "more than one temporary file left: $(echo $hidden)"
+	diffs=$(diff -rq "$ref" "$1" 2>&1 | grep -v "^Only in $ref: " |
+		grep -v "^Only in $1: \.choreo-[0-9]*-[0-9]*\.tmp\$" | head -n 5)
 	[ -z "$diffs" ] || fail "frames not whole (not the reference's bytes):
 $(echo "$diffs" | sed 's/^/      /')"
 }
@@ -192,6 +215,26 @@ for delay in $((dur_ms / 10)) $((dur_ms / 4)); do
 	check "$out"
 	if [ $trial_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 done
+
+# SIGKILL at random moments: the run dies at once, and what it leaves is
+# what choreo(1) says it may leave.
+kills=${SIGNAL_KILLS:-10}
+for ((i = 1; i <= kills; i++)); do
+	delay=$(((RANDOM * 32768 + RANDOM) % (dur_ms + 1)))
+	trial_name="SIGKILL after $delay ms (seed $seed)"
+	trial_ok=1
+	out=$fs/kill
+	rm -rf "$out"
+	how=$(launch "$delay" KILL "$out")
+	case $how in
+	"signal $(signo KILL)") ;;
+	"exit 0 late" | "exit 0") ;; # ended first: checked the same
+	*) fail "expected death by SIGKILL, got: $how" ;;
+	esac
+	check_killed "$out"
+	if [ $trial_ok = 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+done
+rm -rf "$fs/kill"
 
 # A signal ignored by whoever started choreo stays ignored: `nohup choreo`
 # must survive a hangup, and a background job of a script (SIGINT ignored)
