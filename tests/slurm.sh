@@ -4,8 +4,8 @@
 # and slurmd under a temporary folder, MaxArraySize 4), rendering the tiny
 # choreography of tests/render/ (8 frames at 64x48): pixels as a local
 # render's, a resume, SIGINT mid-run, a POV-Ray that fails on one task, motion
-# blur's frames (tests/render/blur.yaml), an array split in two, the batch
-# script submitted by hand.
+# blur's frames (tests/render/blur.yaml), an array split in two, a job sbatch
+# refuses, the batch script submitted by hand.
 #
 #   tests/slurm.sh CHOREO
 #
@@ -171,11 +171,28 @@ check "the split array's frames, pixel for pixel the local render's" same_as_loc
 
 # ---- --slurm-opts, and the script by hand -----------------------------------
 
-"$render" -q --slurm --slurm-opts '-p nosuch' -o "$tmp/e" "$tiny" 2>"$tmp/opts.log"
-status=$?
-check "--slurm-opts reaches sbatch: a partition it does not know fails the run (status $status)" \
-	eval '[ $status != 0 ] && grep -q "sbatch failed: .*nosuch\|sbatch failed: .*[Ii]nvalid partition" "$tmp/opts.log"'
-check "a refused submission leaves no job" queue_empty
+# A job sbatch refuses (choreo-render(1), EXIT STATUS): status 3, sbatch's
+# own message said, nothing rendered and nothing of the run's left behind.
+nothing_left() { # DIR: its png/ made, but no PNG in it, no file of the run, no master scene
+	[ -d "$1/png" ] && [ "$(count_pngs "$1/png")" = 0 ] && [ -z "$(leftovers_in "$1/png")" ] &&
+		[ -z "$(find "$1" -maxdepth 1 -name '*_batch.pov')" ]
+}
+refused() { # NAME OPTS PATTERN: PATTERN the words of sbatch's message
+	local status
+	"$render" -q --slurm --slurm-opts "$2" -o "$tmp/$1" "$tiny" 2>"$tmp/$1.log"
+	status=$?
+	[ $status = 3 ] || cat "$tmp/$1.log"
+	check "--slurm-opts '$2' reaches sbatch, which refuses it: status 3 (status $status)" test $status = 3
+	check "--slurm-opts '$2': the message names sbatch's own error" \
+		grep -q "^choreo-render: error: Slurm refused the job: sbatch: .*$3" "$tmp/$1.log"
+	check "--slurm-opts '$2': no frame rendered, no file of the run left ($(ls -A "$tmp/$1/png" | tr '\n' ' '))" \
+		nothing_left "$tmp/$1"
+	check "--slurm-opts '$2': a refused submission leaves no job" queue_empty
+}
+before=$(submits)
+refused e '-p nosuch' '[Ii]nvalid partition'
+refused e2 '--frobnicate' "unrecognized option '--frobnicate'"
+check "the refused jobs reached no controller's queue" test "$(submits)" = "$before"
 echo : >"$tmp/hosts"
 "$render" --slurm --hosts "$tmp/hosts" "$tiny" 2>/dev/null
 check "--slurm with --hosts is a usage error (status $?)" test $? = 2

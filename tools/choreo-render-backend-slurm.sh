@@ -206,7 +206,8 @@ slurm_jobs=() slurm_done=0
 declare -A slurm_fd=() slurm_partial=()
 
 # Submits SCRIPT's TASKS tasks, MaxArraySize at a time; their job ids into
-# slurm_jobs.
+# slurm_jobs. When sbatch refuses one, its own message, on one line, and
+# status 1.
 slurm_submit() { # SCRIPT TASKS ID TRY
 	local max first out
 	max=$(slurm_max_array)
@@ -215,7 +216,7 @@ slurm_submit() { # SCRIPT TASKS ID TRY
 		out=$(sbatch --parsable --job-name="choreo-${run[name]}" --chdir="$PWD" --open-mode=append \
 			--output="$PWD/.slurm-$3-$4-$first-%a.out" --array=0-$((last - first)) \
 			"${slurm_args[@]}" "$1" "$first" 2>&1) || {
-			echo "$prog: sbatch failed: $out" >&2
+			echo "$prog: error: Slurm refused the job: ${out//$'\n'/; }" >&2
 			return 1
 		}
 		slurm_jobs+=("${out%%;*}")
@@ -313,9 +314,10 @@ backend_slurm_instead() { # BATCH...
 
 # Submits the batches, waits, forwards the tasks' output; the frames a task
 # left are submitted again, at most twice (their master scenes, which
-# make_batches writes, removed at the end).
+# make_batches writes, removed at the end). Status 4 when a batch script
+# cannot be written or sbatch refuses it (said on standard error).
 backend_slurm_run() { # MESSAGES JOBLOG BATCH...
-	local messages=$1 joblog=$2 try script per tasks s b slurm_tick
+	local messages=$1 joblog=$2 try script per tasks s b slurm_tick handed=0
 	local -a batches left first_frames
 	local -A first_masters=()
 	local -a retry_masters=()
@@ -329,10 +331,10 @@ backend_slurm_run() { # MESSAGES JOBLOG BATCH...
 	for ((try = 0; try <= 2; try++)); do
 		script=.slurm-${run[id]}-$try.sh
 		slurm_script "$per" "${batches[@]}" >"$script" ||
-			{ echo "$prog: cannot write '$script' in ${run[outdir]}/png" >&2; return 1; }
+			{ echo "$prog: error: cannot write '$script' in ${run[outdir]}/png" >&2; rm -f -- "$script"; handed=4; break; }
 		tasks=$(( (${#batches[@]} + per - 1) / per ))
 		slurm_jobs=() slurm_done=0
-		slurm_submit "$script" "$tasks" "${run[id]}" "$try" || { slurm_cancel_quietly; return 1; }
+		slurm_submit "$script" "$tasks" "${run[id]}" "$try" || { slurm_cancel_quietly; rm -f -- "$script"; handed=4; break; }
 		local try_messages=.slurm-${run[id]}-$try.messages looks=0
 		: >"$try_messages"
 		# Done when every task has said its last line, or (a task killed,
@@ -362,6 +364,7 @@ backend_slurm_run() { # MESSAGES JOBLOG BATCH...
 	done
 	trap - TERM
 	[ ${#retry_masters[@]} = 0 ] || rm -f -- "${retry_masters[@]}"
+	return $handed
 }
 slurm_cancel_quietly() {
 	[ ${#slurm_jobs[@]} = 0 ] || scancel "${slurm_jobs[@]}" 2>/dev/null
