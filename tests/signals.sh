@@ -153,10 +153,10 @@ $(echo "$diffs" | sed 's/^/      /')"
 check_killed() {
 	local hidden others diffs
 	[ -e "$1" ] || return 0
-	hidden=$(ls -A "$1" | grep '^\.')
-	others=$(echo "$hidden" | grep -v '^\.choreo-[0-9]*-[0-9]*\.tmp$' | head -n 5)
-	[ -z "$others" ] || fail "hidden files other than choreo's temporary one: $(echo $others)"
-	[ "$(echo "$hidden" | grep -c .)" -le 1 ] || fail "more than one temporary file left: $(echo $hidden)"
+	hidden=$(find "$1" -mindepth 1 -maxdepth 1 -name '.*' -printf '%f\n')
+	others=$(grep -v '^\.choreo-[0-9]*-[0-9]*\.tmp$' <<<"$hidden" | head -n 5)
+	[ -z "$others" ] || fail "hidden files other than choreo's temporary one: ${others//$'\n'/ }"
+	[ "$(grep -c . <<<"$hidden")" -le 1 ] || fail "more than one temporary file left: ${hidden//$'\n'/ }"
 	diffs=$(diff -rq "$ref" "$1" 2>&1 | grep -v "^Only in $ref: " |
 		grep -v "^Only in $1: \.choreo-[0-9]*-[0-9]*\.tmp\$" | head -n 5)
 	[ -z "$diffs" ] || fail "frames not whole (not the reference's bytes):
