@@ -264,6 +264,22 @@ static void pose_target_alone(pose *p, const track_target *t, double frame)
 	p->world[t->world] = skeleton_bone_world(&st, root, (size_t)t->bone);
 }
 
+/* Whether a pin of the target's character can turn the target's frame: a
+ * bone in the subtree a pin turns (a two-bone pin's A and what hangs from
+ * it, an aim's bone and its descendants). No pin moves a path frame. */
+static bool target_pinned(const model *m, const track_target *t)
+{
+	const character *ch = &m->characters[t->character];
+	for (size_t k = 0; t->bone >= 0 && k < ch->pin_count; k++) {
+		const pin *pn = &ch->pins[k];
+		size_t first = pn->aims ? pn->bone : pn->parent;
+		size_t end = pn->aims ? pn->bone_end : pn->parent_end;
+		if ((size_t)t->bone >= first && (size_t)t->bone < end)
+			return true;
+	}
+	return false;
+}
+
 void pose_props_alone(pose *p, double frame)
 {
 	const model *m = p->model;
@@ -271,7 +287,7 @@ void pose_props_alone(pose *p, double frame)
 	for (size_t i = 0; i < m->prop_count && !bodies_posed; i++) {
 		const attach_entry *e = prop_riding_at(&m->props[i], p->prop_runs[i],
 						       frame);
-		if (e && m->characters[e->target.character].pin_count) {
+		if (e && target_pinned(m, &e->target)) {
 			pose_bodies(p, frame);
 			bodies_posed = true;
 		} else if (e) {

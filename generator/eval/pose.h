@@ -72,9 +72,9 @@ void pose_camera_alone(pose *p, double frame);
 /* The props alone at `frame` into p->props, the same numbers as pose_frame()
  * gives them: of the characters, only the frames the props riding there read
  * are posed (a bone's from its ancestors' frames and its own, a path frame
- * from the path), or, when a prop rides a character that pins, every
- * character as pose_frame poses them. p's other fields are scratch
- * afterwards. */
+ * from the path), or, when a prop rides a bone that a pin can turn (in the
+ * subtree a pin turns), every character as pose_frame poses them. p's other
+ * fields are scratch afterwards. */
 void pose_props_alone(pose *p, double frame);
 
 /* 2 atan(18 / focal_length), in degrees: the horizontal angle on 36 mm film. */

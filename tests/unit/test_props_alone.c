@@ -3,8 +3,11 @@
  * with, against pose_frame's props: the same numbers, bit for bit, at every
  * frame and between frames, of a prop that is keyed, rides a bone, is let go,
  * rides a path frame and a bone again (tests/unit/fixtures/props.yaml, no
- * pins), and of props that ride the hands of characters that pin
- * (choreos/handover.yaml, choreos/bench.yaml: every character is posed).
+ * pins), of props that ride the hands of characters that pin
+ * (choreos/handover.yaml, choreos/bench.yaml: every character is posed), and
+ * of props that ride a pinned hand, an unpinned one and the path frame of a
+ * character that pins (tests/unit/fixtures/props_pinned.yaml: the last two
+ * posed alone).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -88,12 +91,19 @@ static void test_bench(void **state)
 	same_props("choreos/bench.yaml", true);
 }
 
+static void test_unpinned_bones_of_a_pinning_character(void **state)
+{
+	(void)state;
+	same_props("tests/unit/fixtures/props_pinned.yaml", true);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_ride_let_go_ride_again),
 		cmocka_unit_test(test_handover),
 		cmocka_unit_test(test_bench),
+		cmocka_unit_test(test_unpinned_bones_of_a_pinning_character),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
