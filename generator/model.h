@@ -105,6 +105,15 @@ typedef struct {
 	bool slerp; /* interpolate: slerp (SPEC 9); else channel by channel */
 } action;
 
+/* How a bone or a prop is drawn: its shape and its texture or colour. */
+typedef struct {
+	const char *shape;   /* POV-Ray identifier */
+	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
+	vec3 color;
+	double diffuse, specular;
+	bool finish_given; /* with texture: diffuse or specular written */
+} surface;
+
 typedef struct {
 	const char *name;
 	int role;   /* index into the figure's class roles */
@@ -115,11 +124,7 @@ typedef struct {
 	affine to_bone;		   /* shape space to bone space: scale, then align */
 	affine rest_matrix;	   /* the rest orientation as a rotation */
 	bool rest_is_identity;
-	const char *shape;   /* POV-Ray identifier */
-	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
-	vec3 color;
-	double diffuse, specular;
-	bool finish_given; /* with texture: diffuse or specular written */
+	surface look;
 	bool visible;
 } bone;
 
@@ -318,15 +323,6 @@ typedef struct {
 	const key_place *places; /* every key as written, or the static camera */
 	size_t place_count;
 } camera;
-
-/* How a bone or a prop is drawn: its shape and its texture or colour. */
-typedef struct {
-	const char *shape;   /* POV-Ray identifier */
-	const char *texture; /* POV-Ray identifier, or NULL for color/finish */
-	vec3 color;
-	double diffuse, specular;
-	bool finish_given; /* with texture: diffuse or specular written */
-} surface;
 
 /*
  * An attach entry of a prop (SPEC 14): from `frame` on, the prop rides the

@@ -73,13 +73,6 @@ static void put_texture(textbuf *b, const surface *s, bool plain)
 	textbuf_add(b, "}");
 }
 
-static surface surface_of(const bone *bn)
-{
-	surface s = {bn->shape,	  bn->texture,	bn->color,
-		     bn->diffuse, bn->specular, bn->finish_given};
-	return s;
-}
-
 /* Check renderings include only what the bones' shapes need; sticks nothing. */
 static bool wanted(const include_file *f, const check_style *style)
 {
@@ -284,13 +277,12 @@ static void prepare_bone(povtext *w, const character *ch, const character_bone *
 	t->path_length = f->length - t->path;
 	textbuf_add_char(f, '\n');
 	if (!w->style.stick)
-		textbuf_add_all(f, "object { ", cb->bone->shape, " matrix <");
+		textbuf_add_all(f, "object { ", cb->bone->look.shape, " matrix <");
 	t->prefix_length = f->length - t->prefix;
 	t->suffix = f->length;
 	if (!w->style.stick) {
-		surface look = surface_of(cb->bone);
 		textbuf_add_char(f, '>');
-		put_texture(f, &look, w->checking);
+		put_texture(f, &cb->bone->look, w->checking);
 		textbuf_add(f, " }\n");
 	}
 	t->suffix_length = f->length - t->suffix;

@@ -105,20 +105,6 @@ bool read_surface(loader *l, const ynode *n, const char *what, surface *out)
 	return true;
 }
 
-static bool read_look(loader *l, const ynode *n, bone *b)
-{
-	surface s;
-	if (!read_surface(l, n, "a bone", &s))
-		return false;
-	b->shape = s.shape;
-	b->texture = s.texture;
-	b->color = s.color;
-	b->diffuse = s.diffuse;
-	b->specular = s.specular;
-	b->finish_given = s.finish_given;
-	return true;
-}
-
 static affine shape_to_bone(const bone *b)
 {
 	double length = vec3_length(b->extent);
@@ -210,7 +196,7 @@ static bool add_bone(bone_walk *w, const ynode *n, int parent, int depth)
 	w->names[w->count] = name;
 	b->parent = parent;
 	return read_geometry(l, n, b, parent < 0 ? NULL : &w->bones[parent]) &&
-	       read_look(l, n, b);
+	       read_surface(l, n, "a bone", &b->look);
 }
 
 static bool walk_bone(bone_walk *w, const ynode *n, int parent, int depth)
@@ -354,11 +340,12 @@ static const void *parse_figure(loader *l, const char *name, const ynode *root)
 		bones[i] = w->bones[i];
 		names[i] = w->names[i];
 		bones[i].name = arena_strdup(l->out, w->bones[i].name);
-		bones[i].shape = arena_strdup(l->out, w->bones[i].shape);
-		if (w->bones[i].texture)
-			bones[i].texture = arena_strdup(l->out, w->bones[i].texture);
-		if (!bones[i].name || !bones[i].shape ||
-		    (w->bones[i].texture && !bones[i].texture)) {
+		surface *look = &bones[i].look;
+		look->shape = arena_strdup(l->out, look->shape);
+		if (look->texture)
+			look->texture = arena_strdup(l->out, look->texture);
+		if (!bones[i].name || !look->shape ||
+		    (w->bones[i].look.texture && !look->texture)) {
 			loader_out_of_memory(l);
 			return NULL;
 		}
