@@ -315,7 +315,7 @@ static bool read_scripts(builder *b, const ynode *scripts)
 static bool read_path(loader *l, const ynode *n, character *c)
 {
 	static const field_spec fields[] = {
-		{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		VECTOR_FIELD("at", false, 0, 0, 0, false),
 		{"heading", 1, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
 	};
 	static const char *const follow[] = {"follow", NULL};

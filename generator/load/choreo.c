@@ -211,9 +211,9 @@ static bool keep_camera_places(loader *l, const ynode *n, camera *c)
 static bool read_camera(loader *l, const ynode *n, camera *c)
 {
 	static const field_spec fields[] = {
-		{"location", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
-		{"look_at", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
-		{"sky", 3, false, {0, 1, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+		VECTOR_FIELD("location", true, 0, 0, 0, true),
+		VECTOR_FIELD("look_at", true, 0, 0, 0, true),
+		VECTOR_FIELD("sky", false, 0, 1, 0, false),
 		{"angle", 1, false, {0, 0, 0}, 0.001, 179.9, false},
 		{"focal_length", 1, false, {50, 0, 0}, 0.01, 1e6, false},
 	};
@@ -401,21 +401,9 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 static bool read_lights(loader *l, const ynode *list, model *m)
 {
 	static const field_spec fields[L_FIELDS] = {
-		[L_LOCATION] = {"location",
-				3,
-				true,
-				{0, 0, 0},
-				-MAX_MAGNITUDE,
-				MAX_MAGNITUDE,
-				false},
+		[L_LOCATION] = VECTOR_FIELD("location", true, 0, 0, 0, false),
 		[L_COLOR] = {"color", 3, false, {1, 1, 1}, 0, 1000, false},
-		[L_POINT_AT] = {"point_at",
-				3,
-				false,
-				{0, 0, 0},
-				-MAX_MAGNITUDE,
-				MAX_MAGNITUDE,
-				false},
+		[L_POINT_AT] = VECTOR_FIELD("point_at", false, 0, 0, 0, false),
 		[L_RADIUS] = {"radius", 1, false, {30, 0, 0}, 0, 90, false},
 		[L_FALLOFF] = {"falloff", 1, false, {45, 0, 0}, 0, 90, false},
 		[L_TIGHTNESS] = {"tightness", 1, false, {0, 0, 0}, 0, 100, false},

@@ -4,8 +4,8 @@
 #include "tracks.h"
 
 static const field_spec pin_fields[] = {
-	{"target", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
-	{"pole", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+	VECTOR_FIELD("target", true, 0, 0, 0, true),
+	VECTOR_FIELD("pole", false, 0, 0, 0, true),
 	{"weight", 1, false, {1, 0, 0}, 0, 1, false},
 };
 static const char *const pin_keys[] = {"bone", "aim", "keep", NULL};

@@ -54,11 +54,11 @@ static bool read_rotate_2(loader *l, const ynode *n, vec3 *out)
 }
 
 static const field_spec prop_fields[] = {
-	{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"scale", 3, false, {1, 1, 1}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+	VECTOR_FIELD("at", false, 0, 0, 0, false),
+	VECTOR_FIELD("scale", false, 1, 1, 1, false),
+	VECTOR_FIELD("rotate", false, 0, 0, 0, false),
+	VECTOR_FIELD("rotate", false, 0, 0, 0, false),
+	VECTOR_FIELD("rotate", false, 0, 0, 0, false),
 };
 static const field_reader prop_readers[] = {NULL, read_scale, read_rotate_0,
 					    read_rotate_1, read_rotate_2};

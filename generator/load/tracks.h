@@ -11,6 +11,7 @@
 #ifndef CHOREO_TRACKS_H
 #define CHOREO_TRACKS_H
 
+#include "../base/limits.h"
 #include "loader.h"
 
 typedef struct {
@@ -21,6 +22,14 @@ typedef struct {
 	double lo, hi;	/* every component's range */
 	bool trackable; /* a key may give {character, bone, offset} instead */
 } field_spec;
+
+/* A field of three numbers anywhere in the world (each within the scene
+ * text's magnitude, base/limits.h), <x, y, z> when no key gives it. */
+#define VECTOR_FIELD(name, required, x, y, z, trackable)                               \
+	{                                                                              \
+		(name), 3, (required), {(x), (y), (z)}, -MAX_MAGNITUDE, MAX_MAGNITUDE, \
+			(trackable)                                                    \
+	}
 
 /*
  * Reads `n` (a mapping described as `what`) with `count` fields into out[i];
