@@ -114,9 +114,7 @@ static int by_path_then_index(const void *x, const void *y)
 {
 	const bone_key *a = x, *b = y;
 	int order = strcmp(a->path, b->path);
-	if (order)
-		return order;
-	return (a->index > b->index) - (a->index < b->index);
+	return order ? order : (a->index > b->index) - (a->index < b->index);
 }
 
 /* s's bones sorted by path, then by place: the k-th of a path pairs with the

@@ -526,30 +526,33 @@ static bool read_line(reader *r, cursor *c)
 	return false;
 }
 
+/* Every line of the text, then the camera it must have had. */
+static bool read_scene(reader *r)
+{
+	cursor c;
+	while (next_line(r, &c))
+		if (!read_line(r, &c))
+			return false;
+	if (r->scene->has_camera)
+		return true;
+	diag_pos end = {r->file, r->number ? r->number : 1, 1};
+	diag_error(r->d, end, "no camera line: not a frame choreo wrote%s",
+		   r->length ? "" : " (the file is empty)");
+	return false;
+}
+
 pov_scene *pov_scene_read(const char *file, const char *text, size_t length, diag_list *d)
 {
-	pov_scene *s = xmalloc(sizeof(*s));
-	if (s) {
-		memset(s, 0, sizeof(*s));
+	pov_scene *s = xcalloc(1, sizeof(*s));
+	if (s)
 		s->arena = arena_new();
-	}
 	if (!s || !s->arena) {
 		diag_out_of_memory(d);
 		pov_scene_free(s);
 		return NULL;
 	}
-	reader r = {s, 0, 0, file, text, length, 0, 0, d};
-	cursor c;
-	while (next_line(&r, &c)) {
-		if (!read_line(&r, &c)) {
-			pov_scene_free(s);
-			return NULL;
-		}
-	}
-	if (!s->has_camera) {
-		diag_pos end = {file, r.number ? r.number : 1, 1};
-		diag_error(d, end, "no camera line: not a frame choreo wrote%s",
-			   length ? "" : " (the file is empty)");
+	reader r = {.scene = s, .file = file, .text = text, .length = length, .d = d};
+	if (!read_scene(&r)) {
 		pov_scene_free(s);
 		return NULL;
 	}

@@ -23,54 +23,71 @@ static bool tracks_a_pinned(const model *m, const track *t)
 	return false;
 }
 
-pose *pose_new(const model *m)
+/* The most parts, or layers, any one character has: at least 1. */
+static size_t most_parts(const model *m)
 {
-	pose *p = xmalloc(sizeof(*p));
-	if (!p)
-		return NULL;
-	p->model = m;
+	size_t most = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].part_count > most)
+			most = m->characters[c].part_count;
+	return most;
+}
+
+static size_t most_layers(const model *m)
+{
+	size_t most = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].layers.count > most)
+			most = m->characters[c].layers.count;
+	return most;
+}
+
+/* The room a frame is made in, sized for the largest of each kind. */
+static bool make_room(pose *p, const model *m)
+{
 	p->lights = xmalloc(sizeof(*p->lights) * (m->light_count + 1));
 	p->world = xmalloc(sizeof(*p->world) * (m->bone_count + 1));
 	p->shapes = xmalloc(sizeof(*p->shapes) * (m->drawn_count + 1));
-	size_t parts = 1;
-	for (size_t c = 0; c < m->character_count; c++)
-		if (m->characters[c].part_count > parts)
-			parts = m->characters[c].part_count;
-	p->points = xmalloc(sizeof(*p->points) * parts);
-	size_t layers = 1;
-	for (size_t c = 0; c < m->character_count; c++)
-		if (m->characters[c].layers.count > layers)
-			layers = m->characters[c].layers.count;
-	p->layers = xmalloc(sizeof(*p->layers) * layers);
+	p->points = xmalloc(sizeof(*p->points) * most_parts(m));
+	p->layers = xmalloc(sizeof(*p->layers) * most_layers(m));
 	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
-	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
-	for (size_t c = 0; p->paths && c < m->character_count; c++)
-		p->paths[c] = NULL;
+	p->paths = xcalloc(m->character_count + 1, sizeof(*p->paths));
 	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
 	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
-	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions || !p->layers || !p->props || !p->prop_runs) {
-		pose_free(p);
-		return NULL;
-	}
+	return p->lights && p->world && p->shapes && p->points && p->paths &&
+	       p->positions && p->layers && p->props && p->prop_runs;
+}
+
+/* What is worked out once for the whole run: the followed paths' runs and
+ * the props' attach entries (which pose the frames they start at). */
+static bool make_runs(pose *p, const model *m)
+{
 	for (size_t c = 0; c < m->character_count; c++) {
 		if (!m->characters[c].follow.count)
 			continue;
 		assert(m->characters[c].follow.chain_count <= MAX_FIGURE_BONES);
-		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
-			pose_free(p);
-			return NULL;
-		}
+		if (!(p->paths[c] = path_runs_new(&m->characters[c])))
+			return false;
 	}
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++)
+		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p,
+						      &posed)))
+			return false;
+	return true;
+}
+
+pose *pose_new(const model *m)
+{
+	pose *p = xcalloc(1, sizeof(*p));
+	if (!p)
+		return NULL;
+	p->model = m;
 	p->camera_reads_pins = tracks_a_pinned(m, &m->camera.location) ||
 			       tracks_a_pinned(m, &m->camera.look_at);
-	tracked_world posed = {m, p->world, p->positions};
-	for (size_t i = 0; i < m->prop_count; i++) {
-		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p,
-						      &posed))) {
-			pose_free(p);
-			return NULL;
-		}
+	if (!make_room(p, m) || !make_runs(p, m)) {
+		pose_free(p);
+		return NULL;
 	}
 	return p;
 }

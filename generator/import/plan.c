@@ -116,10 +116,14 @@ static import_bone *new_bone(import_plan *p, int parent, int node)
 	return b;
 }
 
+static diag_pos node_pos(const import_plan *p, const bvh_node *n)
+{
+	return (diag_pos){p->path, n->line, n->column};
+}
+
 static bool too_many_bones(const import_plan *p, const bvh_node *n, diag_list *d)
 {
-	diag_pos at = {p->path, n->line, n->column};
-	diag_error(d, at,
+	diag_error(d, node_pos(p, n),
 		   "more than %d bones: the joints and the links to their "
 		   "further children",
 		   MAX_FIGURE_BONES);
@@ -133,8 +137,7 @@ static bool link_too_deep(const import_plan *p, const bvh_node *joint,
 {
 	if (joint->depth + 1 < MAX_CHAIN_DEPTH)
 		return false;
-	diag_pos at = {p->path, child->line, child->column};
-	diag_error(d, at,
+	diag_error(d, node_pos(p, child),
 		   "a link bone to this further child would nest bones more "
 		   "than %d deep",
 		   MAX_CHAIN_DEPTH);
