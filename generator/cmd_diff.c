@@ -30,8 +30,10 @@ static const char diff_usage[] =
 	"  -h, --help            this text\n"
 	"Exit status: 0 nothing moved, 1 something did, 2 trouble.\n";
 
+enum { OPT_TOLERANCE = 256 };
+
 static const struct option long_options[] = {
-	{"tolerance", required_argument, NULL, 't'},
+	{"tolerance", required_argument, NULL, OPT_TOLERANCE},
 	{"help", no_argument, NULL, 'h'},
 	{NULL, 0, NULL, 0},
 };
@@ -40,7 +42,6 @@ static const struct option long_options[] = {
 static const cli_command command = {.who = "choreo diff",
 				    .command = "choreo diff",
 				    .help = diff_usage,
-				    .shorts = "h",
 				    .longs = long_options,
 				    .output_status = DIFF_TROUBLE};
 
@@ -293,7 +294,7 @@ static int diff_folders(const char *folder_a, const char *folder_b, tally *t)
 static int on_option(void *ctx, int option, const char *value)
 {
 	double *tolerance = ctx;
-	if (option == 't' && !cli_number(value, 0, HUGE_VAL, tolerance))
+	if (option == OPT_TOLERANCE && !cli_number(value, 0, HUGE_VAL, tolerance))
 		return cli_usage_error(&command,
 				       "bad tolerance '%s': a number, 0 or more", value);
 	return 0;

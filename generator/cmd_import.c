@@ -66,7 +66,6 @@ static const struct option long_options[] = {
 static const cli_command command = {.who = "choreo",
 				    .command = "choreo import",
 				    .help = usage_text,
-				    .shorts = "o:vh",
 				    .longs = long_options,
 				    .output_status = EXIT_OUTPUT};
 

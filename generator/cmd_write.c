@@ -129,7 +129,6 @@ static const struct option long_options[] = {
 static const cli_command command = {.who = "choreo",
 				    .command = "choreo",
 				    .help = usage_text,
-				    .shorts = "o:L:f:qvh",
 				    .longs = long_options,
 				    .output_status = EXIT_OUTPUT};
 

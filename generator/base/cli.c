@@ -49,14 +49,32 @@ int cli_print(const cli_command *c, const char *text)
 	return CLI_DONE;
 }
 
+/* getopt_long's short options, ':' first: the letter of each option of the
+ * table that has one (a val below 256), with ':' after it when it takes a
+ * value. */
+static void short_options(const struct option *longs, char out[CLI_SHORTS_MAX])
+{
+	size_t n = 0;
+	out[n++] = ':';
+	for (const struct option *o = longs; o->name; o++) {
+		if (o->val <= 0 || o->val >= 256)
+			continue;
+		assert(n + 2 < CLI_SHORTS_MAX); /* a command's own table */
+		out[n++] = (char)o->val;
+		if (o->has_arg == required_argument)
+			out[n++] = ':';
+	}
+	out[n] = '\0';
+}
+
 /* An unknown short option is named by its letter: inside a cluster
  * (`-arm.yaml`, `-qx`) getopt has not moved on from the word, and the word
  * before it may be another option or the program. An unknown long option, or
  * a long one given a value it does not take, is its whole word. */
-static int unknown_option(const cli_command *c, char **argv)
+static int unknown_option(const cli_command *c, const char *shorts, char **argv)
 {
 	bool short_option = optopt > 0 && optopt < 256 &&
-			    (optopt == ':' || !strchr(c->shorts, optopt));
+			    (optopt == ':' || !strchr(shorts, optopt));
 	if (short_option)
 		return cli_usage_error(c, "unknown option '-%c'", optopt);
 	return cli_usage_error(c, "unknown option '%s'", argv[optind - 1]);
@@ -65,10 +83,8 @@ static int unknown_option(const cli_command *c, char **argv)
 int cli_parse(const cli_command *c, int argc, char **argv,
 	      int (*on_option)(void *ctx, int option, const char *value), void *ctx)
 {
-	char shorts[64];
-	int n = snprintf(shorts, sizeof(shorts), ":%s", c->shorts);
-	assert(n > 0 && n < (int)sizeof(shorts)); /* a command's own table */
-	(void)n;
+	char shorts[CLI_SHORTS_MAX];
+	short_options(c->longs, shorts);
 	opterr = 0;
 	optind = 1;
 	int option, status = 0;
@@ -80,7 +96,7 @@ int cli_parse(const cli_command *c, int argc, char **argv,
 			status = cli_usage_error(c, "option '%s' needs a value",
 						 argv[optind - 1]);
 		else if (option == '?')
-			status = unknown_option(c, argv);
+			status = unknown_option(c, shorts, argv);
 		else
 			status = on_option(ctx, option, optarg);
 	}

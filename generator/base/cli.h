@@ -22,6 +22,9 @@
  * its own, but a command-line mistake is 2 in all three. */
 enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
 
+/* The room for a command's short options: 20 letters with their ':'s. */
+enum { CLI_SHORTS_MAX = 64 };
+
 /* What a parse returns after --help or --version printed: the command ends
  * with status 0. */
 enum { CLI_DONE = -1 };
@@ -31,7 +34,8 @@ typedef struct {
 	const char *who;     /* the first word of its messages: "choreo", "choreo diff" */
 	const char *command; /* in `try 'COMMAND --help'`: "choreo import" */
 	const char *help;    /* what -h and --help print */
-	const char *shorts;  /* getopt_long's short options, without a leading ':' */
+	/* getopt_long's table; an option whose val is below 256 has that
+	 * letter for its short form too (-o), one of 256 or more has none */
 	const struct option *longs;
 	int output_status; /* when standard output cannot be written, or memory runs out */
 } cli_command;

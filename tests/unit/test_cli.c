@@ -13,10 +13,13 @@
 
 #include "../../generator/base/cli.h"
 
+enum { LONG_ONLY = 300 }; /* a val of 256 or more: no short form */
+
 static const struct option longs[] = {
 	{"value", required_argument, NULL, 'x'},
 	{"flag", no_argument, NULL, 'f'},
 	{"help", no_argument, NULL, 'h'},
+	{"long-only", no_argument, NULL, LONG_ONLY},
 	{NULL, 0, NULL, 0},
 };
 
@@ -24,7 +27,6 @@ static const cli_command test_command = {
 	.who = "test",
 	.command = "test",
 	.help = "",
-	.shorts = "x:fh",
 	.longs = longs,
 	.output_status = EXIT_OUTPUT,
 };
@@ -40,7 +42,7 @@ static int on_option(void *ctx, int option, const char *value)
 {
 	record *r = ctx;
 	size_t n = strlen(r->seen);
-	r->seen[n] = (char)option;
+	r->seen[n] = option == LONG_ONLY ? 'L' : (char)option;
 	if (option == 'x')
 		r->value = value;
 	return option == r->stop_at ? 42 : 0;
@@ -74,6 +76,24 @@ static void a_status_stops_the_parse(void **state)
 	assert_int_equal(parse(&r, 6, args), 42);
 	assert_string_equal(r.seen, "xf");
 	assert_string_equal(r.value, "1");
+}
+
+/* The short options are the table's letters, ':' after those that take a
+ * value; a val of 256 or more is a long option only. */
+static void short_forms_come_from_the_table(void **state)
+{
+	(void)state;
+	record r = {{0}, NULL, 0};
+	const char *cluster[] = {"test", "-fxv", "--long-only"};
+	assert_int_equal(parse(&r, 3, cluster), 0);
+	assert_string_equal(r.seen, "fxL");
+	assert_string_equal(r.value, "v");
+	record s = {{0}, NULL, 0};
+	const char *no_short[] = {"test", "-L"};
+	assert_int_equal(parse(&s, 2, no_short), EXIT_USAGE);
+	const char *flag_value[] = {"test", "-x"};
+	assert_int_equal(parse(&s, 2, flag_value), EXIT_USAGE);
+	assert_string_equal(s.seen, "");
 }
 
 static void mistakes_are_usage_errors(void **state)
@@ -139,6 +159,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(options_in_order_then_operands),
 		cmocka_unit_test(a_status_stops_the_parse),
+		cmocka_unit_test(short_forms_come_from_the_table),
 		cmocka_unit_test(mistakes_are_usage_errors),
 		cmocka_unit_test(numbers),
 		cmocka_unit_test(base_names),
