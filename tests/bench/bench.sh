@@ -50,8 +50,11 @@ cleanup() {
 }
 trap cleanup EXIT
 # Our own copy: a rebuild during the run must not change what is measured.
+# choreo-mean (motion blur's mean, row 11) goes beside it, where
+# choreo-render looks for it.
 choreo=$work/bin/choreo
-cp "$given" "$choreo"
+cp "$given" "$choreo" || exit 3
+cp "${given%/*}/choreo-mean" "$work/bin/choreo-mean" || exit 3
 export CHOREO_SHAPES=$repo/shapes PATH=$work/bin:$PATH
 cc -O2 -std=c11 -o "$work/bin/floor" "$repo/tests/bench/floor.c" || exit 3
 nproc=$(nproc)
