@@ -169,7 +169,7 @@ static int diff_frame(const char *frame, const char *path_a, const char *path_b,
 	return status;
 }
 
-/* NAME_NNNN.pov: an underscore, at least 4 digits, .pov (SPEC 6). */
+/* NAME_NNNN.pov: an underscore, at least 4 digits, .pov (choreo(1) "DESCRIPTION"). */
 static bool is_frame_name(const char *name)
 {
 	size_t n = strlen(name);

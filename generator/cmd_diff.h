@@ -1,5 +1,5 @@
 /*
- * cmd_diff: the `choreo diff [--tolerance T] A B` subcommand (SPEC 11).
+ * cmd_diff: the `choreo diff [--tolerance T] A B` subcommand (choreo(1) "CHOREO DIFF").
  *
  * A and B are two .pov files or two folders of frames, matched by name. It
  * prints to standard output, per frame, what moved by more than T between A

@@ -70,7 +70,8 @@ static const cli_command command = {.who = "choreo",
 				    .longs = long_options,
 				    .output_status = EXIT_OUTPUT};
 
-/* --name and --class take a name as it is (SPEC 7), never one made from it. */
+/* --name and --class take a name as it is (choreo(5) "Rules for every file"),
+ * never one made from it. */
 static int name_option(const char *option, const char *value, const char **out)
 {
 	if (!is_name(value))
@@ -190,7 +191,7 @@ static int find_contacts(const import_options *o, const import_plan *p, int out[
 	return 0;
 }
 
-/* The frame rate and F (SPEC 10), or an error at the Frame Time. */
+/* The frame rate and F (choreo(1) "CHOREO IMPORT"), or an error at the Frame Time. */
 static int timing(const import_options *o, const bvh *take, import_settings *s,
 		  diag_list *d)
 {

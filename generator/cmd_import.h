@@ -1,5 +1,6 @@
 /*
- * cmd_import: `choreo import` (SPEC 10), the subcommand main.c dispatches to.
+ * cmd_import: `choreo import` (choreo(1) "CHOREO IMPORT"), the subcommand main.c
+ * dispatches to.
  *
  * import_command() takes the arguments after `choreo` (argv[0] is "import"),
  * prints its own messages to standard error and returns the exit status:

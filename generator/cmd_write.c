@@ -145,7 +145,7 @@ static int add_library(options *o, const char *folder)
 	return 0;
 }
 
-/* --motion-blur SAMPLES[,SHUTTER] (SPEC 15's ranges), or off. */
+/* --motion-blur SAMPLES[,SHUTTER] (the ranges of choreo(1) "OPTIONS"), or off. */
 static int blur_option(options *o, const char *value)
 {
 	if (strcmp(value, "off") == 0) {
@@ -409,7 +409,7 @@ static int write_scene(run *r, long frame, int sample, const char *name)
 
 /* A frame of the run: to standard output (--stdout, --poses: the frame
  * alone, never its samples) or its file, then under motion blur the files of
- * its samples (SPEC 15). */
+ * its samples (choreo(1) "MOTION BLUR"). */
 static int write_frame(run *r, long frame)
 {
 	if (r->o->mode != MODE_WRITE) {

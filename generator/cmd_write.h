@@ -1,5 +1,5 @@
 /*
- * cmd_write: `choreo [options] CHOREOGRAPHY.yaml` (SPEC 5), the command that
+ * cmd_write: `choreo [options] CHOREOGRAPHY.yaml` (choreo(1) "OPTIONS"), the command that
  * loads a choreography and writes its frames: into a folder (the frames, the
  * include files they need, NAME.ini and the master scene NAME.pov), or with
  * --stdout, --poses, --info or --list to standard output; --check writes

@@ -1,5 +1,5 @@
 /*
- * choreo: the command line's entry (SPEC 5). The first word picks the
+ * choreo: the command line's entry (choreo(1) "SYNOPSIS"). The first word picks the
  * command: `choreo diff` (cmd_diff.c), `choreo import` (cmd_import.c), and
  * without either, writing a choreography's frames (cmd_write.c). Each command
  * reads its own options, prints its own messages and returns the exit status:

@@ -21,8 +21,8 @@
 
 /*
  * The animated channels of a bone, in the order of this enum. A bone's action
- * rotation is up to ROTATIONS_MAX triples (SPEC 9), each angle a channel: the
- * first triple is CH_ROLL, CH_TILT, CH_SWIVEL, the others follow the scale.
+ * rotation is up to ROTATIONS_MAX triples (choreo(5) "A SubAction"), each angle a
+ * channel: the first triple is CH_ROLL, CH_TILT, CH_SWIVEL, the others follow the scale.
  */
 enum channel {
 	CH_ROLL,
@@ -63,7 +63,8 @@ typedef struct {
 	const char *const *roles; /* depth-first, parents first */
 	const int *role_parent;	  /* -1 for the root role */
 	/* Per role, its mirror partner (itself when unpaired); NULL when the
-	 * class names no mirror pairs and cannot play mirrored (SPEC 8.2). */
+	 * class names no mirror pairs and cannot play mirrored (choreo(5)
+	 * "CLASS FILES"). */
 	const int *mirror_of;
 } klass;
 
@@ -102,7 +103,7 @@ typedef struct {
 	vec3 advance;
 	const subaction_list *by_role; /* klass->role_count lists */
 	bool cyclic;
-	bool slerp; /* interpolate: slerp (SPEC 9); else channel by channel */
+	bool slerp; /* interpolate: slerp (choreo(5) "ACTION FILES"); else euler */
 } action;
 
 typedef struct {
@@ -132,8 +133,8 @@ typedef struct {
 	int ordinal;		 /* 0, 1, 2 ... in the order figures were loaded */
 } figure;
 
-/* How a script entry plays its action (SPEC 8.2); every play of a repeated
- * entry has them. All false and 0: the action as it is. */
+/* How a script entry plays its action (choreo(5) "A script entry"); every play of a
+ * repeated entry has them. All false and 0: the action as it is. */
 typedef struct {
 	bool mirror;
 	bool reverse;
@@ -175,8 +176,8 @@ typedef struct {
 } character_bone;
 
 /*
- * What a camera key's point follows (SPEC 11): a character's path position
- * (bone -1) or the end of one of its bones, the image of the end of the
+ * What a camera key's point follows (choreo(5) "A tracking target"): a character's path
+ * position (bone -1) or the end of one of its bones, the image of the end of the
  * bone's extent. `world` is that bone's index among the bones of every
  * character in order (a pose's world array).
  */
@@ -194,7 +195,7 @@ typedef struct {
 	const track_target *target; /* NULL: the value itself */
 } track_key;
 
-/* Between keys: straight lines, or with `spline` the curve of SPEC 3
+/* Between keys: straight lines, or with `spline` the curve of choreo(5) "TIMING"
  * through the keys' values (eval/track.h), held inside [lo, hi] (the field's
  * range), which the curve could leave. */
 typedef struct {
@@ -205,7 +206,7 @@ typedef struct {
 } track;
 
 /*
- * A path that follows contacts (SPEC 8.1): the bones of the character's own
+ * A path that follows contacts (choreo(5) "A path"): the bones of the character's own
  * figure whose ends are its contact points, in `follow` order, and the chain
  * that poses them: those bones and their ancestors, parents first.
  */
@@ -219,7 +220,7 @@ typedef struct {
 } follow_list;
 
 /*
- * A layer (SPEC 12): a script played over some bones of one figure, mixed
+ * A layer (choreo(5) "A layer"): a script played over some bones of one figure, mixed
  * into their motion after the figure's own script and the layers listed
  * before it. Its script's frame 0 is the choreography's frame `start`.
  */
@@ -249,7 +250,7 @@ typedef struct {
 } layer_list;
 
 /*
- * A pin (SPEC 13), resolved: bones are indices into the character's bones,
+ * A pin (choreo(5) "A pin"), resolved: bones are indices into the character's bones,
  * each with the end of its subtree (one past its last descendant: the bones
  * are depth-first, so a bone's descendants follow it). Two-bone: `bone` is B,
  * `parent` A. Aim: `bone` turns so that `aim` (in its own space) points at
@@ -289,7 +290,7 @@ typedef struct {
 	size_t pin_count;
 } character;
 
-/* A light (SPEC 2.4): a point light, a spotlight (point_at given), an area
+/* A light (choreo(5) "A light"): a point light, a spotlight (point_at given), an area
  * light (area given), or a spotlight with an area. */
 typedef struct {
 	const char *name; /* may be NULL */
@@ -329,8 +330,8 @@ typedef struct {
 } surface;
 
 /*
- * An attach entry of a prop (SPEC 14): from `frame` on, the prop rides the
- * target's bone (bone -1: the character's path frame), or, without `rides`,
+ * An attach entry of a prop (choreo(5) "An attach entry"): from `frame` on, the prop
+ * rides the target's bone (bone -1: the character's path frame), or, without `rides`,
  * stays where it is.
  */
 typedef struct {
@@ -339,7 +340,7 @@ typedef struct {
 	track_target target;
 } attach_entry;
 
-/* A prop (SPEC 14): a shape with its own keyed place (scale, the rotation
+/* A prop (choreo(5) "A prop"): a shape with its own keyed place (scale, the rotation
  * triples, at) and attach entries, frames strictly increasing. */
 typedef struct {
 	const char *name;
@@ -367,7 +368,7 @@ typedef struct {
 	long frames;
 	int width, height;
 	vec3 background;
-	int blur_samples;    /* motion blur's samples a frame (SPEC 15); 0: none */
+	int blur_samples;    /* choreo(5) "motion_blur": samples a frame; 0: none */
 	double blur_shutter; /* the open shutter, a fraction of a frame */
 	const include_file *includes; /* choreo_shapes.inc first */
 	size_t include_count;

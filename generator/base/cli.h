@@ -18,8 +18,8 @@
 
 #include "diag.h"
 
-/* The exit statuses of choreo and choreo import (SPEC 5); choreo diff has
- * its own, but a command-line mistake is 2 in all three. */
+/* The exit statuses of choreo and choreo import (choreo(1) "EXIT STATUS"); choreo diff
+ * has its own, but a command-line mistake is 2 in all three. */
 enum { EXIT_INPUT = 1, EXIT_USAGE = 2, EXIT_OUTPUT = 3 };
 
 /* What a parse returns after --help or --version printed: the command ends

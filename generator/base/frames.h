@@ -1,5 +1,5 @@
 /*
- * frames: the frame list of `-f` (SPEC section 5): 12 | 0-95 | 0-95/4 |
+ * frames: the frame list of `-f` (choreo(1) "OPTIONS"): 12 | 0-95 | 0-95/4 |
  * 0,12,37, items combined with commas.
  *
  * A frame_list is a plain value the caller owns (it holds its ranges; nothing

@@ -1,5 +1,5 @@
 /*
- * limits: choreo's limits, written once (SPEC section 7, and the numbers
+ * limits: choreo's limits, written once (choreo(5) "LIMITS", and the numbers
  * beside it). Each is an error past it, at load, at import or on the command
  * line; every message that names one is formatted from here.
  *

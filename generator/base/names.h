@@ -1,6 +1,6 @@
 /*
  * names: the spelling rules of the names in choreo's files and its text
- * (SPEC section 2), whatever the locale. Pure; nothing allocates.
+ * (choreo(5) "Rules for every file"), whatever the locale. Pure; nothing allocates.
  */
 #ifndef CHOREO_NAMES_H
 #define CHOREO_NAMES_H

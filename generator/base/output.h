@@ -17,8 +17,8 @@
 int frame_digits(long last_frame);
 /* "BASE_0037.pov" into out (size n). */
 void frame_file_name(char *out, size_t n, const char *base, long frame, int digits);
-/* "BASE_0037_s3.pov": sample 3 of frame 37 under motion blur (SPEC 15), the
- * sample's number unpadded. */
+/* "BASE_0037_s3.pov": sample 3 of frame 37 under motion blur (choreo(1) "MOTION BLUR"),
+ * the sample's number unpadded. */
 void sample_file_name(char *out, size_t n, const char *base, long frame, int digits,
 		      int sample);
 

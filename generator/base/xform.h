@@ -34,8 +34,8 @@ vec3 vec3_lerp(vec3 a, vec3 b, double u);
 double vec3_dot(vec3 a, vec3 b);
 vec3 vec3_cross(vec3 a, vec3 b);
 
-/* What makes a camera degenerate for POV-Ray (SPEC 7): its location on its
- * look_at (closer than 1e-6 in every coordinate: the scene text's 6 decimals
+/* What makes a camera degenerate for POV-Ray (choreo(5) "The camera"): its location on
+ * its look_at (closer than 1e-6 in every coordinate: the scene text's 6 decimals
  * could print them alike), a sky of zero length, or a sky parallel to the
  * view (within 1e-9 of the sine). NULL when the camera is sound; else the
  * words, "its location is its look_at" ... */

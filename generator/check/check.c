@@ -97,7 +97,7 @@ bool check_spot_angles(const model *m, diag_list *d)
 
 /* --- the frames a run writes ----------------------------------------------- */
 
-/* A camera value the scene text cannot hold (SPEC 7), or NULL. */
+/* A camera value the scene text cannot hold (choreo(5) "LIMITS"), or NULL. */
 static bool camera_writable(const camera_pose *c, double *bad)
 {
 	double all[] = {c->location.x, c->location.y, c->location.z, c->look_at.x,

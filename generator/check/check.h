@@ -21,12 +21,12 @@
 model *check_load(const char *path, const load_options *options, const frame_list *frames,
 		  diag_list *d);
 
-/* SPEC 7: a camera POV-Ray cannot aim, refused at each key (or the static
+/* choreo(5) "The camera": a camera POV-Ray cannot aim, refused at each key (or the static
  * camera) where its location, look_at and sky are all given exactly: in
  * doubles, or once rounded to the 6 decimals the scene text writes. */
 bool check_camera_aim(const model *m, diag_list *d);
 
-/* SPEC 2.4: a spotlight's radius at most its falloff, at every key of either
+/* choreo(5) "A light": a spotlight's radius at most its falloff, at every key of either
  * where both are fixed (track_exact_at), refused at the radius or falloff
  * key that breaks it (between keys the cone is clamped as it is posed). */
 bool check_spot_angles(const model *m, diag_list *d);

@@ -1,5 +1,5 @@
 /*
- * povcompare: what moved between two scenes read by povread (SPEC 11).
+ * povcompare: what moved between two scenes read by povread (choreo(1) "CHOREO DIFF").
  *
  * A bone moved by the largest distance between its two matrices' images of
  * the shape-space points <0,0,0>, <0,1,0>, <1,0,0> and <0,0,1> (pivot, end and

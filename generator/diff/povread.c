@@ -399,7 +399,7 @@ static bool read_bone(reader *r, cursor *c)
 	return read_object_line(r, c, "bone", sticks, b);
 }
 
-/* `// prop NAME` (SPEC 14), then its object: kept among the bones as
+/* `// prop NAME` (choreo(5) "A prop"), then its object: kept among the bones as
  * "prop/NAME", the path --poses prints, so that it is compared as one. */
 static bool read_prop(reader *r, cursor *c)
 {

@@ -1,5 +1,5 @@
 /*
- * povread: choreo's own scene text (SPEC section 6) read back, for `choreo
+ * povread: choreo's own scene text read back, for `choreo
  * diff`: the camera, the lights and every `// bone` and `// prop` line with
  * its matrix (a prop kept among the bones, its path `prop/NAME`).
  *

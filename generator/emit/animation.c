@@ -55,7 +55,7 @@ static void add_png_name(textbuf *b, const char *base, long k, long final_frame)
 	textbuf_add_all(b, base, s, ".png");
 }
 
-/* Under motion blur (SPEC 15): what POV-Ray's loop renders, and what not. */
+/* Under motion blur (choreo(1) "MOTION BLUR"): what POV-Ray's loop renders, what not. */
 static void add_blur_said(textbuf *b, const model *m, long first)
 {
 	char from[512], to[512];

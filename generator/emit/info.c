@@ -8,7 +8,7 @@ static void add_string(textbuf *b, const char *s)
 	textbuf_add_all(b, "\"", s, "\"");
 }
 
-/* An entry's play options (SPEC 8.2), those it gives only. */
+/* An entry's play options (choreo(5) "A script entry"), those it gives only. */
 static void add_options(textbuf *b, const play_options *o)
 {
 	if (!o)
@@ -41,7 +41,7 @@ static void add_script(textbuf *b, const script *s)
 	textbuf_add_char(b, ']');
 }
 
-/* A character's layers (SPEC 12), when it has any: each one's figure, mode,
+/* A character's layers (choreo(5) "A layer"), when it has any: each one's figure, mode,
  * start and script (its entries' starts counted from the layer's start). */
 static void add_layers(textbuf *b, const character *c)
 {

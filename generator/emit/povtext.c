@@ -200,7 +200,7 @@ static void put_view(textbuf *b, const ortho_camera *v)
 			" color rgb <0.6, 0.6, 0.6> }\n");
 }
 
-/* SPEC 6: a spotlight's words, then an area light's, before the brace. */
+/* choreo(5) "A light": a spotlight's words, then an area light's, before the brace. */
 static void put_light(textbuf *b, const light *l, const light_pose *lp)
 {
 	textbuf_add_all(b, "light_source { ", lp->location, " color rgb ", lp->color);
@@ -296,7 +296,7 @@ static void prepare_bone(povtext *w, const character *ch, const character_bone *
 	t->suffix_length = f->length - t->suffix;
 }
 
-/* SPEC 14: "// prop NAME" and "object { SHAPE matrix <", then "> TEXTURE }";
+/* choreo(5) "A prop": "// prop NAME" and "object { SHAPE matrix <", then "> TEXTURE }";
  * the path --poses prints, "prop/NAME", after them. */
 static void prepare_prop(povtext *w, const prop *pr, bone_text *t)
 {
@@ -500,7 +500,7 @@ static void put_stick_prop(textbuf *b, const affine *a, double radius)
 			"diffuse 0 } }\n");
 }
 
-/* SPEC 14: the props after the characters, in file order. */
+/* choreo(5) "A prop": the props after the characters, in file order. */
 static void put_props(textbuf *b, const povtext *w, const pose *p)
 {
 	for (size_t i = 0; i < w->model->prop_count; i++) {

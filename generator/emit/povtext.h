@@ -1,5 +1,5 @@
 /*
- * povtext: one posed frame as text (SPEC section 6), into a reused buffer.
+ * povtext: one posed frame as scene text, into a reused buffer.
  *
  * The writers fill a textbuf (textbuf.h) of the caller's, replacing its
  * content, and return false when they cannot (below). Every number goes
@@ -17,8 +17,8 @@
 #include "../eval/view.h"
 
 /*
- * A check rendering (SPEC 5): the figures only, without the choreography's
- * scenery. Only the include files that declare a shape a bone uses are
+ * A check rendering (choreo(1) "OPTIONS", --view and --stick): the figures only, without
+ * the choreography's scenery. Only the include files that declare a shape a bone uses are
  * included, and each bone is drawn in its colour (textures left out). With
  * `view`, an orthographic camera and a light at it replace the camera; with
  * `stick`, each bone is a thin cylinder from pivot to end and a sphere at its
@@ -47,7 +47,7 @@ povtext *povtext_new(const model *m, const check_style *style);
 void povtext_inline_includes(povtext *w);
 void povtext_free(povtext *w);
 
-/* The largest size of a number in the scene text (SPEC 7). */
+/* The largest size of a number in the scene text (choreo(5) "LIMITS"). */
 
 /* A stick figure's flat colour (linear rgb), by its figure's ordinal: eight
  * colours, in turn. */
@@ -58,7 +58,7 @@ vec3 povtext_stick_color(int figure_ordinal);
  * past MAX_MAGNITUDE (base/limits.h), or when the camera is degenerate: then
  * povtext_unwritable() says which, and the buffer holds nothing to write. */
 bool povtext_frame(povtext *w, textbuf *b, const pose *p, long frame);
-/* Sample `sample` of `frame` under motion blur (SPEC 15), posed in p at
+/* Sample `sample` of `frame` under motion blur (choreo(1) "MOTION BLUR"), posed in p at
  * `time` (in frames, shutter_sample_time's): the frame's text but for its
  * header, which says the sample, the fractional frame it is posed at, and
  * the time in seconds of that frame:

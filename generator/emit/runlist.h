@@ -9,8 +9,8 @@
  *   fps 24                 frames per second (numfmt's format)
  *   image 640 480          the image's width and height
  *   frames 96              the choreography's frames (not only those written)
- *   motion_blur 5 0.5      with motion blur (SPEC 15) only: its samples a
- *                          frame and its shutter (numfmt's format)
+ *   motion_blur 5 0.5      under motion blur only (choreo(1) "MOTION BLUR"): its
+ *                          samples a frame and its shutter (numfmt's format)
  *   folder out/walk        where the files go
  *   include NAME           each include file copied there
  *   animation NAME         NAME.ini and the master scene NAME.pov

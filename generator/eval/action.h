@@ -1,6 +1,7 @@
 /*
- * action evaluation: a bone role's channel values at an action time (SPEC 3),
- * and its whole motion (SPEC 9: slerped rotations, SPEC 8.2: mirrored).
+ * action evaluation: a bone role's channel values at an action time
+ * (choreo(5) "TIMING"), and its whole motion (slerped rotations: choreo(5)
+ * "ACTION FILES"; mirrored: "A script entry").
  *
  * Pure: reads the action, writes into the caller's arrays. Before the first
  * entry, and for a role the action does not list, every channel is at rest;
@@ -47,8 +48,8 @@ void motion_blend(const motion *before, const motion *now, double w, bool slerp,
 		  motion *out);
 
 /*
- * `over` (a layer's motion) added onto `base` by the fraction w (SPEC 12's
- * add): the rotation base's, then slerp(1, over's, w) along the shorter arc
+ * `over` (a layer's motion) added onto `base` by the fraction w (choreo(5)
+ * "A layer", add): the rotation base's, then slerp(1, over's, w) along the shorter arc
  * (a quaternion, so the result is slerped); the translation base + w over
  * (over's already times its k); each scale base times 1 + w (over - 1).
  * `out` may be `base`.

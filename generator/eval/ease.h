@@ -2,7 +2,7 @@
  * ease: how a segment of a SubAction or of a track moves in time.
  *
  * Pure. u in [0, 1] is how far into the segment, u' how far the values have
- * gone. One formula for SubActions and keys alike (SPEC sections 3 and 8.2):
+ * gone. One formula for SubActions and keys alike (choreo(5) "TIMING"):
  * an easing [in, out] is the cubic Bezier in time with control values 0,
  * (1 - in) / 3, (2 + out) / 3, 1:
  *

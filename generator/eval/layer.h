@@ -1,6 +1,6 @@
 /*
  * layer evaluation: a character's layers mixed into its bones' motion
- * (SPEC 12).
+ * (choreo(5) "A layer").
  *
  * A layer plays at frame f when 0 <= f - start < its script's span; its
  * motion is its script's at f - start (script.h: entries found by a binary

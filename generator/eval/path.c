@@ -12,7 +12,7 @@
 #include "skeleton.h"
 #include "track.h"
 
-/* Contacts within this of the lowest are tied (SPEC 8.1). */
+/* Contacts within this of the lowest are tied (choreo(5) "A path"). */
 #define TIE 1e-6
 
 /* Where the planted contact changes: at a frame (or a play's u), to `to`. */

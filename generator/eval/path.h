@@ -1,5 +1,5 @@
 /*
- * path: a character's position at a frame (SPEC 2.4 and 8.1).
+ * path: a character's position at a frame (choreo(5) "A path").
  *
  * A keyed path is its `at` track. A path that follows contacts is measured
  * from the figure's own contacts: with p(f) the planted contact and h(f) the
@@ -9,7 +9,7 @@
  *            where p changes of Y(h(s)) (c_p(s)(s) - c_p(s-1)(s))
  *            - Y(h(x)) c_p(floor x)(x),
  *
- * which is SPEC 8.1's recurrence summed run by run (a run of one planted
+ * which is the rule of choreo(5) "A path" summed run by run (a run of one planted
  * contact telescopes to its ends), on x and z; y is at's. path_runs_new()
  * finds the frames where p changes once, walking the script's entries: each
  * distinct play of an entry is sampled once and its changes kept per incoming

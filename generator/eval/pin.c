@@ -2,7 +2,7 @@
 
 #include <math.h>
 
-/* SPEC 13's thresholds */
+/* The thresholds of choreo(5) "A pin" */
 #define TOO_SHORT 1e-9
 #define SAME_DIRECTION 1e-12
 

@@ -1,5 +1,5 @@
 /*
- * pin: a hand or a foot held to a target, a head that looks (SPEC 13).
+ * pin: a hand or a foot held to a target, a head that looks (choreo(5) "A pin").
  *
  * Two layers. The solvers are pure functions of world points: they say how
  * the pinned bones turn (an arc: a unit axis and an angle) or that the pin
@@ -10,8 +10,8 @@
  * target reads the bones of the world array as they stand (track.h's
  * tracked points, as the camera's keys do).
  *
- * Thresholds are SPEC 13's: lengths below 1e-9 make a pin do nothing; two
- * unit directions closer than 1e-12 need no turn, opposite ones within 1e-12
+ * Thresholds are those of choreo(5) "A pin": lengths below 1e-9 make a pin do nothing;
+ * two unit directions closer than 1e-12 need no turn, opposite ones within 1e-12
  * turn 180 degrees about a × x (a × z when a is within 1e-12 of ±x).
  */
 #ifndef CHOREO_EVAL_PIN_H
@@ -28,7 +28,7 @@ typedef struct {
 	double angle;
 } arc;
 
-/* The shortest arc that takes unit a to unit b (SPEC 13). */
+/* The shortest arc that takes unit a to unit b (choreo(5) "A pin"). */
 arc arc_between(vec3 a, vec3 b);
 /* The rotation of w of the arc's angle about its axis (w 1: the arc). */
 quat arc_part(arc r, double w);

@@ -12,7 +12,7 @@
 
 static void pose_bodies(void *context, double frame);
 
-/* Whether a key of t tracks a character that pins (SPEC 13): its bones then
+/* Whether a key of t tracks a character that pins (choreo(5) "A pin"): its bones then
  * stand where its pins put them, after every character is posed. */
 static bool tracks_a_pinned(const model *m, const track *t)
 {
@@ -205,7 +205,7 @@ static void pose_light(const light *l, double frame, light_pose *out)
 }
 
 /*
- * Every character posed, then pinned in the order they are listed (SPEC 13:
+ * Every character posed, then pinned in the order they are listed (choreo(5) "A pin":
  * a target reads the world frames as they stand), then its shape frames:
  * what the camera and the props read. A pose_bodies_fn for the props'
  * attach entries.

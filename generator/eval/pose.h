@@ -1,5 +1,5 @@
 /*
- * pose: one frame of a model evaluated, SPEC section 4.
+ * pose: one frame of a model evaluated (choreo(5) "SPACE AND SIGN CONVENTIONS").
  *
  * pose_new() allocates the buffers for one model (owned by the pose, freed by
  * pose_free(), which takes NULL); pose_frame() fills them for a frame and is a
@@ -9,10 +9,10 @@
  * pure function of the model) before any frame is asked for.
  * A frame is posed in steps, each over the one before: every character's
  * position (path.h) and its bones' world frames (skeleton.h); the pins of
- * each character in the order they are listed (pin.h, SPEC 13); the drawn
- * bones' shape frames from those world frames; then the camera (a key that
- * tracks a character, SPEC 11, takes its point from the posed bones) and the
- * props (prop.h, SPEC 14), which read the final poses. pose_new() also works
+ * each character in the order they are listed (pin.h, choreo(5) "A pin"); the drawn
+ * bones' shape frames from those world frames; then the camera (a key that tracks a
+ * character takes its point from the posed bones: choreo(5) "A tracking target") and the
+ * props (prop.h, choreo(5) "A prop"), which read the final poses. pose_new() also works
  * out once what each prop's attach entries need, posing the model at their
  * frames.
  */
@@ -43,14 +43,14 @@ typedef struct {
 	light_pose *lights; /* model->light_count */
 	/* Per bone of every character, characters in order: bone to world. */
 	affine *world;
-	/* Per drawn bone, same order: shape space to world (SPEC 6, matrix). */
+	/* Per drawn bone, same order: shape space to world (its `object`'s matrix). */
 	affine *shapes;
 	/* Per character: its path position (the character frame's origin). */
 	vec3 *positions;
 	script_point *points; /* scratch: one per figure part of a character */
 	layer_point *layers;  /* scratch: one per layer of a character */
 	path_runs **paths;    /* per character: its followed path, or NULL */
-	/* Per prop: shape space to world (SPEC 14), and what its attach
+	/* Per prop: shape space to world (choreo(5) "A prop"), and what its attach
 	 * entries need. */
 	affine *props;
 	prop_runs **prop_runs;

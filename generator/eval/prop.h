@@ -1,5 +1,5 @@
 /*
- * prop: where a prop is at a frame (SPEC 14).
+ * prop: where a prop is at a frame (choreo(5) "A prop", "An attach entry").
  *
  * prop_place() is the prop's own place, `scale S rotate ROT translate at`
  * from its keyed fields. A prop's attach entries make it ride a bone (or a

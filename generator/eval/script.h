@@ -1,6 +1,6 @@
 /*
- * script evaluation: a frame to (action, action time), SPEC sections 3 and
- * 8.2 (mirror, phase, reverse, blend, clip), and a role's motion there.
+ * script evaluation: a frame to (action, action time), choreo(5) "TIMING"
+ * and "A script entry" (mirror, phase, reverse, blend, clip), and a role's motion there.
  *
  * Pure and O(log entries): a binary search over the script's prefix sums, so
  * any frame of any script costs the same; the pose a blend starts from is the

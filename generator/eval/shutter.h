@@ -1,5 +1,5 @@
 /*
- * shutter: the times of motion blur's samples (SPEC 15).
+ * shutter: the times of motion blur's samples (choreo(5) "motion_blur").
  *
  * Frame f of a model with N = m->blur_samples samples and shutter S is the
  * mean of N images at f + S (j / (N - 1) - 1/2), j = 0..N-1, each time

@@ -1,5 +1,6 @@
 /*
- * skeleton: a character's forward kinematics at a frame, SPEC section 4.
+ * skeleton: a character's forward kinematics at a frame (choreo(5)
+ * "SPACE AND SIGN CONVENTIONS").
  *
  * A bone's frame is scale S, rotate ACTION, rotate REST, translate position +
  * kT; world[i] = local[i] then world[parent[i]], in one forward loop over the

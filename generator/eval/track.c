@@ -16,7 +16,7 @@ vec3 track_at(const track *t, double frame)
 	return track_points_at(t, frame, key_value, NULL);
 }
 
-/* The tangent at key i from the points of its neighbours (SPEC 3). */
+/* The tangent at key i from the points of its neighbours (choreo(5) "TIMING"). */
 static vec3 tangent(const track_key *keys, size_t count, size_t i, vec3 before, vec3 here,
 		    vec3 after)
 {

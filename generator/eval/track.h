@@ -1,9 +1,9 @@
 /*
- * track evaluation: a keyed field at a frame (SPEC section 3, "Keys").
+ * track evaluation: a keyed field at a frame (choreo(5) "Animated values").
  *
  * Before the first key the first value, after the last the last; in between
  * linear, eased by the arriving key's ease, or with t->spline the cubic
- * Hermite curve of SPEC 3 through the keys' values: on [f_i, f_{i+1}], with
+ * Hermite curve of choreo(5) "TIMING" through the keys' values: on [f_i, f_{i+1}], with
  * h = f_{i+1} - f_i and s the arriving key's eased u,
  *
  *     (2s^3 - 3s^2 + 1) v_i + (s^3 - 2s^2 + s) h m_i
@@ -15,8 +15,8 @@
  * 0). Pure, O(log keys).
  *
  * track_points_at is the same rule over each key's point at the frame being
- * made (SPEC 11: a key may track a character): `point` gives it, for the key
- * and `context`, and is asked only for the keys the frame needs (with a
+ * made (choreo(5) "A tracking target": a key may track a character): `point` gives it,
+ * for the key and `context`, and is asked only for the keys the frame needs (with a
  * spline, the neighbours' too: up to four).
  */
 #ifndef CHOREO_EVAL_TRACK_H
@@ -30,8 +30,8 @@ typedef vec3 (*key_point)(const track_key *key, const void *context);
 vec3 track_points_at(const track *t, double frame, key_point point, const void *context);
 
 /*
- * A tracked key's point (SPEC 11) read from posed bones: the world frames of
- * every character's bones in order and each character's path position. The
+ * A tracked key's point (choreo(5) "A tracking target") read from posed bones: the world
+ * frames of every character's bones in order and each character's path position. The
  * target's bone end (its path position for bone -1) plus the key's offset;
  * the key's value itself when it tracks nothing. A key_point for
  * track_points_at, with a tracked_world as its context.

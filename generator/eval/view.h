@@ -1,5 +1,5 @@
 /*
- * view: check renderings (SPEC 5, --view and --stick).
+ * view: check renderings (choreo(1) "OPTIONS", --view and --stick).
  *
  * view_bounds() poses every frame of the model and returns the box around
  * every drawn bone over the whole choreography (pivots and ends, widened by

@@ -1,5 +1,5 @@
-/* BVH files (SPEC 10): a tokenizer that knows lines and columns, a recursive
- * reader of the hierarchy, and the motion's rows. */
+/* BVH files (choreo(1) "CHOREO IMPORT"): a tokenizer that knows lines and columns, a
+ * recursive reader of the hierarchy, and the motion's rows. */
 #include "bvh.h"
 
 #include <math.h>

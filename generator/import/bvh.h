@@ -1,5 +1,6 @@
 /*
- * bvh: a Biovision Hierarchy motion capture file read into memory (SPEC 10).
+ * bvh: a Biovision Hierarchy motion capture file read into memory (choreo(1)
+ * "CHOREO IMPORT").
  *
  * bvh_read() reads a file, bvh_parse() the same bytes from memory (`path`
  * only names them in messages). Both return an owned take, freed by bvh_free()

@@ -1,10 +1,10 @@
 /*
- * plan: a BVH take turned into what `choreo import` writes (SPEC 10), in
- * memory, before anything is written.
+ * plan: a BVH take turned into what `choreo import` writes (choreo(1) "CHOREO IMPORT"),
+ * in memory, before anything is written.
  *
  * import_plan_make() borrows the take for the plan's life and returns an
  * owned plan (import_plan_free() takes NULL), or NULL after recording why at
- * the take's positions (limits past SPEC 7, numbers past 1e9 once scaled).
+ * the take's positions (limits past choreo(5) "LIMITS", numbers past 1e9 once scaled).
  * It converts to POV-Ray's space: z of every OFFSET and position negated, X
  * and Y rotation angles negated, Z kept, lengths times the scale. Bones are in
  * depth-first order, parents first; a joint's link bones to its further
@@ -22,13 +22,13 @@
 #include "bvh.h"
 
 /*
- * A name made from `raw` (SPEC 10): each character outside the name rule
- * becomes `_` (a UTF-8 sequence is one character), `_` goes before a leading
+ * A name made from `raw` (choreo(1) "CHOREO IMPORT"): each character outside the name
+ * rule becomes `_` (a UTF-8 sequence is one character), `_` goes before a leading
  * digit or `-`, and the whole is cut to 63 characters. out holds 64 bytes.
  */
 void import_make_name(const char *raw, char out[MAX_NAME_LENGTH + 1]);
 
-/* One rotation triple of a bone (SPEC 9): per slot roll (y), tilt (x),
+/* One rotation triple of a bone (choreo(5) "A rotation"): per slot roll (y), tilt (x),
  * swivel (z), the row column that drives it, or -1 when it has none. */
 typedef struct {
 	int column[3];

@@ -1,6 +1,6 @@
 /*
- * write: the four YAML files of an import (SPEC 10), made in memory through
- * libyaml's emitter from a plan.
+ * write: the four YAML files of an import (choreo(1) "CHOREO IMPORT"), made in memory
+ * through libyaml's emitter from a plan.
  *
  * import_texts_make() fills four zeroed textbufs that the caller owns and
  * frees with import_texts_free(); false only when memory runs out. Numbers

@@ -1,4 +1,4 @@
-/* Action files (SPEC 2.3): per-role lists of SubActions, resolved at load. */
+/* Action files (choreo(5) "ACTION FILES"): each role's SubActions, resolved at load. */
 #include <string.h>
 
 #include "easing.h"

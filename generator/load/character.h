@@ -1,6 +1,6 @@
 /*
- * character: a choreography's character built from its figures (SPEC 4,
- * Substitution) and given its scripts and path.
+ * character: a choreography's character built from its figures (choreo(5)
+ * "SUBSTITUTION") and given its scripts and path.
  *
  * Internal to load/. Everything is allocated from l->out.
  */

@@ -1,4 +1,5 @@
-/* Choreography files (SPEC 2.4): scene settings, camera, lights, characters. */
+/* Choreography files (choreo(5) "CHOREOGRAPHY FILES"): scene settings, camera, lights,
+ * characters. */
 #include "choreo.h"
 
 #include <stdio.h>
@@ -68,8 +69,8 @@ static bool add_library_folders(loader *l, const ynode *list, const char *beside
 	return true;
 }
 
-/* motion_blur: {samples: N, shutter: S} (SPEC 15); shutter defaults to 0.5,
- * film's half-open shutter. */
+/* motion_blur: {samples: N, shutter: S} (choreo(5) "motion_blur"); shutter defaults to
+ * 0.5, film's half-open shutter. */
 static bool read_motion_blur(loader *l, const ynode *n, model *m)
 {
 	static const char *const keys[] = {"samples", "shutter", NULL};
@@ -183,7 +184,7 @@ static const ynode *second_lens(const ynode *camera_node)
 }
 
 /* Where each camera key was written (or the static camera), for the checks
- * that evaluate the loaded model: SPEC 7's camera POV-Ray cannot aim is
+ * that evaluate the loaded model: a camera POV-Ray cannot aim (choreo(5) "The camera") is
  * refused at each key where location, look_at and sky are given exactly
  * (check/check.c); frames in between are checked as they are written. */
 static bool keep_camera_places(loader *l, const ynode *n, camera *c)
@@ -265,7 +266,7 @@ static void *list_array(loader *l, const ynode *list, const char *what, size_t s
 	return items;
 }
 
-/* A light's fields (SPEC 2.4), in the order read_light stores them. */
+/* A light's fields (choreo(5) "A light"), in the order read_light stores them. */
 enum {
 	L_LOCATION,
 	L_COLOR,
@@ -305,7 +306,7 @@ static const ynode *key_value_node(const ynode *n, const char *field, size_t k)
 	return NULL;
 }
 
-/* falloff < 90 (SPEC 2.4) at every key; radius <= falloff where both are
+/* falloff < 90 (choreo(5) "A light") at every key; radius <= falloff where both are
  * fixed is checked on the loaded model, from where each key of the two was
  * written (check/check.h). */
 static bool check_falloff(loader *l, const ynode *n, const light *li)
@@ -449,7 +450,7 @@ static bool read_lights(loader *l, const ynode *list, model *m)
 	return true;
 }
 
-/* SPEC 7: no number in the scene text past MAX_MAGNITUDE, whatever the frame. */
+/* choreo(5) "LIMITS": no number in the scene text past MAX_MAGNITUDE, at any frame. */
 static bool check_reach(loader *l, const ynode *n, const character *c)
 {
 	reach r;
@@ -603,8 +604,9 @@ static long frame_named(const model *m, const char *name, long *sample)
 	return frame < m->frames ? frame : -1;
 }
 
-/* SPEC 7: an include copied into the output folder under a frame's name (or
- * that of NAME.pov and NAME.ini, the animation files) would be overwritten. */
+/* choreo(5) "CHOREOGRAPHY FILES", include: an include copied into the output folder under
+ * a frame's name (or that of NAME.pov and NAME.ini, the animation files) would be
+ * overwritten. */
 static bool check_include_names(loader *l, const ynode *root, const model *m)
 {
 	const ynode *list = ymap_get(root, "include");

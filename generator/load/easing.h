@@ -1,5 +1,5 @@
 /*
- * easing: reading `ease:` (SPEC 3 and 8.2), on SubActions and on keys.
+ * easing: reading `ease:` (choreo(5) "TIMING"), on SubActions and on keys.
  *
  * Internal to load/. `ease: e` is [e, e]; `ease: [in, out]` a pair; each
  * between 0 and 1. Records a diagnostic at the offending node and returns

@@ -1,4 +1,5 @@
-/* Figure files (SPEC 2.2): a tree of bones, mapped onto its class by role. */
+/* Figure files (choreo(5) "FIGURE FILES"): a tree of bones, mapped onto its
+ * class by role. */
 #include <assert.h>
 #include <string.h>
 

@@ -1,4 +1,4 @@
-/* A path's `follow:` (SPEC 8.1): contact roles resolved to bones and chains. */
+/* A path's `follow:` (choreo(5) "A path"): contact roles resolved to bones and chains. */
 #include "follow.h"
 
 #include <string.h>

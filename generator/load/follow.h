@@ -1,5 +1,5 @@
 /*
- * follow: a path's `follow:` list read into character->follow (SPEC 8.1).
+ * follow: a path's `follow:` list read into character->follow (choreo(5) "A path").
  *
  * Internal to load/. Called once the character's bones are built: each role
  * names a bone of the character's own figure, whose end is a contact point.

@@ -1,4 +1,4 @@
-/* Class files (SPEC 2.1): a nested mapping of bone roles. */
+/* Class files (choreo(5) "CLASS FILES"): a nested mapping of bone roles. */
 #include <string.h>
 
 #include "loader.h"

@@ -1,4 +1,4 @@
-/* A character's layers (SPEC 12): masks, modes, starts, scripts, weights. */
+/* A character's layers (choreo(5) "A layer"): masks, modes, starts, scripts, weights. */
 #include "layers.h"
 
 #include <math.h>

@@ -1,5 +1,5 @@
 /*
- * layers: a character's `layers:` read into character->layers (SPEC 12).
+ * layers: a character's `layers:` read into character->layers (choreo(5) "A layer").
  *
  * Internal to load/. Called once the character's bones, scripts and follow
  * chain are built. Each layer names a figure of the character (default its

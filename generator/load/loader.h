@@ -74,7 +74,7 @@ typedef struct {
 	const ynode *const *bone_names; /* per bone: its `name` node */
 } figure_source;
 
-/* A bone's or a prop's look (SPEC 2.2): shape (default Limb), color or
+/* A bone's or a prop's look (choreo(5) "A bone"): shape (default Limb), color or
  * texture, diffuse, specular, each checked; `what` ("a bone") names the
  * owner in messages. */
 bool read_surface(loader *l, const ynode *n, const char *what, surface *out);

@@ -21,7 +21,7 @@ static bool read_pin(loader *l, const ynode *n, pin *out)
 	out->target = tracks[0];
 	out->pole = tracks[1];
 	out->weight = tracks[2];
-	out->weight.spline = false; /* SPEC 3: a weight stays linear in [0, 1] */
+	out->weight.spline = false; /* linear in [0, 1]: choreo(5) "A pin" */
 	out->has_pole = given[1];
 	const ynode *aim = ymap_get(n, "aim");
 	const ynode *keep = ymap_get(n, "keep");

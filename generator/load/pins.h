@@ -1,5 +1,5 @@
 /*
- * pins: a character's `pins:` (SPEC 13) read and resolved.
+ * pins: a character's `pins:` (choreo(5) "A pin") read and resolved.
  *
  * Internal to load/. load_pins reads the list of one character (its fields
  * and keyed tracks, `aim` and `keep`) into out->pins, from l->out; the names

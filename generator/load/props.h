@@ -1,5 +1,5 @@
 /*
- * props: a choreography's `props:` (SPEC 14) read and resolved.
+ * props: a choreography's `props:` (choreo(5) "A prop") read and resolved.
  *
  * Internal to load/. load_props reads the list into m->props, from l->out:
  * each prop's name (unique), its look (a shape and a color or texture,

@@ -149,7 +149,7 @@ static bool part_bounds_make(const character *c, part_bounds *pb)
 	return ok;
 }
 
-/* The layers that drive bone i widen its bounds (SPEC 12): a replace stays
+/* The layers that drive bone i widen its bounds (choreo(5) "A layer"): a replace stays
  * within the larger of the two, an add within the product of the scales and
  * the sum of the shifts, both within these. */
 static void layer_bounds(const character *c, const part_bounds *pb, size_t i,

@@ -2,8 +2,8 @@
  * reach: how far a character's numbers can go in the scene text.
  *
  * A bound, over every frame, of the size of every number the matrices of a
- * character's drawn bones can hold (SPEC 7: choreo never writes a number past
- * 1e9). Scales multiply down a bone chain and translations add up, so the
+ * character's drawn bones can hold (choreo(5) "LIMITS": choreo never writes a number
+ * past 1e9). Scales multiply down a bone chain and translations add up, so the
  * bound follows the chain: each bone's largest scale over the actions its
  * script plays (and rest, 1), its largest translation (times the entry's k),
  * its position, radius and extent, and the largest coordinate of the

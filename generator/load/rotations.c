@@ -1,4 +1,4 @@
-/* Rotation triples and lists of them (SPEC 9). */
+/* Rotation triples and lists of them (choreo(5) "A rotation"). */
 #include "rotations.h"
 
 static const char *const angle_names[] = {"roll", "tilt", "swivel", NULL};

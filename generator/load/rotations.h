@@ -1,6 +1,6 @@
 /*
- * rotations: reading rotation triples (SPEC 9), for a figure's rest `rotate:`
- * and a SubAction's `rotations:`.
+ * rotations: reading rotation triples (choreo(5) "A rotation"), for a figure's rest
+ * `rotate:` and a SubAction's `rotations:`.
  *
  * Internal to load/. The readers record a diagnostic at the offending node and
  * return false on bad input. Angles a triple leaves out are left as they were

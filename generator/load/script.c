@@ -1,4 +1,5 @@
-/* Scripts (SPEC 3): a figure's entries as prefix sums, for eval/script.c. */
+/* Scripts (choreo(5) "A script", "TIMING"): a figure's entries as prefix sums, for
+ * eval/script.c. */
 #include "script.h"
 
 #include <math.h>
@@ -48,8 +49,8 @@ static bool entry_forms(loader *l, const ynode *n, entry_nodes *e)
 	return e->name != NULL;
 }
 
-/* mirror, phase, reverse and blend of an entry (SPEC 8.2), checked against
- * its action and its span. */
+/* mirror, phase, reverse and blend of an entry (choreo(5) "A script entry"), checked
+ * against its action and its span. */
 static bool entry_options(loader *l, const entry_nodes *e, const action *a, double span,
 			  play_options *o)
 {
@@ -96,7 +97,7 @@ static bool entry_options(loader *l, const entry_nodes *e, const action *a, doub
 }
 
 /*
- * clip: [A, B], 0 <= A < B <= L (SPEC 8.2), into o; *frames becomes the
+ * clip: [A, B], 0 <= A < B <= L (choreo(5) "A script entry"), into o; *frames becomes the
  * default F = B - A (a whole number of frames, else `frames` must be given).
  */
 static bool entry_clip(loader *l, const entry_nodes *e, const action *a, play_options *o,

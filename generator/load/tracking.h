@@ -1,5 +1,5 @@
 /*
- * tracking: the names of a tracking camera resolved (SPEC 11).
+ * tracking: the names of a tracking camera resolved (choreo(5) "A tracking target").
  *
  * Internal to load/. read_tracks reads `location: {character, bone, offset}`
  * and `look_at: {...}` into keys whose target is still blank; once the

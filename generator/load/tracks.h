@@ -1,10 +1,11 @@
 /*
- * tracks: animated fields read from YAML (camera, lights, paths; SPEC 2.4).
+ * tracks: animated fields read from YAML (camera, lights, paths; choreo(5)
+ * "Animated values").
  *
  * Internal to load/. A thing is either static (its fields directly) or has
  * `keys:`, a list of mappings each with `frame`, `ease` and any of the fields.
  * Each field becomes its own track from the keys that give it. Beside the
- * fields or `keys:`, `interpolate: linear` (the default) or `spline` (SPEC 3)
+ * fields or `keys:`, `interpolate: linear` (the default) or `spline`
  * sets every field's track (a weight stays linear: its caller clears its
  * track's `spline`). Tracks are allocated from l->out.
  */
@@ -50,8 +51,8 @@ bool read_tracks_by(loader *l, const ynode *n, const char *what, const field_spe
 
 /*
  * A trackable field's value given as a mapping `{character: C, bone: B,
- * offset: [x, y, z]}` (SPEC 11) is checked here (`character` required,
- * `offset` default [0, 0, 0] stored as the key's value) and its key gets a
+ * offset: [x, y, z]}` (choreo(5) "A tracking target") is checked here (`character`
+ * required, `offset` default [0, 0, 0] stored as the key's value) and its key gets a
  * target to fill: resolve_camera_tracking (tracking.h) resolves the names
  * once the characters are loaded.
  */

@@ -1,6 +1,7 @@
 /*
  * yread: checked reads of ynode trees, the one place each rule of the files
- * is checked (SPEC 2 and 7): mapping keys, numbers, counts, vectors, names.
+ * is checked (choreo(5) "Rules for every file", "LIMITS"): mapping keys, numbers, counts,
+ * vectors, names.
  *
  * Each reader records one diagnostic at the offending node and returns false
  * on bad input; none prints. Strings they return are NUL-terminated and
