@@ -1,4 +1,4 @@
-# SPEC section 4's worked example, used by the tests to check the numbers:
+# A worked example, used by the tests to check the numbers:
 # at frame 5 the upper arm's pivot is <2,1,0> and its end <1.80866,0.53806,0>,
 # the forearm's end <1.57038,0.21678,0>; from frame 20 on the ends are
 # <1.5,1,0> and <1.5,1.4,0>.

@@ -6,7 +6,7 @@
 # and reads it. The tall man walks past and waves; Bobby looks up at him,
 # and back to his paper.
 #
-# Both follow their heels and toes (SPEC 8.1). Bobby's heading changes only
+# Both follow their heels and toes (choreo(5) "A path"). Bobby's heading changes only
 # over frames where one toe or one heel alone touches the floor (he turns on
 # the ball of his foot as it pushes off, and on his heel as it strikes), so
 # no flat foot turns on the floor; walkend and walkstart played reversed
@@ -15,7 +15,7 @@
 # z = 3.46), begins. sit (the library's, its legs solved for the feet to
 # stay where they stand) brings his hips onto the seat. Nothing is tuned by
 # hand to meet a target: every hand and foot that must be somewhere is
-# pinned there (SPEC 13), in order:
+# pinned there (choreo(5) "A pin"), in order:
 #   - both calves (two-bone, `keep`): the ankles where they stand, the feet
 #     flat, from the frame he stands there (weight 1 from frame 60);
 #   - the left forearm: the wrist on the left knee (a target that tracks his
@@ -28,7 +28,7 @@
 #   - the head (an aim): at the paper, then at the tall man's head (his
 #     target tracks the passer-by), and back; an add layer plays look over
 #     the chest and neck meanwhile.
-# The paper is a prop (SPEC 14): from frame 92, when the hand is on it, it
+# The paper is a prop (choreo(5) "A prop"): from frame 92, when the hand is on it, it
 # rides the right hand, keeping where it was. The tall man waves with his
 # left hand, toward Bobby, on a replace layer over his left arm (the wave
 # mirrored) faded in and out by weight keys, while his scripts walk on.

@@ -1,4 +1,4 @@
-# Pins and props (SPEC 13 and 14), two seconds: Bobby holds a cup out and
+# Pins and props (choreo(5) "A pin", "A prop"), two seconds: Bobby holds a cup out and
 # hands it to the short man, who takes it and draws it in; a ball lies at
 # their feet. Nobody's arm is keyed by hand: each hand is pinned.
 #

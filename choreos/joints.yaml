@@ -1,5 +1,5 @@
-# SPEC section 9 on the worked example's arm: joints of two rotations, each
-# angle a channel, slerped (the action `reach`). Seen from the front right.
+# Joints of two rotations (choreo(5) "A SubAction") on the worked example's arm:
+# each angle a channel, slerped (the action `reach`). Seen from the front right.
 choreography: joints
 library: [library]
 fps: 24

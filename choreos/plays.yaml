@@ -1,4 +1,4 @@
-# SPEC section 8.2, more ways to play an entry, on the library's bipeds:
+# choreo(5) "A script entry", more ways to play an entry, on the library's bipeds:
 #  - lefty waves with his left hand: the right-handed wave, mirrored (the
 #    biped class names its left and right pairs);
 #  - righty walks in place one cycle, then blends over 10 frames from the

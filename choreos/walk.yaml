@@ -7,9 +7,9 @@
 # tall man (0.17). The walk's translations (the pelvis bob) scale with each
 # figure's pelvis; key-frame timing keeps them abreast: the short man takes
 # a cycle (two steps) in 21 frames, Bobby in 24, the tall man in 27.
-# Nobody's path says where he is: each follows his heels and toes (SPEC
-# 8.1), so whatever foot is on the floor stays put and the body goes as far
-# as his own legs carry it, at any size and timing. Only the start is given.
+# Nobody's path says where he is: each follows his heels and toes
+# (choreo(5) "A path"), so whatever foot is on the floor stays put and the body goes as
+# far as his own legs carry it, at any size and timing. Only the start is given.
 # The short man walks a curve (his heading turns while he walks); all three
 # turn to the camera as they stop. Each turns on the ball of his foot as it
 # pushes off (or on a heel as it strikes): his heading is keyed to change
@@ -22,7 +22,7 @@
 # quarter into its cycle) and waves; each entry after walkend blends from
 # where the one before ended, so nothing pops.
 #
-# Layers (SPEC 12) play actions on top of the scripts: the tall man waves
+# Layers (choreo(5) "A layer") play actions on top of the scripts: the tall man waves
 # with his right hand while he still walks (a replace layer over the right
 # arm, its weight keyed from 0 to 1 and back, so the wave fades in over the
 # arm's walking swing and out again), and everyone breathes (an add layer
@@ -33,10 +33,10 @@
 # bone: it blinks, says "hello", blinks, and says "bye" on a script of its
 # own while his body walks, stops and waves.
 #
-# The camera tracks Bobby (SPEC 11): it rides with his path, each key with an
-# offset of its own, rising and falling on a curve through its keys
-# (interpolate: spline, SPEC 3: no kink at a key), turns from a fixed point
-# to his pelvis as he stops, and zooms from 28 mm to 45 mm.
+# The camera tracks Bobby (choreo(5) "A tracking target"): it rides with his path, each
+# key with an offset of its own, rising and falling on a curve through its keys
+# (interpolate: spline, choreo(5) "Animated values": no kink at a key), turns from a fixed
+# point to his pelvis as he stops, and zooms from 28 mm to 45 mm.
 choreography: walk
 library: [library]
 fps: 24

@@ -1,6 +1,6 @@
 // choreo_shapes.inc: the unit shapes that choreo places on bones.
 //
-// Shape space (SPEC section 4): a bone is the unit segment from <0,0,0> (its
+// Shape space (choreo(5) "A bone", shape): a bone is the unit segment from <0,0,0> (its
 // pivot) to <0,1,0> (its end) with radius 1. choreo places a shape with one
 // matrix: scale <radius, |extent|, radius>, then the smallest rotation that
 // carries +y onto the bone's extent, then the bone's world frame. The shapes
@@ -24,7 +24,7 @@
 // Hair, Jaw, Eye, Pupil, Lid, Brow, Nose, Ear, Mouth, Torso, Pelvis, Hand,
 // Foot.
 //
-// Props (SPEC 14: things characters hold, placed by their own matrix, not on
+// Props (choreo(5) "A prop": things characters hold, placed by their own matrix, not on
 // a bone): Newspaper, Cup, Play_Ball, in metres at their natural size, each
 // resting on the plane y = 0 with its origin at the middle of its underside,
 // so that a prop `at` a point of a seat or the floor lies on it.

@@ -9,8 +9,8 @@
 # exit 1, print exactly tests/bad/NAME.err on standard error and nothing on
 # standard output, create no OUTDIR, and leave tests/bad as it was. Each
 # tests/bad/NAME.bvh is run the same way as `CHOREO import -o OUTDIR NAME.bvh`
-# (SPEC 10; the big ones are written by tests/bad/generate_bvh.sh). Each line of
-# tests/bad/cmdline.list, `NAME STATUS ARGS...`, is run the same way as
+# (choreo(1) "CHOREO IMPORT"; the big ones are written by tests/bad/generate_bvh.sh). Each
+# line of tests/bad/cmdline.list, `NAME STATUS ARGS...`, is run the same way as
 # `CHOREO -o OUTDIR ARGS...` and checked against tests/bad/cmdline/NAME.err
 # with its own status (TMP in ARGS is this run's temporary folder, and the
 # temporary folder in standard error is compared as TMP). A case that takes

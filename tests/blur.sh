@@ -1,8 +1,8 @@
 #!/bin/bash
-# Motion blur end to end (SPEC 15): tools/choreo-render on tests/render/blur.yaml
-# (12 frames at 64x48, four samples a frame over a whole frame's shutter; the
-# walker stops at frame 8), each frame checked against what POV-Ray alone makes
-# of its samples, the mean computed apart by ImageMagick: within one level of
+# Motion blur end to end (choreo-render(1) "MOTION BLUR"): tools/choreo-render on
+# tests/render/blur.yaml (12 frames at 64x48, four samples a frame over a whole frame's
+# shutter; the walker stops at frame 8), each frame checked against what POV-Ray alone
+# makes of its samples, the mean computed apart by ImageMagick: within one level of
 # 255 per channel. Where nothing moves (frame 10) the blurred frame is within
 # one level of the frame rendered without blur; where the walker moves (frame
 # 4) it is not the unblurred frame. png/ holds the frames only; a resume after

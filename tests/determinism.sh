@@ -1,5 +1,5 @@
 #!/bin/bash
-# The same bytes everywhere (SPEC section 6): every frame and include
+# The same bytes everywhere (choreo(1) "DESCRIPTION"): every frame and include
 # file of every example (choreos/*.yaml), and the --poses, --no-substitute
 # --poses and --info outputs, under LC_ALL=C, de_DE.UTF-8 and tr_TR.UTF-8,
 # from choreo built with gcc and with clang at -O0 and -O2, all the same as

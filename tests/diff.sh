@@ -1,6 +1,6 @@
 #!/bin/sh
-# choreo diff end to end (SPEC 11): two runs of the demo, the second with one
-# library action changed in a temporary copy of the library, and diff must
+# choreo diff end to end (choreo(1) "CHOREO DIFF"): two runs of the demo, the second with
+# one library action changed in a temporary copy of the library, and diff must
 # report exactly the bones of the roles that the change moves, in exactly the
 # frames where the action plays, and nothing else.
 #
@@ -14,11 +14,11 @@
 # and the one playing its child r_hand (biped.yaml; l_forearm and l_hand for
 # a mirrored wave), in every figure that plays wave, at every frame of each
 # wave entry (but the first of a blended one); when wave is a script's last
-# entry, also after it, where the figure keeps its last pose (SPEC 3). The
+# entry, also after it, where the figure keeps its last pose (choreo(5) "A script"). The
 # frames come from `choreo --info`, not from this script. This runs on the
 # demo without its wave layer (below), whose wave the info does not list.
 #
-# Then the layer itself (SPEC 12): the demo against the demo without the
+# Then the layer itself (choreo(5) "A layer"): the demo against the demo without the
 # tall man's wave layer (the lines between its `wave layer: begins` and
 # `ends` comments left out) moves exactly the bones of the arm chain the
 # layer's roles name (r_upperarm and below: r_upperarm, r_forearm, r_hand),
@@ -144,8 +144,8 @@ expect_2 "$tmp/a/walk_0001.pov" "$tmp/bad.pov"
 grep -qx "$tmp/bad.pov:$line:$column: error: expected a number, found 'x'" "$tmp/err" ||
 	fail "malformed: $(cat "$tmp/err")"
 
-# Pins and props (SPEC 13, 14): in choreos/handover.yaml, Bobby's pinned hand
-# reaches 1 cm higher from frame 16. What moves is his left arm (upper arm,
+# Pins and props (choreo(5) "A pin", "A prop"): in choreos/handover.yaml, Bobby's pinned
+# hand reaches 1 cm higher from frame 16. What moves is his left arm (upper arm,
 # forearm, hand), the short man's right arm (pinned to Bobby's hand) and the
 # cup (riding one hand, then the other), nothing else, and nothing at frame 0
 # (the pin's weight is 0 there).

@@ -1,8 +1,8 @@
 #!/bin/bash
-# Hostile inputs that need files made at test time (SPEC 7): input files that
-# are not regular files, include permissions, output names, the command line's
-# edges. Each case checks the exit status, the exact message and that nothing
-# was written where nothing should be.
+# Hostile inputs that need files made at test time (choreo(5) "Rules for every file",
+# "LIMITS"): input files that are not regular files, include permissions, output names,
+# the command line's edges. Each case checks the exit status, the exact message and that
+# nothing was written where nothing should be.
 #
 #   tests/hostile.sh CHOREO
 #

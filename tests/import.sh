@@ -1,5 +1,5 @@
 #!/bin/sh
-# choreo import's command line (SPEC 10), end to end:
+# choreo import's command line (choreo(1) "CHOREO IMPORT"), end to end:
 #
 #   tests/import.sh CHOREO [all]
 #

@@ -1,5 +1,6 @@
 #!/bin/sh
-# Feet that do not slide (SPEC 8.1): no ice skating, and flat feet that stay flat.
+# Feet that do not slide (choreo(5) "A path"): no ice skating, and flat feet that stay
+# flat.
 #
 #   tests/slide.sh CHOREO [CHOREOGRAPHY...]   (default choreos/walk.yaml choreos/bench.yaml)
 #
@@ -12,8 +13,8 @@
 #            x, z from frame f to f + 1 must not move by more than 2e-6, the
 #            rule a path that follows its contacts keeps;
 #   floor    every contact on the floor at f and at f + 1 (within 2e-6 of
-#            the lowest contact of its character at each frame: the 1e-6 of
-#            SPEC 8.1's tie and the text's rounding): it must not move along
+#            the lowest contact of its character at each frame: the 1e-6 tie
+#            of choreo(5) "A path" and the text's rounding): it must not move along
 #            the floor by more than 1e-5, so that a foot that turns on its
 #            toe lifts its heel and a flat foot turns as a whole or not at all.
 #

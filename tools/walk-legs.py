@@ -76,7 +76,7 @@ def leaving(t, off):
     the two frames before, its place on the floor kept, so that the other
     foot (down from frame off - 2) is the lower one well before it goes,
     whatever the figure's proportions and timing: the path then follows the
-    foot that stays (SPEC 8.1 steps from f to f + 1 with the contact planted
+    foot that stays (choreo(5) "A path" steps from f to f + 1 with the contact planted
     at f)."""
     return 0.002 * K * max(0.0, t - (off - 2))
 
@@ -91,9 +91,9 @@ EARLY = 0.02  # frames
 def heel_off(t, start, frames):
     """A flat foot rolling onto its toe from frame `start` to start +
     frames. The roll begins EARLY before `start`, so that at `start` the
-    heel is already off the floor (by about 6 microns, past SPEC 8.1's tie
-    of 1e-6): a path that follows contacts then has the toe planted alone
-    when the foot turns about it (SPEC 8.1 keeps the contact planted the
+    heel is already off the floor (by about 6 microns, past the 1e-6 tie
+    of choreo(5) "A path"): a path that follows contacts then has the toe planted alone
+    when the foot turns about it (choreo(5) "A path" keeps the contact planted the
     frame before when heel and toe tie)."""
     return BOFF * ease((t - start + EARLY) / (frames + EARLY))
 

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Writes the BVH cases too big to write by hand (past the limits of SPEC 7:
+# Writes the BVH cases too big to write by hand (past the limits of choreo(5) "LIMITS":
 # joints are bones). Their output is committed; run this again after a change.
 cd "$(dirname "$0")" || exit 1
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The cost of loading grows with the input, not its square (SPEC 7): for each
-# kind of input, `choreo --check` at 10x its size ÷ at 1x (linear is 10):
+# The cost of loading grows with the input, not its square (README.md "Performance"): for
+# each kind of input, `choreo --check` at 10x its size ÷ at 1x (linear is 10):
 #
 #   lights      10,000 vs 100,000 named lights
 #   characters  10,000 vs 100,000 characters

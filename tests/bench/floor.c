@@ -8,7 +8,7 @@
  * the folder DST and writes the very same bytes to fresh files in it, one
  * open/write/close per file, as choreo does. With --rename each file is
  * first written to a temporary name in DST and renamed into place, as choreo
- * does (SPEC section 6); without it the final name is created directly
+ * does (choreo(1) "DESCRIPTION"); without it the final name is created directly
  * (O_CREAT | O_EXCL: always a fresh file). Prints the seconds the writing
  * took (CLOCK_MONOTONIC) on standard output.
  */

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The layers rows of make bench (SPEC 12):
+# The layers rows of make bench (choreo(5) "A layer"):
 #  - per frame: the CPU time of a frame (pose and scene text, in one process:
 #    tests/bench/layers.c) of 20 characters of 50 bones with two layers each
 #    (synth.sh ... 2: a replace with a keyed weight and a script of 200

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The pin and prop rows of make bench (SPEC 13 and 14).
+# The pin and prop rows of make bench (choreo(5) "A pin", "A prop").
 #
 #   tests/bench/pins.sh CHOREO [ROUNDS]    medians, min and max of both ratios
 #   tests/bench/pins.sh --gen DIR          the inputs (bench.sh, once)

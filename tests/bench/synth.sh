@@ -6,7 +6,7 @@
 # (roles, comma-separated: say b6,b12, the ends of the first two chains) each
 # path follows those contacts from its start instead of keying `at` at the
 # end; the heading is keyed at both ends either way. With LAYERS = 2 (BONES
-# at least 25) each character also plays two layers (SPEC 12) over chains
+# at least 25) each character also plays two layers (choreo(5) "A layer") over chains
 # the path does not follow: a replace over b13's chain with a script of
 # ENTRIES entries like its own and a weight keyed from 0 to 1 over the
 # frames, and an add over b19's chain at weight 0.5, sway repeated in 24

@@ -1,6 +1,6 @@
 /*
- * libFuzzer entry for choreo import (SPEC 10): the bytes are a BVH file. A
- * take that reads is planned and its four YAML texts are made in memory, as
+ * libFuzzer entry for choreo import (choreo(1) "CHOREO IMPORT"): the bytes are a BVH
+ * file. A take that reads is planned and its four YAML texts are made in memory, as
  * `choreo import` would write them (in place too, when it has contacts).
  */
 #include <stdint.h>

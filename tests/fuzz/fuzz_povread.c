@@ -1,6 +1,6 @@
 /*
- * libFuzzer entry for choreo diff's reader (SPEC 11): the bytes are a .pov
- * file. A scene that reads is compared with itself (nothing may move) and
+ * libFuzzer entry for choreo diff's reader (choreo(1) "CHOREO DIFF"): the bytes are a
+ * .pov file. A scene that reads is compared with itself (nothing may move) and
  * with an empty scene (everything is in one only).
  */
 #include <stdint.h>

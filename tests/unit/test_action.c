@@ -1,9 +1,9 @@
 /*
- * action evaluation (SPEC 2.3 and 3): channel values at an action time, at
- * every boundary: before the first entry, a role without entries, exactly at a
+ * action evaluation (choreo(5) "ACTION FILES", "TIMING"): channel values at an action
+ * time, at every boundary: before the first entry, a role without entries, exactly at a
  * key, inside linear and eased segments, holds, jumps, after the end.
  *
- * The subactions are written by hand the way SPEC 3 defines them: entry i
+ * The subactions are written by hand the way choreo(5) "TIMING" defines them: entry i
  * starts at the sum of frames + hold before it, moves from the values at the
  * end of entry i-1 (rest before the first) to its targets; a channel it leaves
  * out keeps its value.
@@ -77,7 +77,7 @@ static const entry_spec busy[] = {
 	{0, 2, 0, 1, {CH_SWIVEL}, {45}},
 };
 
-/* lifted: SPEC 4's forearm, tilt 90 in 10 with ease 1, and a scale in 4 after. */
+/* lifted: choreos/arm.yaml's forearm, tilt 90 in 10 with ease 1, then a scale in 4. */
 static const entry_spec lifted[] = {
 	{10, 0, 1, 1, {CH_TILT}, {90}},
 	{4, 0, 0, 3, {CH_SX, CH_SY, CH_SZ}, {3, 0.5, 1}},
@@ -159,7 +159,8 @@ static void ease_values(void **state)
 	assert_near(ease_apply(even(1), 0.1), 0.028, TOL);
 }
 
-/* SPEC 2.3's forearm: tilt 0 until 6, 35 at 12, 0 at 18, then held. */
+/* A walk's forearm (hold 6, tilt 35 in 6, 0 in 6, hold 6): tilt 0 until 6, 35 at
+ * 12, 0 at 18, then held. */
 static void thesis_forearm(void **state)
 {
 	(void)state;

@@ -1,5 +1,5 @@
 /*
- * The bench vignette, choreos/bench.yaml (SPEC 13 and 14), checked pin by
+ * The bench vignette, choreos/bench.yaml (choreo(5) "A pin", "A prop"), checked pin by
  * pin from the model, so that a pin added to it is checked too.
  *
  * At every frame where a pin's weight is 1: a two-bone pin's effector (the
@@ -7,8 +7,8 @@
  * scene text's rounding (2e-6: two numbers of 6 decimals a coordinate) in
  * the --poses text; an aim pin's axis (its `aim` through the bone's world
  * frame) points at its target within 1e-9 radians. A target is read as the
- * pin reads it (section 11's tracked point, from the poses as they stand):
- * the bench's targets track bones that no later pin moves, so the final
+ * pin reads it (a tracked point of choreo(5) "A tracking target", from the poses as they
+ * stand): the bench's targets track bones that no later pin moves, so the final
  * poses give them. The newspaper keeps its offset to Bobby's right hand
  * exactly (1e-12) from the frame it is attached to the end, and lies where
  * its own fields put it before.

@@ -1,8 +1,8 @@
 /*
- * Motion blur's scene files (SPEC 15): their names, their text at the
+ * Motion blur's scene files (choreo(1) "MOTION BLUR"): their names, their text at the
  * samples' fractional times, what --list and NAME.ini say of them.
  *
- * The times: SPEC 4's worked example, choreos/arm.yaml, with 3 samples over
+ * The times: the worked example, choreos/arm.yaml, with 3 samples over
  * a half-open shutter: frame 5's samples are at 4.75, 5 and 5.25 (f + 0.5
  * (j / 2 - 1/2)). The script [lift, 20] plays the 10-frame action at half
  * speed, a = f / 2. Worked out by hand at f = 4.75 (a = 2.375):

@@ -1,5 +1,5 @@
 /*
- * choreo import (SPEC 10) against a forward kinematics of its own.
+ * choreo import (choreo(1) "CHOREO IMPORT") against a forward kinematics of its own.
  *
  * The BVH files of tests/unit/fixtures/bvh/ (one per order of the three
  * rotation channels, a joint with three children at different offsets, a
@@ -260,8 +260,8 @@ static rigid halfway(rigid a, rigid b)
 /*
  * Every node's world position (End Sites too) at captured frame f, or halfway
  * between f and f + 1, in POV-Ray's space with lengths times scale; and where
- * its OFFSET puts it in its parent (the end of the parent's bone, SPEC 10),
- * which differs from its position only when it has position channels.
+ * its OFFSET puts it in its parent (the end of the parent's bone, choreo(1)
+ * "CHOREO IMPORT"), which differs from its position only when it has position channels.
  */
 static void fk_positions(const fk_take *t, long f, bool half, double scale, vec3 *out,
 			 vec3 *at_offset)
@@ -521,7 +521,7 @@ static void take_131_01(void **state)
  * default contacts (the lowest End Site on each side of the ROOT: the toes).
  * At frame 0 the two imports agree; at every frame the root's height and
  * every joint relative to the root agree, and the followed root is the
- * captured one less the slide of the planted toe (the lower one, SPEC 8.1)
+ * captured one less the slide of the planted toe (the lower one, choreo(5) "A path")
  * summed over the frames before: the capture's own foot slip, printed here.
  */
 static void in_place_follows_the_feet(void **state)
@@ -757,7 +757,7 @@ static void names_taken(void **state)
 	diag_free(d);
 }
 
-/* SPEC 10: c1 c2 c3 apply c3 first; a new triple whenever the next axis
+/* choreo(1) "CHOREO IMPORT": c1 c2 c3 apply c3 first; a new triple whenever the next axis
  * cannot follow inside the current one (roll y, tilt x, swivel z). */
 static void rotations_packed(void **state)
 {

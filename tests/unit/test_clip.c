@@ -1,8 +1,9 @@
 /*
- * SPEC 8.2's clip: [A, B]: the entry plays action time A + a (B - A) / L, a
- * the time the other options give over the whole action (phase, reverse),
- * and F defaults to B - A. On a script written by hand (eval/script.h), and
- * through choreo_load() and the pose on tests/unit/fixtures/clips.yaml.
+ * clip: [A, B] (choreo(5) "A script entry"): the entry plays action time
+ * A + a (B - A) / L, a the time the other options give over the whole action
+ * (phase, reverse), and F defaults to B - A. On a script written by hand
+ * (eval/script.h), and through choreo_load() and the pose on
+ * tests/unit/fixtures/clips.yaml.
  * Every expected value is worked out by hand in the comments.
  */
 #include <setjmp.h>

@@ -1,5 +1,5 @@
 /*
- * The frame list of -f (SPEC 5): 12 | 0-95 | 0-95/4 | 0,12,37, combined.
+ * The frame list of -f (choreo(1) "OPTIONS"): 12 | 0-95 | 0-95/4 | 0,12,37, combined.
  */
 #include <setjmp.h>
 #include <stdarg.h>

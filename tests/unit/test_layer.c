@@ -1,5 +1,5 @@
 /*
- * SPEC 12's layers, through choreo_load() and the pose, on
+ * Layers (choreo(5) "A layer"), through choreo_load() and the pose, on
  * tests/unit/fixtures/layers.yaml (figure limber, class limbs: root; l_up,
  * l_low, l_tip; r_up, r_low, r_tip; top, the arms a mirror pair). The base
  * motion M is base_pose's (every role held: l_up tilt -20 swivel 30, top

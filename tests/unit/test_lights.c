@@ -1,5 +1,5 @@
 /*
- * Lights for films (SPEC 2.4 and 6): spotlights and area lights in the scene
+ * Lights for films (choreo(5) "A light"): spotlights and area lights in the scene
  * text of tests/unit/fixtures/lights.yaml, worked out by hand:
  *
  *  - `plain`: point_at alone, so radius 30, falloff 45, tightness 0;

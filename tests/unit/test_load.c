@@ -1,8 +1,8 @@
 /*
- * loading (SPEC 2 and 4) through choreo_load(): role mapping with `as:`, a
- * classless figure as its own class, a class mismatch, substitution (on, off
- * per character, off for the run), a substitution cycle, and SPEC 4's worked
- * example posed with eval/pose.h.
+ * loading (choreo(5) "FIGURE FILES", "SUBSTITUTION") through choreo_load(): role mapping
+ * with `as:`, a classless figure as its own class, a class mismatch, substitution (on,
+ * off per character, off for the run), a substitution cycle, and the worked
+ * example of choreos/arm.yaml posed with eval/pose.h.
  *
  * Fixtures: tests/unit/fixtures/ (see its README). The tests run from the
  * repository root; choreo's own include files come from shapes/.
@@ -194,7 +194,7 @@ static void classless_figure_is_its_own_class(void **state)
 	model_free(m);
 }
 
-/* SPEC 2.2: the error names the first offending bone and both parents. */
+/* choreo(5) "FIGURE FILES": the error names the first offending bone and both parents. */
 static void class_mismatch_names_the_bone(void **state)
 {
 	(void)state;
@@ -271,7 +271,7 @@ static void substitute_runs_its_own_script(void **state)
 }
 
 /*
- * A radius [0.2, 0.05] scales shape space by <0.2, |extent|, 0.05> (SPEC 4):
+ * A radius [0.2, 0.05] scales shape space by <0.2, |extent|, 0.05> (choreo(5) "A bone"):
  * with the extent along +y the shape's x and z stay the bone's, and heading
  * 90 turns the bone's x to world -z and its z to world +x.
  */
@@ -453,7 +453,7 @@ static void action_rotation_before_rest(void **state)
 	model_free(m);
 }
 
-/* ---- SPEC 4's worked example ---- */
+/* ---- the worked example of choreos/arm.yaml ---- */
 
 static void worked_example_settings(void **state)
 {

@@ -1,10 +1,10 @@
 /*
- * Paths that follow contacts (SPEC 8.1) through choreo_load() and eval/path.h.
+ * Paths that follow contacts (choreo(5) "A path") through choreo_load() and eval/path.h.
  *
  * The figure is strider (tests/unit/fixtures/library/figures/strider.yaml):
  * two legs of length 1 from a hip at height 1, so a leg at tilt t (in the
  * character frame) ends at (0, 1 - cos t, -sin t). The expected positions
- * are worked out by hand from SPEC 8.1's recurrence, with Y(h) taking
+ * are worked out by hand from the rule of choreo(5) "A path", with Y(h) taking
  * (0, y, z) to (z sin h, y, z cos h); the last tests check random access
  * against the recurrence itself, frame by frame, on a long script and on
  * the demo.
@@ -136,7 +136,7 @@ static void test_tie_rule(void **state)
 	model_free(m);
 }
 
-/* The tie is a micron (SPEC 8.1): 5e-7 apart ties, 2e-6 apart does not. */
+/* The tie is a micron (choreo(5) "A path"): 5e-7 apart ties, 2e-6 apart does not. */
 static void test_tie_is_a_micron(void **state)
 {
 	(void)state;
@@ -169,7 +169,8 @@ static vec3 turn(double h, vec3 v)
 	return affine_apply(affine_rotate_y(h), v);
 }
 
-/* SPEC 8.1's p(f), given p(f - 1) (-1 at frame 0): contacts within a micron tie. */
+/* The planted contact p(f) of choreo(5) "A path", given p(f - 1) (-1 at frame 0):
+ * contacts within a micron tie. */
 static int planted(const character *ch, double f, int before)
 {
 	int n = (int)ch->follow.count, low = 0;

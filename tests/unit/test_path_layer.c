@@ -1,5 +1,5 @@
 /*
- * SPEC 12: a path that follows its contacts (SPEC 8.1) measures them with
+ * choreo(5) "A layer": a path that follows its contacts ("A path") measures them with
  * the layers applied. On tests/unit/fixtures/follow_layer.yaml, a character
  * whose replace layer (weight 1, every bone) plays stride_back over part of
  * its striding, inside the script and past its end, goes exactly where a

@@ -1,5 +1,5 @@
 /*
- * pins (SPEC 13), the solvers and their application to world frames, against
+ * pins (choreo(5) "A pin"), the solvers and their application to world frames, against
  * numbers worked out by hand.
  *
  * The arm of most cases: the shoulder p0 at the origin, the elbow m at

@@ -1,6 +1,6 @@
 /*
- * SPEC 8.2, more ways to play an entry: phase, reverse and blend timing on
- * scripts written by hand (eval/script.h); mirror of every channel, blends
+ * choreo(5) "A script entry", more ways to play an entry: phase, reverse and blend timing
+ * on scripts written by hand (eval/script.h); mirror of every channel, blends
  * of every channel with each side's own k, blends across repeats, slerped
  * and mirrored slerped rotations through choreo_load() and the pose; ease
  * pairs against the scalar formula.
@@ -460,8 +460,8 @@ static void subaction_ease_pair(void **state)
 /*
  * A slerp action caught at the very start of its between frames (u' = 0)
  * gives its angles, not a rotation: an euler entry blending from there mixes
- * channel by channel, as SPEC 8.2 says of a blend into an euler action. One
- * role, tilt 170 (a jump) then tilt -170 over 10 frames: at time 0 the second
+ * channel by channel, as choreo(5) "A script entry" says of a blend into an euler action.
+ * One role, tilt 170 (a jump) then tilt -170 over 10 frames: at time 0 the second
  * SubAction has begun and its eased u is 0; at time 5 it is half way.
  */
 static void slerp_at_its_start_gives_angles(void **state)

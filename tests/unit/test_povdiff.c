@@ -1,7 +1,8 @@
 /*
  * choreo diff's two halves: povread (choreo's scene text read back, with the
  * position of every mistake) and povcompare (what moved, by how much). The
- * distances were worked out by hand from SPEC 11's four shape-space points:
+ * distances were worked out by hand from the four shape-space points of
+ * choreo(1) "CHOREO DIFF":
  *
  *  - a translation by <0.3, 0.4, 0> moves all four by 0.5;
  *  - a roll of 90 degrees alone (rotate y) keeps the pivot <0,0,0> and the

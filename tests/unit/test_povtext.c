@@ -1,5 +1,5 @@
 /*
- * povtext (SPEC 6): the scene text of a frame of tests/unit/fixtures/scene.yaml
+ * povtext: the scene text of a frame of tests/unit/fixtures/scene.yaml
  * and its --poses lines. The expected text was worked out by hand:
  *
  *  - frame 7 of 24 fps: time 7/24 = 0.291667;
@@ -128,7 +128,7 @@ static const char *const bone_matrices[] = {
 	"0.05, 0, 0, 0, -1, 0, 0, 0, -0.05, 1, 0, 2",
 	"0.25, 0, 0, 0, 0, 0.5, 0, -0.25, 0, 0, 0, 0"};
 
-/* SPEC 6's order: comments, #version, global_settings, includes, background,
+/* The scene text's order: comments, #version, global_settings, includes, background,
  * camera, lights, then per drawn bone its comment and its object. */
 static void frame_sections_in_order(void **state)
 {
@@ -362,7 +362,7 @@ static void buffer_is_replaced(void **state)
 	test_free(d);
 }
 
-/* The last guard (SPEC 7): a number the scene text cannot hold (infinite,
+/* The last guard (choreo(5) "LIMITS"): a number the scene text cannot hold (infinite,
  * not a number, past 1e9) refuses the frame and names what holds it. */
 static void unwritable_numbers_refuse_the_frame(void **state)
 {

@@ -1,5 +1,5 @@
 /*
- * Pins and props in a loaded choreography (SPEC 13 and 14).
+ * Pins and props in a loaded choreography (choreo(5) "A pin", "A prop").
  *
  * choreos/handover.yaml: Bobby's left forearm is pinned (weight 1 from frame
  * 16 to 26) to the point (0, 1.05, -0.15); the short man's right forearm
@@ -157,7 +157,7 @@ static void targets_read_poses_as_they_stand(void **state)
 }
 
 /*
- * interpolate: spline (SPEC 3). The box's at, x: keys 0, 1, 3 at frames 0,
+ * interpolate: spline (choreo(5) "TIMING"). The box's at, x: keys 0, 1, 3 at frames 0,
  * 10, 20; tangents (1 - 0) / 10 = 0.1 at 0, (3 - 0) / 20 = 0.15 at 10; at
  * frame 5, s = 1/2, h = 10: 0.5 v0 + 0.125 h m0 + 0.5 v1 - 0.125 h m1 =
  * 0.125 + 0.5 - 0.1875 = 0.4375 (a line would give 0.5). The pin's weight

@@ -1,8 +1,8 @@
 /*
- * SPEC 9 through choreo_load() and pose_frame(): SubActions with two and three
- * rotation triples, kept angles of a later triple, a rest `rotate:` list, and
- * `interpolate: slerp` (the shorter arc, eased u, the target at the end, a
- * multi-rotation slerp against its channel-by-channel twin).
+ * choreo(5) "A SubAction" (rotations) and "ACTION FILES" (slerp) through choreo_load()
+ * and pose_frame(): SubActions with two and three rotation triples, kept angles of a
+ * later triple, a rest `rotate:` list, and `interpolate: slerp` (the shorter arc, eased
+ * u, the target at the end, a multi-rotation slerp against its channel-by-channel twin).
  *
  * Fixture: tests/unit/fixtures/rotations.yaml. Every expected value is worked
  * out by hand below from POV-Ray's rotations: rotate_y(a) takes x to

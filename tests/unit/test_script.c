@@ -1,5 +1,5 @@
 /*
- * script evaluation (SPEC 3): a frame to (entry, action time) over hand-built
+ * script evaluation (choreo(5) "TIMING"): a frame to (entry, action time) over hand-built
  * prefix sums. Entry k covers [C_k, C_k + r_k (F_k + H_k)); inside a play at
  * u frames, a = u L / F_k while u < F_k, and L after; past the end the last
  * entry at L.

@@ -1,6 +1,6 @@
 /*
- * Motion blur's sample times (SPEC 15): f + S (j / (N - 1) - 1/2), clamped to
- * [0, F - 1], worked out by hand.
+ * Motion blur's sample times (choreo(5) "motion_blur"): f + S (j / (N - 1) - 1/2),
+ * clamped to [0, F - 1], worked out by hand.
  */
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,5 +1,5 @@
 /*
- * interpolate: spline (SPEC 3): between keys a field follows the cubic
+ * interpolate: spline (choreo(5) "TIMING"): between keys a field follows the cubic
  * Hermite curve through the keys' values, tangent m_i = (v_{i+1} - v_{i-1}) /
  * (f_{i+1} - f_{i-1}), one-sided at the ends; on [f_i, f_{i+1}] with h the
  * segment's frames and s the arriving key's eased u:

@@ -1,5 +1,5 @@
 /*
- * track evaluation (SPEC 3, "Keys"): before the first key the first value,
+ * track evaluation (choreo(5) "Animated values"): before the first key the first value,
  * after the last the last, in between linear per field, eased by the arriving
  * key's ease: u' = (1-e) u + e (3u^2 - 2u^3).
  */

@@ -1,7 +1,7 @@
 /*
- * A camera that tracks (SPEC 11): tests/unit/fixtures/tracking.yaml, SPEC 4's
- * worked arm on a path from x = 2 (frame 0) to x = 4 (frame 20), heading 90,
- * playing its lift over 20 frames. Worked out by hand:
+ * A camera that tracks (choreo(5) "A tracking target"): tests/unit/fixtures/tracking.yaml
+ * (the worked arm of choreos/arm.yaml) on a path from x = 2 (frame 0) to x = 4 (frame
+ * 20), heading 90, playing its lift over 20 frames. Worked out by hand:
  *
  *  - frame 0: location is the path position <2,0,0> plus the offset
  *    <0,1,-3>; look_at the fixed <2,1,0>.
@@ -14,7 +14,7 @@
  *    <3 - 0.4 - 0.5 c, 1 - 0.5 c, 0>. look_at: half way from <2,1,0> to that
  *    plus <0,0.1,0>.
  *  - frame 22: past the last location key, <0,1,-4>; look_at from the fore
- *    end + <0,0.1,0> = <3.5,1.5,0> (SPEC 4: the fore end at frame 20 is
+ *    end + <0,0.1,0> = <3.5,1.5,0> (choreos/arm.yaml: the fore end at frame 20 is
  *    <1.5,1.4,0>, moved by the path's 2) to the patriarch's end <3.5,1,0>
  *    with ease 1 at u = 0.2: 3u^2 - 2u^3 = 0.104, y = 1.5 - 0.052.
  *  - frame 30 and after: the upper arm's end <3.5,1,0>.

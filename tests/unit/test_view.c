@@ -30,7 +30,7 @@ static void side_names(void **state)
 	assert_false(view_side_named("side", &v));
 }
 
-/* SPEC 5: front from -z, back +z, left -x, right +x, top +y, bottom -y. */
+/* choreo(1) "OPTIONS": front from -z, back +z, left -x, right +x, top +y, bottom -y. */
 static void cameras_look_from_their_side(void **state)
 {
 	(void)state;

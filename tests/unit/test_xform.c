@@ -172,7 +172,7 @@ static void roll_tilt_swivel_single_channels(void **state)
 	assert_vec_near(roll, s, 0, c, TOL);
 	assert_vec_near(tilt, 0, c, s, TOL);
 	assert_vec_near(swivel, c, s, 0, TOL);
-	/* a hanging limb (-y) tilted +90 swings to -z (SPEC 4's lift) */
+	/* a hanging limb (-y) tilted +90 swings to -z (the lift of choreos/arm.yaml) */
 	vec3 hang = affine_apply(affine_roll_tilt_swivel(0, 90, 0), vec3_make(0, -1, 0));
 	assert_vec_near(hang, 0, 0, -1, 1e-15);
 }
@@ -227,7 +227,7 @@ static void align_y_plus_y_is_identity(void **state)
 	assert_no_translation(&r);
 }
 
-/* SPEC 4: when the direction is -y, 180 degrees about z. */
+/* choreo(5) "A bone" (shape): when the direction is -y, 180 degrees about z. */
 static void align_y_minus_y_is_half_turn_about_z(void **state)
 {
 	(void)state;
@@ -517,7 +517,7 @@ static void quat_slerp_tiny_angle_is_normalized_lerp(void **state)
 	assert_near(same.x, b.x, 1e-20);
 }
 
-/* SPEC 7: a camera on its look_at, with a zero sky or a sky along the view. */
+/* choreo(5) "The camera": on its look_at, with a zero sky or a sky along the view. */
 static void degenerate_cameras(void **state)
 {
 	(void)state;

@@ -1,6 +1,6 @@
 /*
- * choreo-mean: motion blur's last step (SPEC 15): the per-channel mean of
- * the PNGs of a frame's samples, written as one 8-bit PNG.
+ * choreo-mean: motion blur's last step (choreo-render(1) "MOTION BLUR"): the per-channel
+ * mean of the PNGs of a frame's samples, written as one 8-bit PNG.
  *
  *   choreo-mean OUT.png SAMPLE.png...
  *

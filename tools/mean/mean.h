@@ -1,6 +1,6 @@
 /*
  * mean: the per-channel mean of N images, as motion blur averages its
- * samples (SPEC 15), in integers, so that it is exact and the same
+ * samples (choreo-render(1) "MOTION BLUR"), in integers, so that it is exact and the same
  * everywhere.
  *
  * The samples come as 16-bit values v_1 .. v_N of a channel (an 8-bit image

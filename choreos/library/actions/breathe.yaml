@@ -1,5 +1,5 @@
 # Breathing (32 frames, cyclic), to add on top of whatever else plays (a
-# layer of mode add, SPEC 12): the chest leans back a degree and a half as
+# layer of mode add, choreo(5) "A layer"): the chest leans back a degree and a half as
 # it fills and comes forward as it empties; the neck gives back half of it,
 # so the head stays nearly level. Only spine and neck are listed, so a layer
 # over the spine's subtree leaves the arms to their own actions.

@@ -1,4 +1,4 @@
-# Joints of two rotations (SPEC 9), interpolated by slerp: the upper arm
+# Joints of two rotations (choreo(5) "A SubAction"), interpolated by slerp: the upper arm
 # swings out to the side (swivel 90) and, as a second rotation, round to the
 # front about the vertical (roll 90), then back part of the way; the forearm
 # bends (tilt 60) and turns about its own axis (roll 30 after the bend). Each

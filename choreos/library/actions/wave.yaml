@@ -1,9 +1,9 @@
 # Waving with the right hand (40 frames): the right upper arm rises out to
 # the side to just above level (a swivel of 100 degrees carries the hanging
 # arm up toward +x, its right) and then, as a second rotation, turns forward
-# about the vertical (roll -25 after the swivel): the shoulder of SPEC 9,
-# which one roll, tilt, swivel triple cannot move that way, since its last
-# rotation is the swivel. The raised arm sweeps back and forth about the
+# about the vertical (roll -25 after the swivel): a shoulder that needs two rotations
+# (choreo(5) "A SubAction"), which one roll, tilt, swivel triple cannot move that way,
+# since its last rotation is the swivel. The raised arm sweeps back and forth about the
 # vertical while the forearm stands up from the elbow and swings side to
 # side three times, the hand flapping with it; then the arm comes down to
 # rest. The head tilts toward the wave.

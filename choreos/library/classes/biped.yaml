@@ -16,8 +16,8 @@ bones:
       r_upperarm: {r_forearm: {r_hand}}
     l_thigh: {l_calf: {l_foot: {l_heel, l_toe}}}
     r_thigh: {r_calf: {r_foot: {r_heel, r_toe}}}
-# Left and right (SPEC 8.2): a mirrored play gives each role what the action
-# gives its partner, reflected through the figure's x = 0 plane.
+# Left and right (choreo(5) "A script entry", mirror): a mirrored play gives each role
+# what the action gives its partner, reflected through the figure's x = 0 plane.
 mirror:
   l_eye: r_eye
   l_upperarm: r_upperarm

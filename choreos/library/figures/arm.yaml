@@ -1,4 +1,4 @@
-# The worked example of SPEC section 4: a two-bone arm hanging from a shoulder
+# The worked example's figure (choreos/arm.yaml): a two-bone arm hanging from a shoulder
 # one metre up. No class: the figure is a class of its own, named `arm`.
 figure: arm
 patriarch:

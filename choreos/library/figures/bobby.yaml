@@ -1,7 +1,7 @@
 # Bobby, of middle height (1.75 m): a biped whose head bone is named like the
-# library figure `bobby_head`, so that the articulated head replaces it (SPEC
-# section 4, the thesis section 5.1). With substitution off, the plain Head
-# shape and its two button eyes stand in for it.
+# library figure `bobby_head`, so that the articulated head replaces it
+# (choreo(5) "SUBSTITUTION", the thesis section 5.1). With substitution off, the plain
+# Head shape and its two button eyes stand in for it.
 # Units are metres; the figure faces +z, its left side is -x.
 figure: bobby
 class: biped

@@ -1,6 +1,6 @@
-# Props (SPEC 14) for test_props.c, on SPEC 4's worked arm: `arm` lifts its
-# arm over frames 0-20 on a path from x = 2 to x = 4; `other` stands at the
-# origin and turns from heading 0 to 90 over frames 0-40. The box is keyed
+# Props (choreo(5) "A prop") for test_props.c, on the worked arm of choreos/arm.yaml:
+# `arm` lifts its arm over frames 0-20 on a path from x = 2 to x = 4; `other` stands at
+# the origin and turns from heading 0 to 90 over frames 0-40. The box is keyed
 # (it moves and turns by itself until frame 4), rides arm's forearm from
 # frame 5, is let go at 10, rides other's path frame (no bone) from 15 and
 # arm's upper arm from 25. The plate is a prop that never rides.

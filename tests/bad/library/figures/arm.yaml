@@ -1,4 +1,4 @@
-# SPEC 4's two-bone arm, for the pin cases: upper hangs from a shoulder one
+# The two-bone arm of choreos/arm.yaml, for the pin cases: upper hangs from a shoulder one
 # metre up, fore from its end.
 figure: arm
 patriarch:

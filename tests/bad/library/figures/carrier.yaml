@@ -1,5 +1,5 @@
 # A classless figure whose bone `loner` is replaced by the library figure
-# loner: its child `tip` is left out of a character (SPEC 4, Substitution).
+# loner: its child `tip` is left out of a character (choreo(5) "SUBSTITUTION").
 figure: carrier
 patriarch:
   name: base
