@@ -131,7 +131,6 @@ static const struct option long_options[] = {
 static const cli_command command = {.who = "choreo",
 				    .command = "choreo",
 				    .help = usage_text,
-				    .shorts = "o:L:f:qvh",
 				    .longs = long_options,
 				    .output_status = EXIT_OUTPUT};
 
@@ -147,7 +146,7 @@ static int add_library(options *o, const char *folder)
 	return 0;
 }
 
-/* --motion-blur SAMPLES[,SHUTTER] (SPEC 15's ranges), or off. */
+/* --motion-blur SAMPLES[,SHUTTER] (the ranges of choreo(1) "OPTIONS"), or off. */
 static int blur_option(options *o, const char *value)
 {
 	if (strcmp(value, "off") == 0) {
@@ -427,7 +426,7 @@ static int write_scene(run *r, long frame, int sample, const char *name)
 
 /* A frame of the run: to standard output (--stdout, --poses: the frame
  * alone, never its samples) or its file, then under motion blur the files of
- * its samples (SPEC 15). */
+ * its samples (choreo(1) "MOTION BLUR"). */
 static int write_frame(run *r, long frame)
 {
 	if (r->o->mode != MODE_WRITE) {

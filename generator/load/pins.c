@@ -4,8 +4,8 @@
 #include "tracks.h"
 
 static const field_spec pin_fields[] = {
-	{"target", 3, true, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
-	{"pole", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, true},
+	VECTOR_FIELD("target", true, 0, 0, 0, true),
+	VECTOR_FIELD("pole", false, 0, 0, 0, true),
 	{"weight", 1, false, {1, 0, 0}, 0, 1, false},
 };
 static const char *const pin_keys[] = {"bone", "aim", "keep", NULL};
@@ -21,7 +21,7 @@ static bool read_pin(loader *l, const ynode *n, pin *out)
 	out->target = tracks[0];
 	out->pole = tracks[1];
 	out->weight = tracks[2];
-	out->weight.spline = false; /* SPEC 3: a weight stays linear in [0, 1] */
+	out->weight.spline = false; /* linear in [0, 1]: choreo(5) "A pin" */
 	out->has_pole = given[1];
 	const ynode *aim = ymap_get(n, "aim");
 	const ynode *keep = ymap_get(n, "keep");
