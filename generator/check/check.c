@@ -338,7 +338,7 @@ static bool matrix_writable(const affine *a, double *bad)
  * in (how many have begun) and its verdict, as check_camera_frames'. */
 typedef struct {
 	size_t span;
-	int verdict; /* 1 sound, 0 pose its frames, -1 unknown */
+	int verdict; /* 1 sound, 0 pose its frames, -2 pose this one, -1 unknown */
 } prop_scan;
 
 /* What a prop's span asks of frame f, the first of the span met: a place
