@@ -31,17 +31,9 @@
 #include "../../generator/load/choreo.h"
 #include "fixture.h"
 #include "near.h"
+#include "scene_fixture.h"
 
 static const char *const bench = "choreos/bench.yaml";
-
-/* The index of character c's first bone among all characters' bones. */
-static size_t first_bone(const model *m, size_t c)
-{
-	size_t world = 0;
-	for (size_t i = 0; i < c; i++)
-		world += m->characters[i].bone_count;
-	return world;
-}
 
 static vec3 target_of(const pose *p, const pin *pn, double frame)
 {
@@ -57,19 +49,6 @@ static vec3 end_of(const pose *p, const character *ch, size_t world, size_t inde
 static vec3 unit(vec3 v)
 {
 	return vec3_scale(v, 1 / vec3_length(v));
-}
-
-/* The end of the bone on the --poses line of `path` (" CHARACTER/FIGURE/BONE
- * "): its pivot (numbers 10-12) plus its shape's y row (4-6). */
-static vec3 end_in_text(const char *text, const char *path)
-{
-	const char *line = strstr(text, path);
-	assert_non_null(line);
-	double v[12];
-	line += strlen(path);
-	for (int i = 0; i < 12; i++)
-		v[i] = strtod(line, (char **)&line);
-	return vec3_make(v[9] + v[3], v[10] + v[4], v[11] + v[5]);
 }
 
 static void pins_at_weight_one_reach_their_targets(void **state)
@@ -89,7 +68,7 @@ static void pins_at_weight_one_reach_their_targets(void **state)
 		textbuf_add_char(&b, '\0');
 		for (size_t c = 0; c < m->character_count; c++) {
 			const character *ch = &m->characters[c];
-			size_t world = first_bone(m, c);
+			size_t world = fixture_first_bone(m, ch->name);
 			for (size_t i = 0; i < ch->pin_count; i++) {
 				const pin *pn = &ch->pins[i];
 				if (track_at(&pn->weight, (double)f).x != 1)
@@ -124,7 +103,7 @@ static void pins_at_weight_one_reach_their_targets(void **state)
 					 ch->parts[ch->bones[pn->bone].part].figure->name,
 					 ch->bones[pn->bone].bone->name);
 				off = vec3_length(
-					vec3_sub(end_in_text(b.data, path), target));
+					vec3_sub(poses_line_end(b.data, path), target));
 				if (off >= 2e-6)
 					fail_msg("frame %ld: %s in the text is %g from "
 						 "its target",
@@ -140,19 +119,6 @@ static void pins_at_weight_one_reach_their_targets(void **state)
 	textbuf_free(&b);
 	povtext_free(w);
 	fixture_free(m, p);
-}
-
-static size_t bone_named(const model *m, const char *character_name, const char *name)
-{
-	for (size_t c = 0; c < m->character_count; c++) {
-		const character *ch = &m->characters[c];
-		for (size_t i = 0; i < ch->bone_count; i++)
-			if (strcmp(ch->name, character_name) == 0 &&
-			    strcmp(ch->bones[i].bone->name, name) == 0)
-				return first_bone(m, c) + i;
-	}
-	fail_msg("no bone %s/%s", character_name, name);
-	return 0;
 }
 
 static affine offset_to(const pose *p, size_t which, affine bone_frame)
@@ -172,7 +138,7 @@ static void the_paper_keeps_its_offset_to_the_hand(void **state)
 	const prop *paper = &m->props[0];
 	assert_int_equal(paper->attach_count, 1);
 	double from = paper->attach[0].frame;
-	size_t hand = bone_named(m, "bobby", "r_hand");
+	size_t hand = fixture_bone(m, "bobby", "r_hand");
 	for (long f = 0; f < (long)from; f++) {
 		pose_frame(p, (double)f);
 		assert_near(p->props[0].m[3][0], -1.72, 1e-12);

@@ -37,60 +37,37 @@
 #include "../../generator/eval/shutter.h"
 #include "../../generator/load/choreo.h"
 
+#include "fixture.h"
+#include "scene_fixture.h"
+
 #define ARM "choreos/arm.yaml"
 #define BLUR "tests/render/blur.yaml"
 
-typedef struct {
-	model *m;
-	pose *p;
-	povtext *w;
-	textbuf b;
-} fixture;
+/* The options of --motion-blur's samples and shutter (0: the file's). */
+static load_options blur(int samples, double shutter)
+{
+	return (load_options){.shapes_folder = FIXTURE_SHAPES,
+			      .blur_samples = samples,
+			      .blur_shutter = shutter};
+}
 
-/* `path` loaded with --motion-blur's samples and shutter (0: the file's). */
+/* `path` loaded with them. */
 static model *load(const char *path, int samples, double shutter)
 {
-	diag_list *d = diag_new();
-	assert_non_null(d);
-	load_options o = {.shapes_folder = "shapes",
-			  .blur_samples = samples,
-			  .blur_shutter = shutter};
-	model *m = choreo_load(path, &o, d);
-	if (!m)
-		diag_print(d, stderr);
-	diag_free(d);
-	assert_non_null(m);
-	return m;
+	load_options o = blur(samples, shutter);
+	return fixture_model(path, &o);
 }
 
 static int setup(void **state)
 {
-	fixture *f = calloc(1, sizeof(*f));
-	if (!f)
-		return -1;
-	f->m = load(ARM, 3, 0.5);
-	f->p = pose_new(f->m);
-	f->w = povtext_new(f->m, NULL);
-	if (!f->p || !f->w)
-		return -1;
-	*state = f;
-	return 0;
-}
-
-static int teardown(void **state)
-{
-	fixture *f = *state;
-	textbuf_free(&f->b);
-	povtext_free(f->w);
-	pose_free(f->p);
-	model_free(f->m);
-	free(f);
-	return 0;
+	load_options o = blur(3, 0.5);
+	*state = scene_fixture_new(ARM, &o);
+	return *state ? 0 : -1;
 }
 
 /* The text in the fixture's buffer, NUL-terminated, from line `from` on
  * (counting from 1). */
-static const char *text_from(fixture *f, int from)
+static const char *text_from(scene_fixture *f, int from)
 {
 	assert_true(textbuf_reserve(&f->b, 1));
 	f->b.data[f->b.length] = '\0';
@@ -108,7 +85,7 @@ static bool starts_with(const char *s, const char *prefix)
 	return strncmp(s, prefix, strlen(prefix)) == 0;
 }
 
-static void sample_text(fixture *f, long frame, int sample)
+static void sample_text(scene_fixture *f, long frame, int sample)
 {
 	double t = shutter_sample_time(f->m, frame, sample);
 	pose_frame(f->p, t);
@@ -130,7 +107,7 @@ static void file_names(void **state)
 /* The header of a sample names it and its time; the body is the pose there. */
 static void samples_at_quarter_frames(void **state)
 {
-	fixture *f = *state;
+	scene_fixture *f = *state;
 	sample_text(f, 5, 0);
 	assert_true(starts_with(text_from(f, 3),
 				"// frame 5\n// sample 0 of 3, at frame 4.75\n"
@@ -158,7 +135,7 @@ static void samples_at_quarter_frames(void **state)
  * the one line that says it is a sample. */
 static void middle_sample_is_the_frame(void **state)
 {
-	fixture *f = *state;
+	scene_fixture *f = *state;
 	sample_text(f, 5, 1);
 	char *sample = strdup(text_from(f, 1));
 	assert_non_null(sample);
@@ -173,14 +150,21 @@ static void middle_sample_is_the_frame(void **state)
 	free(sample);
 }
 
-/* --list: the blur, then each frame followed by its samples. */
-static void list_names_the_samples(void **state)
+/* The frames `5,7` of the fixture (frame_set_free them). */
+static frame_set frames_5_and_7(const scene_fixture *f)
 {
-	fixture *f = *state;
 	frame_list l;
 	frame_set s;
 	assert_null(frame_list_parse(&l, "5,7"));
 	assert_true(frame_set_make(&s, &l, f->m->frames));
+	return s;
+}
+
+/* --list: the blur, then each frame followed by its samples. */
+static void list_names_the_samples(void **state)
+{
+	scene_fixture *f = *state;
+	frame_set s = frames_5_and_7(f);
 	assert_true(runlist_text(&f->b, f->m, &s, "out/arm", NULL));
 	frame_set_free(&s);
 	const char *t = text_from(f, 1);
@@ -197,7 +181,7 @@ static void list_names_the_samples(void **state)
 /* NAME.ini renders the frames unblurred, and says so. */
 static void ini_says_it_renders_unblurred(void **state)
 {
-	fixture *f = *state;
+	scene_fixture *f = *state;
 	frame_set s;
 	assert_true(frame_set_make(&s, NULL, f->m->frames));
 	assert_true(animation_ini(&f->b, f->m, &s));
@@ -215,11 +199,8 @@ static void ini_says_it_renders_unblurred(void **state)
  * each frame in turn, 2 frames of 3 samples: k = 1..6. */
 static void batch_scene_walks_the_samples(void **state)
 {
-	fixture *f = *state;
-	frame_list l;
-	frame_set s;
-	assert_null(frame_list_parse(&l, "5,7"));
-	assert_true(frame_set_make(&s, &l, f->m->frames));
+	scene_fixture *f = *state;
+	frame_set s = frames_5_and_7(f);
 	assert_true(animation_batch_scene(&f->b, f->m, &s));
 	frame_set_free(&s);
 	const char *t = text_from(f, 1);
@@ -280,14 +261,15 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(file_names),
 		cmocka_unit_test_setup_teardown(samples_at_quarter_frames, setup,
-						teardown),
+						scene_fixture_teardown),
 		cmocka_unit_test_setup_teardown(middle_sample_is_the_frame, setup,
-						teardown),
-		cmocka_unit_test_setup_teardown(list_names_the_samples, setup, teardown),
+						scene_fixture_teardown),
+		cmocka_unit_test_setup_teardown(list_names_the_samples, setup,
+						scene_fixture_teardown),
 		cmocka_unit_test_setup_teardown(ini_says_it_renders_unblurred, setup,
-						teardown),
+						scene_fixture_teardown),
 		cmocka_unit_test_setup_teardown(batch_scene_walks_the_samples, setup,
-						teardown),
+						scene_fixture_teardown),
 		cmocka_unit_test(no_blur_no_samples),
 		cmocka_unit_test(option_over_the_file),
 	};

@@ -38,6 +38,8 @@
 #include "../../generator/import/plan.h"
 #include "../../generator/load/choreo.h"
 
+#include "fixture.h"
+
 #define FIX "tests/unit/fixtures/bvh/"
 #define TAKE_131 "choreos/mocap/scaled_131_01.bvh"
 
@@ -313,14 +315,7 @@ static model *load_import(const char *name)
 {
 	char path[256];
 	snprintf(path, sizeof(path), "%s/%s.yaml", work, name);
-	load_options o = {.shapes_folder = "shapes"};
-	diag_list *d = diag_new();
-	model *m = choreo_load(path, &o, d);
-	if (!m)
-		diag_print(d, stderr);
-	diag_free(d);
-	assert_non_null(m);
-	return m;
+	return fixture_model(path, NULL);
 }
 
 /* The take's node named `name` (a joint), or -1. */

@@ -20,19 +20,7 @@
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
-static model *load_ok(const char *path)
-{
-	load_options o = {.shapes_folder = "shapes"};
-	diag_list *d = diag_new();
-	assert_non_null(d);
-	model *m = choreo_load(path, &o, d);
-	if (!m)
-		diag_print(d, stderr);
-	diag_free(d);
-	if (!m)
-		fail_msg("%s did not load", path);
-	return m;
-}
+#include "fixture.h"
 
 static bool tracks(const track *t)
 {
@@ -44,7 +32,7 @@ static bool tracks(const track *t)
 
 static void same_camera(const char *path, bool pinned)
 {
-	model *m = load_ok(path);
+	model *m = fixture_model(path, NULL);
 	assert_true(tracks(&m->camera.location) || tracks(&m->camera.look_at));
 	pose *whole = pose_new(m), *alone = pose_new(m);
 	assert_non_null(whole);

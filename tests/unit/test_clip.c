@@ -75,31 +75,13 @@ static void clip_of_a_reversed_phased_entry(void **state)
 
 /* ---- through the loader and the pose ---- */
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/clips.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/clips.yaml")
 
 enum { L_ARM = 1 };
 
 static const character *named(const char *name)
 {
-	for (size_t i = 0; i < m->character_count; i++)
-		if (strcmp(m->characters[i].name, name) == 0)
-			return &m->characters[i];
-	fail_msg("no character %s", name);
-	return NULL;
+	return fixture_character(m, name);
 }
 
 static double tilt_at(const char *name, double frame)

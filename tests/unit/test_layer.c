@@ -32,37 +32,11 @@
 
 enum { ROOT, L_UP, L_LOW, L_TIP, R_UP, R_LOW, R_TIP, TOP, BONES };
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/layers.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/layers.yaml")
 
 static const character *named(const char *name)
 {
-	for (size_t i = 0; i < m->character_count; i++)
-		if (strcmp(m->characters[i].name, name) == 0)
-			return &m->characters[i];
-	fail_msg("no character %s", name);
-	return NULL;
-}
-
-static size_t offset_of(const character *c)
-{
-	size_t offset = 0;
-	for (size_t i = 0; &m->characters[i] != c; i++)
-		offset += m->characters[i].bone_count;
-	return offset;
+	return fixture_character(m, name);
 }
 
 /* Bone `index` of a character at a frame, with the layers' points made once
@@ -110,20 +84,31 @@ static void expect_same_motion(const char *a, const char *b, int index, double f
 static const double tilt5[9] = {0, 5, 0, 0, 0, 0, 1, 1, 1};
 static const double l_up_base[9] = {0, -20, 30, 0, 0, 0, 1, 1, 1};
 
+/* An arm from bone `up` (L_UP or R_UP): the upper and lower bones' channels,
+ * and the tip's tilt 5. */
+static void expect_arm(const char *name, int up, double frame, const double upper[9],
+		       const double lower[9])
+{
+	expect(name, up, frame, upper);
+	expect(name, up + 1, frame, lower);
+	expect(name, up + 2, frame, tilt5);
+}
+
 /* weight 0 (fixed, replace and add): every bone's world frame is the base's,
  * bit for bit, while the layers play and after. */
 static void weight_zero_is_the_base_exactly(void **state)
 {
 	(void)state;
 	const double frames[] = {0, 5, 9, 20};
-	size_t plain = offset_of(named("plain")), zero = offset_of(named("zero"));
+	size_t plain = fixture_first_bone(m, "plain"),
+	       zero = fixture_first_bone(m, "zero");
 	for (size_t f = 0; f < 4; f++) {
 		pose_frame(p, frames[f]);
 		assert_memory_equal(&p->world[plain], &p->world[zero],
 				    BONES * sizeof(affine));
 	}
 	/* a keyed weight at its 0: frame 0 of faded */
-	size_t faded = offset_of(named("faded"));
+	size_t faded = fixture_first_bone(m, "faded");
 	pose_frame(p, 0);
 	assert_memory_equal(&p->world[plain], &p->world[faded], BONES * sizeof(affine));
 }
@@ -154,11 +139,8 @@ static void replace_at_weight_one_is_the_layer_exactly(void **state)
 static void replace_by_a_keyed_weight(void **state)
 {
 	(void)state;
-	const double l_up[9] = {0, 0, 15, 0, 0, 0, 1, 1, 1};
-	const double l_low[9] = {0, 10, 0, 0, 0.025, 0, 1.25, 1.25, 1.25};
-	expect("faded", L_UP, 5, l_up);
-	expect("faded", L_LOW, 5, l_low);
-	expect("faded", L_TIP, 5, tilt5);
+	expect_arm("faded", L_UP, 5, (const double[9]){0, 0, 15, 0, 0, 0, 1, 1, 1},
+		   (const double[9]){0, 10, 0, 0, 0.025, 0, 1.25, 1.25, 1.25});
 }
 
 static void expect_rotation(const char *name, int index, double frame, affine want)
@@ -250,11 +232,8 @@ static void start_and_the_span(void **state)
 static void mirrored_layer_roles(void **state)
 {
 	(void)state;
-	const double r_up[9] = {0, 20, 0, 0, 0, 0, 1, 1, 1};
-	const double r_low[9] = {0, 15, 0, 0, 0.05, 0, 1.5, 1.5, 1.5};
-	expect("mirrored", R_UP, 5, r_up);
-	expect("mirrored", R_LOW, 5, r_low);
-	expect("mirrored", R_TIP, 5, tilt5);
+	expect_arm("mirrored", R_UP, 5, (const double[9]){0, 20, 0, 0, 0, 0, 1, 1, 1},
+		   (const double[9]){0, 15, 0, 0, 0.05, 0, 1.5, 1.5, 1.5});
 	expect("mirrored", L_UP, 5, l_up_base);
 	for (int b = 0; b < BONES; b++)
 		expect_same_motion("mirrored_wrong_side", "plain", b, 5);

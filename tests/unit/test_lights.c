@@ -33,32 +33,18 @@
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
 
+#include "fixture.h"
+#include "scene_fixture.h"
+
 #define LIGHTS "tests/unit/fixtures/lights.yaml"
 
 /* The whole text of frame `frame`, NUL-terminated (test_free it). */
 static char *frame_text(long frame)
 {
-	diag_list *d = diag_new();
-	assert_non_null(d);
-	load_options o = {.shapes_folder = "shapes"};
-	model *m = choreo_load(LIGHTS, &o, d);
-	if (!m)
-		diag_print(d, stderr);
-	assert_non_null(m);
-	diag_free(d);
-	pose *p = pose_new(m);
-	povtext *w = povtext_new(m, NULL);
-	assert_non_null(p);
-	assert_non_null(w);
-	textbuf b = {0};
-	pose_frame(p, (double)frame);
-	assert_true(povtext_frame(w, &b, p, frame));
-	char *out = test_calloc(1, b.length + 1);
-	memcpy(out, b.data, b.length);
-	textbuf_free(&b);
-	povtext_free(w);
-	pose_free(p);
-	model_free(m);
+	scene_fixture *f = scene_fixture_new(LIGHTS, NULL);
+	assert_non_null(f);
+	char *out = scene_text(f, frame, false);
+	scene_fixture_free(f);
 	return out;
 }
 

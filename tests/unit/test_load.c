@@ -24,28 +24,24 @@
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
+#include "fixture.h"
+
 #define FIX "tests/unit/fixtures/"
 #define TOL 1e-12
 
 static model *load(const char *path, bool no_substitute, diag_list *d)
 {
-	load_options o = {.shapes_folder = "shapes", .no_substitute = no_substitute};
+	load_options o = {.shapes_folder = FIXTURE_SHAPES,
+			  .no_substitute = no_substitute};
 	return choreo_load(path, &o, d);
 }
 
 /* Loads a fixture that must load; prints the diagnostics if it does not. */
 static model *load_ok(const char *path, bool no_substitute)
 {
-	diag_list *d = diag_new();
-	assert_non_null(d);
-	model *m = load(path, no_substitute, d);
-	if (!m || diag_count(d) != 0) {
-		diag_print(d, stderr);
-		diag_free(d);
-		fail_msg("%s did not load", path);
-	}
-	diag_free(d);
-	return m;
+	load_options o = {.shapes_folder = FIXTURE_SHAPES,
+			  .no_substitute = no_substitute};
+	return fixture_model(path, &o);
 }
 
 /* Loads a fixture that must fail; returns everything diag_print wrote. */
@@ -73,15 +69,6 @@ static void assert_contains(const char *text, const char *part)
 {
 	if (!strstr(text, part))
 		fail_msg("\"%s\" does not contain \"%s\"", text, part);
-}
-
-static const character *find_character(const model *m, const char *name)
-{
-	for (size_t i = 0; i < m->character_count; i++)
-		if (strcmp(m->characters[i].name, name) == 0)
-			return &m->characters[i];
-	fail_msg("no character %s", name);
-	return NULL;
 }
 
 /* Index of the character's first bone in pose->world. */
@@ -123,7 +110,7 @@ static void role_mapping_with_as(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "roles.yaml", false);
-	const character *s = find_character(m, "s");
+	const character *s = fixture_character(m, "s");
 	const figure *f = s->parts[0].figure;
 	assert_string_equal(f->name, "stick");
 	assert_string_equal(f->klass->name, "trio");
@@ -142,8 +129,7 @@ static void role_mapping_with_as(void **state)
 	assert_int_equal(s->drawn_count, 4);
 
 	/* wave swivels role tip by 90: bone end, pivot <0,2,0>, points to -x */
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 0);
 	vec3 end_pivot = bone_pivot(p, s, 3);
 	vec3 end_end = bone_end(p, s, 3);
@@ -157,8 +143,7 @@ static void role_mapping_with_as(void **state)
 	assert_int_equal(s->parts[0].script.count, 1);
 	assert_near(s->parts[0].script.total, 10, TOL);
 	assert_int_equal(m->frames, 10); /* no frames: key: the longest script */
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /* lone has no class: its class is named lone, its roles its bones (or as:). */
@@ -166,7 +151,7 @@ static void classless_figure_is_its_own_class(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "roles.yaml", false);
-	const character *l = find_character(m, "l");
+	const character *l = fixture_character(m, "l");
 	const figure *f = l->parts[0].figure;
 	assert_string_equal(f->name, "lone");
 	assert_non_null(f->klass);
@@ -183,15 +168,13 @@ static void classless_figure_is_its_own_class(void **state)
 	assert_bones(l, bones, 4);
 	/* nod rolls role peg (bone pin) by 90: <0.1,0,0> turns to <0,0,-0.1>;
 	 * pin's pivot is torso's end <0,0.5,0>; the path puts it at x = 1 */
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 1);
 	vec3 pin_end = bone_end(p, l, 3);
 	vec3 hand_end = bone_end(p, l, 2);
 	assert_vec_near(pin_end, 1, 0.5, -0.1, TOL);
 	assert_vec_near(hand_end, 1, 0.1, 0, TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /* SPEC 2.2: the error names the first offending bone and both parents. */
@@ -213,7 +196,7 @@ static void substitute_joins_where_the_bone_stands(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "subst.yaml", false);
-	const character *h = find_character(m, "h");
+	const character *h = fixture_character(m, "h");
 	const char *const names[] = {"body", "gadget", "g_base", "g_top", "leg"};
 	const int parents[] = {-1, 0, 1, 2, 0};
 	const int parts[] = {0, 0, 1, 1, 0};
@@ -247,9 +230,8 @@ static void substitute_runs_its_own_script(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "subst.yaml", false);
-	const character *h = find_character(m, "h");
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	const character *h = fixture_character(m, "h");
+	pose *p = fixture_pose(m);
 	pose_frame(p, 0);
 	vec3 gadget_end = bone_end(p, h, 1);
 	vec3 base_pivot = bone_pivot(p, h, 2);
@@ -266,8 +248,7 @@ static void substitute_runs_its_own_script(void **state)
 	vec3 shape_base = affine_apply(p->shapes[1], vec3_make(0, 0, 0));
 	assert_vec_near(shape_top, -0.3, 1, 0, TOL);
 	assert_vec_near(shape_base, 0, 1, 0, TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /*
@@ -279,8 +260,7 @@ static void radius_pair_scales_x_and_z(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "plate.yaml", false);
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 0);
 	const affine *s = &p->shapes[0];
 	vec3 pivot = affine_apply(*s, vec3_make(0, 0, 0));
@@ -291,15 +271,14 @@ static void radius_pair_scales_x_and_z(void **state)
 			TOL);
 	assert_vec_near(vec3_sub(affine_apply(*s, vec3_make(0, 0, 1)), pivot), 0.05, 0, 0,
 			TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 static void substitute_false_keeps_the_bone(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "subst.yaml", false);
-	const character *c = find_character(m, "plain");
+	const character *c = fixture_character(m, "plain");
 	const char *const names[] = {"body", "gadget", "antenna", "leg"};
 	assert_bones(c, names, 4);
 	assert_int_equal(c->part_count, 1);
@@ -308,13 +287,11 @@ static void substitute_false_keeps_the_bone(void **state)
 	for (int i = 0; i < 4; i++)
 		assert_true(c->bones[i].drawn);
 	/* antenna hangs from gadget's end: <0,0.7,0> in gadget's frame, tilted */
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 0);
 	vec3 antenna_end = bone_end(p, c, 2);
 	assert_vec_near(antenna_end, 0, 1, 0.7, TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /* substitute: false leaves the would-be substitute's script unused. */
@@ -322,7 +299,7 @@ static void substitute_false_ignores_the_substitute_script(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "nosub_script.yaml", false);
-	const character *c = find_character(m, "plain");
+	const character *c = fixture_character(m, "plain");
 	const char *const names[] = {"body", "gadget", "antenna", "leg"};
 	assert_bones(c, names, 4);
 	assert_int_equal(c->part_count, 1);
@@ -338,14 +315,14 @@ static void substitute_false_ignores_a_deeper_substitute_script(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "nosub_deep.yaml", false);
-	const character *a = find_character(m, "a");
+	const character *a = fixture_character(m, "a");
 	const char *const joined[] = {"trunk",	"deep_mid",  "m_base", "deep_tip",
 				      "t_base", "deep_leaf", "l_base"};
 	assert_bones(a, joined, 7);
 	assert_int_equal(a->part_count, 4);
 	assert_int_equal(a->substitution_count, 3);
 	assert_int_equal(a->parts[2].script.count, 1);
-	const character *b = find_character(m, "b");
+	const character *b = fixture_character(m, "b");
 	const char *const plain[] = {"trunk", "deep_mid"};
 	assert_bones(b, plain, 2);
 	assert_int_equal(b->part_count, 1);
@@ -368,21 +345,19 @@ static void no_substitute_option(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "subst_plain.yaml", false);
-	const character *h = find_character(m, "h");
+	const character *h = fixture_character(m, "h");
 	const char *const joined[] = {"body", "gadget", "g_base", "g_top", "leg"};
 	assert_bones(h, joined, 5);
 	assert_int_equal(h->substitution_count, 1);
 	/* gadget has no script: at rest, hanging from the tilted gadget bone */
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 0);
 	vec3 base_end = bone_end(p, h, 2);
 	assert_vec_near(base_end, 0, 1, 0.3, TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 
 	m = load_ok(FIX "subst_plain.yaml", true);
-	h = find_character(m, "h");
+	h = fixture_character(m, "h");
 	const char *const plain[] = {"body", "gadget", "antenna", "leg"};
 	assert_bones(h, plain, 4);
 	assert_int_equal(h->substitution_count, 0);
@@ -415,12 +390,11 @@ static void translate_scaled_by_reference_after_scale(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "scaled.yaml", false);
-	const character *s = find_character(m, "s");
+	const character *s = fixture_character(m, "s");
 	assert_near(s->parts[0].script.k[0], 2, TOL);
 	/* natural length: the longest script, 4 frames */
 	assert_int_equal(m->frames, 4);
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 1);
 	vec3 root_pivot = bone_pivot(p, s, 0);
 	vec3 root_end = bone_end(p, s, 0);
@@ -430,8 +404,7 @@ static void translate_scaled_by_reference_after_scale(void **state)
 	assert_vec_near(root_end, 0.2, 2, -0.1, TOL);
 	assert_vec_near(side_pivot, 0.6, 1, -0.1, TOL);
 	assert_vec_near(middle_end, 0.2, 4, -0.1, TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /* rotate ACTION, then rotate REST: tilt 90 takes <0,1,0> to <0,0,1>, which
@@ -440,17 +413,15 @@ static void action_rotation_before_rest(void **state)
 {
 	(void)state;
 	model *m = load_ok(FIX "scaled.yaml", false);
-	const character *r = find_character(m, "r");
-	const character *still = find_character(m, "still");
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	const character *r = fixture_character(m, "r");
+	const character *still = fixture_character(m, "still");
+	pose *p = fixture_pose(m);
 	pose_frame(p, 0);
 	vec3 moved = bone_end(p, r, 0);
 	vec3 rest = bone_end(p, still, 0);
 	assert_vec_near(moved, 0, 0, 1, TOL);
 	assert_vec_near(rest, -1, 0, 0, TOL);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /* ---- SPEC 4's worked example ---- */
@@ -482,8 +453,7 @@ static void worked_example_frame_5(void **state)
 	(void)state;
 	model *m = load_ok("choreos/arm.yaml", false);
 	const character *c = &m->characters[0];
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	pose_frame(p, 5);
 	vec3 upper_pivot = bone_pivot(p, c, 0);
 	vec3 upper_end = bone_end(p, c, 0);
@@ -493,8 +463,7 @@ static void worked_example_frame_5(void **state)
 	assert_vec_near(upper_end, 1.80866, 0.53806, 0, 1e-5);
 	assert_vec_near(fore_pivot, 1.80866, 0.53806, 0, 1e-5);
 	assert_vec_near(fore_end, 1.57038, 0.21678, 0, 1e-5);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 static void worked_example_frame_20_and_after(void **state)
@@ -502,8 +471,7 @@ static void worked_example_frame_20_and_after(void **state)
 	(void)state;
 	model *m = load_ok("choreos/arm.yaml", false);
 	const character *c = &m->characters[0];
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	const double frames[] = {20, 23, 21};
 	for (int i = 0; i < 3; i++) {
 		pose_frame(p, frames[i]);
@@ -527,8 +495,7 @@ static void worked_example_frame_20_and_after(void **state)
 	pose_frame(p, 5);
 	vec3 fore_end = bone_end(p, c, 1);
 	assert_vec_near(fore_end, 1.57038, 0.21678, 0, 1e-5);
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 int main(void)

@@ -29,23 +29,10 @@
 #include "../../generator/load/choreo.h"
 #include "../../generator/model.h"
 
+#include "fixture.h"
+
 #define FIX "tests/unit/fixtures/"
 #define TOL 1e-9
-
-static model *load_ok(const char *path)
-{
-	load_options o = {.shapes_folder = "shapes"};
-	diag_list *d = diag_new();
-	assert_non_null(d);
-	model *m = choreo_load(path, &o, d);
-	if (!m || diag_count(d) != 0) {
-		diag_print(d, stderr);
-		diag_free(d);
-		fail_msg("%s did not load", path);
-	}
-	diag_free(d);
-	return m;
-}
 
 /* World end of character bone i after pose_frame. */
 static vec3 world_end(const pose *p, size_t first_bone, const character *ch, size_t i)
@@ -53,15 +40,21 @@ static vec3 world_end(const pose *p, size_t first_bone, const character *ch, siz
 	return affine_apply(p->world[first_bone + i], ch->bones[i].bone->extent);
 }
 
+static path_runs *runs_of(const character *ch)
+{
+	path_runs *r = path_runs_new(ch);
+	assert_non_null(r);
+	return r;
+}
+
 /* Steps once while turning: a planted (frames 0-2, a tie at 2 kept), then b. */
 static void test_step_and_turn(void **state)
 {
 	(void)state;
-	model *m = load_ok(FIX "follow_step.yaml");
+	model *m = fixture_model(FIX "follow_step.yaml", NULL);
 	const character *ch = &m->characters[0];
 	assert_int_equal(ch->follow.count, 2);
-	path_runs *r = path_runs_new(ch);
-	assert_non_null(r);
+	path_runs *r = runs_of(ch);
 	static const struct {
 		double frame, x, z;
 		int planted;
@@ -87,10 +80,9 @@ static void test_step_and_turn(void **state)
 static void test_heading_change_while_planted(void **state)
 {
 	(void)state;
-	model *m = load_ok(FIX "follow_step.yaml");
+	model *m = fixture_model(FIX "follow_step.yaml", NULL);
 	const character *ch = &m->characters[0];
-	pose *p = pose_new(m);
-	assert_non_null(p);
+	pose *p = fixture_pose(m);
 	for (int f = 0; f <= 2; f++) {
 		pose_frame(p, f);
 		assert_near(track_at(&ch->heading, f).x, 22.5 * f, TOL);
@@ -104,8 +96,7 @@ static void test_heading_change_while_planted(void **state)
 		vec3 b = world_end(p, 0, ch, 1);
 		assert_vec_near(b, 1.315985410125, 0.5, 2.130885442386, TOL);
 	}
-	pose_free(p);
-	model_free(m);
+	fixture_free(m, p);
 }
 
 /* a and b tie at frame 0: the first in follow order is planted, and it stays
@@ -113,11 +104,9 @@ static void test_heading_change_while_planted(void **state)
 static void test_tie_rule(void **state)
 {
 	(void)state;
-	model *m = load_ok(FIX "follow_tie.yaml");
+	model *m = fixture_model(FIX "follow_tie.yaml", NULL);
 	const character *ab = &m->characters[0], *ba = &m->characters[1];
-	path_runs *rab = path_runs_new(ab), *rba = path_runs_new(ba);
-	assert_non_null(rab);
-	assert_non_null(rba);
+	path_runs *rab = runs_of(ab), *rba = runs_of(ba);
 	for (int f = 0; f <= 5; f++) {
 		assert_int_equal(path_planted(rab, f), 0); /* a */
 		assert_int_equal(path_planted(rba, f), 0); /* b, first of [b, a] */
@@ -140,11 +129,9 @@ static void test_tie_rule(void **state)
 static void test_tie_is_a_micron(void **state)
 {
 	(void)state;
-	model *m = load_ok(FIX "follow_micron.yaml");
-	path_runs *near = path_runs_new(&m->characters[0]);
-	path_runs *far = path_runs_new(&m->characters[1]);
-	assert_non_null(near);
-	assert_non_null(far);
+	model *m = fixture_model(FIX "follow_micron.yaml", NULL);
+	path_runs *near = runs_of(&m->characters[0]);
+	path_runs *far = runs_of(&m->characters[1]);
 	for (int f = 0; f <= 1; f++) {
 		assert_int_equal(path_planted(near, f), 0); /* a, first of the tied */
 		assert_int_equal(path_planted(far, f), 1);  /* b, lowest alone */
@@ -189,7 +176,7 @@ static int planted(const character *ch, double f, int before)
  * recurrence walked forward; the planted contact's world x, z stay put. */
 static void matches_recurrence(const char *path, size_t c, int n, int min_changes)
 {
-	model *m = load_ok(path);
+	model *m = fixture_model(path, NULL);
 	const character *ch = &m->characters[c];
 	vec3 *want = malloc(sizeof(*want) * (size_t)n);
 	int *want_p = malloc(sizeof(*want_p) * (size_t)n);
@@ -207,8 +194,7 @@ static void matches_recurrence(const char *path, size_t c, int n, int min_change
 		want[f + 1].y = at.y;
 		want_p[f + 1] = planted(ch, f + 1, p);
 	}
-	path_runs *r = path_runs_new(ch);
-	assert_non_null(r);
+	path_runs *r = runs_of(ch);
 	int changes = 0;
 	for (int f = n - 1; f >= 0; f--) {
 		assert_int_equal(path_planted(r, f), want_p[f]);
@@ -253,10 +239,9 @@ static void test_demo_matches_recurrence(void **state)
 static void test_sub_frame(void **state)
 {
 	(void)state;
-	model *m = load_ok(FIX "follow_long.yaml");
+	model *m = fixture_model(FIX "follow_long.yaml", NULL);
 	const character *ch = &m->characters[0];
-	path_runs *r = path_runs_new(ch);
-	assert_non_null(r);
+	path_runs *r = runs_of(ch);
 	for (double f = 0; f < 380; f += 7) {
 		double x = f + 0.375;
 		int p = path_planted(r, f);
@@ -288,10 +273,9 @@ static double reach_at(const character *ch, const path_runs *r, double f)
 static void test_first_past_matches_every_frame(void **state)
 {
 	(void)state;
-	model *m = load_ok(FIX "follow_long.yaml");
+	model *m = fixture_model(FIX "follow_long.yaml", NULL);
 	const character *ch = &m->characters[0];
-	path_runs *r = path_runs_new(ch);
-	assert_non_null(r);
+	path_runs *r = runs_of(ch);
 	enum { FRAMES = 460 };
 	static double reach[FRAMES];
 	double lo = HUGE_VAL, hi = 0;

@@ -24,29 +24,11 @@
 
 #include "fixture.h"
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/follow_layer.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/follow_layer.yaml")
 
 static size_t index_of(const char *name)
 {
-	for (size_t i = 0; i < m->character_count; i++)
-		if (strcmp(m->characters[i].name, name) == 0)
-			return i;
-	fail_msg("no character %s", name);
-	return 0;
+	return (size_t)(fixture_character(m, name) - m->characters);
 }
 
 static void same_path(const char *a, const char *b, double last)

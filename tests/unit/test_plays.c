@@ -191,39 +191,13 @@ static void ease_pairs(void **state)
 
 /* ---- through the loader and the pose ---- */
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/plays.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/plays.yaml")
 
 enum { BODY, L_ARM, R_ARM, HEAD };
 
 static const character *named(const char *name)
 {
-	for (size_t i = 0; i < m->character_count; i++)
-		if (strcmp(m->characters[i].name, name) == 0)
-			return &m->characters[i];
-	fail_msg("no character %s", name);
-	return NULL;
-}
-
-static size_t offset_of(const character *c)
-{
-	size_t offset = 0;
-	for (size_t i = 0; &m->characters[i] != c; i++)
-		offset += m->characters[i].bone_count;
-	return offset;
+	return fixture_character(m, name);
 }
 
 /* The motion that poses bone i of ch at `frame` (skeleton_motion). */
@@ -303,7 +277,8 @@ static void mirror_reflects_the_pose(void **state)
 	static const int partner[] = {BODY, R_ARM, L_ARM, HEAD};
 	static const double d[3] = {-1, 1, 1};
 	pose_frame(p, 5);
-	size_t plain = offset_of(named("plain")), mirrored = offset_of(named("mirrored"));
+	size_t plain = fixture_first_bone(m, "plain"),
+	       mirrored = fixture_first_bone(m, "mirrored");
 	for (int b = 0; b < 4; b++) {
 		affine w = p->world[plain + (size_t)partner[b]];
 		affine r = p->world[mirrored + (size_t)b];
@@ -393,6 +368,16 @@ static void assert_rows(affine a, const double want[4][3])
 			assert_near(a.m[r][c], want[r][c], 1e-12);
 }
 
+/* l_arm of `name` at `frame` at roll 180, then swivel 30, with its pivot at
+ * <-0.2, 1.4, 0> (worked out below). */
+static void expect_l_arm_at_roll_180(const char *name, double frame)
+{
+	double c = cos(pi / 6), s = 0.5;
+	pose_frame(p, frame);
+	const double left[4][3] = {{-c, -s, 0}, {-s, c, 0}, {0, 0, -1}, {-0.2, 1.4, 0}};
+	assert_rows(p->world[fixture_first_bone(m, name) + L_ARM], left);
+}
+
 /*
  * turn_slerp: roll 170 to -170 with swivel 30 kept, 4 frames. At frame 2 the
  * shorter arc is at roll 180, then swivel 30: x -> -x -> <-c, -s, 0>,
@@ -404,19 +389,17 @@ static void slerped_and_mirrored_slerp(void **state)
 {
 	(void)state;
 	double c = cos(pi / 6), s = 0.5;
-	pose_frame(p, 2);
-	const double left[4][3] = {{-c, -s, 0}, {-s, c, 0}, {0, 0, -1}, {-0.2, 1.4, 0}};
-	assert_rows(p->world[offset_of(named("slerped")) + L_ARM], left);
+	expect_l_arm_at_roll_180("slerped", 2);
 	const double right[4][3] = {{-c, s, 0}, {s, c, 0}, {0, 0, -1}, {0.2, 1.4, 0}};
-	assert_rows(p->world[offset_of(named("slerped_mirror")) + R_ARM], right);
+	assert_rows(p->world[fixture_first_bone(m, "slerped_mirror") + R_ARM], right);
 	/* frame 1, roll 175: x -> <cos 175, 0, -sin 175> -> swivel 30 */
 	double c175 = cos(175 * pi / 180), s175 = sin(175 * pi / 180);
 	pose_frame(p, 1);
-	affine l1 = p->world[offset_of(named("slerped")) + L_ARM];
+	affine l1 = p->world[fixture_first_bone(m, "slerped") + L_ARM];
 	assert_near(l1.m[0][0], c175 * c, 1e-12);
 	assert_near(l1.m[0][1], c175 * s, 1e-12);
 	assert_near(l1.m[0][2], -s175, 1e-12);
-	affine r1 = p->world[offset_of(named("slerped_mirror")) + R_ARM];
+	affine r1 = p->world[fixture_first_bone(m, "slerped_mirror") + R_ARM];
 	assert_near(r1.m[0][0], c175 * c, 1e-12);
 	assert_near(r1.m[0][1], -c175 * s, 1e-12);
 	assert_near(r1.m[0][2], s175, 1e-12);
@@ -432,10 +415,7 @@ static void slerped_and_mirrored_slerp(void **state)
 static void blend_by_slerp_takes_the_shorter_arc(void **state)
 {
 	(void)state;
-	double c = cos(pi / 6), s = 0.5;
-	pose_frame(p, 5);
-	const double left[4][3] = {{-c, -s, 0}, {-s, c, 0}, {0, 0, -1}, {-0.2, 1.4, 0}};
-	assert_rows(p->world[offset_of(named("blend_slerp")) + L_ARM], left);
+	expect_l_arm_at_roll_180("blend_slerp", 5);
 }
 
 /* A key's ease pair [0, 1]: at u = 1/2 the camera is 0.625 of the way. */

@@ -33,70 +33,29 @@
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
 
+#include "fixture.h"
+#include "scene_fixture.h"
+
 #ifndef CHOREO_VERSION
 #error "the tests are built with the Makefile's -DCHOREO_VERSION"
 #endif
 
 #define SCENE "tests/unit/fixtures/scene.yaml"
 
-typedef struct {
-	model *m;
-	pose *p;
-	povtext *w;
-	textbuf b;
-} fixture;
-
 static int setup(void **state)
 {
-	fixture *f = calloc(1, sizeof(*f));
-	diag_list *d = diag_new();
-	if (!f || !d)
-		return -1;
-	load_options o = {.shapes_folder = "shapes"};
-	f->m = choreo_load(SCENE, &o, d);
-	if (!f->m) {
-		diag_print(d, stderr);
-		diag_free(d);
-		free(f);
-		return -1;
-	}
-	diag_free(d);
-	f->p = pose_new(f->m);
-	f->w = povtext_new(f->m, NULL);
-	if (!f->p || !f->w)
-		return -1;
-	*state = f;
-	return 0;
+	*state = scene_fixture_new(SCENE, NULL);
+	return *state ? 0 : -1;
 }
 
-static int teardown(void **state)
-{
-	fixture *f = *state;
-	textbuf_free(&f->b);
-	povtext_free(f->w);
-	pose_free(f->p);
-	model_free(f->m);
-	free(f);
-	return 0;
-}
+enum { FRAME_LINES = 64 };
 
-/* The text of a frame, NUL-terminated (caller frees with test_free). */
-static char *frame_text(fixture *f, long frame, bool poses)
+/* The text of a frame (scene_text: *text, for test_free) split in place at
+ * its newlines into `lines`; the text must end with one. */
+static size_t frame_lines(scene_fixture *f, long frame, bool poses, char **text,
+			  char *lines[FRAME_LINES])
 {
-	pose_frame(f->p, (double)frame);
-	bool ok = poses ? povtext_poses(f->w, &f->b, f->p, frame)
-			: povtext_frame(f->w, &f->b, f->p, frame);
-	assert_true(ok);
-	char *s = test_malloc(f->b.length + 1);
-	memcpy(s, f->b.data, f->b.length);
-	s[f->b.length] = '\0';
-	assert_int_equal(strlen(s), f->b.length); /* no NUL inside */
-	return s;
-}
-
-/* Splits s in place at newlines; the text must end with one. */
-static size_t split_lines(char *s, char **lines, size_t max)
-{
+	char *s = *text = scene_text(f, frame, poses);
 	size_t n = 0;
 	assert_true(s[0] != '\0');
 	assert_int_equal(s[strlen(s) - 1], '\n');
@@ -104,7 +63,7 @@ static size_t split_lines(char *s, char **lines, size_t max)
 		char *nl = strchr(p, '\n');
 		assert_non_null(nl);
 		*nl = '\0';
-		assert_true(n < max);
+		assert_true(n < FRAME_LINES);
 		lines[n++] = p;
 		p = nl + 1;
 	}
@@ -132,10 +91,9 @@ static const char *const bone_matrices[] = {
  * camera, lights, then per drawn bone its comment and its object. */
 static void frame_sections_in_order(void **state)
 {
-	fixture *f = *state;
-	char *s = frame_text(f, 7, false);
-	char *lines[64];
-	size_t n = split_lines(s, lines, 64);
+	scene_fixture *f = *state;
+	char *s, *lines[FRAME_LINES];
+	size_t n = frame_lines(f, 7, false, &s, lines);
 	assert_int_equal(n, 12 + 2 * 5);
 	expect_line(lines, n, 0, "// choreo " CHOREO_VERSION);
 	expect_line(lines, n, 1, "// choreography scene");
@@ -177,10 +135,9 @@ static void frame_sections_in_order(void **state)
 
 static void frame_textures(void **state)
 {
-	fixture *f = *state;
-	char *s = frame_text(f, 7, false);
-	char *lines[64];
-	size_t n = split_lines(s, lines, 64);
+	scene_fixture *f = *state;
+	char *s, *lines[FRAME_LINES];
+	size_t n = frame_lines(f, 7, false, &s, lines);
 	assert_int_equal(n, 22);
 	assert_non_null(strstr(lines[13], "pigment { color rgb <0.9, 0.1, 0.2> }"));
 	assert_non_null(strstr(lines[13], "diffuse 0.6"));
@@ -193,15 +150,15 @@ static void frame_textures(void **state)
 /* Focal lengths are interpolated, then converted: 2 atan(18 / f). */
 static void camera_angle_from_focal_length(void **state)
 {
-	fixture *f = *state;
-	char *s0 = frame_text(f, 0, false);
+	scene_fixture *f = *state;
+	char *s0 = scene_text(f, 0, false);
 	/* f = 18: 2 atan(1) = 90 */
 	assert_non_null(
 		strstr(s0, "location <0, 1.5, -6> sky <0, 1, 0> right "
 			   "x*image_width/image_height angle 90 look_at <0, 1, 0> }"));
 	assert_non_null(strstr(s0, "// frame 0\n// time 0\n"));
 	test_free(s0);
-	char *s28 = frame_text(f, 28, false);
+	char *s28 = scene_text(f, 28, false);
 	/* f = 54: 2 atan(1/3) = 36.8698976 */
 	assert_non_null(strstr(s28,
 			       "location <3, 1.5, -6> sky <0, 1, 0> right "
@@ -261,12 +218,11 @@ static const char *number_problem(const char *line)
 
 static void numbers_are_plain(void **state)
 {
-	fixture *f = *state;
+	scene_fixture *f = *state;
 	for (long frame = 0; frame < f->m->frames; frame++) {
 		for (int poses = 0; poses < 2; poses++) {
-			char *s = frame_text(f, frame, poses);
-			char *lines[64];
-			size_t n = split_lines(s, lines, 64);
+			char *s, *lines[FRAME_LINES];
+			size_t n = frame_lines(f, frame, poses, &s, lines);
 			for (size_t i = 0; i < n; i++) {
 				const char *why = number_problem(lines[i]);
 				if (why)
@@ -294,10 +250,9 @@ static void numbers_are_plain(void **state)
 /* --poses: `FRAME CHARACTER/FIGURE/BONE` and the 12 numbers, space-separated. */
 static void poses_lines(void **state)
 {
-	fixture *f = *state;
-	char *s = frame_text(f, 7, true);
-	char *lines[16];
-	size_t n = split_lines(s, lines, 16);
+	scene_fixture *f = *state;
+	char *s, *lines[FRAME_LINES];
+	size_t n = frame_lines(f, 7, true, &s, lines);
 	assert_int_equal(n, 5);
 	for (size_t i = 0; i < 5; i++) {
 		char want[256], numbers[128];
@@ -315,14 +270,12 @@ static void poses_lines(void **state)
 /* The poses of any frame are the scene text's bones, names and numbers. */
 static void poses_follow_the_scene_text(void **state)
 {
-	fixture *f = *state;
+	scene_fixture *f = *state;
 	const long frames[] = {0, 3, 7, 28};
 	for (size_t j = 0; j < 4; j++) {
-		char *scene = frame_text(f, frames[j], false);
-		char *poses = frame_text(f, frames[j], true);
-		char *sl[64], *pl[16];
-		size_t sn = split_lines(scene, sl, 64);
-		size_t pn = split_lines(poses, pl, 16);
+		char *scene, *poses, *sl[FRAME_LINES], *pl[FRAME_LINES];
+		size_t sn = frame_lines(f, frames[j], false, &scene, sl);
+		size_t pn = frame_lines(f, frames[j], true, &poses, pl);
 		assert_int_equal(pn, f->m->drawn_count);
 		assert_int_equal(sn, 12 + 2 * pn);
 		for (size_t i = 0; i < pn; i++) {
@@ -347,14 +300,14 @@ static void poses_follow_the_scene_text(void **state)
 /* The buffer is reused: each call replaces what was there. */
 static void buffer_is_replaced(void **state)
 {
-	fixture *f = *state;
-	char *a = frame_text(f, 7, false);
-	char *b = frame_text(f, 7, false);
+	scene_fixture *f = *state;
+	char *a = scene_text(f, 7, false);
+	char *b = scene_text(f, 7, false);
 	assert_string_equal(a, b);
-	char *c = frame_text(f, 7, true);
+	char *c = scene_text(f, 7, true);
 	assert_int_equal(c[0], '7');
 	assert_null(strstr(c, "#version"));
-	char *d = frame_text(f, 7, false);
+	char *d = scene_text(f, 7, false);
 	assert_string_equal(a, d);
 	test_free(a);
 	test_free(b);
@@ -366,7 +319,7 @@ static void buffer_is_replaced(void **state)
  * not a number, past 1e9) refuses the frame and names what holds it. */
 static void unwritable_numbers_refuse_the_frame(void **state)
 {
-	fixture *f = *state;
+	scene_fixture *f = *state;
 	const double bad[] = {HUGE_VAL, -HUGE_VAL, (double)NAN, 1.000001e9, -2e9};
 	for (size_t i = 0; i < sizeof(bad) / sizeof(*bad); i++) {
 		for (int poses = 0; poses < 2; poses++) {
@@ -400,18 +353,10 @@ static void unwritable_numbers_refuse_the_frame(void **state)
 static void inline_skips_comments_and_strings(void **state)
 {
 	(void)state;
-	diag_list *d = diag_new();
-	load_options o = {.shapes_folder = "shapes"};
-	model *m = choreo_load("tests/unit/fixtures/inline.yaml", &o, d);
-	assert_non_null(m);
-	pose *p = pose_new(m);
-	povtext *w = povtext_new(m, NULL);
-	assert_non_null(p);
-	assert_non_null(w);
-	povtext_inline_includes(w);
-	pose_frame(p, 0);
-	textbuf b = {0};
-	assert_true(povtext_frame(w, &b, p, 0));
+	scene_fixture *f = scene_fixture_new("tests/unit/fixtures/inline.yaml", NULL);
+	assert_non_null(f);
+	povtext_inline_includes(f->w);
+	char *s = scene_text(f, 0, false);
 	const char *want =
 		"// #include \"inline_b.inc\"\n"
 		"/* an old line, kept:\n#include \"inline_a.inc\"\n*/\n"
@@ -419,33 +364,31 @@ static void inline_skips_comments_and_strings(void **state)
 		"// #include \"inline_a.inc\"\n"
 		"// test_povtext.c: inlined where its #include stands outside comments\n"
 		"#declare InlineA = 1;\n";
-	size_t n = strlen(want);
-	bool found = false;
-	for (size_t i = 0; !found && i + n <= b.length; i++)
-		found = memcmp(b.data + i, want, n) == 0;
-	assert_true(found);
-	textbuf_free(&b);
-	povtext_free(w);
-	pose_free(p);
-	model_free(m);
-	diag_free(d);
+	assert_non_null(strstr(s, want));
+	test_free(s);
+	scene_fixture_free(f);
 }
 
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test_setup_teardown(frame_sections_in_order, setup, teardown),
-		cmocka_unit_test_setup_teardown(frame_textures, setup, teardown),
+		cmocka_unit_test_setup_teardown(frame_sections_in_order, setup,
+						scene_fixture_teardown),
+		cmocka_unit_test_setup_teardown(frame_textures, setup,
+						scene_fixture_teardown),
 		cmocka_unit_test_setup_teardown(camera_angle_from_focal_length, setup,
-						teardown),
-		cmocka_unit_test_setup_teardown(numbers_are_plain, setup, teardown),
+						scene_fixture_teardown),
+		cmocka_unit_test_setup_teardown(numbers_are_plain, setup,
+						scene_fixture_teardown),
 		cmocka_unit_test(inline_skips_comments_and_strings),
-		cmocka_unit_test_setup_teardown(poses_lines, setup, teardown),
+		cmocka_unit_test_setup_teardown(poses_lines, setup,
+						scene_fixture_teardown),
 		cmocka_unit_test_setup_teardown(poses_follow_the_scene_text, setup,
-						teardown),
-		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup, teardown),
+						scene_fixture_teardown),
+		cmocka_unit_test_setup_teardown(buffer_is_replaced, setup,
+						scene_fixture_teardown),
 		cmocka_unit_test_setup_teardown(unwritable_numbers_refuse_the_frame,
-						setup, teardown),
+						setup, scene_fixture_teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

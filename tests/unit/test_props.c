@@ -34,24 +34,9 @@
 #include "../../generator/load/choreo.h"
 #include "fixture.h"
 #include "near.h"
+#include "scene_fixture.h"
 
 static const double pi = 3.14159265358979323846;
-
-/* The world index of CHARACTER's bone NAME of its part `part`. */
-static size_t bone_index(const model *m, const char *character_name, const char *name)
-{
-	size_t world = 0;
-	for (size_t c = 0; c < m->character_count; c++) {
-		const character *ch = &m->characters[c];
-		for (size_t i = 0; i < ch->bone_count; i++)
-			if (strcmp(ch->name, character_name) == 0 &&
-			    strcmp(ch->bones[i].bone->name, name) == 0)
-				return world + i;
-		world += ch->bone_count;
-	}
-	fail_msg("no bone %s/%s", character_name, name);
-	return 0;
-}
 
 static const bone *bone_at(const model *m, size_t world)
 {
@@ -79,9 +64,9 @@ static void effectors_reach_their_targets(void **state)
 	model *m;
 	pose *p;
 	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
-	size_t bobby_fore = bone_index(m, "bobby", "l_forearm");
-	size_t bobby_hand = bone_index(m, "bobby", "l_hand");
-	size_t short_fore = bone_index(m, "short", "r_forearm");
+	size_t bobby_fore = fixture_bone(m, "bobby", "l_forearm");
+	size_t bobby_hand = fixture_bone(m, "bobby", "l_hand");
+	size_t short_fore = fixture_bone(m, "short", "r_forearm");
 	for (int f = 16; f <= 26; f++) {
 		pose_frame(p, f);
 		assert_true(distance(end_of(p, bobby_fore), vec3_make(0, 1.05, -0.15)) <
@@ -98,19 +83,6 @@ static void effectors_reach_their_targets(void **state)
 	fixture_free(m, p);
 }
 
-/* The end of the bone on the --poses line of `path`: its pivot (numbers
- * 10-12) plus its shape's y row (4-6), each rounded to 6 decimals. */
-static vec3 end_in_text(const char *text, const char *path)
-{
-	const char *line = strstr(text, path);
-	assert_non_null(line);
-	double v[12];
-	line += strlen(path);
-	for (int i = 0; i < 12; i++)
-		v[i] = strtod(line, (char **)&line);
-	return vec3_make(v[9] + v[3], v[10] + v[4], v[11] + v[5]);
-}
-
 static void effectors_in_the_text(void **state)
 {
 	(void)state;
@@ -124,14 +96,14 @@ static void effectors_in_the_text(void **state)
 		pose_frame(p, f);
 		assert_true(povtext_poses(w, &b, p, f));
 		textbuf_add_char(&b, '\0');
-		vec3 e = end_in_text(b.data, " bobby/bobby/l_forearm ");
+		vec3 e = poses_line_end(b.data, " bobby/bobby/l_forearm ");
 		assert_true(distance(e, vec3_make(0, 1.05, -0.15)) < 2e-6);
 	}
 	for (int f = 42; f <= 47; f++) {
 		pose_frame(p, f);
 		assert_true(povtext_poses(w, &b, p, f));
 		textbuf_add_char(&b, '\0');
-		vec3 e = end_in_text(b.data, " short/short_man/r_forearm ");
+		vec3 e = poses_line_end(b.data, " short/short_man/r_forearm ");
 		assert_true(distance(e, vec3_make(-0.2, 1, -0.25)) < 2e-6);
 	}
 	textbuf_free(&b);
@@ -146,11 +118,11 @@ static void targets_read_poses_as_they_stand(void **state)
 	pose *p;
 	assert_int_equal(fixture_load("tests/unit/fixtures/pin_order.yaml", &m, &p), 0);
 	pose_frame(p, 0);
-	vec3 second = end_of(p, bone_index(m, "second", "fore"));
+	vec3 second = end_of(p, fixture_bone(m, "second", "fore"));
 	assert_true(distance(second, vec3_make(0.8, 0.6, 0.2)) < 1e-9);
-	assert_true(distance(end_of(p, bone_index(m, "first", "fore")),
+	assert_true(distance(end_of(p, fixture_bone(m, "first", "fore")),
 			     vec3_make(0.2, 0.5, 0)) < 1e-9);
-	assert_true(distance(end_of(p, bone_index(m, "third", "fore")),
+	assert_true(distance(end_of(p, fixture_bone(m, "third", "fore")),
 			     vec3_make(0.5, 1, 0.2)) < 1e-9);
 	assert_true(distance(p->camera.look_at, second) < 1e-12);
 	fixture_free(m, p);
@@ -177,7 +149,7 @@ static void spline_keys(void **state)
 	assert_near(p->props[0].m[3][0], 0.4375, 1e-12);
 	/* the pin reaches the curve's point at a key, where its weight is 1 */
 	pose_frame(p, 10);
-	assert_true(distance(end_of(p, bone_index(m, "arm", "fore")),
+	assert_true(distance(end_of(p, fixture_bone(m, "arm", "fore")),
 			     vec3_make(0.4, 0.6, 0.2)) < 1e-9);
 	fixture_free(m, p);
 }
@@ -213,8 +185,8 @@ static void a_riding_prop_keeps_its_offset(void **state)
 	pose *p;
 	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
 	size_t cup = prop_index(m, "cup");
-	size_t bobby_hand = bone_index(m, "bobby", "l_hand");
-	size_t short_hand = bone_index(m, "short", "r_hand");
+	size_t bobby_hand = fixture_bone(m, "bobby", "l_hand");
+	size_t short_hand = fixture_bone(m, "short", "r_hand");
 	pose_frame(p, 0);
 	affine first = offset_to(p, cup, &p->world[bobby_hand]);
 	/* at frame 0 the cup is where its own fields put it */
@@ -246,8 +218,8 @@ static void attach_let_go_and_ride_again(void **state)
 	pose *p;
 	assert_int_equal(fixture_load("tests/unit/fixtures/props.yaml", &m, &p), 0);
 	size_t box_prop = prop_index(m, "box");
-	size_t fore = bone_index(m, "arm", "fore");
-	size_t upper = bone_index(m, "arm", "upper");
+	size_t fore = fixture_bone(m, "arm", "fore");
+	size_t upper = fixture_bone(m, "arm", "upper");
 	/* keyed, frame 2: half way, at (1.5, 0.75, 0.6), scale (0.1, 0.15, 0.1),
 	 * tilt 20 then roll 10: the x row is (0.1 cos 10, 0, -0.1 sin 10) */
 	pose_frame(p, 2);

@@ -33,33 +33,12 @@
 static const double r2 = 0.70710678118654752440; /* sin 45 = cos 45 */
 static const double pi = 3.14159265358979323846;
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/rotations.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/rotations.yaml")
 
 /* The world matrix of the first bone of the character named `name`. */
 static affine bone_world(const char *name)
 {
-	size_t offset = 0;
-	for (size_t i = 0; i < m->character_count; i++) {
-		if (strcmp(m->characters[i].name, name) == 0)
-			return p->world[offset];
-		offset += m->characters[i].bone_count;
-	}
-	fail_msg("no character %s", name);
-	return affine_identity();
+	return p->world[fixture_first_bone(m, name)];
 }
 
 static void assert_rows(affine a, const double want[3][3], double tol)

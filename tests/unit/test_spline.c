@@ -187,21 +187,7 @@ static void held_inside_the_range(void **state)
 
 /* ---- through the loader ---- */
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/splines.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/splines.yaml")
 
 /* The camera's location keys (0, [0,1,-5]), (10, [10,1,-5]), (20, [0,1,-5])
  * are three_keys on x plus [0, 1, -5]: frame 5 at x 6.25. Its fov, given

@@ -32,51 +32,23 @@
 #include "../../generator/base/diag.h"
 #include "../../generator/eval/pose.h"
 #include "../../generator/load/choreo.h"
+#include "fixture.h"
 #include "near.h"
 
 #define TOL 1e-12
 
-typedef struct {
-	model *m;
-	pose *p;
-} fixture;
+FIXTURE_GROUP("tests/unit/fixtures/tracking.yaml")
 
-static int setup(void **state)
+static const camera_pose *at(double frame)
 {
-	fixture *f = calloc(1, sizeof(*f));
-	diag_list *d = diag_new();
-	if (!f || !d)
-		return -1;
-	load_options o = {.shapes_folder = "shapes"};
-	f->m = choreo_load("tests/unit/fixtures/tracking.yaml", &o, d);
-	if (!f->m)
-		diag_print(d, stderr);
-	diag_free(d);
-	if (!f->m || !(f->p = pose_new(f->m)))
-		return -1;
-	*state = f;
-	return 0;
-}
-
-static int teardown(void **state)
-{
-	fixture *f = *state;
-	pose_free(f->p);
-	model_free(f->m);
-	free(f);
-	return 0;
-}
-
-static const camera_pose *at(fixture *f, double frame)
-{
-	pose_frame(f->p, frame);
-	return &f->p->camera;
+	pose_frame(p, frame);
+	return &p->camera;
 }
 
 static void targets_resolved(void **state)
 {
-	fixture *f = *state;
-	const camera *c = &f->m->camera;
+	(void)state;
+	const camera *c = &m->camera;
 	assert_int_equal(c->location.count, 2);
 	assert_non_null(c->location.keys[0].target);
 	assert_int_equal(c->location.keys[0].target->bone, -1); /* the path position */
@@ -88,42 +60,47 @@ static void targets_resolved(void **state)
 	assert_vec_near(c->look_at.keys[1].value, 0, 0.1, 0, 0); /* the offset */
 }
 
+/* The camera's location and look_at at `frame`. */
+static void expect_camera(double frame, vec3 location, vec3 look_at)
+{
+	const camera_pose *c = at(frame);
+	assert_vec_near(c->location, location.x, location.y, location.z, TOL);
+	assert_vec_near(c->look_at, look_at.x, look_at.y, look_at.z, TOL);
+}
+
 static void first_key(void **state)
 {
-	const camera_pose *c = at(*state, 0);
-	assert_vec_near(c->location, 2, 1, -3, TOL);
-	assert_vec_near(c->look_at, 2, 1, 0, TOL);
+	(void)state;
+	expect_camera(0, vec3_make(2, 1, -3), vec3_make(2, 1, 0));
 }
 
 static void each_point_taken_at_the_frame(void **state)
 {
-	const camera_pose *c = at(*state, 10);
+	(void)state;
 	double h = 0.5 * sqrt(0.5);
-	assert_vec_near(c->location, 1.5, 1, -3.5, TOL);
-	assert_vec_near(c->look_at, (2 + 2.6 - h) / 2, (1 + 1.1 - h) / 2, 0, TOL);
+	expect_camera(10, vec3_make(1.5, 1, -3.5),
+		      vec3_make((2 + 2.6 - h) / 2, (1 + 1.1 - h) / 2, 0));
 }
 
 static void arriving_keys_ease(void **state)
 {
-	const camera_pose *c = at(*state, 22);
-	assert_vec_near(c->location, 0, 1, -4, TOL);
-	assert_vec_near(c->look_at, 3.5, 1.448, 0, TOL);
+	(void)state;
+	expect_camera(22, vec3_make(0, 1, -4), vec3_make(3.5, 1.448, 0));
 }
 
 static void after_the_last_key(void **state)
 {
-	fixture *f = *state;
-	assert_vec_near(at(f, 30)->look_at, 3.5, 1, 0, TOL);
-	assert_vec_near(at(f, 30)->location, 0, 1, -4, TOL);
+	(void)state;
+	expect_camera(30, vec3_make(0, 1, -4), vec3_make(3.5, 1, 0));
 }
 
 /* Pure in the frame: asking out of order gives the same camera. */
 static void any_order(void **state)
 {
-	fixture *f = *state;
-	camera_pose first = *at(f, 10);
-	at(f, 29);
-	camera_pose again = *at(f, 10);
+	(void)state;
+	camera_pose first = *at(10);
+	at(29);
+	camera_pose again = *at(10);
 	assert_vec_near(again.look_at, first.look_at.x, first.look_at.y, first.look_at.z,
 			0);
 }

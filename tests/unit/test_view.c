@@ -16,6 +16,8 @@
 #include "../../generator/eval/view.h"
 #include "../../generator/load/choreo.h"
 
+#include "fixture.h"
+
 static const box unit_box = {{-1, 0, 2}, {3, 2, 4}, false}; /* 4 x 2 x 2 */
 
 static void side_names(void **state)
@@ -136,10 +138,7 @@ static void views_say_where_they_look(void **state)
 static void bounds_hold_every_frame(void **state)
 {
 	(void)state;
-	load_options o = {.shapes_folder = "shapes"};
-	diag_list *d = diag_new();
-	model *m = choreo_load("choreos/arm.yaml", &o, d);
-	assert_non_null(m);
+	model *m = fixture_model("choreos/arm.yaml", NULL);
 	pose *p = pose_new(m);
 	box b = view_bounds(p);
 	assert_false(b.empty);
@@ -167,9 +166,7 @@ static void bounds_hold_every_frame(void **state)
 	/* the forearm ends at <1.5, 1.4, 0> from frame 20 on: radius 0.05 */
 	assert_near(b.hi.y, 1.45, 1e-9);
 	assert_near(b.hi.x, 2.06, 1e-9); /* the shoulder, radius 0.06 */
-	pose_free(p);
-	model_free(m);
-	diag_free(d);
+	fixture_free(m, p);
 }
 
 int main(void)
