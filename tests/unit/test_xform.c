@@ -46,54 +46,56 @@ static void assert_no_translation(const affine *a)
 
 /* ---- rotate_x/y/z: the images of the axes ---- */
 
-static void rotate_x_takes_y_to_cos_sin(void **state)
+/* A component of an axis's image under a rotation by 30 degrees. */
+enum { O, I, C, S, MINUS_S }; /* 0, 1, cos 30, sin 30, -sin 30 */
+
+typedef struct {
+	affine (*rotate)(double degrees);
+	int images[3][3]; /* of x, y and z, which are the matrix's rows */
+	int first;	  /* the axis POV-Ray's vrotate was asked of */
+	vec3 povray;	  /* its image, printed to 15 decimals */
+} axis_case;
+
+static axis_case axis_cases[] = {
+	{affine_rotate_x,
+	 {{I, O, O}, {O, C, S}, {O, MINUS_S, C}},
+	 1,
+	 {0, 0.866025403784439, 0.5}},
+	{affine_rotate_y,
+	 {{C, O, MINUS_S}, {O, I, O}, {S, O, C}},
+	 2,
+	 {0.5, 0, 0.866025403784439}},
+	{affine_rotate_z,
+	 {{C, S, O}, {MINUS_S, C, O}, {O, O, I}},
+	 0,
+	 {0.866025403784439, 0.5, 0}},
+};
+
+/* The state: the axis_case of the test's name (axis_test below). */
+static void axis_images(void **state)
 {
-	(void)state;
+	const axis_case *t = *state;
 	double c = cos(30 * pi / 180), s = sin(30 * pi / 180);
-	affine r = affine_rotate_x(30);
-	vec3 y = affine_apply(r, vec3_make(0, 1, 0));
-	vec3 z = affine_apply(r, vec3_make(0, 0, 1));
-	vec3 x = affine_apply(r, vec3_make(1, 0, 0));
-	assert_vec_near(y, 0, 0.866025403784439, 0.5, TOL);
-	assert_vec_near(y, 0, c, s, TOL);
-	assert_vec_near(z, 0, -s, c, TOL);
-	assert_vec_near(x, 1, 0, 0, TOL);
-	/* the rows are the images of x, y, z */
-	assert_row(&r, 0, 1, 0, 0, TOL);
-	assert_row(&r, 1, 0, c, s, TOL);
-	assert_row(&r, 2, 0, -s, c, TOL);
+	const double value[] = {[O] = 0, [I] = 1, [C] = c, [S] = s, [MINUS_S] = -s};
+	const vec3 axes[3] = {vec3_make(1, 0, 0), vec3_make(0, 1, 0), vec3_make(0, 0, 1)};
+	affine r = t->rotate(30);
+	vec3 first = affine_apply(r, axes[t->first]);
+	assert_vec_near(first, t->povray.x, t->povray.y, t->povray.z, TOL);
+	for (int a = 0; a < 3; a++) {
+		const int *want = t->images[a];
+		vec3 image = affine_apply(r, axes[a]);
+		assert_vec_near(image, value[want[0]], value[want[1]], value[want[2]],
+				TOL);
+		assert_row(&r, a, value[want[0]], value[want[1]], value[want[2]], TOL);
+	}
 	assert_no_translation(&r);
 }
 
-static void rotate_y_takes_z_to_sin_cos(void **state)
-{
-	(void)state;
-	double c = cos(30 * pi / 180), s = sin(30 * pi / 180);
-	affine r = affine_rotate_y(30);
-	vec3 z = affine_apply(r, vec3_make(0, 0, 1));
-	vec3 x = affine_apply(r, vec3_make(1, 0, 0));
-	vec3 y = affine_apply(r, vec3_make(0, 1, 0));
-	assert_vec_near(z, 0.5, 0, 0.866025403784439, TOL);
-	assert_vec_near(z, s, 0, c, TOL);
-	assert_vec_near(x, c, 0, -s, TOL);
-	assert_vec_near(y, 0, 1, 0, TOL);
-	assert_no_translation(&r);
-}
-
-static void rotate_z_takes_x_to_cos_sin(void **state)
-{
-	(void)state;
-	double c = cos(30 * pi / 180), s = sin(30 * pi / 180);
-	affine r = affine_rotate_z(30);
-	vec3 x = affine_apply(r, vec3_make(1, 0, 0));
-	vec3 y = affine_apply(r, vec3_make(0, 1, 0));
-	vec3 z = affine_apply(r, vec3_make(0, 0, 1));
-	assert_vec_near(x, 0.866025403784439, 0.5, 0, TOL);
-	assert_vec_near(x, c, s, 0, TOL);
-	assert_vec_near(y, -s, c, 0, TOL);
-	assert_vec_near(z, 0, 0, 1, TOL);
-	assert_no_translation(&r);
-}
+#define axis_test(test_name, row)                             \
+	{                                                     \
+		.name = #test_name, .test_func = axis_images, \
+		.initial_state = &axis_cases[row]             \
+	}
 
 /* POV-Ray: vrotate(<0.2,-1.1,0.7>, ...) for odd angles, past a turn, negative. */
 static void rotations_match_povray_vrotate(void **state)
@@ -542,9 +544,9 @@ static void degenerate_cameras(void **state)
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(rotate_x_takes_y_to_cos_sin),
-		cmocka_unit_test(rotate_y_takes_z_to_sin_cos),
-		cmocka_unit_test(rotate_z_takes_x_to_cos_sin),
+		axis_test(rotate_x_takes_y_to_cos_sin, 0),
+		axis_test(rotate_y_takes_z_to_sin_cos, 1),
+		axis_test(rotate_z_takes_x_to_cos_sin, 2),
 		cmocka_unit_test(rotations_match_povray_vrotate),
 		cmocka_unit_test(quarter_turns),
 		cmocka_unit_test(roll_tilt_swivel_order_quarter_turns),
