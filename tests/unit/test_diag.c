@@ -23,41 +23,46 @@ static const char *const biped[] = {
 	"l_upperarm", "l_forearm", "l_hand", "r_upperarm", "r_forearm", "r_hand",
 	"l_thigh",    "l_calf",	   "l_foot", "r_thigh",	   "r_calf",	"r_foot"};
 
+/* diag_suggest's guess for `word` among `known` is `want` (NULL: none). */
+static void expect_guess(const char *word, const char *const *known, size_t count,
+			 const char *want)
+{
+	const char *s = diag_suggest(word, known, count);
+	if (!want && s)
+		fail_msg("'%s': guessed '%s', expected no guess", word, s);
+	if (want && !s)
+		fail_msg("'%s': no guess, expected '%s'", word, want);
+	if (want)
+		assert_string_equal(s, want);
+}
+
+#define guess(word, known, want) expect_guess((word), (known), COUNT(known), (want))
+
 static void suggest_transposition(void **state)
 {
 	(void)state;
-	const char *s = diag_suggest("framse", top_keys, COUNT(top_keys));
-	assert_non_null(s);
-	assert_string_equal(s, "frames");
-	s = diag_suggest("lihgts", top_keys, COUNT(top_keys));
-	assert_non_null(s);
-	assert_string_equal(s, "lights");
+	guess("framse", top_keys, "frames");
+	guess("lihgts", top_keys, "lights");
 }
 
 /* l_hand is one edit away, r_hand two: the closest one wins. */
 static void suggest_closest_of_several(void **state)
 {
 	(void)state;
-	const char *s = diag_suggest("l_hnd", biped, COUNT(biped));
-	assert_non_null(s);
-	assert_string_equal(s, "l_hand");
-	s = diag_suggest("r_forarm", biped, COUNT(biped));
-	assert_non_null(s);
-	assert_string_equal(s, "r_forearm");
-	s = diag_suggest("pelviss", biped, COUNT(biped));
-	assert_non_null(s);
-	assert_string_equal(s, "pelvis");
+	guess("l_hnd", biped, "l_hand");
+	guess("r_forarm", biped, "r_forearm");
+	guess("pelviss", biped, "pelvis");
 }
 
 static void suggest_nothing_for_junk(void **state)
 {
 	(void)state;
-	assert_null(diag_suggest("xyzzy", top_keys, COUNT(top_keys)));
-	assert_null(diag_suggest("q", top_keys, COUNT(top_keys)));
-	assert_null(diag_suggest("xyzzy", biped, COUNT(biped)));
-	assert_null(diag_suggest("q", biped, COUNT(biped)));
-	assert_null(diag_suggest("", biped, COUNT(biped)));
-	assert_null(diag_suggest("framse", top_keys, 0));
+	guess("xyzzy", top_keys, NULL);
+	guess("q", top_keys, NULL);
+	guess("xyzzy", biped, NULL);
+	guess("q", biped, NULL);
+	guess("", biped, NULL);
+	expect_guess("framse", top_keys, 0, NULL);
 }
 
 /* Two names equally close: no guess. */
@@ -65,56 +70,47 @@ static void suggest_tie_is_null(void **state)
 {
 	(void)state;
 	const char *const animals[] = {"bat", "hat", "rabbit"};
-	assert_null(diag_suggest("cat", animals, COUNT(animals)));
+	guess("cat", animals, NULL);
 	/* l_eye and r_eye are both one substitution from x_eye */
-	assert_null(diag_suggest("x_eye", biped, COUNT(biped)));
+	guess("x_eye", biped, NULL);
 	/* but the same name listed twice is not a tie */
 	const char *const twice[] = {"frames", "frames"};
-	const char *s = diag_suggest("framse", twice, COUNT(twice));
-	assert_non_null(s);
-	assert_string_equal(s, "frames");
+	guess("framse", twice, "frames");
 }
 
-/* None up to 2 letters, 1 up to 4, 2 up to 8, 3 beyond. */
 /* Case does not count: a POV-Ray identifier written in lower case finds
  * its declaration, even a short one past the edit distance's reach. */
 static void suggest_ignores_case(void **state)
 {
 	(void)state;
 	const char *const shapes[] = {"Limb", "Ball", "Box", "Bell"};
-	assert_string_equal(diag_suggest("ball", shapes, 4), "Ball");
-	assert_string_equal(diag_suggest("BOX", shapes, 4), "Box");
-	assert_string_equal(diag_suggest("lmb", shapes, 4), "Limb");
+	guess("ball", shapes, "Ball");
+	guess("BOX", shapes, "Box");
+	guess("lmb", shapes, "Limb");
 	const char *const two[] = {"Ab", "aB"};
-	assert_null(diag_suggest("ab", two, 2)); /* two names in other cases */
+	guess("ab", two, NULL); /* two names in other cases */
 	const char *const twice[] = {"Ab", "Ab"};
-	assert_string_equal(diag_suggest("ab", twice, 2), "Ab");
+	guess("ab", twice, "Ab");
 	const char *const names[] = {"stan", "Stan"};
-	assert_string_equal(diag_suggest("STAN", names + 1, 1), "Stan");
+	expect_guess("STAN", names + 1, 1, "Stan");
 }
 
+/* None up to 2 letters, 1 up to 4, 2 up to 8, 3 beyond. */
 static void suggest_distance_grows_with_the_word(void **state)
 {
 	(void)state;
 	const char *const short_names[] = {"ab", "roll", "swivel", "choreography"};
-	assert_null(diag_suggest("ac", short_names, COUNT(short_names)));
-	const char *s = diag_suggest("rol", short_names, COUNT(short_names));
-	assert_non_null(s);
-	assert_string_equal(s, "roll");
-	assert_null(diag_suggest("rxxl", short_names, COUNT(short_names)));
-	s = diag_suggest("swvl", short_names, COUNT(short_names));
-	assert_null(s); /* two deletions from swivel, a 4-letter word allows 1 */
-	s = diag_suggest("swivle", short_names, COUNT(short_names));
-	assert_non_null(s);
-	assert_string_equal(s, "swivel");
-	s = diag_suggest("swvel", short_names, COUNT(short_names));
-	assert_non_null(s);
-	assert_string_equal(s, "swivel");
-	assert_null(diag_suggest("sxxxel", short_names, COUNT(short_names)));
-	s = diag_suggest("chorografy", short_names, COUNT(short_names));
-	assert_non_null(s); /* 10 letters: 3 edits (delete e, ph -> f) */
-	assert_string_equal(s, "choreography");
-	assert_null(diag_suggest("chrogrfy", short_names, COUNT(short_names)));
+	guess("ac", short_names, NULL);
+	guess("rol", short_names, "roll");
+	guess("rxxl", short_names, NULL);
+	/* two deletions from swivel, a 4-letter word allows 1 */
+	guess("swvl", short_names, NULL);
+	guess("swivle", short_names, "swivel");
+	guess("swvel", short_names, "swivel");
+	guess("sxxxel", short_names, NULL);
+	/* 10 letters: 3 edits (delete e, ph -> f) */
+	guess("chorografy", short_names, "choreography");
+	guess("chrogrfy", short_names, NULL);
 }
 
 /* Everything diag_print writes, as one string (caller frees). */
@@ -133,6 +129,15 @@ static char *printed(const diag_list *d)
 	return text;
 }
 
+/* What diag_print writes of d is `want`; d is freed. */
+static void expect_printed(diag_list *d, const char *want)
+{
+	char *text = printed(d);
+	assert_string_equal(text, want);
+	test_free(text);
+	diag_free(d);
+}
+
 static void error_with_position(void **state)
 {
 	(void)state;
@@ -143,11 +148,8 @@ static void error_with_position(void **state)
 	diag_error(d, at, "unknown bone role '%s' in action '%s'; did you mean '%s'?",
 		   "l_hnd", "wave", "l_hand");
 	assert_int_equal(diag_count(d), 1);
-	char *text = printed(d);
-	assert_string_equal(text, "walk.yaml:12:5: error: unknown bone role 'l_hnd' "
-				  "in action 'wave'; did you mean 'l_hand'?\n");
-	test_free(text);
-	diag_free(d);
+	expect_printed(d, "walk.yaml:12:5: error: unknown bone role 'l_hnd' "
+			  "in action 'wave'; did you mean 'l_hand'?\n");
 }
 
 static void line_zero_is_the_whole_file(void **state)
@@ -156,11 +158,8 @@ static void line_zero_is_the_whole_file(void **state)
 	diag_list *d = diag_new();
 	diag_pos at = {"library/figures/bobby.yaml", 0, 0};
 	diag_error(d, at, "cannot read '%s'", "bobby.yaml");
-	char *text = printed(d);
-	assert_string_equal(
-		text, "library/figures/bobby.yaml: error: cannot read 'bobby.yaml'\n");
-	test_free(text);
-	diag_free(d);
+	expect_printed(d,
+		       "library/figures/bobby.yaml: error: cannot read 'bobby.yaml'\n");
 }
 
 static void control_characters_print_as_question_marks(void **state)
@@ -172,11 +171,8 @@ static void control_characters_print_as_question_marks(void **state)
 		   "a\tb\nc\rd\x1b[31m\x7f"
 		   "e");
 	diag_error(d, at, "kept: caf\xc3\xa9 ~");
-	char *text = printed(d);
-	assert_string_equal(text, "x.yaml:3:1: error: bad name 'a?b?c?d?[31m?e'\n"
-				  "x.yaml:3:1: error: kept: caf\xc3\xa9 ~\n");
-	test_free(text);
-	diag_free(d);
+	expect_printed(d, "x.yaml:3:1: error: bad name 'a?b?c?d?[31m?e'\n"
+			  "x.yaml:3:1: error: kept: caf\xc3\xa9 ~\n");
 }
 
 /* C1 controls (U+0080..U+009F: U+009B is a CSI to some terminals) and bytes
@@ -197,13 +193,10 @@ static void c1_controls_and_broken_utf8_print_as_question_marks(void **state)
 		   "raw \x9b"
 		   "2J, cut \xe2\x82, over \xc0\xaf, "
 		   "euro \xe2\x82\xac, emoji \xf0\x9f\x98\x80");
-	char *text = printed(d);
-	assert_string_equal(text, "x?1m.yaml:3:1: error: name 'a?b?c\xc2\xa0"
-				  "d'\n"
-				  "x?1m.yaml:3:1: error: raw ?2J, cut ??, over ??, euro "
-				  "\xe2\x82\xac, emoji \xf0\x9f\x98\x80\n");
-	test_free(text);
-	diag_free(d);
+	expect_printed(d, "x?1m.yaml:3:1: error: name 'a?b?c\xc2\xa0"
+			  "d'\n"
+			  "x?1m.yaml:3:1: error: raw ?2J, cut ??, over ??, euro "
+			  "\xe2\x82\xac, emoji \xf0\x9f\x98\x80\n");
 }
 
 static void errors_print_in_order_one_per_line(void **state)

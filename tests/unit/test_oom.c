@@ -71,32 +71,35 @@ static bool run_failing_at(const char *path, unsigned long n)
 	return finished;
 }
 
+/* Each allocation of a run of `path` fails in its turn, cleanly, until the
+ * run needs fewer than n; n stays within (least, most): the hook really was
+ * reached, and the sweep ends. */
+static void each_allocation_fails_cleanly(const char *path, unsigned long least,
+					  unsigned long most)
+{
+	unsigned long n = 1;
+	while (!run_failing_at(path, n))
+		assert_true(++n < most);
+	assert_true(n > least);
+}
+
 static void every_allocation_of_arm_fails_cleanly(void **state)
 {
 	(void)state;
-	unsigned long n = 1;
-	while (!run_failing_at("choreos/arm.yaml", n))
-		assert_true(++n < 100000);
-	assert_true(n > 20); /* the hook really was reached */
+	each_allocation_fails_cleanly("choreos/arm.yaml", 20, 100000);
 }
 
 static void every_allocation_of_walk_fails_cleanly(void **state)
 {
 	(void)state;
-	unsigned long n = 1;
-	while (!run_failing_at("choreos/walk.yaml", n))
-		assert_true(++n < 1000000);
-	assert_true(n > 100);
+	each_allocation_fails_cleanly("choreos/walk.yaml", 100, 1000000);
 }
 
 /* Pins and props: their tracks, resolution, attach runs and text. */
 static void every_allocation_of_handover_fails_cleanly(void **state)
 {
 	(void)state;
-	unsigned long n = 1;
-	while (!run_failing_at("choreos/handover.yaml", n))
-		assert_true(++n < 1000000);
-	assert_true(n > 100);
+	each_allocation_fails_cleanly("choreos/handover.yaml", 100, 1000000);
 }
 
 int main(void)
