@@ -40,6 +40,15 @@ trap 'exit 130' INT TERM
 if command -v timeout >/dev/null 2>&1; then guard="timeout 20"; else guard=; fi
 
 show() { sed 's/^/    | /' "$1" | head -n 8; }
+# reached_a_fit WHAT: a case of its own unless the sweep of WHAT, over disks
+# ever less full, came to one where the run fits ($fits = 1).
+reached_a_fit() {
+	[ $fits = 1 ] || {
+		begin "$1 sweep reaches a disk that fits"
+		bad "it never fit: the sweep is too short"
+		end
+	}
+}
 
 # The kit: a copy of the binary beside its shapes, and the library, all
 # readable by anyone (so that nobody can run it too).
@@ -54,19 +63,7 @@ chmod -R a+rX "$kit"
 # the run writes. One biped; b has another camera and eight lights more, so that
 # its frames take three pages of 4 KiB where a's take two: rewriting a frame
 # of a then needs room, and a full disk fails on frames that were there.
-cat >"$kit/src/a/run.yaml" <<EOF
-choreography: run
-library: [$kit/choreos/library]
-frames: 16
-camera: {location: [0, 1.4, -6], look_at: [0, 1, 0]}
-lights: [{location: [-6, 10, -8]}]
-characters:
-  - name: bobby
-    figure: bobby
-    path: {at: [0, 0, 0], heading: 90}
-    scripts:
-      bobby: [{action: walk, repeat: 2}]
-EOF
+walking_bobby "$kit/choreos/library" 16 2 >"$kit/src/a/run.yaml"
 sed -e 's/location: \[0, 1.4, -6\]/location: [0.5, 1.5, -7]/' \
 	-e 's/^lights: \[\(.*\)\]$/lights: [\1'"$(printf ', {location: [%d, 5, -3]}' 1 2 3 4 5 6 7 8)"']/' \
 	"$kit/src/a/run.yaml" >"$kit/src/b/run.yaml"
@@ -460,7 +457,7 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 			end
 			[ $fits = 1 ] && break
 		done
-		[ $fits = 1 ] || { begin "(f) the import sweep reaches a disk that fits"; bad "it never fit: the sweep is too short"; end; }
+		reached_a_fit "(f) the import"
 	done
 	umount "$mnt" && mounts=("${mounts[@]:0:${#mounts[@]}-1}")
 else
@@ -511,7 +508,7 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 		end
 		[ $fits = 1 ] && break
 	done
-	[ $fits = 1 ] || { begin "(g) the --batches sweep reaches a disk that fits"; bad "it never fit: the sweep is too short"; end; }
+	reached_a_fit "(g) the --batches"
 	umount "$mnt" && mounts=("${mounts[@]:0:${#mounts[@]}-1}")
 else
 	skip "(g) --batches onto a full disk" "cannot mount a tmpfs ($(head -n 1 "$tmp/mount.err")); run as root"

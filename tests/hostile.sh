@@ -70,24 +70,19 @@ patriarch:
     - {name: l_arm, extent: [-0.3, 0, 0]}
     - {name: r_arm, extent: [0.3, 0, 0]}
 EOF
-for side in l r; do
-	cat >"$run/lib/figures/${side}_arm.yaml" <<EOF
-figure: ${side}_arm
+# two_bones FIGURE BONE EXTENT CHILD EXTENT: a figure of a bone and its child
+two_bones() {
+	cat >"$run/lib/figures/$1.yaml" <<EOF
+figure: $1
 patriarch:
-  name: upper
-  extent: [0, -0.3, 0]
+  name: $2
+  extent: [$3]
   children:
-    - {name: hand, extent: [0, -0.1, 0]}
+    - {name: $4, extent: [$5]}
 EOF
-done
-cat >"$run/lib/figures/hand.yaml" <<'EOF'
-figure: hand
-patriarch:
-  name: palm
-  extent: [0, -0.05, 0]
-  children:
-    - {name: finger, extent: [0, -0.04, 0]}
-EOF
+}
+for side in l r; do two_bones "${side}_arm" upper "0, -0.3, 0" hand "0, -0.1, 0"; done
+two_bones hand palm "0, -0.05, 0" finger "0, -0.04, 0"
 # scene FILE FIGURE [INCLUDES]: a one-frame choreography of FIGURE
 scene() {
 	cat >"$1" <<EOF

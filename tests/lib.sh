@@ -7,6 +7,7 @@
 #   make_tmp                 # $tmp: a fresh folder, removed on exit
 #   ...  pass  /  fail "what went wrong"  /  skip "what, and why"  ...
 #   begin CASE ... bad "why" ... end    # a case of several checks
+#   walking_bobby LIBRARY FRAMES REPEAT >FILE   # a choreography of one walk
 #   summary                  # "NAME: P passed, F failed", status 1 on a failure
 #
 # NAME, the suite's name in its messages, is $suite: the script's name unless
@@ -88,6 +89,25 @@ end() {
 	1) pass ;;
 	0) failed=$((failed + 1)) ;;
 	esac
+}
+
+# walking_bobby LIBRARY FRAMES REPEAT: on stdout, a choreography named run of
+# one biped, bobby from the example library LIBRARY, walking REPEAT times over
+# FRAMES frames, with one camera and one light.
+walking_bobby() {
+	cat <<EOF
+choreography: run
+library: [$1]
+frames: $2
+camera: {location: [0, 1.4, -6], look_at: [0, 1, 0]}
+lights: [{location: [-6, 10, -8]}]
+characters:
+  - name: bobby
+    figure: bobby
+    path: {at: [0, 0, 0], heading: 90}
+    scripts:
+      bobby: [{action: walk, repeat: $3}]
+EOF
 }
 
 # summary: the last line of a suite, and its status.

@@ -40,19 +40,7 @@ fi
 fs=$tmp/fs
 
 # One biped walking for 10,000 frames, from the example library.
-cat >"$tmp/run.yaml" <<EOF
-choreography: run
-library: [$root/choreos/library]
-frames: 10000
-camera: {location: [0, 1.4, -6], look_at: [0, 1, 0]}
-lights: [{location: [-6, 10, -8]}]
-characters:
-  - name: bobby
-    figure: bobby
-    path: {at: [0, 0, 0], heading: 90}
-    scripts:
-      bobby: [{action: walk, repeat: 500}]
-EOF
+walking_bobby "$root/choreos/library" 10000 500 >"$tmp/run.yaml"
 
 now_ns() { date +%s%N; }
 ref=$fs/ref
