@@ -94,6 +94,21 @@ phase() {
 	phase_at=$t
 } # a fresh folder, earlier writes settled
 run_choreo() { "$choreo" -q "$@" || fail "choreo $* failed"; }
+# seek_rows KEY YAML FRAME FAR: frame FRAME of YAML vs frame 1, --stdout, one
+# process each; three pairs a round, alternating, summed. Samples KEY (the
+# ratio), KEY_f1_s and KEY_FAR_s (the seconds of one run of each).
+seek_rows() {
+	local key=$1 yaml=$2 frame=$3 far=$4 s1=0 s2=0 i
+	for i in 1 2 3; do
+		timeit run_choreo --stdout -f 1 "$yaml" >"${yaml%/*}/f1.pov"
+		s1=$((s1 + us))
+		timeit run_choreo --stdout -f "$frame" "$yaml" >"${yaml%/*}/f$frame.pov"
+		s2=$((s2 + us))
+	done
+	add "$key" "$(div "$s2" "$s1")"
+	add "${key}_f1_s" "$(div "$s1"e-6 3)"
+	add "${key}_${far}_s" "$(div "$s2"e-6 3)"
+}
 
 # --- the inputs --------------------------------------------------------------
 
@@ -325,30 +340,11 @@ for round in $(seq 1 "$rounds"); do
 	done
 
 	phase parse
-	# 3. seek: frame 1,000,000 of the long script vs frame 1, one process
-	# each; three pairs a round, alternating, summed.
-	s1=0 s2=0
-	for i in 1 2 3; do
-		timeit run_choreo --stdout -f 1 "$work/long/synth.yaml" >"$work/long/f1.pov"
-		s1=$((s1 + us))
-		timeit run_choreo --stdout -f 1000000 "$work/long/synth.yaml" >"$work/long/f1000000.pov"
-		s2=$((s2 + us))
-	done
-	add seek "$(div "$s2" "$s1")"
-	add seek_f1_s "$(div "$s1"e-6 3)"
-	add seek_f1m_s "$(div "$s2"e-6 3)"
+	# 3. seek: frame 1,000,000 of the long script vs frame 1.
+	seek_rows seek "$work/long/synth.yaml" 1000000 f1m
 	# 3'. seek in one action of 100,000 SubActions a bone: its frame 99,999
 	# vs frame 1, the same way.
-	s1=0 s2=0
-	for i in 1 2 3; do
-		timeit run_choreo --stdout -f 1 "$work/subactions/subactions.yaml" >"$work/subactions/f1.pov"
-		s1=$((s1 + us))
-		timeit run_choreo --stdout -f 99999 "$work/subactions/subactions.yaml" >"$work/subactions/f99999.pov"
-		s2=$((s2 + us))
-	done
-	add seek_action "$(div "$s2" "$s1")"
-	add seek_action_f1_s "$(div "$s1"e-6 3)"
-	add seek_action_fend_s "$(div "$s2"e-6 3)"
+	seek_rows seek_action "$work/subactions/subactions.yaml" 99999 fend
 
 	# 3''' and 10. pins and props: a frame with four pins / without, and seek with
 	# them and a prop attached 10,000 times (CPU time: tests/bench/pins.sh).

@@ -14,6 +14,7 @@
 #       "PLAIN_FRAME_S LAYERED_FRAME_S SEEK_F1_S SEEK_F1M_S"
 set -u
 repo=$(cd "$(dirname "$0")/../.." && pwd)
+. "$repo/tests/bench/lib.sh"
 export CHOREO_SHAPES=$repo/shapes
 gen() { # DIR
 	local dir=$1
@@ -39,23 +40,11 @@ once() { # CHOREO DIR
 	done
 	awk -v f="$per_frame" -v a="$s1" -v b="$s2" 'BEGIN { printf "%s %.6f %.6f\n", f, a / 3e6, b / 3e6 }'
 }
-case ${1:-} in
---gen) mkdir -p "$2" && gen "$2"; exit ;;
---once) once "$2" "$3"; exit ;;
-esac
-choreo=${1:?usage: layers.sh CHOREO [ROUNDS]}
-rounds=${2:-5}
-dir=$(mktemp -d "${TMPDIR:-/tmp}/choreo-bench-layers.XXXXXX") || exit 3
-trap 'rm -rf "$dir"' EXIT
-gen "$dir"
-for i in $(seq 1 "$rounds"); do once "$choreo" "$dir"; done >"$dir/rounds"
-median() { sort -g | awk '{ v[NR] = $1 } END { printf "%.3g %.3g %.3g", v[int((NR + 1) / 2)], v[1], v[NR] }'; }
-read -r r r_min r_max <<<"$(awk '{ print $2 / $1 }' "$dir/rounds" | median)"
-read -r a _ <<<"$(awk '{ print $1 * 1e3 }' "$dir/rounds" | median)"
-read -r b _ <<<"$(awk '{ print $2 * 1e3 }' "$dir/rounds" | median)"
-echo "layers per frame (two layers on every character / none): median $r (min $r_min, max $r_max) over $rounds rounds; $b ms / $a ms a frame (medians)"
-read -r r r_min r_max <<<"$(awk '{ print $4 / $3 }' "$dir/rounds" | median)"
-read -r a _ <<<"$(awk '{ print $3 * 1e3 }' "$dir/rounds" | median)"
-read -r b _ <<<"$(awk '{ print $4 * 1e3 }' "$dir/rounds" | median)"
-echo "seek with layers (frame 1,000,000 / frame 1): median $r (min $r_min, max $r_max) over $rounds rounds; $b ms / $a ms (medians)"
+bench_rounds "$@"
+# shellcheck disable=SC2016 # awk's fields, for rounds_*
+echo "layers per frame (two layers on every character / none): median $(rounds_spread '$2 / $1') over $rounds rounds;" \
+	"$(rounds_median '$2 * 1e3') ms / $(rounds_median '$1 * 1e3') ms a frame (medians)"
+# shellcheck disable=SC2016 # awk's fields, for rounds_*
+echo "seek with layers (frame 1,000,000 / frame 1): median $(rounds_spread '$4 / $3') over $rounds rounds;" \
+	"$(rounds_median '$4 * 1e3') ms / $(rounds_median '$3 * 1e3') ms (medians)"
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -22,6 +22,7 @@
 # time measures the neighbours.
 set -u
 repo=$(cd "$(dirname "$0")/../.." && pwd)
+. "$repo/tests/bench/lib.sh"
 
 pins_yaml() { # the four pins of a synth character, as YAML under `pins:`
 	cat <<'EOF'
@@ -89,22 +90,13 @@ once() { # CHOREO DIR
 			p / 2 / 20000 / 1e6, s1 / 3 / 1e6, s2 / 3 / 1e6 }'
 }
 
-case ${1:-} in
---gen) mkdir -p "$2" && gen "$2"; exit ;;
---once) once "$2" "$3"; exit ;;
-esac
-choreo=${1:?usage: pins.sh CHOREO [ROUNDS]}
-rounds=${2:-5}
-dir=$(mktemp -d "${TMPDIR:-/tmp}/choreo-bench-pins.XXXXXX") || exit 3
-trap 'rm -rf "$dir"' EXIT
-gen "$dir"
-for i in $(seq 1 "$rounds"); do once "$choreo" "$dir"; done >"$dir/rounds"
-stat3() { sort -g | awk '{ v[NR] = $1 } END { printf "%.3g (min %.3g, max %.3g)", v[int((NR + 1) / 2)], v[1], v[NR] }'; }
-med() { sort -g | awk '{ v[NR] = $1 } END { printf "%.3g", v[int((NR + 1) / 2)] * 1e6 }'; }
-echo "pins, cost a frame (four pins / none): median $(awk '{ print $1 }' "$dir/rounds" | stat3) over $rounds rounds;" \
-	"$(awk '{ print $4 }' "$dir/rounds" | med) us / $(awk '{ print $3 }' "$dir/rounds" | med) us of CPU a frame of --poses"
-echo "seek with pins and 10,000 attach entries (frame 1,000,000 / frame 1): median $(awk '{ print $2 }' "$dir/rounds" | stat3);" \
-	"$(awk '{ print $6 }' "$dir/rounds" | med) us / $(awk '{ print $5 }' "$dir/rounds" | med) us of CPU, --stdout"
+bench_rounds "$@"
+# shellcheck disable=SC2016 # awk's fields, for rounds_*
+echo "pins, cost a frame (four pins / none): median $(rounds_spread '$1') over $rounds rounds;" \
+	"$(rounds_median '$4 * 1e6') us / $(rounds_median '$3 * 1e6') us of CPU a frame of --poses"
+# shellcheck disable=SC2016 # awk's fields, for rounds_*
+echo "seek with pins and 10,000 attach entries (frame 1,000,000 / frame 1): median $(rounds_spread '$2');" \
+	"$(rounds_median '$6 * 1e6') us / $(rounds_median '$5 * 1e6') us of CPU, --stdout"
 ir() { # YAML FRAMES: user-space instructions of --poses
 	valgrind --tool=callgrind --callgrind-out-file=/dev/null "$choreo" -q --poses -f "$2" "$1" 2>&1 >/dev/null |
 		sed -n 's/.*Collected : *\([0-9]*\).*/\1/p'
