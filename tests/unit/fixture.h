@@ -15,7 +15,8 @@
  * FIXTURE_GROUP(path) defines a file's `m` and `p` and the `setup` and
  * `teardown` that load `path` and free it again: once for all the file's
  * tests, given to cmocka_run_group_tests(tests, setup, teardown), or afresh
- * for each test, given to cmocka_unit_test_setup_teardown.
+ * for each test, given to cmocka_unit_test_setup_teardown; fixture_test(test,
+ * other) is a test of the table that loads a path of its own, `other`, afresh.
  *
  * fixture_character(m, name) is the character named `name` (the test fails
  * when there is none); fixture_first_bone(m, name) the index of its first
@@ -73,20 +74,23 @@ static inline void fixture_free(model *m, pose *p)
 	model_free(m);
 }
 
-#define FIXTURE_GROUP(path)                          \
-	static model *m;                             \
-	static pose *p;                              \
-	static int setup(void **state)               \
-	{                                            \
-		(void)state;                         \
-		return fixture_load((path), &m, &p); \
-	}                                            \
-	static int teardown(void **state)            \
-	{                                            \
-		(void)state;                         \
-		fixture_free(m, p);                  \
-		return 0;                            \
+#define FIXTURE_GROUP(path)                                      \
+	static model *m;                                         \
+	static pose *p;                                          \
+	static int setup(void **state)                           \
+	{                                                        \
+		const char *own = *state;                        \
+		return fixture_load(own ? own : (path), &m, &p); \
+	}                                                        \
+	static int teardown(void **state)                        \
+	{                                                        \
+		(void)state;                                     \
+		fixture_free(m, p);                              \
+		return 0;                                        \
 	}
+
+#define fixture_test(test, other) \
+	cmocka_unit_test_prestate_setup_teardown(test, setup, teardown, (other))
 
 static inline const character *fixture_character(const model *m, const char *name)
 {

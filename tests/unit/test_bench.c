@@ -33,7 +33,7 @@
 #include "near.h"
 #include "scene_fixture.h"
 
-static const char *const bench = "choreos/bench.yaml";
+#define BENCH "choreos/bench.yaml"
 
 static vec3 target_of(const pose *p, const pin *pn, double frame)
 {
@@ -51,12 +51,18 @@ static vec3 unit(vec3 v)
 	return vec3_scale(v, 1 / vec3_length(v));
 }
 
+static affine offset_to(const pose *p, size_t which, affine bone_frame)
+{
+	affine inverse;
+	assert_true(affine_invert(bone_frame, &inverse));
+	return affine_then(p->props[which], inverse);
+}
+
+FIXTURE_GROUP(BENCH)
+
 static void pins_at_weight_one_reach_their_targets(void **state)
 {
 	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load(bench, &m, &p), 0);
 	povtext *w = povtext_new(m, NULL);
 	assert_non_null(w);
 	textbuf b = {0};
@@ -118,22 +124,11 @@ static void pins_at_weight_one_reach_their_targets(void **state)
 	assert_int_equal(aims, 40);
 	textbuf_free(&b);
 	povtext_free(w);
-	fixture_free(m, p);
-}
-
-static affine offset_to(const pose *p, size_t which, affine bone_frame)
-{
-	affine inverse;
-	assert_true(affine_invert(bone_frame, &inverse));
-	return affine_then(p->props[which], inverse);
 }
 
 static void the_paper_keeps_its_offset_to_the_hand(void **state)
 {
 	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load(bench, &m, &p), 0);
 	assert_int_equal(m->prop_count, 1);
 	const prop *paper = &m->props[0];
 	assert_int_equal(paper->attach_count, 1);
@@ -154,14 +149,15 @@ static void the_paper_keeps_its_offset_to_the_hand(void **state)
 			for (int k = 0; k < 3; k++)
 				assert_near(now.m[r][k], held.m[r][k], 1e-12);
 	}
-	fixture_free(m, p);
 }
 
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(pins_at_weight_one_reach_their_targets),
-		cmocka_unit_test(the_paper_keeps_its_offset_to_the_hand),
+		cmocka_unit_test_setup_teardown(pins_at_weight_one_reach_their_targets,
+						setup, teardown),
+		cmocka_unit_test_setup_teardown(the_paper_keeps_its_offset_to_the_hand,
+						setup, teardown),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

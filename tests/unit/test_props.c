@@ -58,102 +58,6 @@ static double distance(vec3 a, vec3 b)
 	return vec3_length(vec3_sub(a, b));
 }
 
-static void effectors_reach_their_targets(void **state)
-{
-	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
-	size_t bobby_fore = fixture_bone(m, "bobby", "l_forearm");
-	size_t bobby_hand = fixture_bone(m, "bobby", "l_hand");
-	size_t short_fore = fixture_bone(m, "short", "r_forearm");
-	for (int f = 16; f <= 26; f++) {
-		pose_frame(p, f);
-		assert_true(distance(end_of(p, bobby_fore), vec3_make(0, 1.05, -0.15)) <
-			    1e-9);
-	}
-	for (int f = 22; f <= 47; f++) {
-		pose_frame(p, f);
-		vec3 target = vec3_add(end_of(p, bobby_hand), vec3_make(0.005, 0, 0.05));
-		if (f >= 42)
-			target = vec3_make(-0.2, 1, -0.25);
-		if (f <= 26 || f >= 42)
-			assert_true(distance(end_of(p, short_fore), target) < 1e-9);
-	}
-	fixture_free(m, p);
-}
-
-static void effectors_in_the_text(void **state)
-{
-	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
-	povtext *w = povtext_new(m, NULL);
-	textbuf b = {0};
-	assert_non_null(w);
-	for (int f = 16; f <= 26; f++) {
-		pose_frame(p, f);
-		assert_true(povtext_poses(w, &b, p, f));
-		textbuf_add_char(&b, '\0');
-		vec3 e = poses_line_end(b.data, " bobby/bobby/l_forearm ");
-		assert_true(distance(e, vec3_make(0, 1.05, -0.15)) < 2e-6);
-	}
-	for (int f = 42; f <= 47; f++) {
-		pose_frame(p, f);
-		assert_true(povtext_poses(w, &b, p, f));
-		textbuf_add_char(&b, '\0');
-		vec3 e = poses_line_end(b.data, " short/short_man/r_forearm ");
-		assert_true(distance(e, vec3_make(-0.2, 1, -0.25)) < 2e-6);
-	}
-	textbuf_free(&b);
-	povtext_free(w);
-	fixture_free(m, p);
-}
-
-static void targets_read_poses_as_they_stand(void **state)
-{
-	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load("tests/unit/fixtures/pin_order.yaml", &m, &p), 0);
-	pose_frame(p, 0);
-	vec3 second = end_of(p, fixture_bone(m, "second", "fore"));
-	assert_true(distance(second, vec3_make(0.8, 0.6, 0.2)) < 1e-9);
-	assert_true(distance(end_of(p, fixture_bone(m, "first", "fore")),
-			     vec3_make(0.2, 0.5, 0)) < 1e-9);
-	assert_true(distance(end_of(p, fixture_bone(m, "third", "fore")),
-			     vec3_make(0.5, 1, 0.2)) < 1e-9);
-	assert_true(distance(p->camera.look_at, second) < 1e-12);
-	fixture_free(m, p);
-}
-
-/*
- * interpolate: spline (choreo(5) "TIMING"). The box's at, x: keys 0, 1, 3 at frames 0,
- * 10, 20; tangents (1 - 0) / 10 = 0.1 at 0, (3 - 0) / 20 = 0.15 at 10; at
- * frame 5, s = 1/2, h = 10: 0.5 v0 + 0.125 h m0 + 0.5 v1 - 0.125 h m1 =
- * 0.125 + 0.5 - 0.1875 = 0.4375 (a line would give 0.5). The pin's weight
- * stays linear: 0.5 at frame 5.
- */
-static void spline_keys(void **state)
-{
-	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load("tests/unit/fixtures/pin_spline.yaml", &m, &p), 0);
-	const pin *pn = &m->characters[0].pins[0];
-	assert_true(pn->target.spline);
-	assert_false(pn->weight.spline);
-	assert_near(track_at(&pn->weight, 5).x, 0.5, 1e-15);
-	pose_frame(p, 5);
-	assert_near(p->props[0].m[3][0], 0.4375, 1e-12);
-	/* the pin reaches the curve's point at a key, where its weight is 1 */
-	pose_frame(p, 10);
-	assert_true(distance(end_of(p, fixture_bone(m, "arm", "fore")),
-			     vec3_make(0.4, 0.6, 0.2)) < 1e-9);
-	fixture_free(m, p);
-}
-
 static size_t prop_index(const model *m, const char *name)
 {
 	for (size_t i = 0; i < m->prop_count; i++)
@@ -178,54 +82,135 @@ static void assert_affine_near(affine a, affine b, double tol)
 			assert_near(a.m[r][c], b.m[r][c], tol);
 }
 
+FIXTURE_GROUP("choreos/handover.yaml")
+
+/* Where prop `which` is, its frame's fourth row. */
+static void expect_prop_at(size_t which, double x, double y, double z)
+{
+	assert_near(p->props[which].m[3][0], x, 1e-12);
+	assert_near(p->props[which].m[3][1], y, 1e-12);
+	assert_near(p->props[which].m[3][2], z, 1e-12);
+}
+
+static void effectors_reach_their_targets(void **state)
+{
+	(void)state;
+	size_t bobby_fore = fixture_bone(m, "bobby", "l_forearm");
+	size_t bobby_hand = fixture_bone(m, "bobby", "l_hand");
+	size_t short_fore = fixture_bone(m, "short", "r_forearm");
+	for (int f = 16; f <= 26; f++) {
+		pose_frame(p, f);
+		assert_true(distance(end_of(p, bobby_fore), vec3_make(0, 1.05, -0.15)) <
+			    1e-9);
+	}
+	for (int f = 22; f <= 47; f++) {
+		pose_frame(p, f);
+		vec3 target = vec3_add(end_of(p, bobby_hand), vec3_make(0.005, 0, 0.05));
+		if (f >= 42)
+			target = vec3_make(-0.2, 1, -0.25);
+		if (f <= 26 || f >= 42)
+			assert_true(distance(end_of(p, short_fore), target) < 1e-9);
+	}
+}
+
+static void effectors_in_the_text(void **state)
+{
+	(void)state;
+	povtext *w = povtext_new(m, NULL);
+	textbuf b = {0};
+	assert_non_null(w);
+	for (int f = 16; f <= 26; f++) {
+		pose_frame(p, f);
+		assert_true(povtext_poses(w, &b, p, f));
+		textbuf_add_char(&b, '\0');
+		vec3 e = poses_line_end(b.data, " bobby/bobby/l_forearm ");
+		assert_true(distance(e, vec3_make(0, 1.05, -0.15)) < 2e-6);
+	}
+	for (int f = 42; f <= 47; f++) {
+		pose_frame(p, f);
+		assert_true(povtext_poses(w, &b, p, f));
+		textbuf_add_char(&b, '\0');
+		vec3 e = poses_line_end(b.data, " short/short_man/r_forearm ");
+		assert_true(distance(e, vec3_make(-0.2, 1, -0.25)) < 2e-6);
+	}
+	textbuf_free(&b);
+	povtext_free(w);
+}
+
+static void targets_read_poses_as_they_stand(void **state)
+{
+	(void)state;
+	pose_frame(p, 0);
+	vec3 second = end_of(p, fixture_bone(m, "second", "fore"));
+	assert_true(distance(second, vec3_make(0.8, 0.6, 0.2)) < 1e-9);
+	assert_true(distance(end_of(p, fixture_bone(m, "first", "fore")),
+			     vec3_make(0.2, 0.5, 0)) < 1e-9);
+	assert_true(distance(end_of(p, fixture_bone(m, "third", "fore")),
+			     vec3_make(0.5, 1, 0.2)) < 1e-9);
+	assert_true(distance(p->camera.look_at, second) < 1e-12);
+}
+
+/*
+ * interpolate: spline (choreo(5) "TIMING"). The box's at, x: keys 0, 1, 3 at frames 0,
+ * 10, 20; tangents (1 - 0) / 10 = 0.1 at 0, (3 - 0) / 20 = 0.15 at 10; at
+ * frame 5, s = 1/2, h = 10: 0.5 v0 + 0.125 h m0 + 0.5 v1 - 0.125 h m1 =
+ * 0.125 + 0.5 - 0.1875 = 0.4375 (a line would give 0.5). The pin's weight
+ * stays linear: 0.5 at frame 5.
+ */
+static void spline_keys(void **state)
+{
+	(void)state;
+	const pin *pn = &m->characters[0].pins[0];
+	assert_true(pn->target.spline);
+	assert_false(pn->weight.spline);
+	assert_near(track_at(&pn->weight, 5).x, 0.5, 1e-15);
+	pose_frame(p, 5);
+	assert_near(p->props[0].m[3][0], 0.4375, 1e-12);
+	/* the pin reaches the curve's point at a key, where its weight is 1 */
+	pose_frame(p, 10);
+	assert_true(distance(end_of(p, fixture_bone(m, "arm", "fore")),
+			     vec3_make(0.4, 0.6, 0.2)) < 1e-9);
+}
+
+/* Over frames [from, to) prop `which` keeps its frame `offset` in bone
+ * `world` (an index of p->world). */
+static void expect_riding(size_t which, size_t world, affine offset, int from, int to)
+{
+	for (int f = from; f < to; f++) {
+		pose_frame(p, f);
+		assert_affine_near(offset_to(p, which, &p->world[world]), offset, 1e-12);
+	}
+}
+
 static void a_riding_prop_keeps_its_offset(void **state)
 {
 	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load("choreos/handover.yaml", &m, &p), 0);
 	size_t cup = prop_index(m, "cup");
 	size_t bobby_hand = fixture_bone(m, "bobby", "l_hand");
 	size_t short_hand = fixture_bone(m, "short", "r_hand");
 	pose_frame(p, 0);
 	affine first = offset_to(p, cup, &p->world[bobby_hand]);
 	/* at frame 0 the cup is where its own fields put it */
-	assert_near(p->props[cup].m[3][0], 0.35, 1e-12);
-	assert_near(p->props[cup].m[3][1], 0.7, 1e-12);
-	assert_near(p->props[cup].m[3][2], -0.19, 1e-12);
-	for (int f = 1; f < 24; f++) {
-		pose_frame(p, f);
-		assert_affine_near(offset_to(p, cup, &p->world[bobby_hand]), first,
-				   1e-12);
-	}
+	expect_prop_at(cup, 0.35, 0.7, -0.19);
+	expect_riding(cup, bobby_hand, first, 1, 24);
 	/* handed over at 24: where Bobby's hand had it, then the short man's */
 	pose_frame(p, 24);
 	affine second = offset_to(p, cup, &p->world[short_hand]);
 	affine carried = affine_then(first, p->world[bobby_hand]);
 	assert_affine_near(p->props[cup], carried, 1e-12);
-	for (int f = 25; f < 48; f++) {
-		pose_frame(p, f);
-		assert_affine_near(offset_to(p, cup, &p->world[short_hand]), second,
-				   1e-12);
-	}
-	fixture_free(m, p);
+	expect_riding(cup, short_hand, second, 25, 48);
 }
 
 static void attach_let_go_and_ride_again(void **state)
 {
 	(void)state;
-	model *m;
-	pose *p;
-	assert_int_equal(fixture_load("tests/unit/fixtures/props.yaml", &m, &p), 0);
 	size_t box_prop = prop_index(m, "box");
 	size_t fore = fixture_bone(m, "arm", "fore");
 	size_t upper = fixture_bone(m, "arm", "upper");
 	/* keyed, frame 2: half way, at (1.5, 0.75, 0.6), scale (0.1, 0.15, 0.1),
 	 * tilt 20 then roll 10: the x row is (0.1 cos 10, 0, -0.1 sin 10) */
 	pose_frame(p, 2);
-	assert_near(p->props[box_prop].m[3][0], 1.5, 1e-12);
-	assert_near(p->props[box_prop].m[3][1], 0.75, 1e-12);
-	assert_near(p->props[box_prop].m[3][2], 0.6, 1e-12);
+	expect_prop_at(box_prop, 1.5, 0.75, 0.6);
 	assert_near(p->props[box_prop].m[0][0], 0.1 * cos(10 * pi / 180), 1e-12);
 	assert_near(p->props[box_prop].m[0][2], -0.1 * sin(10 * pi / 180), 1e-12);
 	/* frame 4 on: the last key's place, until the ride begins at 5 */
@@ -263,18 +248,21 @@ static void attach_let_go_and_ride_again(void **state)
 	size_t plate = prop_index(m, "plate");
 	assert_near(p->props[plate].m[1][1], 0.01, 0);
 	assert_near(p->props[plate].m[3][1], 0.01, 0);
-	fixture_free(m, p);
 }
 
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(effectors_reach_their_targets),
-		cmocka_unit_test(effectors_in_the_text),
-		cmocka_unit_test(targets_read_poses_as_they_stand),
-		cmocka_unit_test(spline_keys),
-		cmocka_unit_test(a_riding_prop_keeps_its_offset),
-		cmocka_unit_test(attach_let_go_and_ride_again),
+		cmocka_unit_test_setup_teardown(effectors_reach_their_targets, setup,
+						teardown),
+		cmocka_unit_test_setup_teardown(effectors_in_the_text, setup, teardown),
+		fixture_test(targets_read_poses_as_they_stand,
+			     "tests/unit/fixtures/pin_order.yaml"),
+		fixture_test(spline_keys, "tests/unit/fixtures/pin_spline.yaml"),
+		cmocka_unit_test_setup_teardown(a_riding_prop_keeps_its_offset, setup,
+						teardown),
+		fixture_test(attach_let_go_and_ride_again,
+			     "tests/unit/fixtures/props.yaml"),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
