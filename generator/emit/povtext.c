@@ -73,13 +73,6 @@ static void put_texture(textbuf *b, const surface *s, bool plain)
 	textbuf_add(b, "}");
 }
 
-static surface surface_of(const bone *bn)
-{
-	surface s = {bn->shape,	  bn->texture,	bn->color,
-		     bn->diffuse, bn->specular, bn->finish_given};
-	return s;
-}
-
 /* Check renderings include only what the bones' shapes need; sticks nothing. */
 static bool wanted(const include_file *f, const check_style *style)
 {
@@ -200,7 +193,7 @@ static void put_view(textbuf *b, const ortho_camera *v)
 			" color rgb <0.6, 0.6, 0.6> }\n");
 }
 
-/* SPEC 6: a spotlight's words, then an area light's, before the brace. */
+/* choreo(5) "A light": a spotlight's words, then an area light's, before the brace. */
 static void put_light(textbuf *b, const light *l, const light_pose *lp)
 {
 	textbuf_add_all(b, "light_source { ", lp->location, " color rgb ", lp->color);
@@ -284,19 +277,18 @@ static void prepare_bone(povtext *w, const character *ch, const character_bone *
 	t->path_length = f->length - t->path;
 	textbuf_add_char(f, '\n');
 	if (!w->style.stick)
-		textbuf_add_all(f, "object { ", cb->bone->shape, " matrix <");
+		textbuf_add_all(f, "object { ", cb->bone->look.shape, " matrix <");
 	t->prefix_length = f->length - t->prefix;
 	t->suffix = f->length;
 	if (!w->style.stick) {
-		surface look = surface_of(cb->bone);
 		textbuf_add_char(f, '>');
-		put_texture(f, &look, w->checking);
+		put_texture(f, &cb->bone->look, w->checking);
 		textbuf_add(f, " }\n");
 	}
 	t->suffix_length = f->length - t->suffix;
 }
 
-/* SPEC 14: "// prop NAME" and "object { SHAPE matrix <", then "> TEXTURE }";
+/* choreo(5) "A prop": "// prop NAME" and "object { SHAPE matrix <", then "> TEXTURE }";
  * the path --poses prints, "prop/NAME", after them. */
 static void prepare_prop(povtext *w, const prop *pr, bone_text *t)
 {
@@ -501,7 +493,7 @@ static void put_stick_prop(textbuf *b, const affine *a, double radius)
 			"diffuse 0 } }\n");
 }
 
-/* SPEC 14: the props after the characters, in file order. */
+/* choreo(5) "A prop": the props after the characters, in file order. */
 static void put_props(textbuf *b, const povtext *w, const pose *p)
 {
 	for (size_t i = 0; i < w->model->prop_count; i++) {

@@ -12,7 +12,7 @@
 
 static void pose_bodies(void *context, double frame);
 
-/* Whether a key of t tracks a character that pins (SPEC 13): its bones then
+/* Whether a key of t tracks a character that pins (choreo(5) "A pin"): its bones then
  * stand where its pins put them, after every character is posed. */
 static bool tracks_a_pinned(const model *m, const track *t)
 {
@@ -23,54 +23,71 @@ static bool tracks_a_pinned(const model *m, const track *t)
 	return false;
 }
 
-pose *pose_new(const model *m)
+/* The most parts, or layers, any one character has: at least 1. */
+static size_t most_parts(const model *m)
 {
-	pose *p = xmalloc(sizeof(*p));
-	if (!p)
-		return NULL;
-	p->model = m;
+	size_t most = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].part_count > most)
+			most = m->characters[c].part_count;
+	return most;
+}
+
+static size_t most_layers(const model *m)
+{
+	size_t most = 1;
+	for (size_t c = 0; c < m->character_count; c++)
+		if (m->characters[c].layers.count > most)
+			most = m->characters[c].layers.count;
+	return most;
+}
+
+/* The room a frame is made in, sized for the largest of each kind. */
+static bool make_room(pose *p, const model *m)
+{
 	p->lights = xmalloc(sizeof(*p->lights) * (m->light_count + 1));
 	p->world = xmalloc(sizeof(*p->world) * (m->bone_count + 1));
 	p->shapes = xmalloc(sizeof(*p->shapes) * (m->drawn_count + 1));
-	size_t parts = 1;
-	for (size_t c = 0; c < m->character_count; c++)
-		if (m->characters[c].part_count > parts)
-			parts = m->characters[c].part_count;
-	p->points = xmalloc(sizeof(*p->points) * parts);
-	size_t layers = 1;
-	for (size_t c = 0; c < m->character_count; c++)
-		if (m->characters[c].layers.count > layers)
-			layers = m->characters[c].layers.count;
-	p->layers = xmalloc(sizeof(*p->layers) * layers);
+	p->points = xmalloc(sizeof(*p->points) * most_parts(m));
+	p->layers = xmalloc(sizeof(*p->layers) * most_layers(m));
 	p->positions = xmalloc(sizeof(*p->positions) * (m->character_count + 1));
-	p->paths = xmalloc(sizeof(*p->paths) * (m->character_count + 1));
-	for (size_t c = 0; p->paths && c < m->character_count; c++)
-		p->paths[c] = NULL;
+	p->paths = xcalloc(m->character_count + 1, sizeof(*p->paths));
 	p->props = xmalloc(sizeof(*p->props) * (m->prop_count + 1));
 	p->prop_runs = xcalloc(m->prop_count + 1, sizeof(*p->prop_runs));
-	if (!p->lights || !p->world || !p->shapes || !p->points || !p->paths ||
-	    !p->positions || !p->layers || !p->props || !p->prop_runs) {
-		pose_free(p);
-		return NULL;
-	}
+	return p->lights && p->world && p->shapes && p->points && p->paths &&
+	       p->positions && p->layers && p->props && p->prop_runs;
+}
+
+/* What is worked out once for the whole run: the followed paths' runs and
+ * the props' attach entries (which pose the frames they start at). */
+static bool make_runs(pose *p, const model *m)
+{
 	for (size_t c = 0; c < m->character_count; c++) {
 		if (!m->characters[c].follow.count)
 			continue;
 		assert(m->characters[c].follow.chain_count <= MAX_FIGURE_BONES);
-		if (!(p->paths[c] = path_runs_new(&m->characters[c]))) {
-			pose_free(p);
-			return NULL;
-		}
+		if (!(p->paths[c] = path_runs_new(&m->characters[c])))
+			return false;
 	}
+	tracked_world posed = {m, p->world, p->positions};
+	for (size_t i = 0; i < m->prop_count; i++)
+		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p,
+						      &posed)))
+			return false;
+	return true;
+}
+
+pose *pose_new(const model *m)
+{
+	pose *p = xcalloc(1, sizeof(*p));
+	if (!p)
+		return NULL;
+	p->model = m;
 	p->camera_reads_pins = tracks_a_pinned(m, &m->camera.location) ||
 			       tracks_a_pinned(m, &m->camera.look_at);
-	tracked_world posed = {m, p->world, p->positions};
-	for (size_t i = 0; i < m->prop_count; i++) {
-		if (!(p->prop_runs[i] = prop_runs_new(&m->props[i], pose_bodies, p,
-						      &posed))) {
-			pose_free(p);
-			return NULL;
-		}
+	if (!make_room(p, m) || !make_runs(p, m)) {
+		pose_free(p);
+		return NULL;
 	}
 	return p;
 }
@@ -205,7 +222,7 @@ static void pose_light(const light *l, double frame, light_pose *out)
 }
 
 /*
- * Every character posed, then pinned in the order they are listed (SPEC 13:
+ * Every character posed, then pinned in the order they are listed (choreo(5) "A pin":
  * a target reads the world frames as they stand), then its shape frames:
  * what the camera and the props read. A pose_bodies_fn for the props'
  * attach entries.
@@ -245,6 +262,56 @@ static void pose_props(pose *p, double frame)
 	tracked_world posed = {m, p->world, p->positions};
 	for (size_t i = 0; i < m->prop_count; i++)
 		p->props[i] = prop_at(&m->props[i], p->prop_runs[i], &posed, frame);
+}
+
+/* The frame target t of a riding prop reads, posed alone into p's arrays:
+ * its character's path position, and its bone's world frame. */
+static void pose_target_alone(pose *p, const track_target *t, double frame)
+{
+	const model *m = p->model;
+	assert(t->character < m->character_count);
+	const character *ch = &m->characters[t->character];
+	affine root = character_root(ch, p->paths[t->character], frame,
+				     &p->positions[t->character]);
+	if (t->bone < 0)
+		return;
+	assert((size_t)t->bone < ch->bone_count && t->world < m->bone_count);
+	skeleton_time st;
+	skeleton_at(&st, ch, frame, p->points, p->layers);
+	p->world[t->world] = skeleton_bone_world(&st, root, (size_t)t->bone);
+}
+
+/* Whether a pin of the target's character can turn the target's frame: a
+ * bone in the subtree a pin turns (a two-bone pin's A and what hangs from
+ * it, an aim's bone and its descendants). No pin moves a path frame. */
+static bool target_pinned(const model *m, const track_target *t)
+{
+	const character *ch = &m->characters[t->character];
+	for (size_t k = 0; t->bone >= 0 && k < ch->pin_count; k++) {
+		const pin *pn = &ch->pins[k];
+		size_t first = pn->aims ? pn->bone : pn->parent;
+		size_t end = pn->aims ? pn->bone_end : pn->parent_end;
+		if ((size_t)t->bone >= first && (size_t)t->bone < end)
+			return true;
+	}
+	return false;
+}
+
+void pose_props_alone(pose *p, double frame)
+{
+	const model *m = p->model;
+	bool bodies_posed = false;
+	for (size_t i = 0; i < m->prop_count && !bodies_posed; i++) {
+		const attach_entry *e = prop_riding_at(&m->props[i], p->prop_runs[i],
+						       frame);
+		if (e && target_pinned(m, &e->target)) {
+			pose_bodies(p, frame);
+			bodies_posed = true;
+		} else if (e) {
+			pose_target_alone(p, &e->target, frame);
+		}
+	}
+	pose_props(p, frame);
 }
 
 void pose_frame(pose *p, double frame)

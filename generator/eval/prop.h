@@ -1,5 +1,5 @@
 /*
- * prop: where a prop is at a frame (SPEC 14).
+ * prop: where a prop is at a frame (choreo(5) "A prop", "An attach entry").
  *
  * prop_place() is the prop's own place, `scale S rotate ROT translate at`
  * from its keyed fields. A prop's attach entries make it ride a bone (or a
@@ -42,5 +42,10 @@ void prop_runs_free(prop_runs *r);
 /* W(f): shape space to world, with the bodies posed at f in `posed`. */
 affine prop_at(const prop *pr, const prop_runs *r, const tracked_world *posed,
 	       double frame);
+
+/* The attach entry in force at `frame` when the prop rides its target there
+ * (prop_at then reads the target's frame from `posed`); NULL when the prop
+ * stands at its own place or is held, which reads nothing posed. */
+const attach_entry *prop_riding_at(const prop *pr, const prop_runs *r, double frame);
 
 #endif

@@ -54,11 +54,11 @@ static bool read_rotate_2(loader *l, const ynode *n, vec3 *out)
 }
 
 static const field_spec prop_fields[] = {
-	{"at", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"scale", 3, false, {1, 1, 1}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
-	{"rotate", 3, false, {0, 0, 0}, -MAX_MAGNITUDE, MAX_MAGNITUDE, false},
+	VECTOR_FIELD("at", false, 0, 0, 0, false),
+	VECTOR_FIELD("scale", false, 1, 1, 1, false),
+	VECTOR_FIELD("rotate", false, 0, 0, 0, false),
+	VECTOR_FIELD("rotate", false, 0, 0, 0, false),
+	VECTOR_FIELD("rotate", false, 0, 0, 0, false),
 };
 static const field_reader prop_readers[] = {NULL, read_scale, read_rotate_0,
 					    read_rotate_1, read_rotate_2};
@@ -96,6 +96,7 @@ static bool read_attach(loader *l, const ynode *list, prop *out)
 			return false;
 		}
 		entries[i].frame = (double)f;
+		entries[i].at = ynode_pos(n);
 		entries[i].rides = ymap_get(n, "character") != NULL;
 	}
 	out->attach = entries;
@@ -121,6 +122,7 @@ static bool read_prop(loader *l, const ynode *n, prop *out)
 	     !(out->look.texture = arena_strdup(l->out, out->look.texture))))
 		return loader_out_of_memory(l);
 	out->at = tracks[0];
+	out->where = ynode_pos(n);
 	out->scale = tracks[1];
 	for (int t = 0; t < ROTATIONS_MAX; t++)
 		out->rotate[t] = tracks[2 + t];

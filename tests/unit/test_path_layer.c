@@ -1,5 +1,5 @@
 /*
- * SPEC 12: a path that follows its contacts (SPEC 8.1) measures them with
+ * choreo(5) "A layer": a path that follows its contacts ("A path") measures them with
  * the layers applied. On tests/unit/fixtures/follow_layer.yaml, a character
  * whose replace layer (weight 1, every bone) plays stride_back over part of
  * its striding, inside the script and past its end, goes exactly where a
@@ -24,29 +24,11 @@
 
 #include "fixture.h"
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/follow_layer.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/follow_layer.yaml")
 
 static size_t index_of(const char *name)
 {
-	for (size_t i = 0; i < m->character_count; i++)
-		if (strcmp(m->characters[i].name, name) == 0)
-			return i;
-	fail_msg("no character %s", name);
-	return 0;
+	return (size_t)(fixture_character(m, name) - m->characters);
 }
 
 static void same_path(const char *a, const char *b, double last)

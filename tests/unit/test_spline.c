@@ -1,5 +1,5 @@
 /*
- * interpolate: spline (SPEC 3): between keys a field follows the cubic
+ * interpolate: spline (choreo(5) "TIMING"): between keys a field follows the cubic
  * Hermite curve through the keys' values, tangent m_i = (v_{i+1} - v_{i-1}) /
  * (f_{i+1} - f_{i-1}), one-sided at the ends; on [f_i, f_{i+1}] with h the
  * segment's frames and s the arriving key's eased u:
@@ -187,21 +187,7 @@ static void held_inside_the_range(void **state)
 
 /* ---- through the loader ---- */
 
-static model *m;
-static pose *p;
-
-static int setup(void **state)
-{
-	(void)state;
-	return fixture_load("tests/unit/fixtures/splines.yaml", &m, &p);
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	fixture_free(m, p);
-	return 0;
-}
+FIXTURE_GROUP("tests/unit/fixtures/splines.yaml")
 
 /* The camera's location keys (0, [0,1,-5]), (10, [10,1,-5]), (20, [0,1,-5])
  * are three_keys on x plus [0, 1, -5]: frame 5 at x 6.25. Its fov, given
