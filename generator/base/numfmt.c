@@ -158,6 +158,7 @@ static inline size_t write_micros(char *out, bool negative, uint64_t micros)
  * numfmt's body, as write_micros_long. */
 __attribute__((noinline)) static size_t numfmt_exact(char *out, double v)
 {
+	assert(isfinite(v)); /* the writers refuse what is not, before */
 	uint64_t bits;
 	memcpy(&bits, &v, sizeof(bits));
 	int negative = (int)(bits >> 63);
@@ -184,9 +185,8 @@ __attribute__((noinline)) static size_t numfmt_exact(char *out, double v)
 
 size_t numfmt(char *out, double v)
 {
-	assert(isfinite(v)); /* the writers refuse what is not, before */
 	uint64_t micros;
-	if (!round_micros_fast(fabs(v), &micros))
+	if (!round_micros_fast(fabs(v), &micros)) /* and every v not finite */
 		return numfmt_exact(out, v);
 	return write_micros(out, v < 0, micros);
 }
