@@ -133,6 +133,18 @@ static const char *camera_fault(pose *p, double time, double *bad)
 	return aim_degeneracy(cp->location, cp->look_at, cp->sky);
 }
 
+/* When a fault is met, for its message: "frame 37", or for sample j (0 or
+ * more) of its motion blur "frame 37 (its motion blur sample at 36.75)". */
+enum { WHEN_MAX = 96 };
+static void say_when(char when[WHEN_MAX], long frame, int j, double time)
+{
+	if (j < 0)
+		snprintf(when, WHEN_MAX, "frame %ld", frame);
+	else
+		snprintf(when, WHEN_MAX, "frame %ld (its motion blur sample at %g)",
+			 frame, time);
+}
+
 /* The camera at frame `frame` (and at each of its motion blur samples),
  * refused as the run would refuse it. */
 static bool camera_frame_sound(pose *p, long frame, diag_list *d)
@@ -145,12 +157,8 @@ static bool camera_frame_sound(pose *p, long frame, diag_list *d)
 		const char *why = camera_fault(p, time, &bad);
 		if (!why)
 			continue;
-		char when[96];
-		if (j < 0)
-			snprintf(when, sizeof(when), "frame %ld", frame);
-		else
-			snprintf(when, sizeof(when),
-				 "frame %ld (its motion blur sample at %g)", frame, time);
+		char when[WHEN_MAX];
+		say_when(when, frame, j, time);
 		diag_pos at = place_at(&m->camera, time)->at;
 		if (strcmp(why, "reaches") == 0)
 			diag_error(d, at,
@@ -368,13 +376,8 @@ static bool props_frame_sound(pose *p, const prop_scan *scans, long f, diag_list
 			double bad = 0;
 			if (scans[i].verdict > 0 || matrix_writable(&p->props[i], &bad))
 				continue;
-			char when[96];
-			if (j < 0)
-				snprintf(when, sizeof(when), "frame %ld", f);
-			else
-				snprintf(when, sizeof(when),
-					 "frame %ld (its motion blur sample at %g)", f,
-					 time);
+			char when[WHEN_MAX];
+			say_when(when, f, j, time);
 			diag_error(d, prop_written_at(&m->props[i], time),
 				   "%s: prop '%s' reaches %g, past the " LIMIT_TEXT(
 					   MAX_MAGNITUDE) " that scene text can hold",
