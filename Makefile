@@ -53,7 +53,7 @@ UNIT_SRC := $(wildcard tests/unit/test_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 
 .PHONY: demo-blur
-.PHONY: all check check-unit check-golden check-bad check-format format test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
+.PHONY: all check check-unit check-golden check-bad check-format check-layering format test valgrind golden demo mocap render check-render bench asan fuzz install clean deps
 
 all: $(BUILD)/choreo $(BUILD)/choreo-mean
 
@@ -107,13 +107,16 @@ endif
 # The edit-compile-test loop: unit, golden and bad input, side by side (under
 # a minute on 2 cores). `make test` runs these and every slower suite.
 check:
-	@$(MAKE) --no-print-directory -j3 check-unit check-golden check-bad check-format
+	@$(MAKE) --no-print-directory -j3 check-unit check-golden check-bad check-format \
+		check-layering
 check-unit: $(UNIT_BIN)
 	@tests/run_unit.sh $(UNIT_BIN)
 check-golden: all
 	@tests/golden.sh $(BUILD)/choreo
 check-bad: all
 	@tests/bad.sh $(BUILD)/choreo
+check-layering:
+	@tests/layering.sh
 
 # The C style is .clang-format's: `make format` rewrites the sources to it,
 # `make check` fails on a file that differs.
@@ -130,6 +133,7 @@ check-format:
 
 test: deps all $(UNIT_BIN)
 	@$(MAKE) --no-print-directory check-format
+	@tests/layering.sh
 	@tests/run_unit.sh $(UNIT_BIN)
 	@tests/golden.sh $(BUILD)/choreo
 	@tests/slide.sh $(BUILD)/choreo
