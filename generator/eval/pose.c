@@ -201,6 +201,11 @@ static void pose_character(const character *ch, const path_runs *runs, double fr
 	skeleton_world(&t, root, world);
 }
 
+/* The widest falloff the scene text can hold below 90 degrees, in its 6
+ * decimals: a key just under 90 would round to 90 there, and a spline can
+ * swing past 90 between keys below it (choreo(5) "A light"). */
+#define WIDEST_FALLOFF 89.999999
+
 /* Between keys that each keep radius <= falloff (checked at load), the two
  * may cross where they are keyed apart: the cone's radius is then the
  * falloff's. */
@@ -210,7 +215,7 @@ static void pose_light(const light *l, double frame, light_pose *out)
 	out->color = track_at(&l->color, frame);
 	if (l->spot) {
 		out->point_at = track_at(&l->point_at, frame);
-		out->falloff = track_at(&l->falloff, frame).x;
+		out->falloff = fmin(track_at(&l->falloff, frame).x, WIDEST_FALLOFF);
 		out->radius = fmin(track_at(&l->radius, frame).x, out->falloff);
 		out->tightness = track_at(&l->tightness, frame).x;
 	}

@@ -10,6 +10,13 @@
  *    is 31 wide (radius at most falloff);
  *  - `panel` at frame 2: area [2, 1] -> [4, 3] is [3, 2]; samples [3, 4].
  *
+ * tests/unit/fixtures/lights_edge.yaml: a falloff is never written as 90, the
+ * edge its range leaves out: `wide`, keyed at 89.9999996, and `swing` at
+ * frame 8, where its spline through 15, 88 and 89 (frames 0, 5, 10) reaches
+ * 0.352 * 88 + 0.096 * 5 * 7.4 + 0.648 * 89 - 0.144 * 5 * 0.2 = 92.056 (s = 0.6,
+ * tangents 7.4 and 0.2), are both 89.999999; at frame 9 the curve is back
+ * under 90.
+ *
  * choreo diff reads the lights back: from frame 2 to 3, `swing` changes most
  * in its tightness (15 to 20; its radius 27 to 31), `panel` in its panel's
  * width (0.5).
@@ -34,14 +41,15 @@
 #include "../../generator/load/choreo.h"
 
 #define LIGHTS "tests/unit/fixtures/lights.yaml"
+#define LIGHTS_EDGE "tests/unit/fixtures/lights_edge.yaml"
 
-/* The whole text of frame `frame`, NUL-terminated (test_free it). */
-static char *frame_text(long frame)
+/* The whole text of frame `frame` of `file`, NUL-terminated (test_free it). */
+static char *file_frame_text(const char *file, long frame)
 {
 	diag_list *d = diag_new();
 	assert_non_null(d);
 	load_options o = {.shapes_folder = "shapes"};
-	model *m = choreo_load(LIGHTS, &o, d);
+	model *m = choreo_load(file, &o, d);
 	if (!m)
 		diag_print(d, stderr);
 	assert_non_null(m);
@@ -62,10 +70,15 @@ static char *frame_text(long frame)
 	return out;
 }
 
-/* The light_source lines of frame `frame`, one string, NUL-terminated. */
-static char *light_lines(long frame)
+static char *frame_text(long frame)
 {
-	char *text = frame_text(frame);
+	return file_frame_text(LIGHTS, frame);
+}
+
+/* The light_source lines of frame `frame` of `file`, one string, NUL-terminated. */
+static char *file_light_lines(const char *file, long frame)
+{
+	char *text = file_frame_text(file, frame);
 	char *out = test_calloc(1, strlen(text) + 1);
 	for (char *line = text; *line;) {
 		char *end = strchr(line, '\n');
@@ -76,6 +89,11 @@ static char *light_lines(long frame)
 	}
 	test_free(text);
 	return out;
+}
+
+static char *light_lines(long frame)
+{
+	return file_light_lines(LIGHTS, frame);
 }
 
 static pov_scene *read_frame(long frame)
@@ -116,6 +134,21 @@ static void radius_never_passes_falloff(void **state)
 	test_free(s);
 }
 
+static void falloff_never_written_as_90(void **state)
+{
+	(void)state;
+	char *s = file_light_lines(LIGHTS_EDGE, 8);
+	assert_string_equal(
+		s, "light_source { <0, 4, -2> color rgb <1, 1, 1> spotlight radius 10 "
+		   "falloff 89.999999 tightness 0 point_at <0, 0, 0> }\n"
+		   "light_source { <1, 4, 0> color rgb <1, 1, 1> spotlight radius 10 "
+		   "falloff 89.999999 tightness 0 point_at <0, 0, 0> }\n");
+	test_free(s);
+	s = file_light_lines(LIGHTS_EDGE, 9);
+	assert_non_null(strstr(s, "radius 10 falloff 89.952 tightness 0"));
+	test_free(s);
+}
+
 static void diff_reads_spot_and_area_lights(void **state)
 {
 	(void)state;
@@ -136,6 +169,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(spotlight_defaults_and_keys),
 		cmocka_unit_test(radius_never_passes_falloff),
+		cmocka_unit_test(falloff_never_written_as_90),
 		cmocka_unit_test(diff_reads_spot_and_area_lights),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
