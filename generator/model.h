@@ -302,9 +302,10 @@ typedef struct {
 	track location, color;
 	bool spot;				    /* some key gives point_at */
 	track point_at, radius, falloff, tightness; /* degrees for the angles */
-	/* a spotlight's: per key of radius and of falloff, where its value was
-	 * written (the light's own place for a default), for check/check.h */
-	const diag_pos *radius_at, *falloff_at;
+	/* a spotlight's: per key of radius, falloff, location and point_at,
+	 * where its value was written (the light's own place for a default),
+	 * for check/check.h */
+	const diag_pos *radius_at, *falloff_at, *location_at, *point_at_at;
 	bool area;	 /* some key gives area */
 	track area_size; /* width in .x, height in .y, metres */
 	int samples[2];	 /* the panel's lights along width and height */

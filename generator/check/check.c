@@ -87,10 +87,43 @@ static bool check_light_cone(const light *li, diag_list *d)
 	return true;
 }
 
+/* A spotlight aims from its location to its point_at: the two apart at every
+ * key of either where both are fixed, in doubles and as the scene text
+ * writes them; the message points at the key that brings them together. */
+static bool check_light_aim(const light *li, diag_list *d)
+{
+	const track *l = &li->location, *p = &li->point_at;
+	size_t li_k = 0, pi_k = 0;
+	while (li_k < l->count || pi_k < p->count) {
+		bool location_next = pi_k == p->count ||
+				     (li_k < l->count &&
+				      l->keys[li_k].frame <= p->keys[pi_k].frame);
+		double frame = location_next ? l->keys[li_k].frame : p->keys[pi_k].frame;
+		vec3 lv, pv;
+		if (track_exact_at(l, frame, &lv) && track_exact_at(p, frame, &pv)) {
+			vec3 lw = as_written(lv), pw = as_written(pv);
+			if (lw.x == pw.x && lw.y == pw.y && lw.z == pw.z) {
+				diag_error(d,
+					   location_next ? li->location_at[li_k]
+							 : li->point_at_at[pi_k],
+					   "a spotlight cannot aim: its point_at is its "
+					   "location");
+				return false;
+			}
+		}
+		if (location_next)
+			li_k++;
+		else
+			pi_k++;
+	}
+	return true;
+}
+
 bool check_spot_angles(const model *m, diag_list *d)
 {
 	for (size_t i = 0; i < m->light_count; i++)
-		if (m->lights[i].spot && !check_light_cone(&m->lights[i], d))
+		if (m->lights[i].spot && (!check_light_cone(&m->lights[i], d) ||
+					  !check_light_aim(&m->lights[i], d)))
 			return false;
 	return true;
 }

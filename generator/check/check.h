@@ -26,9 +26,10 @@ model *check_load(const char *path, const load_options *options, const frame_lis
  * doubles, or once rounded to the 6 decimals the scene text writes. */
 bool check_camera_aim(const model *m, diag_list *d);
 
-/* choreo(5) "A light": a spotlight's radius at most its falloff, at every key of either
- * where both are fixed (track_exact_at), refused at the radius or falloff
- * key that breaks it (between keys the cone is clamped as it is posed). */
+/* choreo(5) "A light": a spotlight's radius at most its falloff, and its point_at
+ * apart from its location (in doubles and as written), at every key of either
+ * where both are fixed (track_exact_at), refused at the key that breaks it
+ * (between keys the cone is clamped as it is posed). */
 bool check_spot_angles(const model *m, diag_list *d);
 
 /*

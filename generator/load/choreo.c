@@ -396,7 +396,10 @@ static bool read_light_kinds(loader *l, const ynode *n, const track *tracks,
 		return true;
 	li->radius_at = field_places(l, n, "radius", &li->radius);
 	li->falloff_at = field_places(l, n, "falloff", &li->falloff);
-	return li->radius_at && li->falloff_at && check_falloff(l, n, li);
+	li->location_at = field_places(l, n, "location", &li->location);
+	li->point_at_at = field_places(l, n, "point_at", &li->point_at);
+	return li->radius_at && li->falloff_at && li->location_at && li->point_at_at &&
+	       check_falloff(l, n, li);
 }
 
 static bool read_lights(loader *l, const ynode *list, model *m)
