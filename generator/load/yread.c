@@ -290,13 +290,26 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi, dou
 	return true;
 }
 
+/* A positive number too small for the scene text's 6 decimals (choreo(5)
+ * "Rules for every file") is refused as such, not as "not positive". */
+static void not_positive(const ynode *n, const char *what, double v, diag_list *d)
+{
+	if (v > 0)
+		diag_error(d, ynode_pos(n),
+			   "%s must be at least 0.000001 (the scene text's 6 decimals), "
+			   "not %s",
+			   what, n->text);
+	else
+		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what, n->text);
+}
+
 bool yread_positive(const ynode *n, const char *what, double *out, diag_list *d)
 {
 	double v;
 	if (!yread_number(n, what, &v, d))
 		return false;
 	if (v < 1e-6) {
-		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what, n->text);
+		not_positive(n, what, v, d);
 		return false;
 	}
 	*out = v;
@@ -377,10 +390,8 @@ static bool vec3_components_in(const ynode *n, const char *what, double lo, doub
 	for (int i = 0; i < 3; i++) {
 		if (c[i] >= lo && c[i] <= hi)
 			continue;
-		if (positive)
-			diag_error(d, ynode_pos(n->items[i]),
-				   "%s must be positive, not %s", what,
-				   n->items[i]->text);
+		if (positive && c[i] < lo)
+			not_positive(n->items[i], what, c[i], d);
 		else
 			diag_error(d, ynode_pos(n->items[i]),
 				   "%s components must be between %g and %g, not %s",
