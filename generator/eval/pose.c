@@ -269,6 +269,56 @@ static void pose_props(pose *p, double frame)
 		p->props[i] = prop_at(&m->props[i], p->prop_runs[i], &posed, frame);
 }
 
+/* The frame target t of a riding prop reads, posed alone into p's arrays:
+ * its character's path position, and its bone's world frame. */
+static void pose_target_alone(pose *p, const track_target *t, double frame)
+{
+	const model *m = p->model;
+	assert(t->character < m->character_count);
+	const character *ch = &m->characters[t->character];
+	affine root = character_root(ch, p->paths[t->character], frame,
+				     &p->positions[t->character]);
+	if (t->bone < 0)
+		return;
+	assert((size_t)t->bone < ch->bone_count && t->world < m->bone_count);
+	skeleton_time st;
+	skeleton_at(&st, ch, frame, p->points, p->layers);
+	p->world[t->world] = skeleton_bone_world(&st, root, (size_t)t->bone);
+}
+
+/* Whether a pin of the target's character can turn the target's frame: a
+ * bone in the subtree a pin turns (a two-bone pin's A and what hangs from
+ * it, an aim's bone and its descendants). No pin moves a path frame. */
+static bool target_pinned(const model *m, const track_target *t)
+{
+	const character *ch = &m->characters[t->character];
+	for (size_t k = 0; t->bone >= 0 && k < ch->pin_count; k++) {
+		const pin *pn = &ch->pins[k];
+		size_t first = pn->aims ? pn->bone : pn->parent;
+		size_t end = pn->aims ? pn->bone_end : pn->parent_end;
+		if ((size_t)t->bone >= first && (size_t)t->bone < end)
+			return true;
+	}
+	return false;
+}
+
+void pose_props_alone(pose *p, double frame)
+{
+	const model *m = p->model;
+	bool bodies_posed = false;
+	for (size_t i = 0; i < m->prop_count && !bodies_posed; i++) {
+		const attach_entry *e = prop_riding_at(&m->props[i], p->prop_runs[i],
+						       frame);
+		if (e && target_pinned(m, &e->target)) {
+			pose_bodies(p, frame);
+			bodies_posed = true;
+		} else if (e) {
+			pose_target_alone(p, &e->target, frame);
+		}
+	}
+	pose_props(p, frame);
+}
+
 void pose_frame(pose *p, double frame)
 {
 	const model *m = p->model;
