@@ -272,6 +272,26 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 	return true;
 }
 
+/* A range's bound as a user writes it: %g without the exponent's sign and
+ * padding (1e7, -1e9, 1e-6; printf's 1e+07, -1e+09, 1e-06). */
+static void bound_text(double v, char out[32])
+{
+	char g[32];
+	snprintf(g, sizeof(g), "%g", v);
+	char *e = strchr(g, 'e');
+	if (!e) {
+		memcpy(out, g, sizeof(g));
+		return;
+	}
+	const char *digits = e + 1;
+	bool minus = *digits == '-';
+	if (*digits == '+' || minus)
+		digits++;
+	while (*digits == '0' && digits[1])
+		digits++;
+	snprintf(out, 32, "%.*se%s%s", (int)(e - g), g, minus ? "-" : "", digits);
+}
+
 bool yread_number_in(const ynode *n, const char *what, double lo, double hi, double *out,
 		     diag_list *d)
 {
@@ -280,8 +300,8 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi, dou
 		return false;
 	if (v < lo || v > hi) {
 		char los[32], his[32];
-		snprintf(los, sizeof(los), "%g", lo);
-		snprintf(his, sizeof(his), "%g", hi);
+		bound_text(lo, los);
+		bound_text(hi, his);
 		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s", what,
 			   los, his, n->text);
 		return false;
