@@ -89,10 +89,43 @@ static bool check_light_cone(const light *li, diag_list *d)
 	return true;
 }
 
+/* A spotlight aims from its location to its point_at: the two apart at every
+ * key of either where both are fixed, in doubles and as the scene text
+ * writes them; the message points at the key that brings them together. */
+static bool check_light_aim(const light *li, diag_list *d)
+{
+	const track *l = &li->location, *p = &li->point_at;
+	size_t li_k = 0, pi_k = 0;
+	while (li_k < l->count || pi_k < p->count) {
+		bool location_next = pi_k == p->count ||
+				     (li_k < l->count &&
+				      l->keys[li_k].frame <= p->keys[pi_k].frame);
+		double frame = location_next ? l->keys[li_k].frame : p->keys[pi_k].frame;
+		vec3 lv, pv;
+		if (track_exact_at(l, frame, &lv) && track_exact_at(p, frame, &pv)) {
+			vec3 lw = as_written(lv), pw = as_written(pv);
+			if (lw.x == pw.x && lw.y == pw.y && lw.z == pw.z) {
+				diag_error(d,
+					   location_next ? li->location_at[li_k]
+							 : li->point_at_at[pi_k],
+					   "a spotlight cannot aim: its point_at is its "
+					   "location");
+				return false;
+			}
+		}
+		if (location_next)
+			li_k++;
+		else
+			pi_k++;
+	}
+	return true;
+}
+
 bool check_spot_angles(const model *m, diag_list *d)
 {
 	for (size_t i = 0; i < m->light_count; i++)
-		if (m->lights[i].spot && !check_light_cone(&m->lights[i], d))
+		if (m->lights[i].spot && (!check_light_cone(&m->lights[i], d) ||
+					  !check_light_aim(&m->lights[i], d)))
 			return false;
 	return true;
 }
@@ -133,6 +166,18 @@ static const char *camera_fault(pose *p, double time, double *bad)
 	return aim_degeneracy(cp->location, cp->look_at, cp->sky);
 }
 
+/* When a fault is met, for its message: "frame 37", or for sample j (0 or
+ * more) of its motion blur "frame 37 (its motion blur sample at 36.75)". */
+enum { WHEN_MAX = 96 };
+static void say_when(char when[WHEN_MAX], long frame, int j, double time)
+{
+	if (j < 0)
+		snprintf(when, WHEN_MAX, "frame %ld", frame);
+	else
+		snprintf(when, WHEN_MAX, "frame %ld (its motion blur sample at %g)",
+			 frame, time);
+}
+
 /* The camera at frame `frame` (and at each of its motion blur samples),
  * refused as the run would refuse it. */
 static bool camera_frame_sound(pose *p, long frame, diag_list *d)
@@ -145,12 +190,8 @@ static bool camera_frame_sound(pose *p, long frame, diag_list *d)
 		const char *why = camera_fault(p, time, &bad);
 		if (!why)
 			continue;
-		char when[96];
-		if (j < 0)
-			snprintf(when, sizeof(when), "frame %ld", frame);
-		else
-			snprintf(when, sizeof(when),
-				 "frame %ld (its motion blur sample at %g)", frame, time);
+		char when[WHEN_MAX];
+		say_when(when, frame, j, time);
 		diag_pos at = place_at(&m->camera, time)->at;
 		if (strcmp(why, "reaches") == 0)
 			diag_error(d, at,
@@ -368,13 +409,8 @@ static bool props_frame_sound(pose *p, const prop_scan *scans, long f, diag_list
 			double bad = 0;
 			if (scans[i].verdict > 0 || matrix_writable(&p->props[i], &bad))
 				continue;
-			char when[96];
-			if (j < 0)
-				snprintf(when, sizeof(when), "frame %ld", f);
-			else
-				snprintf(when, sizeof(when),
-					 "frame %ld (its motion blur sample at %g)", f,
-					 time);
+			char when[WHEN_MAX];
+			say_when(when, f, j, time);
 			diag_error(d, prop_written_at(&m->props[i], time),
 				   "%s: prop '%s' reaches %g, past the " LIMIT_TEXT(
 					   MAX_MAGNITUDE) " that scene text can hold",

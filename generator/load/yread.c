@@ -272,6 +272,26 @@ bool yread_number(const ynode *n, const char *what, double *out, diag_list *d)
 	return true;
 }
 
+/* A range's bound as a user writes it: %g without the exponent's sign and
+ * padding (1e7, -1e9, 1e-6; printf's 1e+07, -1e+09, 1e-06). */
+static void bound_text(double v, char out[32])
+{
+	char g[32];
+	snprintf(g, sizeof(g), "%g", v);
+	char *e = strchr(g, 'e');
+	if (!e) {
+		memcpy(out, g, sizeof(g));
+		return;
+	}
+	const char *digits = e + 1;
+	bool minus = *digits == '-';
+	if (*digits == '+' || minus)
+		digits++;
+	while (*digits == '0' && digits[1])
+		digits++;
+	snprintf(out, 32, "%.*se%s%s", (int)(e - g), g, minus ? "-" : "", digits);
+}
+
 bool yread_number_in(const ynode *n, const char *what, double lo, double hi, double *out,
 		     diag_list *d)
 {
@@ -280,8 +300,8 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi, dou
 		return false;
 	if (v < lo || v > hi) {
 		char los[32], his[32];
-		snprintf(los, sizeof(los), "%g", lo);
-		snprintf(his, sizeof(his), "%g", hi);
+		bound_text(lo, los);
+		bound_text(hi, his);
 		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s", what,
 			   los, his, n->text);
 		return false;
@@ -290,13 +310,26 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi, dou
 	return true;
 }
 
+/* A positive number too small for the scene text's 6 decimals (choreo(5)
+ * "Rules for every file") is refused as such, not as "not positive". */
+static void not_positive(const ynode *n, const char *what, double v, diag_list *d)
+{
+	if (v > 0)
+		diag_error(d, ynode_pos(n),
+			   "%s must be at least 0.000001 (the scene text's 6 decimals), "
+			   "not %s",
+			   what, n->text);
+	else
+		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what, n->text);
+}
+
 bool yread_positive(const ynode *n, const char *what, double *out, diag_list *d)
 {
 	double v;
 	if (!yread_number(n, what, &v, d))
 		return false;
 	if (v < 1e-6) {
-		diag_error(d, ynode_pos(n), "%s must be positive, not %s", what, n->text);
+		not_positive(n, what, v, d);
 		return false;
 	}
 	*out = v;
@@ -377,10 +410,8 @@ static bool vec3_components_in(const ynode *n, const char *what, double lo, doub
 	for (int i = 0; i < 3; i++) {
 		if (c[i] >= lo && c[i] <= hi)
 			continue;
-		if (positive)
-			diag_error(d, ynode_pos(n->items[i]),
-				   "%s must be positive, not %s", what,
-				   n->items[i]->text);
+		if (positive && c[i] < lo)
+			not_positive(n->items[i], what, c[i], d);
 		else
 			diag_error(d, ynode_pos(n->items[i]),
 				   "%s components must be between %g and %g, not %s",
