@@ -2,8 +2,6 @@
 
 #include <math.h>
 #include <stddef.h>
-#include <stdint.h>
-#include <string.h>
 
 static const double pi = 3.14159265358979323846;
 
@@ -91,34 +89,6 @@ double atan_degrees(double x)
 	return atan(x) * (180 / pi);
 }
 
-/*
- * cos and sin of an angle, remembered: the same angle recurs, at every bone
- * of the characters that play an action in step and over the frames of a
- * hold, and a look-up is cheaper than the two. A slot of a small table,
- * chosen by the angle's bits, keeps the last angle that fell into it (its
- * bits start as those of 0 degrees, which cos_sin answers before asking
- * here); choreo evaluates in one thread.
- */
-typedef struct {
-	uint64_t bits;
-	double c, s;
-} trig_slot;
-
-static const trig_slot *known_cos_sin(double degrees)
-{
-	static trig_slot slots[256];
-	uint64_t bits;
-	memcpy(&bits, &degrees, sizeof(bits));
-	trig_slot *slot = &slots[(bits * UINT64_C(0x9E3779B97F4A7C15)) >> 56];
-	if (slot->bits != bits) {
-		double r = degrees * (pi / 180.0);
-		slot->bits = bits;
-		slot->c = cos(r);
-		slot->s = sin(r);
-	}
-	return slot;
-}
-
 /* Exact values at multiples of 90 degrees keep text free of 6.1e-17 noise.
  * A whole number of quarters below 2^52 is one a long long holds exactly, and
  * its remainder by 4 has the sign of the quarters, as fmod's. */
@@ -138,9 +108,9 @@ static void cos_sin(double degrees, double *c, double *s)
 		*s = cosines[(q + 3) % 4];
 		return;
 	}
-	const trig_slot *known = known_cos_sin(degrees);
-	*c = known->c;
-	*s = known->s;
+	double r = degrees * (pi / 180.0);
+	*c = cos(r);
+	*s = sin(r);
 }
 
 /* The matrices below are POV-Ray's own (Compute_Rotation_Transform). */

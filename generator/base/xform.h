@@ -11,10 +11,7 @@
  *    affine_then(A, B) is "A, then B" (p * A * B).
  *  - rotate_x/y/z(a) equal POV-Ray's `rotate` by a degrees about that axis.
  *
- * All functions are pure and take and return values; nothing allocates. The
- * rotations remember the cosines and sines of recent angles in a table of
- * their own (the same angle gives the same numbers, remembered or not): they
- * are for one thread, as choreo is.
+ * All functions are pure and take and return values; nothing allocates.
  */
 #ifndef CHOREO_XFORM_H
 #define CHOREO_XFORM_H
