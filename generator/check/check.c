@@ -60,33 +60,58 @@ bool check_camera_aim(const model *m, diag_list *d)
 	return true;
 }
 
+/* Two of a light's tracks at a key of either, where both are fixed there:
+ * their values and the key's place (where it was written). */
+typedef struct {
+	vec3 a, b;
+	const diag_pos *at;
+} key_pair;
+
+/*
+ * The first key of either track, in frame order, at which both are fixed and
+ * fault(a, b) holds: true with *out filled in; false when there is none.
+ * a_at and b_at are the tracks' key places (light's radius_at and the like).
+ */
+static bool first_pair_fault(const track *a, const diag_pos *a_at, const track *b,
+			     const diag_pos *b_at, bool (*fault)(vec3 a, vec3 b),
+			     key_pair *out)
+{
+	size_t ai = 0, bi = 0;
+	while (ai < a->count || bi < b->count) {
+		bool a_next = bi == b->count ||
+			      (ai < a->count && a->keys[ai].frame <= b->keys[bi].frame);
+		double frame = a_next ? a->keys[ai].frame : b->keys[bi].frame;
+		out->at = a_next ? &a_at[ai++] : &b_at[bi++];
+		if (track_exact_at(a, frame, &out->a) &&
+		    track_exact_at(b, frame, &out->b) && fault(out->a, out->b))
+			return true;
+	}
+	return false;
+}
+
+static bool radius_past_falloff(vec3 radius, vec3 falloff)
+{
+	return radius.x > falloff.x;
+}
+
+/* The same point as the scene text writes them. */
+static bool same_written(vec3 location, vec3 point_at)
+{
+	vec3 lw = as_written(location), pw = as_written(point_at);
+	return lw.x == pw.x && lw.y == pw.y && lw.z == pw.z;
+}
+
 /* radius <= falloff at every key of either where both are fixed; the
  * message points at the radius or falloff key that breaks it. */
 static bool check_light_cone(const light *li, diag_list *d)
 {
-	const track *r = &li->radius, *f = &li->falloff;
-	size_t ri = 0, fi = 0;
-	while (ri < r->count || fi < f->count) {
-		bool radius_next = fi == f->count ||
-				   (ri < r->count &&
-				    r->keys[ri].frame <= f->keys[fi].frame);
-		double frame = radius_next ? r->keys[ri].frame : f->keys[fi].frame;
-		vec3 rv, fv;
-		if (track_exact_at(r, frame, &rv) && track_exact_at(f, frame, &fv) &&
-		    rv.x > fv.x) {
-			diag_error(d,
-				   radius_next ? li->radius_at[ri] : li->falloff_at[fi],
-				   "a spotlight's radius (%g) must not exceed its "
-				   "falloff (%g)",
-				   rv.x, fv.x);
-			return false;
-		}
-		if (radius_next)
-			ri++;
-		else
-			fi++;
-	}
-	return true;
+	key_pair k;
+	if (!first_pair_fault(&li->radius, li->radius_at, &li->falloff, li->falloff_at,
+			      radius_past_falloff, &k))
+		return true;
+	diag_error(d, *k.at, "a spotlight's radius (%g) must not exceed its falloff (%g)",
+		   k.a.x, k.b.x);
+	return false;
 }
 
 /* A spotlight aims from its location to its point_at: the two apart at every
@@ -94,31 +119,12 @@ static bool check_light_cone(const light *li, diag_list *d)
  * writes them; the message points at the key that brings them together. */
 static bool check_light_aim(const light *li, diag_list *d)
 {
-	const track *l = &li->location, *p = &li->point_at;
-	size_t li_k = 0, pi_k = 0;
-	while (li_k < l->count || pi_k < p->count) {
-		bool location_next = pi_k == p->count ||
-				     (li_k < l->count &&
-				      l->keys[li_k].frame <= p->keys[pi_k].frame);
-		double frame = location_next ? l->keys[li_k].frame : p->keys[pi_k].frame;
-		vec3 lv, pv;
-		if (track_exact_at(l, frame, &lv) && track_exact_at(p, frame, &pv)) {
-			vec3 lw = as_written(lv), pw = as_written(pv);
-			if (lw.x == pw.x && lw.y == pw.y && lw.z == pw.z) {
-				diag_error(d,
-					   location_next ? li->location_at[li_k]
-							 : li->point_at_at[pi_k],
-					   "a spotlight cannot aim: its point_at is its "
-					   "location");
-				return false;
-			}
-		}
-		if (location_next)
-			li_k++;
-		else
-			pi_k++;
-	}
-	return true;
+	key_pair k;
+	if (!first_pair_fault(&li->location, li->location_at, &li->point_at,
+			      li->point_at_at, same_written, &k))
+		return true;
+	diag_error(d, *k.at, "a spotlight cannot aim: its point_at is its location");
+	return false;
 }
 
 bool check_spot_angles(const model *m, diag_list *d)
