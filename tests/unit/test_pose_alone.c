@@ -111,58 +111,50 @@ static void props_case(const char *path, bool pinned)
 	model_free(m);
 }
 
-static void camera_of_the_demo(void **state)
+/* A case: a choreography and whether its camera's target (or a prop's)
+ * belongs to a character that pins. */
+typedef struct {
+	const char *path;
+	bool pinned;
+} alone_case;
+
+static void camera_test(void **state)
 {
-	(void)state;
-	camera_case("choreos/walk.yaml", false);
+	const alone_case *c = *state;
+	camera_case(c->path, c->pinned);
 }
 
-static void camera_tracking_two_characters(void **state)
+static void props_test(void **state)
 {
-	(void)state;
-	camera_case("tests/unit/fixtures/tracking.yaml", false);
+	const alone_case *c = *state;
+	props_case(c->path, c->pinned);
 }
 
-static void camera_tracking_a_pinning_character(void **state)
-{
-	(void)state;
-	camera_case("tests/unit/fixtures/pin_order.yaml", true);
-}
-
-static void props_ride_let_go_ride_again(void **state)
-{
-	(void)state;
-	props_case("tests/unit/fixtures/props.yaml", false);
-}
-
-static void props_handed_over(void **state)
-{
-	(void)state;
-	props_case("choreos/handover.yaml", true);
-}
-
-static void props_of_the_bench(void **state)
-{
-	(void)state;
-	props_case("choreos/bench.yaml", true);
-}
-
-static void props_on_unpinned_bones_of_a_pinning_character(void **state)
-{
-	(void)state;
-	props_case("tests/unit/fixtures/props_pinned.yaml", true);
-}
+/* A named case of cmocka's table, its alone_case its initial state. */
+#define ALONE_CASE(case_name, test, file, pins)              \
+	{                                                    \
+		.name = (case_name), .test_func = (test),    \
+		.initial_state = (void *)&(const alone_case) \
+		{                                            \
+			(file), (pins)                       \
+		}                                            \
+	}
 
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(camera_of_the_demo),
-		cmocka_unit_test(camera_tracking_two_characters),
-		cmocka_unit_test(camera_tracking_a_pinning_character),
-		cmocka_unit_test(props_ride_let_go_ride_again),
-		cmocka_unit_test(props_handed_over),
-		cmocka_unit_test(props_of_the_bench),
-		cmocka_unit_test(props_on_unpinned_bones_of_a_pinning_character),
+		ALONE_CASE("camera_of_the_demo", camera_test, "choreos/walk.yaml", false),
+		ALONE_CASE("camera_tracking_two_characters", camera_test,
+			   "tests/unit/fixtures/tracking.yaml", false),
+		ALONE_CASE("camera_tracking_a_pinning_character", camera_test,
+			   "tests/unit/fixtures/pin_order.yaml", true),
+		ALONE_CASE("props_ride_let_go_ride_again", props_test,
+			   "tests/unit/fixtures/props.yaml", false),
+		ALONE_CASE("props_handed_over", props_test, "choreos/handover.yaml",
+			   true),
+		ALONE_CASE("props_of_the_bench", props_test, "choreos/bench.yaml", true),
+		ALONE_CASE("props_on_unpinned_bones_of_a_pinning_character", props_test,
+			   "tests/unit/fixtures/props_pinned.yaml", true),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
