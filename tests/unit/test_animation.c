@@ -37,6 +37,14 @@ static frame_set set_of(const char *list, long total)
 	return s;
 }
 
+/* The text written made a C string: it ends with a newline, which the
+ * string's end then stands in for. */
+static void end_text(textbuf *b)
+{
+	assert_true(b->length > 0 && b->data[b->length - 1] == '\n');
+	b->data[b->length - 1] = '\0';
+}
+
 static void every_frame_by_default(void **state)
 {
 	(void)state;
@@ -130,7 +138,7 @@ static void scene_of_an_even_set(void **state)
 	frame_set s = set_of("10-20", 96);
 	textbuf b = {0};
 	assert_true(animation_scene(&b, &m, &s));
-	b.data[b.length - 1] = '\0';
+	end_text(&b);
 	assert_non_null(strstr(b.data, "\n#declare choreo_frame = frame_number;\n"));
 	assert_non_null(
 		strstr(b.data, "concat(\"walk_\", str(choreo_frame, -4, 0), \".pov\")"));
@@ -148,11 +156,11 @@ static void uneven_frames_are_numbered_from_1(void **state)
 	frame_set s = set_of("0,12,37", 12345);
 	textbuf b = {0};
 	assert_true(animation_ini(&b, &m, &s));
-	b.data[b.length - 1] = '\0';
+	end_text(&b);
 	assert_non_null(strstr(b.data, "renders them: walk1.png ... walk3.png\n"));
 	assert_non_null(strstr(b.data, "\nInitial_Frame=1\nFinal_Frame=3\nFrame_Step=1"));
 	assert_true(animation_scene(&b, &m, &s));
-	b.data[b.length - 1] = '\0';
+	end_text(&b);
 	assert_non_null(strstr(
 		b.data, "#declare choreo_frames = array[3] {\n  0, 12, 37\n}\n"
 			"#declare choreo_frame = choreo_frames[frame_number - 1];\n"));
@@ -170,7 +178,7 @@ static void quotes_in_a_base_name_are_escaped(void **state)
 	frame_set s = set_of("1", 96);
 	textbuf b = {0};
 	assert_true(animation_scene(&b, &m, &s));
-	b.data[b.length - 1] = '\0';
+	end_text(&b);
 	assert_non_null(strstr(b.data, "concat(\"a\\\"b\\\\c_\", "));
 	textbuf_free(&b);
 	frame_set_free(&s);
@@ -188,7 +196,7 @@ static void a_batch_is_numbered_from_1(void **state)
 	animation_batch_scene_name(name, sizeof(name), m.basename, s.first, 4);
 	assert_string_equal(name, "walk_0040_batch.pov");
 	assert_true(animation_batch_scene(&b, &m, &s));
-	b.data[b.length - 1] = '\0';
+	end_text(&b);
 	assert_non_null(
 		strstr(b.data, "// walk_0040_batch.pov: one POV-Ray run over a batch"));
 	assert_non_null(strstr(
