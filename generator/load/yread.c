@@ -292,6 +292,17 @@ static void bound_text(double v, char out[32])
 	snprintf(out, 32, "%.*se%s%s", (int)(e - g), g, minus ? "-" : "", digits);
 }
 
+/* "WHAT [PART ]must be between LO and HI, not TEXT" at n. */
+static void range_error(const ynode *n, const char *part, const char *what, double lo,
+			double hi, diag_list *d)
+{
+	char los[32], his[32];
+	bound_text(lo, los);
+	bound_text(hi, his);
+	diag_error(d, ynode_pos(n), "%s%s%s must be between %s and %s, not %s", what,
+		   part ? " " : "", part ? part : "", los, his, n->text);
+}
+
 bool yread_number_in(const ynode *n, const char *what, double lo, double hi, double *out,
 		     diag_list *d)
 {
@@ -299,11 +310,7 @@ bool yread_number_in(const ynode *n, const char *what, double lo, double hi, dou
 	if (!yread_number(n, what, &v, d))
 		return false;
 	if (v < lo || v > hi) {
-		char los[32], his[32];
-		bound_text(lo, los);
-		bound_text(hi, his);
-		diag_error(d, ynode_pos(n), "%s must be between %s and %s, not %s", what,
-			   los, his, n->text);
+		range_error(n, NULL, what, lo, hi, d);
 		return false;
 	}
 	*out = v;
@@ -413,9 +420,7 @@ static bool vec3_components_in(const ynode *n, const char *what, double lo, doub
 		if (positive && c[i] < lo)
 			not_positive(n->items[i], what, c[i], d);
 		else
-			diag_error(d, ynode_pos(n->items[i]),
-				   "%s components must be between %g and %g, not %s",
-				   what, lo, hi, n->items[i]->text);
+			range_error(n->items[i], "components", what, lo, hi, d);
 		return false;
 	}
 	return true;
