@@ -14,6 +14,7 @@
 #include "base/cli.h"
 #include "base/frames.h"
 #include "base/output.h"
+#include "base/workers.h"
 #include "check/check.h"
 #include "emit/animation.h"
 #include "emit/batches.h"
@@ -59,6 +60,7 @@ typedef struct {
 	view_side view;
 	int blur_samples; /* --motion-blur: load_options' */
 	double blur_shutter;
+	int jobs; /* -j; 0: workers_default() */
 } options;
 
 static const char usage_text[] =
@@ -68,6 +70,8 @@ static const char usage_text[] =
 	"  -o, --output DIR      where frames go (default: out/NAME)\n"
 	"  -L, --library DIR     library folder searched first; may repeat\n"
 	"  -f, --frames LIST     frames to write: 12 | 0-95 | 0-95/4 | 0,12,37\n"
+	"  -j, --jobs N          processes writing frames at once (1..64; default:\n"
+	"                        the processors, at most 8)\n"
 	"      --stdout          write the one frame asked for to standard output\n"
 	"      --check           load and validate everything, write nothing\n"
 	"      --poses           print one line per drawn bone and frame instead\n"
@@ -110,6 +114,7 @@ static const struct option long_options[] = {
 	{"output", required_argument, NULL, 'o'},
 	{"library", required_argument, NULL, 'L'},
 	{"frames", required_argument, NULL, 'f'},
+	{"jobs", required_argument, NULL, 'j'},
 	{"stdout", no_argument, NULL, OPT_STDOUT},
 	{"check", no_argument, NULL, OPT_CHECK},
 	{"poses", no_argument, NULL, OPT_POSES},
@@ -177,6 +182,19 @@ static int blur_option(options *o, const char *value)
 	return 0;
 }
 
+/* -j N: processes that write the frames, 1 to WORKERS_MAX. */
+static int jobs_option(options *o, const char *value)
+{
+	double n;
+	if (strspn(value, "0123456789") != strlen(value) ||
+	    !cli_number(value, 1, WORKERS_MAX, &n))
+		return cli_usage_error(
+			&command, "bad job count '%s': write a whole number, 1 to %d",
+			value, WORKERS_MAX);
+	o->jobs = (int)n;
+	return 0;
+}
+
 /* The options that each choose what the run does instead of writing the
  * frames: one of them, or one given again. */
 static const struct {
@@ -224,6 +242,8 @@ static int on_option(void *ctx, int option, const char *value)
 			return cli_usage_error(&command, "bad frame list '%s': %s", value,
 					       why);
 		break;
+	case 'j':
+		return jobs_option(o, value);
 	case OPT_NOSUB:
 		o->no_substitute = true;
 		break;
@@ -369,7 +389,7 @@ static void progress_tick(progress *p, long done, long total)
 	fprintf(stderr, "\rchoreo: %ld of %ld frames written", done, total);
 }
 
-static void progress_end(progress *p)
+static void progress_end(const progress *p)
 {
 	if (p->drawn)
 		fputs("\n", stderr);
@@ -381,46 +401,79 @@ typedef struct {
 	const model *m;
 	pose *pose;
 	povtext *writer;
-	textbuf text;	    /* the scene being written, reused */
-	const char *folder; /* -o, or the default folder */
-	int digits;	    /* of the frame numbers in file names */
-	long written, total;
+	textbuf text;	     /* the scene being written, reused */
+	const char *folder;  /* -o, or the default folder */
+	int digits;	     /* of the frame numbers in file names */
+	long files;	     /* of the run so far: a frame's, then its samples' */
+	long written, total; /* frames */
 	progress progress;
 } run;
 
 /* The scene (or the --poses lines) of frame `frame` into r->text: the frame
  * itself (sample < 0), or under motion blur its sample `sample`, posed at
- * the sample's fractional time. */
-static int scene_text(run *r, long frame, int sample)
+ * the sample's fractional time. False when it cannot be written (said by
+ * unmade()). */
+static bool scene_text(run *r, long frame, int sample)
 {
 	double time = sample < 0 ? (double)frame
 				 : shutter_sample_time(r->m, frame, sample);
 	pose_frame(r->pose, time);
-	bool ok = r->o->mode == MODE_POSES
-			  ? povtext_poses(r->writer, &r->text, r->pose, frame)
-		  : sample < 0 ? povtext_frame(r->writer, &r->text, r->pose, frame)
-			       : povtext_sample(r->writer, &r->text, r->pose, frame,
-						sample, time);
-	const unwritable *bad = ok ? NULL : povtext_unwritable(r->writer);
-	if (bad) {
-		char which[64] = "";
-		if (sample >= 0)
-			snprintf(which, sizeof(which), " (sample %d)", sample);
-		cli_error("choreo",
-			  "frame %ld%s: %s %s; nothing written from this frame on", frame,
-			  which, bad->what, bad->why);
-		return EXIT_INPUT;
-	}
-	return ok ? 0 : cli_out_of_memory(&command);
+	return r->o->mode == MODE_POSES
+		       ? povtext_poses(r->writer, &r->text, r->pose, frame)
+	       : sample < 0 ? povtext_frame(r->writer, &r->text, r->pose, frame)
+			    : povtext_sample(r->writer, &r->text, r->pose, frame, sample,
+					     time);
 }
 
-/* One scene file in the run's folder, written as `name`: a frame's
- * NAME_0037.pov (sample < 0), or a sample's NAME_0037_s3.pov. */
-static int write_scene(run *r, long frame, int sample, const char *name)
+/* Why scene_text() failed: a number it cannot write, or no memory. */
+static int unmade(run *r, long frame, int sample)
 {
-	int status = scene_text(r, frame, sample);
-	if (status == 0 && !output_write(r->folder, name, r->text.data, r->text.length))
-		status = write_error("frame", name);
+	const unwritable *bad = povtext_unwritable(r->writer);
+	if (!bad)
+		return cli_out_of_memory(&command);
+	char which[64] = "";
+	if (sample >= 0)
+		snprintf(which, sizeof(which), " (sample %d)", sample);
+	cli_error("choreo", "frame %ld%s: %s %s; nothing written from this frame on",
+		  frame, which, bad->what, bad->why);
+	return EXIT_INPUT;
+}
+
+/* Puts the run's next file in place: a frame's NAME_0037.pov (sample < 0),
+ * or a sample's NAME_0037_s3.pov, when it is this process's (workers). Its
+ * text is made and written beside the other workers'; it is renamed into
+ * place, or its failure said, in its turn. */
+static int write_file(run *r, long frame, int sample)
+{
+	long index = r->files++;
+	if (!workers_mine(index))
+		return 0;
+	char name[512];
+	if (sample < 0)
+		frame_file_name(name, sizeof(name), r->m->basename, frame, r->digits);
+	else
+		sample_file_name(name, sizeof(name), r->m->basename, frame, r->digits,
+				 sample);
+	output_staged staged;
+	bool made = scene_text(r, frame, sample);
+	bool stage_ok = made && output_stage(&staged, r->folder, name, r->text.data,
+					     r->text.length);
+	int stage_errno = errno;
+	int status = workers_turn(index);
+	if (status) { /* an earlier file failed */
+		if (stage_ok)
+			output_discard(&staged);
+		return status;
+	}
+	errno = stage_errno;
+	status = !made			   ? unmade(r, frame, sample)
+		 : !stage_ok		   ? write_error("frame", name)
+		 : !output_commit(&staged) ? write_error("frame", name)
+					   : 0;
+	if (status == 0 && sample == r->m->blur_samples - 1) /* its frame's last */
+		progress_tick(&r->progress, index / (1 + r->m->blur_samples) + 1,
+			      r->total);
+	workers_done(index, status);
 	return status;
 }
 
@@ -430,21 +483,14 @@ static int write_scene(run *r, long frame, int sample, const char *name)
 static int write_frame(run *r, long frame)
 {
 	if (r->o->mode != MODE_WRITE) {
-		int status = scene_text(r, frame, -1);
-		return status ? status : emit_stdout(&r->text);
+		if (!scene_text(r, frame, -1))
+			return unmade(r, frame, -1);
+		return emit_stdout(&r->text);
 	}
-	char name[512];
-	frame_file_name(name, sizeof(name), r->m->basename, frame, r->digits);
-	int status = write_scene(r, frame, -1, name);
-	for (int j = 0; status == 0 && j < r->m->blur_samples; j++) {
-		sample_file_name(name, sizeof(name), r->m->basename, frame, r->digits, j);
-		status = write_scene(r, frame, j, name);
-	}
-	if (status)
-		return status;
-	r->written++;
-	progress_tick(&r->progress, r->written, r->total);
-	return 0;
+	int status = 0;
+	for (int j = -1; status == 0 && j < r->m->blur_samples; j++)
+		status = write_file(r, frame, j);
+	return status;
 }
 
 /* Every frame asked for, in the order asked. */
@@ -468,6 +514,25 @@ static int all_frames(run *r)
 		}
 	}
 	return 0;
+}
+
+/* The frames' files written by -j processes at once (workers), renamed into
+ * place in order: the folder is at every moment what one process would
+ * have left. */
+static int all_files(run *r)
+{
+	long files = r->total * (1 + r->m->blur_samples);
+	int jobs = r->o->jobs ? r->o->jobs : workers_default(files);
+	if (jobs > files)
+		jobs = (int)(files > 0 ? files : 1);
+	if (!workers_start(jobs, files))
+		workers_start(1, files); /* no fork: one process does it all */
+	int status = workers_end(all_frames(r));
+	if (status == 0) {
+		r->written = r->total;
+		progress_tick(&r->progress, r->written, r->total);
+	}
+	return status;
 }
 
 /* The longest file name the file system of `folder` (or of its nearest
@@ -579,8 +644,27 @@ static int write_folder(run *r)
 		return write_error("folder", r->folder);
 	if (!stage_includes(r->folder, r->m, &failed))
 		return write_error("include file", failed);
-	status = all_frames(r);
-	return status ? status : write_animation(r->o, r->m, r->folder);
+	status = all_files(r);
+	return status || workers_forked() ? status
+					  : write_animation(r->o, r->m, r->folder);
+}
+
+/* The run's last words, once its frames are written (a forked worker says
+ * none): the progress line ended, and with -v what was written. */
+static void say_written(const run *r, int status)
+{
+	if (workers_forked())
+		return;
+	progress_end(&r->progress);
+	const model *m = r->m;
+	if (status != 0 || !r->o->verbose || r->o->mode != MODE_WRITE)
+		return;
+	if (m->blur_samples)
+		fprintf(stderr, "choreo: wrote %ld frames and their %ld samples to %s\n",
+			r->written, r->written * m->blur_samples, r->folder);
+	else
+		fprintf(stderr, "choreo: wrote %ld frames to %s\n", r->written,
+			r->folder);
 }
 
 static int write_frames(const options *o, const model *m)
@@ -610,12 +694,7 @@ static int write_frames(const options *o, const model *m)
 		status = cli_out_of_memory(&command);
 	else
 		status = o->mode == MODE_WRITE ? write_folder(&r) : all_frames(&r);
-	progress_end(&r.progress);
-	if (status == 0 && o->verbose && o->mode == MODE_WRITE && m->blur_samples)
-		fprintf(stderr, "choreo: wrote %ld frames and their %ld samples to %s\n",
-			r.written, r.written * m->blur_samples, r.folder);
-	else if (status == 0 && o->verbose && o->mode == MODE_WRITE)
-		fprintf(stderr, "choreo: wrote %ld frames to %s\n", r.written, r.folder);
+	say_written(&r, status);
 	textbuf_free(&r.text);
 	povtext_free(r.writer);
 	pose_free(r.pose);

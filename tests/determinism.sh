@@ -107,6 +107,42 @@ for bin in "$choreo" "${builds[@]}"; do
 done
 echo "determinism: compared $files files for each of $i builds and locales"
 
+# ---------------------------------------------------------------- jobs
+# Written by 1 to 4 processes at once (-j), every example's folder is the
+# default run's; and so under motion blur over a frame list out of order
+# (the files of one process, -j 1, the reference).
+jobs_outputs() { # JOBS DIR
+	local c name status=0
+	mkdir -p "$2"
+	for c in choreos/*.yaml; do
+		name=$(basename "$c" .yaml)
+		"$choreo" -q -j "$1" -o "$2/$name" "$c" 2>>"$2.err" || status=1
+		"$choreo" -q -j "$1" --motion-blur 3 -f 20,3-9,0,23 -o "$2/$name.blur" "$c" \
+			2>>"$2.err" || status=1
+	done
+	[ -s "$2.err" ] && status=1
+	return $status
+}
+for j in 1 2 3 4; do
+	dir=$tmp/jobs$j
+	if ! jobs_outputs $j "$dir"; then
+		fail "-j $j: a run failed:" "$dir.err"
+		continue
+	fi
+	for c in choreos/*.yaml; do
+		name=$(basename "$c" .yaml)
+		against=$tmp/jobs1/$name.blur
+		[ $j = 1 ] && against=""
+		if ! diff -r "$tmp/base/$name" "$dir/$name" >"$dir.diff" 2>&1 ||
+			{ [ -n "$against" ] && ! diff -r "$against" "$dir/$name.blur" >"$dir.diff" 2>&1; }; then
+			fail "-j $j: $name's frames differ from one process's:" "$dir.diff"
+		else
+			pass
+		fi
+	done
+done
+rm -rf "$tmp"/jobs[2-4]
+
 # --------------------------------------------------------------- fast-math
 # The Makefile refuses it, before building anything.
 want="choreo refuses -ffast-math and its parts: its output must be the same bytes everywhere"

@@ -137,7 +137,7 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 	mounts+=("$mnt")
 	fits=0
 	for k in $(seq 0 32); do
-		begin "(b) full disk, $k pages free"
+		begin "(b) full disk, $k pages free, -j $((k % 2 ? 3 : 1))"
 		rm -rf "$mnt/out" "$mnt/fill" "$tmp/before"
 		if ! "$choreo" -q -f 0-9 -o "$mnt/out" "$a" 2>"$tmp/err"; then
 			bad "could not write the frames that exist before the run:"
@@ -148,7 +148,9 @@ if mount -t tmpfs -o size=256k,mode=755 tmpfs "$mnt" 2>"$tmp/mount.err"; then
 		cp -a "$mnt/out" "$tmp/before"
 		dd if=/dev/zero of="$mnt/fill" bs=4096 2>/dev/null
 		truncate -s "-$((k * 4096))" "$mnt/fill"
-		$guard "$choreo" -q -o "$mnt/out" "$b" >"$tmp/out" 2>"$tmp/err"
+		# one writing process, then three (-j 3: they rename in the frames' order)
+		jobs=$((k % 2 ? 3 : 1))
+		$guard "$choreo" -q -j $jobs -o "$mnt/out" "$b" >"$tmp/out" 2>"$tmp/err"
 		st=$?
 		failed_at=
 		if [ $st = 0 ]; then

@@ -1,6 +1,6 @@
 #!/bin/bash
-# SIGINT and SIGTERM at random moments of a 10,000-frame run: after
-# each, no temporary file (.choreo-*.tmp) is left, every frame present is
+# SIGINT and SIGTERM at random moments of a 10,000-frame run written by two
+# processes (-j 2): after each, no temporary file (.choreo-*.tmp) is left, every frame present is
 # whole (the same bytes as a reference run's frame of that name), and the
 # process died of the signal (the shell sees 128+signo: 130, 143), so that a
 # shell loop over choreo stops.
@@ -61,7 +61,7 @@ dur_ms=
 for i in 1 2 3; do
 	rm -rf "$fs/t"
 	t0=$(now_ns)
-	"$choreo" -q -o "$fs/t" "$tmp/run.yaml"
+	"$choreo" -q -j 2 -o "$fs/t" "$tmp/run.yaml"
 	t1=$(now_ns)
 	d=$(((t1 - t0) / 1000000))
 	{ [ -z "$dur_ms" ] || [ $d -lt $dur_ms ]; } && dur_ms=$d
@@ -92,18 +92,18 @@ if command -v perl >/dev/null 2>&1; then
 			if (!$late) { kill $sig, $pid; waitpid($pid, 0); $st = $?; }
 			print $st & 127 ? "signal " . ($st & 127) : "exit " . ($st >> 8),
 				$late ? " late" : "", "\n";
-		' "$1" "$2" "${4:-}" "$choreo" -q -o "$3" "$tmp/run.yaml"
+		' "$1" "$2" "${4:-}" "$choreo" -q -j 2 -o "$3" "$tmp/run.yaml"
 	}
 else
 	# Without perl: the shell's own status, 128+N (exit 130 and death by
 	# SIGINT look the same here).
 	launch() {
 		if [ -n "${4:-}" ]; then
-			(trap '' "$2"; exec "$choreo" -q -o "$3" "$tmp/run.yaml") &
+			(trap '' "$2"; exec "$choreo" -q -j 2 -o "$3" "$tmp/run.yaml") &
 		elif [ "$2" = KILL ]; then # no disposition to set
-			"$choreo" -q -o "$3" "$tmp/run.yaml" &
+			"$choreo" -q -j 2 -o "$3" "$tmp/run.yaml" &
 		else
-			env --default-signal="$2" "$choreo" -q -o "$3" "$tmp/run.yaml" &
+			env --default-signal="$2" "$choreo" -q -j 2 -o "$3" "$tmp/run.yaml" &
 		fi
 		local pid=$! st late=
 		sleep "$(printf '%d.%03d' $(($1 / 1000)) $(($1 % 1000)))"
@@ -135,11 +135,24 @@ check() {
 $(echo "$diffs" | sed 's/^/      /')"
 }
 
-# check_killed OUTDIR: after a SIGKILL, at most one hidden file, choreo's
-# temporary .choreo-PID-N.tmp, and every file at a frame's name the
-# reference's.
+# wait_writers OUTDIR: until no process writes into OUTDIR (at most 5 s).
+# Killed outright, choreo cannot stop its other writing process; the kernel
+# tells that one (SIGTERM), which removes its temporary file and dies.
+wait_writers() {
+	local i
+	for ((i = 0; i < 500; i++)); do
+		pgrep -f -- "-o $1 " >/dev/null || return 0
+		sleep 0.01
+	done
+	fail "a writing process still runs 5 s after choreo was killed"
+}
+
+# check_killed OUTDIR: after a SIGKILL, once the other writing process is
+# gone, at most one hidden file, choreo's temporary .choreo-PID-N.tmp, and
+# every file at a frame's name the reference's.
 check_killed() {
 	local hidden others diffs
+	wait_writers "$1"
 	[ -e "$1" ] || return 0
 	hidden=$(find "$1" -mindepth 1 -maxdepth 1 -name '.*' -printf '%f\n')
 	others=$(grep -v '^\.choreo-[0-9]*-[0-9]*\.tmp$' <<<"$hidden" | head -n 5)

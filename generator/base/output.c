@@ -69,9 +69,10 @@ bool output_make_folder(const char *folder)
  * moving the name's bytes across the flag. A batch is staged and committed
  * with the signals blocked (guard), so that it is all or none.
  */
-static char pending[4096];
+static char pending[OUTPUT_PATH_MAX];
 static volatile sig_atomic_t have_pending;
 static output_batch *volatile pending_batch;
+static void (*volatile on_signal_also)(int sig);
 
 static void on_signal(int sig)
 {
@@ -80,6 +81,9 @@ static void on_signal(int sig)
 	output_batch *b = pending_batch;
 	for (int i = 0; b && i < b->count; i++)
 		unlink(b->temp[i]);
+	void (*also)(int) = on_signal_also;
+	if (also)
+		also(sig);
 	signal(sig, SIG_DFL);
 	raise(sig);
 }
@@ -101,6 +105,11 @@ void output_catch_signals(void)
 			continue;
 		sigaction(signals[i], &sa, NULL);
 	}
+}
+
+void output_on_signal(void (*also)(int sig))
+{
+	on_signal_also = also;
 }
 
 /* Blocks the handled signals while a batch changes. */
@@ -138,20 +147,11 @@ static void settle(void)
 	atomic_signal_fence(memory_order_seq_cst);
 }
 
-/* The process's id, asked once: choreo never forks. */
-static long process_id(void)
-{
-	static long pid;
-	if (!pid)
-		pid = (long)getpid();
-	return pid;
-}
-
 static int open_temp(const char *folder, char *path, size_t n, unsigned mode)
 {
 	static unsigned long serial;
 	for (int attempt = 0; attempt < 100; attempt++) {
-		snprintf(path, n, "%s/.choreo-%ld-%lu.tmp", folder, process_id(),
+		snprintf(path, n, "%s/.choreo-%ld-%lu.tmp", folder, (long)getpid(),
 			 serial++);
 		pend(path);
 		int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
@@ -293,16 +293,37 @@ bool output_write(const char *folder, const char *name, const char *data, size_t
 	return output_write_as(folder, name, data, length, 0644);
 }
 
-bool output_write_as(const char *folder, const char *name, const char *data,
-		     size_t length, unsigned mode)
+/* Writes the file whole under a temporary name, which stays pending. */
+static bool stage_as(output_staged *s, const char *folder, const char *name,
+		     const char *data, size_t length, unsigned mode)
 {
-	char temp[4096], final_path[4096];
-	if ((size_t)snprintf(final_path, sizeof(final_path), "%s/%s", folder, name) >=
-	    sizeof(final_path)) {
+	if ((size_t)snprintf(s->path, sizeof(s->path), "%s/%s", folder, name) >=
+	    sizeof(s->path)) {
 		errno = ENAMETOOLONG;
 		return false;
 	}
-	if (!write_temp(folder, temp, sizeof(temp), data, length, mode))
-		return false;
-	return finish_temp(temp, final_path, true);
+	return write_temp(folder, s->temp, sizeof(s->temp), data, length, mode);
+}
+
+bool output_write_as(const char *folder, const char *name, const char *data,
+		     size_t length, unsigned mode)
+{
+	output_staged s;
+	return stage_as(&s, folder, name, data, length, mode) && output_commit(&s);
+}
+
+bool output_stage(output_staged *s, const char *folder, const char *name,
+		  const char *data, size_t length)
+{
+	return stage_as(s, folder, name, data, length, 0644);
+}
+
+bool output_commit(output_staged *s)
+{
+	return finish_temp(s->temp, s->path, true);
+}
+
+void output_discard(output_staged *s)
+{
+	finish_temp(s->temp, NULL, false);
 }

@@ -13,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+enum { OUTPUT_PATH_MAX = 4096 };
+
 /* Digits of a frame number: at least 4, as many as the last frame needs. */
 int frame_digits(long last_frame);
 /* "BASE_0037.pov" into out (size n). */
@@ -30,7 +32,29 @@ bool output_write(const char *folder, const char *name, const char *data, size_t
 /* The same with the given permission bits (less the umask). */
 bool output_write_as(const char *folder, const char *name, const char *data,
 		     size_t length, unsigned mode);
+
+/*
+ * output_write in two steps, for a caller that renames a file into place
+ * later (choreo's writing processes rename theirs in the order of the
+ * frames): output_stage writes the file whole under its temporary name,
+ * which the signal handler removes from then on, and output_commit renames
+ * it into place or output_discard removes it. One file at a time is staged.
+ */
+typedef struct {
+	char temp[OUTPUT_PATH_MAX], path[OUTPUT_PATH_MAX];
+} output_staged;
+
+bool output_stage(output_staged *s, const char *folder, const char *name,
+		  const char *data, size_t length);
+bool output_commit(output_staged *s);
+void output_discard(output_staged *s);
+
 void output_catch_signals(void);
+/* A function the signal handler calls, with the signal, after removing its
+ * temporary files and before ending the process (choreo's first writing
+ * process passes the signal on to the others and waits for them). It must
+ * be async-signal-safe. NULL for none. */
+void output_on_signal(void (*also)(int sig));
 
 /*
  * A batch: files written all or none (choreo import's four). Each
@@ -43,7 +67,7 @@ void output_catch_signals(void);
  * succeeded (the targets checked, in folders just written to: rare) leaves
  * the files before it in place.
  */
-enum { OUTPUT_BATCH_MAX = 4, OUTPUT_PATH_MAX = 4096 };
+enum { OUTPUT_BATCH_MAX = 4 };
 typedef struct {
 	int count, failed;
 	char temp[OUTPUT_BATCH_MAX][OUTPUT_PATH_MAX];
