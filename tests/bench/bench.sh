@@ -286,8 +286,8 @@ for round in $(seq 1 "$rounds"); do
 	# a GB of files was deleted is often slowed, whoever it is; the order gives
 	# each writer one run after another's deletion and one after its own or
 	# the copy's, and a single stall does not decide the round.
-	t_choreo="" t_plain="" t_rename="" checked=0
-	for way in choreo plain rename rename plain choreo; do
+	t_choreo="" t_one="" t_plain="" t_rename="" checked=0
+	for way in choreo one plain rename rename plain one choreo; do
 		fresh "$work/floor/out"
 		case $way in
 		choreo)
@@ -298,6 +298,9 @@ for round in $(seq 1 "$rounds"); do
 					fail "choreo's output differs between two runs: the floor would copy other bytes"
 				checked=1
 			fi ;;
+		one) # one writing process (-j 1)
+			timeit run_choreo -j 1 -o "$work/floor/out" -f "$floor_list" "$floor_yaml"
+			t_one=$(min_of "$t_one" "$us"e-6) ;;
 		plain)
 			t=$("$work/bin/floor" "$work/floor/src" "$work/floor/out") || fail "floor failed"
 			[ "$(file_bytes "$work/floor/out")" = "$floor_files" ] || fail "floor wrote other files or bytes"
@@ -313,6 +316,8 @@ for round in $(seq 1 "$rounds"); do
 	add floor_plain_s "$t_plain"
 	add floor_rename_s "$t_rename"
 	add floor "$(div "$t_choreo" "$t_plain")"
+	add floor_one_s "$t_one"
+	add floor_one "$(div "$t_one" "$t_plain")"
 	add floor_vs_rename "$(div "$t_choreo" "$t_rename")"
 
 	phase floor
@@ -512,6 +517,8 @@ fps() { awk -v v="$(median "$1")" 'BEGIN { if (v == "-") print "-"; else printf 
 row "1 floor (choreo / plain copy)" floor "<=" 2.5 \
 	"choreo $(sec floor_choreo_s), copy $(sec floor_plain_s) for $floor_frames frames, $((floor_bytes / 1048576)) MiB"
 counting=0
+row "1'' floor, one writing process (choreo -j 1 / plain copy)" floor_one "<=" 2.5 \
+	"choreo -j 1 $(sec floor_one_s) (row 1: choreo's default, -j the processors; informative)"
 row "1' floor (choreo / copy with rename)" floor_vs_rename "<=" 2.5 \
 	"copy with temp + rename $(sec floor_rename_s) (choreo renames too; informative)"
 counting=1
