@@ -39,12 +39,15 @@ int workers_default(long item_count)
 	return by_items < n ? (int)by_items : n;
 }
 
-/* The caller's signal, passed on to the forked workers and waited for. */
+/* The caller's signal, passed on to the forked workers and waited for (a
+ * stopped one continued, so that it can act on it). */
 static void stop_others(int sig)
 {
 	for (int k = 1; k < count; k++)
-		if (others[k] > 0)
+		if (others[k] > 0) {
 			kill(others[k], sig);
+			kill(others[k], SIGCONT);
+		}
 	for (int k = 1; k < count; k++)
 		if (others[k] > 0)
 			while (waitpid(others[k], NULL, 0) < 0 && errno == EINTR)

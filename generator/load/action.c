@@ -177,20 +177,6 @@ static bool read_bones(loader *l, const ynode *bones, const klass *k, action *a)
 	return true;
 }
 
-static bool read_interpolate(loader *l, const ynode *n, action *a)
-{
-	const char *how;
-	if (!yread_name(n, "interpolate", &how, l->d))
-		return false;
-	if (strcmp(how, "slerp") != 0 && strcmp(how, "euler") != 0) {
-		diag_error(l->d, ynode_pos(n),
-			   "interpolate must be 'euler' or 'slerp', not '%.64s'", how);
-		return false;
-	}
-	a->slerp = strcmp(how, "slerp") == 0;
-	return true;
-}
-
 static bool read_header(loader *l, const ynode *root, action_source *src)
 {
 	static const char *const keys[] = {"action", "class",	"reference",
@@ -210,7 +196,8 @@ static bool read_header(loader *l, const ynode *root, action_source *src)
 		yread_positive(reference, "reference", &a->reference, l->d)) &&
 	       (!cyclic || yread_bool(cyclic, "cyclic", &a->cyclic, l->d)) &&
 	       (!advance || yread_vec3(advance, "advance", &a->advance, l->d)) &&
-	       (!interpolate || read_interpolate(l, interpolate, a));
+	       (!interpolate || yread_either(interpolate, "interpolate", "euler", "slerp",
+					     &a->slerp, l->d));
 }
 
 static action_source *read_action(loader *l, const char *name, const ynode *ref)

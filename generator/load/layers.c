@@ -65,18 +65,10 @@ static bool read_mask(loader *l, const ynode *list, const klass *k, bool *in)
 
 static bool read_mode(loader *l, const ynode *n, layer_mode *out)
 {
-	const char *how;
-	if (!yread_name(n, "mode", &how, l->d))
+	bool add;
+	if (!yread_either(n, "mode", "replace", "add", &add, l->d))
 		return false;
-	if (strcmp(how, "replace") == 0)
-		*out = LAYER_REPLACE;
-	else if (strcmp(how, "add") == 0)
-		*out = LAYER_ADD;
-	else {
-		diag_error(l->d, ynode_pos(n),
-			   "mode must be 'replace' or 'add', not '%.64s'", how);
-		return false;
-	}
+	*out = add ? LAYER_ADD : LAYER_REPLACE;
 	return true;
 }
 

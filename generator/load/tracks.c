@@ -150,21 +150,6 @@ static bool read_key_times(loader *l, const ynode *key, const char *what,
 	return true;
 }
 
-/* interpolate: linear or spline, into *spline. */
-static bool read_interpolate(loader *l, const ynode *n, bool *spline)
-{
-	const char *how;
-	if (!yread_name(n, "interpolate", &how, l->d))
-		return false;
-	*spline = strcmp(how, "spline") == 0;
-	if (!*spline && strcmp(how, "linear") != 0) {
-		diag_error(l->d, ynode_pos(n),
-			   "interpolate must be 'linear' or 'spline', not '%.64s'", how);
-		return false;
-	}
-	return true;
-}
-
 static bool tracks(loader *l, const ynode *n, const char *what, const field_spec *fields,
 		   const field_reader *readers, size_t count,
 		   const char *const *other_keys, track *out, bool *given, bool curves)
@@ -180,7 +165,7 @@ static bool tracks(loader *l, const ynode *n, const char *what, const field_spec
 		return false;
 	bool spline = false;
 	const ynode *how = curves ? ymap_get(n, "interpolate") : NULL;
-	if (how && !read_interpolate(l, how, &spline))
+	if (how && !yread_either(how, "interpolate", "linear", "spline", &spline, l->d))
 		return false;
 	const ynode *keys = ymap_get(n, "keys");
 	const ynode *single[1] = {n};

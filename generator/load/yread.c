@@ -448,6 +448,21 @@ bool yread_string(const ynode *n, const char *what, const char **out, diag_list 
 	return true;
 }
 
+bool yread_either(const ynode *n, const char *what, const char *first, const char *second,
+		  bool *is_second, diag_list *d)
+{
+	const char *text;
+	if (!yread_string(n, what, &text, d))
+		return false;
+	bool whole = strlen(text) == n->length; /* no NUL inside */
+	*is_second = whole && strcmp(text, second) == 0;
+	if (*is_second || (whole && strcmp(text, first) == 0))
+		return true;
+	diag_error(d, ynode_pos(n), "%s must be '%s' or '%s', not '%.64s'", what, first,
+		   second, text);
+	return false;
+}
+
 static bool read_checked(const ynode *n, const char *what, const char **out,
 			 bool (*valid)(const char *), const char *rule, diag_list *d)
 {

@@ -60,6 +60,10 @@ bool yread_vec3_in(const ynode *n, const char *what, double lo, double hi, vec3 
 bool yread_vec3_positive(const ynode *n, const char *what, vec3 *out, diag_list *d);
 /* Any scalar that is not null. */
 bool yread_string(const ynode *n, const char *what, const char **out, diag_list *d);
+/* One of two words, any other scalar (a number too) refused with "WHAT
+ * must be 'FIRST' or 'SECOND', not 'TEXT'"; *is_second says which. */
+bool yread_either(const ynode *n, const char *what, const char *first, const char *second,
+		  bool *is_second, diag_list *d);
 /* A name: [A-Za-z_][A-Za-z0-9_-]{0,62}. */
 bool yread_name(const ynode *n, const char *what, const char **out, diag_list *d);
 /* A POV-Ray identifier: [A-Z][A-Za-z0-9_]{0,39}. */
