@@ -3,9 +3,10 @@
 # one-node Slurm on this machine (tests/slurm_cluster.sh: munged, slurmctld
 # and slurmd under a temporary folder, MaxArraySize 4), rendering the tiny
 # choreography of tests/render/ (8 frames at 64x48): pixels as a local
-# render's, a resume, SIGINT mid-run, a POV-Ray that fails on one task, motion
-# blur's frames (tests/render/blur.yaml), an array split in two, a job sbatch
-# refuses, the batch script submitted by hand.
+# render's, a resume, SIGINT mid-run, a requeue mid-run (scontrol requeue), a
+# POV-Ray that fails on one task, motion blur's frames
+# (tests/render/blur.yaml), an array split in two, a job sbatch refuses, the
+# batch script submitted by hand.
 #
 #   tests/slurm.sh CHOREO
 #
@@ -88,7 +89,8 @@ check "a Slurm render with every frame whole submits nothing" grep -q 'all 8 fra
 mkdir -p "$tmp/bin"
 cat >"$tmp/bin/povray" <<'EOF'
 #!/bin/bash
-# POV-Ray, slowed for frames 4 to 7 (POVRAY_SLOW seconds, longer than any wait for the others), failing without a
+# POV-Ray, slowed for frames 4 to 7 (POVRAY_SLOW seconds, longer than any wait for the others;
+# with POVRAY_SLOW_ONCE, a folder's name, only the first run of each scene), failing without a
 # word about the scene for POVRAY_FAIL (a frame's name); each run logged.
 input=""
 for a; do case $a in +I*) input=${a#+I} ;; esac; done
@@ -97,7 +99,8 @@ if [ -n "${POVRAY_FAIL:-}" ] && { [ "$input" = "$POVRAY_FAIL.pov" ] || grep -qs 
 	echo "Timed out waiting for worker thread startup (the test's wrapper)" >&2
 	exit 1
 fi
-if [ -n "${POVRAY_SLOW:-}" ]; then
+if [ -n "${POVRAY_SLOW:-}" ] &&
+	{ [ -z "${POVRAY_SLOW_ONCE:-}" ] || mkdir "$POVRAY_SLOW_ONCE/${input##*/}" 2>/dev/null; }; then
 	case $input in tiny_000[4-7].pov) sleep "$POVRAY_SLOW" ;; *) ! grep -qs 'tiny_000[4-7]' "$input" || sleep "$POVRAY_SLOW" ;; esac
 fi
 exec /usr/bin/povray "$@"
@@ -129,6 +132,40 @@ check "SIGINT leaves no POV-Ray running" test -z "$(pgrep -f "povray.*$tmp/b" 2>
 "$render" -q --slurm -o "$tmp/b" "$tiny" 2>"$tmp/int-resume.log"
 check "after SIGINT, a second run renders the 4 frames left, as locally" \
 	eval '[ $? = 0 ] && same_as_local "$tmp/b"'
+
+# A requeue (choreo-render(1), "Failures and requeued tasks"): frames 4-7 slowed
+# on their first run only; once 0-3 are in place, `scontrol requeue` ends the
+# running tasks and queues every task again (its start put to now, not
+# Slurm's two minutes later). The tasks run again render only what is not
+# in place, and the render, which waits through it, ends with every frame.
+: >"$POVRAY_CALLS"
+mkdir "$tmp/once"
+PATH=$tmp/bin:$PATH POVRAY_SLOW=$slow POVRAY_SLOW_ONCE=$tmp/once "$render" --slurm -o "$tmp/rq" "$tiny" >"$tmp/rq.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 900); do [ "$(count_pngs "$tmp/rq/png")" -ge 4 ] && break; sleep 0.1; done
+done_first() { stat -c '%n %y' "$tmp"/rq/png/tiny_000[0-3].png 2>/dev/null; }
+first=$(done_first)
+job=$(squeue -h -o %F -n choreo-tiny | head -n 1)
+scontrol requeue "$job" 2>"$tmp/rq.err"
+check "scontrol requeue takes the running job ($(cat "$tmp/rq.err"))" test $? = 0
+# (a task still ending when the others wait gets its begin time later: put
+# to now until none waits for one, at most 30 s)
+for _ in $(seq 1 60); do
+	sleep 0.5
+	squeue -h -t PENDING -j "$job" -o %r 2>/dev/null | grep -q BeginTime || continue
+	scontrol update JobId="$job" StartTime=now 2>>"$tmp/rq.err"
+done &
+starter=$!
+wait $pid
+status=$?
+kill $starter 2>/dev/null
+wait $starter 2>/dev/null
+check "a requeued Slurm render exits 0 (status $status; $(tail -n 1 "$tmp/rq.log"))" test $status = 0
+check "Slurm did requeue it" grep -q 'DUE TO JOB REQUEUE' "$tmp/rq.log"
+check "the requeued tasks leave the frames done before alone" test "$first" = "$(done_first)"
+check "after the requeue every frame is in place, pixel for pixel" same_as_local "$tmp/rq"
+check "the requeue leaves no job, no POV-Ray and no temporary file" eval \
+	'queue_empty && [ -z "$(pgrep -fx "sleep $slow" 2>/dev/null)" ] && [ -z "$(leftovers_in "$tmp/rq/png")" ]'
 
 # A POV-Ray that fails on frame 5 every time: the job tries it three times,
 # its task is submitted again twice, then the frame is named with what

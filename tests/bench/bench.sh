@@ -329,7 +329,8 @@ for round in $(seq 1 "$rounds"); do
 		t_a=$us
 		m_var=parse_m_$size m=${!m_var}
 		fresh "$work/$size/out"
-		timeit /usr/bin/time -f '%U %S' -o "$work/$size/cpu" "$choreo" -q -o "$work/$size/out" -f "0-$((m - 1))" "$yaml" ||
+		# one writing process: a frame's cost, not the throughput of -j
+		timeit /usr/bin/time -f '%U %S' -o "$work/$size/cpu" "$choreo" -q -j 1 -o "$work/$size/out" -f "0-$((m - 1))" "$yaml" ||
 			fail "choreo failed on $size"
 		t_b=$(div "$us" "$m")
 		t_c=$(awk -v m="$m" '{ printf "%.9g", $1 / m }' "$work/$size/cpu")
@@ -393,10 +394,10 @@ for round in $(seq 1 "$rounds"); do
 			m_var=scale_m_$size m=${!m_var}
 			bones=${size#b}; bones=${bones%k}000
 			fresh "$out"
-			timeit run_choreo -o "$out" -f 0 "$yaml"
+			timeit run_choreo -j 1 -o "$out" -f 0 "$yaml"
 			t1=$us
 			fresh "$out"
-			timeit run_choreo -o "$out" -f "0-$((m - 1))" "$yaml"
+			timeit run_choreo -j 1 -o "$out" -f "0-$((m - 1))" "$yaml"
 			tm=$us
 			fresh "$out"
 			add "bone_${size}_${where}_ns" "$(awk -v a="$tm" -v b="$t1" -v m="$m" -v n="$bones" 'BEGIN { printf "%.6g", (a - b) * 1000 / (m - 1) / n }')"
@@ -460,7 +461,7 @@ done
 # instructions of M frames minus those of 1 frame, per bone.
 callgrind_ir() { # YAML FRAMES: instructions of choreo writing FRAMES
 	fresh "$work/cg"
-	valgrind --tool=callgrind --callgrind-out-file=/dev/null "$choreo" -q -o "$work/cg" -f "$2" "$1" 2>&1 |
+	valgrind --tool=callgrind --callgrind-out-file=/dev/null "$choreo" -q -j 1 -o "$work/cg" -f "$2" "$1" 2>&1 |
 		sed -n 's/.*Collected : *\([0-9]*\).*/\1/p'
 }
 if [ "${BENCH_CALLGRIND:-1}" = 1 ] && command -v valgrind >/dev/null; then
@@ -651,7 +652,8 @@ Wall times are taken by bash's \`EPOCHREALTIME\` around each process (microsecon
 folder is deleted and \`sync\` run before each timed run, so that every run writes fresh files and
 none pays for another's write-back.
 
-1. **floor**: \`choreo -o DIR -f $floor_list\` on \`synth.sh 20 60 20000 2000\` (20 characters of 60
+1. **floor**: \`choreo -o DIR -f $floor_list\` (its default job count: a writing process for each
+   core) on \`synth.sh 20 60 20000 2000\` (20 characters of 60
    bones, a 20,000-frame choreography, scripts of 2,000 entries; $floor_frames frames written, chosen to
    stay near 1.2 GB) ÷ \`tests/bench/floor\` writing the same files (the output of a run made before
    the rounds, checked byte for byte against round 1's run, read into memory untimed) to a fresh
@@ -662,11 +664,12 @@ none pays for another's write-back.
    choreo, and the faster of its two runs is kept: here the first writer after a GB of files was
    deleted is often slowed (up to 2x for the copy), whoever it is, and that order gives each one
    run after another writer's deletion and one after its own or a copy's.
+   Row 1'' is choreo with one writing process (\`-j 1\`), twice a round beside the others.
 2. **parse**: POV-Ray's "Parse Time" from its report of \`povray +W1 +H1 -D -F +IFILE +Lshapes\`
    on frame $parse_frame of \`synth.sh 20 50 2000 200\` (1,000 bones) and of \`synth.sh 200 50 2000 200\`
    (10,000 bones), the file choreo wrote in the same round. choreo's time two ways: (a) one
    process, \`choreo --stdout -f $parse_frame\` to a fresh file, start to exit (loading included); (b)
-   inside a run: \`choreo -o DIR -f 0-M\` over M = $parse_m_b1k and $parse_m_b10k frames (about 245 MB each), total ÷ M.
+   inside a run: \`choreo -j 1 -o DIR -f 0-M\` (one writing process: what a frame costs) over M = $parse_m_b1k and $parse_m_b10k frames (about 245 MB each), total ÷ M.
    The target 0.005 is read as (b): the cost of scene text per frame against POV-Ray's cost of
    parsing it; (a) adds loading the YAML and the process start, paid once per farm job, and
    cannot be near 0.005 (a process start alone is about 1 ms). Informative rows: (c) the user CPU
@@ -697,7 +700,8 @@ none pays for another's write-back.
    choreography written through libyaml's emitter) ÷ a plain read of the same numbers
    (\`tests/bench/bvhread.c\`: the file into memory, every number through strtod), one of each a
    round. \`tests/bench/import.sh CHOREO\` measures this row alone.
-4. **scaling**: the cost of one frame inside a run, (time of \`-f 0-M\` − time of \`-f 0\`) ÷ M,
+4. **scaling**: the cost of one frame inside a run of one writing process (\`-j 1\`), (time of
+   \`-f 0-M\` − time of \`-f 0\`) ÷ M,
    per drawn bone, at 100,000 bones (\`synth.sh 2000 50 2000 20\`, M = $((scale_m_b100k - 1))) ÷ at 1,000 bones (M = $((scale_m_b1k - 1))),
    written to files (the same ~245 MB both ways). Wall time, file writing included. Beside it,
    user-space instructions per bone from \`valgrind --tool=callgrind\` (2 frames minus 1 at
