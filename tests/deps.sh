@@ -4,7 +4,7 @@
 set -e
 packages="build-essential clang clang-format libclang-rt-dev libyaml-dev libcmocka-dev libpng-dev pkg-config povray parallel ffmpeg
 imagemagick fonts-dejavu-core valgrind locales e2fsprogs rsync openssh-client openssh-server groff-base
-python3-yaml slurm-wlm munge"
+python3-yaml slurm-wlm munge procps"
 missing=""
 for p in $packages; do
 	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
