@@ -298,6 +298,24 @@ quat quat_slerp(quat a, quat b, double u)
 	return quat_normalize(q);
 }
 
+bool affine_within(const affine *a, double limit)
+{
+	bool all = true;
+	for (int r = 0; r < 4; r++)
+		for (int c = 0; c < 3; c++)
+			all &= fabs(a->m[r][c]) <= limit;
+	return all;
+}
+
+double affine_first_beyond(const affine *a, double limit)
+{
+	for (int r = 0; r < 4; r++)
+		for (int c = 0; c < 3; c++)
+			if (!(fabs(a->m[r][c]) <= limit))
+				return a->m[r][c];
+	return 0;
+}
+
 bool affine_invert(affine a, affine *out)
 {
 	const double(*m)[3] = a.m;

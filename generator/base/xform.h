@@ -60,6 +60,12 @@ affine affine_roll_tilt_swivel(double roll, double tilt, double swivel);
  * is singular (a determinant below 1e-12 of the product of its rows'
  * lengths, or not finite). */
 bool affine_invert(affine a, affine *out);
+/* Whether each of a's 12 numbers is at most `limit` in size (false for one
+ * that is not a number), without a branch a number: the scene text's test,
+ * run for every bone. */
+bool affine_within(const affine *a, double limit);
+/* The first of a's 12 numbers, row by row, that is not: 0 when none. */
+double affine_first_beyond(const affine *a, double limit);
 /* The smallest rotation that carries +y onto the direction of d (d nonzero);
  * 180 degrees about z when d points along -y. */
 affine affine_align_y(vec3 d);

@@ -366,21 +366,6 @@ static diag_pos prop_written_at(const prop *pr, double time)
 	return n ? pr->attach[n - 1].at : pr->where;
 }
 
-/* The first of a matrix's 12 numbers that the scene text cannot hold, into
- * *bad; false when there is one. */
-static bool matrix_writable(const affine *a, double *bad)
-{
-	for (int r = 0; r < 4; r++) {
-		for (int c = 0; c < 3; c++) {
-			if (!(fabs(a->m[r][c]) <= MAX_MAGNITUDE)) {
-				*bad = a->m[r][c];
-				return false;
-			}
-		}
-	}
-	return true;
-}
-
 /* A prop's scan over the frames: the span of its attach entries the frame is
  * in (how many have begun) and its verdict, as check_camera_frames'. */
 typedef struct {
@@ -412,9 +397,10 @@ static bool props_frame_sound(pose *p, const prop_scan *scans, long f, diag_list
 		double time = j < 0 ? (double)f : shutter_sample_time(m, f, j);
 		pose_props_alone(p, time);
 		for (size_t i = 0; i < m->prop_count; i++) {
-			double bad = 0;
-			if (scans[i].verdict > 0 || matrix_writable(&p->props[i], &bad))
+			if (scans[i].verdict > 0 ||
+			    affine_within(&p->props[i], MAX_MAGNITUDE))
 				continue;
+			double bad = affine_first_beyond(&p->props[i], MAX_MAGNITUDE);
 			char when[WHEN_MAX];
 			say_when(when, f, j, time);
 			diag_error(d, prop_written_at(&m->props[i], time),

@@ -376,15 +376,6 @@ static bool writable_vector(vec3 v)
 	return writable(v.x) && writable(v.y) && writable(v.z);
 }
 
-static bool writable_matrix(const affine *a)
-{
-	bool all = true; /* without a branch a number: this runs for every bone */
-	for (int r = 0; r < 4; r++)
-		for (int c = 0; c < 3; c++)
-			all &= writable(a->m[r][c]);
-	return all;
-}
-
 /* The first number of v that the scene text cannot hold; 0 when none. */
 static double first_unwritable(const double *v, size_t n)
 {
@@ -422,17 +413,17 @@ static bool check_numbers(povtext *w, const pose *p, bool everything)
 		/* a stick is drawn to its end: the pivot plus the bone's vector */
 		vec3 end = w->style.stick ? affine_apply(*a, vec3_make(0, 1, 0))
 					  : vec3_make(0, 0, 0);
-		if (!writable_matrix(a) || !writable_vector(end)) {
+		if (!affine_within(a, MAX_MAGNITUDE) || !writable_vector(end)) {
 			const bone_text *t = &w->bones[i];
-			double v = first_unwritable(&a->m[0][0], 12);
+			double v = affine_first_beyond(a, MAX_MAGNITUDE);
 			return refuse(w, v != 0 ? v : first_unwritable(&end.x, 3), "bone",
 				      w->fixed.data + t->path, t->path_length);
 		}
 	}
 	for (size_t i = 0; i < m->prop_count; i++) {
 		const affine *a = &p->props[i];
-		if (!writable_matrix(a))
-			return refuse(w, first_unwritable(&a->m[0][0], 12), "prop",
+		if (!affine_within(a, MAX_MAGNITUDE))
+			return refuse(w, affine_first_beyond(a, MAX_MAGNITUDE), "prop",
 				      m->props[i].name, strlen(m->props[i].name));
 	}
 	if (!everything)
