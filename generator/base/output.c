@@ -33,7 +33,7 @@ void sample_file_name(char *out, size_t n, const char *base, long frame, int dig
 
 bool output_make_folder(const char *folder)
 {
-	char path[4096];
+	char path[OUTPUT_PATH_MAX];
 	size_t n = strlen(folder);
 	if (n == 0 || n >= sizeof(path)) {
 		errno = n == 0 ? ENOENT : ENAMETOOLONG;
@@ -80,7 +80,7 @@ static void on_signal(int sig)
 		unlink(pending);
 	output_batch *b = pending_batch;
 	for (int i = 0; b && i < b->count; i++)
-		unlink(b->temp[i]);
+		unlink(b->file[i].temp);
 	void (*also)(int) = on_signal_also;
 	if (also)
 		also(sig);
@@ -212,6 +212,18 @@ static bool write_temp(const char *folder, char *temp, size_t n, const char *dat
 	return ok;
 }
 
+/* Writes the file whole under a temporary name, which stays pending. */
+static bool stage_as(output_staged *s, const char *folder, const char *name,
+		     const char *data, size_t length, unsigned mode)
+{
+	if ((size_t)snprintf(s->path, sizeof(s->path), "%s/%s", folder, name) >=
+	    sizeof(s->path)) {
+		errno = ENAMETOOLONG;
+		return false;
+	}
+	return write_temp(folder, s->temp, sizeof(s->temp), data, length, mode);
+}
+
 void output_batch_start(output_batch *b)
 {
 	b->count = 0;
@@ -224,13 +236,7 @@ bool output_batch_add(output_batch *b, const char *folder, const char *name,
 	assert(b->count < OUTPUT_BATCH_MAX);
 	int i = b->count;
 	b->failed = i;
-	if ((size_t)snprintf(b->path[i], sizeof(b->path[i]), "%s/%s", folder, name) >=
-	    sizeof(b->path[i])) {
-		output_batch_discard(b);
-		errno = ENAMETOOLONG;
-		return false;
-	}
-	if (!write_temp(folder, b->temp[i], sizeof(b->temp[i]), data, length, 0644)) {
+	if (!stage_as(&b->file[i], folder, name, data, length, 0644)) {
 		int saved_errno = errno;
 		output_batch_discard(b);
 		errno = saved_errno;
@@ -250,7 +256,7 @@ bool output_batch_commit(output_batch *b)
 {
 	for (int i = 0; i < b->count; i++) {
 		struct stat st;
-		if (lstat(b->path[i], &st) == 0 && S_ISDIR(st.st_mode)) {
+		if (lstat(b->file[i].path, &st) == 0 && S_ISDIR(st.st_mode)) {
 			output_batch_discard(b);
 			b->failed = i;
 			errno = EISDIR;
@@ -262,13 +268,13 @@ bool output_batch_commit(output_batch *b)
 	bool ok = true;
 	int saved_errno = 0;
 	for (int i = 0; i < b->count; i++) {
-		if (ok && rename(b->temp[i], b->path[i]) != 0) {
+		if (ok && rename(b->file[i].temp, b->file[i].path) != 0) {
 			ok = false;
 			saved_errno = errno;
 			b->failed = i;
 		}
 		if (!ok)
-			unlink(b->temp[i]);
+			unlink(b->file[i].temp);
 	}
 	pending_batch = NULL;
 	b->count = 0;
@@ -282,7 +288,7 @@ void output_batch_discard(output_batch *b)
 	sigset_t saved;
 	guard(true, &saved);
 	for (int i = 0; i < b->count; i++)
-		unlink(b->temp[i]);
+		unlink(b->file[i].temp);
 	b->count = 0;
 	pending_batch = NULL;
 	guard(false, &saved);
@@ -291,18 +297,6 @@ void output_batch_discard(output_batch *b)
 bool output_write(const char *folder, const char *name, const char *data, size_t length)
 {
 	return output_write_as(folder, name, data, length, 0644);
-}
-
-/* Writes the file whole under a temporary name, which stays pending. */
-static bool stage_as(output_staged *s, const char *folder, const char *name,
-		     const char *data, size_t length, unsigned mode)
-{
-	if ((size_t)snprintf(s->path, sizeof(s->path), "%s/%s", folder, name) >=
-	    sizeof(s->path)) {
-		errno = ENAMETOOLONG;
-		return false;
-	}
-	return write_temp(folder, s->temp, sizeof(s->temp), data, length, mode);
 }
 
 bool output_write_as(const char *folder, const char *name, const char *data,

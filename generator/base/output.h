@@ -70,8 +70,7 @@ void output_on_signal(void (*also)(int sig));
 enum { OUTPUT_BATCH_MAX = 4 };
 typedef struct {
 	int count, failed;
-	char temp[OUTPUT_BATCH_MAX][OUTPUT_PATH_MAX];
-	char path[OUTPUT_BATCH_MAX][OUTPUT_PATH_MAX];
+	output_staged file[OUTPUT_BATCH_MAX];
 } output_batch;
 
 void output_batch_start(output_batch *b);
