@@ -1,6 +1,5 @@
 #include "props.h"
 
-#include <math.h>
 #include <string.h>
 
 #include "../base/limits.h"
@@ -8,27 +7,12 @@
 #include "rotations.h"
 #include "tracks.h"
 
-/* A scale's number `s` (node n) is at least 0.000001 in size: POV-Ray
- * cannot scale by 0 (it warns and scales by 1 instead). */
-static bool scale_sized(loader *l, const ynode *n, const char *what, double s)
-{
-	if (fabs(s) >= 1e-6)
-		return true;
-	diag_error(l->d, ynode_pos(n),
-		   "%s must be at least 0.000001 in size (POV-Ray cannot scale by 0; "
-		   "a negative one mirrors), not %s",
-		   what, n->text);
-	return false;
-}
-
-/* `scale`: one number for every axis, or [x, y, z], none of them 0. */
+/* `scale`: one number for every axis, or [x, y, z]. */
 static bool read_scale(loader *l, const ynode *n, vec3 *out)
 {
 	if (n->kind != YNODE_SEQUENCE) {
 		double s;
-		if (!yread_number_in(n, "scale", -MAX_MAGNITUDE, MAX_MAGNITUDE, &s,
-				     l->d) ||
-		    !scale_sized(l, n, "scale", s))
+		if (!yread_number_in(n, "scale", -MAX_MAGNITUDE, MAX_MAGNITUDE, &s, l->d))
 			return false;
 		*out = vec3_make(s, s, s);
 		return true;
@@ -40,13 +24,7 @@ static bool read_scale(loader *l, const ynode *n, vec3 *out)
 			   n->count);
 		return false;
 	}
-	if (!yread_vec3_in(n, "scale", -MAX_MAGNITUDE, MAX_MAGNITUDE, out, l->d))
-		return false;
-	const double c[3] = {out->x, out->y, out->z};
-	for (int i = 0; i < 3; i++)
-		if (!scale_sized(l, n->items[i], "scale components", c[i]))
-			return false;
-	return true;
+	return yread_vec3_in(n, "scale", -MAX_MAGNITUDE, MAX_MAGNITUDE, out, l->d);
 }
 
 /* `rotate`: a triple or a list of up to three; triple `slot` of it, zero
